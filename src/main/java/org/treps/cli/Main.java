@@ -1,0 +1,61 @@
+package org.treps.cli;
+
+import java.io.PrintWriter;
+import org.treps.model.BadInputException;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+/** The {@code treps} command: one subcommand per job, shared error handling and exit codes. */
+@Command(name = "treps",
+        mixinStandardHelpOptions = true,
+        version = "TRePS 0.1.0",
+        description = "Thick Realistic Paint Surfaces: impasto height and normal maps from paintings, lit in 3D.",
+        subcommands = {
+                CommandLine.HelpCommand.class,
+        })
+public final class Main implements Runnable {
+    /** Exit codes of the CLI conventions (docs/cli.md). */
+    public static final int OK = 0, INTERNAL_ERROR = 1, USAGE = 2, BAD_INPUT = 3;
+
+    @Option(names = "--debug", scope = CommandLine.ScopeType.INHERIT,
+            description = "Print stack traces of errors (otherwise one line on stderr).")
+    boolean debug;
+
+    @CommandLine.Spec CommandLine.Model.CommandSpec spec;
+
+    @Override public void run() {
+        spec.commandLine().usage(spec.commandLine().getOut());
+    }
+
+    public static void main(String[] args) {
+        System.exit(run(args));
+    }
+
+    /** Runs the CLI without exiting the JVM; tests call this. */
+    public static int run(String... args) {
+        Main main = new Main();
+        CommandLine cl = new CommandLine(main);
+        cl.setExecutionExceptionHandler((ex, commandLine, parseResult) -> report(ex, main.debug, commandLine.getErr()));
+        return cl.execute(args);
+    }
+
+    static int report(Exception ex, boolean debug, PrintWriter err) {
+        if (debug) ex.printStackTrace(err);
+        BadInputException bad = findBadInput(ex);
+        if (bad != null) {
+            err.println("treps: " + bad.getMessage());
+            err.flush();
+            return BAD_INPUT;
+        }
+        err.println("treps: internal error: " + ex + (debug ? "" : " (run again with --debug for details)"));
+        err.flush();
+        return INTERNAL_ERROR;
+    }
+
+    private static BadInputException findBadInput(Throwable t) {
+        for (Throwable c = t; c != null; c = c.getCause())
+            if (c instanceof BadInputException b) return b;
+        return null;
+    }
+}

@@ -1,0 +1,71 @@
+package org.treps.model;
+
+import java.nio.file.Path;
+import java.util.Objects;
+import java.util.function.Supplier;
+
+/**
+ * A painting: its canvas size, its finished colour image and its strokes in paint order.
+ * A plain image is a painting with no strokes. The colour image is decoded when first asked for.
+ */
+public final class Painting {
+    private final String name;
+    private final Path source;
+    private final int width;
+    private final int height;
+    private final Supplier<RgbaImage> colour;
+    private final StrokeSource strokes;
+    private volatile RgbaImage colourCache;
+
+    /**
+     * @param source the folder or file it was read from, or null for a painting made in memory
+     * @param colour decodes the colour image (width x height) on first use; called at most once
+     */
+    public Painting(String name, Path source, int width, int height, Supplier<RgbaImage> colour, StrokeSource strokes) {
+        Sizes.check(width, height);
+        this.name = Objects.requireNonNull(name, "name");
+        this.source = source;
+        this.width = width;
+        this.height = height;
+        this.colour = Objects.requireNonNull(colour, "colour");
+        this.strokes = Objects.requireNonNull(strokes, "strokes");
+    }
+
+    /** A plain image: no strokes; its grayscale is the starting height. */
+    public static Painting ofImage(String name, Path source, RgbaImage image) {
+        return new Painting(name, source, image.width(), image.height(), () -> image, StrokeSource.EMPTY);
+    }
+
+    public String name() { return name; }
+    /** Where it was read from, or null. */
+    public Path source() { return source; }
+    public int width() { return width; }
+    public int height() { return height; }
+
+    public RgbaImage colour() {
+        RgbaImage c = colourCache;
+        if (c == null) {
+            synchronized (this) {
+                c = colourCache;
+                if (c == null) {
+                    c = colour.get();
+                    if (c.width() != width || c.height() != height)
+                        throw new BadInputException(source, "colour image is " + c.width() + "x" + c.height()
+                                + " but the painting is " + width + "x" + height);
+                    colourCache = c;
+                }
+            }
+        }
+        return c;
+    }
+
+    public StrokeSource strokeSource() { return strokes; }
+    public boolean hasStrokes() { return strokes.count() > 0; }
+    public int strokeCount() { return strokes.count(); }
+    public StrokeStats stats() { return strokes.stats(); }
+
+    /** Opens the strokes back to front; close the cursor when done. */
+    public StrokeCursor strokes() { return strokes.open(); }
+
+    @Override public String toString() { return "Painting[" + name + " " + width + "x" + height + ", " + strokes.count() + " strokes]"; }
+}

@@ -1,0 +1,63 @@
+package org.treps;
+
+import static com.tngtech.archunit.lang.syntax.ArchRuleDefinition.noClasses;
+import static com.tngtech.archunit.library.Architectures.layeredArchitecture;
+
+import com.tngtech.archunit.core.importer.ImportOption;
+import com.tngtech.archunit.junit.AnalyzeClasses;
+import com.tngtech.archunit.junit.ArchTest;
+import com.tngtech.archunit.lang.ArchRule;
+import org.treps.model.LayerException;
+
+/** The layering of docs/architecture.md, checked on every build. */
+@AnalyzeClasses(packages = "org.treps", importOptions = ImportOption.DoNotIncludeTests.class)
+class ArchitectureTest {
+
+    @ArchTest
+    static final ArchRule layers_point_one_way = layeredArchitecture()
+            .consideringOnlyDependenciesInLayers()
+            .withOptionalLayers(true)
+            .layer("model").definedBy("org.treps.model..")
+            .layer("filters").definedBy("org.treps.filters..")
+            .layer("compose").definedBy("org.treps.compose..")
+            .layer("io").definedBy("org.treps.io..")
+            .layer("render").definedBy("org.treps.render..")
+            .layer("track").definedBy("org.treps.track..")
+            .layer("ui").definedBy("org.treps.ui..")
+            .layer("cli").definedBy("org.treps.cli..")
+            .whereLayer("cli").mayNotBeAccessedByAnyLayer()
+            .whereLayer("ui").mayOnlyBeAccessedByLayers("cli")
+            .whereLayer("track").mayOnlyBeAccessedByLayers("ui", "cli")
+            .whereLayer("render").mayOnlyBeAccessedByLayers("ui", "cli")
+            .whereLayer("io").mayOnlyBeAccessedByLayers("render", "track", "ui", "cli")
+            .whereLayer("compose").mayOnlyBeAccessedByLayers("io", "render", "track", "ui", "cli")
+            .whereLayer("filters").mayOnlyBeAccessedByLayers("compose", "io", "render", "track", "ui", "cli")
+            .because("lower layers must stay usable without the ones above (a batch server has no GUI, a filter has no file)");
+
+    @ArchTest
+    static final ArchRule only_ui_touches_swing = noClasses()
+            .that().resideOutsideOfPackage("org.treps.ui..")
+            .and().areNotAnnotatedWith(LayerException.class)
+            .should().dependOnClassesThat().resideInAnyPackage("javax.swing..", "com.formdev..")
+            .because("Swing belongs to the GUI; the CLI and batch paths must run without it");
+
+    @ArchTest
+    static final ArchRule only_render_touches_gl = noClasses()
+            .that().resideOutsideOfPackage("org.treps.render..")
+            .and().areNotAnnotatedWith(LayerException.class)
+            .should().dependOnClassesThat().resideInAnyPackage("org.jogamp..", "com.jogamp..", "org.lwjgl..")
+            .because("Java 3D, JOGL and LWJGL need native GL; only the renderer may load them");
+
+    @ArchTest
+    static final ArchRule only_track_touches_opencv = noClasses()
+            .that().resideOutsideOfPackage("org.treps.track..")
+            .and().areNotAnnotatedWith(LayerException.class)
+            .should().dependOnClassesThat().resideInAnyPackage("org.opencv..", "nu.pattern..")
+            .because("OpenCV's native library is loaded only by the head tracker");
+
+    @ArchTest
+    static final ArchRule core_has_no_awt = noClasses()
+            .that().resideInAnyPackage("org.treps.model..", "org.treps.filters..", "org.treps.compose..")
+            .should().dependOnClassesThat().resideInAnyPackage("java.awt..", "javax.imageio..")
+            .because("the surface model is plain arrays, so it runs headless and is easy to test");
+}
