@@ -1,0 +1,71 @@
+package org.treps.io;
+
+import java.io.IOException;
+import java.nio.file.AtomicMoveNotSupportedException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import org.treps.model.BadInputException;
+
+/**
+ * Writes a file so that the target path only ever holds a complete file: the content goes to a temp
+ * file in the same folder, which is then moved over the target in one step. A crash mid-write leaves
+ * the previous file intact and no partial file under the final name.
+ */
+public final class AtomicFiles {
+    @FunctionalInterface
+    public interface Writer {
+        void writeTo(Path temp) throws IOException;
+    }
+
+    private AtomicFiles() {}
+
+    /** Writes {@code target} through {@code writer}; refuses when {@code target} is one of {@code inputs}. */
+    public static void write(Path target, Writer writer, Path... inputs) {
+        Path abs = target.toAbsolutePath().normalize();
+        for (Path in : inputs) refuseOverwrite(abs, in);
+        Path dir = abs.getParent();
+        try {
+            Files.createDirectories(dir);
+        } catch (IOException e) {
+            throw new BadInputException(target, "cannot create the folder " + dir + " (" + e.getMessage() + ")", e);
+        }
+        Path temp = null;
+        try {
+            temp = Files.createTempFile(dir, "." + abs.getFileName() + ".", ".part");
+            writer.writeTo(temp);
+            try {
+                Files.move(temp, abs, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
+            } catch (AtomicMoveNotSupportedException e) {
+                Files.move(temp, abs, StandardCopyOption.REPLACE_EXISTING);
+            }
+            temp = null;
+        } catch (IOException e) {
+            throw new BadInputException(target, "cannot write (" + e.getMessage() + ")", e);
+        } finally {
+            if (temp != null) {
+                try {
+                    Files.deleteIfExists(temp);
+                } catch (IOException ignored) {
+                    // the temp file has a dot name and a .part suffix; leaving it is harmless
+                }
+            }
+        }
+    }
+
+    /** Refuses to write over an input file (compared after resolving links where the file exists). */
+    public static void refuseOverwrite(Path target, Path input) {
+        if (input == null) return;
+        Path t = target.toAbsolutePath().normalize();
+        Path i = input.toAbsolutePath().normalize();
+        boolean same = t.equals(i);
+        if (!same && Files.exists(t) && Files.exists(i)) {
+            try {
+                same = Files.isSameFile(t, i);
+            } catch (IOException ignored) {
+                // cannot tell: treat as different, the paths already differ
+            }
+        }
+        if (same) throw new BadInputException(target, "refusing to overwrite an input file; choose another output name");
+    }
+}

@@ -1,0 +1,126 @@
+package org.treps.io;
+
+import java.awt.image.BufferedImage;
+import java.awt.image.DataBufferInt;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.Iterator;
+import javax.imageio.ImageIO;
+import javax.imageio.ImageReader;
+import javax.imageio.stream.ImageInputStream;
+import org.treps.model.BadInputException;
+import org.treps.model.RgbaImage;
+import org.treps.model.Sizes;
+
+/**
+ * Reads images (PNG, JPEG, GIF, BMP) into {@link RgbaImage}s. The size in the file header is checked
+ * against {@link Sizes} before any pixels are decoded, so a 100000x100000 header costs nothing.
+ */
+public final class ImageFiles {
+    private ImageFiles() {}
+
+    /** The decoded image as straight-alpha ARGB. */
+    public static RgbaImage read(Path file) {
+        return toRgba(readBuffered(file));
+    }
+
+    /** Width and height from the header alone. */
+    public static int[] size(Path file) {
+        try (ImageInputStream in = open(file)) {
+            ImageReader reader = readerFor(file, in);
+            try {
+                reader.setInput(in, true, true);
+                return new int[] {reader.getWidth(0), reader.getHeight(0)};
+            } finally {
+                reader.dispose();
+            }
+        } catch (IOException | RuntimeException e) {
+            if (e instanceof BadInputException b) throw b;
+            throw new BadInputException(file, "not a readable image (" + describe(e) + ")", e);
+        }
+    }
+
+    /** The decoded image in its own pixel format (a 16-bit grayscale PNG stays 16-bit). */
+    public static BufferedImage readBuffered(Path file) {
+        try (ImageInputStream in = open(file)) {
+            ImageReader reader = readerFor(file, in);
+            try {
+                reader.setInput(in, true, true);
+                int w = reader.getWidth(0);
+                int h = reader.getHeight(0);
+                String problem = Sizes.problem(w, h);
+                if (problem != null) throw new BadInputException(file, "image header declares " + problem);
+                BufferedImage img = reader.read(0);
+                if (img == null) throw new BadInputException(file, "the image decoder returned nothing");
+                return img;
+            } finally {
+                reader.dispose();
+            }
+        } catch (IOException | RuntimeException e) {
+            if (e instanceof BadInputException b) throw b;
+            throw new BadInputException(file, "not a readable image, or truncated (" + describe(e) + ")", e);
+        }
+    }
+
+    private static ImageInputStream open(Path file) throws IOException {
+        if (!Files.isRegularFile(file)) {
+            throw new BadInputException(file, Files.exists(file) ? "is not a regular file" : "file not found");
+        }
+        if (Files.size(file) == 0) throw new BadInputException(file, "the file is empty (0 bytes)");
+        InputStream raw;
+        try {
+            raw = Files.newInputStream(file);
+        } catch (NoSuchFileException e) {
+            throw new BadInputException(file, "file not found", e);
+        }
+        ImageInputStream in = ImageIO.createImageInputStream(raw);
+        if (in == null) {
+            raw.close();
+            throw new BadInputException(file, "cannot open for reading");
+        }
+        return in;
+    }
+
+    private static ImageReader readerFor(Path file, ImageInputStream in) {
+        Iterator<ImageReader> readers = ImageIO.getImageReaders(in);
+        if (!readers.hasNext())
+            throw new BadInputException(file, "not an image in a format TRePS reads (PNG, JPEG, GIF, BMP)");
+        return readers.next();
+    }
+
+    /** Converts any BufferedImage to straight-alpha ARGB. */
+    public static RgbaImage toRgba(BufferedImage img) {
+        int w = img.getWidth();
+        int h = img.getHeight();
+        int[] argb = new int[Sizes.pixelCount(w, h)];
+        img.getRGB(0, 0, w, h, argb, 0, w);
+        return new RgbaImage(w, h, argb);
+    }
+
+    /** An ARGB BufferedImage sharing nothing with {@code image}. */
+    public static BufferedImage toBuffered(RgbaImage image) {
+        BufferedImage out = new BufferedImage(image.width(), image.height(), BufferedImage.TYPE_INT_ARGB);
+        int[] dst = ((DataBufferInt) out.getRaster().getDataBuffer()).getData();
+        System.arraycopy(image.pixels(), 0, dst, 0, dst.length);
+        return out;
+    }
+
+    /** Writes {@code image} as PNG through a temp file; never over one of {@code inputs}. */
+    public static void writePng(RgbaImage image, Path target, Path... inputs) {
+        writePng(toBuffered(image), target, inputs);
+    }
+
+    public static void writePng(BufferedImage image, Path target, Path... inputs) {
+        AtomicFiles.write(target, temp -> {
+            if (!ImageIO.write(image, "png", temp.toFile())) throw new IOException("no PNG writer for this image type");
+        }, inputs);
+    }
+
+    private static String describe(Exception e) {
+        String m = e.getMessage();
+        return m == null || m.isBlank() ? e.getClass().getSimpleName() : m;
+    }
+}
