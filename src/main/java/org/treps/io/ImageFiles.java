@@ -1,6 +1,10 @@
 package org.treps.io;
 
+import java.awt.color.ColorSpace;
 import java.awt.image.BufferedImage;
+import java.awt.image.ColorModel;
+import java.awt.image.ComponentColorModel;
+import java.awt.image.Raster;
 import java.awt.image.DataBufferInt;
 import java.io.IOException;
 import java.io.InputStream;
@@ -91,13 +95,40 @@ public final class ImageFiles {
         return readers.next();
     }
 
-    /** Converts any BufferedImage to straight-alpha ARGB. */
+    /**
+     * Converts any BufferedImage to straight-alpha ARGB. Gray images are scaled sample by sample:
+     * {@code getRGB} would treat their gray as linear light and brighten it (PNG gray 128 became 188).
+     */
     public static RgbaImage toRgba(BufferedImage img) {
         int w = img.getWidth();
         int h = img.getHeight();
         int[] argb = new int[Sizes.pixelCount(w, h)];
-        img.getRGB(0, 0, w, h, argb, 0, w);
+        if (!grayToRgba(img, argb)) img.getRGB(0, 0, w, h, argb, 0, w);
         return new RgbaImage(w, h, argb);
+    }
+
+    /** Fills {@code argb} from a gray (or gray + alpha) image; false when the image is not gray. */
+    private static boolean grayToRgba(BufferedImage img, int[] argb) {
+        ColorModel cm = img.getColorModel();
+        if (!(cm instanceof ComponentColorModel) || cm.getColorSpace().getType() != ColorSpace.TYPE_GRAY) return false;
+        Raster raster = img.getRaster();
+        int bands = raster.getNumBands();
+        if (bands != 1 && bands != 2) return false;
+        if (cm.isAlphaPremultiplied()) return false;
+        int w = img.getWidth();
+        int h = img.getHeight();
+        long grayMax = (1L << cm.getComponentSize(0)) - 1;
+        long alphaMax = bands == 2 ? (1L << cm.getComponentSize(1)) - 1 : 1;
+        int[] row = new int[w * bands];
+        for (int y = 0; y < h; y++) {
+            raster.getPixels(0, y, w, 1, row);
+            for (int x = 0; x < w; x++) {
+                int g = (int) ((row[x * bands] * 255L + grayMax / 2) / grayMax);
+                int a = bands == 2 ? (int) ((row[x * bands + 1] * 255L + alphaMax / 2) / alphaMax) : 255;
+                argb[y * w + x] = a << 24 | g << 16 | g << 8 | g;
+            }
+        }
+        return true;
     }
 
     /** An ARGB BufferedImage sharing nothing with {@code image}. */

@@ -1,0 +1,53 @@
+package org.treps.io;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.treps.model.BadInputException;
+import org.treps.model.Painting;
+
+/** Opens whatever a user points TRePS at: a stroke-painting folder, its painting.xml, or a plain image. */
+public final class PaintingFiles {
+    private PaintingFiles() {}
+
+    /**
+     * A folder (holding painting.xml) or an .xml file is read as a stroke painting; any other file as a
+     * plain image (PNG, JPEG, GIF, BMP, 16-bit gray PNG), which becomes a painting with no strokes.
+     *
+     * @throws BadInputException when the path is missing, unreadable or not a valid painting
+     */
+    public static Painting open(Path path) {
+        if (Files.isDirectory(path)) {
+            Path xml = path.resolve(StrokeFileWriter.XML_NAME);
+            if (!Files.isRegularFile(xml))
+                throw new BadInputException(path, "is a folder without " + StrokeFileWriter.XML_NAME + ", so not a stroke painting");
+            return StrokeFileReader.read(xml);
+        }
+        if (!Files.exists(path)) throw new BadInputException(path, "file not found");
+        if (!Files.isRegularFile(path)) throw new BadInputException(path, "is not a regular file");
+        if (looksLikeXml(path)) return StrokeFileReader.read(path);
+        return Painting.ofImage(baseName(path), path, ImageFiles.read(path));
+    }
+
+    private static String baseName(Path file) {
+        String name = file.getFileName().toString();
+        int dot = name.lastIndexOf('.');
+        return dot > 0 ? name.substring(0, dot) : name;
+    }
+
+    /** By name, or by content for a stroke file under another name. */
+    private static boolean looksLikeXml(Path path) {
+        String name = path.getFileName().toString().toLowerCase(java.util.Locale.ROOT);
+        if (name.endsWith(".xml")) return true;
+        try (InputStream in = Files.newInputStream(path)) {
+            byte[] head = in.readNBytes(64);
+            int i = 0;
+            if (head.length >= 3 && (head[0] & 0xFF) == 0xEF && (head[1] & 0xFF) == 0xBB && (head[2] & 0xFF) == 0xBF) i = 3;
+            while (i < head.length && Character.isWhitespace(head[i])) i++;
+            return i < head.length && head[i] == '<';
+        } catch (IOException e) {
+            throw new BadInputException(path, "cannot read (" + e.getMessage() + ")", e);
+        }
+    }
+}

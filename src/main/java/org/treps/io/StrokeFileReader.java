@@ -1,0 +1,89 @@
+package org.treps.io;
+
+import java.nio.file.Path;
+import java.util.NoSuchElementException;
+import org.treps.io.StrokeXmlParser.Item;
+import org.treps.io.StrokeXmlParser.StrokeRecord;
+import org.treps.model.BadInputException;
+import org.treps.model.Painting;
+import org.treps.model.Stroke;
+import org.treps.model.StrokeCursor;
+import org.treps.model.StrokeSource;
+import org.treps.model.StrokeStats;
+
+/**
+ * Reads a stroke painting in format v1 (docs/stroke-format.md). {@link #read} makes one validating
+ * pass over painting.xml, keeping only counts and a packed id set, and returns a painting whose strokes
+ * are parsed again, lazily, each time they are opened: a million-stroke painting never sits in memory.
+ */
+public final class StrokeFileReader {
+    private StrokeFileReader() {}
+
+    /**
+     * Validates {@code paintingXml}, the images it names, and returns the painting.
+     *
+     * @throws BadInputException naming the file, the line and the stroke when anything is wrong
+     */
+    public static Painting read(Path paintingXml) {
+        StrokeFileScan.Result scan = StrokeFileScan.scan(paintingXml);
+        Path folder = scan.folder();
+        String name = folder.getFileName() == null ? "painting" : folder.getFileName().toString();
+        Path image = scan.image();
+        return new Painting(name, folder, scan.header().width(), scan.header().height(),
+                () -> ImageFiles.read(image), new FileStrokeSource(scan));
+    }
+
+    /** Strokes streamed from the file; every {@link #open()} parses it again from the top. */
+    private static final class FileStrokeSource implements StrokeSource {
+        private final StrokeFileScan.Result scan;
+
+        FileStrokeSource(StrokeFileScan.Result scan) {
+            this.scan = scan;
+        }
+
+        @Override public StrokeStats stats() { return scan.stats(); }
+
+        @Override public StrokeCursor open() { return new FileStrokeCursor(scan); }
+    }
+
+    private static final class FileStrokeCursor implements StrokeCursor {
+        private final StrokeXmlParser parser;
+        private final AtlasPageCache pages;
+        private Stroke next;
+        private boolean done;
+
+        FileStrokeCursor(StrokeFileScan.Result scan) {
+            this.parser = new StrokeXmlParser(scan.file());
+            this.pages = new AtlasPageCache(scan.pages());
+        }
+
+        @Override public boolean hasNext() {
+            if (next == null && !done) {
+                Item item = parser.next();
+                while (item != null && !(item instanceof StrokeRecord)) item = parser.next();
+                if (item == null) {
+                    done = true;
+                    parser.close();
+                } else {
+                    next = ((StrokeRecord) item).toStroke(pages);
+                }
+            }
+            return next != null;
+        }
+
+        @Override public Stroke next() {
+            if (!hasNext()) throw new NoSuchElementException("no more strokes");
+            Stroke s = next;
+            next = null;
+            pages.reached(s.index());
+            return s;
+        }
+
+        @Override public void close() {
+            done = true;
+            next = null;
+            parser.close();
+            pages.close();
+        }
+    }
+}

@@ -1,0 +1,109 @@
+package org.treps.io;
+
+import java.nio.file.Path;
+import javax.xml.stream.XMLStreamReader;
+import org.treps.model.BadInputException;
+
+/**
+ * Typed access to the attributes of the element a StAX reader stands on, with errors that name the
+ * file, the line and what the element is ("stroke 17", "atlas 2"). Unknown attributes are simply
+ * never asked for, which is how the format ignores them.
+ */
+final class XmlAttributes {
+    private final XMLStreamReader xml;
+    private final Path file;
+    private String context;
+
+    XmlAttributes(XMLStreamReader xml, Path file) {
+        this.xml = xml;
+        this.file = file;
+    }
+
+    /** Names the element in later messages, e.g. "stroke 17"; null for none. */
+    XmlAttributes about(String what) {
+        this.context = what;
+        return this;
+    }
+
+    int line() {
+        return xml.getLocation() == null ? -1 : xml.getLocation().getLineNumber();
+    }
+
+    String optional(String name) {
+        return xml.getAttributeValue(null, name);
+    }
+
+    String required(String name) {
+        String v = optional(name);
+        if (v == null) throw error("<" + xml.getLocalName() + "> has no '" + name + "' attribute");
+        return v;
+    }
+
+    /** An int attribute; refuses non-numbers and values outside the int range. */
+    int requiredInt(String name) {
+        return parseInt(name, required(name));
+    }
+
+    int optionalInt(String name, int fallback) {
+        String v = optional(name);
+        return v == null ? fallback : parseInt(name, v);
+    }
+
+    int requiredInt(String name, long min, long max) {
+        int v = requiredInt(name);
+        checkRange(name, v, min, max);
+        return v;
+    }
+
+    void checkRange(String name, long v, long min, long max) {
+        if (v < min || v > max)
+            throw error("'" + name + "' is " + v + ", it must lie in " + min + ".." + max);
+    }
+
+    /** A finite double attribute. */
+    double requiredDouble(String name) {
+        String v = required(name).trim();
+        double d;
+        try {
+            d = Double.parseDouble(v);
+        } catch (NumberFormatException e) {
+            throw error("'" + name + "' is '" + shorten(v) + "', not a number");
+        }
+        if (!Double.isFinite(d)) throw error("'" + name + "' is '" + shorten(v) + "', not a finite number");
+        return d;
+    }
+
+    /** A colour written #RRGGBB, as 0xRRGGBB. */
+    int requiredColour(String name) {
+        String v = required(name).trim();
+        if (v.length() != 7 || v.charAt(0) != '#') throw error("'" + name + "' is '" + shorten(v) + "', not a colour written #RRGGBB");
+        try {
+            return Integer.parseInt(v.substring(1), 16);
+        } catch (NumberFormatException e) {
+            throw error("'" + name + "' is '" + shorten(v) + "', not a colour written #RRGGBB");
+        }
+    }
+
+    private int parseInt(String name, String raw) {
+        String v = raw.trim();
+        long parsed;
+        try {
+            parsed = Long.parseLong(v);
+        } catch (NumberFormatException e) {
+            boolean digits = !v.isEmpty() && v.chars().allMatch(c -> Character.isDigit(c) || c == '-' || c == '+');
+            throw error("'" + name + "' is '" + shorten(v) + "', " + (digits ? "outside the integer range" : "not an integer"));
+        }
+        if (parsed < Integer.MIN_VALUE || parsed > Integer.MAX_VALUE)
+            throw error("'" + name + "' is " + v + ", outside the integer range");
+        return (int) parsed;
+    }
+
+    BadInputException error(String problem) {
+        return new BadInputException(file, line(), context == null ? problem : context + ": " + problem);
+    }
+
+    static String shorten(String v) {
+        String s = v.length() > 40 ? v.substring(0, 40) + "..." : v;
+        return s.replaceAll("\\p{Cntrl}", "?");
+    }
+}
