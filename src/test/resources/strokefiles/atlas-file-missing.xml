@@ -1,0 +1,7 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- an atlas page whose file is not in the folder -->
+<painting version="1" width="8" height="6" image="painting.png">
+  <atlas id="0" file="strokes-0.png"/>
+  <atlas id="1" file="strokes-9.png"/>
+  <stroke id="0" atlas="0" sx="0" sy="0" w="10" h="8" x="1" y="2"/>
+</painting>
