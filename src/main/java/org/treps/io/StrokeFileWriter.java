@@ -1,5 +1,6 @@
 package org.treps.io;
 
+import java.io.BufferedOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.file.Files;
@@ -35,7 +36,7 @@ public final class StrokeFileWriter implements AutoCloseable {
         this.folder = folder;
         Files.createDirectories(folder);
         this.temp = Files.createTempFile(folder, "." + XML_NAME + ".", ".part");
-        this.out = Files.newOutputStream(temp);
+        this.out = new BufferedOutputStream(Files.newOutputStream(temp), 1 << 16);
         this.xml = XMLOutputFactory.newFactory().createXMLStreamWriter(out, "UTF-8");
         xml.writeStartDocument("UTF-8", "1.0");
         xml.writeCharacters("\n");

@@ -1,5 +1,6 @@
 package org.treps.io;
 
+import java.io.BufferedInputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.file.Files;
@@ -55,7 +56,7 @@ final class StrokeXmlParser implements AutoCloseable {
     StrokeXmlParser(Path file) {
         this.file = file;
         try {
-            this.in = Files.newInputStream(file);
+            this.in = new BufferedInputStream(Files.newInputStream(file), 1 << 16);
         } catch (NoSuchFileException e) {
             throw new BadInputException(file, "file not found", e);
         } catch (IOException e) {
