@@ -1,12 +1,8 @@
 package org.treps.io;
 
 import java.nio.file.Path;
-import java.util.NoSuchElementException;
-import org.treps.io.StrokeXmlParser.Item;
-import org.treps.io.StrokeXmlParser.StrokeRecord;
 import org.treps.model.BadInputException;
 import org.treps.model.Painting;
-import org.treps.model.Stroke;
 import org.treps.model.StrokeCursor;
 import org.treps.model.StrokeSource;
 import org.treps.model.StrokeStats;
@@ -43,47 +39,6 @@ public final class StrokeFileReader {
 
         @Override public StrokeStats stats() { return scan.stats(); }
 
-        @Override public StrokeCursor open() { return new FileStrokeCursor(scan); }
-    }
-
-    private static final class FileStrokeCursor implements StrokeCursor {
-        private final StrokeXmlParser parser;
-        private final AtlasPageCache pages;
-        private Stroke next;
-        private boolean done;
-
-        FileStrokeCursor(StrokeFileScan.Result scan) {
-            this.parser = new StrokeXmlParser(scan.file());
-            this.pages = new AtlasPageCache(scan.pages());
-        }
-
-        @Override public boolean hasNext() {
-            if (next == null && !done) {
-                Item item = parser.next();
-                while (item != null && !(item instanceof StrokeRecord)) item = parser.next();
-                if (item == null) {
-                    done = true;
-                    parser.close();
-                } else {
-                    next = ((StrokeRecord) item).toStroke(pages);
-                }
-            }
-            return next != null;
-        }
-
-        @Override public Stroke next() {
-            if (!hasNext()) throw new NoSuchElementException("no more strokes");
-            Stroke s = next;
-            next = null;
-            pages.reached(s.index());
-            return s;
-        }
-
-        @Override public void close() {
-            done = true;
-            next = null;
-            parser.close();
-            pages.close();
-        }
+        @Override public StrokeCursor open() { return new StrokeFileCursor(scan); }
     }
 }
