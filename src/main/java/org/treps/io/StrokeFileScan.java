@@ -76,7 +76,7 @@ final class StrokeFileScan {
             if (sizeProblem != null) throw new BadInputException(file, header.line(), "painting " + sizeProblem);
             Path image = resolve(header.image(), header.line(), "painting image");
             requireFile(image, header.line(), "painting image");
-            int[] size = ImageFiles.size(image);
+            int[] size = imageSize(image, header.line(), "painting image");
             if (size[0] != header.width() || size[1] != header.height())
                 throw new BadInputException(file, header.line(), "painting image " + header.image() + " is " + size[0] + "x" + size[1]
                         + " but the painting is " + header.width() + "x" + header.height());
@@ -95,7 +95,7 @@ final class StrokeFileScan {
             throw new BadInputException(file, a.line(), "atlas " + a.id() + ": more than " + MAX_ATLAS_PAGES + " atlas pages");
         Path page = resolve(a.file(), a.line(), "atlas " + a.id());
         requireFile(page, a.line(), "atlas " + a.id());
-        int[] size = ImageFiles.size(page);
+        int[] size = imageSize(page, a.line(), "atlas " + a.id());
         String problem = Sizes.problem(size[0], size[1]);
         if (problem != null) throw new BadInputException(file, a.line(), "atlas " + a.id() + ": page " + a.file() + " " + problem);
         AtlasPage declaredPage = new AtlasPage(a.id(), page, size[0], size[1], -1);
@@ -180,6 +180,15 @@ final class StrokeFileScan {
             return FolderPaths.resolveInside(folder, name);
         } catch (FolderPaths.UnsafeNameException e) {
             throw new BadInputException(file, line, what + ": " + e.getMessage());
+        }
+    }
+
+    /** The size from the image header; an unreadable image is reported at the element that names it. */
+    private int[] imageSize(Path image, int line, String what) {
+        try {
+            return ImageFiles.size(image);
+        } catch (BadInputException e) {
+            throw new BadInputException(file, line, what + ": " + e.getMessage(), e);
         }
     }
 

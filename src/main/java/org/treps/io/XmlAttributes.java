@@ -76,12 +76,10 @@ final class XmlAttributes {
     /** A colour written #RRGGBB, as 0xRRGGBB. */
     int requiredColour(String name) {
         String v = required(name).trim();
-        if (v.length() != 7 || v.charAt(0) != '#') throw error("'" + name + "' is '" + shorten(v) + "', not a colour written #RRGGBB");
-        try {
-            return Integer.parseInt(v.substring(1), 16);
-        } catch (NumberFormatException e) {
-            throw error("'" + name + "' is '" + shorten(v) + "', not a colour written #RRGGBB");
-        }
+        boolean hex = v.length() == 7 && v.charAt(0) == '#'
+                && v.substring(1).chars().allMatch(c -> Character.digit(c, 16) >= 0 && c < 128);
+        if (!hex) throw error("'" + name + "' is '" + shorten(v) + "', not a colour written #RRGGBB");
+        return Integer.parseInt(v.substring(1), 16);
     }
 
     private int parseInt(String name, String raw) {

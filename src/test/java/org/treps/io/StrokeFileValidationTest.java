@@ -23,6 +23,9 @@ class StrokeFileValidationTest {
             malformed-truncated.xml           | 6  | malformed XML: XML document structures must start and end within the same entity
             atlas-undeclared.xml              | 6  | stroke 1: atlas 5 is not declared by any <atlas> element
             atlas-file-missing.xml            | 5  | atlas 1: file strokes-9.png not found
+            atlas-file-not-an-image.xml       | 4  | garbage.png: not an image in a format TRePS reads
+            colour-signed.xml                 | 5  | stroke 4: 'colour' is '#+12345', not a colour written #RRGGBB
+            malformed-text-after-root.xml     | 5  | malformed XML
             atlas-declared-twice.xml          | 5  | atlas 0: declared twice
             rectangle-outside-page.xml        | 6  | stroke 1: atlas rectangle 60,0 10x8 lies outside atlas page 0 (64x64)
             rectangle-outside-late-page.xml   | 6  | stroke 1: atlas rectangle reaches y=18, outside atlas page 1 (32x16)
