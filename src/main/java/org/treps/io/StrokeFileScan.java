@@ -60,7 +60,7 @@ final class StrokeFileScan {
 
     private StrokeFileScan(Path file) {
         this.file = file;
-        Path parent = file.toAbsolutePath().getParent();
+        Path parent = file.toAbsolutePath().normalize().getParent();
         this.folder = parent;
     }
 

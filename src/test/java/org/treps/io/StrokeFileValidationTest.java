@@ -24,6 +24,7 @@ class StrokeFileValidationTest {
             atlas-undeclared.xml              | 6  | stroke 1: atlas 5 is not declared by any <atlas> element
             atlas-file-missing.xml            | 5  | atlas 1: file strokes-9.png not found
             atlas-file-not-an-image.xml       | 4  | garbage.png: not an image in a format TRePS reads
+            atlas-page-huge-header.xml        | 4  | atlas 0: page huge.png size 100000x100000 exceeds the largest side
             colour-signed.xml                 | 5  | stroke 4: 'colour' is '#+12345', not a colour written #RRGGBB
             malformed-text-after-root.xml     | 5  | malformed XML
             atlas-declared-twice.xml          | 5  | atlas 0: declared twice
