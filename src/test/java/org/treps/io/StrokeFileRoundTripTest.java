@@ -7,10 +7,15 @@ import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.treps.model.ControlPoint;
 import org.treps.model.Painting;
+import org.treps.model.RgbaImage;
+import org.treps.model.SimpleStroke;
 import org.treps.model.SmoothStroke;
 import org.treps.model.Stroke;
+import org.treps.model.Stroke.Placement;
 import org.treps.model.StrokeCursor;
+import org.treps.model.StrokeImageSource;
 
 class StrokeFileRoundTripTest {
     @TempDir Path dir;
@@ -47,6 +52,47 @@ class StrokeFileRoundTripTest {
         SamplePaintings sample = SamplePaintings.random(3, 30, 30, 1, 32, 10);
         Painting read = PaintingFiles.open(sample.writeTo(dir.resolve("twice"), false));
         assertThat(readAll(read)).isEqualTo(readAll(read)).hasSize(10);
+    }
+
+    @Test void extremeValuesSurviveTheRoundTrip() {
+        RgbaImage page = SamplePaintings.noise(new java.util.Random(8), 8, 8);
+        StrokeImageSource images = StrokeImageSource.inMemory(List.of(page));
+        List<Stroke> strokes = List.of(
+                new SimpleStroke(new Placement(Integer.MAX_VALUE, 0, Integer.MIN_VALUE, Integer.MAX_VALUE, 8, 8, 0, 0, 0, 65535), images),
+                new SmoothStroke(new Placement(0, 1, -3, -4, 1, 1, 0, 7, 7, 0), images, 0x000000, 0.0,
+                        List.of(new ControlPoint(0.1 + 0.2, -1e-300, 0.0), new ControlPoint(1e300, Math.PI, 1.0))),
+                new SmoothStroke(new Placement(1, 2, 0, 0, 2, 3, 0, 6, 5, Stroke.NO_LAYER), images, 0xFFFFFF, 1234.5678,
+                        List.of(new ControlPoint(-0.0, 5, 0.3333333333333333))));
+        Path folder = dir.resolve("extremes");
+        try (StrokeFileWriter w = StrokeFileWriter.create(folder, 1, 1)) {
+            w.colourImage(new RgbaImage(1, 1));
+            for (Stroke st : strokes) w.stroke(st);
+            w.atlasPage(0, page);
+        }
+        List<Stroke> got = readAll(PaintingFiles.open(folder));
+        assertThat(got).isEqualTo(strokes);
+        assertThat(got.get(2).image()).isEqualTo(StrokeImageSource.crop(page, 6, 5, 2, 3));
+    }
+
+    @Test void aStrokeFileUnderAnotherNameIsRecognisedByItsContent() throws Exception {
+        SamplePaintings sample = SamplePaintings.random(5, 20, 20, 1, 16, 4);
+        Path folder = sample.writeTo(dir.resolve("renamed"), false);
+        Path other = java.nio.file.Files.copy(folder.resolve("painting.xml"), folder.resolve("strokes.list"));
+        assertThat(readAll(PaintingFiles.open(other))).isEqualTo(sample.strokes);
+    }
+
+    @Test void strokeImagesOfOneCursorMayBeReadFromSeveralThreads() throws Exception {
+        SamplePaintings sample = SamplePaintings.random(9, 64, 64, 4, 64, 400);
+        Painting read = PaintingFiles.open(sample.writeTo(dir.resolve("threads"), false));
+        List<Stroke> got = readAll(read);
+        java.util.concurrent.ExecutorService pool = java.util.concurrent.Executors.newFixedThreadPool(4);
+        try {
+            List<java.util.concurrent.Future<RgbaImage>> images = new ArrayList<>();
+            for (Stroke st : got) images.add(pool.submit(st::image));
+            for (int i = 0; i < got.size(); i++) assertThat(images.get(i).get()).isEqualTo(sample.strokes.get(i).image());
+        } finally {
+            pool.shutdownNow();
+        }
     }
 
     static List<Stroke> readAll(Painting p) {
