@@ -20,7 +20,10 @@ public final class InfoCommand implements Callable<Integer> {
     @Spec CommandSpec spec;
 
     @Override public Integer call() {
-        Painting p = PaintingFiles.open(painting);
+        Painting p;
+        try (ConsoleProgress progress = new ConsoleProgress("checking")) {
+            p = PaintingFiles.open(painting, progress);
+        }
         PrintWriter out = spec.commandLine().getOut();
         for (String line : PaintingSummary.lines(p)) out.println(line);
         out.flush();

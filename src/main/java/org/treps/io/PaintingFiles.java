@@ -6,6 +6,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import org.treps.model.BadInputException;
 import org.treps.model.Painting;
+import org.treps.model.Progress;
 
 /** Opens whatever a user points TRePS at: a stroke-painting folder, its painting.xml, or a plain image. */
 public final class PaintingFiles {
@@ -18,15 +19,20 @@ public final class PaintingFiles {
      * @throws BadInputException when the path is missing, unreadable or not a valid painting
      */
     public static Painting open(Path path) {
+        return open(path, Progress.NONE);
+    }
+
+    /** As {@link #open(Path)}; {@code progress} hears how much of a stroke file has been checked (bytes). */
+    public static Painting open(Path path, Progress progress) {
         if (Files.isDirectory(path)) {
             Path xml = path.resolve(StrokeFileWriter.XML_NAME);
             if (!Files.isRegularFile(xml))
                 throw new BadInputException(path, "is a folder without " + StrokeFileWriter.XML_NAME + ", so not a stroke painting");
-            return StrokeFileReader.read(xml);
+            return StrokeFileReader.read(xml, progress);
         }
         if (!Files.exists(path)) throw new BadInputException(path, "file not found");
         if (!Files.isRegularFile(path)) throw new BadInputException(path, "is not a regular file");
-        if (looksLikeXml(path)) return StrokeFileReader.read(path);
+        if (looksLikeXml(path)) return StrokeFileReader.read(path, progress);
         return Painting.ofImage(baseName(path), path, ImageFiles.read(path));
     }
 

@@ -3,6 +3,7 @@ package org.treps.io;
 import java.nio.file.Path;
 import org.treps.model.BadInputException;
 import org.treps.model.Painting;
+import org.treps.model.Progress;
 import org.treps.model.StrokeCursor;
 import org.treps.model.StrokeSource;
 import org.treps.model.StrokeStats;
@@ -21,7 +22,12 @@ public final class StrokeFileReader {
      * @throws BadInputException naming the file, the line and the stroke when anything is wrong
      */
     public static Painting read(Path paintingXml) {
-        StrokeFileScan.Result scan = StrokeFileScan.scan(paintingXml);
+        return read(paintingXml, Progress.NONE);
+    }
+
+    /** As {@link #read(Path)}; {@code progress} hears bytes of painting.xml checked out of its size. */
+    public static Painting read(Path paintingXml, Progress progress) {
+        StrokeFileScan.Result scan = StrokeFileScan.scan(paintingXml, progress);
         Path folder = scan.folder();
         String name = folder.getFileName() == null ? "painting" : folder.getFileName().toString();
         Path image = scan.image();

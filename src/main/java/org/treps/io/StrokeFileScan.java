@@ -12,6 +12,7 @@ import org.treps.io.StrokeXmlParser.Header;
 import org.treps.io.StrokeXmlParser.Item;
 import org.treps.io.StrokeXmlParser.StrokeRecord;
 import org.treps.model.BadInputException;
+import org.treps.model.Progress;
 import org.treps.model.Sizes;
 import org.treps.model.Stroke.Placement;
 import org.treps.model.StrokeStats;
@@ -66,11 +67,16 @@ final class StrokeFileScan {
 
     /** Validates {@code xmlFile} and everything it names. */
     static Result scan(Path xmlFile) {
-        return new StrokeFileScan(xmlFile).run();
+        return scan(xmlFile, Progress.NONE);
     }
 
-    private Result run() {
-        try (StrokeXmlParser parser = new StrokeXmlParser(file)) {
+    /** As {@link #scan(Path)}, reporting bytes of the xml read so far. */
+    static Result scan(Path xmlFile, Progress progress) {
+        return new StrokeFileScan(xmlFile).run(progress);
+    }
+
+    private Result run(Progress progress) {
+        try (StrokeXmlParser parser = new StrokeXmlParser(file, progress)) {
             Header header = parser.header();
             String sizeProblem = Sizes.problem(header.width(), header.height());
             if (sizeProblem != null) throw new BadInputException(file, header.line(), "painting " + sizeProblem);

@@ -13,6 +13,7 @@ import javax.xml.stream.XMLStreamException;
 import javax.xml.stream.XMLStreamReader;
 import org.treps.model.BadInputException;
 import org.treps.model.ControlPoint;
+import org.treps.model.Progress;
 import org.treps.model.SimpleStroke;
 import org.treps.model.SmoothStroke;
 import org.treps.model.Stroke;
@@ -54,9 +55,16 @@ final class StrokeXmlParser implements AutoCloseable {
     private boolean ended;
 
     StrokeXmlParser(Path file) {
+        this(file, Progress.NONE);
+    }
+
+    /** Reads {@code file}, reporting bytes read to {@code progress}. */
+    StrokeXmlParser(Path file, Progress progress) {
         this.file = file;
         try {
-            this.in = new BufferedInputStream(Files.newInputStream(file), 1 << 16);
+            InputStream raw = Files.newInputStream(file);
+            if (progress != Progress.NONE) raw = new ProgressInputStream(raw, Math.max(1, Files.size(file)), progress);
+            this.in = new BufferedInputStream(raw, 1 << 16);
         } catch (NoSuchFileException e) {
             throw new BadInputException(file, "file not found", e);
         } catch (IOException e) {

@@ -95,6 +95,17 @@ class StrokeFileRoundTripTest {
         }
     }
 
+    @Test void progressCountsTheBytesOfPaintingXmlUpToItsSize() throws Exception {
+        SamplePaintings sample = SamplePaintings.random(12, 40, 40, 1, 32, 5000);
+        Path folder = sample.writeTo(dir.resolve("progress"), false);
+        long size = java.nio.file.Files.size(folder.resolve("painting.xml"));
+        List<long[]> updates = new ArrayList<>();
+        PaintingFiles.open(folder, (done, total) -> updates.add(new long[] {done, total}));
+        assertThat(updates.size()).isGreaterThan(1);
+        for (int i = 1; i < updates.size(); i++) assertThat(updates.get(i)[0]).isGreaterThanOrEqualTo(updates.get(i - 1)[0]);
+        assertThat(updates.get(updates.size() - 1)).containsExactly(size, size);
+    }
+
     static List<Stroke> readAll(Painting p) {
         List<Stroke> out = new ArrayList<>();
         try (StrokeCursor c = p.strokes()) {
