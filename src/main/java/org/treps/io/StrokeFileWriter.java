@@ -12,6 +12,7 @@ import javax.xml.stream.XMLStreamWriter;
 import org.treps.model.BadInputException;
 import org.treps.model.ControlPoint;
 import org.treps.model.RgbaImage;
+import org.treps.model.Sizes;
 import org.treps.model.SmoothStroke;
 import org.treps.model.Stroke;
 
@@ -50,6 +51,8 @@ public final class StrokeFileWriter implements AutoCloseable {
 
     /** Starts {@code folder/painting.xml} for a {@code width x height} canvas. */
     public static StrokeFileWriter create(Path folder, int width, int height) {
+        String problem = Sizes.problem(width, height);
+        if (problem != null) throw new BadInputException(folder, "cannot write a painting of " + problem);
         try {
             return new StrokeFileWriter(folder, width, height);
         } catch (IOException | XMLStreamException e) {
@@ -108,6 +111,15 @@ public final class StrokeFileWriter implements AutoCloseable {
             }
             xml.writeCharacters("\n");
         });
+    }
+
+    /**
+     * Gives up: removes the temp file and leaves any previous painting.xml as it was. Call it when
+     * producing the strokes failed, before {@link #close()} (which then does nothing more).
+     */
+    public void abort() {
+        failed = true;
+        close();
     }
 
     /** Finishes painting.xml and moves it into place (unless a write failed, when the temp file is removed). */
