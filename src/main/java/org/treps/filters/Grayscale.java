@@ -1,0 +1,61 @@
+package org.treps.filters;
+
+import java.util.List;
+import org.treps.model.HeightMap;
+import org.treps.model.RgbaImage;
+
+/**
+ * Turns a stroke's colour into its first height guess: the average of R, G and B (the seed's), or the
+ * Rec. 709 luminance. Seen over black, so transparent pixels are 0. On a height map it changes
+ * nothing: a height map is already gray (a plain image's start height is its grayscale).
+ */
+public record Grayscale(Mode mode) implements StrokeFilter, TextureFilter {
+    public enum Mode {
+        AVERAGE(1 / 3f, 1 / 3f, 1 / 3f),
+        LUMINANCE(0.2126f, 0.7152f, 0.0722f);
+
+        private final float r, g, b;
+
+        Mode(float r, float g, float b) {
+            this.r = r;
+            this.g = g;
+            this.b = b;
+        }
+
+        /** Gray 0..1 of each pixel, times its alpha. */
+        public float[] gray(RgbaImage image) {
+            int[] px = image.pixels();
+            float[] out = new float[px.length];
+            float scale = 1f / (255f * 255f);
+            for (int i = 0; i < px.length; i++) {
+                int p = px[i];
+                float v = r * ((p >> 16) & 0xFF) + g * ((p >> 8) & 0xFF) + b * (p & 0xFF);
+                out[i] = Math.min(1f, v * (p >>> 24) * scale);
+            }
+            return out;
+        }
+    }
+
+    public static final FilterType<Grayscale> TYPE = new FilterType<>("Grayscale",
+            "colour to gray: average of R,G,B or luminance", Grayscale.class,
+            List.of(Param.ofEnum("mode", Mode.class, Mode.AVERAGE, "average (the seed's) or Rec. 709 luminance")),
+            true, true, v -> new Grayscale((Mode) v.get(0)), f -> List.of(f.mode));
+
+    public Grayscale {
+        java.util.Objects.requireNonNull(mode, "mode");
+    }
+
+    public Grayscale() {
+        this(Mode.AVERAGE);
+    }
+
+    @Override public FilterType<?> type() { return TYPE; }
+
+    @Override public StrokeField apply(StrokeField src) {
+        return src.withGray(mode.gray(src.colour()));
+    }
+
+    @Override public HeightMap apply(HeightMap src) {
+        return src.copy();
+    }
+}
