@@ -1,0 +1,32 @@
+package org.treps.compose;
+
+import java.util.Objects;
+import java.util.function.BooleanSupplier;
+import org.treps.model.Progress;
+
+/**
+ * How to run a build: worker threads for the stroke filters (the result does not depend on it),
+ * progress (strokes composed of total), a cancellation flag polled between strokes, and an optional
+ * live view of the canvas every {@code liveViewEvery} strokes (0 = never).
+ */
+public record BuildOptions(int threads, Progress progress, BooleanSupplier cancelled, LiveView liveView, int liveViewEvery) {
+    public static final int MAX_THREADS = 256;
+
+    public BuildOptions {
+        if (threads < 1 || threads > MAX_THREADS) throw new IllegalArgumentException("threads: " + threads + " lies outside 1.." + MAX_THREADS);
+        Objects.requireNonNull(progress, "progress");
+        Objects.requireNonNull(cancelled, "cancelled");
+        Objects.requireNonNull(liveView, "liveView");
+        if (liveViewEvery < 0) throw new IllegalArgumentException("liveViewEvery must not be negative, was " + liveViewEvery);
+    }
+
+    /** One thread per core, no progress, never cancelled, no live view. */
+    public static BuildOptions defaults() {
+        return new BuildOptions(Runtime.getRuntime().availableProcessors(), Progress.NONE, () -> false, LiveView.NONE, 0);
+    }
+
+    public BuildOptions withThreads(int n) { return new BuildOptions(n, progress, cancelled, liveView, liveViewEvery); }
+    public BuildOptions withProgress(Progress p) { return new BuildOptions(threads, p, cancelled, liveView, liveViewEvery); }
+    public BuildOptions withCancel(BooleanSupplier c) { return new BuildOptions(threads, progress, c, liveView, liveViewEvery); }
+    public BuildOptions withLiveView(LiveView view, int everyStrokes) { return new BuildOptions(threads, progress, cancelled, view, everyStrokes); }
+}

@@ -1,0 +1,24 @@
+package org.treps.compose;
+
+import java.util.Objects;
+import org.treps.filters.NormalMapFilter;
+import org.treps.model.HeightMap;
+import org.treps.model.NormalMap;
+
+/**
+ * The result of a build: the height field, its normal map (+y up, whatever {@code yAxis} says),
+ * the Y convention exports should use by default, and the time each step took.
+ */
+public record Surface(HeightMap heightMap, NormalMap normalMap, NormalMapFilter.YAxis yAxis, Timings timings) {
+    public Surface {
+        Objects.requireNonNull(heightMap, "heightMap");
+        Objects.requireNonNull(normalMap, "normalMap");
+        Objects.requireNonNull(yAxis, "yAxis");
+        Objects.requireNonNull(timings, "timings");
+        if (!normalMap.sameSize(heightMap.width(), heightMap.height()))
+            throw new IllegalArgumentException("normal map " + normalMap + " and height map " + heightMap + " differ in size");
+    }
+
+    public int width() { return heightMap.width(); }
+    public int height() { return heightMap.height(); }
+}

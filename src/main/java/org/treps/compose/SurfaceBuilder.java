@@ -1,0 +1,74 @@
+package org.treps.compose;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.treps.filters.FilterChain;
+import org.treps.filters.Grayscale;
+import org.treps.filters.NormalMapFilter;
+import org.treps.filters.NormalsFilter;
+import org.treps.filters.TextureFilter;
+import org.treps.model.HeightMap;
+import org.treps.model.NormalMap;
+import org.treps.model.Painting;
+
+/**
+ * Turns a painting into a {@link Surface} through a {@link FilterChain}:
+ * <ol>
+ * <li>with stroke filters and strokes: every stroke's stamp blended in paint order onto a zero canvas;
+ *     otherwise (a plain image, or a chain without stroke filters) the colour image's grayscale, in the
+ *     mode of the chain's first texture Grayscale filter (average when it has none);</li>
+ * <li>the texture filters in order; those after the NormalMap filter act on the normal map;</li>
+ * <li>a chain without a NormalMap filter gets the default one's normals.</li>
+ * </ol>
+ * Thread-safe: builds share nothing. The painting and chain are not modified.
+ */
+public final class SurfaceBuilder {
+    private SurfaceBuilder() {}
+
+    public static Surface build(Painting painting, FilterChain chain) {
+        return build(painting, chain, BuildOptions.defaults());
+    }
+
+    /** @throws BuildCancelledException when {@code options.cancelled()} turns true mid-build */
+    public static Surface build(Painting painting, FilterChain chain, BuildOptions options) {
+        long start = System.nanoTime();
+        List<FilterTiming> timings = new ArrayList<>();
+        HeightMap height;
+        if (chain.hasStrokeFilters() && painting.hasStrokes()) {
+            StrokeCompositor compositor = new StrokeCompositor(chain.strokeFilters(), chain.strokeAlpha(), options);
+            height = compositor.compose(painting);
+            long n = painting.strokeCount();
+            timings.add(new FilterTiming("strokes", "read strokes", compositor.readNanos(), n));
+            for (int i = 0; i < chain.strokeFilters().size(); i++)
+                timings.add(new FilterTiming("strokes", chain.strokeFilters().get(i).name(), compositor.filterNanos(i), n));
+            timings.add(new FilterTiming("strokes", "composite", compositor.blendNanos(), n));
+        } else {
+            if (options.cancelled().getAsBoolean()) throw new BuildCancelledException(0);
+            long t0 = System.nanoTime();
+            height = new HeightMap(painting.width(), painting.height(), startMode(chain).gray(painting.colour()));
+            timings.add(new FilterTiming("texture", "start from grayscale", System.nanoTime() - t0, 1));
+        }
+        NormalMap normals = null;
+        for (TextureFilter f : chain.textureFilters()) {
+            if (options.cancelled().getAsBoolean()) throw new BuildCancelledException(painting.strokeCount());
+            long t0 = System.nanoTime();
+            if (normals != null) normals = ((NormalsFilter) f).apply(normals);
+            else if (f instanceof NormalMapFilter nm) normals = nm.normals(height);
+            else height = f.apply(height);
+            timings.add(new FilterTiming("texture", f.name(), System.nanoTime() - t0, 1));
+        }
+        NormalMapFilter nm = chain.normalMapFilter();
+        if (normals == null) {
+            long t0 = System.nanoTime();
+            nm = new NormalMapFilter();
+            normals = nm.normals(height);
+            timings.add(new FilterTiming("texture", "NormalMap (default)", System.nanoTime() - t0, 1));
+        }
+        return new Surface(height, normals, nm.yAxis(), new Timings(timings, System.nanoTime() - start));
+    }
+
+    private static Grayscale.Mode startMode(FilterChain chain) {
+        for (TextureFilter f : chain.textureFilters()) if (f instanceof Grayscale g) return g.mode();
+        return Grayscale.Mode.AVERAGE;
+    }
+}

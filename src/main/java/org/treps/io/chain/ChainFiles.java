@@ -1,0 +1,198 @@
+package org.treps.io.chain;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.StringReader;
+import java.io.StringWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import org.simpleframework.xml.Serializer;
+import org.simpleframework.xml.core.Persister;
+import org.simpleframework.xml.stream.Format;
+import org.treps.filters.Filter;
+import org.treps.filters.FilterChain;
+import org.treps.filters.FilterType;
+import org.treps.filters.Filters;
+import org.treps.filters.Param;
+import org.treps.filters.StrokeFilter;
+import org.treps.filters.TextureFilter;
+import org.treps.io.AtomicFiles;
+import org.treps.model.BadInputException;
+
+/**
+ * Reads and writes filter chains as XML (Simple XML), e.g.
+ * <pre>{@code
+ * <chain version="1" strokeAlpha="0.5">
+ *   <strokes>
+ *     <filter name="Blur"><param name="level" value="2"/></filter>
+ *   </strokes>
+ *   <texture>
+ *     <filter name="NormalMap"/>
+ *   </texture>
+ * </chain>
+ * }</pre>
+ * Filters and parameters are mapped through the {@link Filters} registry, so every filter round-trips;
+ * a parameter left out takes its default. Errors name the element and the problem.
+ */
+public final class ChainFiles {
+    /** The schema version this code writes and the newest it reads. */
+    public static final int VERSION = 1;
+
+    private static final Pattern SIMPLE_PROBLEM = Pattern.compile("(Element|Attribute) '([^']+)' does not have a match.*?line (\\d+)");
+
+    private ChainFiles() {}
+
+    public static FilterChain read(Path file) {
+        byte[] bytes;
+        try {
+            if (Files.isRegularFile(file) && Files.size(file) > SafeXmlText.MAX_BYTES)
+                throw new BadInputException(file, "chain file is larger than " + SafeXmlText.MAX_BYTES + " bytes");
+            bytes = Files.readAllBytes(file);
+        } catch (NoSuchFileException e) {
+            throw new BadInputException(file, "file not found", e);
+        } catch (IOException e) {
+            throw new BadInputException(file, "cannot read (" + e.getMessage() + ")", e);
+        }
+        return fromXml(SafeXmlText.decode(bytes, file), file);
+    }
+
+    /** Reads a chain from a stream (a classpath resource); {@code source} names it in messages. */
+    public static FilterChain read(InputStream in, Path source) throws IOException {
+        byte[] bytes = in.readNBytes(SafeXmlText.MAX_BYTES + 1);
+        return fromXml(SafeXmlText.decode(bytes, source), source);
+    }
+
+    /** Writes {@code chain} to {@code file} atomically; never over one of {@code inputs}. */
+    public static void write(FilterChain chain, Path file, Path... inputs) {
+        String xml = toXml(chain);
+        AtomicFiles.write(file, temp -> Files.writeString(temp, xml, StandardCharsets.UTF_8), inputs);
+    }
+
+    public static String toXml(FilterChain chain) {
+        ChainXml x = new ChainXml();
+        x.version = VERSION;
+        x.strokeAlpha = Double.toString(chain.strokeAlpha());
+        x.strokes = toXml(chain.strokeFilters());
+        x.texture = toXml(chain.textureFilters());
+        StringWriter out = new StringWriter();
+        try {
+            serializer().write(x, out);
+        } catch (Exception e) {
+            throw new IllegalStateException("cannot serialise " + chain, e);
+        }
+        return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + out + "\n";
+    }
+
+    /** Parses chain XML text that has passed {@link SafeXmlText}; {@code source} names it in messages (may be null). */
+    static FilterChain fromXml(String text, Path source) {
+        ChainXml x;
+        try {
+            x = serializer().read(ChainXml.class, new StringReader(text), true);
+        } catch (Exception e) {
+            throw new BadInputException(source, describe(e), e);
+        }
+        if (x.version == null) throw new BadInputException(source, "<chain>: the version attribute is missing (this TRePS writes version=\"" + VERSION + "\")");
+        if (x.version < 1 || x.version > VERSION)
+            throw new BadInputException(source, "<chain>: version " + x.version + " is not one this TRePS reads (1.." + VERSION + ")");
+        double alpha = FilterChain.DEFAULT_STROKE_ALPHA;
+        if (x.strokeAlpha != null) {
+            try {
+                alpha = Double.parseDouble(x.strokeAlpha.trim());
+            } catch (NumberFormatException e) {
+                throw new BadInputException(source, "<chain>: strokeAlpha '" + x.strokeAlpha + "' is not a number");
+            }
+        }
+        List<StrokeFilter> strokes = new ArrayList<>();
+        for (Filter f : fromXml(x.strokes, "strokes", source)) {
+            if (!(f instanceof StrokeFilter s) || !f.type().stroke())
+                throw new BadInputException(source, "<strokes>: " + f.name() + " cannot run on strokes, only on the whole height field (move it to <texture>)");
+            strokes.add(s);
+        }
+        List<TextureFilter> texture = new ArrayList<>();
+        for (Filter f : fromXml(x.texture, "texture", source)) {
+            if (!(f instanceof TextureFilter t) || !f.type().texture())
+                throw new BadInputException(source, "<texture>: " + f.name() + " runs only on strokes (move it to <strokes>)");
+            texture.add(t);
+        }
+        try {
+            return new FilterChain(strokes, texture, alpha);
+        } catch (IllegalArgumentException e) {
+            throw new BadInputException(source, "<chain>: " + e.getMessage(), e);
+        }
+    }
+
+    private static List<ChainXml.FilterXml> toXml(List<? extends Filter> filters) {
+        List<ChainXml.FilterXml> out = new ArrayList<>();
+        for (Filter f : filters) {
+            FilterType<?> type = f.type();
+            ChainXml.FilterXml fx = new ChainXml.FilterXml(type.name());
+            for (Map.Entry<String, Object> e : type.valuesOf(f).entrySet())
+                fx.params.add(new ChainXml.ParamXml(e.getKey(), type.param(e.getKey()).format(e.getValue())));
+            out.add(fx);
+        }
+        return out;
+    }
+
+    private static List<Filter> fromXml(List<ChainXml.FilterXml> list, String section, Path source) {
+        List<Filter> out = new ArrayList<>();
+        if (list == null) return out;
+        int n = 0;
+        for (ChainXml.FilterXml fx : list) {
+            n++;
+            String where = "<" + section + "> filter " + n;
+            if (fx.name == null || fx.name.isBlank()) throw new BadInputException(source, where + ": the name attribute is missing");
+            FilterType<?> type = Filters.byName(fx.name.trim());
+            if (type == null)
+                throw new BadInputException(source, where + ": unknown filter '" + fx.name + "'; known filters are " + String.join(", ", Filters.names()));
+            where = "<" + section + "> <filter name=\"" + type.name() + "\">";
+            Map<String, Object> values = new LinkedHashMap<>();
+            for (ChainXml.ParamXml px : fx.params == null ? List.<ChainXml.ParamXml>of() : fx.params) {
+                if (px.name == null) throw new BadInputException(source, where + ": a <param> has no name attribute");
+                Param p = type.param(px.name);
+                if (p == null) throw new BadInputException(source, where + ": unknown parameter '" + px.name + "'" + known(type));
+                if (values.containsKey(p.name())) throw new BadInputException(source, where + ": parameter '" + p.name() + "' is given twice");
+                if (px.value == null) throw new BadInputException(source, where + ": parameter '" + p.name() + "' has no value attribute");
+                try {
+                    values.put(p.name(), p.parse(px.value));
+                } catch (IllegalArgumentException e) {
+                    throw new BadInputException(source, where + ": parameter " + e.getMessage(), e);
+                }
+            }
+            try {
+                out.add(type.create(values));
+            } catch (IllegalArgumentException e) {
+                throw new BadInputException(source, where + ": " + e.getMessage(), e);
+            }
+        }
+        return out;
+    }
+
+    private static String known(FilterType<?> type) {
+        List<String> names = new ArrayList<>();
+        for (Param p : type.params()) names.add(p.name());
+        return names.isEmpty() ? "; it takes no parameters" : "; it takes " + String.join(", ", names);
+    }
+
+    private static String describe(Exception e) {
+        String m = String.valueOf(e.getMessage());
+        Matcher match = SIMPLE_PROBLEM.matcher(m);
+        if (match.find())
+            return "line " + match.group(3) + ": unexpected " + match.group(1).toLowerCase() + " '" + match.group(2) + "'";
+        Throwable root = e;
+        while (root.getCause() != null) root = root.getCause();
+        String r = root.getMessage() == null ? root.getClass().getSimpleName() : root.getMessage();
+        return "not a chain file: " + r.replaceAll("\\s+", " ").trim();
+    }
+
+    private static Serializer serializer() {
+        return new Persister(new Format(2));
+    }
+}

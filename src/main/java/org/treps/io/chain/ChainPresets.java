@@ -1,0 +1,40 @@
+package org.treps.io.chain;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.UncheckedIOException;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Locale;
+import org.treps.filters.FilterChain;
+import org.treps.model.BadInputException;
+
+/**
+ * The four chains of the seed's performance table, shipped as XML resources and read through
+ * {@link ChainFiles} like any user file: Standard, Simple, Fast, Complex.
+ */
+public final class ChainPresets {
+    private static final List<String> NAMES = List.of("standard", "simple", "fast", "complex");
+
+    private ChainPresets() {}
+
+    public static List<String> names() { return NAMES; }
+
+    public static FilterChain load(String name) {
+        String key = name.toLowerCase(Locale.ROOT);
+        if (!NAMES.contains(key))
+            throw new BadInputException("unknown chain preset '" + name + "'; presets are " + String.join(", ", NAMES));
+        String resource = "presets/" + key + ".xml";
+        try (InputStream in = ChainPresets.class.getResourceAsStream(resource)) {
+            if (in == null) throw new IllegalStateException("preset resource " + resource + " is missing from the build");
+            return ChainFiles.read(in, Path.of(resource));
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    /** A preset name, or else a chain file path. */
+    public static FilterChain presetOrFile(String nameOrPath) {
+        return NAMES.contains(nameOrPath.toLowerCase(Locale.ROOT)) ? load(nameOrPath) : ChainFiles.read(Path.of(nameOrPath));
+    }
+}
