@@ -25,11 +25,11 @@ public record FilterChain(List<StrokeFilter> strokeFilters, List<TextureFilter> 
         boolean afterNormals = false;
         for (TextureFilter f : textureFilters) {
             if (!f.type().texture()) throw new IllegalArgumentException(f.name() + " cannot run on the whole height field");
-            if (afterNormals && !(f instanceof NormalsFilter))
-                throw new IllegalArgumentException(f.name() + " follows NormalMap but cannot act on a normal map; put it before NormalMap");
             if (f instanceof NormalMapFilter) {
                 if (afterNormals) throw new IllegalArgumentException("a chain holds at most one NormalMap filter");
                 afterNormals = true;
+            } else if (afterNormals && !(f instanceof NormalsFilter)) {
+                throw new IllegalArgumentException(f.name() + " follows NormalMap but cannot act on a normal map; put it before NormalMap");
             }
         }
     }
