@@ -1,0 +1,80 @@
+package org.treps.io.maps;
+
+import java.awt.image.BufferedImage;
+import java.awt.image.Raster;
+import java.awt.image.WritableRaster;
+import java.io.IOException;
+import java.nio.file.Path;
+import javax.imageio.ImageIO;
+import org.treps.io.AtomicFiles;
+import org.treps.io.ImageFiles;
+import org.treps.model.BadInputException;
+import org.treps.model.HeightMap;
+
+/**
+ * Height maps as grayscale images: 8-bit (PNG, JPEG, GIF) or 16-bit PNG, which keeps the detail of thick
+ * paint that the seed's 0..255 lost. Heights 0..1 map to 0..max linearly, rounded to nearest.
+ */
+public final class HeightMapFiles {
+    private HeightMapFiles() {}
+
+    /** Writes {@code map} atomically; {@code bits} is 8 or 16 (16 only as PNG); never over one of {@code inputs}. */
+    public static void write(HeightMap map, Path target, int bits, Path... inputs) {
+        MapFormat format = MapFormat.of(target);
+        if (bits != 8 && bits != 16) throw new BadInputException(target, "height maps are 8 or 16 bits, not " + bits);
+        if (bits == 16 && format != MapFormat.PNG)
+            throw new BadInputException(target, "16-bit height maps need PNG; " + format + " holds 8 bits");
+        BufferedImage img = toImage(map, bits);
+        AtomicFiles.write(target, temp -> {
+            if (!ImageIO.write(img, format.imageIoName, temp.toFile()))
+                throw new IOException("no " + format + " writer for a " + bits + "-bit gray image");
+        }, inputs);
+    }
+
+    static BufferedImage toImage(HeightMap map, int bits) {
+        int w = map.width(), h = map.height();
+        BufferedImage img = new BufferedImage(w, h, bits == 16 ? BufferedImage.TYPE_USHORT_GRAY : BufferedImage.TYPE_BYTE_GRAY);
+        WritableRaster raster = img.getRaster();
+        int max = bits == 16 ? 65535 : 255;
+        float[] d = map.data();
+        int[] row = new int[w];
+        for (int y = 0; y < h; y++) {
+            for (int x = 0; x < w; x++) {
+                float v = d[y * w + x];
+                row[x] = Math.round((v < 0 ? 0 : (v > 1 ? 1 : v)) * max);
+            }
+            raster.setSamples(0, y, w, 1, 0, row);
+        }
+        return img;
+    }
+
+    /**
+     * Imports a height map for a painting of {@code width x height}: a gray image (8 or 16 bits) or a
+     * colour one (the average of R, G, B). Refuses a map of another size before decoding its pixels.
+     */
+    public static HeightMap read(Path file, int width, int height) {
+        int[] size = ImageFiles.size(file);
+        if (size[0] != width || size[1] != height)
+            throw new BadInputException(file, "height map is " + size[0] + "x" + size[1] + " but the painting is " + width + "x" + height);
+        BufferedImage img = ImageFiles.readBuffered(file);
+        Raster r = img.getRaster();
+        float[] out = new float[width * height];
+        int bands = r.getNumBands();
+        boolean gray = bands <= 2 && img.getColorModel().getColorSpace().getType() == java.awt.color.ColorSpace.TYPE_GRAY;
+        if (gray) {
+            double max = (1 << img.getColorModel().getComponentSize(0)) - 1;
+            int[] row = new int[width];
+            for (int y = 0; y < height; y++) {
+                r.getSamples(0, y, width, 1, 0, row);
+                for (int x = 0; x < width; x++) out[y * width + x] = (float) (row[x] / max);
+            }
+        } else {
+            int[] argb = ImageFiles.toRgba(img).pixels();
+            for (int i = 0; i < argb.length; i++) {
+                int p = argb[i];
+                out[i] = (((p >> 16) & 0xFF) + ((p >> 8) & 0xFF) + (p & 0xFF)) / (3f * 255f);
+            }
+        }
+        return new HeightMap(width, height, out);
+    }
+}
