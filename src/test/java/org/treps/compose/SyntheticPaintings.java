@@ -58,6 +58,11 @@ public final class SyntheticPaintings {
         return new Painting("synthetic-" + strokes, null, width, height, () -> paintColour(width, height, source), source);
     }
 
+    /** The atlas page {@link #generate} uses for the same {@code maxStroke} and seed (to write the painting to disk). */
+    public static RgbaImage atlasPage(int maxStroke, long seed) {
+        return atlas(Math.min(CELL, Math.max(4, maxStroke)), seed, new int[GRID * GRID][]);
+    }
+
     /** A small painting for golden images and unit tests: 96x64, 60 strokes of up to 24 px. */
     public static Painting small() {
         return generate(96, 64, 60, 24, 2010);

@@ -35,6 +35,10 @@ public final class ChainPresets {
 
     /** A preset name, or else a chain file path. */
     public static FilterChain presetOrFile(String nameOrPath) {
-        return NAMES.contains(nameOrPath.toLowerCase(Locale.ROOT)) ? load(nameOrPath) : ChainFiles.read(Path.of(nameOrPath));
+        if (NAMES.contains(nameOrPath.toLowerCase(Locale.ROOT))) return load(nameOrPath);
+        Path file = Path.of(nameOrPath);
+        if (!java.nio.file.Files.exists(file))
+            throw new BadInputException(file, "no such chain file, and not a preset (" + String.join(", ", NAMES) + ")");
+        return ChainFiles.read(file);
     }
 }

@@ -1,0 +1,113 @@
+package org.treps.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import org.treps.compose.BuildOptions;
+import org.treps.compose.Surface;
+import org.treps.compose.SurfaceBuilder;
+import org.treps.filters.FilterChain;
+import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.io.PaintingFiles;
+import org.treps.io.StrokeFileWriter;
+import org.treps.io.chain.ChainPresets;
+import org.treps.io.maps.HeightMapFiles;
+import org.treps.io.maps.NormalMapFiles;
+import org.treps.model.Painting;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code treps build PAINTING}: runs a filter chain and writes the height and normal maps, printing
+ * the time of every filter and the total (the seed showed them in its status bar).
+ */
+@Command(name = "build",
+        description = "Build the height map and normal map of a painting (stroke folder, painting.xml or image) through a filter chain.")
+public final class BuildCommand implements Callable<Integer> {
+    @Parameters(paramLabel = "PAINTING", description = "A stroke-painting folder, its painting.xml, or a PNG/JPEG/GIF/BMP image.")
+    Path painting;
+
+    @Option(names = "--chain", paramLabel = "standard|simple|fast|complex|FILE.xml", defaultValue = "standard",
+            description = "A preset or a chain file (default: ${DEFAULT-VALUE}).")
+    String chain;
+
+    @Option(names = "--height", paramLabel = "OUT.png", description = "Height map to write (.png, .jpg, .gif).")
+    Path heightOut;
+
+    @Option(names = "--normal", paramLabel = "OUT.png", description = "Normal map to write (.png, .jpg, .gif).")
+    Path normalOut;
+
+    @Option(names = "--bits", paramLabel = "8|16", defaultValue = "8", description = "Height map depth; 16 needs PNG (default: ${DEFAULT-VALUE}).")
+    int bits;
+
+    @Option(names = "--normal-y", paramLabel = "up|down",
+            description = "Green points up (OpenGL) or down (DirectX); default: the chain's NormalMap setting, else up.")
+    String normalY;
+
+    @Option(names = "--threads", paramLabel = "N", description = "Worker threads for the stroke filters (default: one per core). Any N gives the same result.")
+    Integer threads;
+
+    @Spec CommandSpec spec;
+
+    @Override public Integer call() {
+        if (bits != 8 && bits != 16) throw new CommandLine.ParameterException(spec.commandLine(), "--bits must be 8 or 16, was " + bits);
+        int n = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
+        if (n < 1 || n > BuildOptions.MAX_THREADS)
+            throw new CommandLine.ParameterException(spec.commandLine(), "--threads must lie in 1.." + BuildOptions.MAX_THREADS + ", was " + n);
+        YAxis y = parseY();
+
+        FilterChain filterChain = ChainPresets.presetOrFile(chain);
+        Painting p = PaintingFiles.open(painting);
+        Surface surface;
+        try (ConsoleProgress progress = new ConsoleProgress("build " + p.name())) {
+            surface = SurfaceBuilder.build(p, filterChain, BuildOptions.defaults().withThreads(n).withProgress(progress));
+        }
+        YAxis convention = y != null ? y : surface.yAxis();
+
+        Path base = Path.of(p.name());
+        Path height = heightOut, normal = normalOut;
+        if (height == null && normal == null) {
+            height = Path.of(p.name() + "_height.png");
+            normal = NormalMapFiles.suggestName(base, convention);
+        }
+        Path[] inputs = inputs(p);
+        if (height != null) HeightMapFiles.write(surface.heightMap(), height, bits, inputs);
+        if (normal != null) NormalMapFiles.write(surface.normalMap(), normal, convention, inputs);
+
+        PrintWriter out = spec.commandLine().getOut();
+        out.printf(Locale.ROOT, "%s: %dx%d, %d strokes, chain %s, %d thread%s%n", p.name(), p.width(), p.height(), p.strokeCount(),
+                chain, n, n == 1 ? "" : "s");
+        out.print(surface.timings().format());
+        if (height != null) out.println("height map: " + height + " (" + bits + "-bit)");
+        if (normal != null) out.println("normal map: " + normal + " (+Y " + (convention == YAxis.UP ? "up, OpenGL" : "down, DirectX") + ")");
+        out.flush();
+        return Main.OK;
+    }
+
+    private YAxis parseY() {
+        if (normalY == null) return null;
+        return switch (normalY.toLowerCase(Locale.ROOT)) {
+            case "up", "gl", "opengl" -> YAxis.UP;
+            case "down", "dx", "directx" -> YAxis.DOWN;
+            default -> throw new CommandLine.ParameterException(spec.commandLine(), "--normal-y must be up or down, was " + normalY);
+        };
+    }
+
+    /** The painting's own files, which no export may replace. */
+    private Path[] inputs(Painting p) {
+        List<Path> in = new ArrayList<>();
+        in.add(painting);
+        if (Files.isDirectory(painting)) in.add(painting.resolve(StrokeFileWriter.XML_NAME));
+        if (p.source() != null) in.add(p.source());
+        if (!ChainPresets.names().contains(chain.toLowerCase(Locale.ROOT))) in.add(Path.of(chain));
+        return in.toArray(new Path[0]);
+    }
+}
