@@ -35,17 +35,20 @@ final class Planes {
     static float[] rows(float[] src, int w, int h, float[] k, Edges edges) {
         int r = k.length / 2;
         float[] out = new float[src.length];
+        // each row is copied once into a buffer extended by r border pixels, so the taps never branch
+        float[] row = new float[w + 2 * r];
         for (int y = 0; y < h; y++) {
-            int row = y * w;
-            for (int x = 0; x < w; x++) {
-                float s = 0;
-                if (x >= r && x + r < w) {
-                    int base = row + x - r;
-                    for (int i = 0; i < k.length; i++) s += k[i] * src[base + i];
-                } else {
-                    for (int i = 0; i < k.length; i++) s += k[i] * src[row + edges.index(x - r + i, w)];
-                }
-                out[row + x] = s;
+            int base = y * w;
+            for (int i = 0; i < r; i++) {
+                row[i] = src[base + edges.index(i - r, w)];
+                row[r + w + i] = src[base + edges.index(w + i, w)];
+            }
+            System.arraycopy(src, base, row, r, w);
+            // tap by tap over the whole row: the same sums in the same order as a per-pixel loop, but the
+            // inner loop streams and vectorises
+            for (int i = 0; i < k.length; i++) {
+                float ki = k[i];
+                for (int x = 0; x < w; x++) out[base + x] += ki * row[x + i];
             }
         }
         return out;
@@ -78,16 +81,19 @@ final class Planes {
             int up = edges.index(y - 1, h) * w;
             int mid = y * w;
             int down = edges.index(y + 1, h) * w;
-            for (int x = 0; x < w; x++) {
-                int l = edges.index(x - 1, w);
-                int r = edges.index(x + 1, w);
-                float tl = src[up + l], t = src[up + x], tr = src[up + r];
-                float ml = src[mid + l], mr = src[mid + r];
-                float bl = src[down + l], b = src[down + x], br = src[down + r];
-                gx[mid + x] = (tr + c * mr + br) - (tl + c * ml + bl);
-                gy[mid + x] = (bl + c * b + br) - (tl + c * t + tr);
-            }
+            gradientAt(src, w, c, up, mid, down, 0, edges.index(-1, w), edges.index(1, w), gx, gy);
+            // interior: neighbours are plain offsets, no border lookups
+            for (int x = 1; x < w - 1; x++) gradientAt(src, w, c, up, mid, down, x, x - 1, x + 1, gx, gy);
+            if (w > 1) gradientAt(src, w, c, up, mid, down, w - 1, w - 2, edges.index(w, w), gx, gy);
         }
+    }
+
+    private static void gradientAt(float[] src, int w, float c, int up, int mid, int down, int x, int l, int r, float[] gx, float[] gy) {
+        float tl = src[up + l], t = src[up + x], tr = src[up + r];
+        float ml = src[mid + l], mr = src[mid + r];
+        float bl = src[down + l], b = src[down + x], br = src[down + r];
+        gx[mid + x] = (tr + c * mr + br) - (tl + c * ml + bl);
+        gy[mid + x] = (bl + c * b + br) - (tl + c * t + tr);
     }
 
     /** Roberts cross: Gx = p(x,y) - p(x+1,y+1), Gy = p(x+1,y) - p(x,y+1). */

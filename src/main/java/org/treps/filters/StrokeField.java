@@ -8,13 +8,14 @@ import org.treps.model.RgbaImage;
  * (alpha 0..1), its grayscale, and the working value the chain has built so far (at the end of the
  * chain, the stroke's height stamp). All three planes are row-major {@code width*height} floats.
  * The arrays are shared between fields and must be treated as read-only; filters build new ones.
+ * A field is meant for one thread at a time (the compositor gives each stroke to one worker).
  */
 public final class StrokeField {
     private final RgbaImage colour;
     private final StrokeInfo info;
     private final float[] coverage;
-    private final float[] gray;
-    private final float[] value;
+    private float[] gray;
+    private float[] value;
 
     private StrokeField(RgbaImage colour, StrokeInfo info, float[] coverage, float[] gray, float[] value) {
         this.colour = colour;
@@ -33,14 +34,14 @@ public final class StrokeField {
         int[] px = colour.pixels();
         float[] coverage = new float[px.length];
         for (int i = 0; i < px.length; i++) coverage[i] = (px[i] >>> 24) / 255f;
-        float[] gray = Grayscale.Mode.AVERAGE.gray(colour);
-        return new StrokeField(colour, info, coverage, gray, gray);
+        // gray and value are made on first use: chains usually start with their own Grayscale
+        return new StrokeField(colour, info, coverage, null, null);
     }
 
     /** The same stroke with a new working value (the filter hands over {@code newValue}). */
     public StrokeField withValue(float[] newValue) {
         checkLength(newValue);
-        return new StrokeField(colour, info, coverage, gray, newValue);
+        return new StrokeField(colour, info, coverage, gray(), newValue);
     }
 
     /** The same stroke with a new grayscale, which also becomes the working value. */
@@ -61,7 +62,20 @@ public final class StrokeField {
     /** Alpha 0..1 per pixel. Read-only. */
     public float[] coverage() { return coverage; }
     /** The stroke's grayscale 0..1 (the last Grayscale filter's, or the average). Read-only. */
-    public float[] gray() { return gray; }
+    public float[] gray() {
+        if (gray == null) initialGray();
+        return gray;
+    }
     /** The working value, 0..1 by convention. Read-only. */
-    public float[] value() { return value; }
+    public float[] value() {
+        if (value == null) initialGray();
+        return value;
+    }
+
+    /** A field belongs to one thread at a time; a racing second call would only recompute the same array. */
+    private void initialGray() {
+        float[] g = Grayscale.Mode.AVERAGE.gray(colour);
+        gray = g;
+        value = g;
+    }
 }
