@@ -1,0 +1,139 @@
+package org.treps.track;
+
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.List;
+import org.opencv.core.Core;
+import org.opencv.core.Mat;
+import org.opencv.core.Scalar;
+import org.opencv.core.Size;
+import org.opencv.dnn.Dnn;
+import org.opencv.dnn.Net;
+import org.opencv.imgproc.Imgproc;
+
+/**
+ * MediaPipe's short-range BlazeFace (cascades/blazeface/), run with OpenCV's TFLite importer. The frame is
+ * letterboxed to a square, scaled to 128x128 RGB in -1..1; the network scores 896 fixed anchors and regresses a
+ * box and six keypoints per anchor (the first two are the eyes). Decoding follows MediaPipe's
+ * tflite_tensors_to_detections_calculator; overlapping boxes are merged by score-weighted averaging.
+ */
+public final class BlazeFaceDetector implements FaceDetector {
+    static final int INPUT = 128;
+    static final float MIN_SCORE = 0.5f;
+    private static final double RAW_SCORE_LIMIT = 80;
+    private static final double MERGE_IOU = 0.3;
+    private static final float[][] ANCHORS = anchors();
+    private final Net net;
+    private final List<String> outputs;
+
+    public BlazeFaceDetector() {
+        OpenCv.load();
+        net = Dnn.readNetFromTFLite(ModelFiles.extract("blazeface/face_detection_short_range.tflite").toString());
+        if (net.empty()) throw new IllegalStateException("OpenCV could not load the BlazeFace model");
+        net.setPreferableBackend(Dnn.DNN_BACKEND_OPENCV);
+        net.setPreferableTarget(Dnn.DNN_TARGET_CPU);
+        outputs = net.getUnconnectedOutLayersNames();
+    }
+
+    @Override public List<FaceCandidate> detect(Mat colour, Mat prepared) {
+        int side = Math.max(colour.cols(), colour.rows());
+        int padX = (side - colour.cols()) / 2, padY = (side - colour.rows()) / 2;
+        Mat square = new Mat();
+        Core.copyMakeBorder(colour, square, padY, side - colour.rows() - padY, padX, side - colour.cols() - padX,
+                Core.BORDER_CONSTANT, new Scalar(0, 0, 0));
+        Mat blob = Dnn.blobFromImage(square, 1 / 127.5, new Size(INPUT, INPUT), new Scalar(127.5, 127.5, 127.5), true, false);
+        square.release();
+        net.setInput(blob);
+        List<Mat> out = new ArrayList<>();
+        net.forward(out, outputs);
+        blob.release();
+        Mat boxes = null, scores = null;
+        for (Mat m : out) {
+            if (m.total() == ANCHORS.length * 16L) boxes = m;
+            else if (m.total() == ANCHORS.length) scores = m;
+        }
+        if (boxes == null || scores == null)
+            throw new IllegalStateException("BlazeFace model gave unexpected outputs " + out.stream().map(Mat::size).toList());
+        float[] b = new float[ANCHORS.length * 16];
+        float[] s = new float[ANCHORS.length];
+        boxes.reshape(1, 1).get(0, 0, b);
+        scores.reshape(1, 1).get(0, 0, s);
+        out.forEach(Mat::release);
+        return merge(decode(b, s), side, padX, padY);
+    }
+
+    /** Raw detections in 0..1 of the letterboxed square: {score, cx, cy, w, h, eye1x, eye1y, eye2x, eye2y}. */
+    static List<double[]> decode(float[] b, float[] s) {
+        List<double[]> found = new ArrayList<>();
+        for (int i = 0; i < ANCHORS.length; i++) {
+            double raw = Math.max(-RAW_SCORE_LIMIT, Math.min(RAW_SCORE_LIMIT, s[i]));
+            double score = 1 / (1 + Math.exp(-raw));
+            if (score < MIN_SCORE) continue;
+            int o = i * 16;
+            float ax = ANCHORS[i][0], ay = ANCHORS[i][1];
+            double w = b[o + 2] / INPUT, h = b[o + 3] / INPUT;
+            if (!(w > 0 && h > 0)) continue;
+            found.add(new double[] {score, b[o] / INPUT + ax, b[o + 1] / INPUT + ay, w, h,
+                    b[o + 4] / INPUT + ax, b[o + 5] / INPUT + ay, b[o + 6] / INPUT + ax, b[o + 7] / INPUT + ay});
+        }
+        return found;
+    }
+
+    /** Blends overlapping detections, weighted by score (MediaPipe's weighted non-maximum suppression). */
+    private static List<FaceCandidate> merge(List<double[]> raw, int side, int padX, int padY) {
+        raw.sort(Comparator.comparingDouble((double[] d) -> d[0]).reversed());
+        List<FaceCandidate> faces = new ArrayList<>();
+        boolean[] used = new boolean[raw.size()];
+        for (int i = 0; i < raw.size(); i++) {
+            if (used[i]) continue;
+            double[] sum = new double[9];
+            double weight = 0;
+            for (int j = i; j < raw.size(); j++) {
+                if (used[j] || iou(raw.get(i), raw.get(j)) < MERGE_IOU) continue;
+                used[j] = true;
+                double[] d = raw.get(j);
+                for (int k = 1; k < 9; k++) sum[k] += d[k] * d[0];
+                weight += d[0];
+            }
+            double[] m = new double[9];
+            for (int k = 1; k < 9; k++) m[k] = sum[k] / weight;
+            Box box = new Box((m[1] - m[3] / 2) * side - padX, (m[2] - m[4] / 2) * side - padY, m[3] * side, m[4] * side);
+            PixelPoint e1 = new PixelPoint(m[5] * side - padX, m[6] * side - padY);
+            PixelPoint e2 = new PixelPoint(m[7] * side - padX, m[8] * side - padY);
+            boolean firstIsLeft = e1.x() <= e2.x();
+            faces.add(new FaceCandidate(box, raw.get(i)[0], firstIsLeft ? e1 : e2, firstIsLeft ? e2 : e1));
+        }
+        return faces;
+    }
+
+    private static double iou(double[] a, double[] b) {
+        double ix = Math.min(a[1] + a[3] / 2, b[1] + b[3] / 2) - Math.max(a[1] - a[3] / 2, b[1] - b[3] / 2);
+        double iy = Math.min(a[2] + a[4] / 2, b[2] + b[4] / 2) - Math.max(a[2] - a[4] / 2, b[2] - b[4] / 2);
+        if (ix <= 0 || iy <= 0) return 0;
+        double inter = ix * iy;
+        return inter / (a[3] * a[4] + b[3] * b[4] - inter);
+    }
+
+    /** MediaPipe's SSD anchors for the short-range model: strides 8, 16, 16, 16; 2 then 6 anchors per cell. */
+    static float[][] anchors() {
+        int[] strides = {8, 16, 16, 16};
+        List<float[]> list = new ArrayList<>();
+        int layer = 0;
+        while (layer < strides.length) {
+            int last = layer, repeats = 0;
+            while (last < strides.length && strides[last] == strides[layer]) {
+                repeats += 2; // one anchor per aspect ratio (1.0) plus the interpolated scale
+                last++;
+            }
+            int cells = INPUT / strides[layer];
+            for (int y = 0; y < cells; y++)
+                for (int x = 0; x < cells; x++)
+                    for (int r = 0; r < repeats; r++)
+                        list.add(new float[] {(x + 0.5f) / cells, (y + 0.5f) / cells});
+            layer = last;
+        }
+        return list.toArray(new float[0][]);
+    }
+
+    @Override public void close() {}
+}

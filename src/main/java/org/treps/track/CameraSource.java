@@ -1,0 +1,45 @@
+package org.treps.track;
+
+import org.opencv.core.Mat;
+import org.opencv.videoio.VideoCapture;
+import org.opencv.videoio.Videoio;
+import org.treps.model.CameraSettings.WindowSize;
+
+/** A live camera through OpenCV's VideoCapture (V4L2 on Linux). Timestamps are System.nanoTime at capture. */
+public final class CameraSource implements FrameSource {
+    /** Empty reads in a row before the camera counts as unplugged; a V4L2 camera drops a frame now and then. */
+    private static final int MAX_FAILED_READS = 15;
+    private final int index;
+    private final VideoCapture capture;
+    private int frames;
+
+    /**
+     * Opens camera {@code index} and asks for {@code size}; the camera may deliver another size.
+     *
+     * @throws CameraUnavailableException when no camera answers at that index
+     */
+    public CameraSource(int index, WindowSize size) {
+        OpenCv.load();
+        this.index = index;
+        this.capture = new VideoCapture(index, Videoio.CAP_ANY);
+        if (!capture.isOpened()) {
+            capture.release();
+            throw CameraUnavailableException.notFound(index);
+        }
+        capture.set(Videoio.CAP_PROP_FRAME_WIDTH, size.width);
+        capture.set(Videoio.CAP_PROP_FRAME_HEIGHT, size.height);
+    }
+
+    @Override public Frame next() {
+        Mat image = new Mat();
+        for (int failures = 0; failures < MAX_FAILED_READS; failures++) {
+            if (capture.read(image) && !image.empty()) return new Frame(image, frames++, System.nanoTime());
+        }
+        image.release();
+        throw CameraUnavailableException.stopped(index);
+    }
+
+    @Override public String description() { return "camera " + index; }
+
+    @Override public void close() { capture.release(); }
+}

@@ -1,0 +1,19 @@
+package org.treps.track;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.treps.model.CameraSettings;
+
+/** Opens the frame source a user names: a camera index or a replay path (frame folder or .avi). */
+public final class FrameSources {
+    private FrameSources() {}
+
+    public static FrameSource camera(CameraSettings settings) {
+        return new CameraSource(settings.cameraIndex(), settings.windowSize());
+    }
+
+    /** A folder of PNG frames or an MJPEG .avi; {@code fps} paces a folder and stands in for a video that reports none. */
+    public static FrameSource replay(Path path, double fps, boolean paced) {
+        return Files.isDirectory(path) ? new ImageSequenceSource(path, fps, paced) : new VideoFileSource(path, fps);
+    }
+}

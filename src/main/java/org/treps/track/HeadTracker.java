@@ -1,0 +1,136 @@
+package org.treps.track;
+
+import java.util.List;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.function.Consumer;
+import java.util.function.Supplier;
+import org.opencv.core.Mat;
+import org.treps.model.BadInputException;
+import org.treps.model.CameraSettings;
+import org.treps.model.RgbaImage;
+
+/**
+ * Runs the tracker on one named daemon thread ("treps-head-tracker"): reads frames, processes them and publishes
+ * each {@link TrackingEvent} to the listeners on that thread (a Swing listener hands it to the EDT itself, and
+ * should coalesce). The viewer polls {@link #latest()}, which never blocks. A camera that is missing or stops
+ * ends the thread with a one-line {@link #failure()}; {@link #start()} again retries.
+ */
+public final class HeadTracker implements AutoCloseable {
+    public static final String THREAD_NAME = "treps-head-tracker";
+    private final Supplier<FrameSource> sources;
+    private final List<Consumer<TrackingEvent>> listeners = new CopyOnWriteArrayList<>();
+    private final List<Consumer<String>> stopListeners = new CopyOnWriteArrayList<>();
+    private volatile CameraSettings settings;
+    private volatile TrackingEvent latest = TrackingEvent.idle();
+    private volatile String failure;
+    private volatile boolean running;
+    private volatile TrackedFrame lastFrame;
+    private volatile boolean keepFrames;
+    private Thread thread;
+
+    /** @param sources opens the frame source on the tracker thread (so a slow camera never blocks the caller) */
+    public HeadTracker(Supplier<FrameSource> sources, CameraSettings settings) {
+        this.sources = sources;
+        this.settings = settings;
+    }
+
+    /** A tracker on the camera the settings name. */
+    public static HeadTracker forCamera(CameraSettings settings) {
+        return new HeadTracker(() -> FrameSources.camera(settings), settings);
+    }
+
+    /** Called on the tracker thread for every frame. */
+    public void addListener(Consumer<TrackingEvent> l) { listeners.add(l); }
+
+    public void removeListener(Consumer<TrackingEvent> l) { listeners.remove(l); }
+
+    /** Called on the tracker thread when it ends: null after a normal end, else the one-line failure. */
+    public void addStopListener(Consumer<String> l) { stopListeners.add(l); }
+
+    /** The newest event, or {@link TrackingEvent#idle()} before the first; never blocks. */
+    public TrackingEvent latest() { return latest; }
+
+    /** Why the last run ended early (no camera, camera unplugged), or null. */
+    public String failure() { return failure; }
+
+    public boolean isRunning() { return running; }
+
+    public CameraSettings settings() { return settings; }
+
+    /** New settings take effect from the next frame. */
+    public void settings(CameraSettings s) { settings = s; }
+
+    /** Keep a copy of each processed frame for {@link #lastFrame()} (costs a conversion per frame; for the dialog). */
+    public void keepFrames(boolean keep) {
+        keepFrames = keep;
+        if (!keep) lastFrame = null;
+    }
+
+    /** The last processed frame with its event, or null when none is kept yet. */
+    public TrackedFrame lastFrame() { return lastFrame; }
+
+    /** Starts the tracker thread; does nothing when it is already running. */
+    public synchronized void start() {
+        if (running) return;
+        failure = null;
+        running = true;
+        thread = new Thread(this::run, THREAD_NAME);
+        thread.setDaemon(true);
+        thread.start();
+    }
+
+    /** Asks the thread to stop and waits up to two seconds for it; safe to call from any thread, any number of times. */
+    public void stop() {
+        Thread t;
+        synchronized (this) {
+            running = false;
+            t = thread;
+        }
+        if (t == null || t == Thread.currentThread()) return;
+        t.interrupt();
+        try {
+            t.join(2000);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    @Override public void close() { stop(); }
+
+    private void run() {
+        String reason = null;
+        try (FrameSource source = sources.get(); FrameProcessor processor = new FrameProcessor(settings)) {
+            while (running) {
+                if (processor.settings() != settings) processor.settings(settings);
+                TrackingEvent event;
+                try (Frame frame = source.next()) {
+                    if (frame == null) break;
+                    event = processor.process(frame);
+                }
+                latest = event;
+                if (keepFrames) lastFrame = snapshot(processor, event);
+                for (Consumer<TrackingEvent> l : listeners) l.accept(event);
+            }
+        } catch (BadInputException e) {
+            reason = e.getMessage();
+        } catch (RuntimeException e) {
+            reason = "head tracking stopped: " + e;
+        } finally {
+            failure = reason;
+            running = false;
+            for (Consumer<String> l : stopListeners) l.accept(reason);
+        }
+    }
+
+    private static TrackedFrame snapshot(FrameProcessor processor, TrackingEvent event) {
+        Mat bgr = processor.lastColour();
+        int w = bgr.cols(), h = bgr.rows();
+        byte[] px = new byte[w * h * 3];
+        bgr.get(0, 0, px);
+        int[] argb = new int[w * h];
+        for (int i = 0; i < argb.length; i++)
+            argb[i] = 0xFF000000 | (px[3 * i + 2] & 0xFF) << 16 | (px[3 * i + 1] & 0xFF) << 8 | (px[3 * i] & 0xFF);
+        Box window = event.face() == null ? null : EyeLocator.eyeWindow(event.face(), processor.settings());
+        return new TrackedFrame(new RgbaImage(w, h, argb), event, window);
+    }
+}

@@ -1,0 +1,54 @@
+package org.treps.track;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Locale;
+import org.opencv.core.Mat;
+import org.opencv.videoio.VideoCapture;
+import org.opencv.videoio.Videoio;
+import org.treps.model.BadInputException;
+
+/**
+ * A recorded MJPEG .avi, read with OpenCV's own MJPEG reader (this OpenCV build has no FFmpeg, so no mp4).
+ * Frames come as fast as they decode; timestamps are index / fps so a replay smooths exactly like the live run.
+ */
+public final class VideoFileSource implements FrameSource, FrameRate {
+    private final Path file;
+    private final VideoCapture capture;
+    private final double fps;
+    private int frames;
+
+    /** @throws BadInputException for a missing file, a non-avi container or a file the MJPEG reader cannot open */
+    public VideoFileSource(Path file, double fallbackFps) {
+        OpenCv.load();
+        this.file = file;
+        String name = file.getFileName().toString().toLowerCase(Locale.ROOT);
+        if (!Files.isRegularFile(file)) throw new BadInputException(file, "no such video file");
+        if (!name.endsWith(".avi"))
+            throw new BadInputException(file, "only MJPEG .avi videos and PNG frame folders can be replayed"
+                    + " (this OpenCV build cannot read mp4/mkv/mov); convert with: ffmpeg -i IN -c:v mjpeg -q:v 3 OUT.avi");
+        capture = new VideoCapture(file.toString(), Videoio.CAP_OPENCV_MJPEG);
+        if (!capture.isOpened()) {
+            capture.release();
+            throw new BadInputException(file, "not an MJPEG .avi that OpenCV's reader can open");
+        }
+        double reported = capture.get(Videoio.CAP_PROP_FPS);
+        fps = reported > 0 && reported < 1000 ? reported : fallbackFps;
+    }
+
+    @Override public Frame next() {
+        Mat image = new Mat();
+        if (!capture.read(image) || image.empty()) {
+            image.release();
+            return null;
+        }
+        int i = frames++;
+        return new Frame(image, i, Math.round(i * 1e9 / fps));
+    }
+
+    @Override public double fps() { return fps; }
+
+    @Override public String description() { return "video " + file; }
+
+    @Override public void close() { capture.release(); }
+}
