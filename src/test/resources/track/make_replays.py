@@ -117,9 +117,9 @@ def main():
     wall = plain(320, 240)
 
     # a still head: sub-pixel sway and a flickering lamp, as a real still head in front of a webcam
-    sway = rng.normal(0, 0.25, size=(30, 2))
-    flicker = rng.normal(0, 2.0, size=30)
-    sequence("still", 320, 240, 30, 30, lambda i: wall + flicker[i],
+    sway = rng.normal(0, 0.25, size=(45, 2))
+    flicker = rng.normal(0, 2.0, size=45)
+    sequence("still", 320, 240, 45, 30, lambda i: wall + flicker[i],
              lambda i: (1, 160 + sway[i, 0], 105 + sway[i, 1], 0.6, 0.0))
 
     # a head moving along a Lissajous path while coming closer and moving away
@@ -145,14 +145,14 @@ def main():
     sequence("false_positive", 320, 240, 30, 30, lambda i: wall,
              lambda i: (1, 90, 120, 0.6, 0.0), poster)
 
-    # at 10 fps: face for 1.5 s, gone for 2.5 s, then back somewhere else for 0.5 s
+    # at 10 fps: face for 1.5 s, gone for 2.5 s, then back somewhere else for 1 s
     def loss(i):
         if i < 15:
             return 1, 110, 100, 0.6, 0.0
         if i < 40:
             return 0, 0, 0, 0, 0
         return 1, 210, 120, 0.6, 0.0
-    sequence("loss", 320, 240, 45, 10, lambda i: wall, loss)
+    sequence("loss", 320, 240, 50, 10, lambda i: wall, loss)
 
 
 if __name__ == "__main__":

@@ -22,6 +22,8 @@ public final class BlazeFaceDetector implements FaceDetector {
     static final float MIN_SCORE = 0.5f;
     private static final double RAW_SCORE_LIMIT = 80;
     private static final double MERGE_IOU = 0.3;
+    /** The second look covers this many face widths. */
+    static final double ZOOM = 2.5;
     private static final float[][] ANCHORS = anchors();
     private final Net net;
     private final List<String> outputs;
@@ -36,11 +38,41 @@ public final class BlazeFaceDetector implements FaceDetector {
     }
 
     @Override public List<FaceCandidate> detect(Mat colour, Mat prepared) {
-        int side = Math.max(colour.cols(), colour.rows());
-        int padX = (side - colour.cols()) / 2, padY = (side - colour.rows()) / 2;
+        List<FaceCandidate> faces = run(colour, 0, 0, colour.cols(), colour.rows());
+        List<FaceCandidate> refined = new ArrayList<>();
+        for (FaceCandidate f : faces) refined.add(refined(colour, f));
+        return refined;
+    }
+
+    /**
+     * The network sees the whole frame at 128x128, where a face across the room is 15-25 px and its eye keypoints
+     * wobble by a pixel there (several in the frame). A second look at a square of {@link #ZOOM} face widths
+     * around a small face gives it 40+ px and steadier keypoints.
+     */
+    private FaceCandidate refined(Mat colour, FaceCandidate face) {
+        Box b = face.box();
+        double side = Math.max(b.width(), b.height()) * ZOOM;
+        if (side > 0.8 * Math.max(colour.cols(), colour.rows())) return face;
+        int x0 = (int) Math.round(b.centreX() - side / 2), y0 = (int) Math.round(b.centreY() - side / 2), n = (int) Math.round(side);
+        List<FaceCandidate> again = run(colour, x0, y0, n, n);
+        return again.stream().filter(f -> FacePicker.plausible(b, f.box()))
+                .max(Comparator.comparingDouble(FaceCandidate::confidence)).orElse(face);
+    }
+
+    /** Detects in the square-padded region x0, y0, w, h of the frame (it may reach outside; outside is black). */
+    private List<FaceCandidate> run(Mat colour, int x0, int y0, int w, int h) {
+        int side = Math.max(w, h);
+        int padX = (side - w) / 2, padY = (side - h) / 2;
+        // the square covers frame columns [left, left + side) and rows [top, top + side)
+        int left = x0 - padX, top = y0 - padY;
+        int cx0 = Math.max(0, left), cy0 = Math.max(0, top);
+        int cx1 = Math.min(colour.cols(), left + side), cy1 = Math.min(colour.rows(), top + side);
+        if (cx1 <= cx0 || cy1 <= cy0) return List.of();
+        Mat inside = colour.submat(cy0, cy1, cx0, cx1);
         Mat square = new Mat();
-        Core.copyMakeBorder(colour, square, padY, side - colour.rows() - padY, padX, side - colour.cols() - padX,
+        Core.copyMakeBorder(inside, square, cy0 - top, top + side - cy1, cx0 - left, left + side - cx1,
                 Core.BORDER_CONSTANT, new Scalar(0, 0, 0));
+        inside.release();
         Mat blob = Dnn.blobFromImage(square, 1 / 127.5, new Size(INPUT, INPUT), new Scalar(127.5, 127.5, 127.5), true, false);
         square.release();
         net.setInput(blob);
@@ -59,7 +91,7 @@ public final class BlazeFaceDetector implements FaceDetector {
         boxes.reshape(1, 1).get(0, 0, b);
         scores.reshape(1, 1).get(0, 0, s);
         out.forEach(Mat::release);
-        return merge(decode(b, s), side, padX, padY);
+        return merge(decode(b, s), side, -left, -top);
     }
 
     /** Raw detections in 0..1 of the letterboxed square: {score, cx, cy, w, h, eye1x, eye1y, eye2x, eye2y}. */
