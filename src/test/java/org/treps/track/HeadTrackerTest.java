@@ -1,0 +1,92 @@
+package org.treps.track;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.List;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+import org.junit.jupiter.api.Test;
+import org.treps.model.CameraSettings;
+import org.treps.model.CameraSettings.Detector;
+
+class HeadTrackerTest {
+
+    @Test
+    void publishesTheSameEventsAsTheProcessorFromOneNamedDaemonThread() throws Exception {
+        Replay replay = new Replay("moving");
+        CameraSettings settings = Replay.settings(Detector.LBP);
+        List<TrackingEvent> direct = replay.run(settings).stream().map(Replay.Step::event).toList();
+
+        HeadTracker tracker = new HeadTracker(() -> new ImageSequenceSource(replay.folder, replay.fps, false), settings);
+        List<TrackingEvent> events = new CopyOnWriteArrayList<>();
+        List<Thread> threads = new CopyOnWriteArrayList<>();
+        CountDownLatch done = new CountDownLatch(1);
+        tracker.addListener(e -> {
+            events.add(e);
+            threads.add(Thread.currentThread());
+        });
+        tracker.addStopListener(reason -> done.countDown());
+        assertThat(tracker.latest().state()).isEqualTo(TrackState.CENTRED);
+        tracker.start();
+        assertThat(done.await(30, TimeUnit.SECONDS)).isTrue();
+        assertThat(tracker.failure()).isNull();
+        assertThat(tracker.isRunning()).isFalse();
+        assertThat(events).hasSize(direct.size());
+        for (int i = 0; i < direct.size(); i++) {
+            TrackingEvent a = direct.get(i), b = events.get(i);
+            assertThat(b.frameIndex()).isEqualTo(i);
+            assertThat(b.eye()).isEqualTo(a.eye());
+            assertThat(b.face()).isEqualTo(a.face());
+            assertThat(b.viewerX()).isEqualTo(a.viewerX());
+        }
+        assertThat(threads).allSatisfy(t -> {
+            assertThat(t.getName()).isEqualTo(HeadTracker.THREAD_NAME);
+            assertThat(t.isDaemon()).isTrue();
+        });
+        assertThat(tracker.latest()).isSameAs(events.get(events.size() - 1));
+    }
+
+    @Test
+    void stopsCleanlyMidRunAndHandsOutTheLastFrame() throws Exception {
+        Replay replay = new Replay("still");
+        HeadTracker tracker = new HeadTracker(() -> new ImageSequenceSource(replay.folder, 30, true), Replay.settings(Detector.HAAR));
+        tracker.keepFrames(true);
+        CountDownLatch some = new CountDownLatch(5);
+        tracker.addListener(e -> some.countDown());
+        tracker.start();
+        assertThat(some.await(20, TimeUnit.SECONDS)).isTrue();
+        TrackedFrame frame = tracker.lastFrame();
+        assertThat(frame).isNotNull();
+        assertThat(frame.image().width()).isEqualTo(320);
+        assertThat(frame.event().face()).isNotNull();
+        assertThat(frame.eyeWindow()).isEqualTo(frame.event().face()); // scale factor 1: the window is the box
+        // a grey frame comes back grey: r = g = b
+        int argb = frame.image().argb(10, 10);
+        assertThat((argb >> 16) & 0xFF).isEqualTo(argb & 0xFF);
+        long start = System.nanoTime();
+        tracker.stop();
+        assertThat((System.nanoTime() - start) / 1e6).isLessThan(1000);
+        assertThat(tracker.isRunning()).isFalse();
+        assertThat(Thread.getAllStackTraces().keySet()).noneMatch(t -> t.getName().equals(HeadTracker.THREAD_NAME) && t.isAlive());
+        tracker.stop(); // twice is fine
+    }
+
+    @Test
+    void newSettingsApplyFromTheNextFrame() throws Exception {
+        Replay replay = new Replay("still");
+        CameraSettings plain = Replay.settings(Detector.HAAR);
+        HeadTracker tracker = new HeadTracker(() -> new ImageSequenceSource(replay.folder, 30, true), plain);
+        CountDownLatch mirroredSeen = new CountDownLatch(1);
+        CountDownLatch first = new CountDownLatch(1);
+        tracker.addListener(e -> {
+            first.countDown();
+            if (e.mirrored()) mirroredSeen.countDown();
+        });
+        tracker.start();
+        assertThat(first.await(10, TimeUnit.SECONDS)).isTrue();
+        tracker.settings(plain.withMirror(true));
+        assertThat(mirroredSeen.await(10, TimeUnit.SECONDS)).isTrue();
+        tracker.stop();
+    }
+}
