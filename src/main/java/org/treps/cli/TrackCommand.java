@@ -1,0 +1,138 @@
+package org.treps.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.UncheckedIOException;
+import java.io.Writer;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.AtomicMoveNotSupportedException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import org.treps.model.BadInputException;
+import org.treps.model.CameraSettings;
+import org.treps.model.CameraSettings.Detector;
+import org.treps.model.CameraSettings.WindowSize;
+import org.treps.track.CameraSettingsFile;
+import org.treps.track.FrameSource;
+import org.treps.track.FrameSources;
+import org.treps.track.TrackingCsv;
+import org.treps.track.TrackingRun;
+import picocli.CommandLine.ArgGroup;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+/** {@code treps track}: runs the head tracker without a viewer and writes one CSV row per frame. */
+@Command(name = "track", mixinStandardHelpOptions = true,
+        description = {"Track a head in a camera or a replay and write one CSV row per frame (docs/head-tracking.md).",
+                "Pixel coordinates are in the camera's own (unmirrored) view unless --mirror is given."})
+final class TrackCommand implements Callable<Integer> {
+    static final class Input {
+        @Option(names = "--camera", paramLabel = "N", description = "camera index (0 = first camera)") Integer camera;
+        @Option(names = "--replay", paramLabel = "PATH", description = "a folder of PNG frames or an MJPEG .avi") Path replay;
+    }
+
+    @ArgGroup(exclusive = true, multiplicity = "1") Input input;
+
+    @Option(names = "--detector", paramLabel = "NAME", description = "haar, haar-alt2, profile, lbp or blazeface (default: from the settings file, else haar)")
+    String detector;
+
+    @Option(names = "--csv", paramLabel = "OUT.csv", description = "write the rows here (default: standard output)") Path csv;
+
+    @Option(names = "--size", paramLabel = "WxH", description = "camera window 640x480, 320x240 or 160x120; larger replay frames are scaled down to it")
+    String size;
+
+    @Option(names = "--eye", paramLabel = "X,Y", description = "eye point within the eye window, 0..1 each (default 0.5,0.3)") String eye;
+
+    @Option(names = "--refine-eyes", description = "use the pupils found by BlazeFace or the eye cascade instead of the fixed eye point")
+    boolean refineEyes;
+
+    @Option(names = "--mirror", description = "mirror the frames first; pixel coordinates are then in the mirrored frame") boolean mirror;
+
+    @Option(names = "--fps", paramLabel = "F", defaultValue = "30", description = "frame rate of a frame folder (default 30)") double fps;
+
+    @Option(names = "--seconds", paramLabel = "S", description = "stop after this long (default: 10 s for a camera, the whole replay)")
+    Double seconds;
+
+    @Option(names = "--settings", paramLabel = "FILE", description = "camera settings file (default ~/.config/treps/camera.properties)")
+    Path settingsFile;
+
+    @Override public Integer call() {
+        CameraSettings s = CameraSettingsFile.load(settingsFile != null ? settingsFile : CameraSettingsFile.defaultPath());
+        if (detector != null) s = s.withDetector(parseDetector(detector));
+        WindowSize window = size == null ? null : WindowSize.parse(size);
+        if (window != null) s = s.withWindowSize(window);
+        if (eye != null) s = withEye(s, eye);
+        if (input.camera != null) s = s.withCameraIndex(input.camera);
+        s = s.withMirror(mirror).withRefineEyes(refineEyes || s.refineEyes());
+        double limit = seconds != null ? seconds : input.camera != null ? 10 : Double.POSITIVE_INFINITY;
+        if (csv != null && Files.exists(csv) && !Files.isRegularFile(csv)) throw new BadInputException(csv, "is not a file");
+        try (FrameSource source = input.camera != null ? FrameSources.camera(s) : FrameSources.replay(input.replay, fps, false)) {
+            if (csv == null) {
+                PrintWriter out = new PrintWriter(System.out, false, StandardCharsets.UTF_8);
+                write(source, s, input.replay != null ? window : null, limit, out);
+                out.flush();
+            } else {
+                writeAtomically(source, s, input.replay != null ? window : null, limit);
+            }
+        }
+        return Main.OK;
+    }
+
+    private void writeAtomically(FrameSource source, CameraSettings s, WindowSize fit, double limit) {
+        Path target = csv.toAbsolutePath();
+        try {
+            Files.createDirectories(target.getParent());
+            Path tmp = Files.createTempFile(target.getParent(), "." + target.getFileName(), ".tmp");
+            try {
+                try (Writer out = Files.newBufferedWriter(tmp, StandardCharsets.UTF_8)) {
+                    write(source, s, fit, limit, out);
+                }
+                try {
+                    Files.move(tmp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
+                } catch (AtomicMoveNotSupportedException e) {
+                    Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING);
+                }
+            } finally {
+                Files.deleteIfExists(tmp);
+            }
+        } catch (IOException e) {
+            throw new BadInputException(csv, "cannot write: " + e.getMessage(), e);
+        }
+    }
+
+    private static void write(FrameSource source, CameraSettings s, WindowSize fit, double limit, Writer out) {
+        try {
+            out.write(TrackingCsv.HEADER + "\n");
+            TrackingRun.track(source, s, fit, limit, e -> {
+                try {
+                    out.write(TrackingCsv.row(e) + "\n");
+                } catch (IOException x) {
+                    throw new UncheckedIOException(x);
+                }
+            });
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    static Detector parseDetector(String name) {
+        try {
+            return Detector.valueOf(name.trim().toUpperCase(Locale.ROOT).replace('-', '_'));
+        } catch (IllegalArgumentException e) {
+            throw new BadInputException("--detector " + name + " is not one of haar, haar-alt2, profile, lbp, blazeface");
+        }
+    }
+
+    private static CameraSettings withEye(CameraSettings s, String text) {
+        String[] p = text.split(",");
+        try {
+            if (p.length != 2) throw new NumberFormatException();
+            return s.withEyePosition(Double.parseDouble(p[0].trim()), Double.parseDouble(p[1].trim()));
+        } catch (NumberFormatException e) {
+            throw new BadInputException("--eye " + text + " is not X,Y with two numbers from 0 to 1 (e.g. 0.5,0.3)");
+        }
+    }
+}
