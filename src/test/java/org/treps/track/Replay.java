@@ -60,10 +60,10 @@ final class Replay {
     }
 
     /** Detection rate and raw eye-point error of one detector on one replay; errors in pixels. */
-    record Accuracy(String replay, CameraSettings.Detector detector, double detectionRate, double meanError,
+    record Accuracy(String replay, CameraSettings.Detector detector, String eyePoint, double detectionRate, double meanError,
                     double maxError, double meanErrorPerFaceWidth, double meanMillis) {}
 
-    static Accuracy accuracy(Replay r, List<Step> steps, CameraSettings.Detector detector) {
+    static Accuracy accuracy(Replay r, List<Step> steps, CameraSettings settings) {
         int present = 0, detected = 0;
         double sum = 0, max = 0, rel = 0, millis = 0;
         for (Step s : steps) {
@@ -77,7 +77,9 @@ final class Replay {
             rel += e / s.truth().faceWidth();
             max = Math.max(max, e);
         }
-        return new Accuracy(r.name, detector, detected / (double) present, detected == 0 ? Double.NaN : sum / detected,
+        String eyePoint = settings.refineEyes() && settings.detector() == CameraSettings.Detector.BLAZEFACE ? "keypoints"
+                : String.format(java.util.Locale.ROOT, "box %.2f,%.3f", settings.eyeX(), settings.eyeY());
+        return new Accuracy(r.name, settings.detector(), eyePoint, detected / (double) present, detected == 0 ? Double.NaN : sum / detected,
                 max, detected == 0 ? Double.NaN : rel / detected, millis / steps.size());
     }
 }

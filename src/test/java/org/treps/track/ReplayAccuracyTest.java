@@ -11,6 +11,7 @@ import java.util.Locale;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
+import org.treps.model.CameraSettings;
 import org.treps.model.CameraSettings.Detector;
 
 /**
@@ -21,28 +22,35 @@ import org.treps.model.CameraSettings.Detector;
 class ReplayAccuracyTest {
     private static final List<Replay.Accuracy> TABLE = new ArrayList<>();
 
-    @ParameterizedTest(name = "{0} on {1}")
+    @ParameterizedTest(name = "{0} on {1}, eye y {2}")
     @CsvSource({
-            // detector, replay, min detection rate, max mean error (face widths), max single error (face widths)
-            "HAAR,      still,    1.00, 0.12, 0.15",
-            "HAAR,      moving,   0.95, 0.12, 0.20",
-            "HAAR,      textured, 0.90, 0.12, 0.20",
-            "HAAR_ALT2, still,    1.00, 0.12, 0.15",
-            "HAAR_ALT2, moving,   0.95, 0.12, 0.20",
-            "HAAR_ALT2, textured, 0.90, 0.12, 0.20",
-            "LBP,       still,    1.00, 0.12, 0.15",
+            // detector, replay, eye y, min detection rate, max mean error (face widths), max single error (face widths)
+            // the seed's heuristic eye point (0.5, 0.3) of the box: a steady offset of about 4 px at these sizes
+            "HAAR,      still,    0.3,   1.00, 0.12, 0.15",
+            "HAAR,      moving,   0.3,   0.95, 0.12, 0.20",
+            "HAAR,      textured, 0.3,   0.90, 0.12, 0.20",
+            "HAAR_ALT2, still,    0.3,   1.00, 0.12, 0.15",
+            "HAAR_ALT2, moving,   0.3,   0.95, 0.12, 0.20",
+            "HAAR_ALT2, textured, 0.3,   0.90, 0.12, 0.20",
+            "LBP,       still,    0.3,   1.00, 0.12, 0.15",
             // the improved LBP cascade's window is 45 px: the moving head shrinks to 45 px and is then missed
-            "LBP,       moving,   0.45, 0.12, 0.20",
-            // BlazeFace with its eye keypoints (and a zoomed second look) is the most accurate, tilted or not
-            "BLAZEFACE, still,    1.00, 0.04, 0.06",
-            "BLAZEFACE, moving,   0.95, 0.04, 0.06",
-            "BLAZEFACE, textured, 1.00, 0.04, 0.06",
-            "BLAZEFACE, tilted,   0.95, 0.04, 0.06",
+            "LBP,       moving,   0.3,   0.45, 0.12, 0.20",
+            // with the eye y calibrated to where each cascade puts the pupils in its box
+            "HAAR,      still,    0.375, 1.00, 0.03, 0.05",
+            "HAAR,      moving,   0.375, 0.95, 0.03, 0.05",
+            "HAAR_ALT2, moving,   0.375, 0.95, 0.03, 0.05",
+            "LBP,       still,    0.25,  1.00, 0.04, 0.06",
+            // BlazeFace with its eye keypoints (and a zoomed second look) needs no calibration, tilted or not
+            "BLAZEFACE, still,    0.3,   1.00, 0.04, 0.06",
+            "BLAZEFACE, moving,   0.3,   0.95, 0.04, 0.06",
+            "BLAZEFACE, textured, 0.3,   1.00, 0.04, 0.06",
+            "BLAZEFACE, tilted,   0.3,   0.95, 0.04, 0.06",
     })
-    void detectorFindsTheEyesOfTheReplay(Detector detector, String replayName, double minRate, double maxMean, double maxSingle) {
+    void detectorFindsTheEyesOfTheReplay(Detector detector, String replayName, double eyeY, double minRate, double maxMean, double maxSingle) {
         Replay replay = new Replay(replayName);
-        List<Replay.Step> steps = replay.run(Replay.settings(detector).withRefineEyes(detector == Detector.BLAZEFACE));
-        Replay.Accuracy a = Replay.accuracy(replay, steps, detector);
+        CameraSettings settings = Replay.settings(detector).withEyePosition(0.5, eyeY).withRefineEyes(detector == Detector.BLAZEFACE);
+        List<Replay.Step> steps = replay.run(settings);
+        Replay.Accuracy a = Replay.accuracy(replay, steps, settings);
         synchronized (TABLE) {
             TABLE.add(a);
         }
@@ -58,7 +66,7 @@ class ReplayAccuracyTest {
     @CsvSource({"HAAR", "LBP"})
     void cascadesLoseTheTiltedHead(Detector detector) {
         Replay replay = new Replay("tilted");
-        Replay.Accuracy a = Replay.accuracy(replay, replay.run(Replay.settings(detector)), detector);
+        Replay.Accuracy a = Replay.accuracy(replay, replay.run(Replay.settings(detector)), Replay.settings(detector));
         synchronized (TABLE) {
             TABLE.add(a);
         }
@@ -67,10 +75,10 @@ class ReplayAccuracyTest {
 
     @AfterAll
     static void writeTable() throws IOException {
-        StringBuilder sb = new StringBuilder("| detector | replay | detected | mean error px | max error px | mean error / face width | ms/frame |\n|---|---|---|---|---|---|---|\n");
-        TABLE.stream().sorted((x, y) -> (x.detector() + x.replay()).compareTo(y.detector() + y.replay())).forEach(a ->
-                sb.append(String.format(Locale.ROOT, "| %s | %s | %.0f%% | %.1f | %.1f | %.3f | %.1f |%n", a.detector(), a.replay(),
-                        100 * a.detectionRate(), a.meanError(), a.maxError(), a.meanErrorPerFaceWidth(), a.meanMillis())));
+        StringBuilder sb = new StringBuilder("| detector | eye point | replay | detected | mean error px | max error px | mean error / face width |\n|---|---|---|---|---|---|---|\n");
+        TABLE.stream().sorted((x, y) -> (x.detector() + x.eyePoint() + x.replay()).compareTo(y.detector() + y.eyePoint() + y.replay())).forEach(a ->
+                sb.append(String.format(Locale.ROOT, "| %s | %s | %s | %.0f%% | %.1f | %.1f | %.3f |%n", a.detector().name().toLowerCase(Locale.ROOT),
+                        a.eyePoint(), a.replay(), 100 * a.detectionRate(), a.meanError(), a.maxError(), a.meanErrorPerFaceWidth())));
         Path out = Path.of("target", "track-accuracy.md");
         Files.createDirectories(out.getParent());
         Files.writeString(out, sb.toString());
