@@ -9,6 +9,8 @@ import org.treps.model.CameraSettings.WindowSize;
 public final class CameraSource implements FrameSource {
     /** Empty reads in a row before the camera counts as unplugged; a V4L2 camera drops a frame now and then. */
     private static final int MAX_FAILED_READS = 15;
+    /** ...or this long without a frame: an unplugged V4L2 device can block each read for seconds. */
+    private static final long MAX_SILENCE_NANOS = 2_000_000_000L;
     private final int index;
     private final VideoCapture capture;
     private int frames;
@@ -32,7 +34,8 @@ public final class CameraSource implements FrameSource {
 
     @Override public Frame next() {
         Mat image = new Mat();
-        for (int failures = 0; failures < MAX_FAILED_READS; failures++) {
+        long start = System.nanoTime();
+        for (int failures = 0; failures < MAX_FAILED_READS && System.nanoTime() - start < MAX_SILENCE_NANOS; failures++) {
             if (capture.read(image) && !image.empty()) return new Frame(image, frames++, System.nanoTime());
         }
         image.release();

@@ -89,4 +89,29 @@ class HeadTrackerTest {
         assertThat(mirroredSeen.await(10, TimeUnit.SECONDS)).isTrue();
         tracker.stop();
     }
+
+    @Test
+    void aCameraThatStopsMidSessionEndsTheThreadWithTheMessageAndKeepsTheLastPose() throws Exception {
+        Replay replay = new Replay("still");
+        // a real replay that then behaves like an unplugged camera
+        class UnpluggedAfterTen implements FrameSource {
+            final ImageSequenceSource frames = new ImageSequenceSource(replay.folder, 30, false);
+            @Override public Frame next() {
+                Frame f = frames.next();
+                if (f.index() < 10) return f;
+                f.close();
+                throw CameraUnavailableException.stopped(0);
+            }
+            @Override public String description() { return "unplugged camera"; }
+            @Override public void close() { frames.close(); }
+        }
+        HeadTracker tracker = new HeadTracker(UnpluggedAfterTen::new, Replay.settings(Detector.HAAR));
+        CountDownLatch stopped = new CountDownLatch(1);
+        tracker.addStopListener(reason -> stopped.countDown());
+        tracker.start();
+        assertThat(stopped.await(20, TimeUnit.SECONDS)).isTrue();
+        assertThat(tracker.failure()).isEqualTo("Camera 0 stopped delivering frames; head tracking is off, the mouse moves the light");
+        assertThat(tracker.latest().frameIndex()).isEqualTo(9);
+        assertThat(tracker.isRunning()).isFalse();
+    }
 }
