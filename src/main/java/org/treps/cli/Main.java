@@ -15,6 +15,8 @@ import picocli.CommandLine.Option;
                 CommandLine.HelpCommand.class,
                 InfoCommand.class,
                 BuildCommand.class,
+                TrackCommand.class,
+                RecordCommand.class,
         })
 public final class Main implements Runnable {
     /** Exit codes of the CLI conventions (docs/cli.md). */
