@@ -1,0 +1,61 @@
+#version 120
+// Cook-Torrance: specular = D F G / ((n.v)(n.l)), weighted by n.l; the seed report's equations 2.4 to 2.8.
+uniform sampler2D colourMap;
+uniform sampler2D normalMap;
+uniform int lightCount;
+uniform vec3 lightPos[4];      // canvas space: x right, y up, z out, one unit = the canvas width
+uniform vec3 lightColour[4];
+uniform vec3 viewerPos;
+uniform float aspect;          // canvas height / width
+uniform float ambient;
+uniform float diffuse;
+uniform float specular;
+uniform float attenuationRadius; // 0 = no attenuation
+uniform float bumpStrength;
+varying vec2 texCoord;
+
+vec3 surfaceNormal() {
+    vec3 n = texture2D(normalMap, texCoord).rgb * 2.0 - 1.0;
+    n.xy *= bumpStrength;
+    return normalize(n);
+}
+
+// the seed's bounding-sphere falloff: full strength at the light, nothing beyond the radius
+float attenuation(float d) {
+    return attenuationRadius > 0.0 ? clamp(1.0 - d / attenuationRadius, 0.0, 1.0) : 1.0;
+}
+
+uniform float roughness;   // m, rms slope of the microfacets
+uniform float f0;          // Fresnel reflectance at normal incidence
+
+float specularTerm(vec3 n, vec3 l, vec3 v, float nl) {
+    vec3 h = normalize(l + v);
+    float nh = max(dot(n, h), 1e-4);
+    float nv = max(dot(n, v), 1e-4);
+    float vh = max(dot(v, h), 1e-4);
+    float m2 = roughness * roughness;
+    float c2 = nh * nh;
+    float beckmann = exp(-(1.0 - c2) / (c2 * m2)) / (m2 * c2 * c2);
+    float fresnel = f0 + (1.0 - f0) * pow(1.0 - vh, 5.0);
+    float geometric = min(1.0, min(2.0 * nh * nv / vh, 2.0 * nh * nl / vh));
+    return beckmann * fresnel * geometric / (nv * nl) * nl;
+}
+
+void main() {
+    vec3 base = texture2D(colourMap, texCoord).rgb;
+    vec3 p = vec3(texCoord.s, (1.0 - texCoord.t) * aspect, 0.0);
+    vec3 n = surfaceNormal();
+    vec3 v = normalize(viewerPos - p);
+    vec3 sum = ambient * base;
+    for (int i = 0; i < 4; i++) {
+        if (i >= lightCount) break;
+        vec3 toLight = lightPos[i] - p;
+        float d = length(toLight);
+        vec3 l = toLight / d;
+        float nl = dot(n, l);
+        if (nl <= 0.0) continue;   // light behind this facet: no diffuse, no highlight
+        sum += attenuation(d) * lightColour[i] * (diffuse * nl * base + specular * specularTerm(n, l, v, nl));
+    }
+    gl_FragColor = vec4(clamp(sum, 0.0, 1.0), 1.0);
+}
+

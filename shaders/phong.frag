@@ -1,0 +1,52 @@
+#version 120
+// Phong per pixel: ambient + diffuse (n.l) + specular (r.v)^q with the reflected ray r, not Blinn's half vector.
+uniform sampler2D colourMap;
+uniform sampler2D normalMap;
+uniform int lightCount;
+uniform vec3 lightPos[4];      // canvas space: x right, y up, z out, one unit = the canvas width
+uniform vec3 lightColour[4];
+uniform vec3 viewerPos;
+uniform float aspect;          // canvas height / width
+uniform float ambient;
+uniform float diffuse;
+uniform float specular;
+uniform float attenuationRadius; // 0 = no attenuation
+uniform float bumpStrength;
+varying vec2 texCoord;
+
+vec3 surfaceNormal() {
+    vec3 n = texture2D(normalMap, texCoord).rgb * 2.0 - 1.0;
+    n.xy *= bumpStrength;
+    return normalize(n);
+}
+
+// the seed's bounding-sphere falloff: full strength at the light, nothing beyond the radius
+float attenuation(float d) {
+    return attenuationRadius > 0.0 ? clamp(1.0 - d / attenuationRadius, 0.0, 1.0) : 1.0;
+}
+
+uniform float shininess;
+
+float specularTerm(vec3 n, vec3 l, vec3 v, float nl) {
+    vec3 r = reflect(-l, n);
+    return pow(max(dot(r, v), 0.0), shininess);
+}
+
+void main() {
+    vec3 base = texture2D(colourMap, texCoord).rgb;
+    vec3 p = vec3(texCoord.s, (1.0 - texCoord.t) * aspect, 0.0);
+    vec3 n = surfaceNormal();
+    vec3 v = normalize(viewerPos - p);
+    vec3 sum = ambient * base;
+    for (int i = 0; i < 4; i++) {
+        if (i >= lightCount) break;
+        vec3 toLight = lightPos[i] - p;
+        float d = length(toLight);
+        vec3 l = toLight / d;
+        float nl = dot(n, l);
+        if (nl <= 0.0) continue;   // light behind this facet: no diffuse, no highlight
+        sum += attenuation(d) * lightColour[i] * (diffuse * nl * base + specular * specularTerm(n, l, v, nl));
+    }
+    gl_FragColor = vec4(clamp(sum, 0.0, 1.0), 1.0);
+}
+

@@ -1,0 +1,91 @@
+package org.treps.render.reference;
+
+import org.treps.render.CanvasSpace;
+import org.treps.render.Light;
+import org.treps.render.Lighting;
+import org.treps.render.NormalTexture;
+import org.treps.render.Shading;
+
+/** One pixel of the flat, Phong, Blinn-Phong and Cook-Torrance fragment shaders, line for line. */
+final class PixelShader {
+    private final Shading shading;
+    private final Lighting lighting;
+    private final CanvasSpace space;
+    private final double[][] lightPositions;
+    private final double[] viewer;
+
+    PixelShader(Shading shading, Lighting lighting, CanvasSpace space) {
+        this.shading = shading;
+        this.lighting = lighting;
+        this.space = space;
+        this.lightPositions = lighting.lights().stream().map(space::light).toArray(double[][]::new);
+        this.viewer = space.viewer(lighting);
+    }
+
+    /** @param u,v the texel centre, 0..1 from the top-left */
+    int shade(int argb, byte[] normals, int at, double u, double v) {
+        double br = ReferenceRenderer.channel(argb, 16), bg = ReferenceRenderer.channel(argb, 8), bb = ReferenceRenderer.channel(argb, 0);
+        if (shading == Shading.FLAT) return ReferenceRenderer.pack(br, bg, bb);
+
+        double[] p = space.point(u, v, 0);
+        double[] n = normalize(NormalTexture.fromByte(normals[at]) * lighting.bumpStrength(),
+                NormalTexture.fromByte(normals[at + 1]) * lighting.bumpStrength(), NormalTexture.fromByte(normals[at + 2]));
+        double[] view = normalize(viewer[0] - p[0], viewer[1] - p[1], viewer[2] - p[2]);
+        double r = lighting.ambient() * br, g = lighting.ambient() * bg, b = lighting.ambient() * bb;
+        for (int i = 0; i < lightPositions.length; i++) {
+            double[] lp = lightPositions[i];
+            double dx = lp[0] - p[0], dy = lp[1] - p[1], dz = lp[2] - p[2];
+            double d = Math.sqrt(dx * dx + dy * dy + dz * dz);
+            double[] l = {dx / d, dy / d, dz / d};
+            double nl = dot(n, l);
+            if (nl <= 0) continue;   // the light is behind this facet: no diffuse, no highlight
+            double spec = specular(n, l, view, nl);
+            double att = attenuation(d);
+            Light light = lighting.lights().get(i);
+            double kd = lighting.diffuse() * nl, ks = lighting.specular() * spec;
+            r += att * light.red() * (kd * br + ks);
+            g += att * light.green() * (kd * bg + ks);
+            b += att * light.blue() * (kd * bb + ks);
+        }
+        return ReferenceRenderer.pack(r, g, b);
+    }
+
+    private double specular(double[] n, double[] l, double[] v, double nl) {
+        switch (shading) {
+            case PHONG: {
+                // reflect(-l, n) = 2(n.l)n - l, the original Phong reflected ray
+                double[] refl = {2 * nl * n[0] - l[0], 2 * nl * n[1] - l[1], 2 * nl * n[2] - l[2]};
+                return Math.pow(Math.max(dot(refl, v), 0), lighting.shininess());
+            }
+            case BLINN_PHONG: {
+                double[] h = normalize(l[0] + v[0], l[1] + v[1], l[2] + v[2]);
+                return Math.pow(Math.max(dot(n, h), 0), lighting.shininess());
+            }
+            case COOK_TORRANCE: {
+                double[] h = normalize(l[0] + v[0], l[1] + v[1], l[2] + v[2]);
+                double nh = Math.max(dot(n, h), 1e-4), nv = Math.max(dot(n, v), 1e-4), vh = Math.max(dot(v, h), 1e-4);
+                double m2 = lighting.roughness() * lighting.roughness();
+                double c2 = nh * nh;
+                double beckmann = Math.exp(-(1 - c2) / (c2 * m2)) / (m2 * c2 * c2);
+                double fresnel = lighting.f0() + (1 - lighting.f0()) * Math.pow(1 - vh, 5);
+                double geometric = Math.min(1, Math.min(2 * nh * nv / vh, 2 * nh * nl / vh));
+                // R_s = D F G / ((n.v)(n.l)); the shader then weights it by n.l like the diffuse term
+                return beckmann * fresnel * geometric / (nv * nl) * nl;
+            }
+            default:
+                throw new IllegalStateException("no specular term for " + shading);
+        }
+    }
+
+    private double attenuation(double d) {
+        double radius = lighting.attenuationRadius();
+        return radius > 0 ? Math.max(0, Math.min(1, 1 - d / radius)) : 1;
+    }
+
+    private static double dot(double[] a, double[] b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+    private static double[] normalize(double x, double y, double z) {
+        double len = Math.sqrt(x * x + y * y + z * z);
+        return len == 0 ? new double[] {0, 0, 1} : new double[] {x / len, y / len, z / len};
+    }
+}
