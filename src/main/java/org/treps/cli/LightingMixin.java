@@ -1,0 +1,56 @@
+package org.treps.cli;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.treps.model.BadInputException;
+import org.treps.render.LightOptions;
+import org.treps.render.Lighting;
+import org.treps.render.Shading;
+import picocli.CommandLine.Option;
+
+/** The shading and light options that render, view and kiosk share. */
+final class LightingMixin {
+    @Option(names = "--shader", paramLabel = "MODEL", defaultValue = "phong",
+            description = "flat, gouraud, phong, blinn-phong or cook-torrance (default: ${DEFAULT-VALUE}).")
+    String shader;
+
+    @Option(names = "--light", paramLabel = "X,Y,Z",
+            description = "Light position: x,y across the canvas 0..1 from the top-left (y down), z height in canvas widths. Repeat for up to 4 lights.")
+    List<String> lights = new ArrayList<>();
+
+    @Option(names = "--light-colour", paramLabel = "#RRGGBB",
+            description = "Light colour (#RRGGBB, white or warm); the i-th goes with the i-th --light.")
+    List<String> colours = new ArrayList<>();
+
+    @Option(names = "--specular", paramLabel = "KS", description = "Specular coefficient (default 0.5).")
+    Double specular;
+
+    @Option(names = "--shininess", paramLabel = "Q", description = "Phong/Blinn exponent (default 32).")
+    Double shininess;
+
+    @Option(names = "--bump", paramLabel = "S", description = "Bump strength: 0 flat, 1 as built, more exaggerates (default 1).")
+    Double bump;
+
+    @Option(names = "--roughness", paramLabel = "M", description = "Cook-Torrance microfacet slope m (default 0.3).")
+    Double roughness;
+
+    @Option(names = "--f0", paramLabel = "F0", description = "Cook-Torrance Fresnel reflectance at normal incidence (default 0.2).")
+    Double f0;
+
+    Shading shading() { return Shading.parse(shader); }
+
+    Lighting lighting() {
+        Lighting l = Lighting.defaults();
+        try {
+            l = l.withLights(LightOptions.lights(lights, colours, l.light()));
+            if (specular != null) l = l.withSpecular(specular);
+            if (shininess != null) l = l.withShininess(shininess);
+            if (bump != null) l = l.withBumpStrength(bump);
+            if (roughness != null || f0 != null)
+                l = l.withMicrofacets(roughness == null ? l.roughness() : roughness, f0 == null ? l.f0() : f0);
+        } catch (IllegalArgumentException e) {
+            throw new BadInputException(e.getMessage());
+        }
+        return l;
+    }
+}
