@@ -1,0 +1,51 @@
+package org.treps.render.viewer;
+
+import java.awt.image.BufferedImage;
+import org.jogamp.java3d.ImageComponent;
+import org.jogamp.java3d.ImageComponent2D;
+import org.jogamp.java3d.Texture;
+import org.jogamp.java3d.Texture2D;
+import org.treps.model.NormalMap;
+import org.treps.model.RgbaImage;
+import org.treps.render.NormalTexture;
+
+/**
+ * Java 3D textures holding the colour image and the 8-bit normal encoding. The images go in with yUp = true,
+ * which puts image row 0 at t = 0 — the same layout the OSMesa host uploads, so the shaders see one convention.
+ */
+final class CanvasTextures3D {
+    private CanvasTextures3D() {}
+
+    static Texture2D colour(RgbaImage image) {
+        BufferedImage b = new BufferedImage(image.width(), image.height(), BufferedImage.TYPE_INT_ARGB);
+        b.setRGB(0, 0, image.width(), image.height(), image.pixels(), 0, image.width());
+        return texture(new ImageComponent2D(ImageComponent.FORMAT_RGBA, b, false, true), Texture.RGBA);
+    }
+
+    static Texture2D normals(NormalMap normals, double bump) {
+        Texture2D t = texture(normalImage(normals, bump), Texture.RGB);
+        t.setCapability(Texture.ALLOW_IMAGE_WRITE);
+        return t;
+    }
+
+    static ImageComponent2D normalImage(NormalMap normals, double bump) {
+        byte[] rgb = NormalTexture.encode(normals, bump);
+        int w = normals.width(), h = normals.height();
+        int[] px = new int[w * h];
+        for (int i = 0; i < px.length; i++) px[i] = (rgb[3 * i] & 0xff) << 16 | (rgb[3 * i + 1] & 0xff) << 8 | rgb[3 * i + 2] & 0xff;
+        BufferedImage b = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
+        b.setRGB(0, 0, w, h, px, 0, w);
+        ImageComponent2D image = new ImageComponent2D(ImageComponent.FORMAT_RGB, b, false, true);
+        return image;
+    }
+
+    private static Texture2D texture(ImageComponent2D image, int format) {
+        Texture2D t = new Texture2D(Texture.BASE_LEVEL, format, image.getWidth(), image.getHeight());
+        t.setImage(0, image);
+        t.setMinFilter(Texture.BASE_LEVEL_LINEAR);
+        t.setMagFilter(Texture.BASE_LEVEL_LINEAR);
+        t.setBoundaryModeS(Texture.CLAMP_TO_EDGE);
+        t.setBoundaryModeT(Texture.CLAMP_TO_EDGE);
+        return t;
+    }
+}

@@ -1,0 +1,287 @@
+package org.treps.render.viewer;
+
+import java.awt.image.BufferedImage;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.function.Supplier;
+import java.util.function.DoubleFunction;
+import org.jogamp.java3d.Appearance;
+import org.jogamp.java3d.Behavior;
+import org.jogamp.java3d.BoundingSphere;
+import org.jogamp.java3d.BranchGroup;
+import org.jogamp.java3d.Canvas3D;
+import org.jogamp.java3d.GeometryArray;
+import org.jogamp.java3d.QuadArray;
+import org.jogamp.java3d.Shape3D;
+import org.jogamp.java3d.Texture2D;
+import org.jogamp.java3d.TextureAttributes;
+import org.jogamp.java3d.TextureUnitState;
+import org.jogamp.java3d.Transform3D;
+import org.jogamp.java3d.TransformGroup;
+import org.jogamp.java3d.View;
+import org.jogamp.java3d.WakeupOnElapsedFrames;
+import org.jogamp.java3d.utils.behaviors.vp.OrbitBehavior;
+import org.jogamp.java3d.utils.universe.SimpleUniverse;
+import org.jogamp.vecmath.Point3d;
+import org.jogamp.vecmath.Vector3d;
+import org.treps.model.NormalMap;
+import org.treps.model.RgbaImage;
+import org.treps.render.CanvasSpace;
+import org.treps.render.Light;
+import org.treps.render.Lighting;
+
+/**
+ * The seed's abstract viewer: it owns the scene graph (universe, locale, a content branch holding the canvas
+ * quad under a tilt TransformGroup, and the view branch with an OrbitBehavior and a home transform), the quad
+ * geometry and the colour and normal data. A shading model supplies only the {@link Appearance} and how a new
+ * {@link Lighting} reaches it. Build one with {@link Viewers#create}; {@link #close()} releases the universe.
+ */
+public abstract class CanvasViewer implements AutoCloseable {
+    /** The quad spans x -1..1 and y -aspect..aspect at z = 0, so the nominal view shows its full width. */
+    static final double HALF_WIDTH = 1.0;
+
+    protected final RgbaImage colour;
+    protected final NormalMap normals;
+    protected final CanvasSpace space;
+    private final Canvas3D canvas;
+    private volatile Lighting lighting;
+    private SimpleUniverse universe;
+    private TransformGroup tilt;
+    private OrbitBehavior orbit;
+    private final Transform3D home = new Transform3D();
+    private volatile ViewerOffset.Source offsetSource;
+    private volatile HeadCoupling coupling = HeadCoupling.DEFAULT;
+    private volatile DoubleFunction<Light> sweep;
+    private ViewerOffset appliedOffset = ViewerOffset.CENTRE;
+    private Lighting userLighting;
+    private final long started = System.nanoTime();
+    private final List<Map.Entry<TextureUnitState, Supplier<Texture2D>>> units = new ArrayList<>();
+    private Appearance appearance;
+    private int offScreenFrames;
+
+    protected CanvasViewer(Canvas3D canvas, RgbaImage colour, NormalMap normals, Lighting lighting) {
+        if (!normals.sameSize(colour.width(), colour.height()))
+            throw new IllegalArgumentException("colour is " + colour.width() + "x" + colour.height() + " but normals are "
+                    + normals.width() + "x" + normals.height());
+        this.canvas = Objects.requireNonNull(canvas);
+        this.colour = colour;
+        this.normals = normals;
+        this.space = CanvasSpace.of(colour.width(), colour.height());
+        this.lighting = lighting;
+        this.userLighting = lighting;
+    }
+
+    /** The appearance of the canvas quad under {@code initial}; called once while the scene is built. */
+    protected abstract Appearance createAppearance(Lighting initial);
+
+    /** Pushes {@code l} into the live appearance; called on any thread. */
+    protected abstract void applyLighting(Lighting l);
+
+    /** Builds and shows the scene; called by {@link Viewers#create} once the subclass is constructed. */
+    final void start() {
+        universe = new SimpleUniverse(canvas);
+        universe.getViewingPlatform().setNominalViewingTransform();
+        universe.getViewingPlatform().getViewPlatformTransform().getTransform(home);
+        View view = universe.getViewer().getView();
+        view.setBackClipDistance(20);
+        view.setFrontClipDistance(0.05);
+
+        BoundingSphere everywhere = new BoundingSphere(new Point3d(), 1000);
+        orbit = new OrbitBehavior(canvas, OrbitBehavior.REVERSE_ALL);
+        orbit.setSchedulingBounds(everywhere);
+        orbit.setHomeTransform(home);
+        universe.getViewingPlatform().setViewPlatformBehavior(orbit);
+
+        BranchGroup content = new BranchGroup();
+        content.setCapability(BranchGroup.ALLOW_DETACH);
+        tilt = new TransformGroup();
+        tilt.setCapability(TransformGroup.ALLOW_TRANSFORM_WRITE);
+        tilt.setCapability(TransformGroup.ALLOW_TRANSFORM_READ);
+        appearance = createAppearance(lighting);
+        appearance.setCapability(Appearance.ALLOW_TEXTURE_UNIT_STATE_READ);
+        appearance.setCapability(Appearance.ALLOW_TEXTURE_UNIT_STATE_WRITE);
+        tilt.addChild(new Shape3D(quad(), appearance));
+        content.addChild(tilt);
+        FrameTick tick = new FrameTick();
+        tick.setSchedulingBounds(everywhere);
+        content.addChild(tick);
+        content.compile();
+        universe.addBranchGraph(content);
+    }
+
+    /** Four corners with texture coordinates (0,0) at the painting's top-left, one set shared by every unit. */
+    private QuadArray quad() {
+        double a = space.aspect() * HALF_WIDTH;
+        QuadArray q = new QuadArray(4, GeometryArray.COORDINATES | GeometryArray.TEXTURE_COORDINATE_2, 1, new int[] {0, 0, 0, 0});
+        q.setCoordinates(0, new double[] {-HALF_WIDTH, a, 0, -HALF_WIDTH, -a, 0, HALF_WIDTH, -a, 0, HALF_WIDTH, a, 0});
+        q.setTextureCoordinates(0, 0, new float[] {0, 0, 0, 1, 1, 1, 1, 0});
+        return q;
+    }
+
+    public Canvas3D canvas() { return canvas; }
+
+    public Lighting lighting() { return lighting; }
+
+    /** Replaces the lighting (light positions, colours, material); takes effect on the next frame. */
+    public void setLighting(Lighting l) {
+        userLighting = Objects.requireNonNull(l);
+        lighting = withViewerOffset(l, appliedOffset);
+        applyLighting(lighting);
+    }
+
+    /** Feeds head-tracker offsets in; null stops it and recentres the view. */
+    public void setViewerOffsetSource(ViewerOffset.Source source, HeadCoupling how) {
+        this.coupling = Objects.requireNonNull(how);
+        this.offsetSource = source;
+        if (source == null) applyOffset(ViewerOffset.CENTRE);
+    }
+
+    /**
+     * Moves the first light along {@code path} (seconds since start -> light) every frame, for a gallery screen
+     * with no camera; null stops it.
+     */
+    public void setLightSweep(DoubleFunction<Light> path) { this.sweep = path; }
+
+    /** Back to the initial view: orbit home, no tilt. */
+    public void resetView() {
+        orbit.goHome();
+        universe.getViewingPlatform().getViewPlatformTransform().setTransform(home);
+        applyOffset(ViewerOffset.CENTRE);
+    }
+
+    /** The view platform's current transform (orbit and reset move it). */
+    public Transform3D viewTransform() {
+        Transform3D t = new Transform3D();
+        universe.getViewingPlatform().getViewPlatformTransform().getTransform(t);
+        return t;
+    }
+
+    public Transform3D homeTransform() { return new Transform3D(home); }
+
+    /** Sets the view platform transform, as a drag of the orbit behaviour would. */
+    public void setViewTransform(Transform3D t) {
+        universe.getViewingPlatform().getViewPlatformTransform().setTransform(t);
+    }
+
+    /**
+     * A texture unit whose texture {@code make} builds; subclasses get their units here so that off-screen
+     * frames can re-create the textures (see {@link #renderOffScreen()}).
+     */
+    protected final TextureUnitState textureUnit(Supplier<Texture2D> make, TextureAttributes attributes) {
+        TextureUnitState unit = new TextureUnitState(make.get(), attributes, null);
+        unit.setCapability(TextureUnitState.ALLOW_STATE_READ);
+        units.add(Map.entry(unit, make));
+        return unit;
+    }
+
+    /** Swaps {@code unit} (from {@link #textureUnit}) for one with a freshly made texture; returns the new unit. */
+    protected final TextureUnitState renewTexture(TextureUnitState unit) {
+        for (int i = 0; i < units.size(); i++) {
+            Map.Entry<TextureUnitState, Supplier<Texture2D>> u = units.get(i);
+            if (u.getKey() != unit) continue;
+            TextureUnitState fresh = new TextureUnitState(u.getValue().get(), unit.getTextureAttributes(), null);
+            fresh.setCapability(TextureUnitState.ALLOW_STATE_READ);
+            TextureUnitState[] all = appearance.getTextureUnitState();
+            for (int slot = 0; slot < all.length; slot++)
+                if (all[slot] == unit) appearance.setTextureUnitState(slot, fresh);
+            units.set(i, Map.entry(fresh, u.getValue()));
+            return fresh;
+        }
+        throw new IllegalArgumentException("not a unit of this viewer");
+    }
+
+    /**
+     * For an off-screen canvas: renders one frame and returns it. Java 3D 1.7.2 on Mesa draws every frame after an
+     * off-screen canvas's first with black textures ; giving the appearance fresh TextureUnitStates with fresh
+     * Texture2D objects before each later frame works around it (setting a new texture on the old unit does not).
+     */
+    public BufferedImage renderOffScreen() {
+        if (offScreenFrames++ > 0)
+            for (TextureUnitState u : units.stream().map(Map.Entry::getKey).toList()) renewTexture(u);
+        canvas.renderOffScreenBuffer();
+        canvas.waitForOffScreenRendering();
+        return canvas.getOffScreenBuffer().getImage();
+    }
+
+    private void frame() {
+        DoubleFunction<Light> path = sweep;
+        if (path != null) {
+            Lighting base = userLighting.withFirstLight(path.apply((System.nanoTime() - started) / 1e9));
+            userLighting = base;
+            lighting = withViewerOffset(base, appliedOffset);
+            applyLighting(lighting);
+        }
+        ViewerOffset.Source source = offsetSource;
+        if (source != null) {
+            ViewerOffset o = source.current();
+            if (o != null && !o.equals(appliedOffset)) applyOffset(o);
+        }
+    }
+
+    private synchronized void applyOffset(ViewerOffset o) {
+        appliedOffset = o;
+        HeadCoupling how = coupling;
+        View view = universe.getViewer().getView();
+        double eyeDistance = HALF_WIDTH / Math.tan(view.getFieldOfView() / 2);
+        if (how.offAxis()) {
+            tilt.setTransform(new Transform3D());
+            offAxisProjection(view, o, eyeDistance);
+        } else {
+            view.setCompatibilityModeEnable(false);
+            double max = Math.toRadians(how.maxAngleDegrees());
+            Transform3D ry = new Transform3D(), rx = new Transform3D();
+            ry.rotY(-o.x() * max);   // viewer to the right: the canvas turns its face to the left of the line of sight
+            rx.rotX(-o.y() * max);   // viewer lower: the canvas faces upward
+            ry.mul(rx);
+            tilt.setTransform(ry);
+        }
+        lighting = withViewerOffset(userLighting, o);
+        applyLighting(lighting);
+    }
+
+    /** The eye moved to the offset, in the canvas plane, looking through the window's edges. */
+    private void offAxisProjection(View view, ViewerOffset o, double d) {
+        double halfH = HALF_WIDTH * canvas.getHeight() / Math.max(1, canvas.getWidth());
+        double ex = o.x() * HALF_WIDTH, ey = -o.y() * halfH;
+        double near = view.getFrontClipDistance(), far = view.getBackClipDistance();
+        Transform3D frustum = new Transform3D();
+        frustum.frustum((-HALF_WIDTH - ex) * near / d, (HALF_WIDTH - ex) * near / d,
+                (-halfH - ey) * near / d, (halfH - ey) * near / d, near, far);
+        Transform3D vpcToEc = new Transform3D();
+        vpcToEc.setTranslation(new Vector3d(-ex, -ey, 0));
+        view.setCompatibilityModeEnable(true);
+        view.setLeftProjection(frustum);
+        view.setVpcToEc(vpcToEc);
+    }
+
+    /** The shading's viewer follows the head: the eye's position relative to the (possibly tilted) canvas. */
+    private Lighting withViewerOffset(Lighting l, ViewerOffset o) {
+        if (o.equals(ViewerOffset.CENTRE)) return l;
+        double z = l.viewerZ();
+        double max = Math.toRadians(coupling.maxAngleDegrees());
+        double dx = coupling.offAxis() ? o.x() * 0.5 : z * Math.tan(o.x() * max);
+        double dy = coupling.offAxis() ? o.y() * 0.5 : z * Math.tan(o.y() * max) / space.aspect();
+        return l.withViewer(0.5 + dx, 0.5 + dy, z);
+    }
+
+    /** Calls {@link #frame()} before every frame Java 3D draws. */
+    private final class FrameTick extends Behavior {
+        private final WakeupOnElapsedFrames everyFrame = new WakeupOnElapsedFrames(0);
+
+        @Override public void initialize() { wakeupOn(everyFrame); }
+
+        @Override public void processStimulus(java.util.Iterator<org.jogamp.java3d.WakeupCriterion> criteria) {
+            frame();
+            wakeupOn(everyFrame);
+        }
+    }
+
+    @Override public void close() {
+        if (universe != null) {
+            universe.cleanup();
+            universe = null;
+        }
+    }
+}
