@@ -25,14 +25,9 @@ class RenderCommandTest {
     @BeforeEach void writeMaps() throws IOException {
         colour = TestSurfaces.painting(48, 32, 5);
         normals = TestSurfaces.bumpy(48, 32, 6);
-        colourFile = dir.resolve("colour.png");
-        normalFile = dir.resolve("normal.png");
-        ImageIO.write(ImageComparison.toBuffered(colour), "png", colourFile.toFile());
-        byte[] enc = NormalTexture.encode(normals, 1);
-        BufferedImage n = new BufferedImage(48, 32, BufferedImage.TYPE_INT_RGB);
-        for (int i = 0; i < 48 * 32; i++)
-            n.setRGB(i % 48, i / 48, (enc[3 * i] & 0xff) << 16 | (enc[3 * i + 1] & 0xff) << 8 | enc[3 * i + 2] & 0xff);
-        ImageIO.write(n, "png", normalFile.toFile());
+        Path[] files = TestSurfaces.writePngs(dir, colour, normals);
+        colourFile = files[0];
+        normalFile = files[1];
     }
 
     @Test void rendersTheMapsLikeTheReference() throws IOException {

@@ -71,5 +71,18 @@ final class TestSurfaces {
         return new NormalMap(w, h, xyz);
     }
 
+    /** Writes {@code colour} to DIR/colour.png and {@code normals} (8-bit RGB encoding) to DIR/normal.png. */
+    static java.nio.file.Path[] writePngs(java.nio.file.Path dir, RgbaImage colour, NormalMap normals) throws java.io.IOException {
+        java.nio.file.Path c = dir.resolve("colour.png"), n = dir.resolve("normal.png");
+        javax.imageio.ImageIO.write(ImageComparison.toBuffered(colour), "png", c.toFile());
+        byte[] enc = NormalTexture.encode(normals, 1);
+        int w = normals.width();
+        java.awt.image.BufferedImage b = new java.awt.image.BufferedImage(w, normals.height(), java.awt.image.BufferedImage.TYPE_INT_RGB);
+        for (int i = 0; i < w * normals.height(); i++)
+            b.setRGB(i % w, i / w, (enc[3 * i] & 0xff) << 16 | (enc[3 * i + 1] & 0xff) << 8 | enc[3 * i + 2] & 0xff);
+        javax.imageio.ImageIO.write(b, "png", n.toFile());
+        return new java.nio.file.Path[] {c, n};
+    }
+
     private static int clamp(int c) { return Math.max(0, Math.min(255, c)); }
 }

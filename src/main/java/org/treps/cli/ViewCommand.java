@@ -1,0 +1,74 @@
+package org.treps.cli;
+
+import java.awt.GraphicsEnvironment;
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import org.treps.model.BadInputException;
+import org.treps.render.viewer.CanvasViewer;
+import org.treps.render.viewer.Canvases;
+import org.treps.render.viewer.ViewerWindow;
+import org.treps.render.viewer.Viewers;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/** {@code treps view}: the lit canvas in a window (Java 3D). */
+@Command(name = "view", mixinStandardHelpOptions = true,
+        description = "Show the lit canvas in a window: mouse moves the light, drag orbits, R resets, Esc closes.")
+final class ViewCommand implements Callable<Integer> {
+    @Parameters(index = "0", arity = "0..1", paramLabel = "PAINTING", description = "A painting to build the surface from (or give --colour and --normal).")
+    Path painting;
+
+    @Option(names = "--colour", paramLabel = "C.png", description = "Colour image.")
+    Path colour;
+
+    @Option(names = "--normal", paramLabel = "N.png", description = "Normal map, same size as the colour image.")
+    Path normal;
+
+    @Option(names = "--window", paramLabel = "WxH", defaultValue = "1280x800", description = "Largest window size; the canvas's aspect is kept (default ${DEFAULT-VALUE}).")
+    String window;
+
+    @Option(names = "--exit-after", hidden = true, paramLabel = "SECONDS", description = "Close by itself after this long (demos, tests).")
+    Double exitAfter;
+
+    @Mixin LightingMixin light;
+
+    @CommandLine.Spec CommandLine.Model.CommandSpec spec;
+
+    @Override public Integer call() throws InterruptedException {
+        requireDisplay("view");
+        PaintingSurfaces.Surface surface = RenderCommand.surface(painting, colour, normal, spec.commandLine());
+        int[] max = org.treps.render.LightOptions.size(window);
+        double scale = Math.min((double) max[0] / surface.colour().width(), (double) max[1] / surface.colour().height());
+        CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(), light.lighting());
+        ViewerWindow w = ViewerWindow.open(viewer, "TRePS - " + title(), (int) (surface.colour().width() * scale), (int) (surface.colour().height() * scale));
+        closeAfter(w, exitAfter);
+        w.awaitClose();
+        return Main.OK;
+    }
+
+    private String title() {
+        return painting != null ? painting.getFileName().toString() : colour.getFileName().toString();
+    }
+
+    static void requireDisplay(String command) {
+        if (GraphicsEnvironment.isHeadless())
+            throw new BadInputException("treps " + command + " needs a display (no X server found); use treps render for headless output");
+    }
+
+    static void closeAfter(ViewerWindow w, Double seconds) {
+        if (seconds == null) return;
+        Thread t = new Thread(() -> {
+            try {
+                Thread.sleep((long) (seconds * 1000));
+            } catch (InterruptedException e) {
+                return;
+            }
+            java.awt.EventQueue.invokeLater(w::close);
+        }, "treps-exit-after");
+        t.setDaemon(true);
+        t.start();
+    }
+}

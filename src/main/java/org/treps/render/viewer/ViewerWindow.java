@@ -1,0 +1,125 @@
+package org.treps.render.viewer;
+
+import java.awt.BorderLayout;
+import java.awt.Cursor;
+import java.awt.Frame;
+import java.awt.GraphicsDevice;
+import java.awt.GraphicsEnvironment;
+import java.awt.Label;
+import java.awt.Menu;
+import java.awt.MenuBar;
+import java.awt.MenuItem;
+import java.awt.MenuShortcut;
+import java.awt.Point;
+import java.awt.Toolkit;
+import java.awt.event.KeyEvent;
+import java.awt.event.WindowAdapter;
+import java.awt.event.WindowEvent;
+import java.awt.image.BufferedImage;
+import java.util.concurrent.CountDownLatch;
+
+/**
+ * A plain AWT window around a viewer's Canvas3D (the render layer keeps out of Swing): a View menu with
+ * Reset view, the light controls, Esc or closing the window ends it. Kiosk mode is full screen (exclusive where
+ * the display allows, otherwise borderless over the whole screen) with the cursor hidden.
+ */
+public final class ViewerWindow {
+    private final Frame frame;
+    private final CanvasViewer viewer;
+    private final CountDownLatch closed = new CountDownLatch(1);
+
+    private ViewerWindow(Frame frame, CanvasViewer viewer) {
+        this.frame = frame;
+        this.viewer = viewer;
+    }
+
+    /** Opens {@code viewer} (built on {@link Canvases#onScreen()}) in a window of about {@code width x height}. */
+    public static ViewerWindow open(CanvasViewer viewer, String title, int width, int height) {
+        Frame frame = new Frame(title);
+        ViewerWindow window = new ViewerWindow(frame, viewer);
+        frame.setMenuBar(window.menus());
+        frame.add(viewer.canvas(), BorderLayout.CENTER);
+        frame.setSize(width, height);
+        window.show();
+        return window;
+    }
+
+    /** Full screen, cursor hidden, Esc exits; {@code notice} (may be null) shows along the bottom for a few seconds. */
+    public static ViewerWindow kiosk(CanvasViewer viewer, String title, String notice) {
+        Frame frame = new Frame(title);
+        frame.setUndecorated(true);
+        ViewerWindow window = new ViewerWindow(frame, viewer);
+        frame.add(viewer.canvas(), BorderLayout.CENTER);
+        if (notice != null) {
+            Label label = new Label(notice, Label.CENTER);
+            frame.add(label, BorderLayout.SOUTH);
+            Thread hide = new Thread(() -> {
+                try {
+                    Thread.sleep(6000);
+                } catch (InterruptedException e) {
+                    return;
+                }
+                java.awt.EventQueue.invokeLater(() -> { frame.remove(label); frame.validate(); });
+            }, "treps-kiosk-notice");
+            hide.setDaemon(true);
+            hide.start();
+        }
+        Cursor blank = Toolkit.getDefaultToolkit().createCustomCursor(new BufferedImage(16, 16, BufferedImage.TYPE_INT_ARGB), new Point(), "none");
+        frame.setCursor(blank);
+        viewer.canvas().setCursor(blank);
+        GraphicsDevice screen = GraphicsEnvironment.getLocalGraphicsEnvironment().getDefaultScreenDevice();
+        if (screen.isFullScreenSupported()) {
+            frame.addWindowListener(window.closer());
+            LightControls.attach(viewer, window::close);
+            screen.setFullScreenWindow(frame);
+        } else {
+            frame.setBounds(screen.getDefaultConfiguration().getBounds());
+            window.show();
+        }
+        viewer.canvas().requestFocus();
+        return window;
+    }
+
+    private void show() {
+        frame.addWindowListener(closer());
+        LightControls.attach(viewer, this::close);
+        frame.setVisible(true);
+        viewer.canvas().requestFocus();
+    }
+
+    private WindowAdapter closer() {
+        return new WindowAdapter() {
+            @Override public void windowClosing(WindowEvent e) { close(); }
+        };
+    }
+
+    private MenuBar menus() {
+        MenuBar bar = new MenuBar();
+        Menu view = new Menu("View");
+        MenuItem reset = new MenuItem("Reset view", new MenuShortcut(KeyEvent.VK_R));
+        reset.addActionListener(e -> viewer.resetView());
+        MenuItem quit = new MenuItem("Close", new MenuShortcut(KeyEvent.VK_W));
+        quit.addActionListener(e -> close());
+        view.add(reset);
+        view.add(quit);
+        bar.add(view);
+        return bar;
+    }
+
+    public Frame frame() { return frame; }
+
+    public CanvasViewer viewer() { return viewer; }
+
+    /** Closes the window and the viewer's universe; safe to call twice. */
+    public void close() {
+        if (closed.getCount() == 0) return;
+        GraphicsDevice screen = GraphicsEnvironment.getLocalGraphicsEnvironment().getDefaultScreenDevice();
+        if (screen.getFullScreenWindow() == frame) screen.setFullScreenWindow(null);
+        viewer.close();
+        frame.dispose();
+        closed.countDown();
+    }
+
+    /** Blocks until the window is closed. */
+    public void awaitClose() throws InterruptedException { closed.await(); }
+}

@@ -1,0 +1,137 @@
+package org.treps.render;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.awt.EventQueue;
+import java.awt.GraphicsEnvironment;
+import java.awt.Point;
+import java.awt.Rectangle;
+import java.awt.Robot;
+import java.awt.event.KeyEvent;
+import java.awt.event.MouseEvent;
+import java.awt.image.BufferedImage;
+import java.util.concurrent.atomic.AtomicReference;
+import org.jogamp.java3d.Transform3D;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.treps.model.RgbaImage;
+import org.treps.render.viewer.CanvasViewer;
+import org.treps.render.viewer.Canvases;
+import org.treps.render.viewer.HeadCoupling;
+import org.treps.render.viewer.ViewerOffset;
+import org.treps.render.viewer.ViewerWindow;
+import org.treps.render.viewer.Viewers;
+
+/** The on-screen viewer window under Xvfb: a screenshot shows a lit canvas, the keys and mouse do their jobs. */
+class ViewerWindowTest {
+    private ViewerWindow window;
+
+    @BeforeEach void open() throws Exception {
+        Assumptions.assumeFalse(GraphicsEnvironment.isHeadless(), "needs an X display (run under xvfb-run)");
+        RgbaImage colour = TestSurfaces.painting(160, 100, 31);
+        var normals = TestSurfaces.bumpy(160, 100, 32);
+        AtomicReference<ViewerWindow> w = new AtomicReference<>();
+        EventQueue.invokeAndWait(() -> {
+            CanvasViewer viewer = Viewers.create(Shading.PHONG, Canvases.onScreen(), colour, normals, Lighting.defaults().withBumpStrength(3));
+            w.set(ViewerWindow.open(viewer, "test", 480, 300));
+        });
+        window = w.get();
+    }
+
+    @AfterEach void close() throws Exception {
+        if (window != null) EventQueue.invokeAndWait(window::close);
+    }
+
+    private BufferedImage screenshot() throws Exception {
+        var canvas = window.viewer().canvas();
+        Point p = canvas.getLocationOnScreen();
+        return new Robot().createScreenCapture(new Rectangle(p.x, p.y, canvas.getWidth(), canvas.getHeight()));
+    }
+
+    /** Waits up to 15 s for Java 3D's first frames (before them the canvas is black or AWT grey, uniform). */
+    private BufferedImage litScreenshot() throws Exception {
+        BufferedImage shot = screenshot();
+        for (int i = 0; i < 150 && stats(shot)[1] < 8; i++) {
+            Thread.sleep(100);
+            shot = screenshot();
+        }
+        return shot;
+    }
+
+    /** Mean and standard deviation of the green channel. */
+    private static double[] stats(BufferedImage image) {
+        double sum = 0, sq = 0;
+        int n = image.getWidth() * image.getHeight();
+        for (int y = 0; y < image.getHeight(); y++)
+            for (int x = 0; x < image.getWidth(); x++) {
+                int g = image.getRGB(x, y) >> 8 & 0xff;
+                sum += g;
+                sq += g * g;
+            }
+        double mean = sum / n;
+        return new double[] {mean, Math.sqrt(Math.max(0, sq / n - mean * mean))};
+    }
+
+    @Test void showsALitCanvasNeitherBlackNorFlat() throws Exception {
+        BufferedImage shot = litScreenshot();
+        double[] s = stats(shot);
+        if (s[0] < 20 || s[1] < 8) ImageComparison.write("viewer-screenshot", Java3DViewerTest.toRgba(shot), Java3DViewerTest.toRgba(shot));
+        assertThat(s[0]).as("mean brightness").isGreaterThan(20);
+        assertThat(s[1]).as("brightness spread").isGreaterThan(8);
+    }
+
+    @Test void keyRRestoresTheInitialView() throws Exception {
+        litScreenshot();
+        CanvasViewer viewer = window.viewer();
+        Transform3D moved = viewer.viewTransform();
+        Transform3D turn = new Transform3D();
+        turn.rotY(0.4);
+        moved.mul(turn);
+        viewer.setViewTransform(moved);
+        assertThat(viewer.viewTransform().epsilonEquals(viewer.homeTransform(), 1e-6)).isFalse();
+        EventQueue.invokeAndWait(() -> {
+            var canvas = viewer.canvas();
+            canvas.dispatchEvent(new KeyEvent(canvas, KeyEvent.KEY_PRESSED, System.currentTimeMillis(), 0, KeyEvent.VK_R, 'r'));
+        });
+        assertThat(viewer.viewTransform().epsilonEquals(viewer.homeTransform(), 1e-6)).isTrue();
+    }
+
+    @Test void theMouseMovesTheLightAndTheKeysRaiseIt() throws Exception {
+        litScreenshot();
+        CanvasViewer viewer = window.viewer();
+        double z = viewer.lighting().light().z();
+        EventQueue.invokeAndWait(() -> {
+            var c = viewer.canvas();
+            c.dispatchEvent(new MouseEvent(c, MouseEvent.MOUSE_MOVED, System.currentTimeMillis(), 0, c.getWidth() * 3 / 4, c.getHeight() / 4, 0, false));
+            c.dispatchEvent(new KeyEvent(c, KeyEvent.KEY_PRESSED, System.currentTimeMillis(), 0, KeyEvent.VK_PAGE_UP, KeyEvent.CHAR_UNDEFINED));
+        });
+        Light l = viewer.lighting().light();
+        assertThat(l.x()).isCloseTo(0.75, org.assertj.core.data.Offset.offset(0.02));
+        assertThat(l.y()).isCloseTo(0.25, org.assertj.core.data.Offset.offset(0.02));
+        assertThat(l.z()).isGreaterThan(z);
+    }
+
+    @Test void aHeadOffsetTiltsTheCanvasAndRecentringUndoesIt() throws Exception {
+        litScreenshot();
+        CanvasViewer viewer = window.viewer();
+        BufferedImage centred = screenshot();
+        viewer.setViewerOffsetSource(() -> new ViewerOffset(1, 0), new HeadCoupling(30, false));
+        Thread.sleep(500);
+        BufferedImage tilted = screenshot();
+        assertThat(viewer.lighting().viewerX()).isGreaterThan(0.5);
+        assertThat(meanDifference(centred, tilted)).as("the tilted view differs").isGreaterThan(2);
+        viewer.setViewerOffsetSource(null, HeadCoupling.DEFAULT);
+        assertThat(viewer.lighting().viewerX()).isEqualTo(0.5);
+    }
+
+    private static double meanDifference(BufferedImage a, BufferedImage b) {
+        double sum = 0;
+        for (int y = 0; y < a.getHeight(); y++)
+            for (int x = 0; x < a.getWidth(); x++)
+                sum += Math.abs((a.getRGB(x, y) >> 8 & 0xff) - (b.getRGB(x, y) >> 8 & 0xff));
+        return sum / (a.getWidth() * a.getHeight());
+    }
+
+}
