@@ -17,6 +17,9 @@ import picocli.CommandLine.Option;
                 BuildCommand.class,
                 TrackCommand.class,
                 RecordCommand.class,
+                RenderCommand.class,
+                ViewCommand.class,
+                KioskCommand.class,
         })
 public final class Main implements Runnable {
     /** Exit codes of the CLI conventions (docs/cli.md). */
