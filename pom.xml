@@ -233,12 +233,8 @@
             <configuration>
               <executable>java</executable>
               <classpathScope>test</classpathScope>
-              <arguments>
-                <argument>-classpath</argument>
-                <classpath/>
-                <argument>org.openjdk.jmh.Main</argument>
-                <argument>${bench.args}</argument>
-              </arguments>
+              <!-- a command line (not <arguments>) so JMH options in bench.args split into separate arguments -->
+              <commandlineArgs>-classpath %classpath org.openjdk.jmh.Main ${bench.args}</commandlineArgs>
             </configuration>
           </plugin>
         </plugins>
