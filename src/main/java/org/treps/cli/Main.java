@@ -13,6 +13,7 @@ import picocli.CommandLine.Option;
         description = "Thick Realistic Paint Surfaces: impasto height and normal maps from paintings, lit in 3D.",
         subcommands = {
                 CommandLine.HelpCommand.class,
+                DemoCommand.class,
                 InfoCommand.class,
                 BuildCommand.class,
                 TrackCommand.class,
