@@ -13,6 +13,7 @@ import picocli.CommandLine.Option;
         description = "Thick Realistic Paint Surfaces: impasto height and normal maps from paintings, lit in 3D.",
         subcommands = {
                 CommandLine.HelpCommand.class,
+                PaintCommand.class,
         })
 public final class Main implements Runnable {
     /** Exit codes of the CLI conventions (docs/cli.md). */
