@@ -56,11 +56,17 @@ public final class PainterlyRenderer {
             heights[i] = boxes[i][3];
         }
         ShelfPacker.Layout layout = ShelfPacker.pack(widths, heights, ATLAS_SIDE);
-        try (StrokeFileWriter writer = StrokeFileWriter.create(folder, w, h)) {
+        StrokeFileWriter writer = StrokeFileWriter.create(folder, w, h);
+        try {
             writeAtlas(writer, strokes, layout, w, h, done -> progress.update(70 + 30L * done / n, 100));
             for (int i = 0; i < n; i++) writer.stroke(record(i, strokes.get(i), boxes[i], layout, w, h));
             writer.colourImage(plan.canvas().colour.toRgba());
+        } catch (RuntimeException | Error e) {
+            // a half-written painting must not replace a previous painting.xml
+            writer.abort();
+            throw e;
         }
+        writer.close();
         progress.update(100, 100);
         List<Double> radii = new ArrayList<>();
         for (BrushStroke s : strokes) if (!radii.contains(s.radius())) radii.add(s.radius());
