@@ -13,6 +13,8 @@ import org.treps.io.painterly.PainterlyStyle;
 import org.treps.model.BadInputException;
 import org.treps.model.RgbaImage;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Spec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
@@ -23,6 +25,8 @@ import picocli.CommandLine.Parameters;
 final class PaintCommand implements Callable<Integer> {
     /** Files a stroke painting folder holds; anything matching is ours to replace. */
     private static final Pattern PAINTING_FILE = Pattern.compile("painting\\.(xml|png)|strokes-\\d+\\.png");
+
+    @Spec CommandSpec spec;
 
     @Parameters(index = "0", paramLabel = "PHOTO", description = "The photo to paint (PNG, JPEG, GIF, BMP).")
     Path photo;
@@ -59,8 +63,9 @@ final class PaintCommand implements Callable<Integer> {
             summary = PainterlyRenderer.paint(image, settings, out, progress);
         }
         removeStalePages(summary.atlasPages());
-        System.out.printf("%s: %dx%d, %d strokes in %d layers, %d atlas page%s%n", out, summary.width(), summary.height(),
+        spec.commandLine().getOut().printf("%s: %dx%d, %d strokes in %d layers, %d atlas page%s%n", out, summary.width(), summary.height(),
                 summary.strokes(), summary.radii().size(), summary.atlasPages(), summary.atlasPages() == 1 ? "" : "s");
+        spec.commandLine().getOut().flush();
         return Main.OK;
     }
 

@@ -29,12 +29,19 @@ final class HertzmannPainter {
         this.style = style;
     }
 
-    /** Brush radii in canvas pixels for this photo, each multiplied by {@code scale}. */
+    /**
+     * Brush radii in canvas pixels for this photo, each multiplied by {@code scale}, kept between one pixel
+     * and half the shorter side. Brushes that come out the same size are one layer: a second pass with the
+     * same brush would only repaint what the first left.
+     */
     List<Double> radii(double scale) {
         double side = Math.max(photo.width, photo.height) / PainterlyStyle.REFERENCE_SIDE;
         double largest = Math.max(1.0, Math.min(photo.width, photo.height) / 2.0);
         List<Double> out = new ArrayList<>();
-        for (double r : style.radii()) out.add(BrushStroke.hundredths(Math.max(1.0, Math.min(largest, r * side * scale))));
+        for (double r : style.radii()) {
+            double radius = BrushStroke.hundredths(Math.max(1.0, Math.min(largest, r * side * scale)));
+            if (out.isEmpty() || radius < out.get(out.size() - 1)) out.add(radius);
+        }
         return out;
     }
 
