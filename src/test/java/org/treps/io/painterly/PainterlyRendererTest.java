@@ -71,6 +71,33 @@ class PainterlyRendererTest {
         assertThat(index).isEqualTo(summary.strokes());
     }
 
+    @Test void strokeImagesReadBackCarryRidgeTexture() {
+        int large = 0, textured = 0;
+        try (StrokeCursor cursor = PaintingFiles.open(folder).strokes()) {
+            while (cursor.hasNext()) {
+                Stroke s = cursor.next();
+                StrokeImage img = new StrokeImage(s.x(), s.y(), s.width(), s.height(), s.image().pixels());
+                float[] luma = TestPhotos.luminance(s.image());
+                double response = 0;
+                int n = 0;
+                for (int y = 1; y < img.height() - 1; y++) {
+                    for (int x = 1; x < img.width() - 1; x++) {
+                        if (!StrokeRasterizerTest.interior(img, x, y)) continue;
+                        int k = y * img.width() + x;
+                        response += Math.hypot(luma[k + 1] - luma[k - 1], luma[k + img.width()] - luma[k - img.width()]) / 2;
+                        n++;
+                    }
+                }
+                if (n < 100) continue;
+                large++;
+                // a flat-coloured stroke would give 0 here; bristles several levels deep give a few levels per pixel
+                if (response / n > 2) textured++;
+            }
+        }
+        assertThat(large).isGreaterThan(20);
+        assertThat(textured).isGreaterThanOrEqualTo((int) Math.ceil(0.95 * large));
+    }
+
     @Test void strokesReadBackCompositeToPaintingPng() {
         // the stroke images as stored (atlas PNGs and placements), laid over the ground in paint order,
         // must give exactly the colour image the painter wrote: nothing is lost between canvas and file
