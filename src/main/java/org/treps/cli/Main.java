@@ -21,6 +21,7 @@ import picocli.CommandLine.Option;
                 RenderCommand.class,
                 ViewCommand.class,
                 KioskCommand.class,
+                PaintCommand.class,
         })
 public final class Main implements Runnable {
     /** Exit codes of the CLI conventions (docs/cli.md). */
