@@ -59,22 +59,30 @@ public record NormalMapFilter(Method method, double strength, Edges edges, YAxis
         float[] z = src.data();
         float[] out = new float[3 * w * h];
         float s = (float) strength;
-        if (method == Method.SOBEL) {
-            float[] gx = new float[z.length], gy = new float[z.length];
-            Planes.gradient3(z, w, h, 2, edges, gx, gy);
-            float k = s / 8f;
-            for (int i = 0; i < z.length; i++) put(out, i, -k * gx[i] + 0f, k * gy[i] + 0f);
-            return new NormalMap(w, h, out);
-        }
-        float half = s * 0.5f;
         for (int y = 0; y < h; y++) {
             int above = edges.index(y - 1, h) * w, row = y * w, below = edges.index(y + 1, h) * w;
-            for (int x = 0; x < w; x++) {
-                int l = edges.index(x - 1, w), r = edges.index(x + 1, w);
-                put(out, row + x, half * (z[row + l] - z[row + r]) + 0f, half * (z[below + x] - z[above + x]) + 0f);
-            }
+            pixel(z, out, s, above, row, below, 0, edges.index(-1, w), edges.index(1, w));
+            // interior: plain offsets, no border lookups (this loop is most of the work on big canvases)
+            for (int x = 1; x < w - 1; x++) pixel(z, out, s, above, row, below, x, x - 1, x + 1);
+            if (w > 1) pixel(z, out, s, above, row, below, w - 1, w - 2, edges.index(w, w));
         }
         return new NormalMap(w, h, out);
+    }
+
+    private void pixel(float[] z, float[] out, float s, int above, int row, int below, int x, int l, int r) {
+        if (method == Method.FOUR_CROSS) {
+            float half = s * 0.5f;
+            put(out, row + x, half * (z[row + l] - z[row + r]) + 0f, half * (z[below + x] - z[above + x]) + 0f);
+            return;
+        }
+        // Sobel: Gx = [1 2 1]^T (x) [-1 0 1], Gy its transpose down the rows; both sum 8 times the slope
+        float tl = z[above + l], t = z[above + x], tr = z[above + r];
+        float ml = z[row + l], mr = z[row + r];
+        float bl = z[below + l], b = z[below + x], br = z[below + r];
+        float gx = (tr + 2 * mr + br) - (tl + 2 * ml + bl);
+        float gy = (bl + 2 * b + br) - (tl + 2 * t + tr);
+        float k = s / 8f;
+        put(out, row + x, -k * gx + 0f, k * gy + 0f);
     }
 
     private static void put(float[] out, int i, float nx, float ny) {
