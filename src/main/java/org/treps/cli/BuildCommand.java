@@ -29,7 +29,7 @@ import picocli.CommandLine.Spec;
  * {@code treps build PAINTING}: runs a filter chain and writes the height and normal maps, printing
  * the time of every filter and the total (the seed showed them in its status bar).
  */
-@Command(name = "build",
+@Command(name = "build", mixinStandardHelpOptions = true,
         description = "Build the height map and normal map of a painting (stroke folder, painting.xml or image) through a filter chain.")
 public final class BuildCommand implements Callable<Integer> {
     @Parameters(paramLabel = "PAINTING", description = "A stroke-painting folder, its painting.xml, or a PNG/JPEG/GIF/BMP image.")

@@ -73,7 +73,11 @@ public final class ChainFiles {
     /** Writes {@code chain} to {@code file} atomically; never over one of {@code inputs}. */
     public static void write(FilterChain chain, Path file, Path... inputs) {
         String xml = toXml(chain);
-        AtomicFiles.write(file, temp -> Files.writeString(temp, xml, StandardCharsets.UTF_8), inputs);
+        AtomicFiles.write(file, temp -> {
+            // a new file gets the user's usual permissions; the temp file was created owner-only
+            Files.delete(temp);
+            Files.writeString(temp, xml, StandardCharsets.UTF_8);
+        }, inputs);
     }
 
     public static String toXml(FilterChain chain) {

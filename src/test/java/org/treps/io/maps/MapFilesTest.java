@@ -95,6 +95,16 @@ class MapFilesTest {
     }
 
     @Test
+    void exports_get_the_usual_file_permissions_not_the_temp_file_s() throws Exception {
+        org.junit.jupiter.api.Assumptions.assumeTrue(dir.getFileSystem().supportedFileAttributeViews().contains("posix"));
+        Path plain = Files.createFile(dir.resolve("plain.txt")), normal = dir.resolve("p_normal_gl.png"), chain = dir.resolve("c.xml");
+        NormalMapFiles.write(NormalMap.flat(2, 2), normal, YAxis.UP);
+        org.treps.io.chain.ChainFiles.write(org.treps.filters.FilterChain.EMPTY, chain);
+        assertThat(Files.getPosixFilePermissions(normal)).isEqualTo(Files.getPosixFilePermissions(plain));
+        assertThat(Files.getPosixFilePermissions(chain)).isEqualTo(Files.getPosixFilePermissions(plain));
+    }
+
+    @Test
     void suggested_names_carry_the_convention() {
         assertThat(NormalMapFiles.suggestName(Path.of("out/painting.png"), YAxis.UP)).isEqualTo(Path.of("out/painting_normal_gl.png"));
         assertThat(NormalMapFiles.suggestName(Path.of("painting"), YAxis.DOWN)).isEqualTo(Path.of("painting_normal_dx.png"));
