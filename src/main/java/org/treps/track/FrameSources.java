@@ -12,8 +12,9 @@ public final class FrameSources {
         return new CameraSource(settings.cameraIndex(), settings.windowSize());
     }
 
-    /** A folder of PNG frames or an MJPEG .avi; {@code fps} paces a folder and stands in for a video that reports none. */
+    /** A folder of PNG frames or an MJPEG .avi; {@code fps} is a folder's rate and stands in for a video that reports none;
+     * paced, frames arrive in real time. */
     public static FrameSource replay(Path path, double fps, boolean paced) {
-        return Files.isDirectory(path) ? new ImageSequenceSource(path, fps, paced) : new VideoFileSource(path, fps);
+        return Files.isDirectory(path) ? new ImageSequenceSource(path, fps, paced) : new VideoFileSource(path, fps, paced);
     }
 }

@@ -1,5 +1,6 @@
 package org.treps.track;
 
+import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.function.Consumer;
@@ -37,6 +38,11 @@ public final class HeadTracker implements AutoCloseable {
     /** A tracker on the camera the settings name. */
     public static HeadTracker forCamera(CameraSettings settings) {
         return new HeadTracker(() -> FrameSources.camera(settings), settings);
+    }
+
+    /** A tracker on a recorded session (PNG folder or MJPEG .avi); a folder is paced at {@code fps} like a live camera. */
+    public static HeadTracker forReplay(Path replay, double fps, CameraSettings settings) {
+        return new HeadTracker(() -> FrameSources.replay(replay, fps, true), settings);
     }
 
     /** Called on the tracker thread for every frame. */

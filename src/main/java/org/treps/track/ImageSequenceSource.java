@@ -20,7 +20,7 @@ public final class ImageSequenceSource implements FrameSource, FrameRate {
     private final List<Path> files;
     private final double fps;
     private final boolean paced;
-    private long startNanos;
+    private final Pacer pacer = new Pacer();
     private int next;
 
     /** @throws BadInputException when the folder is missing or holds no PNG frames */
@@ -45,23 +45,11 @@ public final class ImageSequenceSource implements FrameSource, FrameRate {
         if (next >= files.size()) return null;
         int i = next++;
         long stamp = Math.round(i * 1e9 / fps);
-        if (paced) waitUntil(stamp);
+        if (paced) pacer.waitUntil(stamp);
         Path file = files.get(i);
         Mat image = Imgcodecs.imread(file.toString(), Imgcodecs.IMREAD_UNCHANGED);
         if (image.empty()) throw new BadInputException(file, "not a PNG image OpenCV can read");
         return new Frame(image, i, stamp);
-    }
-
-    private void waitUntil(long stamp) {
-        long now = System.nanoTime();
-        if (next == 1) startNanos = now;
-        long wait = startNanos + stamp - now;
-        if (wait <= 0) return;
-        try {
-            Thread.sleep(wait / 1_000_000, (int) (wait % 1_000_000));
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-        }
     }
 
     @Override public double fps() { return fps; }

@@ -10,16 +10,20 @@ import org.treps.model.BadInputException;
 
 /**
  * A recorded MJPEG .avi, read with OpenCV's own MJPEG reader (this OpenCV build has no FFmpeg, so no mp4).
- * Frames come as fast as they decode; timestamps are index / fps so a replay smooths exactly like the live run.
+ * Timestamps are index / fps, so a replay smooths exactly like the live run; paced, frames also arrive in real
+ * time, as from a camera, else as fast as they decode.
  */
 public final class VideoFileSource implements FrameSource, FrameRate {
     private final Path file;
     private final VideoCapture capture;
     private final double fps;
+    private final boolean paced;
+    private final Pacer pacer = new Pacer();
     private int frames;
 
     /** @throws BadInputException for a missing file, a non-avi container or a file the MJPEG reader cannot open */
-    public VideoFileSource(Path file, double fallbackFps) {
+    public VideoFileSource(Path file, double fallbackFps, boolean paced) {
+        this.paced = paced;
         OpenCv.load();
         this.file = file;
         String name = file.getFileName().toString().toLowerCase(Locale.ROOT);
@@ -43,7 +47,9 @@ public final class VideoFileSource implements FrameSource, FrameRate {
             return null;
         }
         int i = frames++;
-        return new Frame(image, i, Math.round(i * 1e9 / fps));
+        long stamp = Math.round(i * 1e9 / fps);
+        if (paced) pacer.waitUntil(stamp);
+        return new Frame(image, i, stamp);
     }
 
     @Override public double fps() { return fps; }
