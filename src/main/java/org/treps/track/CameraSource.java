@@ -23,7 +23,9 @@ public final class CameraSource implements FrameSource {
     public CameraSource(int index, WindowSize size) {
         OpenCv.load();
         this.index = index;
-        this.capture = new VideoCapture(index, Videoio.CAP_ANY);
+        // V4L2 directly on Linux: CAP_ANY also probes the Orbbec depth-camera backend, which logs an error of its own
+        boolean linux = System.getProperty("os.name", "").toLowerCase(java.util.Locale.ROOT).contains("linux");
+        this.capture = new VideoCapture(index, linux ? Videoio.CAP_V4L2 : Videoio.CAP_ANY);
         if (!capture.isOpened()) {
             capture.release();
             throw CameraUnavailableException.notFound(index);
