@@ -4,6 +4,7 @@ import org.opencv.core.Mat;
 import org.opencv.core.MatOfRect;
 import org.opencv.core.Rect;
 import org.opencv.core.Size;
+import org.opencv.imgproc.Imgproc;
 import org.opencv.objdetect.CascadeClassifier;
 import org.treps.model.CameraSettings;
 import org.treps.model.CameraSettings.Eye;
@@ -16,6 +17,8 @@ import org.treps.model.CameraSettings.Eye;
 public final class EyeLocator {
     /** How far one eye sits from the middle of the eye window, as a fraction of its width (about a face's). */
     static final double EYE_OFFSET = 0.2;
+    /** Faces narrower than this are enlarged before the eye search. */
+    static final double EYE_SEARCH_FACE_PX = 120;
     private CascadeClassifier eyeCascade;
 
     /** The eye window drawn green in the calibration dialog. */
@@ -58,15 +61,23 @@ public final class EyeLocator {
         int w = Math.min((int) b.width(), gray.cols() - x), h = Math.min((int) (b.height() * 0.6), gray.rows() - y);
         if (w < 20 || h < 12) return face;
         Mat upper = gray.submat(new Rect(x, y, w, h));
+        // the eye cascade's window is 20 px: a face under ~120 px is enlarged so its eyes reach that size
+        double zoom = Math.max(1, EYE_SEARCH_FACE_PX / w);
+        Mat search = upper;
+        if (zoom > 1) {
+            search = new Mat();
+            Imgproc.resize(upper, search, new Size(Math.round(w * zoom), Math.round(h * zoom)), 0, 0, Imgproc.INTER_LINEAR);
+        }
         MatOfRect found = new MatOfRect();
-        int min = Math.max(5, w / 8);
-        eyeCascade.detectMultiScale(upper, found, 1.1, 3, 0, new Size(min, min), new Size(w / 2.0, w / 2.0));
-        Rect[] eyes = found.toArray();
+        int sw = search.cols();
+        eyeCascade.detectMultiScale(search, found, 1.1, 3, 0, new Size(sw / 8.0, sw / 8.0), new Size(sw / 2.0, sw / 2.0));
+        Rect[] eyes = found.empty() ? new Rect[0] : found.toArray();
         found.release();
+        if (search != upper) search.release();
         upper.release();
         PixelPoint left = null, right = null;
         for (Rect e : eyes) {
-            PixelPoint c = new PixelPoint(x + e.x + e.width / 2.0, y + e.y + e.height / 2.0);
+            PixelPoint c = new PixelPoint(x + (e.x + e.width / 2.0) / zoom, y + (e.y + e.height / 2.0) / zoom);
             boolean onLeft = c.x() < b.centreX();
             if (onLeft && (left == null || c.y() < left.y())) left = c;
             if (!onLeft && (right == null || c.y() < right.y())) right = c;

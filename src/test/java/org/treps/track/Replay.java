@@ -77,8 +77,8 @@ final class Replay {
             rel += e / s.truth().faceWidth();
             max = Math.max(max, e);
         }
-        String eyePoint = settings.refineEyes() && settings.detector() == CameraSettings.Detector.BLAZEFACE ? "keypoints"
-                : String.format(java.util.Locale.ROOT, "box %.2f,%.3f", settings.eyeX(), settings.eyeY());
+        String eyePoint = !settings.refineEyes() ? String.format(java.util.Locale.ROOT, "box %.2f,%.3f", settings.eyeX(), settings.eyeY())
+                : settings.detector() == CameraSettings.Detector.BLAZEFACE ? "keypoints" : "eye cascade";
         return new Accuracy(r.name, settings.detector(), eyePoint, detected / (double) present, detected == 0 ? Double.NaN : sum / detected,
                 max, detected == 0 ? Double.NaN : rel / detected, millis / steps.size());
     }

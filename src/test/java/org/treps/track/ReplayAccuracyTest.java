@@ -22,33 +22,38 @@ import org.treps.model.CameraSettings.Detector;
 class ReplayAccuracyTest {
     private static final List<Replay.Accuracy> TABLE = new ArrayList<>();
 
-    @ParameterizedTest(name = "{0} on {1}, eye y {2}")
+    @ParameterizedTest(name = "{0} on {1}, eye y {2}, refined {3}")
     @CsvSource({
-            // detector, replay, eye y, min detection rate, max mean error (face widths), max single error (face widths)
+            // detector, replay, eye y, refine eyes, min detection rate, max mean error (face widths), max single error (face widths)
             // the seed's heuristic eye point (0.5, 0.3) of the box: a steady offset of about 4 px at these sizes
-            "HAAR,      still,    0.3,   1.00, 0.12, 0.15",
-            "HAAR,      moving,   0.3,   0.95, 0.12, 0.20",
-            "HAAR,      textured, 0.3,   0.90, 0.12, 0.20",
-            "HAAR_ALT2, still,    0.3,   1.00, 0.12, 0.15",
-            "HAAR_ALT2, moving,   0.3,   0.95, 0.12, 0.20",
-            "HAAR_ALT2, textured, 0.3,   0.90, 0.12, 0.20",
-            "LBP,       still,    0.3,   1.00, 0.12, 0.15",
+            "HAAR,      still,    0.3, false,   1.00, 0.12, 0.15",
+            "HAAR,      moving,   0.3, false,   0.95, 0.12, 0.20",
+            "HAAR,      textured, 0.3, false,   0.90, 0.12, 0.20",
+            "HAAR_ALT2, still,    0.3, false,   1.00, 0.12, 0.15",
+            "HAAR_ALT2, moving,   0.3, false,   0.95, 0.12, 0.20",
+            "HAAR_ALT2, textured, 0.3, false,   0.90, 0.12, 0.20",
+            "LBP,       still,    0.3, false,   1.00, 0.12, 0.15",
             // the improved LBP cascade's window is 45 px: the moving head shrinks to 45 px and is then missed
-            "LBP,       moving,   0.3,   0.45, 0.12, 0.20",
+            "LBP,       moving,   0.3, false,   0.45, 0.12, 0.20",
             // with the eye y calibrated to where each cascade puts the pupils in its box
-            "HAAR,      still,    0.375, 1.00, 0.03, 0.05",
-            "HAAR,      moving,   0.375, 0.95, 0.03, 0.05",
-            "HAAR_ALT2, moving,   0.375, 0.95, 0.03, 0.05",
-            "LBP,       still,    0.25,  1.00, 0.04, 0.06",
+            "HAAR,      still,    0.375, false, 1.00, 0.03, 0.05",
+            "HAAR,      moving,   0.375, false, 0.95, 0.03, 0.05",
+            "HAAR_ALT2, moving,   0.375, false, 0.95, 0.03, 0.05",
+            "LBP,       still,    0.25, false,  1.00, 0.04, 0.06",
+            // the eye cascade inside the face box (faces enlarged to 120 px first)
+            "HAAR,      still,    0.3,   true,  1.00, 0.03, 0.05",
+            "HAAR,      moving,   0.3,   true,  0.95, 0.03, 0.05",
+            "HAAR_ALT2, moving,   0.3,   true,  0.95, 0.03, 0.05",
+            "LBP,       still,    0.3,   true,  1.00, 0.03, 0.07",
             // BlazeFace with its eye keypoints (and a zoomed second look) needs no calibration, tilted or not
-            "BLAZEFACE, still,    0.3,   1.00, 0.04, 0.06",
-            "BLAZEFACE, moving,   0.3,   0.95, 0.04, 0.06",
-            "BLAZEFACE, textured, 0.3,   1.00, 0.04, 0.06",
-            "BLAZEFACE, tilted,   0.3,   0.95, 0.04, 0.06",
+            "BLAZEFACE, still,    0.3, true ,   1.00, 0.04, 0.06",
+            "BLAZEFACE, moving,   0.3, true ,   0.95, 0.04, 0.06",
+            "BLAZEFACE, textured, 0.3, true ,   1.00, 0.04, 0.06",
+            "BLAZEFACE, tilted,   0.3, true ,   0.95, 0.04, 0.06",
     })
-    void detectorFindsTheEyesOfTheReplay(Detector detector, String replayName, double eyeY, double minRate, double maxMean, double maxSingle) {
+    void detectorFindsTheEyesOfTheReplay(Detector detector, String replayName, double eyeY, boolean refine, double minRate, double maxMean, double maxSingle) {
         Replay replay = new Replay(replayName);
-        CameraSettings settings = Replay.settings(detector).withEyePosition(0.5, eyeY).withRefineEyes(detector == Detector.BLAZEFACE);
+        CameraSettings settings = Replay.settings(detector).withEyePosition(0.5, eyeY).withRefineEyes(refine);
         List<Replay.Step> steps = replay.run(settings);
         Replay.Accuracy a = Replay.accuracy(replay, steps, settings);
         synchronized (TABLE) {
