@@ -33,12 +33,20 @@ public final class DetectionCpuTime {
         Core.setNumThreads(1);
         ThreadMXBean mx = ManagementFactory.getThreadMXBean();
         Path folder = Path.of(DetectionCpuTime.class.getResource("/track/moving/truth.csv").toURI()).getParent();
-        System.out.println("| detector | window | detect ms/frame (CPU) | frame to event ms/frame (CPU) | max rate on one core |");
-        System.out.println("|---|---|---|---|---|");
-        for (Detector d : new Detector[] {Detector.HAAR, Detector.HAAR_ALT2, Detector.LBP, Detector.BLAZEFACE}) {
-            for (WindowSize size : WindowSize.values()) {
-                CameraSettings s = CameraSettings.defaults().withMirror(true).withDetector(d).withWindowSize(size)
-                        .withTrackingSize(Math.max(20, 40 * size.width / 320));
+        System.out.println("| detector | window | eye point | detect ms/frame (CPU) | frame to event ms/frame (CPU) | max rate on one core |");
+        System.out.println("|---|---|---|---|---|---|");
+        List<CameraSettings> runs = new ArrayList<>();
+        for (Detector d : new Detector[] {Detector.HAAR, Detector.HAAR_ALT2, Detector.LBP, Detector.BLAZEFACE})
+            for (WindowSize size : WindowSize.values())
+                runs.add(CameraSettings.defaults().withMirror(true).withDetector(d).withWindowSize(size)
+                        .withTrackingSize(Math.max(20, 40 * size.width / 320)));
+        // what eye refinement adds at the usual window size
+        for (Detector d : new Detector[] {Detector.HAAR, Detector.LBP, Detector.BLAZEFACE})
+            runs.add(CameraSettings.defaults().withMirror(true).withDetector(d).withRefineEyes(true));
+        for (CameraSettings s : runs) {
+            {
+                Detector d = s.detector();
+                WindowSize size = s.windowSize();
                 List<Mat> colour = new ArrayList<>(), gray = new ArrayList<>();
                 try (ImageSequenceSource source = new ImageSequenceSource(folder, 30, false)) {
                     for (Frame f = source.next(); f != null; f = source.next()) {
@@ -69,7 +77,9 @@ public final class DetectionCpuTime {
                 }
                 colour.forEach(Mat::release);
                 gray.forEach(Mat::release);
-                System.out.printf(Locale.ROOT, "| %s | %s | %.1f | %.1f | %.0f Hz |%n", d.name().toLowerCase(Locale.ROOT), size, detect, whole, 1000 / whole);
+                String eye = !s.refineEyes() ? "box" : d == Detector.BLAZEFACE ? "keypoints" : "eye cascade";
+                System.out.printf(Locale.ROOT, "| %s | %s | %s | %.1f | %.1f | %.0f Hz |%n", d.name().toLowerCase(Locale.ROOT).replace('_', '-'),
+                        size, eye, detect, whole, 1000 / whole);
             }
         }
     }
