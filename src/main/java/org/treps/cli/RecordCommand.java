@@ -38,8 +38,8 @@ final class RecordCommand implements Callable<Integer> {
             frames = recorder.frameCount();
         }
         if (console) System.err.println();
-        System.out.printf(Locale.ROOT, "recorded %d frames at %.1f fps to %s; replay with: treps track --replay %s --fps %.1f%n",
-                frames, fps, out, out, fps);
+        System.out.printf(Locale.ROOT, "recorded %d frames at %.1f fps to %s; replay with: treps track --replay %s%n",
+                frames, fps, out, out);
         return Main.OK;
     }
 }

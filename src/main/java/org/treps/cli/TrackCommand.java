@@ -51,7 +51,7 @@ final class TrackCommand implements Callable<Integer> {
 
     @Option(names = "--mirror", description = "mirror the frames first; pixel coordinates are then in the mirrored frame") boolean mirror;
 
-    @Option(names = "--fps", paramLabel = "F", defaultValue = "30", description = "frame rate of a frame folder (default 30)") double fps;
+    @Option(names = "--fps", paramLabel = "F", defaultValue = "30", description = "frame rate of a frame folder without timestamps.csv (default 30)") double fps;
 
     @Option(names = "--seconds", paramLabel = "S", description = "stop after this long (default: 10 s for a camera, the whole replay)")
     Double seconds;

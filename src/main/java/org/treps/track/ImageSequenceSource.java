@@ -12,13 +12,15 @@ import org.treps.model.BadInputException;
 
 /**
  * A folder of frames (0000.png, 0001.png, ... in name order), as written by {@code treps record}.
- * Timestamps are index / fps. When paced, next() waits so frames arrive at fps in real time, as from a camera;
- * unpaced, frames come as fast as they decode (tests, CSV runs).
+ * Timestamps come from the folder's timestamps.csv when it has one (a recorded session replays with its real,
+ * uneven timing), else index / fps. When paced, next() waits so frames arrive at their times in real time, as
+ * from a camera; unpaced, frames come as fast as they decode (tests, CSV runs).
  */
 public final class ImageSequenceSource implements FrameSource, FrameRate {
     private final Path folder;
     private final List<Path> files;
     private final double fps;
+    private final long[] stamps;
     private final boolean paced;
     private final Pacer pacer = new Pacer();
     private int next;
@@ -35,8 +37,41 @@ public final class ImageSequenceSource implements FrameSource, FrameRate {
         }
         if (files.isEmpty()) throw new BadInputException(folder, "frame folder holds no .png frames");
         this.folder = folder;
-        this.fps = fps;
         this.paced = paced;
+        long[] recorded = readTimestamps(folder.resolve("timestamps.csv"), files.size());
+        if (recorded != null) {
+            stamps = recorded;
+            long span = recorded[recorded.length - 1] - recorded[0];
+            this.fps = recorded.length > 1 && span > 0 ? (recorded.length - 1) / (span / 1e9) : fps;
+        } else {
+            stamps = new long[files.size()];
+            for (int i = 0; i < stamps.length; i++) stamps[i] = Math.round(i * 1e9 / fps);
+            this.fps = fps;
+        }
+    }
+
+    /** The times of {@code treps record}'s timestamps.csv in nanoseconds, or null when the folder has none. */
+    private static long[] readTimestamps(Path csv, int frames) {
+        if (!Files.isRegularFile(csv)) return null;
+        List<String> lines;
+        try {
+            lines = Files.readAllLines(csv);
+        } catch (IOException e) {
+            throw new BadInputException(csv, "cannot read: " + e.getMessage(), e);
+        }
+        if (lines.size() - 1 != frames)
+            throw new BadInputException(csv, "lists " + (lines.size() - 1) + " frames but the folder holds " + frames + " .png frames");
+        long[] t = new long[frames];
+        for (int i = 0; i < frames; i++) {
+            String[] f = lines.get(i + 1).split(",");
+            try {
+                t[i] = Math.round(Double.parseDouble(f[1].trim()) * 1e9);
+            } catch (RuntimeException e) {
+                throw new BadInputException(csv, i + 2, "expected frame,time_s but found \"" + lines.get(i + 1) + "\"");
+            }
+            if (i > 0 && t[i] < t[i - 1]) throw new BadInputException(csv, i + 2, "time goes backwards");
+        }
+        return t;
     }
 
     public int frameCount() { return files.size(); }
@@ -44,7 +79,7 @@ public final class ImageSequenceSource implements FrameSource, FrameRate {
     @Override public Frame next() {
         if (next >= files.size()) return null;
         int i = next++;
-        long stamp = Math.round(i * 1e9 / fps);
+        long stamp = stamps[i];
         if (paced) pacer.waitUntil(stamp);
         Path file = files.get(i);
         Mat image = Imgcodecs.imread(file.toString(), Imgcodecs.IMREAD_UNCHANGED);

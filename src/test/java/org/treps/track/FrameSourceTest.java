@@ -82,6 +82,18 @@ class FrameSourceTest {
     }
 
     @Test
+    void aBrokenTimestampFileIsNamedWithItsLine() throws Exception {
+        Path dir = Files.createDirectory(tmp.resolve("broken"));
+        Files.copy(new Replay("still").folder.resolve("0000.png"), dir.resolve("0000.png"));
+        Files.copy(new Replay("still").folder.resolve("0001.png"), dir.resolve("0001.png"));
+        Files.writeString(dir.resolve("timestamps.csv"), "frame,time_s\n0,0.0\n1,soon\n");
+        assertThatThrownBy(() -> new ImageSequenceSource(dir, 30, false))
+                .hasMessage(dir.resolve("timestamps.csv") + ":3: expected frame,time_s but found \"1,soon\"");
+        Files.writeString(dir.resolve("timestamps.csv"), "frame,time_s\n0,0.0\n");
+        assertThatThrownBy(() -> new ImageSequenceSource(dir, 30, false)).hasMessageContaining("lists 1 frames but the folder holds 2");
+    }
+
+    @Test
     void mjpegAviRoundTrips() {
         Path avi = tmp.resolve("session.avi");
         VideoWriter w = new VideoWriter(avi.toString(), Videoio.CAP_OPENCV_MJPEG, VideoWriter.fourcc('M', 'J', 'P', 'G'), 20,
@@ -138,9 +150,14 @@ class FrameSourceTest {
         assertThat(dir.resolve("timestamps.csv")).content().isEqualTo("frame,time_s\n0,0.0000\n1,0.0330\n2,0.0660\n");
         try (ImageSequenceSource s = new ImageSequenceSource(dir, 30, false)) {
             assertThat(s.frameCount()).isEqualTo(3);
+            assertThat(s.fps()).isCloseTo(1 / 0.033, org.assertj.core.data.Offset.offset(1e-6)); // from the recorded times
             Frame f = s.next();
             assertThat(f.image().channels()).isEqualTo(3);
             f.close();
+            s.next().close();
+            Frame third = s.next();
+            assertThat(third.timestampNanos()).isEqualTo(66_000_000L);
+            third.close();
         }
         assertThatThrownBy(() -> new FrameRecorder(dir)).hasMessageContaining("already holds a recording");
     }
