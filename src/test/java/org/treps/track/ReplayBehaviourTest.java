@@ -5,6 +5,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
 import org.junit.jupiter.params.provider.EnumSource;
 import org.opencv.core.Mat;
 import org.opencv.imgcodecs.Imgcodecs;
@@ -14,11 +15,11 @@ import org.treps.model.CameraSettings.Detector;
 /** Smoothing, jump rejection and loss handling, end to end on the replays. */
 class ReplayBehaviourTest {
 
-    @ParameterizedTest
-    @EnumSource(value = Detector.class, names = {"HAAR", "BLAZEFACE"})
-    void stillHeadGivesAStillPoint(Detector detector) {
+    @ParameterizedTest(name = "{0}, refined eyes {1}")
+    @CsvSource({"HAAR, false", "HAAR, true", "HAAR_ALT2, false", "LBP, false", "BLAZEFACE, true"})
+    void stillHeadGivesAStillPoint(Detector detector, boolean refine) {
         Replay replay = new Replay("still");
-        List<Replay.Step> steps = replay.run(Replay.settings(detector).withRefineEyes(true));
+        List<Replay.Step> steps = replay.run(Replay.settings(detector).withRefineEyes(refine));
         // tracking starts with a 0.5 s glide from the centre to the face; judge the 0.8 s after it has settled
         List<Replay.Step> settled = steps.subList(20, steps.size());
         assertThat(settled).allMatch(s -> s.event().detected());
@@ -27,16 +28,17 @@ class ReplayBehaviourTest {
         assertThat(rms(settled, false)).as("raw jitter, px RMS").isGreaterThan(rms(settled, true));
     }
 
-    @Test
-    void oneFrameBackgroundFaceDoesNotStealTheTrack() {
+    @ParameterizedTest
+    @EnumSource(value = Detector.class, names = {"HAAR", "BLAZEFACE"})
+    void oneFrameBackgroundFaceDoesNotStealTheTrack(Detector detector) {
         Replay replay = new Replay("false_positive");
-        CameraSettings settings = Replay.settings(Detector.HAAR);
+        CameraSettings settings = Replay.settings(detector);
         // the poster face is really detected in frame 15, and it is the largest there
         List<FaceCandidate> faces;
-        try (FaceDetector detector = FrameProcessor.createDetector(settings)) {
+        try (FaceDetector faceDetector = FrameProcessor.createDetector(settings)) {
             Mat frame = Imgcodecs.imread(replay.folder.resolve("0015.png").toString());
             Mat gray = FrameProcessor.prepare(frame, 0);
-            faces = detector.detect(frame, gray);
+            faces = faceDetector.detect(frame, gray);
         }
         double tracked = replay.truth.get(15).faceWidth();
         assertThat(faces).anyMatch(f -> f.box().width() > 1.6 * tracked);
