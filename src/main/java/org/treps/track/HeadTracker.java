@@ -27,6 +27,7 @@ public final class HeadTracker implements AutoCloseable {
     private volatile boolean running;
     private volatile TrackedFrame lastFrame;
     private volatile boolean keepFrames;
+    private volatile double fps;
     private Thread thread;
 
     /** @param sources opens the frame source on the tracker thread (so a slow camera never blocks the caller) */
@@ -60,6 +61,9 @@ public final class HeadTracker implements AutoCloseable {
     public String failure() { return failure; }
 
     public boolean isRunning() { return running; }
+
+    /** Frames processed per second of wall time, averaged over about the last second; 0 before two frames. */
+    public double fps() { return fps; }
 
     public CameraSettings settings() { return settings; }
 
@@ -105,7 +109,10 @@ public final class HeadTracker implements AutoCloseable {
 
     private void run() {
         String reason = null;
+        fps = 0;
         try (FrameSource source = sources.get(); FrameProcessor processor = new FrameProcessor(settings)) {
+            long last = -1;
+            double interval = 0;
             while (running) {
                 if (processor.settings() != settings) processor.settings(settings);
                 TrackingEvent event;
@@ -113,6 +120,14 @@ public final class HeadTracker implements AutoCloseable {
                     if (frame == null) break;
                     event = processor.process(frame);
                 }
+                long now = System.nanoTime();
+                if (last >= 0) {
+                    double dt = (now - last) / 1e9;
+                    // exponential average with a time constant of about one second
+                    interval = interval == 0 ? dt : interval + Math.min(1, dt) * (dt - interval);
+                    fps = interval > 0 ? 1 / interval : 0;
+                }
+                last = now;
                 latest = event;
                 if (keepFrames) lastFrame = snapshot(processor, event);
                 for (Consumer<TrackingEvent> l : listeners) l.accept(event);

@@ -57,6 +57,7 @@ class HeadTrackerTest {
         tracker.start();
         assertThat(some.await(20, TimeUnit.SECONDS)).isTrue();
         TrackedFrame frame = tracker.lastFrame();
+        assertThat(tracker.fps()).isBetween(5.0, 60.0); // a replay paced at 30 fps, on a busy machine
         assertThat(frame).isNotNull();
         assertThat(frame.image().width()).isEqualTo(320);
         assertThat(frame.event().face()).isNotNull();
