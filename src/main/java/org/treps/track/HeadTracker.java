@@ -24,11 +24,11 @@ public final class HeadTracker implements AutoCloseable {
     private volatile CameraSettings settings;
     private volatile TrackingEvent latest = TrackingEvent.idle();
     private volatile String failure;
-    private volatile boolean running;
     private volatile TrackedFrame lastFrame;
     private volatile boolean keepFrames;
     private volatile double fps;
-    private Thread thread;
+    /** The thread of the current run, or null; an older thread that is still stuck in a camera read sees it is not this and ends. */
+    private volatile Thread active;
 
     /** @param sources opens the frame source on the tracker thread (so a slow camera never blocks the caller) */
     public HeadTracker(Supplier<FrameSource> sources, CameraSettings settings) {
@@ -60,7 +60,7 @@ public final class HeadTracker implements AutoCloseable {
     /** Why the last run ended early (no camera, camera unplugged), or null. */
     public String failure() { return failure; }
 
-    public boolean isRunning() { return running; }
+    public boolean isRunning() { return active != null; }
 
     /** Frames processed per second of wall time, averaged over about the last second; 0 before two frames. */
     public double fps() { return fps; }
@@ -81,20 +81,20 @@ public final class HeadTracker implements AutoCloseable {
 
     /** Starts the tracker thread; does nothing when it is already running. */
     public synchronized void start() {
-        if (running) return;
+        if (active != null) return;
         failure = null;
-        running = true;
-        thread = new Thread(this::run, THREAD_NAME);
-        thread.setDaemon(true);
-        thread.start();
+        Thread t = new Thread(this::run, THREAD_NAME);
+        t.setDaemon(true);
+        active = t;
+        t.start();
     }
 
     /** Asks the thread to stop and waits up to two seconds for it; safe to call from any thread, any number of times. */
     public void stop() {
         Thread t;
         synchronized (this) {
-            running = false;
-            t = thread;
+            t = active;
+            active = null;
         }
         if (t == null || t == Thread.currentThread()) return;
         t.interrupt();
@@ -113,13 +113,14 @@ public final class HeadTracker implements AutoCloseable {
         try (FrameSource source = sources.get(); FrameProcessor processor = new FrameProcessor(settings)) {
             long last = -1;
             double interval = 0;
-            while (running) {
+            while (active == Thread.currentThread()) {
                 if (processor.settings() != settings) processor.settings(settings);
                 TrackingEvent event;
                 try (Frame frame = source.next()) {
                     if (frame == null) break;
                     event = processor.process(frame);
                 }
+                if (active != Thread.currentThread()) break; // stopped while this frame was read
                 long now = System.nanoTime();
                 if (last >= 0) {
                     double dt = (now - last) / 1e9;
@@ -137,9 +138,16 @@ public final class HeadTracker implements AutoCloseable {
         } catch (RuntimeException e) {
             reason = "head tracking stopped: " + e;
         } finally {
-            failure = reason;
-            running = false;
-            for (Consumer<String> l : stopListeners) l.accept(reason);
+            boolean current;
+            synchronized (this) {
+                current = active == Thread.currentThread();
+                if (current) active = null;
+            }
+            // a run that was stopped and replaced reports nothing: the new run owns the status now
+            if (current || active == null) {
+                failure = reason;
+                for (Consumer<String> l : stopListeners) l.accept(reason);
+            }
         }
     }
 
