@@ -5,7 +5,7 @@ import org.opencv.videoio.VideoCapture;
 import org.opencv.videoio.Videoio;
 import org.treps.model.CameraSettings.WindowSize;
 
-/** A live camera through OpenCV's VideoCapture (V4L2 on Linux). Timestamps are System.nanoTime at capture. */
+/** A live camera through OpenCV's VideoCapture (V4L2 on Linux). Timestamps are capture times since the camera opened. */
 public final class CameraSource implements FrameSource {
     /** Empty reads in a row before the camera counts as unplugged; a V4L2 camera drops a frame now and then. */
     private static final int MAX_FAILED_READS = 15;
@@ -13,6 +13,7 @@ public final class CameraSource implements FrameSource {
     private static final long MAX_SILENCE_NANOS = 2_000_000_000L;
     private final int index;
     private final VideoCapture capture;
+    private final long openedNanos = System.nanoTime();
     private int frames;
 
     /**
@@ -38,7 +39,7 @@ public final class CameraSource implements FrameSource {
         Mat image = new Mat();
         long start = System.nanoTime();
         for (int failures = 0; failures < MAX_FAILED_READS && System.nanoTime() - start < MAX_SILENCE_NANOS; failures++) {
-            if (capture.read(image) && !image.empty()) return new Frame(image, frames++, System.nanoTime());
+            if (capture.read(image) && !image.empty()) return new Frame(image, frames++, System.nanoTime() - openedNanos);
         }
         image.release();
         throw CameraUnavailableException.stopped(index);

@@ -7,7 +7,7 @@ import org.opencv.core.Mat;
  * The frame owns its Mat; whoever receives a frame from {@link FrameSource#next()} releases it when done.
  *
  * @param index           0 for the first frame of the source
- * @param timestampNanos  capture time on the source's clock: System.nanoTime for cameras, index/fps for replays
+ * @param timestampNanos  capture time on the source's clock: since opening for cameras, index/fps or recorded times for replays
  */
 public record Frame(Mat image, int index, long timestampNanos) implements AutoCloseable {
     public int width() { return image.cols(); }
