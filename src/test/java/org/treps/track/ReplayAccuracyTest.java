@@ -82,7 +82,7 @@ class ReplayAccuracyTest {
     static void writeTable() throws IOException {
         StringBuilder sb = new StringBuilder("| detector | eye point | replay | detected | mean error px | max error px | mean error / face width |\n|---|---|---|---|---|---|---|\n");
         TABLE.stream().sorted((x, y) -> (x.detector() + x.eyePoint() + x.replay()).compareTo(y.detector() + y.eyePoint() + y.replay())).forEach(a ->
-                sb.append(String.format(Locale.ROOT, "| %s | %s | %s | %.0f%% | %.1f | %.1f | %.3f |%n", a.detector().name().toLowerCase(Locale.ROOT),
+                sb.append(String.format(Locale.ROOT, "| %s | %s | %s | %.0f%% | %.1f | %.1f | %.3f |%n", a.detector().name().toLowerCase(Locale.ROOT).replace('_', '-'),
                         a.eyePoint(), a.replay(), 100 * a.detectionRate(), a.meanError(), a.maxError(), a.meanErrorPerFaceWidth())));
         Path out = Path.of("target", "track-accuracy.md");
         Files.createDirectories(out.getParent());
