@@ -182,6 +182,10 @@
           <systemPropertyVariables>
             <treps.test.heavy>${treps.test.heavy}</treps.test.heavy>
           </systemPropertyVariables>
+          <!-- OpenCV's native logger writes warnings (no camera at an index) straight to stderr; tests print nothing -->
+          <environmentVariables>
+            <OPENCV_LOG_LEVEL>OFF</OPENCV_LOG_LEVEL>
+          </environmentVariables>
           <excludes>
             <exclude>**/bench/**</exclude>
           </excludes>
