@@ -115,4 +115,25 @@ class HeadTrackerTest {
         assertThat(tracker.latest().frameIndex()).isEqualTo(9);
         assertThat(tracker.isRunning()).isFalse();
     }
+
+    @Test
+    void startAndStopManyTimesLeavesNoThreadBehind() throws Exception {
+        Replay replay = new Replay("still");
+        HeadTracker tracker = new HeadTracker(() -> new ImageSequenceSource(replay.folder, 30, true), Replay.settings(Detector.LBP));
+        int cycles = Boolean.getBoolean("treps.test.heavy") ? 100 : 8;
+        for (int i = 0; i < cycles; i++) {
+            CountDownLatch one = new CountDownLatch(1);
+            java.util.function.Consumer<TrackingEvent> l = e -> one.countDown();
+            tracker.addListener(l);
+            tracker.start();
+            tracker.start(); // a second start while running does nothing
+            assertThat(one.await(10, TimeUnit.SECONDS)).isTrue();
+            tracker.stop();
+            tracker.removeListener(l);
+            assertThat(tracker.isRunning()).isFalse();
+        }
+        Thread.sleep(50);
+        assertThat(Thread.getAllStackTraces().keySet().stream().filter(t -> t.getName().equals(HeadTracker.THREAD_NAME) && t.isAlive()))
+                .isEmpty();
+    }
 }
