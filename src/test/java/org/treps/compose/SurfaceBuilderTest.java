@@ -4,6 +4,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import static org.assertj.core.api.Assertions.within;
 
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.atomic.AtomicInteger;
@@ -155,10 +156,14 @@ class SurfaceBuilderTest {
     }
 
     @Test
-    void a_million_strokes_stream_in_bounded_memory() {
-        org.junit.jupiter.api.Assumptions.assumeTrue(Boolean.getBoolean("treps.test.heavy"), "heavy variant: mvn -Pheavy");
-        Painting p = SyntheticPaintings.generate(4096, 4096, 1_000_000, 32, 1);
-        Surface s = SurfaceBuilder.build(p, STANDARD);
-        assertThat(s.heightMap().width()).isEqualTo(4096);
+    void strokes_stream_in_bounded_memory() throws Exception {
+        // 100,000 strokes on 2048^2 in a 256 MB child JVM by default; a million on 4096^2 in 512 MB with -Pheavy
+        boolean heavy = Boolean.getBoolean("treps.test.heavy");
+        String strokes = heavy ? "1000000" : "100000", side = heavy ? "4096" : "2048", heap = heavy ? "-Xmx512m" : "-Xmx256m";
+        Process p = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(), heap,
+                "-cp", System.getProperty("java.class.path"), MillionStrokeBuild.class.getName(), strokes, side)
+                .redirectErrorStream(true).start();
+        String output = new String(p.getInputStream().readAllBytes(), java.nio.charset.StandardCharsets.UTF_8);
+        assertThat(p.waitFor()).as(output).isZero();
     }
 }
