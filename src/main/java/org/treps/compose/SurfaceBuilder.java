@@ -6,10 +6,14 @@ import org.treps.filters.FilterChain;
 import org.treps.filters.Grayscale;
 import org.treps.filters.NormalMapFilter;
 import org.treps.filters.NormalsFilter;
+import org.treps.filters.StrokeField;
+import org.treps.filters.StrokeFilter;
+import org.treps.filters.StrokeInfo;
 import org.treps.filters.TextureFilter;
 import org.treps.model.HeightMap;
 import org.treps.model.NormalMap;
 import org.treps.model.Painting;
+import org.treps.model.RgbaImage;
 
 /**
  * Turns a painting into a {@link Surface} through a {@link FilterChain}:
@@ -65,6 +69,20 @@ public final class SurfaceBuilder {
             timings.add(new FilterTiming("texture", "NormalMap (default)", System.nanoTime() - t0, 1));
         }
         return new Surface(height, normals, nm.yAxis(), new Timings(timings, System.nanoTime() - start));
+    }
+
+    /**
+     * One stroke's height stamp under {@code chain}, as the compositor would blend it (values clamped to
+     * 0..1, before coverage and stroke alpha): a preview for the GUI's filter editor.
+     *
+     * @param image the stroke's pixels, not modified
+     */
+    public static HeightMap strokeStamp(RgbaImage image, StrokeInfo info, FilterChain chain) {
+        StrokeField field = StrokeField.of(image, info);
+        for (StrokeFilter f : chain.strokeFilters()) field = f.apply(field);
+        float[] v = field.value(), out = new float[v.length];
+        for (int i = 0; i < v.length; i++) out[i] = v[i] < 0 ? 0 : (v[i] > 1 ? 1 : v[i]);
+        return new HeightMap(image.width(), image.height(), out);
     }
 
     private static Grayscale.Mode startMode(FilterChain chain) {

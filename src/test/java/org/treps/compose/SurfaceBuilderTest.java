@@ -150,6 +150,19 @@ class SurfaceBuilderTest {
     }
 
     @Test
+    void the_stroke_stamp_preview_is_what_an_opaque_stroke_leaves_on_the_canvas() {
+        int[] px = new int[9 * 7];
+        java.util.SplittableRandom r = new java.util.SplittableRandom(4);
+        for (int i = 0; i < px.length; i++) px[i] = 0xFF000000 | r.nextInt(0x1000000);
+        RgbaImage page = new RgbaImage(9, 7, px);
+        Stroke s = new SimpleStroke(new Stroke.Placement(3, 0, 0, 0, 9, 7, 0, 0, 0, -1), StrokeImageSource.inMemory(List.of(page)));
+        Painting p = new Painting("one", null, 9, 7, () -> page, StrokeSource.inMemory(List.of(s), 1));
+        FilterChain opaque = STANDARD.withStrokeAlpha(1);
+        HeightMap stamp = SurfaceBuilder.strokeStamp(page, new StrokeInfo(3, 0, 1), opaque);
+        assertThat(SurfaceBuilder.build(p, opaque).heightMap()).isEqualTo(stamp);
+    }
+
+    @Test
     void flat_result_gives_flat_normals() {
         Painting empty = Painting.ofImage("black", null, new RgbaImage(5, 4));
         assertThat(SurfaceBuilder.build(empty, STANDARD).normalMap()).isEqualTo(NormalMap.flat(5, 4));
