@@ -122,6 +122,9 @@ class ChainFilesTest {
         assertError("<chain version=\"1\"><texture><filter name=\"NormalMap\"/><filter name=\"Invert\"/></texture></chain>",
                 "<chain>: Invert follows NormalMap but cannot act on a normal map");
         assertError("<chain version=\"1\">\n<colours/>\n</chain>", "line 2: unexpected element 'colours'");
+        assertError("<chain version=\"1\" colour=\"red\"/>", "line 1: unexpected attribute 'colour'");
+        assertError("<chain version=\"1\"><strokes><filter name=\"Blur\"><param name=\"level\"/></filter></strokes></chain>",
+                "parameter 'level' has no value attribute");
         assertError("<chain version=\"1\"", "not a chain file");
         assertError("", "chain file is empty");
     }
