@@ -17,6 +17,7 @@ import org.treps.io.StrokeFileWriter;
 import org.treps.io.chain.ChainPresets;
 import org.treps.io.maps.HeightMapFiles;
 import org.treps.io.maps.NormalMapFiles;
+import org.treps.io.maps.SurfaceFiles;
 import org.treps.model.Painting;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -72,15 +73,16 @@ public final class BuildCommand implements Callable<Integer> {
         }
         YAxis convention = y != null ? y : surface.yAxis();
 
-        Path base = Path.of(p.name());
         Path height = heightOut, normal = normalOut;
-        if (height == null && normal == null) {
-            height = Path.of(p.name() + "_height.png");
-            normal = NormalMapFiles.suggestName(base, convention);
-        }
         Path[] inputs = inputs(p);
-        if (height != null) HeightMapFiles.write(surface.heightMap(), height, bits, inputs);
-        if (normal != null) NormalMapFiles.write(surface.normalMap(), normal, convention, inputs);
+        if (height == null && normal == null) {
+            List<Path> written = SurfaceFiles.write(surface, Path.of(""), p.name(), bits, convention, inputs);
+            height = written.get(0);
+            normal = written.get(1);
+        } else {
+            if (height != null) HeightMapFiles.write(surface.heightMap(), height, bits, inputs);
+            if (normal != null) NormalMapFiles.write(surface.normalMap(), normal, convention, inputs);
+        }
 
         PrintWriter out = spec.commandLine().getOut();
         out.printf(Locale.ROOT, "%s: %dx%d, %d strokes, chain %s, %d thread%s%n", p.name(), p.width(), p.height(), p.strokeCount(),

@@ -75,6 +75,16 @@ class BuildCommandTest {
         assertThat(out.toString(StandardCharsets.UTF_8)).contains("0 strokes").contains("start from grayscale").contains("down, DirectX");
     }
 
+    @Test void without_outputs_it_writes_both_maps_under_suggested_names() {
+        Path folder = strokeFolder();
+        Path out = dir.resolve("out");
+        org.treps.compose.Surface s = org.treps.compose.SurfaceBuilder.build(org.treps.io.PaintingFiles.open(folder),
+                org.treps.io.chain.ChainPresets.load("fast"));
+        List<Path> written = org.treps.io.maps.SurfaceFiles.write(s, out, "small", 8, null, folder);
+        assertThat(written).containsExactly(out.resolve("small_height.png"), out.resolve("small_normal_gl.png"));
+        for (Path p : written) assertThat(p).exists();
+    }
+
     @Test void refuses_to_overwrite_the_painting() {
         Path png = dir.resolve("photo.png");
         ImageFiles.writePng(SyntheticPaintings.small().colour(), png);
