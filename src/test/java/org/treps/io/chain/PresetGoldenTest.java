@@ -6,6 +6,8 @@ import java.awt.image.BufferedImage;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Locale;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.treps.compose.BuildOptions;
@@ -14,12 +16,16 @@ import org.treps.compose.SurfaceBuilder;
 import org.treps.compose.SyntheticPaintings;
 import org.treps.filters.NormalMapFilter.YAxis;
 import org.treps.io.ImageFiles;
+import org.treps.io.PaintingFiles;
+import org.treps.io.StrokeFileWriter;
 import org.treps.io.maps.HeightMapFiles;
 import org.treps.io.maps.NormalMapFiles;
+import org.treps.model.Painting;
 import org.treps.model.RgbaImage;
+import org.treps.model.StrokeCursor;
 
 /**
- * The four presets on the small synthetic stroke painting against stored 16-bit height and RGB normal
+ * The four presets on the small synthetic stroke painting, read from a stroke folder, against stored 16-bit height and RGB normal
  * images. Tolerance is graded: every pixel within a loose bound, almost all within a tight one (so a
  * last-bit difference in exp() on another CPU passes, a changed formula does not). On failure the
  * expected, actual and diff images go to target/golden-failures/. Regenerate with
@@ -34,10 +40,26 @@ class PresetGoldenTest {
     static final int NORMAL_LOOSE = 3, NORMAL_TIGHT = 1;
     static final double TIGHT_SHARE = 0.995;
 
+    @TempDir static Path strokeFiles;
+    private static Painting small;
+
+    /** The small synthetic painting written as a stroke folder and read back through the stroke-file reader. */
+    @BeforeAll
+    static void writeStrokeFolder() {
+        Painting p = SyntheticPaintings.small();
+        Path folder = strokeFiles.resolve("small");
+        try (StrokeFileWriter w = StrokeFileWriter.create(folder, p.width(), p.height()); StrokeCursor c = p.strokes()) {
+            w.colourImage(p.colour());
+            w.atlasPage(0, SyntheticPaintings.atlasPage(24, 2010));
+            while (c.hasNext()) w.stroke(c.next());
+        }
+        small = PaintingFiles.open(folder);
+    }
+
     @ParameterizedTest
     @ValueSource(strings = {"standard", "simple", "fast", "complex"})
     void preset_matches_its_golden_images(String preset) throws Exception {
-        Surface s = SurfaceBuilder.build(SyntheticPaintings.small(), ChainPresets.load(preset), BuildOptions.defaults().withThreads(2));
+        Surface s = SurfaceBuilder.build(small, ChainPresets.load(preset), BuildOptions.defaults().withThreads(2));
         Path actualDir = Files.createDirectories(Path.of("target/golden-actual"));
         Path heightActual = actualDir.resolve(preset + "_height.png"), normalActual = actualDir.resolve(preset + "_normal_gl.png");
         HeightMapFiles.write(s.heightMap(), heightActual, 16);
