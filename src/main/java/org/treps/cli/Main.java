@@ -13,8 +13,15 @@ import picocli.CommandLine.Option;
         description = "Thick Realistic Paint Surfaces: impasto height and normal maps from paintings, lit in 3D.",
         subcommands = {
                 CommandLine.HelpCommand.class,
+                DemoCommand.class,
                 InfoCommand.class,
                 BuildCommand.class,
+                TrackCommand.class,
+                RecordCommand.class,
+                RenderCommand.class,
+                ViewCommand.class,
+                KioskCommand.class,
+                PaintCommand.class,
         })
 public final class Main implements Runnable {
     /** Exit codes of the CLI conventions (docs/cli.md). */
