@@ -4,6 +4,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import static org.assertj.core.api.Assertions.within;
 
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.atomic.AtomicInteger;
@@ -149,16 +150,33 @@ class SurfaceBuilderTest {
     }
 
     @Test
+    void the_stroke_stamp_preview_is_what_an_opaque_stroke_leaves_on_the_canvas() {
+        int[] px = new int[9 * 7];
+        java.util.SplittableRandom r = new java.util.SplittableRandom(4);
+        for (int i = 0; i < px.length; i++) px[i] = 0xFF000000 | r.nextInt(0x1000000);
+        RgbaImage page = new RgbaImage(9, 7, px);
+        Stroke s = new SimpleStroke(new Stroke.Placement(3, 0, 0, 0, 9, 7, 0, 0, 0, -1), StrokeImageSource.inMemory(List.of(page)));
+        Painting p = new Painting("one", null, 9, 7, () -> page, StrokeSource.inMemory(List.of(s), 1));
+        FilterChain opaque = STANDARD.withStrokeAlpha(1);
+        HeightMap stamp = SurfaceBuilder.strokeStamp(page, new StrokeInfo(3, 0, 1), opaque);
+        assertThat(SurfaceBuilder.build(p, opaque).heightMap()).isEqualTo(stamp);
+    }
+
+    @Test
     void flat_result_gives_flat_normals() {
         Painting empty = Painting.ofImage("black", null, new RgbaImage(5, 4));
         assertThat(SurfaceBuilder.build(empty, STANDARD).normalMap()).isEqualTo(NormalMap.flat(5, 4));
     }
 
     @Test
-    void a_million_strokes_stream_in_bounded_memory() {
-        org.junit.jupiter.api.Assumptions.assumeTrue(Boolean.getBoolean("treps.test.heavy"), "heavy variant: mvn -Pheavy");
-        Painting p = SyntheticPaintings.generate(4096, 4096, 1_000_000, 32, 1);
-        Surface s = SurfaceBuilder.build(p, STANDARD);
-        assertThat(s.heightMap().width()).isEqualTo(4096);
+    void strokes_stream_in_bounded_memory() throws Exception {
+        // 100,000 strokes on 2048^2 in a 256 MB child JVM by default; a million on 4096^2 in 512 MB with -Pheavy
+        boolean heavy = Boolean.getBoolean("treps.test.heavy");
+        String strokes = heavy ? "1000000" : "100000", side = heavy ? "4096" : "2048", heap = heavy ? "-Xmx512m" : "-Xmx256m";
+        Process p = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(), heap,
+                "-cp", System.getProperty("java.class.path"), MillionStrokeBuild.class.getName(), strokes, side)
+                .redirectErrorStream(true).start();
+        String output = new String(p.getInputStream().readAllBytes(), java.nio.charset.StandardCharsets.UTF_8);
+        assertThat(p.waitFor()).as(output).isZero();
     }
 }
