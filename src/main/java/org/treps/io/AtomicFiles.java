@@ -2,9 +2,11 @@ package org.treps.io;
 
 import java.io.IOException;
 import java.nio.file.AtomicMoveNotSupportedException;
+import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
+import java.security.SecureRandom;
 import org.treps.model.BadInputException;
 
 /**
@@ -17,6 +19,8 @@ public final class AtomicFiles {
     public interface Writer {
         void writeTo(Path temp) throws IOException;
     }
+
+    private static final SecureRandom RANDOM = new SecureRandom();
 
     private AtomicFiles() {}
 
@@ -32,7 +36,7 @@ public final class AtomicFiles {
         }
         Path temp = null;
         try {
-            temp = Files.createTempFile(dir, "." + abs.getFileName() + ".", ".part");
+            temp = newTempFile(dir, abs.getFileName().toString());
             writer.writeTo(temp);
             try {
                 Files.move(temp, abs, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
@@ -49,6 +53,21 @@ public final class AtomicFiles {
                 } catch (IOException ignored) {
                     // the temp file has a dot name and a .part suffix; leaving it is harmless
                 }
+            }
+        }
+    }
+
+    /**
+     * An empty file {@code .NAME.RANDOM.part} in {@code dir}, made with the user's usual permissions
+     * (Files.createTempFile would make it owner-only, and the move would keep that).
+     */
+    public static Path newTempFile(Path dir, String name) throws IOException {
+        for (int attempt = 0; ; attempt++) {
+            Path candidate = dir.resolve("." + name + "." + Long.toHexString(RANDOM.nextLong() & Long.MAX_VALUE) + ".part");
+            try {
+                return Files.createFile(candidate);
+            } catch (FileAlreadyExistsException e) {
+                if (attempt > 100) throw e;
             }
         }
     }

@@ -36,7 +36,7 @@ public final class StrokeFileWriter implements AutoCloseable {
     private StrokeFileWriter(Path folder, int width, int height) throws IOException, XMLStreamException {
         this.folder = folder;
         Files.createDirectories(folder);
-        this.temp = Files.createTempFile(folder, "." + XML_NAME + ".", ".part");
+        this.temp = AtomicFiles.newTempFile(folder, XML_NAME);
         this.out = new BufferedOutputStream(Files.newOutputStream(temp), 1 << 16);
         this.xml = XMLOutputFactory.newFactory().createXMLStreamWriter(out, "UTF-8");
         xml.writeStartDocument("UTF-8", "1.0");

@@ -74,8 +74,6 @@ public final class ChainFiles {
     public static void write(FilterChain chain, Path file, Path... inputs) {
         String xml = toXml(chain);
         AtomicFiles.write(file, temp -> {
-            // a new file gets the user's usual permissions; the temp file was created owner-only
-            Files.delete(temp);
             Files.writeString(temp, xml, StandardCharsets.UTF_8);
         }, inputs);
     }

@@ -74,8 +74,6 @@ public final class NormalMapFiles {
 
     private static void writePngWithConvention(BufferedImage img, Path temp, YAxis y) throws IOException {
         ImageWriter writer = ImageIO.getImageWritersByFormatName("png").next();
-        // a new file gets the user's usual permissions; the temp file was created owner-only
-        Files.delete(temp);
         try (ImageOutputStream out = ImageIO.createImageOutputStream(temp.toFile())) {
             IIOMetadata meta = writer.getDefaultImageMetadata(ImageTypeSpecifier.createFromRenderedImage(img), null);
             IIOMetadataNode text = new IIOMetadataNode("tEXt");
