@@ -158,10 +158,12 @@ final class ColourPlanes {
 
     /** Precomputed tent-filter weights mapping n source samples to m output samples. */
     private static final class Resampler {
+        final int n;
         final int[] first;
         final float[][] weights;
 
         Resampler(int n, int m) {
+            this.n = n;
             double scale = (double) n / m;
             double support = Math.max(1.0, scale);
             first = new int[m];
@@ -181,10 +183,7 @@ final class ColourPlanes {
                 first[o] = lo;
                 weights[o] = w;
             }
-            this.n = n;
         }
-
-        final int n;
 
         void apply(float[] src, int srcStart, int srcStride, float[] dst, int dstStart, int dstStride) {
             for (int o = 0; o < first.length; o++) {
