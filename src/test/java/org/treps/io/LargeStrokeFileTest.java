@@ -37,7 +37,8 @@ class LargeStrokeFileTest {
         GeneratedStrokePainting.Expected expected = GeneratedStrokePainting.write(folder, count, SAMPLE);
 
         List<String> lines = runChild(folder);
-        Files.write(Path.of("target", "large-stroke-file-" + count + ".txt"), lines);
+        // the child's timings and peak heap, kept for docs/performance.md
+        Files.write(Files.createDirectories(Path.of("target")).resolve("large-stroke-file-" + count + ".txt"), lines);
 
         Map<String, String> values = new HashMap<>();
         List<String> images = new ArrayList<>();
