@@ -36,7 +36,7 @@ final class PaintCommand implements Callable<Integer> {
     Path out;
 
     @Option(names = "--strokes", paramLabel = "N",
-            description = "Aim for about N strokes (never more): brush sizes are fitted to the count.")
+            description = "Aim for about N strokes (never more): the detail threshold, then the brush sizes, are fitted to the count.")
     Integer strokes;
 
     @Option(names = "--seed", paramLabel = "S", defaultValue = "1", description = "Random seed (default: ${DEFAULT-VALUE}).")
