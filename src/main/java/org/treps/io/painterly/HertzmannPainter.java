@@ -211,7 +211,7 @@ final class HertzmannPainter {
         if (style.maxLength() == 0) {
             // a dab: one short touch along the stroke direction
             double[] g = gradient(luma, startX, startY);
-            double mag = Math.hypot(g[0], g[1]);
+            double mag = StrictMath.hypot(g[0], g[1]);
             double dx = mag > 1e-3 ? -g[1] / mag : 1, dy = mag > 1e-3 ? g[0] / mag : 0;
             path.add(inside(x + 0.5 * radius * dx, y + 0.5 * radius * dy));
         }
@@ -225,7 +225,7 @@ final class HertzmannPainter {
                 if (error[k] < Math.sqrt(dr * dr + dg * dg + db * db)) break;
             }
             double[] g = gradient(luma, ix, iy);
-            double mag = Math.hypot(g[0], g[1]);
+            double mag = StrictMath.hypot(g[0], g[1]);
             if (mag < 1e-3) break;
             double dx = -g[1] / mag, dy = g[0] / mag;
             if (lastDx * dx + lastDy * dy < 0) {
@@ -234,7 +234,7 @@ final class HertzmannPainter {
             }
             dx = style.curvature() * dx + (1 - style.curvature()) * lastDx;
             dy = style.curvature() * dy + (1 - style.curvature()) * lastDy;
-            double len = Math.hypot(dx, dy);
+            double len = StrictMath.hypot(dx, dy);
             if (len < 1e-9) break;
             dx /= len;
             dy /= len;

@@ -10,6 +10,8 @@ import java.util.function.DoubleConsumer;
  * bracketed. The count is not exactly monotone (a slightly larger brush can shift the grid into
  * more cells), so a run a little above the target is painted again with the stroke cap instead of
  * chasing a window the noise may jump over. The result never has more strokes than the target.
+ * StrictMath throughout: the coarseness decides every stroke, so it must not differ in the last bit
+ * between JVMs or processors, or the same seed would paint differently.
  */
 final class StrokeBudget {
     /** A run with at least this share of the target is accepted as it is. */
@@ -25,7 +27,7 @@ final class StrokeBudget {
 
     /** Paints with a coarseness fitted to {@code target} strokes; {@code runsDone} hears the share of runs used (0..1). */
     static HertzmannPainter.Result fit(HertzmannPainter painter, int target, long seed, DoubleConsumer runsDone) {
-        double logTarget = Math.log(target);
+        double logTarget = StrictMath.log(target);
         double c = 1, lastC = Double.NaN, lastCount = Double.NaN;
         double over = Double.NaN, under = Double.NaN; // largest coarseness with too many strokes, smallest with few enough
         int overCount = 0, underCount = 0;
@@ -48,21 +50,21 @@ final class StrokeBudget {
                     underCount = count;
                 }
             }
-            double logC = Math.log(c), logCount = Math.log(Math.max(1, count));
+            double logC = StrictMath.log(c), logCount = StrictMath.log(Math.max(1, count));
             double next;
             if (!Double.isNaN(over) && !Double.isNaN(under) && over < under) {
-                double lo = Math.log(over), hi = Math.log(under);
-                double f = (Math.log(overCount) - logTarget) / (Math.log(overCount) - Math.log(Math.max(1, underCount)));
+                double lo = StrictMath.log(over), hi = StrictMath.log(under);
+                double f = (StrictMath.log(overCount) - logTarget) / (StrictMath.log(overCount) - StrictMath.log(Math.max(1, underCount)));
                 f = Math.max(0.15, Math.min(0.85, Double.isFinite(f) ? f : 0.5));
-                next = Math.exp(lo + (hi - lo) * f);
+                next = StrictMath.exp(lo + (hi - lo) * f);
             } else {
                 double slope = DEFAULT_SLOPE;
-                if (!Double.isNaN(lastC) && Math.log(c) != Math.log(lastC)) {
-                    double measured = (logCount - Math.log(Math.max(1, lastCount))) / (logC - Math.log(lastC));
+                if (!Double.isNaN(lastC) && StrictMath.log(c) != StrictMath.log(lastC)) {
+                    double measured = (logCount - StrictMath.log(Math.max(1, lastCount))) / (logC - StrictMath.log(lastC));
                     if (measured < -0.2) slope = measured;
                 }
                 double step = (logTarget - logCount) / slope;
-                next = Math.exp(logC + Math.max(-Math.log(4), Math.min(Math.log(4), step)));
+                next = StrictMath.exp(logC + Math.max(-StrictMath.log(4), Math.min(StrictMath.log(4), step)));
             }
             lastC = c;
             lastCount = count;

@@ -48,7 +48,7 @@ final class StrokeRasterizer {
         int total = 1;
         int[] pieces = new int[n - 1];
         for (int i = 0; i + 1 < n; i++) {
-            double len = Math.hypot(pts.get(i + 1).x() - pts.get(i).x(), pts.get(i + 1).y() - pts.get(i).y());
+            double len = StrictMath.hypot(pts.get(i + 1).x() - pts.get(i).x(), pts.get(i + 1).y() - pts.get(i).y());
             pieces[i] = Math.max(1, Math.min(64, (int) Math.ceil(len / step)));
             total += pieces[i];
         }

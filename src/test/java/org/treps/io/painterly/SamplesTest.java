@@ -40,10 +40,13 @@ class SamplesTest {
         RgbaImage photo = ImageFiles.read(SAMPLES.resolve("photos/coffee.jpg"));
         Path out = dir.resolve("coffee-strokes");
         PainterlyRenderer.paint(photo, new PainterlyRenderer.Settings(PainterlyStyle.EXPRESSIONIST, 300, 1), out, Progress.NONE);
-        for (String file : new String[] {"painting.xml", "painting.png", "strokes-0.png"})
-            assertThat(Files.readAllBytes(out.resolve(file)))
-                    .as("%s differs from the committed sample: the painter changed, run samples/make-samples.sh", file)
-                    .isEqualTo(Files.readAllBytes(SAMPLES.resolve("coffee-strokes").resolve(file)));
+        String hint = " differs from the committed sample: the painter changed, run samples/make-samples.sh";
+        Path committed = SAMPLES.resolve("coffee-strokes");
+        assertThat(Files.readAllBytes(out.resolve("painting.xml"))).as("painting.xml" + hint)
+                .isEqualTo(Files.readAllBytes(committed.resolve("painting.xml")));
+        // pixels, not PNG bytes: another JDK's zlib may deflate the same pixels differently
+        for (String png : new String[] {"painting.png", "strokes-0.png"})
+            assertThat(ImageFiles.read(out.resolve(png))).as(png + hint).isEqualTo(ImageFiles.read(committed.resolve(png)));
     }
 
     @Test void samplesStayWellUnderTwentyMegabytes() throws IOException {
