@@ -63,6 +63,13 @@ class PaintCommandTest {
         assertThat(Main.run("paint", photo.toString(), target.toString(), "--strokes", "80")).as(stderr()).isEqualTo(Main.OK);
         assertThat(target.resolve("strokes-1.png")).doesNotExist();
         assertThat(PaintingFiles.open(target).strokeCount()).isBetween(77, 80);
+        // the new painting was made in a scratch folder beside the old one, which is gone again
+        try (var files = Files.list(dir)) {
+            assertThat(files.map(f -> f.getFileName().toString())).containsExactlyInAnyOrder("photo.png", "painted");
+        }
+        try (var files = Files.list(target)) {
+            assertThat(files.map(f -> f.getFileName().toString())).containsExactlyInAnyOrder("painting.xml", "painting.png", "strokes-0.png");
+        }
     }
 
     @Test void refusesAFolderHoldingSomethingElse() throws IOException {
