@@ -45,6 +45,8 @@ public final class Main implements Runnable {
     public static int run(String... args) {
         Main main = new Main();
         CommandLine cl = new CommandLine(main);
+        // every command answers --help and --version, whether or not its class asks for them
+        cl.getSubcommands().values().forEach(sub -> sub.getCommandSpec().mixinStandardHelpOptions(true));
         cl.setExecutionExceptionHandler((ex, commandLine, parseResult) -> report(ex, main.debug, commandLine.getErr()));
         return cl.execute(args);
     }
