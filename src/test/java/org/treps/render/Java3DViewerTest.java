@@ -17,6 +17,8 @@ import org.treps.model.RgbaImage;
 import org.treps.render.reference.ReferenceRenderer;
 import org.treps.render.viewer.CanvasViewer;
 import org.treps.render.viewer.Canvases;
+import org.treps.render.viewer.HeadCoupling;
+import org.treps.render.viewer.ViewerOffset;
 import org.treps.render.viewer.Viewers;
 
 /**
@@ -60,6 +62,29 @@ class Java3DViewerTest {
             viewer.setLighting(second);
             RgbaImage actual = toRgba(viewer.renderOffScreen());
             assertThat(TOLERANCE.compare("java3d-relit", ReferenceRenderer.render(colour, normals, Shading.PHONG, second), actual)).isNull();
+        }
+    }
+
+    @Test void gouraudFollowsALiveBumpStrengthChange() {
+        Lighting first = Lighting.defaults(), second = first.withBumpStrength(2.5).withLight(new Light(0.1, 0.2, 0.4, 0.4, 0.7, 1.0));
+        try (CanvasViewer viewer = Viewers.create(Shading.GOURAUD, Canvases.offScreen(W, H), colour, normals, first)) {
+            viewer.renderOffScreen();
+            viewer.setLighting(second);
+            RgbaImage actual = toRgba(viewer.renderOffScreen());
+            assertThat(TOLERANCE.compare("java3d-gouraud-bump", ReferenceRenderer.render(colour, normals, Shading.GOURAUD, second), actual)).isNull();
+        }
+    }
+
+    @Test void offAxisHeadCouplingMovesTheEyeAndTheHighlight() {
+        Lighting l = Lighting.defaults().withMaterial(0.1, 0.5, 1.0, 80).withLight(Light.white(0.5, 0.5, 0.6));
+        try (CanvasViewer viewer = Viewers.create(Shading.PHONG, Canvases.offScreen(W, H), TestSurfaces.uniform(W, H, 0x505050),
+                NormalMap.flat(W, H), l)) {
+            RgbaImage centred = toRgba(viewer.renderOffScreen());
+            viewer.setViewerOffsetSource(() -> new ViewerOffset(0.8, 0), new HeadCoupling(20, true));
+            RgbaImage moved = toRgba(viewer.renderOffScreen());
+            assertThat(viewer.lighting().viewerX()).isCloseTo(0.9, org.assertj.core.data.Offset.offset(1e-9));
+            // the mirror highlight of a light over the centre sits halfway to the eye: it moves right with the head
+            assertThat(OffscreenRendererTest.brightest(moved)[0]).isGreaterThan(OffscreenRendererTest.brightest(centred)[0] + 3);
         }
     }
 

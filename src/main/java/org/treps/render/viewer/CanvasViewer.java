@@ -198,6 +198,7 @@ public abstract class CanvasViewer implements AutoCloseable {
      * Texture2D objects before each later frame works around it (setting a new texture on the old unit does not).
      */
     public BufferedImage renderOffScreen() {
+        frame();   // frame-driven behaviours do not wake for off-screen canvases; do their work here
         if (offScreenFrames++ > 0)
             for (TextureUnitState u : units.stream().map(Map.Entry::getKey).toList()) renewTexture(u);
         canvas.renderOffScreenBuffer();
