@@ -31,6 +31,11 @@ public final class DocImages {
         RgbaImage colour = strokes(height, 7);
         NormalMap normals = normalsOf(height, 6.0);
         MapFiles.writePng(colour, dir.resolve("sample-colour.png"));
+        byte[] rgb = org.treps.render.NormalTexture.encode(normals, 1);
+        int[] encoded = new int[W * H];
+        for (int i = 0; i < encoded.length; i++)
+            encoded[i] = 0xff000000 | (rgb[3 * i] & 0xff) << 16 | (rgb[3 * i + 1] & 0xff) << 8 | rgb[3 * i + 2] & 0xff;
+        MapFiles.writePng(new RgbaImage(W, H, encoded), dir.resolve("sample-normal.png"));
         Lighting lighting = Lighting.defaults().withLights(List.of(Light.white(0.2, 0.2, 0.35), Light.warm(0.9, 0.8, 0.5)))
                 .withMaterial(0.15, 0.8, 0.45, 40);
         try (OffscreenRenderer r = OffscreenRenderer.open(); CanvasTextures t = r.upload(colour, normals, n -> {})) {
