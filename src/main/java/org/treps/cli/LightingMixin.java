@@ -22,6 +22,12 @@ final class LightingMixin {
             description = "Light colour (#RRGGBB, white or warm); the i-th goes with the i-th --light.")
     List<String> colours = new ArrayList<>();
 
+    @Option(names = "--ambient", paramLabel = "KA", description = "Ambient coefficient (default 0.15).")
+    Double ambient;
+
+    @Option(names = "--diffuse", paramLabel = "KD", description = "Diffuse coefficient (default 0.85).")
+    Double diffuse;
+
     @Option(names = "--specular", paramLabel = "KS", description = "Specular coefficient (default 0.5).")
     Double specular;
 
@@ -43,6 +49,8 @@ final class LightingMixin {
         Lighting l = Lighting.defaults();
         try {
             l = l.withLights(LightOptions.lights(lights, colours, l.light()));
+            if (ambient != null || diffuse != null)
+                l = l.withMaterial(ambient == null ? l.ambient() : ambient, diffuse == null ? l.diffuse() : diffuse, l.specular(), l.shininess());
             if (specular != null) l = l.withSpecular(specular);
             if (shininess != null) l = l.withShininess(shininess);
             if (bump != null) l = l.withBumpStrength(bump);
