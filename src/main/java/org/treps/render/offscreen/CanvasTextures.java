@@ -69,6 +69,8 @@ public final class CanvasTextures implements AutoCloseable {
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
             glTexImage2D(GL_TEXTURE_2D, 0, format == GL_RGBA ? GL_RGBA8 : GL_RGB8, w, h, 0, format, GL_UNSIGNED_BYTE, buffer);
+            // a 4096 texture drawn at 1920 wide reads every other texel from all over memory; mipmaps keep it local
+            org.lwjgl.opengl.GL30.glGenerateMipmap(GL_TEXTURE_2D);
             return id;
         } finally {
             MemoryUtil.memFree(buffer);

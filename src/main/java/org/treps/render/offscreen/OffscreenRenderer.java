@@ -141,7 +141,12 @@ public final class OffscreenRenderer implements AutoCloseable {
     private static void bind(int unit, int texture, int filter) {
         glActiveTexture(GL_TEXTURE0 + unit);
         glBindTexture(GL_TEXTURE_2D, texture);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+        filter(filter);
+    }
+
+    /** {@code GL_NEAREST} for exact texel reads, else linear, with trilinear mipmaps when the canvas is shrunk. */
+    static void filter(int filter) {
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter == GL_NEAREST ? GL_NEAREST : GL_LINEAR_MIPMAP_LINEAR);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
     }
 
