@@ -1,10 +1,15 @@
 #version 120
 // Blinn-Phong: like phong.frag with (n.h)^q, h the half vector between light and viewer.
+// A host may put "#define LIGHT_SLOTS n" (1..4) after #version: a constant loop bound lets the compiler
+// unroll the light loop, which llvmpipe cannot do for the uniform count alone.
+#ifndef LIGHT_SLOTS
+#define LIGHT_SLOTS 4
+#endif
 uniform sampler2D colourMap;
 uniform sampler2D normalMap;
 uniform int lightCount;
-uniform vec3 lightPos[4];      // canvas space: x right, y up, z out, one unit = the canvas width
-uniform vec3 lightColour[4];
+uniform vec3 lightPos[LIGHT_SLOTS];    // canvas space: x right, y up, z out, one unit = the canvas width
+uniform vec3 lightColour[LIGHT_SLOTS];
 uniform vec3 viewerPos;
 uniform float aspect;          // canvas height / width
 uniform float ambient;
@@ -38,7 +43,7 @@ void main() {
     vec3 n = surfaceNormal();
     vec3 v = normalize(viewerPos - p);
     vec3 sum = ambient * base;
-    for (int i = 0; i < 4; i++) {
+    for (int i = 0; i < LIGHT_SLOTS; i++) {
         if (i >= lightCount) break;
         vec3 toLight = lightPos[i] - p;
         float d = length(toLight);

@@ -14,10 +14,20 @@ public final class ShaderSource {
 
     public static String vertex() { return read(VERTEX); }
 
-    /** The fragment shader of {@code shading}. */
-    public static String fragment(Shading shading) {
+    /** The fragment shader of {@code shading}, looping over up to {@link Lighting#MAX_LIGHTS} lights. */
+    public static String fragment(Shading shading) { return fragment(shading, Lighting.MAX_LIGHTS); }
+
+    /**
+     * The fragment shader of {@code shading} compiled for at most {@code lightSlots} lights: the define fixes the
+     * light loop's bound, so the compiler unrolls it (on llvmpipe a 4-slot loop costs as much with one light as with four).
+     */
+    public static String fragment(Shading shading, int lightSlots) {
         if (!shading.usesShader()) throw new IllegalArgumentException(shading + " has no shader; it runs on texture combiners");
-        return read(shading.shaderName() + ".frag");
+        if (lightSlots < 1 || lightSlots > Lighting.MAX_LIGHTS)
+            throw new IllegalArgumentException("light slots must lie in 1.." + Lighting.MAX_LIGHTS + ", was " + lightSlots);
+        String source = read(shading.shaderName() + ".frag");
+        int firstLineEnd = source.indexOf('\n') + 1;   // #define may only follow #version
+        return source.substring(0, firstLineEnd) + "#define LIGHT_SLOTS " + lightSlots + "\n" + source.substring(firstLineEnd);
     }
 
     public static String read(String name) {

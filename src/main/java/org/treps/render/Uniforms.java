@@ -24,8 +24,9 @@ public final class Uniforms {
         if (shading == Shading.FLAT || !shading.usesShader()) return out;
         out.add(new Value("normalMap", Kind.INT, new float[] {NORMAL_UNIT}));
         int count = lighting.lights().size();
-        float[] pos = new float[3 * Lighting.MAX_LIGHTS];
-        float[] col = new float[3 * Lighting.MAX_LIGHTS];
+        // arrays as long as the lights: the shaders are compiled with LIGHT_SLOTS = the light count
+        float[] pos = new float[3 * count];
+        float[] col = new float[3 * count];
         for (int i = 0; i < count; i++) {
             Light l = lighting.lights().get(i);
             double[] p = space.light(l);

@@ -6,7 +6,7 @@ import static org.lwjgl.opengl.GL20.*;
 import static org.lwjgl.opengl.GL30.*;
 
 import java.nio.ByteBuffer;
-import java.util.EnumMap;
+import java.util.HashMap;
 import java.util.Map;
 import java.util.function.Consumer;
 import org.lwjgl.system.MemoryUtil;
@@ -33,7 +33,8 @@ public final class OffscreenRenderer implements AutoCloseable {
     private final OsMesaContext context;
     private final int maxTextureSize;
     private final int textureLimit;
-    private final Map<Shading, ShaderProgram> programs = new EnumMap<>(Shading.class);
+    /** Compiled programs by shading model and light count. */
+    private final Map<String, ShaderProgram> programs = new HashMap<>();
     private int framebuffer, renderbuffer, fbWidth, fbHeight;
 
     private OffscreenRenderer(OsMesaContext context, int textureLimit) {
@@ -99,7 +100,9 @@ public final class OffscreenRenderer implements AutoCloseable {
         int filter = width == textures.width && height == textures.height ? GL_NEAREST : GL_LINEAR;
         CanvasSpace space = CanvasSpace.of(textures.width, textures.height);
         if (shading.usesShader()) {
-            ShaderProgram program = programs.computeIfAbsent(shading, s -> ShaderProgram.compile(s, ShaderSource.vertex(), ShaderSource.fragment(s)));
+            int slots = lighting.lights().size();
+            ShaderProgram program = programs.computeIfAbsent(shading + "/" + slots,
+                    key -> ShaderProgram.compile(shading, ShaderSource.vertex(), ShaderSource.fragment(shading, slots)));
             glUseProgram(program.id());
             program.set(Uniforms.of(shading, lighting, space));
             bind(Uniforms.COLOUR_UNIT, textures.colour, filter);
@@ -144,9 +147,9 @@ public final class OffscreenRenderer implements AutoCloseable {
         filter(filter);
     }
 
-    /** {@code GL_NEAREST} for exact texel reads, else linear, with trilinear mipmaps when the canvas is shrunk. */
+    /** {@code GL_NEAREST} for exact texel reads, else bilinear from the nearest mipmap level (trilinear costs twice the texture reads). */
     static void filter(int filter) {
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter == GL_NEAREST ? GL_NEAREST : GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter == GL_NEAREST ? GL_NEAREST : GL_LINEAR_MIPMAP_NEAREST);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
     }
 

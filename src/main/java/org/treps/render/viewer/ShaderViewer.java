@@ -27,6 +27,7 @@ import org.treps.render.Uniforms;
 final class ShaderViewer extends CanvasViewer {
     private final Shading shading;
     private final Map<String, ShaderAttributeObject> attributes = new HashMap<>();
+    private int lightSlots;
 
     ShaderViewer(Canvas3D canvas, RgbaImage colour, NormalMap normals, Lighting lighting, Shading shading) {
         super(canvas, colour, normals, lighting);
@@ -38,13 +39,13 @@ final class ShaderViewer extends CanvasViewer {
         GLSLShaderProgram program = new GLSLShaderProgram();
         program.setShaders(new Shader[] {
                 new SourceCodeShader(Shader.SHADING_LANGUAGE_GLSL, Shader.SHADER_TYPE_VERTEX, ShaderSource.vertex()),
-                new SourceCodeShader(Shader.SHADING_LANGUAGE_GLSL, Shader.SHADER_TYPE_FRAGMENT, ShaderSource.fragment(shading)),
+                new SourceCodeShader(Shader.SHADING_LANGUAGE_GLSL, Shader.SHADER_TYPE_FRAGMENT, fragmentSource(initial)),
         });
         List<Uniforms.Value> values = Uniforms.of(shading, initial, space);
         program.setShaderAttrNames(values.stream().map(Uniforms.Value::name).toArray(String[]::new));
         ShaderAttributeSet set = new ShaderAttributeSet();
         for (Uniforms.Value v : values) {
-            ShaderAttributeObject attribute = v.kind() == Uniforms.Kind.VEC3_ARRAY
+            ShaderAttributeObject attribute = isArray(v)
                     ? new ShaderAttributeArray(v.name(), vectors(v.values())) : new ShaderAttributeValue(v.name(), scalar(v));
             attribute.setCapability(ShaderAttributeObject.ALLOW_VALUE_WRITE);
             set.put(attribute);
@@ -62,12 +63,26 @@ final class ShaderViewer extends CanvasViewer {
         return appearance;
     }
 
+    /** Flat has no lights; the lit models are compiled for the initial number of lights (see ShaderSource). */
+    private String fragmentSource(Lighting initial) {
+        lightSlots = initial.lights().size();
+        return shading == Shading.FLAT ? ShaderSource.read("flat.frag") : ShaderSource.fragment(shading, lightSlots);
+    }
+
     @Override protected void applyLighting(Lighting l) {
+        if (shading != Shading.FLAT && l.lights().size() != lightSlots)
+            throw new IllegalArgumentException("this viewer was built for " + lightSlots + " light(s); got " + l.lights().size()
+                    + " (build a new viewer to change the number of lights)");
         for (Uniforms.Value v : Uniforms.of(shading, l, space)) {
             ShaderAttributeObject attribute = attributes.get(v.name());
             if (attribute == null || v.name().endsWith("Map")) continue;   // samplers never change
-            attribute.setValue(v.kind() == Uniforms.Kind.VEC3_ARRAY ? vectors(v.values()) : scalar(v));
+            attribute.setValue(isArray(v) ? vectors(v.values()) : scalar(v));
         }
+    }
+
+    /** Java 3D takes a one-element GLSL array for a plain value and refuses a ShaderAttributeArray for it. */
+    private static boolean isArray(Uniforms.Value v) {
+        return v.kind() == Uniforms.Kind.VEC3_ARRAY && v.values().length > 3;
     }
 
     private static Object scalar(Uniforms.Value v) {
@@ -75,8 +90,7 @@ final class ShaderViewer extends CanvasViewer {
         return switch (v.kind()) {
             case INT -> Integer.valueOf((int) f[0]);
             case FLOAT -> Float.valueOf(f[0]);
-            case VEC3 -> new Vector3f(f[0], f[1], f[2]);
-            case VEC3_ARRAY -> throw new IllegalArgumentException("an array is not a scalar");
+            case VEC3, VEC3_ARRAY -> new Vector3f(f[0], f[1], f[2]);
         };
     }
 

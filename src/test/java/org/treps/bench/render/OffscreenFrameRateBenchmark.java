@@ -35,13 +35,18 @@ public class OffscreenFrameRateBenchmark {
     @Param({"flat", "gouraud", "phong", "blinn-phong", "cook-torrance"})
     String shader;
 
+    /** 1 or 2 lights (white; warm second). */
+    @Param({"2"})
+    int lights;
+
     private OffscreenRenderer renderer;
     private CanvasTextures textures;
     private Shading shading;
-    private final Lighting lighting = Lighting.defaults().withLights(List.of(Light.white(0.3, 0.3, 0.6), Light.warm(0.8, 0.7, 0.4)));
+    private Lighting lighting;
 
     @Setup(Level.Trial) public void open() {
         shading = Shading.parse(shader);
+        lighting = Lighting.defaults().withLights(List.of(Light.white(0.3, 0.3, 0.6), Light.warm(0.8, 0.7, 0.4)).subList(0, lights));
         renderer = OffscreenRenderer.open();
         textures = renderer.upload(BenchCanvas.colour(), BenchCanvas.normals(), n -> {});
     }
