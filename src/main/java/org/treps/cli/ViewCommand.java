@@ -1,6 +1,5 @@
 package org.treps.cli;
 
-import java.awt.GraphicsEnvironment;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import org.treps.model.BadInputException;
@@ -54,7 +53,7 @@ final class ViewCommand implements Callable<Integer> {
     }
 
     static void requireDisplay(String command) {
-        if (GraphicsEnvironment.isHeadless())
+        if (!Canvases.displayAvailable())
             throw new BadInputException("treps " + command + " needs a display (no X server found); use treps render for headless output");
     }
 

@@ -2,7 +2,6 @@ package org.treps.render;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.awt.GraphicsEnvironment;
 import java.awt.image.BufferedImage;
 import java.util.List;
 import java.util.stream.Stream;
@@ -33,7 +32,7 @@ class Java3DViewerTest {
     private static NormalMap normals;
 
     @BeforeAll static void needsADisplay() {
-        Assumptions.assumeFalse(GraphicsEnvironment.isHeadless(), "Java 3D needs an X display (run under xvfb-run)");
+        Assumptions.assumeTrue(org.treps.render.viewer.Canvases.displayAvailable(), "Java 3D needs an X display (run under xvfb-run)");
         colour = TestSurfaces.painting(W, H, 21);
         normals = TestSurfaces.bumpy(W, H, 22);
     }

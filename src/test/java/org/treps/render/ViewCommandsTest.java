@@ -2,7 +2,6 @@ package org.treps.render;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.awt.GraphicsEnvironment;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.BeforeEach;
@@ -16,7 +15,7 @@ class ViewCommandsTest {
     private Path[] maps;
 
     @BeforeEach void maps() throws Exception {
-        Assumptions.assumeFalse(GraphicsEnvironment.isHeadless(), "needs an X display (run under xvfb-run)");
+        Assumptions.assumeTrue(org.treps.render.viewer.Canvases.displayAvailable(), "needs an X display (run under xvfb-run)");
         maps = TestSurfaces.writePngs(dir, TestSurfaces.painting(64, 40, 41), TestSurfaces.bumpy(64, 40, 42));
     }
 

@@ -3,7 +3,6 @@ package org.treps.render;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.awt.EventQueue;
-import java.awt.GraphicsEnvironment;
 import java.awt.Point;
 import java.awt.Rectangle;
 import java.awt.Robot;
@@ -29,7 +28,7 @@ class ViewerWindowTest {
     private ViewerWindow window;
 
     @BeforeEach void open() throws Exception {
-        Assumptions.assumeFalse(GraphicsEnvironment.isHeadless(), "needs an X display (run under xvfb-run)");
+        Assumptions.assumeTrue(org.treps.render.viewer.Canvases.displayAvailable(), "needs an X display (run under xvfb-run)");
         RgbaImage colour = TestSurfaces.painting(160, 100, 31);
         var normals = TestSurfaces.bumpy(160, 100, 32);
         AtomicReference<ViewerWindow> w = new AtomicReference<>();
@@ -118,8 +117,11 @@ class ViewerWindowTest {
         CanvasViewer viewer = window.viewer();
         BufferedImage centred = screenshot();
         viewer.setViewerOffsetSource(() -> new ViewerOffset(1, 0), new HeadCoupling(30, false));
-        Thread.sleep(500);
         BufferedImage tilted = screenshot();
+        for (int i = 0; i < 100 && meanDifference(centred, tilted) <= 2; i++) {   // a loaded machine may take a while to draw
+            Thread.sleep(100);
+            tilted = screenshot();
+        }
         assertThat(viewer.lighting().viewerX()).isGreaterThan(0.5);
         assertThat(meanDifference(centred, tilted)).as("the tilted view differs").isGreaterThan(2);
         viewer.setViewerOffsetSource(null, HeadCoupling.DEFAULT);

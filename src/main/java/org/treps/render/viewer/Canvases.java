@@ -15,6 +15,17 @@ public final class Canvases {
 
     private Canvases() {}
 
+    /**
+     * Whether a Canvas3D can be made here: AWT is not headless and, on X11 systems, DISPLAY is set (with
+     * -Djava.awt.headless=false, as the tests run, AWT does not notice a missing X server until it fails).
+     */
+    public static boolean displayAvailable() {
+        if (java.awt.GraphicsEnvironment.isHeadless()) return false;
+        String os = System.getProperty("os.name", "").toLowerCase(java.util.Locale.ROOT);
+        boolean x11 = !os.contains("win") && !os.contains("mac");
+        return !x11 || System.getenv("DISPLAY") != null || System.getenv("WAYLAND_DISPLAY") != null;
+    }
+
     /** A canvas to put in a window. */
     public static Canvas3D onScreen() {
         return new Canvas3D(SimpleUniverse.getPreferredConfiguration());

@@ -42,7 +42,7 @@ public final class DocImages {
             for (Shading s : Shading.values())
                 MapFiles.writePng(r.render(t, s, forModel(s, lighting), W, H), dir.resolve("render-" + s.cliName() + ".png"));
         }
-        if (!java.awt.GraphicsEnvironment.isHeadless()) {
+        if (Canvases.displayAvailable()) {
             try (CanvasViewer v = Viewers.create(Shading.PHONG, Canvases.offScreen(W, H), colour, normals, lighting)) {
                 Transform3D view = v.homeTransform(), turn = new Transform3D(), tilt = new Transform3D();
                 turn.rotY(0.35);
