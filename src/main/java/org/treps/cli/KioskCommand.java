@@ -56,7 +56,8 @@ final class KioskCommand implements Callable<Integer> {
         } catch (IllegalArgumentException e) {
             throw new org.treps.model.BadInputException("--tilt: " + e.getMessage());
         }
-        CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(), light.lighting());
+        CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(), light.lighting(),
+                notice -> spec.commandLine().getErr().println("treps: " + notice));
         ViewerOffset.Source head = HeadTrackers.open(camera);
         String notice = null;
         if (head != null) {

@@ -41,7 +41,8 @@ final class ViewCommand implements Callable<Integer> {
         PaintingSurfaces.Surface surface = RenderCommand.surface(painting, colour, normal, spec.commandLine());
         int[] max = org.treps.render.LightOptions.size(window);
         double scale = Math.min((double) max[0] / surface.colour().width(), (double) max[1] / surface.colour().height());
-        CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(), light.lighting());
+        CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(), light.lighting(),
+                notice -> spec.commandLine().getErr().println("treps: " + notice));
         ViewerWindow w = ViewerWindow.open(viewer, "TRePS - " + title(), (int) (surface.colour().width() * scale), (int) (surface.colour().height() * scale));
         closeAfter(w, exitAfter);
         w.awaitClose();

@@ -87,6 +87,15 @@ class Java3DViewerTest {
         }
     }
 
+    @Test void canvasesOverTheTextureLimitAreShrunkWithANotice() {
+        List<String> notices = new java.util.ArrayList<>();
+        int w = Viewers.MAX_TEXTURE_SIDE + 6;
+        try (CanvasViewer viewer = Viewers.create(Shading.FLAT, Canvases.offScreen(64, 8), TestSurfaces.uniform(w, 2, 0x336699),
+                NormalMap.flat(w, 2), Lighting.defaults(), notices::add)) {
+            assertThat(notices).singleElement().asString().contains("shrunk by 2");
+        }
+    }
+
     static RgbaImage toRgba(BufferedImage image) {
         int w = image.getWidth(), h = image.getHeight();
         int[] px = image.getRGB(0, 0, w, h, null, 0, w);

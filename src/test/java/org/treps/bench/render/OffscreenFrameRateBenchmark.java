@@ -23,7 +23,8 @@ import org.treps.render.offscreen.OffscreenRenderer;
 
 /**
  * Frames per second of each shading model through OSMesa: a 1920x1080 frame of a 4096x4096 canvas, drawn and
- * finished (glFinish), without read-back; {@code drawAndRead} adds glReadPixels for Phong, what `treps render` pays.
+ * finished (glFinish), without read-back; {@code drawAndRead} adds glReadPixels, what `treps render` pays
+ * (run it for one model: {@code -p shader=phong}).
  */
 @State(Scope.Thread)
 @BenchmarkMode(Mode.Throughput)
@@ -61,7 +62,6 @@ public class OffscreenFrameRateBenchmark {
     }
 
     @Benchmark public Object drawAndRead() {
-        if (shading != Shading.PHONG) return null;   // one read-back figure is enough
         renderer.draw(textures, shading, lighting, BenchCanvas.FRAME_W, BenchCanvas.FRAME_H);
         return renderer.read();
     }
