@@ -96,6 +96,30 @@ class Java3DViewerTest {
         }
     }
 
+    @Test void keysAdjustLightAndMaterial() {
+        try (CanvasViewer viewer = Viewers.create(Shading.PHONG, Canvases.offScreen(W, H), colour, normals, Lighting.defaults())) {
+            boolean[] escaped = {false};
+            org.treps.render.viewer.LightControls.attach(viewer, () -> escaped[0] = true);
+            Lighting before = viewer.lighting();
+            for (int key : new int[] {java.awt.event.KeyEvent.VK_W, java.awt.event.KeyEvent.VK_Q, java.awt.event.KeyEvent.VK_E,
+                    java.awt.event.KeyEvent.VK_C, java.awt.event.KeyEvent.VK_PAGE_DOWN, java.awt.event.KeyEvent.VK_ESCAPE})
+                // an off-screen canvas never holds the keyboard focus, so AWT would drop a dispatched key: call the listeners
+                for (var listener : viewer.canvas().getKeyListeners())
+                    listener.keyPressed(new java.awt.event.KeyEvent(viewer.canvas(), java.awt.event.KeyEvent.KEY_PRESSED,
+                            0, 0, key, java.awt.event.KeyEvent.CHAR_UNDEFINED));
+            Lighting after = viewer.lighting();
+            assertThat(after.specular()).isCloseTo(before.specular() + 0.1, org.assertj.core.data.Offset.offset(1e-9));
+            assertThat(after.shininess()).isCloseTo(before.shininess() * 1.25, org.assertj.core.data.Offset.offset(1e-9));
+            assertThat(after.bumpStrength()).isEqualTo(before.bumpStrength() + 0.25);
+            assertThat(after.light().rgb()).isEqualTo(Light.warm(0, 0, 0).rgb());
+            assertThat(after.light().z()).isLessThan(before.light().z());
+            assertThat(escaped[0]).isTrue();
+            // the live uniforms follow: the next frame is the reference under the new lighting
+            RgbaImage actual = toRgba(viewer.renderOffScreen());
+            assertThat(TOLERANCE.compare("java3d-keys", ReferenceRenderer.render(colour, normals, Shading.PHONG, after), actual)).isNull();
+        }
+    }
+
     static RgbaImage toRgba(BufferedImage image) {
         int w = image.getWidth(), h = image.getHeight();
         int[] px = image.getRGB(0, 0, w, h, null, 0, w);
