@@ -135,6 +135,20 @@ class OffscreenRendererTest {
         }
     }
 
+    /** The same comparison on a large, odd-sized canvas; run with -Pheavy. */
+    @ParameterizedTest @EnumSource(Shading.class)
+    void largeCanvasesMatchTheReferenceToo(Shading shading) {
+        org.junit.jupiter.api.Assumptions.assumeTrue(Boolean.getBoolean("treps.test.heavy"), "heavy test; enable with -Pheavy");
+        int w = 2049, h = 1537;
+        RgbaImage c = TestSurfaces.painting(w, h, 51);
+        NormalMap n = TestSurfaces.bumpy(w, h, 52);
+        Lighting l = Lighting.defaults().withLights(List.of(Light.white(0.2, 0.3, 0.4), Light.warm(0.7, 0.9, 0.3)));
+        try (CanvasTextures t = renderer.upload(c, n, notice -> {})) {
+            assertThat(TOLERANCE.compare("osmesa-large-" + shading.cliName(), ReferenceRenderer.render(c, n, shading, l),
+                    renderer.render(t, shading, l, w, h))).isNull();
+        }
+    }
+
     @Test void manyRenderersInOneJvmOpenAndClose() {
         for (int i = 0; i < 12; i++) {
             try (OffscreenRenderer r = OffscreenRenderer.open();
