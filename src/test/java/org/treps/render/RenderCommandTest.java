@@ -81,6 +81,10 @@ class RenderCommandTest {
 
     @Test void missingMapsAreAUsageError() {
         assertThat(Main.run("render", "--colour", colourFile.toString(), "--out", dir.resolve("y.png").toString())).isEqualTo(Main.USAGE);
-        assertThat(Main.run("render", dir.toString(), "--out", dir.resolve("y.png").toString())).isEqualTo(Main.USAGE);
+    }
+
+    @Test void aFolderThatIsNotAPaintingIsBadInput() {
+        assertThat(Main.run("render", dir.toString(), "--out", dir.resolve("y.png").toString())).isEqualTo(Main.BAD_INPUT);
+        assertThat(dir.resolve("y.png")).doesNotExist();
     }
 }
