@@ -181,6 +181,7 @@
           <trimStackTrace>false</trimStackTrace>
           <systemPropertyVariables>
             <treps.test.heavy>${treps.test.heavy}</treps.test.heavy>
+            <treps.noGui>true</treps.noGui>
           </systemPropertyVariables>
           <excludes>
             <exclude>**/bench/**</exclude>

@@ -13,6 +13,7 @@ import picocli.CommandLine.Option;
         description = "Thick Realistic Paint Surfaces: impasto height and normal maps from paintings, lit in 3D.",
         subcommands = {
                 CommandLine.HelpCommand.class,
+                GuiCommand.class,
         })
 public final class Main implements Runnable {
     /** Exit codes of the CLI conventions (docs/cli.md). */
@@ -25,6 +26,12 @@ public final class Main implements Runnable {
     @CommandLine.Spec CommandLine.Model.CommandSpec spec;
 
     @Override public void run() {
+        // no command: a designer at a desktop gets the window, a terminal on a server gets the usage;
+        // the test run sets treps.noGui so a CLI test under Xvfb never waits on a window
+        if (org.treps.ui.TrepsGui.displayAvailable() && !Boolean.getBoolean("treps.noGui")) {
+            spec.commandLine().execute("gui");
+            return;
+        }
         spec.commandLine().usage(spec.commandLine().getOut());
     }
 

@@ -1,0 +1,237 @@
+package org.treps.ui;
+
+import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.Map;
+import javax.swing.ButtonGroup;
+import javax.swing.JButton;
+import javax.swing.JFileChooser;
+import javax.swing.JMenu;
+import javax.swing.JMenuBar;
+import javax.swing.JMenuItem;
+import javax.swing.JOptionPane;
+import javax.swing.JPopupMenu;
+import javax.swing.JRadioButtonMenuItem;
+import javax.swing.JToolBar;
+import javax.swing.filechooser.FileNameExtensionFilter;
+
+/**
+ * Every command of the main window as one {@link UiAction}, and the menu bar and toolbar built
+ * from them. Menu items show the accelerators; toolbar buttons show them in their tooltips.
+ */
+final class MainActions {
+    private final MainWindow window;
+    private final UiSettings settings;
+    private final Map<String, UiAction> all = new LinkedHashMap<>();
+
+    MainActions(MainWindow window, UiSettings settings) {
+        this.window = window;
+        this.settings = settings;
+        define();
+        window.onTabChange(this::refresh);
+    }
+
+    private void define() {
+        add("newTab", "New tab", "Open an empty tab for another painting", "ctrl T", window::newTab);
+        add("openStrokes", "Open stroke painting...", "Open a stroke painting: its folder or its painting.xml", "ctrl O", this::chooseStrokePainting);
+        add("openImage", "Open image...", "Open a plain image (PNG, JPEG, GIF, BMP); its brightness is the starting height", "ctrl shift O", this::chooseImage);
+        add("closeTab", "Close tab", "Close the painting in front (asks when the chain has unsaved changes)", "ctrl W", () -> window.closeTab(window.currentTab()));
+        add("exit", "Exit", "Close every tab and quit TRePS", "ctrl Q", window::closeWindow);
+
+        add("undo", "Undo", "Undo the last chain edit or map import", "ctrl Z", () -> tab().history().undo());
+        add("redo", "Redo", "Redo what was undone", "ctrl Y", () -> tab().history().redo());
+
+        add("loadChain", "Load filter chain...", "Replace this tab's filters with a chain saved as XML", "ctrl L", () -> notYet("Loading filter chains"));
+        add("saveChain", "Save filter chain...", "Save this tab's stroke and texture filters as an XML chain", "ctrl S", () -> saveChain(tab()));
+        for (String preset : new String[] {"Standard", "Simple", "Fast", "Complex"})
+            add("preset" + preset, preset, "Replace the filters with the " + preset + " preset chain", null, () -> notYet("Preset chains"));
+
+        add("build", "Build", "Run the filter chain: strokes to height map to normal map", "F5", () -> notYet("Building"));
+        add("buildView", "Build && View", "Build, then open the lit 3D canvas in one step", "F6", () -> notYet("Build & View"));
+        add("cancelBuild", "Cancel build", "Stop the running build; the previous maps stay", "ctrl PERIOD", () -> tab().cancelWork());
+        String[][] shaders = {{"Flat", "the colour only, unlit"}, {"Gouraud", "per-vertex light-map shading (DOT3)"},
+                {"Phong", "per-pixel Phong lighting"}, {"BlinnPhong", "Blinn-Phong: a softer highlight"},
+                {"CookTorrance", "Cook-Torrance: rough, metal-like highlights"}};
+        for (int i = 0; i < shaders.length; i++) {
+            String label = "View as " + shaders[i][0].replace("BlinnPhong", "Blinn-Phong").replace("CookTorrance", "Cook-Torrance");
+            add("view" + shaders[i][0], label, "Open the lit 3D canvas: " + shaders[i][1], "ctrl " + (i + 1), () -> notYet("The 3D viewer"));
+        }
+        add("kiosk", "Kiosk (fullscreen)", "Show the lit canvas fullscreen for a gallery; Esc leaves", "F11", () -> notYet("Kiosk mode"));
+        add("camera", "Camera calibration...", "Set up the head-tracking camera: face box, eye window, centre", null, () -> notYet("Camera calibration"));
+        for (PreviewMode m : PreviewMode.values())
+            add("preview" + m.label, "Show " + m.label.toLowerCase(), m.tooltip, "alt " + (m.ordinal() + 1), () -> tab().showMode(m));
+        add("zoomFit", "Zoom to fit", "Zoom so the whole picture fits", "ctrl 0", () -> tab().imagePane().zoomToFit());
+        add("zoomActual", "Actual size (1:1)", "One picture pixel per screen pixel", "ctrl shift 0", () -> tab().imagePane().actualSize());
+
+        add("importHeight", "Import height map...", "Use an existing height map image for this painting (same size)", null, () -> notYet("Importing height maps"));
+        add("importNormal", "Import normal map...", "Use an existing normal map image for this painting (same size)", null, () -> notYet("Importing normal maps"));
+        add("exportHeight8", "Export height map (8-bit)...", "Save the height map as an 8-bit grayscale PNG", null, () -> notYet("Exports"));
+        add("exportHeight16", "Export height map (16-bit)...", "Save the height map as a 16-bit grayscale PNG (keeps fine detail)", "ctrl E", () -> notYet("Exports"));
+        add("exportNormalGl", "Export normal map (OpenGL)...", "Save the normal map, green up (Blender, OpenGL)", "ctrl shift E", () -> notYet("Exports"));
+        add("exportNormalDx", "Export normal map (DirectX)...", "Save the normal map, green down (DirectX, Unreal)", null, () -> notYet("Exports"));
+
+        add("userGuide", "User guide", "Read how to go from a painting to exported maps and the kiosk", "F1", () -> HelpDialogs.userGuide(window));
+        add("shortcuts", "Keyboard shortcuts", "List every command's shortcut", "ctrl SLASH", () -> HelpDialogs.shortcuts(window, all.values()));
+        add("about", "About TRePS", "Version, settings folder and log file", null, () -> HelpDialogs.about(window, settings));
+    }
+
+    private UiAction add(String id, String label, String tooltip, String key, Runnable handler) {
+        UiAction a = new UiAction(id, label.replace("&&", "&"), tooltip, key, handler);
+        all.put(id, a);
+        return a;
+    }
+
+    UiAction get(String id) {
+        UiAction a = all.get(id);
+        if (a == null) throw new IllegalArgumentException("no action " + id);
+        return a;
+    }
+
+    Iterable<UiAction> all() { return all.values(); }
+
+    private PaintingTab tab() { return window.currentTab(); }
+
+    /** Enables what makes sense for the front tab; undo and redo name the step they would take. */
+    void refresh() {
+        PaintingTab t = tab();
+        boolean open = t != null && t.painting() != null;
+        for (String id : new String[] {"saveChain", "loadChain", "build", "buildView", "kiosk", "importHeight", "importNormal",
+                "viewFlat", "viewGouraud", "viewPhong", "viewBlinnPhong", "viewCookTorrance", "zoomFit", "zoomActual",
+                "presetStandard", "presetSimple", "presetFast", "presetComplex",
+                "previewColour", "previewHeight", "previewNormal", "previewLit"})
+            get(id).setEnabled(open);
+        boolean maps = open && t.height() != null;
+        for (String id : new String[] {"exportHeight8", "exportHeight16"}) get(id).setEnabled(maps);
+        boolean normals = open && t.normal() != null;
+        for (String id : new String[] {"exportNormalGl", "exportNormalDx"}) get(id).setEnabled(normals);
+        get("closeTab").setEnabled(t != null);
+        get("cancelBuild").setEnabled(t != null && t.statusBar().building());
+        UiAction undo = get("undo"), redo = get("redo");
+        undo.setEnabled(t != null && t.history().canUndo());
+        redo.setEnabled(t != null && t.history().canRedo());
+        undo.putValue(javax.swing.Action.NAME, undo.isEnabled() ? t.history().undoName() : "Undo");
+        redo.putValue(javax.swing.Action.NAME, redo.isEnabled() ? t.history().redoName() : "Redo");
+    }
+
+    JMenuBar menuBar() {
+        JMenuBar bar = new JMenuBar();
+        bar.add(menu("File", 'F', "newTab", "openStrokes", "openImage", null, "closeTab", null, "exit"));
+        bar.add(menu("Edit", 'E', "undo", "redo"));
+        JMenu chain = menu("Chain", 'C', "loadChain", "saveChain", null);
+        JMenu presets = new JMenu("Presets");
+        presets.setName("menuPresets");
+        for (String p : new String[] {"Standard", "Simple", "Fast", "Complex"}) presets.add(item("preset" + p));
+        chain.add(presets);
+        bar.add(chain);
+        bar.add(menu("Build", 'B', "build", "buildView", "cancelBuild"));
+        JMenu view = menu("View", 'V', "previewColour", "previewHeight", "previewNormal", "previewLit", null, "zoomFit", "zoomActual", null,
+                "viewFlat", "viewGouraud", "viewPhong", "viewBlinnPhong", "viewCookTorrance", null, "kiosk", "camera", null);
+        view.add(lookAndFeelMenu());
+        bar.add(view);
+        bar.add(menu("Maps", 'M', "importHeight", "importNormal", null, "exportHeight8", "exportHeight16", "exportNormalGl", "exportNormalDx"));
+        bar.add(menu("Help", 'H', "userGuide", "shortcuts", null, "about"));
+        return bar;
+    }
+
+    private JMenu menu(String title, char mnemonic, String... ids) {
+        JMenu m = new JMenu(title);
+        m.setName("menu" + title);
+        m.setMnemonic(mnemonic);
+        for (String id : ids) {
+            if (id == null) m.addSeparator();
+            else m.add(item(id));
+        }
+        return m;
+    }
+
+    private JMenuItem item(String id) {
+        JMenuItem item = new JMenuItem(get(id));
+        item.setName("menu." + id);
+        item.setToolTipText(get(id).tooltip());
+        return item;
+    }
+
+    private JMenu lookAndFeelMenu() {
+        JMenu m = new JMenu("Look and feel");
+        m.setName("menuLookAndFeel");
+        ButtonGroup group = new ButtonGroup();
+        for (LookAndFeelChoice c : LookAndFeelChoice.values()) {
+            JRadioButtonMenuItem item = new JRadioButtonMenuItem(c.label, c.isCurrent());
+            item.setName("laf." + c.name());
+            item.setToolTipText("Switch the whole window to the " + c.label + " look; remembered for next time");
+            item.addActionListener(e -> window.useLookAndFeel(c));
+            group.add(item);
+            m.add(item);
+        }
+        return m;
+    }
+
+    JToolBar toolBar() {
+        JToolBar bar = new JToolBar("Tools");
+        bar.setName("toolBar");
+        bar.setFloatable(false);
+        for (String id : new String[] {"newTab", "openStrokes", "openImage", null, "undo", "redo", null, "loadChain", "saveChain"})
+            addButton(bar, id);
+        bar.add(popupButton("Presets", "Replace the filters with a preset chain", "presetStandard", "presetSimple", "presetFast", "presetComplex"));
+        bar.addSeparator();
+        for (String id : new String[] {"build", "buildView"}) addButton(bar, id);
+        bar.add(popupButton("View as", "Open the lit 3D canvas with a shading model", "viewFlat", "viewGouraud", "viewPhong", "viewBlinnPhong", "viewCookTorrance"));
+        for (String id : new String[] {"kiosk", "camera", null, "importHeight", "importNormal"}) addButton(bar, id);
+        bar.add(popupButton("Export", "Save the height or normal map", "exportHeight8", "exportHeight16", "exportNormalGl", "exportNormalDx"));
+        return bar;
+    }
+
+    private void addButton(JToolBar bar, String id) {
+        if (id == null) {
+            bar.addSeparator();
+            return;
+        }
+        JButton b = bar.add(get(id));
+        b.setName("tool." + id);
+        b.setText(get(id).label().replace("...", ""));
+        b.setFocusable(false);
+    }
+
+    private JButton popupButton(String label, String tooltip, String... ids) {
+        JButton b = new JButton(label + " \u25be");
+        b.setName("tool." + label.replace(" ", ""));
+        b.setToolTipText(tooltip);
+        b.setFocusable(false);
+        JPopupMenu popup = new JPopupMenu();
+        for (String id : ids) popup.add(item(id));
+        b.addActionListener(e -> popup.show(b, 0, b.getHeight()));
+        return b;
+    }
+
+    private void chooseStrokePainting() {
+        JFileChooser chooser = chooser("painting", "Open stroke painting");
+        chooser.setFileSelectionMode(JFileChooser.FILES_AND_DIRECTORIES);
+        chooser.setFileFilter(new FileNameExtensionFilter("Stroke painting (folder or painting.xml)", "xml"));
+        if (chooser.showOpenDialog(window) == JFileChooser.APPROVE_OPTION) window.openPainting(chooser.getSelectedFile().toPath());
+    }
+
+    private void chooseImage() {
+        JFileChooser chooser = chooser("painting", "Open image");
+        chooser.setFileFilter(new FileNameExtensionFilter("Images (PNG, JPEG, GIF, BMP)", "png", "jpg", "jpeg", "gif", "bmp"));
+        if (chooser.showOpenDialog(window) == JFileChooser.APPROVE_OPTION) window.openPainting(chooser.getSelectedFile().toPath());
+    }
+
+    JFileChooser chooser(String folderKey, String title) {
+        JFileChooser chooser = new JFileChooser(settings.folder(folderKey).toFile());
+        chooser.setName("chooser." + folderKey);
+        chooser.setDialogTitle(title);
+        return chooser;
+    }
+
+    /** Saves the tab's chain through a file chooser; false when the designer cancelled or it failed. */
+    boolean saveChain(PaintingTab tab) {
+        notYet("Saving filter chains");
+        return false;
+    }
+
+    private void notYet(String what) {
+        JOptionPane.showMessageDialog(window, what + " is not part of this build yet.", "Not available", JOptionPane.INFORMATION_MESSAGE);
+    }
+
+    static Path pathOf(JFileChooser c) { return c.getSelectedFile().toPath(); }
+}

@@ -1,0 +1,190 @@
+package org.treps.ui;
+
+import java.awt.BorderLayout;
+import java.awt.image.BufferedImage;
+import java.util.ArrayList;
+import java.util.List;
+import javax.swing.ButtonGroup;
+import javax.swing.JButton;
+import javax.swing.JLabel;
+import javax.swing.JPanel;
+import javax.swing.JSplitPane;
+import javax.swing.JToggleButton;
+import javax.swing.JToolBar;
+import javax.swing.SwingConstants;
+import org.treps.model.HeightMap;
+import org.treps.model.NormalMap;
+import org.treps.model.Painting;
+
+/**
+ * One open painting: its filter panes on the left, the image pane on the right, its status bar
+ * below. Owns the painting, the undo history of its surface edits and the last built maps.
+ */
+final class PaintingTab extends JPanel {
+    private final ImagePane image = new ImagePane();
+    private final StatusBar status = new StatusBar();
+    private final JPanel filters = new JPanel(new BorderLayout());
+    private final List<Runnable> changeListeners = new ArrayList<>();
+    private final List<Runnable> cancellers = new ArrayList<>();
+    private final ValueHistory<SurfaceEdits> history = new ValueHistory<>(SurfaceEdits.NONE);
+    private final ButtonGroup modeGroup = new ButtonGroup();
+    private final List<JToggleButton> modeButtons = new ArrayList<>();
+    private Painting painting;
+    private HeightMap builtHeight;
+    private NormalMap builtNormal;
+    private long loadMillis;
+    private HeightMap shownHeight;
+    private NormalMap shownNormal;
+
+    PaintingTab() {
+        super(new BorderLayout());
+        setName("paintingTab");
+        filters.setName("filterPanes");
+        filters.add(new JLabel("No painting open", SwingConstants.CENTER));
+        JPanel right = new JPanel(new BorderLayout());
+        right.add(previewBar(), BorderLayout.NORTH);
+        right.add(image, BorderLayout.CENTER);
+        JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, filters, right);
+        split.setName("tabSplit");
+        split.setResizeWeight(0.25);
+        split.setDividerLocation(340);
+        add(split, BorderLayout.CENTER);
+        add(status, BorderLayout.SOUTH);
+        history.onChange(v -> {
+            refreshMaps();
+            fireChange();
+        });
+    }
+
+    private JToolBar previewBar() {
+        JToolBar bar = new JToolBar();
+        bar.setFloatable(false);
+        bar.setName("previewBar");
+        for (PreviewMode m : PreviewMode.values()) {
+            JToggleButton b = new JToggleButton(m.label, m == PreviewMode.COLOUR);
+            b.setName("preview" + m.label);
+            b.setToolTipText(m.tooltip);
+            b.addActionListener(e -> showMode(m));
+            modeGroup.add(b);
+            modeButtons.add(b);
+            bar.add(b);
+        }
+        bar.addSeparator();
+        JButton fit = new JButton("Fit");
+        fit.setName("zoomFit");
+        fit.setToolTipText("Zoom so the whole picture fits (Ctrl+0)");
+        fit.addActionListener(e -> image.zoomToFit());
+        JButton one = new JButton("1:1");
+        one.setName("zoomActual");
+        one.setToolTipText("One picture pixel per screen pixel (Ctrl+Shift+0); drag to pan, wheel to zoom");
+        one.addActionListener(e -> image.actualSize());
+        bar.add(fit);
+        bar.add(one);
+        return bar;
+    }
+
+    /** Puts {@code p} into this tab, replacing the previous painting and starting a new history. */
+    void open(Painting p, long loadMillis) {
+        this.painting = p;
+        this.loadMillis = loadMillis;
+        this.builtHeight = null;
+        this.builtNormal = null;
+        image.setImage(PreviewMode.COLOUR, PreviewImages.colour(p.colour()));
+        image.setImage(PreviewMode.HEIGHT, null);
+        image.setImage(PreviewMode.NORMAL, null);
+        image.setImage(PreviewMode.LIT, null);
+        shownHeight = null;
+        shownNormal = null;
+        history.reset(SurfaceEdits.NONE);
+        showMode(PreviewMode.COLOUR);
+        image.zoomToFit();
+        status.painting(describe(p, loadMillis));
+        status.error(null);
+        fireChange();
+    }
+
+    static String describe(Painting p, long loadMillis) {
+        String strokes = p.hasStrokes() ? String.format("%,d strokes", p.strokeCount()) : "plain image";
+        return p.width() + " x " + p.height() + ", " + strokes + ", loaded in " + loadMillis + " ms";
+    }
+
+    void showMode(PreviewMode m) {
+        image.setMode(m);
+        modeButtons.get(m.ordinal()).setSelected(true);
+    }
+
+    Painting painting() { return painting; }
+
+    /** The tab's title: the painting's name and a star when there are unsaved changes. */
+    String title() {
+        String name = painting == null ? "New" : painting.name();
+        return dirty() ? name + " *" : name;
+    }
+
+    boolean dirty() { return history.dirty(); }
+
+    ValueHistory<SurfaceEdits> history() { return history; }
+
+    ImagePane imagePane() { return image; }
+
+    StatusBar statusBar() { return status; }
+
+    /** The panel the filter trees live in. */
+    JPanel filterPanes() { return filters; }
+
+    /** The height map in effect: an imported one, else the last build's; null before either. */
+    HeightMap height() {
+        HeightMap imported = history.value().height();
+        return imported != null ? imported : builtHeight;
+    }
+
+    /** The normal map in effect: an imported one, else the last build's. */
+    NormalMap normal() {
+        NormalMap imported = history.value().normal();
+        return imported != null ? imported : builtNormal;
+    }
+
+    long loadMillis() { return loadMillis; }
+
+    /** Installs freshly built maps and refreshes the previews. */
+    void builtMaps(HeightMap h, NormalMap n) {
+        this.builtHeight = h;
+        this.builtNormal = n;
+        refreshMaps();
+        fireChange();
+    }
+
+    /** Shows a partial height map while a build runs (the live view). */
+    void liveHeight(HeightMap partial) {
+        image.setImage(PreviewMode.HEIGHT, PreviewImages.height(partial));
+        shownHeight = partial;
+    }
+
+    void litPreview(BufferedImage lit) { image.setImage(PreviewMode.LIT, lit); }
+
+    /** Imported maps override what a build produced, until the import is undone. */
+    private void refreshMaps() {
+        // chain edits change the history too; only redraw the previews when a map really changed
+        HeightMap h = height();
+        NormalMap n = normal();
+        if (h != shownHeight) image.setImage(PreviewMode.HEIGHT, h == null ? null : PreviewImages.height(h));
+        if (n != shownNormal) image.setImage(PreviewMode.NORMAL, n == null ? null : PreviewImages.normal(n));
+        shownHeight = h;
+        shownNormal = n;
+    }
+
+    void error(String message) { status.error(message); }
+
+    /** Stops whatever this tab runs in the background (a build); called before the tab closes. */
+    void cancelWork() {
+        for (Runnable r : List.copyOf(cancellers)) r.run();
+    }
+
+    void onCancel(Runnable r) { cancellers.add(r); }
+
+    void onChange(Runnable r) { changeListeners.add(r); }
+
+    private void fireChange() {
+        for (Runnable r : List.copyOf(changeListeners)) r.run();
+    }
+}

@@ -1,0 +1,73 @@
+package org.treps.ui;
+
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.concurrent.TimeUnit;
+import javax.imageio.ImageIO;
+import org.assertj.swing.core.BasicRobot;
+import org.assertj.swing.core.Robot;
+import org.assertj.swing.edt.GuiActionRunner;
+import org.assertj.swing.fixture.FrameFixture;
+import org.assertj.swing.timing.Condition;
+import org.assertj.swing.timing.Pause;
+import org.assertj.swing.timing.Timeout;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.io.TempDir;
+
+/** Starts the real main window under a robot, with settings and log in a temp folder. */
+abstract class GuiTestBase {
+    @TempDir static Path configDir;
+    @TempDir Path work;
+    Robot robot;
+    FrameFixture window;
+    MainWindow main;
+
+    @BeforeEach void start() {
+        System.setProperty(UiSettings.DIR_PROPERTY, configDir.toString());
+        robot = BasicRobot.robotWithNewAwtHierarchy();
+        robot.settings().delayBetweenEvents(10);
+        robot.settings().eventPostingDelay(20);
+        main = GuiActionRunner.execute(() -> TrepsGui.open(null));
+        window = new FrameFixture(robot, main);
+    }
+
+    @AfterEach void stop() {
+        if (window != null) window.cleanUp();
+    }
+
+    /** A seeded test image with some structure, written as PNG. */
+    Path image(String name, int w, int h) throws IOException {
+        BufferedImage img = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
+        java.util.Random r = new java.util.Random(42);
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w; x++) {
+                int g = ((x / 8 + y / 8) % 2 == 0 ? 200 : 60) + r.nextInt(20);
+                img.setRGB(x, y, g << 16 | (g / 2) << 8 | (255 - g));
+            }
+        Path file = work.resolve(name);
+        ImageIO.write(img, "png", file.toFile());
+        return file;
+    }
+
+    <T> T onEdt(java.util.concurrent.Callable<T> c) {
+        return GuiActionRunner.execute(c);
+    }
+
+    void waitFor(String what, java.util.function.BooleanSupplier test, int seconds) {
+        Pause.pause(new Condition(what) {
+            @Override public boolean test() { return GuiActionRunner.execute(test::getAsBoolean); }
+        }, Timeout.timeout(seconds, TimeUnit.SECONDS));
+    }
+
+    PaintingTab openImage(Path file) {
+        GuiActionRunner.execute(() -> main.openPainting(file));
+        waitFor("the painting is open", () -> main.currentTab() != null && main.currentTab().painting() != null
+                && main.currentTab().painting().source().equals(file), 20);
+        return onEdt(main::currentTab);
+    }
+
+    static boolean exists(Path p) { return Files.exists(p); }
+}

@@ -1,0 +1,80 @@
+package org.treps.ui;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.file.Path;
+import javax.swing.JMenuItem;
+import org.assertj.swing.fixture.JOptionPaneFixture;
+import org.junit.jupiter.api.Test;
+
+class MainWindowTest extends GuiTestBase {
+
+    @Test void every_menu_item_has_a_tooltip_and_the_key_ones_show_their_shortcut() {
+        for (UiAction a : main.actions().all()) {
+            assertThat(a.tooltip()).as(a.id()).isNotBlank();
+        }
+        JMenuItem open = window.menuItem("menu.openImage").target();
+        assertThat(open.getAccelerator()).isNotNull();
+        assertThat(window.menuItem("menu.build").target().getAccelerator()).isNotNull();
+        assertThat(window.menuItem("menu.undo").target().getAccelerator()).isNotNull();
+        assertThat(window.button("tool.build").target().getToolTipText()).contains("F5");
+    }
+
+    @Test void opening_an_image_names_the_tab_and_shows_its_size() throws Exception {
+        Path file = image("grid.png", 96, 64);
+        PaintingTab tab = openImage(file);
+        assertThat(onEdt(() -> window.target().getTitle())).contains("TRePS");
+        window.tabbedPane("tabs").requireTitle("grid", org.assertj.swing.data.Index.atIndex(0));
+        window.label("paintingInfo").requireText(java.util.regex.Pattern.compile("96 x 64, plain image, loaded in \\d+ ms"));
+        assertThat(onEdt(() -> tab.imagePane().image(PreviewMode.COLOUR).getWidth())).isEqualTo(96);
+    }
+
+    @Test void a_file_that_is_not_an_image_gives_a_plain_error_and_no_tab() throws Exception {
+        Path bad = work.resolve("notes.png");
+        java.nio.file.Files.writeString(bad, "not a picture");
+        onEdt(() -> { main.openPainting(bad); return null; });
+        JOptionPaneFixture dialog = window.optionPane(org.assertj.swing.timing.Timeout.timeout(10_000));
+        dialog.requireErrorMessage();
+        assertThat(dialog.target().getMessage().toString()).contains("notes.png").doesNotContain("Exception");
+        dialog.okButton().click();
+        assertThat(onEdt(() -> main.currentTab().painting())).isNull();
+    }
+
+    @Test void closing_a_tab_with_unsaved_changes_asks_and_cancel_keeps_it() throws Exception {
+        PaintingTab tab = openImage(image("a.png", 32, 32));
+        onEdt(() -> { tab.history().edit("import height map", new SurfaceEdits(new org.treps.model.HeightMap(32, 32), null)); return null; });
+        window.tabbedPane("tabs").requireTitle("a *", org.assertj.swing.data.Index.atIndex(0));
+        window.menuItem("menu.closeTab").click();
+        JOptionPaneFixture ask = window.optionPane();
+        ask.requireWarningMessage();
+        ask.buttonWithText("Cancel").click();
+        assertThat(onEdt(() -> main.tabs().getTabCount())).isEqualTo(1);
+        window.menuItem("menu.closeTab").click();
+        window.optionPane().buttonWithText("Discard changes").click();
+        assertThat(onEdt(() -> main.tabs().getTabCount())).isZero();
+    }
+
+    @Test void at_most_ten_tabs() {
+        for (int i = 1; i < MainWindow.MAX_TABS; i++) window.menuItem("menu.newTab").click();
+        assertThat(onEdt(() -> main.tabs().getTabCount())).isEqualTo(MainWindow.MAX_TABS);
+        window.menuItem("menu.newTab").click();
+        window.optionPane().requireErrorMessage().okButton().click();
+        assertThat(onEdt(() -> main.tabs().getTabCount())).isEqualTo(MainWindow.MAX_TABS);
+    }
+
+    @Test void look_and_feel_choice_is_remembered() {
+        window.menuItem("laf.FLAT_DARK").click();
+        assertThat(onEdt(() -> LookAndFeelChoice.FLAT_DARK.isCurrent())).isTrue();
+        assertThat(UiSettings.load().get("laf", null)).isEqualTo("FLAT_DARK");
+        window.menuItem("laf.NIMBUS").click();
+        assertThat(onEdt(() -> LookAndFeelChoice.NIMBUS.isCurrent())).isTrue();
+        window.menuItem("laf.FLAT_LIGHT").click();
+    }
+
+    @Test void the_about_box_names_the_log_file() {
+        window.menuItem("menu.about").click();
+        JOptionPaneFixture about = window.optionPane();
+        assertThat(about.textBox("aboutText").text()).contains(UiLog.path().toString());
+        about.okButton().click();
+    }
+}
