@@ -120,7 +120,8 @@ final class MainWindow extends JFrame {
 
             @Override protected void done() {
                 try {
-                    target.open(get(), millis);
+                    Painting p = get();
+                    target.open(p, millis, StarterChains.forPainting(p));
                 } catch (InterruptedException e) {
                     Thread.currentThread().interrupt();
                 } catch (ExecutionException e) {

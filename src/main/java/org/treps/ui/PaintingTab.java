@@ -26,13 +26,14 @@ final class PaintingTab extends JPanel {
     private final JPanel filters = new JPanel(new BorderLayout());
     private final List<Runnable> changeListeners = new ArrayList<>();
     private final List<Runnable> cancellers = new ArrayList<>();
-    private final ValueHistory<SurfaceEdits> history = new ValueHistory<>(SurfaceEdits.NONE);
+    private final ValueHistory<TabState> history = new ValueHistory<>(TabState.of(ChainDraft.EMPTY));
     private final ButtonGroup modeGroup = new ButtonGroup();
     private final List<JToggleButton> modeButtons = new ArrayList<>();
     private Painting painting;
     private HeightMap builtHeight;
     private NormalMap builtNormal;
     private long loadMillis;
+    private ChainPanes chainPanes;
     private HeightMap shownHeight;
     private NormalMap shownNormal;
 
@@ -84,7 +85,7 @@ final class PaintingTab extends JPanel {
     }
 
     /** Puts {@code p} into this tab, replacing the previous painting and starting a new history. */
-    void open(Painting p, long loadMillis) {
+    void open(Painting p, long loadMillis, ChainDraft initialChain) {
         this.painting = p;
         this.loadMillis = loadMillis;
         this.builtHeight = null;
@@ -95,7 +96,13 @@ final class PaintingTab extends JPanel {
         image.setImage(PreviewMode.LIT, null);
         shownHeight = null;
         shownNormal = null;
-        history.reset(SurfaceEdits.NONE);
+        history.reset(TabState.of(initialChain));
+        if (chainPanes == null) {
+            chainPanes = new ChainPanes(history, this::error);
+            filters.removeAll();
+            filters.add(chainPanes, BorderLayout.CENTER);
+            filters.revalidate();
+        }
         showMode(PreviewMode.COLOUR);
         image.zoomToFit();
         status.painting(describe(p, loadMillis));
@@ -123,24 +130,24 @@ final class PaintingTab extends JPanel {
 
     boolean dirty() { return history.dirty(); }
 
-    ValueHistory<SurfaceEdits> history() { return history; }
+    ValueHistory<TabState> history() { return history; }
 
     ImagePane imagePane() { return image; }
 
     StatusBar statusBar() { return status; }
 
-    /** The panel the filter trees live in. */
-    JPanel filterPanes() { return filters; }
+    /** The two filter trees; null until a painting is open. */
+    ChainPanes chainPanes() { return chainPanes; }
 
     /** The height map in effect: an imported one, else the last build's; null before either. */
     HeightMap height() {
-        HeightMap imported = history.value().height();
+        HeightMap imported = history.value().importedHeight();
         return imported != null ? imported : builtHeight;
     }
 
     /** The normal map in effect: an imported one, else the last build's. */
     NormalMap normal() {
-        NormalMap imported = history.value().normal();
+        NormalMap imported = history.value().importedNormal();
         return imported != null ? imported : builtNormal;
     }
 

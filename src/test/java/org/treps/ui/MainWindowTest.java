@@ -42,7 +42,8 @@ class MainWindowTest extends GuiTestBase {
 
     @Test void closing_a_tab_with_unsaved_changes_asks_and_cancel_keeps_it() throws Exception {
         PaintingTab tab = openImage(image("a.png", 32, 32));
-        onEdt(() -> { tab.history().edit("import height map", new SurfaceEdits(new org.treps.model.HeightMap(32, 32), null)); return null; });
+        window.tree("textureTree").clickRow(0);
+        window.button("texture.toggle").click();
         window.tabbedPane("tabs").requireTitle("a *", org.assertj.swing.data.Index.atIndex(0));
         window.menuItem("menu.closeTab").click();
         JOptionPaneFixture ask = window.optionPane();
@@ -66,9 +67,11 @@ class MainWindowTest extends GuiTestBase {
         window.menuItem("laf.FLAT_DARK").click();
         assertThat(onEdt(() -> LookAndFeelChoice.FLAT_DARK.isCurrent())).isTrue();
         assertThat(UiSettings.load().get("laf", null)).isEqualTo("FLAT_DARK");
-        window.menuItem("laf.NIMBUS").click();
+        // later switches straight through the window: menu navigation after a look change is slow under a robot
+        onEdt(() -> { main.useLookAndFeel(LookAndFeelChoice.NIMBUS); return null; });
         assertThat(onEdt(() -> LookAndFeelChoice.NIMBUS.isCurrent())).isTrue();
-        window.menuItem("laf.FLAT_LIGHT").click();
+        assertThat(UiSettings.load().get("laf", null)).isEqualTo("NIMBUS");
+        onEdt(() -> { main.useLookAndFeel(LookAndFeelChoice.FLAT_LIGHT); return null; });
     }
 
     @Test void the_about_box_names_the_log_file() {

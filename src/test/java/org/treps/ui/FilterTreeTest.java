@@ -1,0 +1,106 @@
+package org.treps.ui;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.file.Path;
+import javax.swing.JTree;
+import javax.swing.tree.DefaultMutableTreeNode;
+import javax.swing.tree.TreePath;
+import org.assertj.swing.fixture.JTreeFixture;
+import org.junit.jupiter.api.Test;
+import org.treps.filters.DifferenceOfGaussians;
+import org.treps.filters.EdgeDetector;
+import org.treps.filters.Filter;
+
+class FilterTreeTest extends GuiTestBase {
+
+    PaintingTab openStrokes() {
+        Path folder = TestPaintings.strokes(work.resolve("dabs"), 96, 64, 40);
+        onEdt(() -> { main.openPainting(folder); return null; });
+        waitFor("the stroke painting is open", () -> main.currentTab().painting() != null, 20);
+        return onEdt(main::currentTab);
+    }
+
+    ChainDraft chain(PaintingTab tab) { return onEdt(() -> tab.history().value().chain()); }
+
+    int row(JTree tree, int filter, int param) {
+        return onEdt(() -> {
+            DefaultMutableTreeNode root = (DefaultMutableTreeNode) tree.getModel().getRoot();
+            DefaultMutableTreeNode f = (DefaultMutableTreeNode) root.getChildAt(filter);
+            DefaultMutableTreeNode n = param < 0 ? f : (DefaultMutableTreeNode) f.getChildAt(param);
+            return tree.getRowForPath(new TreePath(n.getPath()));
+        });
+    }
+
+    @Test void add_edit_reorder_undo_redo_through_the_tree() {
+        PaintingTab tab = openStrokes();
+        ChainDraft before = chain(tab);
+        assertThat(before.strokes()).extracting(e -> e.filter().name()).containsExactly("Grayscale", "EdgeDetector", "PaintBuildup");
+
+        window.button("stroke.add").click();
+        window.menuItem("add.EdgeDetector").click();
+        assertThat(chain(tab).strokes()).hasSize(4);
+        assertThat(chain(tab).strokes().get(3).filter()).isEqualTo(new EdgeDetector());
+        window.tabbedPane("tabs").requireTitle("dabs *", org.assertj.swing.data.Index.atIndex(0));
+
+        JTreeFixture tree = window.tree("strokeTree");
+        tree.doubleClickRow(row(tree.target(), 3, 0));
+        window.comboBox("paramEditor.operator").selectItem("prewitt");
+        Filter edited = chain(tab).strokes().get(3).filter();
+        assertThat(edited).isEqualTo(new EdgeDetector(EdgeDetector.Operator.PREWITT, EdgeDetector.Normalisation.MAXIMUM));
+        assertThat(onEdt(() -> tree.target().isEditing())).isFalse();
+
+        tree.drag(row(tree.target(), 3, -1));
+        tree.drop(row(tree.target(), 0, -1));
+        assertThat(chain(tab).strokes()).extracting(e -> e.filter().name())
+                .containsExactly("EdgeDetector", "Grayscale", "EdgeDetector", "PaintBuildup");
+        assertThat(chain(tab).strokes().get(0).filter()).isEqualTo(edited);
+        ChainDraft after = chain(tab);
+
+        for (int i = 0; i < 3; i++) window.menuItem("menu.undo").click();
+        assertThat(chain(tab)).isEqualTo(before);
+        assertThat(onEdt(tab::dirty)).isFalse();
+        window.tabbedPane("tabs").requireTitle("dabs", org.assertj.swing.data.Index.atIndex(0));
+        for (int i = 0; i < 3; i++) window.menuItem("menu.redo").click();
+        assertThat(chain(tab)).isEqualTo(after);
+        assertThat(onEdt(() -> tree.target().getRowCount())).isGreaterThan(4);
+    }
+
+    @Test void switching_a_filter_off_keeps_it_but_leaves_it_out_of_the_chain() {
+        PaintingTab tab = openStrokes();
+        JTreeFixture tree = window.tree("strokeTree");
+        tree.clickRow(row(tree.target(), 1, -1));
+        window.button("stroke.toggle").click();
+        assertThat(chain(tab).strokes().get(1).enabled()).isFalse();
+        assertThat(onEdt(() -> chain(tab).toChain().strokeFilters())).extracting(Filter::name).containsExactly("Grayscale", "PaintBuildup");
+        window.button("stroke.remove").click();
+        assertThat(chain(tab).strokes()).hasSize(2);
+        window.button("stroke.duplicate").click();
+        assertThat(chain(tab).strokes()).extracting(e -> e.filter().name()).containsExactly("Grayscale", "PaintBuildup", "PaintBuildup");
+        window.button("stroke.up").click();
+        assertThat(onEdt(() -> tab.chainPanes().strokes().selectedIndex())).isEqualTo(1);
+    }
+
+    @Test void a_value_the_filter_refuses_changes_nothing_and_says_why() {
+        PaintingTab tab = openStrokes();
+        window.button("stroke.add").click();
+        window.menuItem("add.DifferenceOfGaussians").click();
+        ChainDraft before = chain(tab);
+        JTreeFixture tree = window.tree("strokeTree");
+        tree.doubleClickRow(row(tree.target(), 3, 0)); // sigmaSmall 1.0, sigmaLarge 2.0
+        window.spinner("paramEditor.sigmaSmall").enterTextAndCommit("3");
+        onEdt(() -> tree.target().stopEditing());
+        assertThat(chain(tab)).isEqualTo(before);
+        assertThat(chain(tab).strokes().get(3).filter()).isEqualTo(DifferenceOfGaussians.TYPE.defaults());
+        window.label("lastError").requireText(java.util.regex.Pattern.compile(".*DifferenceOfGaussians.*"));
+    }
+
+    @Test void the_stroke_alpha_slider_is_one_undoable_edit() {
+        PaintingTab tab = openStrokes();
+        window.slider("strokeAlpha").slideTo(20);
+        assertThat(chain(tab).strokeAlpha()).isEqualTo(0.2);
+        window.menuItem("menu.undo").click();
+        assertThat(chain(tab).strokeAlpha()).isEqualTo(0.5);
+        assertThat(window.slider("strokeAlpha").target().getValue()).isEqualTo(50);
+    }
+}
