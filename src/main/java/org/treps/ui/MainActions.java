@@ -23,10 +23,12 @@ final class MainActions {
     private final MainWindow window;
     private final UiSettings settings;
     private final Map<String, UiAction> all = new LinkedHashMap<>();
+    private final ChainFileActions chains;
 
     MainActions(MainWindow window, UiSettings settings) {
         this.window = window;
         this.settings = settings;
+        this.chains = new ChainFileActions(window, settings);
         define();
         window.onTabChange(this::refresh);
     }
@@ -41,12 +43,12 @@ final class MainActions {
         add("undo", "Undo", "Undo the last chain edit or map import", "ctrl Z", () -> tab().history().undo());
         add("redo", "Redo", "Redo what was undone", "ctrl Y", () -> tab().history().redo());
 
-        add("loadChain", "Load filter chain...", "Replace this tab's filters with a chain saved as XML", "ctrl L", () -> notYet("Loading filter chains"));
+        add("loadChain", "Load filter chain...", "Replace this tab's filters with a chain saved as XML", "ctrl L", () -> chains.chooseAndLoad(tab()));
         add("saveChain", "Save filter chain...", "Save this tab's stroke and texture filters as an XML chain", "ctrl S", () -> saveChain(tab()));
         for (String preset : new String[] {"Standard", "Simple", "Fast", "Complex"})
-            add("preset" + preset, preset, "Replace the filters with the " + preset + " preset chain", null, () -> notYet("Preset chains"));
+            add("preset" + preset, preset, "Replace the filters with the " + preset + " preset chain (undoable)", null, () -> chains.preset(tab(), preset));
 
-        add("build", "Build", "Run the filter chain: strokes to height map to normal map", "F5", () -> notYet("Building"));
+        add("build", "Build", "Run the filter chain: strokes to height map to normal map", "F5", () -> tab().build(surface -> {}));
         add("buildView", "Build && View", "Build, then open the lit 3D canvas in one step", "F6", () -> notYet("Build & View"));
         add("cancelBuild", "Cancel build", "Stop the running build; the previous maps stay", "ctrl PERIOD", () -> tab().cancelWork());
         String[][] shaders = {{"Flat", "the colour only, unlit"}, {"Gouraud", "per-vertex light-map shading (DOT3)"},
@@ -95,7 +97,7 @@ final class MainActions {
     void refresh() {
         PaintingTab t = tab();
         boolean open = t != null && t.painting() != null;
-        for (String id : new String[] {"saveChain", "loadChain", "build", "buildView", "kiosk", "importHeight", "importNormal",
+        for (String id : new String[] {"saveChain", "loadChain", "kiosk", "importHeight", "importNormal",
                 "viewFlat", "viewGouraud", "viewPhong", "viewBlinnPhong", "viewCookTorrance", "zoomFit", "zoomActual",
                 "presetStandard", "presetSimple", "presetFast", "presetComplex",
                 "previewColour", "previewHeight", "previewNormal", "previewLit"})
@@ -105,7 +107,9 @@ final class MainActions {
         boolean normals = open && t.normal() != null;
         for (String id : new String[] {"exportNormalGl", "exportNormalDx"}) get(id).setEnabled(normals);
         get("closeTab").setEnabled(t != null);
-        get("cancelBuild").setEnabled(t != null && t.statusBar().building());
+        get("cancelBuild").setEnabled(t != null && t.building());
+        get("build").setEnabled(open && !t.building());
+        get("buildView").setEnabled(open && !t.building());
         UiAction undo = get("undo"), redo = get("redo");
         undo.setEnabled(t != null && t.history().canUndo());
         redo.setEnabled(t != null && t.history().canRedo());
@@ -225,9 +229,10 @@ final class MainActions {
 
     /** Saves the tab's chain through a file chooser; false when the designer cancelled or it failed. */
     boolean saveChain(PaintingTab tab) {
-        notYet("Saving filter chains");
-        return false;
+        return chains.chooseAndSave(tab);
     }
+
+    ChainFileActions chains() { return chains; }
 
     private void notYet(String what) {
         JOptionPane.showMessageDialog(window, what + " is not part of this build yet.", "Not available", JOptionPane.INFORMATION_MESSAGE);

@@ -12,6 +12,10 @@ import javax.swing.JSplitPane;
 import javax.swing.JToggleButton;
 import javax.swing.JToolBar;
 import javax.swing.SwingConstants;
+import java.util.function.Consumer;
+import org.treps.compose.FilterTiming;
+import org.treps.compose.Surface;
+import org.treps.filters.FilterChain;
 import org.treps.model.HeightMap;
 import org.treps.model.NormalMap;
 import org.treps.model.Painting;
@@ -25,7 +29,6 @@ final class PaintingTab extends JPanel {
     private final StatusBar status = new StatusBar();
     private final JPanel filters = new JPanel(new BorderLayout());
     private final List<Runnable> changeListeners = new ArrayList<>();
-    private final List<Runnable> cancellers = new ArrayList<>();
     private final ValueHistory<TabState> history = new ValueHistory<>(TabState.of(ChainDraft.EMPTY));
     private final ButtonGroup modeGroup = new ButtonGroup();
     private final List<JToggleButton> modeButtons = new ArrayList<>();
@@ -34,6 +37,9 @@ final class PaintingTab extends JPanel {
     private NormalMap builtNormal;
     private long loadMillis;
     private ChainPanes chainPanes;
+    private BuildWorker build;
+    private Surface surface;
+    private int liveUpdates;
     private HeightMap shownHeight;
     private NormalMap shownNormal;
 
@@ -51,6 +57,7 @@ final class PaintingTab extends JPanel {
         split.setDividerLocation(340);
         add(split, BorderLayout.CENTER);
         add(status, BorderLayout.SOUTH);
+        status.cancelButton().addActionListener(e -> cancelWork());
         history.onChange(v -> {
             refreshMaps();
             fireChange();
@@ -88,8 +95,11 @@ final class PaintingTab extends JPanel {
     void open(Painting p, long loadMillis, ChainDraft initialChain) {
         this.painting = p;
         this.loadMillis = loadMillis;
+        cancelWork();
         this.builtHeight = null;
         this.builtNormal = null;
+        this.surface = null;
+        status.timings(" ");
         image.setImage(PreviewMode.COLOUR, PreviewImages.colour(p.colour()));
         image.setImage(PreviewMode.HEIGHT, null);
         image.setImage(PreviewMode.NORMAL, null);
@@ -163,6 +173,7 @@ final class PaintingTab extends JPanel {
 
     /** Shows a partial height map while a build runs (the live view). */
     void liveHeight(HeightMap partial) {
+        liveUpdates++;
         image.setImage(PreviewMode.HEIGHT, PreviewImages.height(partial));
         shownHeight = partial;
     }
@@ -184,10 +195,74 @@ final class PaintingTab extends JPanel {
 
     /** Stops whatever this tab runs in the background (a build); called before the tab closes. */
     void cancelWork() {
-        for (Runnable r : List.copyOf(cancellers)) r.run();
+        if (build != null) build.requestCancel();
     }
 
-    void onCancel(Runnable r) { cancellers.add(r); }
+    boolean building() { return build != null; }
+
+    /** How many live height previews the builds of this tab have shown. */
+    int liveUpdates() { return liveUpdates; }
+
+    /** The last finished build, or null. */
+    Surface surface() { return surface; }
+
+    /**
+     * Builds the surface from the tab's chain in the background; {@code then} runs on the event
+     * thread when it succeeds. A build after an import drops the imported maps (one undoable step).
+     */
+    void build(Consumer<Surface> then) {
+        if (build != null || painting == null) return;
+        FilterChain chain;
+        try {
+            chain = history.value().chain().toChain();
+        } catch (IllegalArgumentException e) {
+            error("Cannot build: " + e.getMessage());
+            return;
+        }
+        TabState s = history.value();
+        if (s.importedHeight() != null || s.importedNormal() != null)
+            history.edit("build (drops the imported maps)", s.withHeight(null).withNormal(null));
+        status.error(null);
+        status.progress(0, painting.strokeCount(), Double.NaN);
+        status.cancelButton().setEnabled(true);
+        if (painting.hasStrokes() && chain.hasStrokeFilters()) showMode(PreviewMode.HEIGHT);
+        build = new BuildWorker(this, chain, done -> {
+            surface = done;
+            builtMaps(done.heightMap(), done.normalMap());
+            status.timings(timingText(done));
+            status.timingsTooltip("<html><pre>" + done.timings().format() + "</pre></html>");
+            then.accept(done);
+        });
+        build.execute();
+        fireChange();
+    }
+
+    void buildFinished(BuildWorker w) {
+        if (build == w) build = null;
+        fireChange();
+    }
+
+    /** After a cancelled or failed build: the previews go back to the maps in effect. */
+    void restorePreviews() {
+        shownHeight = null;
+        shownNormal = null;
+        HeightMap h = height();
+        NormalMap n = normal();
+        image.setImage(PreviewMode.HEIGHT, h == null ? null : PreviewImages.height(h));
+        image.setImage(PreviewMode.NORMAL, n == null ? null : PreviewImages.normal(n));
+        shownHeight = h;
+        shownNormal = n;
+    }
+
+    static String timingText(Surface s) {
+        StringBuilder b = new StringBuilder(String.format(java.util.Locale.ROOT, "Built in %.0f ms", s.timings().totalMillis()));
+        String sep = ": ";
+        for (FilterTiming t : s.timings().steps()) {
+            b.append(sep).append(t.step()).append(String.format(java.util.Locale.ROOT, " %.0f ms", t.millis()));
+            sep = ", ";
+        }
+        return b.toString();
+    }
 
     void onChange(Runnable r) { changeListeners.add(r); }
 

@@ -52,7 +52,11 @@ final class StatusBar extends JPanel {
 
     void painting(String text) { painting.setText(text); }
 
-    void timings(String text) { timings.setText(text); }
+    void timings(String text) {
+        timings.setText(text.length() > 140 ? text.substring(0, 137) + "..." : text);
+    }
+
+    void timingsTooltip(String html) { timings.setToolTipText(html); }
 
     void error(String text) {
         error.setText(text == null ? " " : firstLine(text));

@@ -1,0 +1,102 @@
+package org.treps.ui;
+
+import java.awt.Component;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import javax.swing.JFileChooser;
+import javax.swing.JOptionPane;
+import javax.swing.filechooser.FileNameExtensionFilter;
+import org.treps.filters.FilterChain;
+import org.treps.io.chain.ChainFiles;
+import org.treps.io.chain.ChainPresets;
+import org.treps.model.Painting;
+
+/** Load, save and preset chains for a tab, through the chain XML code in io. */
+final class ChainFileActions {
+    private final Component parent;
+    private final UiSettings settings;
+
+    ChainFileActions(Component parent, UiSettings settings) {
+        this.parent = parent;
+        this.settings = settings;
+    }
+
+    boolean chooseAndSave(PaintingTab tab) {
+        JFileChooser c = chooser("Save filter chain");
+        Painting p = tab.painting();
+        c.setSelectedFile(settings.folder("chain").resolve((p == null ? "chain" : p.name()) + ".chain.xml").toFile());
+        if (c.showSaveDialog(parent) != JFileChooser.APPROVE_OPTION) return false;
+        Path file = c.getSelectedFile().toPath();
+        if (!file.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".xml")) file = file.resolveSibling(file.getFileName() + ".xml");
+        if (Files.exists(file) && JOptionPane.showConfirmDialog(parent, file.getFileName() + " exists. Replace it?", "Replace file",
+                JOptionPane.OK_CANCEL_OPTION, JOptionPane.WARNING_MESSAGE) != JOptionPane.OK_OPTION) return false;
+        return save(tab, file);
+    }
+
+    /** Writes the tab's switched-on filters to {@code file}; false (after a dialog) when it cannot. */
+    boolean save(PaintingTab tab, Path file) {
+        try {
+            ChainDraft draft = tab.history().value().chain();
+            FilterChain chain = draft.toChain();
+            ChainFiles.write(chain, file, inputs(tab));
+            settings.rememberFolder("chain", file);
+            tab.history().markSaved();
+            long off = draft.strokes().stream().filter(e -> !e.enabled()).count() + draft.textures().stream().filter(e -> !e.enabled()).count();
+            tab.error(off == 0 ? null : off + " switched-off filter(s) were left out of " + file.getFileName());
+            return true;
+        } catch (RuntimeException e) {
+            tab.error(ErrorDialogs.show(parent, "saving the filter chain", e));
+            return false;
+        }
+    }
+
+    void chooseAndLoad(PaintingTab tab) {
+        JFileChooser c = chooser("Load filter chain");
+        if (c.showOpenDialog(parent) == JFileChooser.APPROVE_OPTION) load(tab, c.getSelectedFile().toPath());
+    }
+
+    /** Replaces the tab's chain with the file's, as one undoable step; a bad file changes nothing. */
+    void load(PaintingTab tab, Path file) {
+        try {
+            FilterChain chain = ChainFiles.read(file);
+            settings.rememberFolder("chain", file);
+            TabState s = tab.history().value();
+            tab.history().edit("load chain " + file.getFileName(), s.withChain(ChainDraft.of(chain)));
+            tab.history().markSaved();
+        } catch (RuntimeException e) {
+            tab.error(ErrorDialogs.show(parent, "loading the filter chain", e));
+        }
+    }
+
+    void preset(PaintingTab tab, String name) {
+        try {
+            FilterChain chain = ChainPresets.load(name);
+            TabState s = tab.history().value();
+            tab.history().edit("preset " + name, s.withChain(ChainDraft.of(chain)));
+        } catch (RuntimeException e) {
+            tab.error(ErrorDialogs.show(parent, "loading the " + name + " preset", e));
+        }
+    }
+
+    /** The painting's own files, which a chain (or export) must never overwrite. */
+    static Path[] inputs(PaintingTab tab) {
+        List<Path> in = new ArrayList<>();
+        Painting p = tab.painting();
+        if (p != null && p.source() != null) {
+            in.add(p.source());
+            if (Files.isDirectory(p.source())) in.add(p.source().resolve("painting.xml"));
+        }
+        return in.toArray(new Path[0]);
+    }
+
+    private JFileChooser chooser(String title) {
+        JFileChooser c = new JFileChooser(settings.folder("chain").toFile());
+        c.setName("chooser.chain");
+        c.setDialogTitle(title);
+        c.setFileFilter(new FileNameExtensionFilter("Filter chains (XML)", "xml"));
+        return c;
+    }
+}
