@@ -14,6 +14,7 @@ import javax.swing.JPopupMenu;
 import javax.swing.JRadioButtonMenuItem;
 import javax.swing.JToolBar;
 import javax.swing.filechooser.FileNameExtensionFilter;
+import org.treps.filters.NormalMapFilter.YAxis;
 
 /**
  * Every command of the main window as one {@link UiAction}, and the menu bar and toolbar built
@@ -24,11 +25,13 @@ final class MainActions {
     private final UiSettings settings;
     private final Map<String, UiAction> all = new LinkedHashMap<>();
     private final ChainFileActions chains;
+    private final MapFileActions maps;
 
     MainActions(MainWindow window, UiSettings settings) {
         this.window = window;
         this.settings = settings;
         this.chains = new ChainFileActions(window, settings);
+        this.maps = new MapFileActions(window, settings);
         define();
         window.onTabChange(this::refresh);
     }
@@ -65,12 +68,12 @@ final class MainActions {
         add("zoomFit", "Zoom to fit", "Zoom so the whole picture fits", "ctrl 0", () -> tab().imagePane().zoomToFit());
         add("zoomActual", "Actual size (1:1)", "One picture pixel per screen pixel", "ctrl shift 0", () -> tab().imagePane().actualSize());
 
-        add("importHeight", "Import height map...", "Use an existing height map image for this painting (same size)", null, () -> notYet("Importing height maps"));
-        add("importNormal", "Import normal map...", "Use an existing normal map image for this painting (same size)", null, () -> notYet("Importing normal maps"));
-        add("exportHeight8", "Export height map (8-bit)...", "Save the height map as an 8-bit grayscale PNG", null, () -> notYet("Exports"));
-        add("exportHeight16", "Export height map (16-bit)...", "Save the height map as a 16-bit grayscale PNG (keeps fine detail)", "ctrl E", () -> notYet("Exports"));
-        add("exportNormalGl", "Export normal map (OpenGL)...", "Save the normal map, green up (Blender, OpenGL)", "ctrl shift E", () -> notYet("Exports"));
-        add("exportNormalDx", "Export normal map (DirectX)...", "Save the normal map, green down (DirectX, Unreal)", null, () -> notYet("Exports"));
+        add("importHeight", "Import height map...", "Use an existing height map image for this painting (same size)", null, () -> maps.chooseImport(tab(), false));
+        add("importNormal", "Import normal map...", "Use an existing normal map image for this painting (same size)", null, () -> maps.chooseImport(tab(), true));
+        add("exportHeight8", "Export height map (8-bit)...", "Save the height map as an 8-bit grayscale PNG", null, () -> maps.chooseExportHeight(tab(), 8));
+        add("exportHeight16", "Export height map (16-bit)...", "Save the height map as a 16-bit grayscale PNG (keeps fine detail)", "ctrl E", () -> maps.chooseExportHeight(tab(), 16));
+        add("exportNormalGl", "Export normal map (OpenGL)...", "Save the normal map, green up (Blender, OpenGL)", "ctrl shift E", () -> maps.chooseExportNormal(tab(), YAxis.UP));
+        add("exportNormalDx", "Export normal map (DirectX)...", "Save the normal map, green down (DirectX, Unreal)", null, () -> maps.chooseExportNormal(tab(), YAxis.DOWN));
 
         add("userGuide", "User guide", "Read how to go from a painting to exported maps and the kiosk", "F1", () -> HelpDialogs.userGuide(window));
         add("shortcuts", "Keyboard shortcuts", "List every command's shortcut", "ctrl SLASH", () -> HelpDialogs.shortcuts(window, all.values()));
@@ -233,6 +236,8 @@ final class MainActions {
     }
 
     ChainFileActions chains() { return chains; }
+
+    MapFileActions maps() { return maps; }
 
     private void notYet(String what) {
         JOptionPane.showMessageDialog(window, what + " is not part of this build yet.", "Not available", JOptionPane.INFORMATION_MESSAGE);

@@ -18,6 +18,7 @@ import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.io.TempDir;
 
 /** Starts the real main window under a robot, with settings and log in a temp folder. */
+@org.junit.jupiter.api.Timeout(value = 120, unit = TimeUnit.SECONDS)
 abstract class GuiTestBase {
     @TempDir static Path configDir;
     @TempDir Path work;
@@ -50,6 +51,11 @@ abstract class GuiTestBase {
         Path file = work.resolve(name);
         ImageIO.write(img, "png", file.toFile());
         return file;
+    }
+
+    /** Runs {@code r} on the event thread without waiting: for calls that open a modal dialog. */
+    static void later(Runnable r) {
+        javax.swing.SwingUtilities.invokeLater(r);
     }
 
     <T> T onEdt(java.util.concurrent.Callable<T> c) {

@@ -1,0 +1,96 @@
+package org.treps.ui;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.awt.image.BufferedImage;
+import java.nio.file.Path;
+import javax.imageio.ImageIO;
+import org.assertj.swing.fixture.JOptionPaneFixture;
+import org.assertj.swing.timing.Timeout;
+import org.junit.jupiter.api.Test;
+import org.treps.filters.NormalMapFilter.YAxis;
+
+class MapFilesGuiTest extends GuiTestBase {
+
+    PaintingTab builtStrokes() {
+        Path folder = TestPaintings.strokes(work.resolve("dabs"), 96, 64, 40);
+        onEdt(() -> { main.openPainting(folder); return null; });
+        waitFor("the stroke painting is open", () -> main.currentTab().painting() != null, 20);
+        PaintingTab tab = onEdt(main::currentTab);
+        window.button("tool.build").click();
+        waitFor("the build finished", () -> !tab.building() && tab.surface() != null, 60);
+        return tab;
+    }
+
+    @Test void export_a_16_bit_height_map_and_a_normal_map_through_the_choosers() throws Exception {
+        builtStrokes();
+        Path height = work.resolve("out").resolve("dabs_height16.png");
+        java.nio.file.Files.createDirectories(height.getParent());
+        window.menuItem("menu.exportHeight16").click();
+        var chooser = window.fileChooser(Timeout.timeout(10_000));
+        chooser.setCurrentDirectory(height.getParent().toFile());
+        chooser.fileNameTextBox().setText(height.getFileName().toString());
+        chooser.approve();
+        waitFor("the height map is written", () -> exists(height), 10);
+        BufferedImage h = ImageIO.read(height.toFile());
+        assertThat(h.getWidth()).isEqualTo(96);
+        assertThat(h.getHeight()).isEqualTo(64);
+        assertThat(h.getColorModel().getComponentSize(0)).isEqualTo(16);
+
+        Path normal = height.resolveSibling("dabs_normal_gl.png");
+        window.menuItem("menu.exportNormalGl").click();
+        chooser = window.fileChooser(Timeout.timeout(10_000));
+        chooser.setCurrentDirectory(normal.getParent().toFile());
+        chooser.fileNameTextBox().setText(normal.getFileName().toString());
+        chooser.approve();
+        waitFor("the normal map is written", () -> exists(normal), 10);
+        BufferedImage n = ImageIO.read(normal.toFile());
+        assertThat(new int[] {n.getWidth(), n.getHeight()}).containsExactly(96, 64);
+    }
+
+    @Test void a_wrong_size_normal_map_is_refused_with_a_dialog_and_nothing_changes() throws Exception {
+        PaintingTab tab = builtStrokes();
+        var normalBefore = onEdt(tab::normal);
+        boolean undoBefore = onEdt(() -> tab.history().canUndo());
+        Path wrong = image("wrong_normal.png", 50, 40);
+        later(() -> main.actions().maps().importNormal(tab, wrong));
+        JOptionPaneFixture dialog = window.optionPane(Timeout.timeout(10_000));
+        dialog.requireErrorMessage();
+        assertThat(dialog.target().getMessage().toString()).contains("wrong_normal.png").contains("50x40").contains("96x64");
+        dialog.okButton().click();
+        assertThat(onEdt(tab::normal)).isSameAs(normalBefore);
+        assertThat(onEdt(() -> tab.history().canUndo())).isEqualTo(undoBefore);
+        assertThat(onEdt(tab::dirty)).isFalse();
+    }
+
+    @Test void a_good_normal_map_import_is_undoable() throws Exception {
+        PaintingTab tab = builtStrokes();
+        var built = onEdt(tab::normal);
+        Path file = work.resolve("good_normal_gl.png");
+        assertThat(onEdt(() -> main.actions().maps().exportNormal(tab, file, YAxis.UP))).isTrue();
+        window.button("stroke.add").click();
+        window.menuItem("add.Invert").click();
+        assertThat(onEdt(() -> main.actions().maps().importNormal(tab, file))).isTrue();
+        assertThat(onEdt(tab::normal)).isNotSameAs(built);
+        assertThat(onEdt(() -> tab.imagePane().mode())).isEqualTo(PreviewMode.NORMAL);
+        window.menuItem("menu.undo").click();
+        assertThat(onEdt(tab::normal)).isSameAs(built);
+    }
+
+    @Test void a_second_tab_holds_an_image_next_to_the_stroke_painting() throws Exception {
+        builtStrokes();
+        Path img = image("photo.png", 120, 80);
+        window.menuItem("menu.newTab").click();
+        window.menuItem("menu.openImage").click();
+        var chooser = window.fileChooser(Timeout.timeout(10_000));
+        chooser.selectFile(img.toFile());
+        chooser.approve();
+        waitFor("the image opened in the second tab", () -> main.tabs().getTabCount() == 2 && main.currentTab().painting() != null, 20);
+        window.tabbedPane("tabs").requireTabTitles("dabs", "photo");
+        PaintingTab second = onEdt(main::currentTab);
+        assertThat(onEdt(() -> second.history().value().chain().toChain().hasStrokeFilters())).isFalse();
+        window.button("tool.build").click();
+        waitFor("the image is built", () -> second.surface() != null, 30);
+        assertThat(onEdt(() -> second.height().width())).isEqualTo(120);
+    }
+}
