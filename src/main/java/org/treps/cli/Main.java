@@ -15,6 +15,9 @@ import picocli.CommandLine.Option;
                 CommandLine.HelpCommand.class,
                 InfoCommand.class,
                 GuiCommand.class,
+                RenderCommand.class,
+                ViewCommand.class,
+                KioskCommand.class,
         })
 public final class Main implements Runnable {
     /** Exit codes of the CLI conventions (docs/cli.md). */
