@@ -18,6 +18,7 @@ import picocli.CommandLine.Option;
                 RenderCommand.class,
                 ViewCommand.class,
                 KioskCommand.class,
+                TrackCommand.class, RecordCommand.class,
         })
 public final class Main implements Runnable {
     /** Exit codes of the CLI conventions (docs/cli.md). */
