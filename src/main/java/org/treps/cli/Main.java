@@ -19,6 +19,7 @@ import picocli.CommandLine.Option;
                 ViewCommand.class,
                 KioskCommand.class,
                 TrackCommand.class, RecordCommand.class,
+                PaintCommand.class,
         })
 public final class Main implements Runnable {
     /** Exit codes of the CLI conventions (docs/cli.md). */
