@@ -15,6 +15,7 @@ import javax.swing.JRadioButtonMenuItem;
 import javax.swing.JToolBar;
 import javax.swing.filechooser.FileNameExtensionFilter;
 import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.render.Shading;
 
 /**
  * Every command of the main window as one {@link UiAction}, and the menu bar and toolbar built
@@ -26,12 +27,14 @@ final class MainActions {
     private final Map<String, UiAction> all = new LinkedHashMap<>();
     private final ChainFileActions chains;
     private final MapFileActions maps;
+    private final ViewerLauncher viewers;
 
     MainActions(MainWindow window, UiSettings settings) {
         this.window = window;
         this.settings = settings;
         this.chains = new ChainFileActions(window, settings);
         this.maps = new MapFileActions(window, settings);
+        this.viewers = new ViewerLauncher(window);
         define();
         window.onTabChange(this::refresh);
     }
@@ -52,16 +55,17 @@ final class MainActions {
             add("preset" + preset, preset, "Replace the filters with the " + preset + " preset chain (undoable)", null, () -> chains.preset(tab(), preset));
 
         add("build", "Build", "Run the filter chain: strokes to height map to normal map", "F5", () -> tab().build(surface -> {}));
-        add("buildView", "Build && View", "Build, then open the lit 3D canvas in one step", "F6", () -> notYet("Build & View"));
+        add("buildView", "Build && View", "Build, then open the lit 3D canvas in one step", "F6", () -> tab().build(s -> viewers.view(tab(), Shading.PHONG)));
         add("cancelBuild", "Cancel build", "Stop the running build; the previous maps stay", "ctrl PERIOD", () -> tab().cancelWork());
-        String[][] shaders = {{"Flat", "the colour only, unlit"}, {"Gouraud", "per-vertex light-map shading (DOT3)"},
-                {"Phong", "per-pixel Phong lighting"}, {"BlinnPhong", "Blinn-Phong: a softer highlight"},
-                {"CookTorrance", "Cook-Torrance: rough, metal-like highlights"}};
-        for (int i = 0; i < shaders.length; i++) {
-            String label = "View as " + shaders[i][0].replace("BlinnPhong", "Blinn-Phong").replace("CookTorrance", "Cook-Torrance");
-            add("view" + shaders[i][0], label, "Open the lit 3D canvas: " + shaders[i][1], "ctrl " + (i + 1), () -> notYet("The 3D viewer"));
+        String[] what = {"the colour only, unlit", "the seed's light-map shading (DOT3)", "per-pixel Phong lighting",
+                "Blinn-Phong: a softer highlight", "Cook-Torrance: rough, metal-like highlights"};
+        for (Shading sh : Shading.values()) {
+            String id = "view" + ViewerLauncher.label(sh).replace("-", "");
+            add(id, "View as " + ViewerLauncher.label(sh), "Open the lit 3D canvas: " + what[sh.ordinal()] + " (builds first when needed)",
+                    "ctrl " + (sh.ordinal() + 1), () -> viewers.view(tab(), sh));
         }
-        add("kiosk", "Kiosk (fullscreen)", "Show the lit canvas fullscreen for a gallery; Esc leaves", "F11", () -> notYet("Kiosk mode"));
+        add("kiosk", "Kiosk (fullscreen)", "Show the lit canvas fullscreen with Phong, as a gallery wall would; Esc leaves", "F11",
+                () -> viewers.kiosk(tab(), Shading.PHONG));
         add("camera", "Camera calibration...", "Set up the head-tracking camera: face box, eye window, centre", null, () -> notYet("Camera calibration"));
         for (PreviewMode m : PreviewMode.values())
             add("preview" + m.label, "Show " + m.label.toLowerCase(), m.tooltip, "alt " + (m.ordinal() + 1), () -> tab().showMode(m));
@@ -238,6 +242,8 @@ final class MainActions {
     ChainFileActions chains() { return chains; }
 
     MapFileActions maps() { return maps; }
+
+    ViewerLauncher viewers() { return viewers; }
 
     private void notYet(String what) {
         JOptionPane.showMessageDialog(window, what + " is not part of this build yet.", "Not available", JOptionPane.INFORMATION_MESSAGE);

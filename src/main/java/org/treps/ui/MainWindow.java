@@ -166,6 +166,7 @@ final class MainWindow extends JFrame {
         settings.put("window.maximized", Boolean.toString(maximized));
         if (!maximized) settings.windowBounds(getBounds());
         settings.save();
+        actions.viewers().closeAll();
         dispose();
     }
 

@@ -1,0 +1,83 @@
+package org.treps.ui;
+
+import java.awt.Component;
+import java.util.ArrayList;
+import java.util.List;
+import org.treps.model.NormalMap;
+import org.treps.model.RgbaImage;
+import org.treps.render.Lighting;
+import org.treps.render.Shading;
+import org.treps.render.viewer.CanvasViewer;
+import org.treps.render.viewer.Canvases;
+import org.treps.render.viewer.LightSweep;
+import org.treps.render.viewer.ViewerWindow;
+import org.treps.render.viewer.Viewers;
+
+/**
+ * Opens the render layer's Java 3D viewers on a tab's colour image and normal map: a window per
+ * "View as", or the full-screen kiosk. The GUI only hands over the maps; lighting, orbit and keys
+ * are the viewer's.
+ */
+final class ViewerLauncher {
+    /** Period of the kiosk's automatic light sweep, as `treps kiosk` uses by default. */
+    static final double SWEEP_SECONDS = 40;
+    private final Component parent;
+    private final List<ViewerWindow> open = new ArrayList<>();
+
+    ViewerLauncher(Component parent) {
+        this.parent = parent;
+    }
+
+    /** Builds first when the tab has no normal map yet, then opens the viewer. */
+    void view(PaintingTab tab, Shading shading) {
+        if (tab.normal() == null) tab.build(s -> show(tab, shading, false));
+        else show(tab, shading, false);
+    }
+
+    void kiosk(PaintingTab tab, Shading shading) {
+        if (tab.normal() == null) tab.build(s -> show(tab, shading, true));
+        else show(tab, shading, true);
+    }
+
+    private void show(PaintingTab tab, Shading shading, boolean kiosk) {
+        try {
+            RgbaImage colour = tab.painting().colour();
+            NormalMap normals = tab.normal();
+            CanvasViewer viewer = Viewers.create(shading, Canvases.onScreen(), colour, normals, Lighting.defaults());
+            String title = "TRePS - " + tab.painting().name() + " (" + label(shading) + ")";
+            ViewerWindow w;
+            if (kiosk) {
+                // the designer's kiosk preview has no tracker attached, so the light moves by itself
+                viewer.setLightSweep(LightSweep.ellipse(viewer.lighting().light(), SWEEP_SECONDS));
+                w = ViewerWindow.kiosk(viewer, title, "Kiosk preview: the light sweeps by itself. Esc exits.");
+            } else {
+                double scale = Math.min(1280.0 / colour.width(), 800.0 / colour.height());
+                w = ViewerWindow.open(viewer, title, Math.max(320, (int) (colour.width() * scale)), Math.max(240, (int) (colour.height() * scale)));
+            }
+            open.add(w);
+        } catch (RuntimeException | LinkageError e) {
+            tab.error(ErrorDialogs.show(parent, "opening the 3D viewer", e));
+        }
+    }
+
+    static String label(Shading s) {
+        return switch (s) {
+            case FLAT -> "Flat";
+            case GOURAUD -> "Gouraud";
+            case PHONG -> "Phong";
+            case BLINN_PHONG -> "Blinn-Phong";
+            case COOK_TORRANCE -> "Cook-Torrance";
+        };
+    }
+
+    /** The viewer windows still open, newest last. */
+    List<ViewerWindow> openWindows() {
+        open.removeIf(w -> !w.frame().isDisplayable());
+        return List.copyOf(open);
+    }
+
+    void closeAll() {
+        for (ViewerWindow w : List.copyOf(open)) w.close();
+        open.clear();
+    }
+}

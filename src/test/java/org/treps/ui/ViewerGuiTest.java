@@ -1,0 +1,51 @@
+package org.treps.ui;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.awt.image.BufferedImage;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.treps.render.viewer.ViewerWindow;
+
+class ViewerGuiTest extends GuiTestBase {
+
+    @Test void build_and_view_opens_a_lit_canvas_in_one_click() {
+        Path folder = TestPaintings.strokes(work.resolve("dabs"), 96, 64, 40);
+        onEdt(() -> { main.openPainting(folder); return null; });
+        waitFor("the stroke painting is open", () -> main.currentTab().painting() != null, 20);
+        PaintingTab tab = onEdt(main::currentTab);
+        assertThat(onEdt(tab::normal)).isNull();
+
+        window.button("tool.buildView").click();
+        waitFor("a viewer window is showing", () -> main.actions().viewers().openWindows().stream().anyMatch(w -> w.frame().isShowing()), 60);
+        assertThat(onEdt(tab::normal)).isNotNull();
+        ViewerWindow viewer = onEdt(() -> main.actions().viewers().openWindows().get(0));
+        assertThat(viewer.frame().getTitle()).contains("dabs").contains("Phong");
+        // what is on the screen: Java 3D draws into the window, so capture it as a person would see it
+        java.awt.Rectangle r = onEdt(() -> {
+            java.awt.Component c = viewer.frame().getComponent(0);
+            java.awt.Point p = c.getLocationOnScreen();
+            return new java.awt.Rectangle(p.x, p.y, c.getWidth(), c.getHeight());
+        });
+        waitFor("the canvas shows lit paint", () -> distinctGreys(capture(r)) > 8, 30);
+        onEdt(() -> { viewer.close(); return null; });
+    }
+
+    static BufferedImage capture(java.awt.Rectangle r) {
+        try {
+            return new java.awt.Robot().createScreenCapture(r);
+        } catch (java.awt.AWTException e) {
+            throw new IllegalStateException(e);
+        }
+    }
+
+    static int distinctGreys(BufferedImage img) {
+        java.util.Set<Integer> seen = new java.util.HashSet<>();
+        for (int y = 0; y < img.getHeight(); y += 2)
+            for (int x = 0; x < img.getWidth(); x += 2) {
+                int p = img.getRGB(x, y);
+                seen.add((((p >> 16) & 255) + ((p >> 8) & 255) + (p & 255)) / 3);
+            }
+        return seen.size();
+    }
+}
