@@ -9,7 +9,6 @@ import javax.swing.JFileChooser;
 import javax.swing.JMenu;
 import javax.swing.JMenuBar;
 import javax.swing.JMenuItem;
-import javax.swing.JOptionPane;
 import javax.swing.JPopupMenu;
 import javax.swing.JRadioButtonMenuItem;
 import javax.swing.JToolBar;
@@ -66,7 +65,7 @@ final class MainActions {
         }
         add("kiosk", "Kiosk (fullscreen)", "Show the lit canvas fullscreen with Phong, as a gallery wall would; Esc leaves", "F11",
                 () -> viewers.kiosk(tab(), Shading.PHONG));
-        add("camera", "Camera calibration...", "Set up the head-tracking camera: face box, eye window, centre", null, () -> notYet("Camera calibration"));
+        add("camera", "Camera calibration...", "Set up the head-tracking camera: face box, eye window, centre", null, this::openCamera);
         for (PreviewMode m : PreviewMode.values())
             add("preview" + m.label, "Show " + m.label.toLowerCase(), m.tooltip, "alt " + (m.ordinal() + 1), () -> tab().showMode(m));
         add("zoomFit", "Zoom to fit", "Zoom so the whole picture fits", "ctrl 0", () -> tab().imagePane().zoomToFit());
@@ -245,9 +244,16 @@ final class MainActions {
 
     ViewerLauncher viewers() { return viewers; }
 
-    private void notYet(String what) {
-        JOptionPane.showMessageDialog(window, what + " is not part of this build yet.", "Not available", JOptionPane.INFORMATION_MESSAGE);
+    private CameraCalibrationDialog camera;
+
+    /** One calibration dialog at a time; asking again brings it to the front. */
+    void openCamera() {
+        if (camera == null || !camera.isDisplayable()) camera = new CameraCalibrationDialog(window);
+        camera.setVisible(true);
+        camera.toFront();
     }
+
+    CameraCalibrationDialog cameraDialog() { return camera; }
 
     static Path pathOf(JFileChooser c) { return c.getSelectedFile().toPath(); }
 }

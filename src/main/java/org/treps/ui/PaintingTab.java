@@ -19,6 +19,10 @@ import org.treps.filters.FilterChain;
 import org.treps.model.HeightMap;
 import org.treps.model.NormalMap;
 import org.treps.model.Painting;
+import org.treps.model.RgbaImage;
+import org.treps.render.Lighting;
+import org.treps.render.Shading;
+import org.treps.render.reference.ReferenceRenderer;
 
 /**
  * One open painting: its filter panes on the left, the image pane on the right, its status bar
@@ -40,6 +44,7 @@ final class PaintingTab extends JPanel {
     private BuildWorker build;
     private Surface surface;
     private int liveUpdates;
+    private NormalMap litFor;
     private HeightMap shownHeight;
     private NormalMap shownNormal;
 
@@ -106,6 +111,7 @@ final class PaintingTab extends JPanel {
         image.setImage(PreviewMode.LIT, null);
         shownHeight = null;
         shownNormal = null;
+        litFor = null;
         history.reset(TabState.of(initialChain));
         if (chainPanes == null) {
             chainPanes = new ChainPanes(history, this::error);
@@ -128,6 +134,31 @@ final class PaintingTab extends JPanel {
     void showMode(PreviewMode m) {
         image.setMode(m);
         modeButtons.get(m.ordinal()).setSelected(true);
+        if (m == PreviewMode.LIT) ensureLitPreview();
+    }
+
+    /** The lit preview is the render layer's CPU Phong of the maps in effect, made when first looked at. */
+    private void ensureLitPreview() {
+        NormalMap n = normal();
+        if (n == null || painting == null || image.image(PreviewMode.LIT) != null || litFor == n) return;
+        litFor = n;
+        RgbaImage colour = painting.colour();
+        new javax.swing.SwingWorker<java.awt.image.BufferedImage, Void>() {
+            @Override protected java.awt.image.BufferedImage doInBackground() {
+                return PreviewImages.colour(ReferenceRenderer.render(colour, n, Shading.PHONG, Lighting.defaults()));
+            }
+
+            @Override protected void done() {
+                try {
+                    if (normal() == n) image.setImage(PreviewMode.LIT, get());
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                } catch (java.util.concurrent.ExecutionException e) {
+                    error(ErrorDialogs.plainMessage("lighting the preview", e.getCause()));
+                    UiLog.get().log(java.util.logging.Level.WARNING, "lit preview", e.getCause());
+                }
+            }
+        }.execute();
     }
 
     Painting painting() { return painting; }
@@ -178,15 +209,18 @@ final class PaintingTab extends JPanel {
         shownHeight = partial;
     }
 
-    void litPreview(BufferedImage lit) { image.setImage(PreviewMode.LIT, lit); }
-
     /** Imported maps override what a build produced, until the import is undone. */
     private void refreshMaps() {
         // chain edits change the history too; only redraw the previews when a map really changed
         HeightMap h = height();
         NormalMap n = normal();
         if (h != shownHeight) image.setImage(PreviewMode.HEIGHT, h == null ? null : PreviewImages.height(h));
-        if (n != shownNormal) image.setImage(PreviewMode.NORMAL, n == null ? null : PreviewImages.normal(n));
+        if (n != shownNormal) {
+            image.setImage(PreviewMode.NORMAL, n == null ? null : PreviewImages.normal(n));
+            image.setImage(PreviewMode.LIT, null);
+            litFor = null;
+            if (image.mode() == PreviewMode.LIT) ensureLitPreview();
+        }
         shownHeight = h;
         shownNormal = n;
     }

@@ -1,0 +1,236 @@
+package org.treps.ui;
+
+import java.awt.BasicStroke;
+import java.awt.BorderLayout;
+import java.awt.Color;
+import java.awt.Dimension;
+import java.awt.FlowLayout;
+import java.awt.Graphics;
+import java.awt.Graphics2D;
+import java.awt.Window;
+import java.awt.image.BufferedImage;
+import java.nio.file.Path;
+import java.util.Locale;
+import javax.swing.JButton;
+import javax.swing.JComponent;
+import javax.swing.JDialog;
+import javax.swing.JFileChooser;
+import javax.swing.JLabel;
+import javax.swing.JPanel;
+import javax.swing.JScrollPane;
+import javax.swing.Timer;
+import org.treps.model.CameraSettings;
+import org.treps.track.Box;
+import org.treps.track.CameraSettingsFile;
+import org.treps.track.HeadTracker;
+import org.treps.track.TrackedFrame;
+import org.treps.track.TrackingEvent;
+
+/**
+ * The seed's calibration dialog: the live camera (or a replay) with the face box in red and the eye
+ * window in green, every camera setting editable with immediate effect, "Set centre here", and the
+ * detection time and frame rate. The settings are saved beside the GUI's when the dialog closes.
+ */
+final class CameraCalibrationDialog extends JDialog {
+    private final Path settingsFile = UiSettings.configDir().resolve("camera.properties");
+    private final FramePane frame = new FramePane();
+    private final JLabel stats = new JLabel("Not started");
+    private final CameraSettingsForm form;
+    private final Timer refresh;
+    private HeadTracker tracker;
+    private int lastFrameIndex = -1;
+    private long fpsStart;
+    private int fpsFrames;
+    private double fps;
+
+    CameraCalibrationDialog(Window owner) {
+        super(owner, "Camera calibration", ModalityType.MODELESS);
+        setName("cameraDialog");
+        CameraSettings initial;
+        try {
+            initial = CameraSettingsFile.load(settingsFile);
+        } catch (RuntimeException e) {
+            UiLog.get().log(java.util.logging.Level.WARNING, "camera settings unreadable, using defaults", e);
+            initial = CameraSettings.defaults();
+        }
+        form = new CameraSettingsForm(initial, s -> { if (tracker != null) tracker.settings(s); }, stats::setText);
+        stats.setName("cameraStats");
+        JButton camera = button("startCamera", "Start camera", "Track the camera whose index is set below");
+        camera.addActionListener(e -> start(HeadTracker.forCamera(form.value())));
+        JButton replay = button("startReplay", "Replay...", "Track a recorded session: a folder of PNG frames or an MJPEG .avi");
+        replay.addActionListener(e -> chooseReplay());
+        JButton centre = button("setCentre", "Set centre here", "Take the current eye position as the centre: a visitor standing here sees the painting straight on");
+        centre.addActionListener(e -> setCentreHere());
+        JButton close = button("closeCamera", "Close", "Stop tracking, save the settings and close");
+        close.addActionListener(e -> dispose());
+        JPanel top = new JPanel(new FlowLayout(FlowLayout.LEFT));
+        top.add(camera);
+        top.add(replay);
+        top.add(centre);
+        top.add(stats);
+        JPanel bottom = new JPanel(new FlowLayout(FlowLayout.RIGHT));
+        bottom.add(close);
+        add(top, BorderLayout.NORTH);
+        add(frame, BorderLayout.CENTER);
+        JScrollPane side = new JScrollPane(form);
+        side.setPreferredSize(new Dimension(340, 480));
+        add(side, BorderLayout.EAST);
+        add(bottom, BorderLayout.SOUTH);
+        refresh = new Timer(33, e -> poll());
+        pack();
+        setLocationRelativeTo(owner);
+    }
+
+    private static JButton button(String name, String text, String tip) {
+        JButton b = new JButton(text);
+        b.setName(name);
+        b.setToolTipText(tip);
+        return b;
+    }
+
+    private void chooseReplay() {
+        JFileChooser c = new JFileChooser();
+        c.setName("chooser.replay");
+        c.setFileSelectionMode(JFileChooser.FILES_AND_DIRECTORIES);
+        if (c.showOpenDialog(this) == JFileChooser.APPROVE_OPTION) startReplay(c.getSelectedFile().toPath());
+    }
+
+    /** Tracks a recorded session at 15 frames a second, as a webcam would deliver it. */
+    void startReplay(Path replay) {
+        start(HeadTracker.forReplay(replay, 15, form.value()));
+    }
+
+    private void start(HeadTracker t) {
+        stopTracker();
+        tracker = t;
+        tracker.keepFrames(true);
+        tracker.addStopListener(reason -> javax.swing.SwingUtilities.invokeLater(() -> {
+            if (reason != null) stats.setText(reason);
+        }));
+        lastFrameIndex = -1;
+        fpsStart = System.nanoTime();
+        fpsFrames = 0;
+        stats.setText("Starting...");
+        tracker.start();
+        refresh.start();
+    }
+
+    private void poll() {
+        if (tracker == null) return;
+        TrackedFrame f = tracker.lastFrame();
+        if (f == null || f.event().frameIndex() == lastFrameIndex) return;
+        lastFrameIndex = f.event().frameIndex();
+        fpsFrames++;
+        double secs = (System.nanoTime() - fpsStart) / 1e9;
+        if (secs >= 1) {
+            fps = fpsFrames / secs;
+            fpsFrames = 0;
+            fpsStart = System.nanoTime();
+        }
+        frame.show(f);
+        TrackingEvent ev = f.event();
+        stats.setText(String.format(Locale.ROOT, "%s, detection %.1f ms, %.1f fps", ev.detected() ? "face found" : "no face",
+                ev.detectionMillis(), fps));
+    }
+
+    /** The current eye point becomes the calibrated centre (in the frame as shown, mirrored or not). */
+    void setCentreHere() {
+        TrackingEvent ev = tracker == null ? null : tracker.latest();
+        if (ev == null || !ev.detected() || ev.frameWidth() == 0) {
+            stats.setText("No face in view: stand where a visitor should see the painting straight on, then try again");
+            return;
+        }
+        CameraSettings s = form.value().withCentre(clamp(ev.eye().x() / ev.frameWidth()), clamp(ev.eye().y() / ev.frameHeight()));
+        form.show(s);
+        tracker.settings(s);
+    }
+
+    private static double clamp(double v) { return Math.max(0, Math.min(1, v)); }
+
+    CameraSettings settings() { return form.value(); }
+
+    HeadTracker tracker() { return tracker; }
+
+    FramePane framePane() { return frame; }
+
+    private void stopTracker() {
+        refresh.stop();
+        if (tracker != null) tracker.close();
+        tracker = null;
+    }
+
+    @Override public void dispose() {
+        stopTracker();
+        try {
+            CameraSettingsFile.save(form.value(), settingsFile);
+        } catch (RuntimeException e) {
+            ErrorDialogs.show(getOwner(), "saving the camera settings", e);
+        }
+        super.dispose();
+    }
+
+    /** The camera image with the face box (red), eye window (green), eye point and centre. */
+    static final class FramePane extends JComponent {
+        private TrackedFrame current;
+        private BufferedImage image;
+
+        FramePane() {
+            setName("cameraFrame");
+            setPreferredSize(new Dimension(640, 480));
+        }
+
+        void show(TrackedFrame f) {
+            current = f;
+            image = PreviewImages.colour(f.image());
+            repaint();
+        }
+
+        TrackedFrame current() { return current; }
+
+        /** What the pane draws, at the frame's own size (tests read the box colours from it). */
+        BufferedImage rendered() {
+            if (image == null) return null;
+            BufferedImage out = new BufferedImage(image.getWidth(), image.getHeight(), BufferedImage.TYPE_INT_RGB);
+            Graphics2D g = out.createGraphics();
+            draw(g, 1);
+            g.dispose();
+            return out;
+        }
+
+        @Override protected void paintComponent(Graphics g0) {
+            Graphics2D g = (Graphics2D) g0.create();
+            g.setColor(Color.DARK_GRAY);
+            g.fillRect(0, 0, getWidth(), getHeight());
+            if (image != null) {
+                double s = Math.min(getWidth() / (double) image.getWidth(), getHeight() / (double) image.getHeight());
+                g.scale(s, s);
+                draw(g, s);
+            } else {
+                g.setColor(Color.LIGHT_GRAY);
+                g.drawString("Start the camera or a replay to see what the tracker sees", 20, getHeight() / 2);
+            }
+            g.dispose();
+        }
+
+        private void draw(Graphics2D g, double scale) {
+            g.drawImage(image, 0, 0, null);
+            TrackingEvent ev = current.event();
+            // the face box is drawn wider so it still shows when the eye window covers it (scale factor 1)
+            g.setStroke(new BasicStroke((float) (5 / scale)));
+            box(g, ev.face(), Color.RED);
+            g.setStroke(new BasicStroke((float) (2 / scale)));
+            box(g, current.eyeWindow(), Color.GREEN);
+            if (ev.detected()) {
+                g.setColor(Color.YELLOW);
+                int r = 4;
+                g.fillOval((int) ev.eye().x() - r, (int) ev.eye().y() - r, 2 * r, 2 * r);
+            }
+        }
+
+        private static void box(Graphics2D g, Box b, Color c) {
+            if (b == null) return;
+            g.setColor(c);
+            g.drawRect((int) Math.round(b.x()), (int) Math.round(b.y()), (int) Math.round(b.width()), (int) Math.round(b.height()));
+        }
+    }
+}

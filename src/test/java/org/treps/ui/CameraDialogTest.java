@@ -1,0 +1,49 @@
+package org.treps.ui;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.awt.image.BufferedImage;
+import java.nio.file.Path;
+import org.assertj.swing.fixture.DialogFixture;
+import org.junit.jupiter.api.Test;
+import org.treps.track.CameraSettingsFile;
+
+class CameraDialogTest extends GuiTestBase {
+
+    static Path replay(String name) throws Exception {
+        return Path.of(CameraDialogTest.class.getResource("/track/" + name + "/0000.png").toURI()).getParent();
+    }
+
+    static boolean hasColour(BufferedImage img, int rgb) {
+        for (int y = 0; y < img.getHeight(); y++)
+            for (int x = 0; x < img.getWidth(); x++) if ((img.getRGB(x, y) & 0xffffff) == rgb) return true;
+        return false;
+    }
+
+    @Test void replay_shows_face_and_eye_boxes_and_settings_apply_at_once() throws Exception {
+        window.menuItem("menu.camera").click();
+        DialogFixture dialog = window.dialog("cameraDialog");
+        CameraCalibrationDialog d = onEdt(() -> main.actions().cameraDialog());
+        Path moving = replay("moving");
+        onEdt(() -> { d.startReplay(moving); return null; });
+        waitFor("a frame with a face", () -> d.framePane().current() != null && d.framePane().current().event().detected(), 60);
+        BufferedImage shown = onEdt(() -> d.framePane().rendered());
+        assertThat(hasColour(shown, 0xff0000)).as("red face box").isTrue();
+        assertThat(hasColour(shown, 0x00ff00)).as("green eye window").isTrue();
+        dialog.label("cameraStats").requireText(java.util.regex.Pattern.compile(".*detection [0-9.]+ ms, [0-9.]+ fps"));
+
+        dialog.spinner("camera.threshold").enterTextAndCommit("40");
+        assertThat(onEdt(() -> d.tracker().settings().threshold())).isEqualTo(40);
+        dialog.comboBox("camera.eye").selectItem("LEFT");
+        assertThat(onEdt(() -> d.tracker().settings().eye().name())).isEqualTo("LEFT");
+
+        waitFor("a face to centre on", () -> d.tracker().latest().detected(), 30);
+        dialog.button("setCentre").click();
+        var s = onEdt(d::settings);
+        assertThat(s.centreX()).isBetween(0.0, 1.0).isNotEqualTo(0.5);
+        assertThat(onEdt(() -> d.tracker().settings())).isEqualTo(s);
+
+        dialog.button("closeCamera").click();
+        assertThat(CameraSettingsFile.load(UiSettings.configDir().resolve("camera.properties"))).isEqualTo(s);
+    }
+}
