@@ -20,6 +20,7 @@ import picocli.CommandLine.Option;
                 KioskCommand.class,
                 TrackCommand.class, RecordCommand.class,
                 PaintCommand.class,
+                BuildCommand.class,
         })
 public final class Main implements Runnable {
     /** Exit codes of the CLI conventions (docs/cli.md). */
