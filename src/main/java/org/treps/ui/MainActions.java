@@ -180,25 +180,32 @@ final class MainActions {
         JToolBar bar = new JToolBar("Tools");
         bar.setName("toolBar");
         bar.setFloatable(false);
-        for (String id : new String[] {"newTab", "openStrokes", "openImage", null, "undo", "redo", null, "loadChain", "saveChain"})
-            addButton(bar, id);
+        String[][] buttons = {{"newTab", "New"}, {"openStrokes", "Open painting"}, {"openImage", "Open image"}, null,
+                {"undo", "Undo"}, {"redo", "Redo"}, null, {"loadChain", "Load chain"}, {"saveChain", "Save chain"}};
+        for (String[] b : buttons) addButton(bar, b);
         bar.add(popupButton("Presets", "Replace the filters with a preset chain", "presetStandard", "presetSimple", "presetFast", "presetComplex"));
         bar.addSeparator();
-        for (String id : new String[] {"build", "buildView"}) addButton(bar, id);
+        addButton(bar, new String[] {"build", "Build"});
+        addButton(bar, new String[] {"buildView", "Build & View"});
         bar.add(popupButton("View as", "Open the lit 3D canvas with a shading model", "viewFlat", "viewGouraud", "viewPhong", "viewBlinnPhong", "viewCookTorrance"));
-        for (String id : new String[] {"kiosk", "camera", null, "importHeight", "importNormal"}) addButton(bar, id);
+        addButton(bar, new String[] {"kiosk", "Kiosk"});
+        addButton(bar, new String[] {"camera", "Camera"});
+        bar.addSeparator();
+        bar.add(popupButton("Import", "Use an existing height or normal map for this painting", "importHeight", "importNormal"));
         bar.add(popupButton("Export", "Save the height or normal map", "exportHeight8", "exportHeight16", "exportNormalGl", "exportNormalDx"));
         return bar;
     }
 
-    private void addButton(JToolBar bar, String id) {
-        if (id == null) {
+    /** {id, short label}, or null for a separator; the tooltip keeps the full description and shortcut. */
+    private void addButton(JToolBar bar, String[] idAndLabel) {
+        if (idAndLabel == null) {
             bar.addSeparator();
             return;
         }
-        JButton b = bar.add(get(id));
-        b.setName("tool." + id);
-        b.setText(get(id).label().replace("...", ""));
+        JButton b = bar.add(get(idAndLabel[0]));
+        b.setName("tool." + idAndLabel[0]);
+        b.setHideActionText(true);
+        b.setText(idAndLabel[1]);
         b.setFocusable(false);
     }
 

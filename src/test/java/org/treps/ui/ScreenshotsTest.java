@@ -1,0 +1,88 @@
+package org.treps.ui;
+
+import static org.assertj.core.api.Assumptions.assumeThat;
+
+import java.awt.Rectangle;
+import java.awt.image.BufferedImage;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import javax.imageio.ImageIO;
+import javax.swing.JTree;
+import javax.swing.tree.DefaultMutableTreeNode;
+import javax.swing.tree.TreePath;
+import org.assertj.swing.timing.Pause;
+import org.junit.jupiter.api.Test;
+import org.treps.render.viewer.ViewerWindow;
+
+/**
+ * Takes the user guide's screenshots of the real window on the main sample. Runs only when
+ * {@code treps.screenshots} names the output folder (scripts/screenshots.sh sets it).
+ */
+class ScreenshotsTest extends GuiTestBase {
+    static final String OUT = System.getProperty("treps.screenshots", "");
+
+    @Test void take_the_user_guide_screenshots() throws Exception {
+        assumeThat(OUT).as("set -Dtreps.screenshots=FOLDER to take screenshots").isNotEmpty();
+        Path out = Path.of(OUT).toAbsolutePath();
+        Files.createDirectories(out);
+        Path sample = Path.of("samples", "astronaut-strokes").toAbsolutePath();
+        onEdt(() -> { main.setSize(1360, 860); main.setLocation(0, 0); main.openPainting(sample); return null; });
+        waitFor("the sample is open", () -> main.currentTab().painting() != null, 60);
+        PaintingTab tab = onEdt(main::currentTab);
+        onEdt(() -> { tab.imagePane().zoomToFit(); return null; });
+        settle();
+        save(capture(main), out.resolve("ui-open.png"));
+
+        window.button("tool.build").click();
+        waitFor("the build finished", () -> !tab.building() && tab.surface() != null, 120);
+        onEdt(() -> { tab.showMode(PreviewMode.HEIGHT); return null; });
+        settle();
+        save(capture(main), out.resolve("ui-main-window.png"));
+
+        JTree tree = window.tree("strokeTree").target();
+        int row = onEdt(() -> {
+            DefaultMutableTreeNode root = (DefaultMutableTreeNode) tree.getModel().getRoot();
+            DefaultMutableTreeNode edge = (DefaultMutableTreeNode) root.getChildAt(1).getChildAt(0);
+            return tree.getRowForPath(new TreePath(edge.getPath()));
+        });
+        window.tree("strokeTree").doubleClickRow(row);
+        javax.swing.JComboBox<?> operator = window.comboBox("paramEditor.operator").target();
+        onEdt(() -> { operator.showPopup(); return null; });
+        settle();
+        save(capture(main), out.resolve("ui-filter-tree.png"));
+        onEdt(() -> { operator.hidePopup(); tree.cancelEditing(); return null; });
+
+        onEdt(() -> { tab.showMode(PreviewMode.NORMAL); return null; });
+        settle();
+        save(capture(main), out.resolve("ui-normal-map.png"));
+
+        window.menuItem("menu.viewPhong").click();
+        waitFor("the Phong viewer is showing", () -> main.actions().viewers().openWindows().stream().anyMatch(w -> w.frame().isShowing()), 60);
+        ViewerWindow viewer = onEdt(() -> main.actions().viewers().openWindows().get(0));
+        Pause.pause(3000);
+        save(capture(viewer.frame()), out.resolve("ui-phong-view.png"));
+        onEdt(() -> { viewer.close(); return null; });
+
+        window.menuItem("menu.camera").click();
+        CameraCalibrationDialog d = onEdt(() -> main.actions().cameraDialog());
+        Path replay = Path.of(ScreenshotsTest.class.getResource("/track/moving/0000.png").toURI()).getParent();
+        onEdt(() -> { d.startReplay(replay); return null; });
+        waitFor("a face in the replay", () -> d.framePane().current() != null && d.framePane().current().event().detected(), 60);
+        settle();
+        save(capture(d), out.resolve("ui-camera.png"));
+        onEdt(() -> { d.dispose(); return null; });
+    }
+
+    private static void settle() {
+        Pause.pause(700);
+    }
+
+    private BufferedImage capture(java.awt.Window w) throws Exception {
+        Rectangle r = onEdt(() -> new Rectangle(w.getLocationOnScreen(), w.getSize()));
+        return new java.awt.Robot().createScreenCapture(r);
+    }
+
+    private static void save(BufferedImage img, Path file) throws Exception {
+        ImageIO.write(img, "png", file.toFile());
+    }
+}
