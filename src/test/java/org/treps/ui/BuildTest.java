@@ -30,12 +30,15 @@ class BuildTest extends GuiTestBase {
     }
 
     @Test void build_shows_relief_equal_to_the_builder_and_undo_redo_restore_chain_and_preview() throws Exception {
-        PaintingTab tab = openStrokes("dabs", 60);
+        Path sample = Path.of("samples", "astronaut-dabs").toAbsolutePath();
+        onEdt(() -> { main.openPainting(sample); return null; });
+        waitFor("the sample is open", () -> main.currentTab().painting() != null, 30);
+        PaintingTab tab = onEdt(main::currentTab);
         window.button("tool.build").click();
         waitForBuild(tab);
         assertThat(onEdt(() -> PreviewImages.isFlat(tab.height()))).isFalse();
         // the GUI calls the builder, so it must give what the builder gives for the same chain
-        var expected = SurfaceBuilder.build(PaintingFiles.open(work.resolve("dabs")), onEdt(() -> tab.history().value().chain().toChain()));
+        var expected = SurfaceBuilder.build(PaintingFiles.open(sample), onEdt(() -> tab.history().value().chain().toChain()));
         assertThat(onEdt(tab::height)).isEqualTo(expected.heightMap());
         window.label("timings").requireText(java.util.regex.Pattern.compile("Built in \\d+ ms: .*EdgeDetector.*"));
         ChainDraft chainBefore = onEdt(() -> tab.history().value().chain());
@@ -94,15 +97,15 @@ class BuildTest extends GuiTestBase {
     }
 
     @Test void cancel_keeps_the_previous_maps_and_says_so() {
-        PaintingTab tab = openStrokes("many", 3000);
+        PaintingTab tab = openStrokes("many", 20000);
         onEdt(() -> { tab.build(s -> {}); return null; });
         waitForBuild(tab);
         var before = onEdt(tab::height);
         window.slider("strokeAlpha").slideTo(90);
         onEdt(() -> {
             tab.build(s -> {});
-            // pressed right after the start: the build has thousands of strokes left and must stop
-            tab.statusBar().cancelButton().doClick();
+            // pressed right after the start (doClick's default 68 ms press would let this small build finish)
+            tab.statusBar().cancelButton().doClick(0);
             return null;
         });
         waitFor("the build stopped", () -> !tab.building(), 30);

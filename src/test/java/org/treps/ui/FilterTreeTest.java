@@ -14,8 +14,9 @@ import org.treps.filters.Filter;
 
 class FilterTreeTest extends GuiTestBase {
 
+    /** The small pointillist sample: 1,475 strokes on 320x240. */
     PaintingTab openStrokes() {
-        Path folder = TestPaintings.strokes(work.resolve("dabs"), 96, 64, 40);
+        Path folder = Path.of("samples", "astronaut-dabs").toAbsolutePath();
         onEdt(() -> { main.openPainting(folder); return null; });
         waitFor("the stroke painting is open", () -> main.currentTab().painting() != null, 20);
         return onEdt(main::currentTab);
@@ -41,7 +42,7 @@ class FilterTreeTest extends GuiTestBase {
         window.menuItem("add.EdgeDetector").click();
         assertThat(chain(tab).strokes()).hasSize(4);
         assertThat(chain(tab).strokes().get(3).filter()).isEqualTo(new EdgeDetector());
-        window.tabbedPane("tabs").requireTitle("dabs *", org.assertj.swing.data.Index.atIndex(0));
+        window.tabbedPane("tabs").requireTitle("astronaut-dabs *", org.assertj.swing.data.Index.atIndex(0));
 
         JTreeFixture tree = window.tree("strokeTree");
         tree.doubleClickRow(row(tree.target(), 3, 0));
@@ -60,7 +61,7 @@ class FilterTreeTest extends GuiTestBase {
         for (int i = 0; i < 3; i++) window.menuItem("menu.undo").click();
         assertThat(chain(tab)).isEqualTo(before);
         assertThat(onEdt(tab::dirty)).isFalse();
-        window.tabbedPane("tabs").requireTitle("dabs", org.assertj.swing.data.Index.atIndex(0));
+        window.tabbedPane("tabs").requireTitle("astronaut-dabs", org.assertj.swing.data.Index.atIndex(0));
         for (int i = 0; i < 3; i++) window.menuItem("menu.redo").click();
         assertThat(chain(tab)).isEqualTo(after);
         assertThat(onEdt(() -> tree.target().getRowCount())).isGreaterThan(4);
@@ -97,10 +98,11 @@ class FilterTreeTest extends GuiTestBase {
 
     @Test void the_stroke_alpha_slider_is_one_undoable_edit() {
         PaintingTab tab = openStrokes();
+        double start = chain(tab).strokeAlpha();
         window.slider("strokeAlpha").slideTo(20);
         assertThat(chain(tab).strokeAlpha()).isEqualTo(0.2);
         window.menuItem("menu.undo").click();
-        assertThat(chain(tab).strokeAlpha()).isEqualTo(0.5);
-        assertThat(window.slider("strokeAlpha").target().getValue()).isEqualTo(50);
+        assertThat(chain(tab).strokeAlpha()).isEqualTo(start);
+        assertThat(window.slider("strokeAlpha").target().getValue()).isEqualTo((int) Math.round(start * 100));
     }
 }
