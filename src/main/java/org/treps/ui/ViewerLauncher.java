@@ -3,15 +3,21 @@ package org.treps.ui;
 import java.awt.Component;
 import java.util.ArrayList;
 import java.util.List;
+import org.treps.model.CameraSettings;
 import org.treps.model.NormalMap;
 import org.treps.model.RgbaImage;
 import org.treps.render.Lighting;
 import org.treps.render.Shading;
 import org.treps.render.viewer.CanvasViewer;
+import org.treps.render.viewer.HeadCoupling;
+import org.treps.render.viewer.ViewerOffset;
 import org.treps.render.viewer.Canvases;
 import org.treps.render.viewer.LightSweep;
 import org.treps.render.viewer.ViewerWindow;
 import org.treps.render.viewer.Viewers;
+import org.treps.track.CameraSettingsFile;
+import org.treps.track.HeadTracker;
+import org.treps.track.TrackingEvent;
 
 /**
  * Opens the render layer's Java 3D viewers on a tab's colour image and normal map: a window per
@@ -23,6 +29,7 @@ final class ViewerLauncher {
     static final double SWEEP_SECONDS = 40;
     private final Component parent;
     private final List<ViewerWindow> open = new ArrayList<>();
+    private volatile boolean sweeping;
 
     ViewerLauncher(Component parent) {
         this.parent = parent;
@@ -47,9 +54,12 @@ final class ViewerLauncher {
             String title = "TRePS - " + tab.painting().name() + " (" + label(shading) + ")";
             ViewerWindow w;
             if (kiosk) {
-                // the designer's kiosk preview has no tracker attached, so the light moves by itself
-                viewer.setLightSweep(LightSweep.ellipse(viewer.lighting().light(), SWEEP_SECONDS));
-                w = ViewerWindow.kiosk(viewer, title, "Kiosk preview: the light sweeps by itself. Esc exits.");
+                HeadTracker head = followHead(viewer);
+                w = ViewerWindow.kiosk(viewer, title, "Following the visitor with camera " + head.settings().cameraIndex()
+                        + "; without a camera the light sweeps by itself. Esc exits.");
+                w.frame().addWindowListener(new java.awt.event.WindowAdapter() {
+                    @Override public void windowClosed(java.awt.event.WindowEvent e) { head.close(); }
+                });
             } else {
                 double scale = Math.min(1280.0 / colour.width(), 800.0 / colour.height());
                 w = ViewerWindow.open(viewer, title, Math.max(320, (int) (colour.width() * scale)), Math.max(240, (int) (colour.height() * scale)));
@@ -59,6 +69,37 @@ final class ViewerLauncher {
             tab.error(ErrorDialogs.show(parent, "opening the 3D viewer", e));
         }
     }
+
+    /**
+     * Drives the viewer from the head tracker on the calibrated camera; when the camera cannot be
+     * opened (or fails later) the light sweeps slowly instead, so a gallery screen is never static.
+     */
+    private HeadTracker followHead(CanvasViewer viewer) {
+        CameraSettings settings;
+        try {
+            settings = CameraSettingsFile.load(UiSettings.configDir().resolve("camera.properties"));
+        } catch (RuntimeException e) {
+            settings = CameraSettings.defaults();
+        }
+        HeadTracker head = HeadTracker.forCamera(settings);
+        // the tracker's y points up, the viewer's down the canvas
+        viewer.setViewerOffsetSource(() -> {
+            TrackingEvent ev = head.latest();
+            return new ViewerOffset(ev.viewerX(), -ev.viewerY());
+        }, HeadCoupling.DEFAULT);
+        head.addStopListener(reason -> java.awt.EventQueue.invokeLater(() -> {
+            if (reason == null) return;
+            UiLog.get().info("kiosk: " + reason + "; sweeping the light instead");
+            viewer.setViewerOffsetSource(null, HeadCoupling.DEFAULT);
+            viewer.setLightSweep(LightSweep.ellipse(viewer.lighting().light(), SWEEP_SECONDS));
+            sweeping = true;
+        }));
+        head.start();
+        return head;
+    }
+
+    /** Whether the last kiosk fell back to the light sweep (no camera). */
+    boolean sweeping() { return sweeping; }
 
     static String label(Shading s) {
         return switch (s) {

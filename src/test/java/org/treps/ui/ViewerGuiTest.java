@@ -31,6 +31,20 @@ class ViewerGuiTest extends GuiTestBase {
         onEdt(() -> { viewer.close(); return null; });
     }
 
+    @Test void kiosk_goes_full_screen_and_sweeps_the_light_without_a_camera() {
+        Path folder = TestPaintings.strokes(work.resolve("dabs"), 96, 64, 40);
+        onEdt(() -> { main.openPainting(folder); return null; });
+        waitFor("the stroke painting is open", () -> main.currentTab().painting() != null, 20);
+        window.menuItem("menu.kiosk").click();
+        waitFor("the kiosk is showing", () -> main.actions().viewers().openWindows().stream().anyMatch(w -> w.frame().isShowing()), 60);
+        ViewerWindow kiosk = onEdt(() -> main.actions().viewers().openWindows().get(0));
+        java.awt.Rectangle screen = onEdt(() -> kiosk.frame().getGraphicsConfiguration().getBounds());
+        assertThat(onEdt(() -> kiosk.frame().getSize())).isEqualTo(screen.getSize());
+        // this machine has no camera, so the tracker stops and the light must sweep instead
+        waitFor("the fallback light sweep", () -> main.actions().viewers().sweeping(), 30);
+        onEdt(() -> { kiosk.close(); return null; });
+    }
+
     static BufferedImage capture(java.awt.Rectangle r) {
         try {
             return new java.awt.Robot().createScreenCapture(r);
