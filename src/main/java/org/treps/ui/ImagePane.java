@@ -86,6 +86,16 @@ final class ImagePane extends JComponent {
         repaint();
     }
 
+    /** Where the picture's top-left corner is drawn, in pane pixels. */
+    Point origin() {
+        BufferedImage img = images.get(mode);
+        if (img == null) return new Point();
+        double s = zoom();
+        double x = fit ? (getWidth() - img.getWidth() * s) / 2 : offsetX;
+        double y = fit ? (getHeight() - img.getHeight() * s) / 2 : offsetY;
+        return new Point((int) Math.round(x), (int) Math.round(y));
+    }
+
     double zoom() {
         BufferedImage img = images.get(mode);
         return fit && img != null ? fitScale(img) : zoom;
@@ -128,11 +138,10 @@ final class ImagePane extends JComponent {
             g2.drawString(text, (getWidth() - fm.stringWidth(text)) / 2, getHeight() / 2);
         } else {
             double s = zoom();
-            double x = fit ? (getWidth() - img.getWidth() * s) / 2 : offsetX;
-            double y = fit ? (getHeight() - img.getHeight() * s) / 2 : offsetY;
+            Point o = origin();
             g2.setRenderingHint(RenderingHints.KEY_INTERPOLATION,
                     s < 1 ? RenderingHints.VALUE_INTERPOLATION_BILINEAR : RenderingHints.VALUE_INTERPOLATION_NEAREST_NEIGHBOR);
-            g2.drawImage(img, (int) Math.round(x), (int) Math.round(y),
+            g2.drawImage(img, o.x, o.y,
                     (int) Math.round(img.getWidth() * s), (int) Math.round(img.getHeight() * s), null);
         }
         g2.dispose();

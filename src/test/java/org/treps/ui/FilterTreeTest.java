@@ -42,6 +42,7 @@ class FilterTreeTest extends GuiTestBase {
         window.menuItem("add.EdgeDetector").click();
         assertThat(chain(tab).strokes()).hasSize(4);
         assertThat(chain(tab).strokes().get(3).filter()).isEqualTo(new EdgeDetector());
+        window.menuItem("menu.undo").requireText("Undo add EdgeDetector");
         window.tabbedPane("tabs").requireTitle("astronaut-dabs *", org.assertj.swing.data.Index.atIndex(0));
 
         JTreeFixture tree = window.tree("strokeTree");

@@ -80,4 +80,55 @@ class MainWindowTest extends GuiTestBase {
         assertThat(about.textBox("aboutText").text()).contains(UiLog.path().toString());
         about.okButton().click();
     }
+
+    @Test void window_layout_and_last_folder_come_back_after_a_restart() throws Exception {
+        Path file = image("grid.png", 64, 48);
+        openImage(file);
+        onEdt(() -> { main.setExtendedState(java.awt.Frame.NORMAL); main.setBounds(40, 30, 1100, 700); return null; });
+        onEdt(() -> { main.closeWindow(); return null; });
+        assertThat(onEdt(main::isDisplayable)).isFalse();
+        window.cleanUp();
+        MainWindow again = onEdt(() -> TrepsGui.open(null));
+        window = new org.assertj.swing.fixture.FrameFixture(robot, again);
+        java.awt.Rectangle bounds = onEdt(() -> again.getBounds());
+        assertThat(bounds).isEqualTo(new java.awt.Rectangle(40, 30, 1100, 700));
+        assertThat(again.settings().folder("painting")).isEqualTo(work.toAbsolutePath());
+    }
+
+    @Test void the_image_pane_fits_shows_one_to_one_and_pans() throws Exception {
+        PaintingTab tab = openImage(image("big.png", 1600, 1200));
+        ImagePane pane = tab.imagePane();
+        double fit = onEdt(pane::zoom);
+        assertThat(fit).isLessThan(1);
+        window.button("zoomActual").click();
+        assertThat(onEdt(pane::zoom)).isEqualTo(1.0);
+        java.awt.Point centre = onEdt(() -> new java.awt.Point(pane.getWidth() / 2, pane.getHeight() / 2));
+        java.awt.Point before = onEdt(pane::origin);
+        robot.pressMouse(pane, centre, org.assertj.swing.core.MouseButton.LEFT_BUTTON);
+        robot.moveMouse(pane, centre.x + 60, centre.y + 40);
+        robot.releaseMouse(org.assertj.swing.core.MouseButton.LEFT_BUTTON);
+        assertThat(onEdt(pane::origin)).isEqualTo(new java.awt.Point(before.x + 60, before.y + 40));
+        window.button("zoomFit").click();
+        assertThat(onEdt(pane::zoom)).isEqualTo(fit);
+    }
+
+    @Test void internal_errors_point_to_the_log_and_keep_the_trace_out_of_the_dialog() throws Exception {
+        IllegalStateException bug = new IllegalStateException("index 7 out of bounds");
+        later(() -> ErrorDialogs.show(main, "building the sample", bug));
+        JOptionPaneFixture dialog = window.optionPane();
+        String text = dialog.target().getMessage().toString();
+        assertThat(text).contains("building the sample").contains(UiLog.path().toString()).doesNotContain("IllegalStateException");
+        dialog.okButton().click();
+        for (var h : UiLog.get().getHandlers()) h.flush();
+        assertThat(java.nio.file.Files.readString(UiLog.path())).contains("IllegalStateException: index 7 out of bounds");
+    }
+
+    @Test void the_shortcut_list_names_every_accelerator() {
+        window.menuItem("menu.shortcuts").click();
+        JOptionPaneFixture list = window.optionPane();
+        var table = list.table("shortcutTable");
+        assertThat(table.target().getRowCount()).isGreaterThan(20);
+        assertThat(java.util.Arrays.stream(table.contents()).map(row -> row[1])).contains("F5", "Ctrl+Z");
+        list.okButton().click();
+    }
 }
