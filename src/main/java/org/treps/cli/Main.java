@@ -21,6 +21,15 @@ import picocli.CommandLine.Option;
                 TrackCommand.class, RecordCommand.class,
                 PaintCommand.class,
                 BuildCommand.class,
+                DemoCommand.class,
+                InfoCommand.class,
+                BuildCommand.class,
+                TrackCommand.class,
+                RecordCommand.class,
+                RenderCommand.class,
+                ViewCommand.class,
+                KioskCommand.class,
+                PaintCommand.class,
         })
 public final class Main implements Runnable {
     /** Exit codes of the CLI conventions (docs/cli.md). */
