@@ -57,6 +57,7 @@ class HeadTrackerTest {
         tracker.start();
         assertThat(some.await(20, TimeUnit.SECONDS)).isTrue();
         TrackedFrame frame = tracker.lastFrame();
+        assertThat(tracker.fps()).isBetween(5.0, 60.0); // a replay paced at 30 fps, on a busy machine
         assertThat(frame).isNotNull();
         assertThat(frame.image().width()).isEqualTo(320);
         assertThat(frame.event().face()).isNotNull();
@@ -113,5 +114,26 @@ class HeadTrackerTest {
         assertThat(tracker.failure()).isEqualTo("Camera 0 stopped delivering frames; head tracking is off, the mouse moves the light");
         assertThat(tracker.latest().frameIndex()).isEqualTo(9);
         assertThat(tracker.isRunning()).isFalse();
+    }
+
+    @Test
+    void startAndStopManyTimesLeavesNoThreadBehind() throws Exception {
+        Replay replay = new Replay("still");
+        HeadTracker tracker = new HeadTracker(() -> new ImageSequenceSource(replay.folder, 30, true), Replay.settings(Detector.LBP));
+        int cycles = Boolean.getBoolean("treps.test.heavy") ? 100 : 8;
+        for (int i = 0; i < cycles; i++) {
+            CountDownLatch one = new CountDownLatch(1);
+            java.util.function.Consumer<TrackingEvent> l = e -> one.countDown();
+            tracker.addListener(l);
+            tracker.start();
+            tracker.start(); // a second start while running does nothing
+            assertThat(one.await(10, TimeUnit.SECONDS)).isTrue();
+            tracker.stop();
+            tracker.removeListener(l);
+            assertThat(tracker.isRunning()).isFalse();
+        }
+        Thread.sleep(50);
+        assertThat(Thread.getAllStackTraces().keySet().stream().filter(t -> t.getName().equals(HeadTracker.THREAD_NAME) && t.isAlive()))
+                .isEmpty();
     }
 }
