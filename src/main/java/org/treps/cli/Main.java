@@ -18,18 +18,11 @@ import picocli.CommandLine.Option;
                 RenderCommand.class,
                 ViewCommand.class,
                 KioskCommand.class,
-                TrackCommand.class, RecordCommand.class,
+                TrackCommand.class,
+                RecordCommand.class,
                 PaintCommand.class,
                 BuildCommand.class,
                 DemoCommand.class,
-                InfoCommand.class,
-                BuildCommand.class,
-                TrackCommand.class,
-                RecordCommand.class,
-                RenderCommand.class,
-                ViewCommand.class,
-                KioskCommand.class,
-                PaintCommand.class,
         })
 public final class Main implements Runnable {
     /** Exit codes of the CLI conventions (docs/cli.md). */
