@@ -18,18 +18,28 @@ final class UiLog {
     private UiLog() {}
 
     static synchronized Logger get() {
-        if (path == null) open();
+        ensureOpen();
         return LOG;
     }
 
     /** Where the log is written (created on first use). */
     static synchronized Path path() {
-        if (path == null) open();
+        ensureOpen();
         return path;
     }
 
-    private static void open() {
+    /** Opens the log in the settings folder, again when that folder changed (tests point it elsewhere). */
+    private static void ensureOpen() {
         Path dir = UiSettings.configDir();
+        if (path != null && path.getParent().equals(dir)) return;
+        for (java.util.logging.Handler h : LOG.getHandlers()) {
+            LOG.removeHandler(h);
+            h.close();
+        }
+        open(dir);
+    }
+
+    private static void open(Path dir) {
         path = dir.resolve("treps.log");
         LOG.setUseParentHandlers(false);
         try {

@@ -44,8 +44,7 @@ class BuildTest extends GuiTestBase {
         ChainDraft chainBefore = onEdt(() -> tab.history().value().chain());
         int[] previewBefore = onEdt(() -> pixels(tab.imagePane().image(PreviewMode.HEIGHT)));
 
-        window.button("stroke.add").click();
-        window.menuItem("add.Blur").click();
+        addFilter("stroke", "Blur");
         window.button("tool.build").click();
         waitFor("the second build finished", () -> !tab.building() && tab.surface() != null && !tab.surface().heightMap().equals(expected.heightMap()), 60);
         int[] previewAfter = onEdt(() -> pixels(tab.imagePane().image(PreviewMode.HEIGHT)));
@@ -64,8 +63,7 @@ class BuildTest extends GuiTestBase {
 
     @Test void save_then_load_gives_the_same_chain_and_clears_the_dirty_marker() {
         PaintingTab tab = openStrokes("dabs", 20);
-        window.button("stroke.add").click();
-        window.menuItem("add.EdgeDetector").click();
+        addFilter("stroke", "EdgeDetector");
         window.slider("strokeAlpha").slideTo(30);
         ChainDraft edited = onEdt(() -> tab.history().value().chain());
         assertThat(onEdt(tab::dirty)).isTrue();

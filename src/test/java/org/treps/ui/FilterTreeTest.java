@@ -38,11 +38,11 @@ class FilterTreeTest extends GuiTestBase {
         ChainDraft before = chain(tab);
         assertThat(before.strokes()).extracting(e -> e.filter().name()).containsExactly("Grayscale", "EdgeDetector", "PaintBuildup");
 
-        window.button("stroke.add").click();
-        window.menuItem("add.EdgeDetector").click();
+        addFilter("stroke", "EdgeDetector");
         assertThat(chain(tab).strokes()).hasSize(4);
         assertThat(chain(tab).strokes().get(3).filter()).isEqualTo(new EdgeDetector());
-        window.menuItem("menu.undo").requireText("Undo add EdgeDetector");
+        javax.swing.JMenuItem undo = window.menuItem("menu.undo").target();
+        assertThat(onEdt(undo::getText)).isEqualTo("Undo add EdgeDetector");
         window.tabbedPane("tabs").requireTitle("astronaut-dabs *", org.assertj.swing.data.Index.atIndex(0));
 
         JTreeFixture tree = window.tree("strokeTree");
@@ -85,8 +85,7 @@ class FilterTreeTest extends GuiTestBase {
 
     @Test void a_value_the_filter_refuses_changes_nothing_and_says_why() {
         PaintingTab tab = openStrokes();
-        window.button("stroke.add").click();
-        window.menuItem("add.DifferenceOfGaussians").click();
+        addFilter("stroke", "DifferenceOfGaussians");
         ChainDraft before = chain(tab);
         JTreeFixture tree = window.tree("strokeTree");
         tree.doubleClickRow(row(tree.target(), 3, 0)); // sigmaSmall 1.0, sigmaLarge 2.0

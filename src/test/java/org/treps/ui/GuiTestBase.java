@@ -58,6 +58,16 @@ abstract class GuiTestBase {
         javax.swing.SwingUtilities.invokeLater(r);
     }
 
+    /** Adds a filter through the pane's Add button and its pop-up list, waiting for the list to show. */
+    void addFilter(String side, String name) {
+        window.button(side + ".add").click();
+        var matcher = new org.assertj.swing.core.NameMatcher("add." + name, javax.swing.JMenuItem.class, true);
+        Pause.pause(new Condition("the add list shows " + name) {
+            @Override public boolean test() { return !robot.finder().findAll(matcher).isEmpty(); }
+        }, Timeout.timeout(10, TimeUnit.SECONDS));
+        window.menuItem("add." + name).click();
+    }
+
     <T> T onEdt(java.util.concurrent.Callable<T> c) {
         return GuiActionRunner.execute(c);
     }

@@ -68,8 +68,7 @@ class MapFilesGuiTest extends GuiTestBase {
         var built = onEdt(tab::normal);
         Path file = work.resolve("good_normal_gl.png");
         assertThat(onEdt(() -> main.actions().maps().exportNormal(tab, file, YAxis.UP))).isTrue();
-        window.button("stroke.add").click();
-        window.menuItem("add.Invert").click();
+        addFilter("stroke", "Invert");
         assertThat(onEdt(() -> main.actions().maps().importNormal(tab, file))).isTrue();
         assertThat(onEdt(tab::normal)).isNotSameAs(built);
         assertThat(onEdt(() -> tab.imagePane().mode())).isEqualTo(PreviewMode.NORMAL);
