@@ -105,4 +105,16 @@ class FilterTreeTest extends GuiTestBase {
         assertThat(chain(tab).strokeAlpha()).isEqualTo(start);
         assertThat(window.slider("strokeAlpha").target().getValue()).isEqualTo((int) Math.round(start * 100));
     }
+
+    @Test void the_right_click_menu_offers_the_same_actions() {
+        PaintingTab tab = openStrokes();
+        JTreeFixture tree = window.tree("texture" + "Tree");
+        tree.rightClickRow(row(tree.target(), 0, -1));
+        window.menuItem(new org.assertj.swing.core.GenericTypeMatcher<javax.swing.JMenuItem>(javax.swing.JMenuItem.class) {
+            @Override protected boolean isMatching(javax.swing.JMenuItem item) { return "Duplicate".equals(item.getText()) && item.isShowing(); }
+        }).click();
+        // a second NormalMap is refused by the chain, so the tree stays as it was and says why
+        assertThat(chain(tab).textures()).hasSize(1);
+        window.label("lastError").requireText(java.util.regex.Pattern.compile(".*NormalMap.*"));
+    }
 }

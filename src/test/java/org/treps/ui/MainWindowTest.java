@@ -131,4 +131,15 @@ class MainWindowTest extends GuiTestBase {
         assertThat(java.util.Arrays.stream(table.contents()).map(row -> row[1])).contains("F5", "Ctrl+Z");
         list.okButton().click();
     }
+
+    @Test void closing_the_window_with_unsaved_changes_asks_first() throws Exception {
+        openImage(image("b.png", 32, 32));
+        window.tree("textureTree").clickRow(0);
+        window.button("texture.toggle").click();
+        window.close();
+        JOptionPaneFixture ask = window.optionPane();
+        assertThat(ask.target().getMessage().toString()).contains("not saved");
+        ask.buttonWithText("Cancel").click();
+        assertThat(onEdt(main::isDisplayable)).isTrue();
+    }
 }
