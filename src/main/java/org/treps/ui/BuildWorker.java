@@ -15,7 +15,7 @@ import org.treps.model.Painting;
 
 /**
  * Runs one tab's build off the event thread through the surface builder, reporting progress with an
- * ETA and a live height preview every {@value #LIVE_EVERY} strokes. Each tab has its own worker, so
+ * ETA and a live height preview every few hundred strokes. Each tab has its own worker, so
  * several tabs build at once; the builder shares nothing between builds.
  */
 final class BuildWorker extends SwingWorker<Surface, BuildWorker.Tick> {
@@ -42,6 +42,14 @@ final class BuildWorker extends SwingWorker<Surface, BuildWorker.Tick> {
 
     void requestCancel() { cancel.set(true); }
 
+    /**
+     * Every few hundred strokes, but at most about a hundred previews a build: each one copies the
+     * canvas, which on a million-stroke 4096x4096 painting would otherwise cost more than the build.
+     */
+    static int liveEvery(int strokes) {
+        return Math.max(LIVE_EVERY, strokes / 100);
+    }
+
     @Override protected Surface doInBackground() {
         BuildOptions options = BuildOptions.defaults()
                 .withCancel(cancel::get)
@@ -51,7 +59,7 @@ final class BuildWorker extends SwingWorker<Surface, BuildWorker.Tick> {
                     lastTick = now;
                     publish(new Tick(done, total, null));
                 })
-                .withLiveView((partial, done, total) -> publish(new Tick(done, total, partial)), LIVE_EVERY);
+                .withLiveView((partial, done, total) -> publish(new Tick(done, total, partial)), liveEvery(painting.strokeCount()));
         return SurfaceBuilder.build(painting, chain, options);
     }
 
