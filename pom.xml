@@ -181,6 +181,7 @@
           <trimStackTrace>false</trimStackTrace>
           <systemPropertyVariables>
             <treps.test.heavy>${treps.test.heavy}</treps.test.heavy>
+            <treps.noGui>true</treps.noGui>
           </systemPropertyVariables>
           <!-- OpenCV's native logger writes warnings (no camera at an index) straight to stderr; tests print nothing -->
           <environmentVariables>
