@@ -10,12 +10,14 @@ import org.treps.filters.TextureFilter;
 import org.treps.model.HeightMap;
 import org.treps.model.NormalMap;
 import org.treps.model.Painting;
+import org.treps.model.StrokeSource;
 
 /**
  * Turns a painting into a {@link Surface} through a {@link FilterChain}:
  * <ol>
- * <li>with stroke filters and strokes: every stroke's stamp blended in paint order onto a zero canvas;
- *     otherwise (a plain image, or a chain without stroke filters) the colour image's grayscale, in the
+ * <li>a stroke painting (even one with no strokes) and a chain with stroke filters: every stroke's stamp blended
+ *     in paint order onto a zero canvas, so no strokes means a flat surface; otherwise (a plain image, or a chain
+ *     without stroke filters) the colour image's grayscale, in the
  *     mode of the chain's first texture Grayscale filter (average when it has none);</li>
  * <li>the texture filters in order; those after the NormalMap filter act on the normal map;</li>
  * <li>a chain without a NormalMap filter gets the default one's normals.</li>
@@ -34,7 +36,8 @@ public final class SurfaceBuilder {
         long start = System.nanoTime();
         List<FilterTiming> timings = new ArrayList<>();
         HeightMap height;
-        if (chain.hasStrokeFilters() && painting.hasStrokes()) {
+        // a stroke file without strokes is an unpainted canvas, not a photo: its colour image must not become relief
+        if (chain.hasStrokeFilters() && painting.strokeSource() != StrokeSource.EMPTY) {
             StrokeCompositor compositor = new StrokeCompositor(chain.strokeFilters(), chain.strokeAlpha(), options);
             height = compositor.compose(painting);
             long n = painting.strokeCount();
