@@ -18,6 +18,9 @@ import org.treps.model.Sizes;
  * encoding, component = 2c/max - 1, green up, 8 or 16 bits a channel.
  */
 public final class MapFiles {
+    /** A decoded normal is "far from unit length" past this, and a map with more than MAX_BAD_SHARE such (or inward) pixels is refused. */
+    private static final double NOT_UNIT = 0.15, MAX_BAD_SHARE = 0.05;
+
     private MapFiles() {}
 
     public static RgbaImage readColour(Path file) {
@@ -35,15 +38,26 @@ public final class MapFiles {
         double max = (1 << image.getColorModel().getComponentSize(0)) - 1;
         float[] xyz = new float[3 * w * h];
         int[] px = new int[raster.getNumBands()];
+        long farOff = 0, inward = 0;
         for (int y = 0; y < h; y++)
             for (int x = 0; x < w; x++) {
                 raster.getPixel(x, y, px);
                 double nx = 2 * px[0] / max - 1, ny = 2 * px[1] / max - 1, nz = 2 * px[2] / max - 1;
                 double len = Math.sqrt(nx * nx + ny * ny + nz * nz);
+                if (Math.abs(len - 1) > NOT_UNIT) farOff++;
+                if (nz < 0) inward++;
                 int i = 3 * (y * w + x);
                 if (len == 0) { xyz[i + 2] = 1; continue; }
                 xyz[i] = (float) (nx / len); xyz[i + 1] = (float) (ny / len); xyz[i + 2] = (float) (nz / len);
             }
+        // the seed lit random RGB as if it were a surface; the same two checks as the io layer's import refuse it
+        double n = (double) w * h;
+        if (farOff > MAX_BAD_SHARE * n)
+            throw new BadInputException(file, String.format(java.util.Locale.ROOT,
+                    "not a normal map: %.0f%% of the pixels decode to vectors whose length is far from 1", 100 * farOff / n));
+        if (inward > MAX_BAD_SHARE * n)
+            throw new BadInputException(file, String.format(java.util.Locale.ROOT,
+                    "not a normal map: %.0f%% of the pixels point into the canvas (blue below half)", 100 * inward / n));
         return new NormalMap(w, h, xyz);
     }
 
