@@ -48,6 +48,9 @@ public final class ChainFiles {
 
     private static final Pattern SIMPLE_PROBLEM = Pattern.compile("(Element|Attribute) '([^']+)' does not have a match.*?line (\\d+)");
 
+    /** The first element after the prolog and comments; Simple XML itself ignores the root's name. */
+    private static final Pattern ROOT = Pattern.compile("\\A(?:\\s|<\\?.*?\\?>|<!--.*?-->)*<([^\\s/>!?]+)", Pattern.DOTALL);
+
     private ChainFiles() {}
 
     public static FilterChain read(Path file) {
@@ -93,6 +96,9 @@ public final class ChainFiles {
 
     /** Parses chain XML text that has passed {@link SafeXmlText}; {@code source} names it in messages (may be null). */
     static FilterChain fromXml(String text, Path source) {
+        Matcher root = ROOT.matcher(text);
+        if (root.find() && !root.group(1).equals("chain"))
+            throw new BadInputException(source, "the root element is <" + root.group(1) + ">, not <chain>; this is not a chain file");
         ChainXml x;
         try {
             x = serializer().read(ChainXml.class, new StringReader(text), true);
