@@ -7,6 +7,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import javax.imageio.ImageIO;
+import org.treps.io.ImageFiles;
 import org.treps.model.BadInputException;
 import org.treps.model.NormalMap;
 import org.treps.model.RgbaImage;
@@ -63,6 +64,10 @@ public final class MapFiles {
 
     private static BufferedImage read(Path file) {
         if (!Files.isRegularFile(file)) throw new BadInputException(file, "no such image file");
+        // ImageIO.read allocates whatever the header declares: check the size first
+        int[] declared = ImageFiles.size(file);
+        String tooBig = Sizes.problem(declared[0], declared[1]);
+        if (tooBig != null) throw new BadInputException(file, "image header declares " + tooBig);
         BufferedImage image;
         try {
             image = ImageIO.read(file.toFile());
