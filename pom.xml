@@ -125,6 +125,18 @@
       <version>1.5.0</version>
       <scope>test</scope>
     </dependency>
+    <!-- coverage-guided fuzzing of the stroke-file and chain readers; plain runs replay the seed corpus only -->
+    <dependency>
+      <groupId>com.code-intelligence</groupId>
+      <artifactId>jazzer-junit</artifactId>
+      <version>0.24.0</version>
+      <scope>test</scope>
+      <!-- its JUnit Platform 1.9 jars would shadow the 1.14 that Jupiter 5.14 needs -->
+      <exclusions>
+        <exclusion><groupId>org.junit.platform</groupId><artifactId>junit-platform-commons</artifactId></exclusion>
+        <exclusion><groupId>org.junit.platform</groupId><artifactId>junit-platform-launcher</artifactId></exclusion>
+      </exclusions>
+    </dependency>
     <dependency>
       <groupId>org.openjdk.jmh</groupId>
       <artifactId>jmh-core</artifactId>

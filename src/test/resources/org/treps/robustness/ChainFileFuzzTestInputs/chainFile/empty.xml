@@ -1,0 +1,1 @@
+<chain version="1"/>

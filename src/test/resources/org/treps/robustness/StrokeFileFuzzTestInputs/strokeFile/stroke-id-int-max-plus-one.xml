@@ -1,0 +1,6 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- id just past Integer.MAX_VALUE: 2147483648 must not wrap to a negative id -->
+<painting version="1" width="8" height="6" image="painting.png">
+  <atlas id="0" file="strokes-0.png"/>
+  <stroke id="2147483648" atlas="0" sx="0" sy="0" w="4" h="4" x="1" y="2"/>
+</painting>
