@@ -197,7 +197,20 @@
           <excludes>
             <exclude>**/bench/**</exclude>
           </excludes>
+          <!-- Jazzer instruments every class loaded after it starts and logs each one on stderr: fuzz tests get their own JVM -->
+          <excludedGroups>fuzz</excludedGroups>
         </configuration>
+        <executions>
+          <execution>
+            <id>fuzz-regression</id>
+            <goals><goal>test</goal></goals>
+            <configuration>
+              <groups>fuzz</groups>
+              <excludedGroups combine.self="override"/>
+              <failIfNoSpecifiedTests>false</failIfNoSpecifiedTests>
+            </configuration>
+          </execution>
+        </executions>
       </plugin>
       <plugin>
         <artifactId>maven-jar-plugin</artifactId>

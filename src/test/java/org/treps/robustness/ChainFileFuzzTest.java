@@ -6,6 +6,7 @@ import com.code_intelligence.jazzer.junit.FuzzTest;
 import java.io.ByteArrayInputStream;
 import java.io.IOException;
 import java.nio.file.Path;
+import org.junit.jupiter.api.Tag;
 import org.treps.compose.BuildOptions;
 import org.treps.compose.SurfaceBuilder;
 import org.treps.compose.SyntheticPaintings;
@@ -19,6 +20,7 @@ import org.treps.model.Painting;
  * or the project's BadInputException with a one-line message. Seed corpus:
  * src/test/resources/org/treps/robustness/ChainFileFuzzTestInputs/.
  */
+@Tag("fuzz")
 class ChainFileFuzzTest {
     private static final Path SOURCE = Path.of("fuzzed-chain.xml");
     private static final Painting PAINTING = SyntheticPaintings.generate(12, 8, 3, 6, 5);

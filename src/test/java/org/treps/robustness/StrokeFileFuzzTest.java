@@ -6,6 +6,7 @@ import com.code_intelligence.jazzer.junit.FuzzTest;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import org.junit.jupiter.api.Tag;
 import org.treps.io.ImageFiles;
 import org.treps.io.PaintingFiles;
 import org.treps.model.BadInputException;
@@ -20,6 +21,7 @@ import org.treps.model.StrokeCursor;
  * BadInputException with a one-line message. {@code mvn verify} replays the seed corpus
  * (src/test/resources/org/treps/robustness/StrokeFileFuzzTestInputs/); {@code JAZZER_FUZZ=1} fuzzes (docs/robustness.md).
  */
+@Tag("fuzz")
 class StrokeFileFuzzTest {
     private static Path folder;
 
