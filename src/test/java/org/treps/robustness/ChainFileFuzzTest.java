@@ -2,6 +2,7 @@ package org.treps.robustness;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import com.code_intelligence.jazzer.junit.DictionaryFile;
 import com.code_intelligence.jazzer.junit.FuzzTest;
 import java.io.ByteArrayInputStream;
 import java.io.IOException;
@@ -26,6 +27,7 @@ class ChainFileFuzzTest {
     private static final Painting PAINTING = SyntheticPaintings.generate(12, 8, 3, 6, 5);
 
     @FuzzTest(maxDuration = "60s")
+    @DictionaryFile(resourcePath = "chain-file.dict")
     void chainFile(byte[] xml) throws IOException {
         FilterChain chain;
         try {

@@ -2,6 +2,7 @@ package org.treps.robustness;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import com.code_intelligence.jazzer.junit.DictionaryFile;
 import com.code_intelligence.jazzer.junit.FuzzTest;
 import java.io.IOException;
 import java.nio.file.Files;
@@ -38,6 +39,7 @@ class StrokeFileFuzzTest {
     }
 
     @FuzzTest(maxDuration = "60s")
+    @DictionaryFile(resourcePath = "stroke-file.dict")
     void strokeFile(byte[] xml) throws IOException {
         Path dir = folder();
         Path file = dir.resolve("painting.xml");
