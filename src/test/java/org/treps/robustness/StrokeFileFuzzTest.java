@@ -32,7 +32,10 @@ class StrokeFileFuzzTest {
             ImageFiles.writePng(new RgbaImage(8, 6), f.resolve("painting.png"));
             ImageFiles.writePng(new RgbaImage(64, 64), f.resolve("strokes-0.png"));
             ImageFiles.writePng(new RgbaImage(32, 16), f.resolve("strokes-1.png"));
-            f.toFile().deleteOnExit();
+            Runtime.getRuntime().addShutdownHook(new Thread(() -> {
+                for (String name : new String[] {"painting.xml", "painting.png", "strokes-0.png", "strokes-1.png", ""})
+                    f.resolve(name).toFile().delete();
+            }));
             folder = f;
         }
         return folder;
