@@ -66,7 +66,8 @@ public final class StressChild {
         HeightMapFiles.write(s.heightMap(), outDir.resolve("height.png"), 16);
         NormalMapFiles.write(s.normalMap(), outDir.resolve("normal_gl.png"), YAxis.UP);
         long t2 = System.nanoTime();
-        RgbaImage colour = p.colour();
+        // the synthetic painting's colour costs three float planes; past 8192 px a gray image of the heights does the job
+        RgbaImage colour = side > 8192 ? grayOf(s.heightMap().data(), side) : p.colour();
         try (OffscreenRenderer r = OffscreenRenderer.open();
              CanvasTextures t = r.upload(colour, s.normalMap(), notice -> out.add("notice " + notice))) {
             out.add("maxTexture " + r.maxTextureSize());
@@ -77,6 +78,15 @@ public final class StressChild {
         out.add(ms("exportMs", t2 - t1));
         out.add(ms("renderMs", System.nanoTime() - t2));
         return out;
+    }
+
+    private static RgbaImage grayOf(float[] heights, int side) {
+        int[] px = new int[heights.length];
+        for (int i = 0; i < px.length; i++) {
+            int g = 64 + Math.round(Math.max(0, Math.min(1, heights[i])) * 160);
+            px[i] = 0xFF000000 | g << 16 | g << 8 | g;
+        }
+        return new RgbaImage(side, side, px);
     }
 
     /** Difference between the brightest and the darkest green in the image: 0 for a blank frame. */

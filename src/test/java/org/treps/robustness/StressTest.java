@@ -82,7 +82,7 @@ class StressTest {
 
     @Test void s1_heavy_16384_pixels_in_a_child_jvm() throws Exception {
         org.junit.jupiter.api.Assumptions.assumeTrue(HEAVY, "-Pheavy");
-        ChildJvm r = ChildJvm.run(16384, StressChild.class.getName(), "texture", "16384", dir.toString(), "2048");
+        ChildJvm r = ChildJvm.run(13000, StressChild.class.getName(), "texture", "16384", dir.toString(), "2048");
         assertThat(r.code()).as(r.output()).isZero();
         record("texture-16384", r.output());
         assertThat(Integer.parseInt(StressChild.value(r.output(), "litSpread"))).as(r.output()).isGreaterThan(20);
