@@ -74,9 +74,18 @@ public final class StressChild {
             RgbaImage lit = r.render(t, Shading.PHONG, Lighting.defaults(), renderSide, renderSide);
             out.add("litSpread " + spread(lit));
         }
+        long t3 = System.nanoTime();
+        if (side > 8192) {
+            // as on a GL whose limit is half the canvas: the renderer must shrink, say so, and still draw
+            try (OffscreenRenderer r = OffscreenRenderer.open(side / 2);
+                 CanvasTextures t = r.upload(colour, s.normalMap(), notice -> out.add("limitedNotice " + notice))) {
+                out.add("limitedSpread " + spread(r.render(t, Shading.PHONG, Lighting.defaults(), renderSide, renderSide)));
+            }
+        }
         out.add(ms("buildMs", t1 - t0));
         out.add(ms("exportMs", t2 - t1));
-        out.add(ms("renderMs", System.nanoTime() - t2));
+        out.add(ms("renderMs", t3 - t2));
+        out.add(ms("limitedRenderMs", System.nanoTime() - t3));
         return out;
     }
 

@@ -86,6 +86,8 @@ class StressTest {
         assertThat(r.code()).as(r.output()).isZero();
         record("texture-16384", r.output());
         assertThat(Integer.parseInt(StressChild.value(r.output(), "litSpread"))).as(r.output()).isGreaterThan(20);
+        assertThat(StressChild.value(r.output(), "limitedNotice")).contains("limit of 8192").contains("shrunk by 2");
+        assertThat(Integer.parseInt(StressChild.value(r.output(), "limitedSpread"))).as(r.output()).isGreaterThan(20);
     }
 
     @Test void s2_fifty_thousand_strokes_in_512_mb() throws Exception {
