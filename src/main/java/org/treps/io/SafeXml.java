@@ -84,7 +84,8 @@ public final class SafeXml {
 
     /** One line from a parser message (the JDK's span several lines and repeat the position). */
     public static String describe(XMLStreamException e) {
-        for (Throwable c = e; c != null; c = c.getCause())
+        // StAX keeps the decoder's exception as its "nested exception", not always as the cause
+        for (Throwable c = e; c != null; c = c instanceof XMLStreamException x && x.getNestedException() != null ? x.getNestedException() : c.getCause())
             if (c instanceof CharacterCodingException) return "not valid UTF-8 text (the file declares UTF-8 or no encoding)";
         String m = e.getMessage();
         if (m == null) return "malformed XML";
