@@ -51,6 +51,8 @@ public final class ChainFiles {
     /** The first element after the prolog and comments; Simple XML itself ignores the root's name. */
     private static final Pattern ROOT = Pattern.compile("\\A(?:\\s|<\\?.*?\\?>|<!--.*?-->)*<([^\\s/>!?]+)", Pattern.DOTALL);
 
+    private static final int MAX_QUOTED = 120;
+
     private ChainFiles() {}
 
     public static FilterChain read(Path file) {
@@ -103,7 +105,7 @@ public final class ChainFiles {
         try {
             x = serializer().read(ChainXml.class, new StringReader(text), true);
         } catch (Exception e) {
-            throw new BadInputException(source, describe(e), e);
+            throw new BadInputException(source, clip(describe(e)), e);
         }
         if (x.version == null) throw new BadInputException(source, "<chain>: the version attribute is missing (this TRePS writes version=\"" + VERSION + "\")");
         if (x.version < 1 || x.version > VERSION)
@@ -113,7 +115,7 @@ public final class ChainFiles {
             try {
                 alpha = Double.parseDouble(x.strokeAlpha.trim());
             } catch (NumberFormatException e) {
-                throw new BadInputException(source, "<chain>: strokeAlpha '" + x.strokeAlpha + "' is not a number");
+                throw new BadInputException(source, "<chain>: strokeAlpha '" + clip(x.strokeAlpha) + "' is not a number");
             }
         }
         List<StrokeFilter> strokes = new ArrayList<>();
@@ -157,19 +159,19 @@ public final class ChainFiles {
             if (fx.name == null || fx.name.isBlank()) throw new BadInputException(source, where + ": the name attribute is missing");
             FilterType<?> type = Filters.byName(fx.name.trim());
             if (type == null)
-                throw new BadInputException(source, where + ": unknown filter '" + fx.name + "'; known filters are " + String.join(", ", Filters.names()));
+                throw new BadInputException(source, where + ": unknown filter '" + clip(fx.name) + "'; known filters are " + String.join(", ", Filters.names()));
             where = "<" + section + "> <filter name=\"" + type.name() + "\">";
             Map<String, Object> values = new LinkedHashMap<>();
             for (ChainXml.ParamXml px : fx.params == null ? List.<ChainXml.ParamXml>of() : fx.params) {
                 if (px.name == null) throw new BadInputException(source, where + ": a <param> has no name attribute");
                 Param p = type.param(px.name);
-                if (p == null) throw new BadInputException(source, where + ": unknown parameter '" + px.name + "'" + known(type));
+                if (p == null) throw new BadInputException(source, where + ": unknown parameter '" + clip(px.name) + "'" + known(type));
                 if (values.containsKey(p.name())) throw new BadInputException(source, where + ": parameter '" + p.name() + "' is given twice");
                 if (px.value == null) throw new BadInputException(source, where + ": parameter '" + p.name() + "' has no value attribute");
                 try {
                     values.put(p.name(), p.parse(px.value));
                 } catch (IllegalArgumentException e) {
-                    throw new BadInputException(source, where + ": parameter " + e.getMessage(), e);
+                    throw new BadInputException(source, where + ": parameter " + clip(e.getMessage()), e);
                 }
             }
             try {
@@ -179,6 +181,12 @@ public final class ChainFiles {
             }
         }
         return out;
+    }
+
+    /** A value from the file, cut short for a message: a hostile file must not turn the one-line error into megabytes. */
+    private static String clip(String text) {
+        if (text == null || text.length() <= MAX_QUOTED) return text;
+        return text.substring(0, MAX_QUOTED) + "... (" + text.length() + " characters)";
     }
 
     private static String known(FilterType<?> type) {
