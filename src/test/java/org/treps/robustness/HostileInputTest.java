@@ -80,13 +80,14 @@ class HostileInputTest {
                     .hasMessageContaining("painting.xml").hasMessageNotContaining("root:");
             refusedInOneLine(Cli.run("info", folder.toString()), "painting.xml");
         }, fixture);
+        if (fixture.contains("latin1")) assertThat(Cli.run("info", folder.toString()).err()).contains("not valid UTF-8");
     }
 
     @ParameterizedTest
     @ValueSource(strings = {
             "/hostile/chain-xxe-fifo.xml", "/hostile/chain-parameter-entity.xml", "/hostile/chain-billion-laughs-lowercase.xml",
             "/hostile/chain-xinclude.xml", "/hostile/chain-truncated.xml", "/hostile/chain-latin1.xml", "/hostile/chain-utf16-bom.xml",
-            "/hostile/chain-huge-attribute.xml", "/hostile/chain-number-overflow.xml", "/hostile/chain-alpha-nan.xml",
+            "/hostile/chain-huge-attribute.xml", "/hostile/chain-huge-value.xml", "/hostile/chain-number-overflow.xml", "/hostile/chain-alpha-nan.xml",
             "/hostile/chain-version-overflow.xml",
             "/chain/xxe.xml", "/chain/billion-laughs.xml", "/chain/external-dtd.xml", "/chain/utf16-doctype.xml"})
     void hostile_chain_files_are_refused(String fixture) throws IOException {
@@ -99,6 +100,7 @@ class HostileInputTest {
             refusedInOneLine(Cli.run("build", png.toString(), "--chain", chain.toString(), "--height", out.toString()), "chain.xml");
         }, fixture);
         assertThat(out).doesNotExist();
+        if (fixture.contains("huge-attribute")) assertThatThrownBy(() -> ChainFiles.read(chain)).hasMessageContaining("unknown filter");
     }
 
     @ParameterizedTest
