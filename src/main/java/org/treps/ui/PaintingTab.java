@@ -127,7 +127,7 @@ final class PaintingTab extends JPanel {
     }
 
     static String describe(Painting p, long loadMillis) {
-        String strokes = p.hasStrokes() ? String.format("%,d strokes", p.strokeCount()) : "plain image";
+        String strokes = StarterChains.isStrokePainting(p) ? String.format("%,d strokes", p.strokeCount()) : "plain image";
         return p.width() + " x " + p.height() + ", " + strokes + ", loaded in " + loadMillis + " ms";
     }
 
