@@ -26,6 +26,7 @@ import org.treps.model.StrokeSource;
  * <li>the texture filters in order; those after the NormalMap filter act on the normal map;</li>
  * <li>a chain without a NormalMap filter gets the default one's normals.</li>
  * </ol>
+ * Switched-off filters are skipped, as if the chain did not hold them.
  * Thread-safe: builds share nothing. The painting and chain are not modified.
  */
 public final class SurfaceBuilder {
@@ -36,7 +37,8 @@ public final class SurfaceBuilder {
     }
 
     /** @throws BuildCancelledException when {@code options.cancelled()} turns true mid-build */
-    public static Surface build(Painting painting, FilterChain chain, BuildOptions options) {
+    public static Surface build(Painting painting, FilterChain given, BuildOptions options) {
+        FilterChain chain = given.enabledOnly();
         long start = System.nanoTime();
         List<FilterTiming> timings = new ArrayList<>();
         HeightMap height;
@@ -82,7 +84,7 @@ public final class SurfaceBuilder {
      */
     public static HeightMap strokeStamp(RgbaImage image, StrokeInfo info, FilterChain chain) {
         StrokeField field = StrokeField.of(image, info);
-        for (StrokeFilter f : chain.strokeFilters()) field = f.apply(field);
+        for (StrokeFilter f : chain.enabledOnly().strokeFilters()) field = f.apply(field);
         float[] v = field.value(), out = new float[v.length];
         for (int i = 0; i < v.length; i++) out[i] = v[i] < 0 ? 0 : (v[i] > 1 ? 1 : v[i]);
         return new HeightMap(image.width(), image.height(), out);

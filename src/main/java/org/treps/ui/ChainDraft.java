@@ -1,15 +1,17 @@
 package org.treps.ui;
 
 import java.util.ArrayList;
+import java.util.HashSet;
 import java.util.List;
+import java.util.Set;
 import org.treps.filters.Filter;
 import org.treps.filters.FilterChain;
 import org.treps.filters.StrokeFilter;
 import org.treps.filters.TextureFilter;
 
 /**
- * The chain as the designer edits it: like a {@link FilterChain} but each filter can be switched
- * off without losing its settings. An immutable value, so undo keeps one small record per edit.
+ * The chain as the designer edits it: a {@link FilterChain} as entries the trees show, each filter
+ * switched on or off. An immutable value, so undo keeps one small record per edit.
  */
 record ChainDraft(List<Entry> strokes, List<Entry> textures, double strokeAlpha) {
     /** One filter in a tree and whether it takes part in the build. */
@@ -29,8 +31,8 @@ record ChainDraft(List<Entry> strokes, List<Entry> textures, double strokeAlpha)
 
     static ChainDraft of(FilterChain chain) {
         List<Entry> s = new ArrayList<>(), t = new ArrayList<>();
-        for (StrokeFilter f : chain.strokeFilters()) s.add(new Entry(f, true));
-        for (TextureFilter f : chain.textureFilters()) t.add(new Entry(f, true));
+        for (int i = 0; i < chain.strokeFilters().size(); i++) s.add(new Entry(chain.strokeFilters().get(i), chain.strokeEnabled(i)));
+        for (int i = 0; i < chain.textureFilters().size(); i++) t.add(new Entry(chain.textureFilters().get(i), chain.textureEnabled(i)));
         return new ChainDraft(s, t, chain.strokeAlpha());
     }
 
@@ -43,15 +45,23 @@ record ChainDraft(List<Entry> strokes, List<Entry> textures, double strokeAlpha)
     ChainDraft withStrokeAlpha(double alpha) { return new ChainDraft(strokes, textures, alpha); }
 
     /**
-     * The chain a build runs: the switched-on filters in order.
+     * The chain as a value, switched-off filters included and marked (a build skips them, a saved
+     * chain keeps them).
      * @throws IllegalArgumentException when the order is one the chain refuses (a filter after NormalMap that cannot follow it)
      */
     FilterChain toChain() {
         List<StrokeFilter> s = new ArrayList<>();
-        for (Entry e : strokes) if (e.enabled()) s.add((StrokeFilter) e.filter());
+        Set<Integer> sOff = new HashSet<>(), tOff = new HashSet<>();
+        for (Entry e : strokes) {
+            if (!e.enabled()) sOff.add(s.size());
+            s.add((StrokeFilter) e.filter());
+        }
         List<TextureFilter> t = new ArrayList<>();
-        for (Entry e : textures) if (e.enabled()) t.add((TextureFilter) e.filter());
-        return new FilterChain(s, t, strokeAlpha);
+        for (Entry e : textures) {
+            if (!e.enabled()) tOff.add(t.size());
+            t.add((TextureFilter) e.filter());
+        }
+        return new FilterChain(s, t, strokeAlpha, sOff, tOff);
     }
 
     /** Null when the draft makes a valid chain, else the reason in words. */

@@ -36,16 +36,13 @@ final class ChainFileActions {
         return save(tab, file);
     }
 
-    /** Writes the tab's switched-on filters to {@code file}; false (after a dialog) when it cannot. */
+    /** Writes the tab's filters, switched-off ones marked as such, to {@code file}; false (after a dialog) when it cannot. */
     boolean save(PaintingTab tab, Path file) {
         try {
-            ChainDraft draft = tab.history().value().chain();
-            FilterChain chain = draft.toChain();
+            FilterChain chain = tab.history().value().chain().toChain();
             ChainFiles.write(chain, file, inputs(tab));
             settings.rememberFolder("chain", file);
             tab.history().markSaved();
-            long off = draft.strokes().stream().filter(e -> !e.enabled()).count() + draft.textures().stream().filter(e -> !e.enabled()).count();
-            tab.error(off == 0 ? null : off + " switched-off filter(s) were left out of " + file.getFileName());
             return true;
         } catch (RuntimeException e) {
             tab.error(ErrorDialogs.show(parent, "saving the filter chain", e));

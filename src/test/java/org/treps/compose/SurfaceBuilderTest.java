@@ -15,6 +15,7 @@ import org.treps.filters.DifferenceOfGaussians;
 import org.treps.filters.EdgeDetector;
 import org.treps.filters.FilterChain;
 import org.treps.filters.Grayscale;
+import org.treps.filters.Invert;
 import org.treps.filters.NormalMapFilter;
 import org.treps.filters.PaintBuildup;
 import org.treps.filters.StrokeField;
@@ -109,6 +110,25 @@ class SurfaceBuilderTest {
         Surface s = SurfaceBuilder.build(p, new FilterChain(List.of(new Grayscale()), List.of()));
         assertThat(s.normalMap()).isEqualTo(new NormalMapFilter().normals(s.heightMap()));
         assertThat(s.timings().steps()).extracting(FilterTiming::step).contains("NormalMap (default)");
+    }
+
+    @Test
+    void a_build_with_switched_off_filters_equals_the_build_without_them() {
+        Painting p = SyntheticPaintings.generate(120, 90, 200, 24, 3);
+        FilterChain with = new FilterChain(List.of(new Grayscale(), new Blur(3, Blur.Weighting.BOX), new EdgeDetector(), new PaintBuildup()),
+                List.of(new Invert(), new NormalMapFilter(), new Blur()), 0.4, java.util.Set.of(1), java.util.Set.of(0, 2));
+        FilterChain without = STANDARD;
+        Surface a = SurfaceBuilder.build(p, with), b = SurfaceBuilder.build(p, without);
+        assertThat(a.heightMap()).isEqualTo(b.heightMap());
+        assertThat(a.normalMap()).isEqualTo(b.normalMap());
+        // and they really would change the surface when on
+        assertThat(SurfaceBuilder.build(p, new FilterChain(with.strokeFilters(), with.textureFilters(), 0.4)).heightMap())
+                .isNotEqualTo(b.heightMap());
+        assertThat(a.timings().steps()).extracting(FilterTiming::step).doesNotContain("Blur", "Invert");
+        // everything off: no stroke filters run, so the start is the colour's grayscale
+        FilterChain allOff = new FilterChain(STANDARD.strokeFilters(), List.of(), 0.4, java.util.Set.of(0, 1, 2), java.util.Set.of());
+        assertThat(allOff.hasStrokeFilters()).isFalse();
+        assertThat(SurfaceBuilder.build(p, allOff).heightMap()).isEqualTo(SurfaceBuilder.build(p, FilterChain.EMPTY).heightMap());
     }
 
     @Test

@@ -17,6 +17,18 @@ class FilterChainTest {
     }
 
     @Test
+    void switched_off_positions_must_name_a_filter_and_new_lists_come_switched_on() {
+        assertThatThrownBy(() -> new FilterChain(List.of(new Blur()), List.of(), 0.5, java.util.Set.of(1), java.util.Set.of()))
+                .hasMessageContaining("disabledStrokes: position 1 lies outside 0..0");
+        FilterChain c = new FilterChain(List.of(new Blur(), new Invert()), List.of(new Invert()), 0.5, java.util.Set.of(0), java.util.Set.of(0));
+        assertThat(c.enabledOnly()).isEqualTo(new FilterChain(List.of(new Invert()), List.of(), 0.5));
+        assertThat(c.withStrokeAlpha(0.2).disabledStrokes()).containsExactly(0);
+        assertThat(c.withStrokeFilters(List.of(new Blur())).disabledStrokes()).isEmpty();
+        assertThat(c.withStrokeFilters(List.of(new Blur())).disabledTextures()).containsExactly(0);
+        assertThat(c.toString()).contains("Blur (off) > Invert");
+    }
+
+    @Test
     void stroke_alpha_must_lie_in_0_1() {
         assertThatThrownBy(() -> FilterChain.EMPTY.withStrokeAlpha(1.5)).hasMessageContaining("0..1");
     }

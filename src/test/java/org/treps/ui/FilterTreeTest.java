@@ -74,13 +74,35 @@ class FilterTreeTest extends GuiTestBase {
         tree.clickRow(row(tree.target(), 1, -1));
         window.button("stroke.toggle").click();
         assertThat(chain(tab).strokes().get(1).enabled()).isFalse();
-        assertThat(onEdt(() -> chain(tab).toChain().strokeFilters())).extracting(Filter::name).containsExactly("Grayscale", "PaintBuildup");
+        assertThat(onEdt(() -> chain(tab).toChain().enabledOnly().strokeFilters())).extracting(Filter::name).containsExactly("Grayscale", "PaintBuildup");
+        assertThat(onEdt(() -> chain(tab).toChain().strokeEnabled(1))).isFalse();
         window.button("stroke.remove").click();
         assertThat(chain(tab).strokes()).hasSize(2);
         window.button("stroke.duplicate").click();
         assertThat(chain(tab).strokes()).extracting(e -> e.filter().name()).containsExactly("Grayscale", "PaintBuildup", "PaintBuildup");
         window.button("stroke.up").click();
         assertThat(onEdt(() -> tab.chainPanes().strokes().selectedIndex())).isEqualTo(1);
+    }
+
+    @Test void a_switched_off_filter_survives_save_and_load_switched_off_and_the_build_skips_it() throws Exception {
+        PaintingTab tab = openStrokes();
+        JTreeFixture tree = window.tree("strokeTree");
+        tree.clickRow(row(tree.target(), 1, -1));
+        window.button("stroke.toggle").click();
+        ChainDraft off = chain(tab);
+        java.nio.file.Path file = work.resolve("off.chain.xml");
+        assertThat(onEdt(() -> main.actions().chains().save(tab, file))).isTrue();
+        assertThat(java.nio.file.Files.readString(file)).contains("name=\"EdgeDetector\" enabled=\"false\"");
+        window.menuItem("menu.presetSimple").click();
+        onEdt(() -> { main.actions().chains().load(tab, file); return null; });
+        assertThat(chain(tab)).isEqualTo(off);
+        assertThat(chain(tab).strokes()).extracting(ChainDraft.Entry::enabled).containsExactly(true, false, true);
+        assertThat(onEdt(() -> tree.target().getPathForRow(row(tree.target(), 1, -1)).getLastPathComponent().toString())).endsWith("(off)");
+        window.button("tool.build").click();
+        waitFor("the build finished", () -> !tab.building() && tab.surface() != null, 60);
+        var without = org.treps.compose.SurfaceBuilder.build(tab.painting(), new org.treps.filters.FilterChain(
+                java.util.List.of(new org.treps.filters.Grayscale(), new org.treps.filters.PaintBuildup()), off.toChain().textureFilters(), off.strokeAlpha()));
+        assertThat(onEdt(tab::height)).isEqualTo(without.heightMap());
     }
 
     @Test void a_value_the_filter_refuses_changes_nothing_and_says_why() {

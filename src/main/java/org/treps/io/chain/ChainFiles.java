@@ -9,9 +9,11 @@ import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Set;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import org.simpleframework.xml.Serializer;
@@ -35,12 +37,15 @@ import org.treps.model.BadInputException;
  *     <filter name="Blur"><param name="level" value="2"/></filter>
  *   </strokes>
  *   <texture>
+ *     <filter name="Emboss" enabled="false"/>
  *     <filter name="NormalMap"/>
  *   </texture>
  * </chain>
  * }</pre>
  * Filters and parameters are mapped through the {@link Filters} registry, so every filter round-trips;
- * a parameter left out takes its default. Errors name the element and the problem.
+ * a parameter left out takes its default. A switched-off filter carries {@code enabled="false"}; without
+ * the attribute a filter is on, so files written before it existed read as before (still version 1).
+ * Errors name the element and the problem.
  */
 public final class ChainFiles {
     /** The schema version this code writes and the newest it reads. */
@@ -87,8 +92,8 @@ public final class ChainFiles {
         ChainXml x = new ChainXml();
         x.version = VERSION;
         x.strokeAlpha = Double.toString(chain.strokeAlpha());
-        x.strokes = toXml(chain.strokeFilters());
-        x.texture = toXml(chain.textureFilters());
+        x.strokes = toXml(chain.strokeFilters(), chain.disabledStrokes());
+        x.texture = toXml(chain.textureFilters(), chain.disabledTextures());
         StringWriter out = new StringWriter();
         try {
             serializer().write(x, out);
@@ -121,29 +126,32 @@ public final class ChainFiles {
             }
         }
         List<StrokeFilter> strokes = new ArrayList<>();
-        for (Filter f : fromXml(x.strokes, "strokes", source)) {
+        Set<Integer> strokesOff = new HashSet<>(), textureOff = new HashSet<>();
+        for (Filter f : fromXml(x.strokes, "strokes", source, strokesOff)) {
             if (!(f instanceof StrokeFilter s) || !f.type().stroke())
                 throw new BadInputException(source, "<strokes>: " + f.name() + " cannot run on strokes, only on the whole height field (move it to <texture>)");
             strokes.add(s);
         }
         List<TextureFilter> texture = new ArrayList<>();
-        for (Filter f : fromXml(x.texture, "texture", source)) {
+        for (Filter f : fromXml(x.texture, "texture", source, textureOff)) {
             if (!(f instanceof TextureFilter t) || !f.type().texture())
                 throw new BadInputException(source, "<texture>: " + f.name() + " runs only on strokes (move it to <strokes>)");
             texture.add(t);
         }
         try {
-            return new FilterChain(strokes, texture, alpha);
+            return new FilterChain(strokes, texture, alpha, strokesOff, textureOff);
         } catch (IllegalArgumentException e) {
             throw new BadInputException(source, "<chain>: " + e.getMessage(), e);
         }
     }
 
-    private static List<ChainXml.FilterXml> toXml(List<? extends Filter> filters) {
+    private static List<ChainXml.FilterXml> toXml(List<? extends Filter> filters, Set<Integer> off) {
         List<ChainXml.FilterXml> out = new ArrayList<>();
-        for (Filter f : filters) {
+        for (int i = 0; i < filters.size(); i++) {
+            Filter f = filters.get(i);
             FilterType<?> type = f.type();
             ChainXml.FilterXml fx = new ChainXml.FilterXml(type.name());
+            if (off.contains(i)) fx.enabled = "false";
             for (Map.Entry<String, Object> e : type.valuesOf(f).entrySet())
                 fx.params.add(new ChainXml.ParamXml(e.getKey(), type.param(e.getKey()).format(e.getValue())));
             out.add(fx);
@@ -151,7 +159,8 @@ public final class ChainFiles {
         return out;
     }
 
-    private static List<Filter> fromXml(List<ChainXml.FilterXml> list, String section, Path source) {
+    /** The section's filters in order; the positions of those switched off go into {@code off}. */
+    private static List<Filter> fromXml(List<ChainXml.FilterXml> list, String section, Path source, Set<Integer> off) {
         List<Filter> out = new ArrayList<>();
         if (list == null) return out;
         int n = 0;
@@ -163,6 +172,7 @@ public final class ChainFiles {
             if (type == null)
                 throw new BadInputException(source, where + ": unknown filter '" + clip(fx.name) + "'; known filters are " + String.join(", ", Filters.names()));
             where = "<" + section + "> <filter name=\"" + type.name() + "\">";
+            if (!enabled(fx.enabled, where, source)) off.add(n - 1);
             Map<String, Object> values = new LinkedHashMap<>();
             for (ChainXml.ParamXml px : fx.params == null ? List.<ChainXml.ParamXml>of() : fx.params) {
                 if (px.name == null) throw new BadInputException(source, where + ": a <param> has no name attribute");
@@ -183,6 +193,15 @@ public final class ChainFiles {
             }
         }
         return out;
+    }
+
+    private static boolean enabled(String text, String where, Path source) {
+        if (text == null) return true;
+        return switch (text.trim()) {
+            case "true" -> true;
+            case "false" -> false;
+            default -> throw new BadInputException(source, where + ": enabled '" + clip(text) + "' is neither true nor false");
+        };
     }
 
     /** A value from the file, cut short for a message: a hostile file must not turn the one-line error into megabytes. */

@@ -22,6 +22,8 @@ final class ChainXml {
     @Root(name = "filter")
     static final class FilterXml {
         @Attribute(name = "name", required = false) String name;
+        /** Absent means switched on; only a switched-off filter is written with {@code enabled="false"}. */
+        @Attribute(name = "enabled", required = false) String enabled;
         @ElementList(inline = true, entry = "param", required = false) List<ParamXml> params = new ArrayList<>();
 
         FilterXml() {}

@@ -10,6 +10,7 @@ import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Set;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
@@ -22,6 +23,7 @@ import org.treps.filters.FilterChain;
 import org.treps.filters.FilterType;
 import org.treps.filters.Filters;
 import org.treps.filters.Grayscale;
+import org.treps.filters.Invert;
 import org.treps.filters.NormalMapFilter;
 import org.treps.filters.NormalsFilter;
 import org.treps.filters.PaintBuildup;
@@ -79,6 +81,37 @@ class ChainFilesTest {
         ChainFiles.write(FilterChain.EMPTY, file);
         assertThat(ChainFiles.read(file)).isEqualTo(FilterChain.EMPTY);
         assertThat(Files.readString(file.toAbsolutePath())).contains("version=\"1\"");
+    }
+
+    @Test
+    void switched_off_filters_round_trip_switched_off_and_old_files_read_as_switched_on() throws Exception {
+        FilterChain chain = new FilterChain(List.of(new Grayscale(), new Blur(), new PaintBuildup()),
+                List.of(new Invert(), new NormalMapFilter(), new Invert()), 0.4, Set.of(1), Set.of(0, 2));
+        Path file = dir.resolve("off.xml");
+        ChainFiles.write(chain, file);
+        String xml = Files.readString(file);
+        assertThat(xml.split("enabled=\"false\"", -1)).as(xml).hasSize(4);
+        assertThat(xml).doesNotContain("enabled=\"true\"").contains("version=\"1\"");
+        FilterChain back = ChainFiles.read(file);
+        assertThat(back).isEqualTo(chain);
+        assertThat(back.strokeEnabled(1)).isFalse();
+        assertThat(back.strokeEnabled(0)).isTrue();
+        assertThat(back.textureEnabled(1)).isTrue();
+        // a file written before the attribute existed: every filter on
+        FilterChain old = ChainFiles.fromXml("<chain version=\"1\"><strokes><filter name=\"Blur\"/></strokes></chain>", null);
+        assertThat(old.hasDisabled()).isFalse();
+        assertThat(ChainFiles.fromXml("<chain version=\"1\"><strokes><filter name=\"Blur\" enabled=\"true\"/></strokes></chain>", null))
+                .isEqualTo(old);
+        assertError("<chain version=\"1\"><strokes><filter name=\"Blur\" enabled=\"no\"/></strokes></chain>",
+                "<strokes> <filter name=\"Blur\">: enabled 'no' is neither true nor false");
+    }
+
+    @Test
+    void a_switched_off_filter_is_exempt_from_the_normal_map_order_rule() throws Exception {
+        // Invert after NormalMap is refused when on, kept when off (a designer parked it there)
+        FilterChain parked = new FilterChain(List.of(), List.of(new NormalMapFilter(), new Invert()), 0.5, Set.of(), Set.of(1));
+        assertThat(ChainFiles.fromXml(ChainFiles.toXml(parked), null)).isEqualTo(parked);
+        assertThat(parked.enabledOnly().textureFilters()).containsExactly(new NormalMapFilter());
     }
 
     @Test
