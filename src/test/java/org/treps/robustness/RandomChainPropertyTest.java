@@ -31,7 +31,7 @@ class RandomChainPropertyTest {
     @Test void random_chains_build_a_finite_surface_or_are_refused_as_bad_input() throws Exception {
         Painting painting = SyntheticPaintings.generate(40, 28, 14, 16, 77);
         SplittableRandom r = new SplittableRandom(SEED);
-        int built = 0, refused = 0;
+        int built = 0, refused = 0, withOff = 0;
         for (int i = 0; i < CHAINS; i++) {
             String xml = RandomChains.xml(r);
             Path file = dir.resolve("chain-" + i + ".xml");
@@ -44,6 +44,10 @@ class RandomChainPropertyTest {
                 refused++;
                 continue;
             }
+            // what was read, switched-off filters included, is what a save writes back
+            Path again = dir.resolve("again-" + i + ".xml");
+            ChainFiles.write(chain, again);
+            assertThat(ChainFiles.read(again)).as(xml).isEqualTo(chain);
             Surface s;
             try {
                 s = SurfaceBuilder.build(painting, chain, BuildOptions.defaults().withThreads(1 + i % 2));
@@ -59,8 +63,10 @@ class RandomChainPropertyTest {
                 double len = Math.sqrt(n[k] * n[k] + n[k + 1] * n[k + 1] + n[k + 2] * n[k + 2]);
                 if (!(Math.abs(len - 1) < 1e-3)) fail("chain %d gave a normal of length %s%n%s", i, len, xml);
             }
+            if (chain.hasDisabled()) withOff++;
             built++;
         }
+        assertThat(withOff).as("some built chains had switched-off filters").isPositive();
         assertThat(built + refused).isEqualTo(CHAINS);
         assertThat(built).as("most random chains are legal and build").isGreaterThan(CHAINS / 3);
         assertThat(refused).as("some misplaced filters are refused").isPositive();

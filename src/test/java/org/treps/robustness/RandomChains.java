@@ -9,7 +9,7 @@ import org.treps.filters.Param;
 
 /**
  * Random chain files: random filters in random order in both sections, each parameter a random value within its
- * declared range (the ends included often). Mostly filters that may run where they are put; now and then one
+ * declared range (the ends included often), now and then switched off ({@code enabled="false"}). Mostly filters that may run where they are put; now and then one
  * that may not, so the refusal path is exercised too.
  */
 final class RandomChains {
@@ -36,7 +36,11 @@ final class RandomChains {
     }
 
     private static void filter(StringBuilder b, FilterType<?> t, SplittableRandom r) {
-        b.append("    <filter name=\"").append(t.name()).append("\">");
+        b.append("    <filter name=\"").append(t.name()).append('"');
+        int on = r.nextInt(8);
+        if (on == 0) b.append(" enabled=\"false\"");
+        else if (on == 1) b.append(" enabled=\"true\"");
+        b.append('>');
         for (Param p : t.params())
             if (r.nextInt(5) > 0) b.append("<param name=\"").append(p.name()).append("\" value=\"").append(value(p, r)).append("\"/>");
         b.append("</filter>\n");
