@@ -1,12 +1,12 @@
 package org.treps.cli;
 
+import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import org.treps.render.viewer.CanvasViewer;
 import org.treps.render.viewer.Canvases;
 import org.treps.render.viewer.HeadCoupling;
 import org.treps.render.viewer.LightSweep;
-import org.treps.render.viewer.ViewerOffset;
 import org.treps.render.viewer.ViewerWindow;
 import org.treps.render.viewer.Viewers;
 import picocli.CommandLine;
@@ -28,15 +28,6 @@ final class KioskCommand implements Callable<Integer> {
     @Option(names = "--normal", paramLabel = "N.png", description = "Normal map, same size as the colour image.")
     Path normal;
 
-    @Option(names = "--camera", paramLabel = "N", defaultValue = "0", description = "Camera index for head tracking (default ${DEFAULT-VALUE}).")
-    int camera;
-
-    @Option(names = "--tilt", paramLabel = "DEGREES", defaultValue = "15", description = "Largest canvas tilt the head drives (default ${DEFAULT-VALUE}).")
-    double tilt;
-
-    @Option(names = "--off-axis", description = "Head-coupled off-axis projection instead of tilting the canvas.")
-    boolean offAxis;
-
     @Option(names = "--sweep-seconds", paramLabel = "S", defaultValue = "40", description = "Period of the automatic light sweep (default ${DEFAULT-VALUE}).")
     double sweepSeconds;
 
@@ -45,34 +36,39 @@ final class KioskCommand implements Callable<Integer> {
 
     @Mixin LightingMixin light;
 
+    @Mixin HeadTrackingOptions tracking;
+
     @CommandLine.Spec CommandLine.Model.CommandSpec spec;
 
     @Override public Integer call() throws Exception {
         ViewCommand.requireDisplay("kiosk");
+        HeadCoupling coupling = tracking.coupling();
         PaintingSurfaces.Surface surface = RenderCommand.surface(painting, colour, normal, spec.commandLine());
-        HeadCoupling coupling;
-        try {
-            coupling = new HeadCoupling(tilt, offAxis);
-        } catch (IllegalArgumentException e) {
-            throw new org.treps.model.BadInputException("--tilt: " + e.getMessage());
-        }
+        PrintWriter err = spec.commandLine().getErr();
         CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(), light.lighting(),
-                notice -> spec.commandLine().getErr().println("treps: " + notice));
-        ViewerOffset.Source head = HeadTrackers.open(camera);
-        String notice = null;
-        if (head != null) {
+                notice -> err.println("treps: " + notice));
+        Runnable sweepInstead = () -> viewer.setLightSweep(LightSweep.ellipse(viewer.lighting().light(), sweepSeconds));
+        try (TrackedViewerOffset head = tracking.open()) {
             viewer.setViewerOffsetSource(head, coupling);
-        } else {
-            notice = "No camera " + camera + ": the light sweeps slowly by itself. Esc exits.";
-            viewer.setLightSweep(LightSweep.ellipse(viewer.lighting().light(), sweepSeconds));
-        }
-        ViewerWindow w = ViewerWindow.kiosk(viewer, "TRePS kiosk", notice);
-        ViewCommand.closeAfter(w, exitAfter);
-        try {
+            String failure = head.start(ViewCommand.CAMERA_WAIT_SECONDS, later -> {
+                // the camera went away mid-session: say so once, recentre, and keep the screen moving
+                viewer.setViewerOffsetSource(null, coupling);
+                sweepInstead.run();
+                ViewCommand.say(err, ViewCommand.trackingOff(later, SWEEP));
+            });
+            String notice = null;
+            if (failure != null) {
+                viewer.setViewerOffsetSource(null, coupling);
+                sweepInstead.run();
+                notice = ViewCommand.trackingOff(failure, SWEEP);
+                ViewCommand.say(err, notice);
+            }
+            ViewerWindow w = ViewerWindow.kiosk(viewer, "TRePS kiosk", notice == null ? null : notice + " Esc exits.");
+            ViewCommand.closeAfter(w, exitAfter);
             w.awaitClose();
-        } finally {
-            if (head instanceof AutoCloseable c) c.close();
         }
         return Main.OK;
     }
+
+    private static final String SWEEP = "the light sweeps slowly by itself.";
 }

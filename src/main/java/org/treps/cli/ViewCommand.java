@@ -1,10 +1,13 @@
 package org.treps.cli;
 
+import java.io.PrintWriter;
 import java.nio.file.Path;
+import java.util.function.Consumer;
 import java.util.concurrent.Callable;
 import org.treps.model.BadInputException;
 import org.treps.render.viewer.CanvasViewer;
 import org.treps.render.viewer.Canvases;
+import org.treps.render.viewer.HeadCoupling;
 import org.treps.render.viewer.ViewerWindow;
 import org.treps.render.viewer.Viewers;
 import picocli.CommandLine;
@@ -34,19 +37,56 @@ final class ViewCommand implements Callable<Integer> {
 
     @Mixin LightingMixin light;
 
+    @Mixin HeadTrackingOptions tracking;
+
     @CommandLine.Spec CommandLine.Model.CommandSpec spec;
 
     @Override public Integer call() throws InterruptedException {
         requireDisplay("view");
+        HeadCoupling coupling = tracking.coupling();
         PaintingSurfaces.Surface surface = RenderCommand.surface(painting, colour, normal, spec.commandLine());
         int[] max = org.treps.render.LightOptions.size(window);
         double scale = Math.min((double) max[0] / surface.colour().width(), (double) max[1] / surface.colour().height());
+        PrintWriter err = spec.commandLine().getErr();
         CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(), light.lighting(),
-                notice -> spec.commandLine().getErr().println("treps: " + notice));
-        ViewerWindow w = ViewerWindow.open(viewer, "TRePS - " + title(), (int) (surface.colour().width() * scale), (int) (surface.colour().height() * scale));
-        closeAfter(w, exitAfter);
-        w.awaitClose();
+                notice -> err.println("treps: " + notice));
+        TrackedViewerOffset head = tracking.requested() ? tracking.open() : null;
+        try {
+            if (head != null) {
+                viewer.setViewerOffsetSource(head, coupling);
+                Consumer<String> off = failure -> {
+                    viewer.setViewerOffsetSource(null, coupling);
+                    say(err, trackingOff(failure, MOUSE));
+                };
+                String failure = head.start(CAMERA_WAIT_SECONDS, off);
+                if (failure != null) off.accept(failure);
+            }
+            ViewerWindow w = ViewerWindow.open(viewer, "TRePS - " + title(), (int) (surface.colour().width() * scale), (int) (surface.colour().height() * scale));
+            closeAfter(w, exitAfter);
+            w.awaitClose();
+        } finally {
+            if (head != null) head.close();
+        }
         return Main.OK;
+    }
+
+    /** How long a command waits for the camera's first frame before it opens the window anyway. */
+    static final double CAMERA_WAIT_SECONDS = 3;
+
+    private static final String MOUSE = "the mouse moves the light";
+
+    /**
+     * The tracker's one-line failure ending in what happens instead: "No camera found at index 0; head tracking is
+     * off, the mouse moves the light".
+     */
+    static String trackingOff(String failure, String instead) {
+        int cut = failure.indexOf("; head tracking is off");
+        return (cut >= 0 ? failure.substring(0, cut) : failure) + "; head tracking is off, " + instead;
+    }
+
+    static void say(PrintWriter err, String line) {
+        err.println("treps: " + line);
+        err.flush();
     }
 
     private String title() {

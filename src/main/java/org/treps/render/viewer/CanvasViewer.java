@@ -158,6 +158,16 @@ public abstract class CanvasViewer implements AutoCloseable {
         return t;
     }
 
+    /** The canvas quad's own transform: the tilt a viewer offset gives it (identity at the centre and off-axis). */
+    public Transform3D canvasTransform() {
+        Transform3D t = new Transform3D();
+        tilt.getTransform(t);
+        return t;
+    }
+
+    /** The offset the view shows now (the last one taken from the source, or the centre). */
+    public synchronized ViewerOffset appliedOffset() { return appliedOffset; }
+
     public Transform3D homeTransform() { return new Transform3D(home); }
 
     /** Sets the view platform transform, as a drag of the orbit behaviour would. */

@@ -1,0 +1,68 @@
+package org.treps.cli;
+
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+import java.util.function.Consumer;
+import org.treps.render.viewer.ViewerOffset;
+import org.treps.track.HeadTracker;
+import org.treps.track.TrackingEvent;
+
+/**
+ * Hands a {@link HeadTracker}'s latest event to a viewer as a {@link ViewerOffset}. It lives in cli because render
+ * and track must not know each other. {@link #current()} only reads a volatile field, so the viewer's per-frame
+ * poll never waits on the tracker thread. Closing it stops the tracker.
+ */
+final class TrackedViewerOffset implements ViewerOffset.Source, AutoCloseable {
+    private final HeadTracker tracker;
+    private volatile TrackingEvent handedOut = TrackingEvent.idle();
+
+    TrackedViewerOffset(HeadTracker tracker) {
+        this.tracker = tracker;
+    }
+
+    /** The viewer's y runs downwards (like image rows), the tracker's upwards; x is the same way round in both. */
+    static ViewerOffset offsetOf(TrackingEvent e) {
+        return new ViewerOffset(e.viewerX(), -e.viewerY());
+    }
+
+    @Override public ViewerOffset current() {
+        TrackingEvent e = tracker.latest();
+        handedOut = e;
+        return offsetOf(e);
+    }
+
+    /** The event behind the offset {@link #current()} last returned (tests compare the viewer's pose with it). */
+    TrackingEvent lastHandedOut() { return handedOut; }
+
+    HeadTracker tracker() { return tracker; }
+
+    /**
+     * Starts the tracker and waits until it has delivered its first frame or failed (a missing camera fails at
+     * once), at most {@code seconds}. Returns the one-line failure, or null while it runs; {@code laterFailure}
+     * hears of a failure after that (a camera unplugged mid-session), on the tracker thread.
+     */
+    String start(double seconds, Consumer<String> laterFailure) throws InterruptedException {
+        CountDownLatch settled = new CountDownLatch(1);
+        Object lock = new Object();
+        boolean[] answered = {false};
+        String[] early = {null};
+        tracker.addListener(e -> settled.countDown());
+        tracker.addStopListener(reason -> {
+            boolean late;
+            synchronized (lock) {
+                late = answered[0];
+                if (!late) early[0] = reason;
+            }
+            settled.countDown();
+            if (late && reason != null) laterFailure.accept(reason);
+        });
+        tracker.start();
+        settled.await((long) (seconds * 1000), TimeUnit.MILLISECONDS);
+        synchronized (lock) {
+            answered[0] = true;
+            return early[0];
+        }
+    }
+
+    @Override public void close() { tracker.close(); }
+}
