@@ -2,11 +2,13 @@ package org.treps.cli;
 
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
+import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.io.ImageFiles;
+import org.treps.io.maps.NormalMapFiles;
 import org.treps.model.BadInputException;
 import org.treps.model.NormalMap;
 import org.treps.model.RgbaImage;
 import org.treps.render.LightOptions;
-import org.treps.render.MapFiles;
 import org.treps.render.offscreen.CanvasTextures;
 import org.treps.render.offscreen.OffscreenRenderer;
 import picocli.CommandLine;
@@ -49,7 +51,7 @@ final class RenderCommand implements Callable<Integer> {
                      notice -> spec.commandLine().getErr().println("treps: " + notice))) {
             image = renderer.render(textures, shading, lighting, wh[0], wh[1]);
         }
-        MapFiles.writePng(image, out, painting, colour, normal);
+        ImageFiles.writePng(image, out, painting, colour, normal);
         return Main.OK;
     }
 
@@ -60,11 +62,12 @@ final class RenderCommand implements Callable<Integer> {
         if (painting != null) return PaintingSurfaces.build(painting, cl);
         if (colour == null || normal == null)
             throw new CommandLine.ParameterException(cl, "need PAINTING, or both --colour and --normal");
-        RgbaImage c = MapFiles.readColour(colour);
-        NormalMap n = MapFiles.readNormals(normal);
-        if (!n.sameSize(c.width(), c.height()))
-            throw new BadInputException(normal, "normal map is " + n.width() + "x" + n.height() + " but the colour image "
+        RgbaImage c = ImageFiles.read(colour);
+        int[] size = ImageFiles.size(normal);
+        if (size[0] != c.width() || size[1] != c.height())
+            throw new BadInputException(normal, "normal map is " + size[0] + "x" + size[1] + " but the colour image "
                     + colour.getFileName() + " is " + c.width() + "x" + c.height());
+        NormalMap n = NormalMapFiles.read(normal, c.width(), c.height(), YAxis.UP);
         return new PaintingSurfaces.Surface(c, n);
     }
 }

@@ -35,11 +35,11 @@ class RenderCommandTest {
         int code = Main.run("render", "--colour", colourFile.toString(), "--normal", normalFile.toString(), "--shader", "blinn-phong",
                 "--light", "0.2,0.3,0.5", "--light-colour", "#ffcc88", "--light", "0.9,0.9,0.4", "--out", out.toString());
         assertThat(code).isEqualTo(Main.OK);
-        RgbaImage actual = MapFiles.readColour(out);
+        RgbaImage actual = org.treps.io.ImageFiles.read(out);
         Lighting l = Lighting.defaults().withLights(java.util.List.of(new Light(0.2, 0.3, 0.5, 1, 0xcc / 255.0, 0x88 / 255.0),
                 new Light(0.9, 0.9, 0.4, 1, 0xcc / 255.0, 0x88 / 255.0)));
         // the PNG round trip of the normals is exact, so the same tolerance as the renderer's own test holds
-        RgbaImage expected = ReferenceRenderer.render(colour, MapFiles.readNormals(normalFile), Shading.BLINN_PHONG, l);
+        RgbaImage expected = ReferenceRenderer.render(colour, org.treps.io.maps.NormalMapFiles.read(normalFile, colour.width(), colour.height(), org.treps.filters.NormalMapFilter.YAxis.UP), Shading.BLINN_PHONG, l);
         assertThat(OffscreenRendererTest.TOLERANCE.compare("cli-render", expected, actual)).isNull();
         try (var files = Files.list(dir)) {
             assertThat(files.map(p -> p.getFileName().toString())).containsExactlyInAnyOrder("colour.png", "normal.png", "lit.png");
@@ -50,7 +50,7 @@ class RenderCommandTest {
         Path out = dir.resolve("big.png");
         assertThat(Main.run("render", "--colour", colourFile.toString(), "--normal", normalFile.toString(), "--size", "100x50",
                 "--out", out.toString())).isEqualTo(Main.OK);
-        RgbaImage actual = MapFiles.readColour(out);
+        RgbaImage actual = org.treps.io.ImageFiles.read(out);
         assertThat(actual.width()).isEqualTo(100);
         assertThat(actual.height()).isEqualTo(50);
     }
@@ -81,6 +81,7 @@ class RenderCommandTest {
 
     @Test void missingMapsAreAUsageError() {
         assertThat(Main.run("render", "--colour", colourFile.toString(), "--out", dir.resolve("y.png").toString())).isEqualTo(Main.USAGE);
-        assertThat(Main.run("render", dir.toString(), "--out", dir.resolve("y.png").toString())).isEqualTo(Main.USAGE);
+        // a folder that holds no painting is a bad input (exit 3) now that PAINTING is wired, not a usage error
+        assertThat(Main.run("render", dir.toString(), "--out", dir.resolve("y.png").toString())).isEqualTo(Main.BAD_INPUT);
     }
 }

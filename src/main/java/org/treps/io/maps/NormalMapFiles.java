@@ -142,13 +142,15 @@ public final class NormalMapFiles {
             throw new BadInputException(file, "normal map is " + size[0] + "x" + size[1] + " but the painting is " + width + "x" + height);
         YAxis recorded = recordedConvention(file);
         YAxis y = recorded != null ? recorded : assumed;
-        int[] argb = ImageFiles.read(file).pixels();
-        float[] xyz = new float[3 * argb.length];
+        Channels rgb = Channels.of(ImageFiles.readBuffered(file));
+        int count = width * height;
+        float[] xyz = new float[3 * count];
         float sy = y == YAxis.UP ? 1f : -1f;
         long farOff = 0, inward = 0;
-        for (int i = 0; i < argb.length; i++) {
-            int p = argb[i];
-            float nx = decode((p >> 16) & 0xFF), ny = decode((p >> 8) & 0xFF), nz = decode(p & 0xFF);
+        int[] c = new int[3];
+        for (int i = 0; i < count; i++) {
+            rgb.get(i % width, i / width, c);
+            float nx = decode(c[0], rgb.max), ny = decode(c[1], rgb.max), nz = decode(c[2], rgb.max);
             double len = Math.sqrt(nx * nx + ny * ny + nz * nz);
             if (Math.abs(len - 1) > LENGTH_TOLERANCE) farOff++;
             if (nz < 0) inward++;
@@ -162,7 +164,7 @@ public final class NormalMapFiles {
             xyz[3 * i + 1] = (float) (sy * ny / len);
             xyz[3 * i + 2] = (float) (nz / len);
         }
-        double n = argb.length;
+        double n = count;
         if (farOff > MAX_BAD_SHARE * n)
             throw new BadInputException(file, String.format(Locale.ROOT,
                     "not a normal map: %.0f%% of the pixels decode to vectors whose length is far from 1 (unit-length check failed)", 100 * farOff / n));
@@ -174,5 +176,50 @@ public final class NormalMapFiles {
 
     static float decode(int c) {
         return c / 127.5f - 1f;
+    }
+
+    /** A channel value of {@code max} (255 for 8 bits, 65535 for 16) to -1..1. */
+    static float decode(int c, int max) {
+        return max == 255 ? decode(c) : c / (max / 2f) - 1f;
+    }
+
+    /**
+     * Red, green and blue of an image at their own depth: a 16-bit RGB PNG keeps its 16 bits (ImageFiles.read
+     * would cut them to 8); palette and grey images go through ARGB at 8 bits.
+     */
+    private static final class Channels {
+        final int max;
+        private final java.awt.image.Raster raster;
+        private final org.treps.model.RgbaImage argb;
+        private final int[] pixel;
+
+        private Channels(int max, java.awt.image.Raster raster, org.treps.model.RgbaImage argb) {
+            this.max = max;
+            this.raster = raster;
+            this.argb = argb;
+            this.pixel = raster == null ? null : new int[raster.getNumBands()];
+        }
+
+        static Channels of(BufferedImage image) {
+            java.awt.image.ColorModel cm = image.getColorModel();
+            if (cm instanceof java.awt.image.ComponentColorModel && cm.getNumColorComponents() == 3
+                    && cm.getColorSpace().getType() == java.awt.color.ColorSpace.TYPE_RGB && cm.getComponentSize(0) > 8)
+                return new Channels((1 << cm.getComponentSize(0)) - 1, image.getRaster(), null);
+            return new Channels(255, null, ImageFiles.toRgba(image));
+        }
+
+        void get(int x, int y, int[] rgb) {
+            if (raster == null) {
+                int p = argb.argb(x, y);
+                rgb[0] = (p >> 16) & 0xFF;
+                rgb[1] = (p >> 8) & 0xFF;
+                rgb[2] = p & 0xFF;
+                return;
+            }
+            raster.getPixel(x, y, pixel);
+            rgb[0] = pixel[0];
+            rgb[1] = pixel[1];
+            rgb[2] = pixel[2];
+        }
     }
 }

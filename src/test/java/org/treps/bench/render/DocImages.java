@@ -8,7 +8,7 @@ import org.treps.model.NormalMap;
 import org.treps.model.RgbaImage;
 import org.treps.render.Light;
 import org.treps.render.Lighting;
-import org.treps.render.MapFiles;
+import org.treps.io.ImageFiles;
 import org.treps.render.Shading;
 import org.treps.render.offscreen.CanvasTextures;
 import org.treps.render.offscreen.OffscreenRenderer;
@@ -30,17 +30,17 @@ public final class DocImages {
         float[] height = new float[W * H];
         RgbaImage colour = strokes(height, 7);
         NormalMap normals = normalsOf(height, 6.0);
-        MapFiles.writePng(colour, dir.resolve("sample-colour.png"));
+        ImageFiles.writePng(colour, dir.resolve("sample-colour.png"));
         byte[] rgb = org.treps.render.NormalTexture.encode(normals, 1);
         int[] encoded = new int[W * H];
         for (int i = 0; i < encoded.length; i++)
             encoded[i] = 0xff000000 | (rgb[3 * i] & 0xff) << 16 | (rgb[3 * i + 1] & 0xff) << 8 | rgb[3 * i + 2] & 0xff;
-        MapFiles.writePng(new RgbaImage(W, H, encoded), dir.resolve("sample-normal.png"));
+        ImageFiles.writePng(new RgbaImage(W, H, encoded), dir.resolve("sample-normal.png"));
         Lighting lighting = Lighting.defaults().withLights(List.of(Light.white(0.2, 0.2, 0.35), Light.warm(0.9, 0.8, 0.5)))
                 .withMaterial(0.15, 0.8, 0.45, 40);
         try (OffscreenRenderer r = OffscreenRenderer.open(); CanvasTextures t = r.upload(colour, normals, n -> {})) {
             for (Shading s : Shading.values())
-                MapFiles.writePng(r.render(t, s, forModel(s, lighting), W, H), dir.resolve("render-" + s.cliName() + ".png"));
+                ImageFiles.writePng(r.render(t, s, forModel(s, lighting), W, H), dir.resolve("render-" + s.cliName() + ".png"));
         }
         if (Canvases.displayAvailable()) {
             try (CanvasViewer v = Viewers.create(Shading.PHONG, Canvases.offScreen(W, H), colour, normals, lighting)) {
@@ -53,7 +53,7 @@ public final class DocImages {
                 java.awt.image.BufferedImage shot = v.renderOffScreen();
                 int[] px = shot.getRGB(0, 0, W, H, null, 0, W);
                 for (int i = 0; i < px.length; i++) px[i] |= 0xff000000;
-                MapFiles.writePng(new RgbaImage(W, H, px), dir.resolve("java3d-phong-orbited.png"));
+                ImageFiles.writePng(new RgbaImage(W, H, px), dir.resolve("java3d-phong-orbited.png"));
             }
         }
         System.exit(0);   // Java 3D's renderer threads do not stop by themselves
