@@ -5,12 +5,11 @@ import java.io.PrintWriter;
 import java.io.UncheckedIOException;
 import java.io.Writer;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.Locale;
 import java.util.concurrent.Callable;
+import org.treps.io.AtomicFiles;
 import org.treps.model.BadInputException;
 import org.treps.model.CameraSettings;
 import org.treps.model.CameraSettings.Detector;
@@ -82,25 +81,12 @@ final class TrackCommand implements Callable<Integer> {
     }
 
     private void writeAtomically(FrameSource source, CameraSettings s, WindowSize fit, double limit) {
-        Path target = csv.toAbsolutePath();
-        try {
-            Files.createDirectories(target.getParent());
-            Path tmp = Files.createTempFile(target.getParent(), "." + target.getFileName(), ".tmp");
-            try {
-                try (Writer out = Files.newBufferedWriter(tmp, StandardCharsets.UTF_8)) {
-                    write(source, s, fit, limit, out);
-                }
-                try {
-                    Files.move(tmp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
-                } catch (AtomicMoveNotSupportedException e) {
-                    Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING);
-                }
-            } finally {
-                Files.deleteIfExists(tmp);
+        Path[] inputs = input.replay != null ? new Path[] {input.replay} : new Path[0];
+        AtomicFiles.write(csv, temp -> {
+            try (Writer out = Files.newBufferedWriter(temp, StandardCharsets.UTF_8)) {
+                write(source, s, fit, limit, out);
             }
-        } catch (IOException e) {
-            throw new BadInputException(csv, "cannot write: " + e.getMessage(), e);
-        }
+        }, inputs);
     }
 
     private static void write(FrameSource source, CameraSettings s, WindowSize fit, double limit, Writer out) {

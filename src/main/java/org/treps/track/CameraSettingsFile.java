@@ -4,12 +4,11 @@ import java.io.IOException;
 import java.io.Reader;
 import java.io.Writer;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.Locale;
 import java.util.Properties;
+import org.treps.io.AtomicFiles;
 import org.treps.model.BadInputException;
 import org.treps.model.CameraSettings;
 import org.treps.model.CameraSettings.Detector;
@@ -65,7 +64,7 @@ public final class CameraSettingsFile {
         }
     }
 
-    /** Writes {@code s} to a temporary file beside {@code file}, then moves it into place. */
+    /** Writes {@code s} to a temporary file beside {@code file}, then moves it into place (AtomicFiles). */
     public static void save(CameraSettings s, Path file) {
         Properties p = new Properties();
         p.setProperty("camera.index", Integer.toString(s.cameraIndex()));
@@ -88,25 +87,11 @@ public final class CameraSettingsFile {
         p.setProperty("loss.easeSeconds", Double.toString(s.easeSeconds()));
         p.setProperty("calibration.centreX", Double.toString(s.centreX()));
         p.setProperty("calibration.centreY", Double.toString(s.centreY()));
-        try {
-            Path dir = file.toAbsolutePath().getParent();
-            Files.createDirectories(dir);
-            Path tmp = Files.createTempFile(dir, ".camera-", ".tmp");
-            try {
-                try (Writer out = Files.newBufferedWriter(tmp, StandardCharsets.UTF_8)) {
-                    p.store(out, "TRePS head-tracking settings (docs/head-tracking.md)");
-                }
-                try {
-                    Files.move(tmp, file, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
-                } catch (AtomicMoveNotSupportedException e) {
-                    Files.move(tmp, file, StandardCopyOption.REPLACE_EXISTING);
-                }
-            } finally {
-                Files.deleteIfExists(tmp);
+        AtomicFiles.write(file, temp -> {
+            try (Writer out = Files.newBufferedWriter(temp, StandardCharsets.UTF_8)) {
+                p.store(out, "TRePS head-tracking settings (docs/head-tracking.md)");
             }
-        } catch (IOException e) {
-            throw new BadInputException(file, "cannot write camera settings: " + e.getMessage(), e);
-        }
+        });
     }
 
     private static String upper(String t) { return t.trim().toUpperCase(Locale.ROOT).replace('-', '_'); }
