@@ -1,7 +1,6 @@
 package org.treps.cli;
 
 import java.io.PrintWriter;
-import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import org.treps.render.viewer.CanvasViewer;
 import org.treps.render.viewer.Canvases;
@@ -13,20 +12,12 @@ import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
-import picocli.CommandLine.Parameters;
 
 /** {@code treps kiosk}: full screen for a gallery wall; the head tracker or a slow light sweep drives it. */
 @Command(name = "kiosk", mixinStandardHelpOptions = true,
         description = "Show the lit canvas full screen, cursor hidden; Esc exits. Without a camera the light sweeps slowly.")
 final class KioskCommand implements Callable<Integer> {
-    @Parameters(index = "0", arity = "0..1", paramLabel = "PAINTING", description = "A painting to build the surface from (or give --colour and --normal).")
-    Path painting;
-
-    @Option(names = "--colour", paramLabel = "C.png", description = "Colour image.")
-    Path colour;
-
-    @Option(names = "--normal", paramLabel = "N.png", description = "Normal map, same size as the colour image.")
-    Path normal;
+    @Mixin SurfaceOptions maps;
 
     @Option(names = "--sweep-seconds", paramLabel = "S", defaultValue = "40", description = "Period of the automatic light sweep (default ${DEFAULT-VALUE}).")
     double sweepSeconds;
@@ -43,7 +34,7 @@ final class KioskCommand implements Callable<Integer> {
     @Override public Integer call() throws Exception {
         ViewCommand.requireDisplay("kiosk");
         HeadCoupling coupling = tracking.coupling();
-        PaintingSurfaces.Surface surface = RenderCommand.surface(painting, colour, normal, spec.commandLine());
+        PaintingSurfaces.Surface surface = maps.surface();
         PrintWriter err = spec.commandLine().getErr();
         CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(), light.lighting(),
                 notice -> err.println("treps: " + notice));

@@ -5,11 +5,9 @@ import org.treps.compose.BuildOptions;
 import org.treps.compose.SurfaceBuilder;
 import org.treps.filters.FilterChain;
 import org.treps.io.PaintingFiles;
-import org.treps.io.chain.ChainPresets;
 import org.treps.model.NormalMap;
 import org.treps.model.Painting;
 import org.treps.model.RgbaImage;
-import picocli.CommandLine;
 
 /** How {@code render}, {@code view} and {@code kiosk} get a lit surface from a PAINTING argument: read it, build it. */
 public final class PaintingSurfaces {
@@ -18,11 +16,7 @@ public final class PaintingSurfaces {
 
     private PaintingSurfaces() {}
 
-    /** The colour image and normal map of {@code painting}, built with the Standard chain. */
-    static Surface build(Path painting, CommandLine cl) {
-        return build(painting, ChainPresets.load(DEFAULT_CHAIN));
-    }
-
+    /** The colour image and normal map of {@code painting}, built with {@code chain}; progress on the console. */
     static Surface build(Path painting, FilterChain chain) {
         Painting p = PaintingFiles.open(painting);
         try (ConsoleProgress progress = new ConsoleProgress("build " + p.name())) {

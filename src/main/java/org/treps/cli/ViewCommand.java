@@ -1,7 +1,6 @@
 package org.treps.cli;
 
 import java.io.PrintWriter;
-import java.nio.file.Path;
 import java.util.function.Consumer;
 import java.util.concurrent.Callable;
 import org.treps.model.BadInputException;
@@ -14,20 +13,12 @@ import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
-import picocli.CommandLine.Parameters;
 
 /** {@code treps view}: the lit canvas in a window (Java 3D). */
 @Command(name = "view", mixinStandardHelpOptions = true,
         description = "Show the lit canvas in a window: mouse moves the light, drag orbits, R resets, Esc closes.")
 final class ViewCommand implements Callable<Integer> {
-    @Parameters(index = "0", arity = "0..1", paramLabel = "PAINTING", description = "A painting to build the surface from (or give --colour and --normal).")
-    Path painting;
-
-    @Option(names = "--colour", paramLabel = "C.png", description = "Colour image.")
-    Path colour;
-
-    @Option(names = "--normal", paramLabel = "N.png", description = "Normal map, same size as the colour image.")
-    Path normal;
+    @Mixin SurfaceOptions maps;
 
     @Option(names = "--window", paramLabel = "WxH", defaultValue = "1280x800", description = "Largest window size; the canvas's aspect is kept (default ${DEFAULT-VALUE}).")
     String window;
@@ -44,7 +35,7 @@ final class ViewCommand implements Callable<Integer> {
     @Override public Integer call() throws InterruptedException {
         requireDisplay("view");
         HeadCoupling coupling = tracking.coupling();
-        PaintingSurfaces.Surface surface = RenderCommand.surface(painting, colour, normal, spec.commandLine());
+        PaintingSurfaces.Surface surface = maps.surface();
         int[] max = org.treps.render.LightOptions.size(window);
         double scale = Math.min((double) max[0] / surface.colour().width(), (double) max[1] / surface.colour().height());
         PrintWriter err = spec.commandLine().getErr();
@@ -61,7 +52,7 @@ final class ViewCommand implements Callable<Integer> {
                 String failure = head.start(CAMERA_WAIT_SECONDS, off);
                 if (failure != null) off.accept(failure);
             }
-            ViewerWindow w = ViewerWindow.open(viewer, "TRePS - " + title(), (int) (surface.colour().width() * scale), (int) (surface.colour().height() * scale));
+            ViewerWindow w = ViewerWindow.open(viewer, "TRePS - " + maps.title(), (int) (surface.colour().width() * scale), (int) (surface.colour().height() * scale));
             closeAfter(w, exitAfter);
             w.awaitClose();
         } finally {
@@ -87,10 +78,6 @@ final class ViewCommand implements Callable<Integer> {
     static void say(PrintWriter err, String line) {
         err.println("treps: " + line);
         err.flush();
-    }
-
-    private String title() {
-        return painting != null ? painting.getFileName().toString() : colour.getFileName().toString();
     }
 
     static void requireDisplay(String command) {

@@ -1,0 +1,61 @@
+package org.treps.cli;
+
+import java.nio.file.Path;
+import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.io.ImageFiles;
+import org.treps.io.chain.ChainPresets;
+import org.treps.io.maps.NormalMapFiles;
+import org.treps.model.BadInputException;
+import org.treps.model.NormalMap;
+import org.treps.model.RgbaImage;
+import picocli.CommandLine;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/** What render, view and kiosk light: a PAINTING built with --chain, or a ready --colour and --normal pair. */
+final class SurfaceOptions {
+    @Parameters(index = "0", arity = "0..1", paramLabel = "PAINTING",
+            description = "A painting to build the surface from: stroke-painting folder, its painting.xml, or an image (or give --colour and --normal).")
+    Path painting;
+
+    @Option(names = "--colour", paramLabel = "C.png", description = "Colour image.")
+    Path colour;
+
+    @Option(names = "--normal", paramLabel = "N.png", description = "Normal map (RGB = (n+1)/2, green up; 8 or 16 bits), same size as the colour image.")
+    Path normal;
+
+    @Option(names = "--chain", paramLabel = "standard|simple|fast|complex|FILE.xml",
+            description = "The filter chain that builds PAINTING's surface: a preset or a chain file (default: " + PaintingSurfaces.DEFAULT_CHAIN + ").")
+    String chain;
+
+    @CommandLine.Spec(CommandLine.Spec.Target.MIXEE) CommandLine.Model.CommandSpec spec;
+
+    /** The colour image and normal map: read from --colour/--normal, or built from PAINTING. */
+    PaintingSurfaces.Surface surface() {
+        CommandLine cl = spec.commandLine();
+        if (painting != null && (colour != null || normal != null))
+            throw new CommandLine.ParameterException(cl, "give either PAINTING or --colour and --normal, not both");
+        if (painting != null)
+            return PaintingSurfaces.build(painting, ChainPresets.presetOrFile(chain != null ? chain : PaintingSurfaces.DEFAULT_CHAIN));
+        if (colour == null || normal == null)
+            throw new CommandLine.ParameterException(cl, "need PAINTING, or both --colour and --normal");
+        if (chain != null)
+            throw new CommandLine.ParameterException(cl, "--chain builds the surface of a PAINTING; --colour and --normal are already built");
+        RgbaImage c = ImageFiles.read(colour);
+        int[] size = ImageFiles.size(normal);
+        if (size[0] != c.width() || size[1] != c.height())
+            throw new BadInputException(normal, "normal map is " + size[0] + "x" + size[1] + " but the colour image "
+                    + colour.getFileName() + " is " + c.width() + "x" + c.height());
+        NormalMap n = NormalMapFiles.read(normal, c.width(), c.height(), YAxis.UP);
+        return new PaintingSurfaces.Surface(c, n);
+    }
+
+    /** The inputs an output must never overwrite. */
+    Path[] inputs() {
+        boolean chainFile = chain != null && !ChainPresets.names().contains(chain.toLowerCase(java.util.Locale.ROOT));
+        return new Path[] {painting, colour, normal, chainFile ? Path.of(chain) : null};
+    }
+
+    /** A short name for a window title. */
+    String title() { return (painting != null ? painting : colour != null ? colour : Path.of("canvas")).getFileName().toString(); }
+}
