@@ -13,7 +13,7 @@ import org.treps.model.BadInputException;
  * Saves frames as a replayable image sequence: DIR/0000.png, 0001.png, ... and DIR/timestamps.csv (frame, seconds
  * since the first frame). Refuses a folder that already holds frames, so a recording is never overwritten.
  */
-public final class FrameRecorder implements AutoCloseable {
+public final class FrameRecorder implements Recorder {
     private final Path folder;
     private final Writer times;
     private long firstNanos = -1;
@@ -33,7 +33,7 @@ public final class FrameRecorder implements AutoCloseable {
     }
 
     /** Writes one frame; the frame is not modified. */
-    public void write(Frame frame) {
+    @Override public void write(Frame frame) {
         if (firstNanos < 0) firstNanos = frame.timestampNanos();
         Path file = folder.resolve(String.format(Locale.ROOT, "%04d.png", count));
         if (!Imgcodecs.imwrite(file.toString(), frame.image())) throw new BadInputException(file, "cannot write frame");
@@ -45,10 +45,10 @@ public final class FrameRecorder implements AutoCloseable {
         count++;
     }
 
-    public int frameCount() { return count; }
+    @Override public int frameCount() { return count; }
 
     /** The mean frame rate of the recording so far, for replaying it at the same pace. */
-    public double fps(long lastNanos) {
+    @Override public double fps(long lastNanos) {
         return count < 2 ? 30 : (count - 1) / ((lastNanos - firstNanos) / 1e9);
     }
 

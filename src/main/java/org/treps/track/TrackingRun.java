@@ -45,7 +45,7 @@ public final class TrackingRun {
      *
      * @return frames per second of the recording
      */
-    public static double record(FrameSource source, FrameRecorder recorder, double maxSeconds, Consumer<Integer> progress) {
+    public static double record(FrameSource source, Recorder recorder, double maxSeconds, Consumer<Integer> progress) {
         long first = -1, last = -1;
         for (Frame next = source.next(); next != null; next = source.next()) {
             try (Frame frame = next) {
