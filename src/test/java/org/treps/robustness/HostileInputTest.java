@@ -24,7 +24,6 @@ import org.treps.io.chain.ChainFiles;
 import org.treps.io.maps.HeightMapFiles;
 import org.treps.io.maps.NormalMapFiles;
 import org.treps.model.BadInputException;
-import org.treps.render.MapFiles;
 
 /**
  * Hostile stroke files, chain files and images, through the library and the command line: each is refused with
@@ -113,7 +112,7 @@ class HostileInputTest {
         long heapBefore = usedHeap();
         assertTimeoutPreemptively(LIMIT, () -> {
             for (Runnable read : List.<Runnable>of(() -> NormalMapFiles.read(bad, 96, 64, YAxis.UP), () -> HeightMapFiles.read(bad, 96, 64),
-                    () -> PaintingFiles.open(bad), () -> MapFiles.readNormals(bad), () -> MapFiles.readColour(bad), () -> ImageFiles.read(bad)))
+                    () -> PaintingFiles.open(bad), () -> ImageFiles.read(bad)))
                 assertThatThrownBy(read::run).isInstanceOf(BadInputException.class).hasMessageStartingWith(bad.toString());
             refusedInOneLine(Cli.run("render", "--colour", good.toString(), "--normal", bad.toString(), "--out", out.toString()), name);
             refusedInOneLine(Cli.run("render", "--colour", bad.toString(), "--normal", good.toString(), "--out", out.toString()), name);
@@ -127,7 +126,6 @@ class HostileInputTest {
         Path jpeg = Files.write(dir.resolve("normal_gl.png"), HostileFiles.resource("/hostile/map-jpeg-named.png"));
         assertThat(TestPaintings.tiltFromFlat(NormalMapFiles.read(jpeg, 96, 64, YAxis.UP))).isLessThan(2 / 127.5);
         assertThat(PaintingFiles.open(jpeg).width()).isEqualTo(96);
-        assertThat(MapFiles.readNormals(jpeg).height()).isEqualTo(64);
     }
 
     @Test void entity_expansion_is_refused_inside_a_64_mb_heap() throws Exception {

@@ -28,7 +28,6 @@ import org.treps.model.NormalMap;
 import org.treps.model.Painting;
 import org.treps.model.RgbaImage;
 import org.treps.render.Lighting;
-import org.treps.render.MapFiles;
 import org.treps.render.Shading;
 import org.treps.render.reference.ReferenceRenderer;
 import org.treps.track.HeadTracker;
@@ -111,7 +110,7 @@ class MonkeyTest {
         Path real = dir.resolve("real_gl.png");
         NormalMapFiles.write(SurfaceBuilder.build(SyntheticPaintings.small(), ChainPresets.load("standard")).normalMap(), real, YAxis.UP);
         assertThat(NormalMapFiles.read(real, 96, 64, YAxis.UP).width()).isEqualTo(96);
-        assertThat(MapFiles.readNormals(real).width()).isEqualTo(96);
+        assertThat(Cli.run("render", "--colour", colour.toString(), "--normal", real.toString(), "--out", out.toString()).code()).isZero();
     }
 
     @Test void m5_strokes_at_alpha_zero_give_a_flat_surface() throws Exception {
@@ -140,7 +139,7 @@ class MonkeyTest {
         assertThat(r.code()).as(r.toString()).isZero();
         assertThat(r.err()).isEmpty();
         RgbaImage expected = ReferenceRenderer.render(colour, NormalMap.flat(96, 64), Shading.PHONG, Lighting.defaults());
-        assertThat(Images.problem(expected, MapFiles.readColour(out), 2, 0.002, 24)).isNull();
+        assertThat(Images.problem(expected, ImageFiles.read(out), 2, 0.002, 24)).isNull();
     }
 
     @Test void m8_tracking_without_a_camera_says_so_and_the_process_lives_on() throws Exception {
