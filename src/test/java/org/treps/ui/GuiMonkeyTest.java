@@ -225,7 +225,8 @@ class GuiMonkeyTest extends GuiTestBase {
         assertThat(chain(tab).textures()).isEmpty();
         Path file = work.resolve("empty.chain.xml");
         assertThat(onEdt(() -> main.actions().chains().save(tab, file))).isTrue();
-        window.menuItem("menu.presetStandard").click();
+        // through the action itself: a robot walking a nested submenu misses it on a loaded machine
+        onEdt(() -> { main.actions().chains().preset(tab, "Standard"); return null; });
         assertThat(chain(tab).strokes()).isNotEmpty();
         onEdt(() -> { main.actions().chains().load(tab, file); return null; });
         assertThat(chain(tab).strokes()).isEmpty();
