@@ -290,9 +290,15 @@ public abstract class CanvasViewer implements AutoCloseable {
     }
 
     @Override public void close() {
-        if (universe != null) {
+        if (universe == null) return;
+        try {
             universe.cleanup();
-            universe = null;
+        } catch (NullPointerException race) {
+            // Java 3D 1.7.2's View.attachViewPlatform checks its universe field and then uses it, while the
+            // renderer thread may clear it in between (seen under load on a full test run); the first try has
+            // already detached the view, and a second one finishes removing the locales
+            universe.cleanup();
         }
+        universe = null;
     }
 }
