@@ -14,16 +14,19 @@ import org.treps.model.HeightMap;
 import org.treps.model.NormalMap;
 import org.treps.model.Painting;
 import org.treps.model.RgbaImage;
+import org.treps.model.StrokeSource;
 
 /**
  * Turns a painting into a {@link Surface} through a {@link FilterChain}:
  * <ol>
- * <li>with stroke filters and strokes: every stroke's stamp blended in paint order onto a zero canvas;
- *     otherwise (a plain image, or a chain without stroke filters) the colour image's grayscale, in the
+ * <li>a stroke painting (even one with no strokes) and a chain with stroke filters: every stroke's stamp blended
+ *     in paint order onto a zero canvas, so no strokes means a flat surface; otherwise (a plain image, or a chain
+ *     without stroke filters) the colour image's grayscale, in the
  *     mode of the chain's first texture Grayscale filter (average when it has none);</li>
  * <li>the texture filters in order; those after the NormalMap filter act on the normal map;</li>
  * <li>a chain without a NormalMap filter gets the default one's normals.</li>
  * </ol>
+ * Switched-off filters are skipped, as if the chain did not hold them.
  * Thread-safe: builds share nothing. The painting and chain are not modified.
  */
 public final class SurfaceBuilder {
@@ -34,11 +37,13 @@ public final class SurfaceBuilder {
     }
 
     /** @throws BuildCancelledException when {@code options.cancelled()} turns true mid-build */
-    public static Surface build(Painting painting, FilterChain chain, BuildOptions options) {
+    public static Surface build(Painting painting, FilterChain given, BuildOptions options) {
+        FilterChain chain = given.enabledOnly();
         long start = System.nanoTime();
         List<FilterTiming> timings = new ArrayList<>();
         HeightMap height;
-        if (chain.hasStrokeFilters() && painting.hasStrokes()) {
+        // a stroke file without strokes is an unpainted canvas, not a photo: its colour image must not become relief
+        if (chain.hasStrokeFilters() && painting.strokeSource() != StrokeSource.EMPTY) {
             StrokeCompositor compositor = new StrokeCompositor(chain.strokeFilters(), chain.strokeAlpha(), options);
             height = compositor.compose(painting);
             long n = painting.strokeCount();
@@ -79,7 +84,7 @@ public final class SurfaceBuilder {
      */
     public static HeightMap strokeStamp(RgbaImage image, StrokeInfo info, FilterChain chain) {
         StrokeField field = StrokeField.of(image, info);
-        for (StrokeFilter f : chain.strokeFilters()) field = f.apply(field);
+        for (StrokeFilter f : chain.enabledOnly().strokeFilters()) field = f.apply(field);
         float[] v = field.value(), out = new float[v.length];
         for (int i = 0; i < v.length; i++) out[i] = v[i] < 0 ? 0 : (v[i] > 1 ? 1 : v[i]);
         return new HeightMap(image.width(), image.height(), out);

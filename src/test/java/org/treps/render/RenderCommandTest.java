@@ -81,7 +81,10 @@ class RenderCommandTest {
 
     @Test void missingMapsAreAUsageError() {
         assertThat(Main.run("render", "--colour", colourFile.toString(), "--out", dir.resolve("y.png").toString())).isEqualTo(Main.USAGE);
-        // a folder that holds no painting is a bad input (exit 3) now that PAINTING is wired, not a usage error
+    }
+
+    @Test void aFolderThatIsNotAPaintingIsBadInput() {
         assertThat(Main.run("render", dir.toString(), "--out", dir.resolve("y.png").toString())).isEqualTo(Main.BAD_INPUT);
+        assertThat(dir.resolve("y.png")).doesNotExist();
     }
 }

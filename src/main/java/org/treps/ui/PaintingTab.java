@@ -1,0 +1,306 @@
+package org.treps.ui;
+
+import java.awt.BorderLayout;
+import java.awt.image.BufferedImage;
+import java.util.ArrayList;
+import java.util.List;
+import javax.swing.ButtonGroup;
+import javax.swing.JButton;
+import javax.swing.JLabel;
+import javax.swing.JPanel;
+import javax.swing.JSplitPane;
+import javax.swing.JToggleButton;
+import javax.swing.JToolBar;
+import javax.swing.SwingConstants;
+import java.util.function.Consumer;
+import org.treps.compose.FilterTiming;
+import org.treps.compose.Surface;
+import org.treps.filters.FilterChain;
+import org.treps.model.HeightMap;
+import org.treps.model.NormalMap;
+import org.treps.model.Painting;
+import org.treps.model.RgbaImage;
+import org.treps.render.Lighting;
+import org.treps.render.Shading;
+import org.treps.render.reference.ReferenceRenderer;
+
+/**
+ * One open painting: its filter panes on the left, the image pane on the right, its status bar
+ * below. Owns the painting, the undo history of its surface edits and the last built maps.
+ */
+final class PaintingTab extends JPanel {
+    private final ImagePane image = new ImagePane();
+    private final StatusBar status = new StatusBar();
+    private final JPanel filters = new JPanel(new BorderLayout());
+    private final List<Runnable> changeListeners = new ArrayList<>();
+    private final ValueHistory<TabState> history = new ValueHistory<>(TabState.of(ChainDraft.EMPTY));
+    private final ButtonGroup modeGroup = new ButtonGroup();
+    private final List<JToggleButton> modeButtons = new ArrayList<>();
+    private Painting painting;
+    private HeightMap builtHeight;
+    private NormalMap builtNormal;
+    private long loadMillis;
+    private ChainPanes chainPanes;
+    private BuildWorker build;
+    private Surface surface;
+    private int liveUpdates;
+    private NormalMap litFor;
+    private HeightMap shownHeight;
+    private NormalMap shownNormal;
+
+    PaintingTab() {
+        super(new BorderLayout());
+        setName("paintingTab");
+        filters.setName("filterPanes");
+        filters.add(new JLabel("No painting open", SwingConstants.CENTER));
+        JPanel right = new JPanel(new BorderLayout());
+        right.add(previewBar(), BorderLayout.NORTH);
+        right.add(image, BorderLayout.CENTER);
+        JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, filters, right);
+        split.setName("tabSplit");
+        split.setResizeWeight(0.25);
+        split.setDividerLocation(340);
+        add(split, BorderLayout.CENTER);
+        add(status, BorderLayout.SOUTH);
+        status.cancelButton().addActionListener(e -> cancelWork());
+        history.onChange(v -> {
+            refreshMaps();
+            fireChange();
+        });
+    }
+
+    private JToolBar previewBar() {
+        JToolBar bar = new JToolBar();
+        bar.setFloatable(false);
+        bar.setName("previewBar");
+        for (PreviewMode m : PreviewMode.values()) {
+            JToggleButton b = new JToggleButton(m.label, m == PreviewMode.COLOUR);
+            b.setName("preview" + m.label);
+            b.setToolTipText(m.tooltip);
+            b.addActionListener(e -> showMode(m));
+            modeGroup.add(b);
+            modeButtons.add(b);
+            bar.add(b);
+        }
+        bar.addSeparator();
+        JButton fit = new JButton("Fit");
+        fit.setName("zoomFit");
+        fit.setToolTipText("Zoom so the whole picture fits (Ctrl+0)");
+        fit.addActionListener(e -> image.zoomToFit());
+        JButton one = new JButton("1:1");
+        one.setName("zoomActual");
+        one.setToolTipText("One picture pixel per screen pixel (Ctrl+Shift+0); drag to pan, wheel to zoom");
+        one.addActionListener(e -> image.actualSize());
+        bar.add(fit);
+        bar.add(one);
+        return bar;
+    }
+
+    /** Puts {@code p} into this tab, replacing the previous painting and starting a new history. */
+    void open(Painting p, long loadMillis, ChainDraft initialChain) {
+        this.painting = p;
+        this.loadMillis = loadMillis;
+        cancelWork();
+        this.builtHeight = null;
+        this.builtNormal = null;
+        this.surface = null;
+        status.timings(" ");
+        image.setImage(PreviewMode.COLOUR, PreviewImages.colour(p.colour()));
+        image.setImage(PreviewMode.HEIGHT, null);
+        image.setImage(PreviewMode.NORMAL, null);
+        image.setImage(PreviewMode.LIT, null);
+        shownHeight = null;
+        shownNormal = null;
+        litFor = null;
+        history.reset(TabState.of(initialChain));
+        if (chainPanes == null) {
+            chainPanes = new ChainPanes(history, this::error);
+            filters.removeAll();
+            filters.add(chainPanes, BorderLayout.CENTER);
+            filters.revalidate();
+        }
+        showMode(PreviewMode.COLOUR);
+        image.zoomToFit();
+        status.painting(describe(p, loadMillis));
+        status.error(null);
+        fireChange();
+    }
+
+    static String describe(Painting p, long loadMillis) {
+        String strokes = StarterChains.isStrokePainting(p) ? String.format("%,d strokes", p.strokeCount()) : "plain image";
+        return p.width() + " x " + p.height() + ", " + strokes + ", loaded in " + loadMillis + " ms";
+    }
+
+    void showMode(PreviewMode m) {
+        image.setMode(m);
+        modeButtons.get(m.ordinal()).setSelected(true);
+        if (m == PreviewMode.LIT) ensureLitPreview();
+    }
+
+    /** The lit preview is the render layer's CPU Phong of the maps in effect, made when first looked at. */
+    private void ensureLitPreview() {
+        NormalMap n = normal();
+        if (n == null || painting == null || image.image(PreviewMode.LIT) != null || litFor == n) return;
+        litFor = n;
+        RgbaImage colour = painting.colour();
+        new javax.swing.SwingWorker<java.awt.image.BufferedImage, Void>() {
+            @Override protected java.awt.image.BufferedImage doInBackground() {
+                return PreviewImages.colour(ReferenceRenderer.render(colour, n, Shading.PHONG, Lighting.defaults()));
+            }
+
+            @Override protected void done() {
+                try {
+                    if (normal() == n) image.setImage(PreviewMode.LIT, get());
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                } catch (java.util.concurrent.ExecutionException e) {
+                    error(ErrorDialogs.plainMessage("lighting the preview", e.getCause()));
+                    UiLog.get().log(java.util.logging.Level.WARNING, "lit preview", e.getCause());
+                }
+            }
+        }.execute();
+    }
+
+    Painting painting() { return painting; }
+
+    /** The tab's title: the painting's name and a star when there are unsaved changes. */
+    String title() {
+        String name = painting == null ? "New" : painting.name();
+        return dirty() ? name + " *" : name;
+    }
+
+    boolean dirty() { return history.dirty(); }
+
+    ValueHistory<TabState> history() { return history; }
+
+    ImagePane imagePane() { return image; }
+
+    StatusBar statusBar() { return status; }
+
+    /** The two filter trees; null until a painting is open. */
+    ChainPanes chainPanes() { return chainPanes; }
+
+    /** The height map in effect: an imported one, else the last build's; null before either. */
+    HeightMap height() {
+        HeightMap imported = history.value().importedHeight();
+        return imported != null ? imported : builtHeight;
+    }
+
+    /** The normal map in effect: an imported one, else the last build's. */
+    NormalMap normal() {
+        NormalMap imported = history.value().importedNormal();
+        return imported != null ? imported : builtNormal;
+    }
+
+    long loadMillis() { return loadMillis; }
+
+    /** Installs freshly built maps and refreshes the previews. */
+    void builtMaps(HeightMap h, NormalMap n) {
+        this.builtHeight = h;
+        this.builtNormal = n;
+        refreshMaps();
+        fireChange();
+    }
+
+    /** Shows a partial height map while a build runs (the live view). */
+    void liveHeight(HeightMap partial) {
+        liveUpdates++;
+        image.setImage(PreviewMode.HEIGHT, PreviewImages.height(partial));
+        shownHeight = partial;
+    }
+
+    /** Imported maps override what a build produced, until the import is undone. */
+    private void refreshMaps() {
+        // chain edits change the history too; only redraw the previews when a map really changed
+        HeightMap h = height();
+        NormalMap n = normal();
+        if (h != shownHeight) image.setImage(PreviewMode.HEIGHT, h == null ? null : PreviewImages.height(h));
+        if (n != shownNormal) {
+            image.setImage(PreviewMode.NORMAL, n == null ? null : PreviewImages.normal(n));
+            image.setImage(PreviewMode.LIT, null);
+            litFor = null;
+            if (image.mode() == PreviewMode.LIT) ensureLitPreview();
+        }
+        shownHeight = h;
+        shownNormal = n;
+    }
+
+    void error(String message) { status.error(message); }
+
+    /** Stops whatever this tab runs in the background (a build); called before the tab closes. */
+    void cancelWork() {
+        if (build != null) build.requestCancel();
+    }
+
+    boolean building() { return build != null; }
+
+    /** How many live height previews the builds of this tab have shown. */
+    int liveUpdates() { return liveUpdates; }
+
+    /** The last finished build, or null. */
+    Surface surface() { return surface; }
+
+    /**
+     * Builds the surface from the tab's chain in the background; {@code then} runs on the event
+     * thread when it succeeds. A build after an import drops the imported maps (one undoable step).
+     */
+    void build(Consumer<Surface> then) {
+        if (build != null || painting == null) return;
+        FilterChain chain;
+        try {
+            chain = history.value().chain().toChain();
+        } catch (IllegalArgumentException e) {
+            error("Cannot build: " + e.getMessage());
+            return;
+        }
+        TabState s = history.value();
+        if (s.importedHeight() != null || s.importedNormal() != null)
+            history.edit("build (drops the imported maps)", s.withHeight(null).withNormal(null));
+        status.error(null);
+        status.progress(0, painting.strokeCount(), Double.NaN);
+        status.cancelButton().setEnabled(true);
+        if (painting.hasStrokes() && chain.hasStrokeFilters()) showMode(PreviewMode.HEIGHT);
+        build = new BuildWorker(this, chain, done -> {
+            surface = done;
+            builtMaps(done.heightMap(), done.normalMap());
+            status.timings(timingText(done));
+            status.timingsTooltip("<html><pre>" + done.timings().format() + "</pre></html>");
+            then.accept(done);
+        });
+        build.execute();
+        fireChange();
+    }
+
+    void buildFinished(BuildWorker w) {
+        if (build == w) build = null;
+        fireChange();
+    }
+
+    /** After a cancelled or failed build: the previews go back to the maps in effect. */
+    void restorePreviews() {
+        shownHeight = null;
+        shownNormal = null;
+        HeightMap h = height();
+        NormalMap n = normal();
+        image.setImage(PreviewMode.HEIGHT, h == null ? null : PreviewImages.height(h));
+        image.setImage(PreviewMode.NORMAL, n == null ? null : PreviewImages.normal(n));
+        shownHeight = h;
+        shownNormal = n;
+    }
+
+    static String timingText(Surface s) {
+        StringBuilder b = new StringBuilder(String.format(java.util.Locale.ROOT, "Built in %.0f ms", s.timings().totalMillis()));
+        String sep = ": ";
+        for (FilterTiming t : s.timings().steps()) {
+            b.append(sep).append(t.step()).append(String.format(java.util.Locale.ROOT, " %.0f ms", t.millis()));
+            sep = ", ";
+        }
+        return b.toString();
+    }
+
+    void onChange(Runnable r) { changeListeners.add(r); }
+
+    private void fireChange() {
+        for (Runnable r : List.copyOf(changeListeners)) r.run();
+    }
+}

@@ -1,0 +1,145 @@
+package org.treps.ui;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.file.Path;
+import javax.swing.JMenuItem;
+import org.assertj.swing.fixture.JOptionPaneFixture;
+import org.junit.jupiter.api.Test;
+
+class MainWindowTest extends GuiTestBase {
+
+    @Test void every_menu_item_has_a_tooltip_and_the_key_ones_show_their_shortcut() {
+        for (UiAction a : main.actions().all()) {
+            assertThat(a.tooltip()).as(a.id()).isNotBlank();
+        }
+        JMenuItem open = window.menuItem("menu.openImage").target();
+        assertThat(open.getAccelerator()).isNotNull();
+        assertThat(window.menuItem("menu.build").target().getAccelerator()).isNotNull();
+        assertThat(window.menuItem("menu.undo").target().getAccelerator()).isNotNull();
+        assertThat(window.button("tool.build").target().getToolTipText()).contains("F5");
+    }
+
+    @Test void opening_an_image_names_the_tab_and_shows_its_size() throws Exception {
+        Path file = image("grid.png", 96, 64);
+        PaintingTab tab = openImage(file);
+        assertThat(onEdt(() -> window.target().getTitle())).contains("TRePS");
+        window.tabbedPane("tabs").requireTitle("grid", org.assertj.swing.data.Index.atIndex(0));
+        window.label("paintingInfo").requireText(java.util.regex.Pattern.compile("96 x 64, plain image, loaded in \\d+ ms"));
+        assertThat(onEdt(() -> tab.imagePane().image(PreviewMode.COLOUR).getWidth())).isEqualTo(96);
+    }
+
+    @Test void a_file_that_is_not_an_image_gives_a_plain_error_and_no_tab() throws Exception {
+        Path bad = work.resolve("notes.png");
+        java.nio.file.Files.writeString(bad, "not a picture");
+        onEdt(() -> { main.openPainting(bad); return null; });
+        JOptionPaneFixture dialog = window.optionPane(org.assertj.swing.timing.Timeout.timeout(10_000));
+        dialog.requireErrorMessage();
+        assertThat(dialog.target().getMessage().toString()).contains("notes.png").doesNotContain("Exception");
+        dialog.okButton().click();
+        assertThat(onEdt(() -> main.currentTab().painting())).isNull();
+    }
+
+    @Test void closing_a_tab_with_unsaved_changes_asks_and_cancel_keeps_it() throws Exception {
+        PaintingTab tab = openImage(image("a.png", 32, 32));
+        window.tree("textureTree").clickRow(0);
+        window.button("texture.toggle").click();
+        window.tabbedPane("tabs").requireTitle("a *", org.assertj.swing.data.Index.atIndex(0));
+        window.menuItem("menu.closeTab").click();
+        JOptionPaneFixture ask = window.optionPane();
+        ask.requireWarningMessage();
+        ask.buttonWithText("Cancel").click();
+        assertThat(onEdt(() -> main.tabs().getTabCount())).isEqualTo(1);
+        window.menuItem("menu.closeTab").click();
+        window.optionPane().buttonWithText("Discard changes").click();
+        assertThat(onEdt(() -> main.tabs().getTabCount())).isZero();
+    }
+
+    @Test void at_most_ten_tabs() {
+        for (int i = 1; i < MainWindow.MAX_TABS; i++) window.menuItem("menu.newTab").click();
+        assertThat(onEdt(() -> main.tabs().getTabCount())).isEqualTo(MainWindow.MAX_TABS);
+        window.menuItem("menu.newTab").click();
+        window.optionPane().requireErrorMessage().okButton().click();
+        assertThat(onEdt(() -> main.tabs().getTabCount())).isEqualTo(MainWindow.MAX_TABS);
+    }
+
+    @Test void look_and_feel_choice_is_remembered() {
+        window.menuItem("laf.FLAT_DARK").click();
+        assertThat(onEdt(() -> LookAndFeelChoice.FLAT_DARK.isCurrent())).isTrue();
+        assertThat(UiSettings.load().get("laf", null)).isEqualTo("FLAT_DARK");
+        // later switches straight through the window: menu navigation after a look change is slow under a robot
+        onEdt(() -> { main.useLookAndFeel(LookAndFeelChoice.NIMBUS); return null; });
+        assertThat(onEdt(() -> LookAndFeelChoice.NIMBUS.isCurrent())).isTrue();
+        assertThat(UiSettings.load().get("laf", null)).isEqualTo("NIMBUS");
+        onEdt(() -> { main.useLookAndFeel(LookAndFeelChoice.FLAT_LIGHT); return null; });
+    }
+
+    @Test void the_about_box_names_the_log_file() {
+        window.menuItem("menu.about").click();
+        JOptionPaneFixture about = window.optionPane();
+        assertThat(about.textBox("aboutText").text()).contains(UiLog.path().toString());
+        about.okButton().click();
+    }
+
+    @Test void window_layout_and_last_folder_come_back_after_a_restart() throws Exception {
+        Path file = image("grid.png", 64, 48);
+        openImage(file);
+        onEdt(() -> { main.setExtendedState(java.awt.Frame.NORMAL); main.setBounds(40, 30, 1100, 700); return null; });
+        onEdt(() -> { main.closeWindow(); return null; });
+        assertThat(onEdt(main::isDisplayable)).isFalse();
+        window.cleanUp();
+        MainWindow again = onEdt(() -> TrepsGui.open(null));
+        window = new org.assertj.swing.fixture.FrameFixture(robot, again);
+        java.awt.Rectangle bounds = onEdt(() -> again.getBounds());
+        assertThat(bounds).isEqualTo(new java.awt.Rectangle(40, 30, 1100, 700));
+        assertThat(again.settings().folder("painting")).isEqualTo(work.toAbsolutePath());
+    }
+
+    @Test void the_image_pane_fits_shows_one_to_one_and_pans() throws Exception {
+        PaintingTab tab = openImage(image("big.png", 1600, 1200));
+        ImagePane pane = tab.imagePane();
+        double fit = onEdt(pane::zoom);
+        assertThat(fit).isLessThan(1);
+        window.button("zoomActual").click();
+        assertThat(onEdt(pane::zoom)).isEqualTo(1.0);
+        java.awt.Point centre = onEdt(() -> new java.awt.Point(pane.getWidth() / 2, pane.getHeight() / 2));
+        java.awt.Point before = onEdt(pane::origin);
+        robot.pressMouse(pane, centre, org.assertj.swing.core.MouseButton.LEFT_BUTTON);
+        robot.moveMouse(pane, centre.x + 60, centre.y + 40);
+        robot.releaseMouse(org.assertj.swing.core.MouseButton.LEFT_BUTTON);
+        assertThat(onEdt(pane::origin)).isEqualTo(new java.awt.Point(before.x + 60, before.y + 40));
+        window.button("zoomFit").click();
+        assertThat(onEdt(pane::zoom)).isEqualTo(fit);
+    }
+
+    @Test void internal_errors_point_to_the_log_and_keep_the_trace_out_of_the_dialog() throws Exception {
+        IllegalStateException bug = new IllegalStateException("index 7 out of bounds");
+        later(() -> ErrorDialogs.show(main, "building the sample", bug));
+        JOptionPaneFixture dialog = window.optionPane();
+        String text = dialog.target().getMessage().toString();
+        assertThat(text).contains("building the sample").contains(UiLog.path().toString()).doesNotContain("IllegalStateException");
+        dialog.okButton().click();
+        for (var h : UiLog.get().getHandlers()) h.flush();
+        assertThat(java.nio.file.Files.readString(UiLog.path())).contains("IllegalStateException: index 7 out of bounds");
+    }
+
+    @Test void the_shortcut_list_names_every_accelerator() {
+        window.menuItem("menu.shortcuts").click();
+        JOptionPaneFixture list = window.optionPane();
+        var table = list.table("shortcutTable");
+        assertThat(table.target().getRowCount()).isGreaterThan(20);
+        assertThat(java.util.Arrays.stream(table.contents()).map(row -> row[1])).contains("F5", "Ctrl+Z");
+        list.okButton().click();
+    }
+
+    @Test void closing_the_window_with_unsaved_changes_asks_first() throws Exception {
+        openImage(image("b.png", 32, 32));
+        window.tree("textureTree").clickRow(0);
+        window.button("texture.toggle").click();
+        window.close();
+        JOptionPaneFixture ask = window.optionPane();
+        assertThat(ask.target().getMessage().toString()).contains("not saved");
+        ask.buttonWithText("Cancel").click();
+        assertThat(onEdt(main::isDisplayable)).isTrue();
+    }
+}
