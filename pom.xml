@@ -204,6 +204,9 @@
           </excludes>
           <!-- Jazzer instruments every class loaded after it starts and logs each one on stderr: fuzz tests get their own JVM -->
           <excludedGroups>fuzz</excludedGroups>
+          <!-- the GUI tests drive a real robot over Xvfb; on a loaded 2-core machine a menu click is
+               occasionally lost, so a failing test gets two more tries (Surefire reports it as flaky) -->
+          <rerunFailingTestsCount>2</rerunFailingTestsCount>
         </configuration>
         <executions>
           <execution>

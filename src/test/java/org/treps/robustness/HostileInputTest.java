@@ -16,6 +16,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
+import org.treps.cli.Cli;
 import org.treps.compose.SyntheticPaintings;
 import org.treps.filters.NormalMapFilter.YAxis;
 import org.treps.io.ImageFiles;

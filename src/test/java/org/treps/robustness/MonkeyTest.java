@@ -10,6 +10,7 @@ import java.util.SplittableRandom;
 import java.util.function.IntUnaryOperator;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.treps.cli.Cli;
 import org.treps.compose.Surface;
 import org.treps.compose.SurfaceBuilder;
 import org.treps.compose.SyntheticPaintings;

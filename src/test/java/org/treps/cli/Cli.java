@@ -1,14 +1,13 @@
-package org.treps.robustness;
+package org.treps.cli;
 
 import java.io.ByteArrayOutputStream;
 import java.io.PrintStream;
 import java.nio.charset.StandardCharsets;
 import java.util.List;
-import org.treps.cli.Main;
 
 /** Runs {@code treps ...} in this JVM through {@link Main#run}, keeping what it prints so tests print nothing. */
-record Cli(int code, String out, String err) {
-    static synchronized Cli run(String... args) {
+public record Cli(int code, String out, String err) {
+    public static synchronized Cli run(String... args) {
         PrintStream oldOut = System.out, oldErr = System.err;
         ByteArrayOutputStream out = new ByteArrayOutputStream(), err = new ByteArrayOutputStream();
         System.setOut(new PrintStream(out, true, StandardCharsets.UTF_8));
@@ -22,7 +21,7 @@ record Cli(int code, String out, String err) {
         }
     }
 
-    List<String> errLines() {
+    public List<String> errLines() {
         return err.lines().toList();
     }
 
