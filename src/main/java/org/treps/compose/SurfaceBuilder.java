@@ -14,7 +14,6 @@ import org.treps.model.HeightMap;
 import org.treps.model.NormalMap;
 import org.treps.model.Painting;
 import org.treps.model.RgbaImage;
-import org.treps.model.StrokeSource;
 
 /**
  * Turns a painting into a {@link Surface} through a {@link FilterChain}:
@@ -43,7 +42,7 @@ public final class SurfaceBuilder {
         List<FilterTiming> timings = new ArrayList<>();
         HeightMap height;
         // a stroke file without strokes is an unpainted canvas, not a photo: its colour image must not become relief
-        if (chain.hasStrokeFilters() && painting.strokeSource() != StrokeSource.EMPTY) {
+        if (chain.hasStrokeFilters() && !painting.isPlainImage()) {
             StrokeCompositor compositor = new StrokeCompositor(chain.strokeFilters(), chain.strokeAlpha(), options);
             height = compositor.compose(painting);
             long n = painting.strokeCount();

@@ -61,6 +61,12 @@ public final class Painting {
 
     public StrokeSource strokeSource() { return strokes; }
     public boolean hasStrokes() { return strokes.count() > 0; }
+
+    /**
+     * True for a plain image (its grayscale is the starting height), false for a stroke painting, even
+     * one whose stroke list is empty (an unpainted canvas, which builds flat).
+     */
+    public boolean isPlainImage() { return strokes == StrokeSource.EMPTY; }
     public int strokeCount() { return strokes.count(); }
     public StrokeStats stats() { return strokes.stats(); }
 

@@ -2,7 +2,6 @@ package org.treps.ui;
 
 import org.treps.io.chain.ChainPresets;
 import org.treps.model.Painting;
-import org.treps.model.StrokeSource;
 
 /** The chain a freshly opened painting starts with: the seed's Standard for strokes, Simple for an image. */
 final class StarterChains {
@@ -17,6 +16,6 @@ final class StarterChains {
      * chain would turn its colour image's brightness into relief (monkey test 2).
      */
     static boolean isStrokePainting(Painting p) {
-        return p.strokeSource() != StrokeSource.EMPTY;
+        return !p.isPlainImage();
     }
 }
