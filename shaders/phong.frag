@@ -1,35 +1,6 @@
 #version 120
 // Phong per pixel: ambient + diffuse (n.l) + specular (r.v)^q with the reflected ray r, not Blinn's half vector.
-// A host may put "#define LIGHT_SLOTS n" (1..4) after #version: a constant loop bound lets the compiler
-// unroll the light loop, which llvmpipe cannot do for the uniform count alone.
-#ifndef LIGHT_SLOTS
-#define LIGHT_SLOTS 4
-#endif
-uniform sampler2D colourMap;
-uniform sampler2D normalMap;
-uniform int lightCount;
-uniform vec3 lightPos[LIGHT_SLOTS];    // canvas space: x right, y up, z out, one unit = the canvas width
-uniform vec3 lightColour[LIGHT_SLOTS];
-uniform vec3 viewerPos;
-uniform float aspect;          // canvas height / width
-uniform float ambient;
-uniform float diffuse;
-uniform float specular;
-uniform float attenuationRadius; // 0 = no attenuation
-uniform float bumpStrength;
-varying vec2 texCoord;
-
-vec3 surfaceNormal() {
-    vec3 n = texture2D(normalMap, texCoord).rgb * 2.0 - 1.0;
-    n.xy *= bumpStrength;
-    return normalize(n);
-}
-
-// the seed's bounding-sphere falloff: full strength at the light, nothing beyond the radius
-float attenuation(float d) {
-    return attenuationRadius > 0.0 ? clamp(1.0 - d / attenuationRadius, 0.0, 1.0) : 1.0;
-}
-
+// Only the specular term lives here; the rest of the shader is lit.glsl (spliced in by ShaderSource).
 uniform float shininess;
 
 float specularTerm(vec3 n, vec3 l, vec3 v, float nl) {
@@ -37,21 +8,4 @@ float specularTerm(vec3 n, vec3 l, vec3 v, float nl) {
     return pow(max(dot(r, v), 0.0), shininess);
 }
 
-void main() {
-    vec3 base = texture2D(colourMap, texCoord).rgb;
-    vec3 p = vec3(texCoord.s, (1.0 - texCoord.t) * aspect, 0.0);
-    vec3 n = surfaceNormal();
-    vec3 v = normalize(viewerPos - p);
-    vec3 sum = ambient * base;
-    for (int i = 0; i < LIGHT_SLOTS; i++) {
-        if (i >= lightCount) break;
-        vec3 toLight = lightPos[i] - p;
-        float d = length(toLight);
-        vec3 l = toLight / d;
-        float nl = dot(n, l);
-        if (nl <= 0.0) continue;   // light behind this facet: no diffuse, no highlight
-        sum += attenuation(d) * lightColour[i] * (diffuse * nl * base + specular * specularTerm(n, l, v, nl));
-    }
-    gl_FragColor = vec4(clamp(sum, 0.0, 1.0), 1.0);
-}
-
+#include "lit.glsl"

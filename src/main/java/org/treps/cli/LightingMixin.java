@@ -3,7 +3,6 @@ package org.treps.cli;
 import java.util.ArrayList;
 import java.util.List;
 import org.treps.model.BadInputException;
-import org.treps.render.LightOptions;
 import org.treps.render.Lighting;
 import org.treps.render.Shading;
 import picocli.CommandLine.Option;

@@ -4,7 +4,6 @@ import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import org.treps.io.ImageFiles;
 import org.treps.model.RgbaImage;
-import org.treps.render.LightOptions;
 import org.treps.render.offscreen.CanvasTextures;
 import org.treps.render.offscreen.OffscreenRenderer;
 import picocli.CommandLine;

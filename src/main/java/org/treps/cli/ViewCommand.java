@@ -36,7 +36,7 @@ final class ViewCommand implements Callable<Integer> {
         requireDisplay("view");
         HeadCoupling coupling = tracking.coupling();
         PaintingSurfaces.Surface surface = maps.surface();
-        int[] max = org.treps.render.LightOptions.size(window);
+        int[] max = LightOptions.size(window);
         double scale = Math.min((double) max[0] / surface.colour().width(), (double) max[1] / surface.colour().height());
         PrintWriter err = spec.commandLine().getErr();
         CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(), light.lighting(),

@@ -15,24 +15,9 @@ import org.treps.model.NormalMap;
 import org.treps.model.RgbaImage;
 import org.treps.render.viewer.LightSweep;
 
-/** Parsing, texture shrinking, map files and the light sweep. */
+/** Texture shrinking, map files, the light sweep and the off-axis frustum. */
 class SmallPartsTest {
     @TempDir Path dir;
-
-    @Test void parsesLightsColoursAndSizes() {
-        assertThat(LightOptions.position(" 0.25, -1 ,3")).containsExactly(0.25, -1, 3);
-        assertThat(LightOptions.colour("#ff8000")).containsExactly(1, 128 / 255.0, 0);
-        assertThat(LightOptions.size("1920x1080")).containsExactly(1920, 1080);
-        List<Light> lights = LightOptions.lights(List.of("0,0,1", "1,1,1"), List.of("#0000ff"), Light.white(0, 0, 1));
-        assertThat(lights).extracting(Light::blue).containsExactly(1.0, 1.0);
-        assertThat(lights).extracting(Light::red).containsExactly(0.0, 0.0);
-        assertThatThrownBy(() -> LightOptions.position("1,2")).isInstanceOf(BadInputException.class).hasMessageContaining("X,Y,Z");
-        assertThatThrownBy(() -> LightOptions.position("1,NaN,2")).isInstanceOf(BadInputException.class);
-        assertThatThrownBy(() -> LightOptions.colour("#12345")).isInstanceOf(BadInputException.class);
-        assertThatThrownBy(() -> LightOptions.size("0x5")).isInstanceOf(BadInputException.class);
-        assertThatThrownBy(() -> LightOptions.lights(List.of("0,0,1", "0,0,1", "0,0,1", "0,0,1", "0,0,1"), List.of(), Light.white(0, 0, 1)))
-                .isInstanceOf(BadInputException.class).hasMessageContaining("at most 4");
-    }
 
     @Test void shrinkingAveragesBlocksAndKeepsNormalsUnit() {
         assertThat(TextureFit.factor(100, 60, 32)).isEqualTo(4);
@@ -88,5 +73,36 @@ class SmallPartsTest {
         assertThatThrownBy(() -> l.withLights(List.of())).isInstanceOf(IllegalArgumentException.class);
         assertThat(Shading.parse("Blinn-Phong")).isEqualTo(Shading.BLINN_PHONG);
         assertThatThrownBy(() -> Shading.parse("toon")).isInstanceOf(BadInputException.class).hasMessageContaining("cook-torrance");
+    }
+
+    @Test void theOffAxisFrustumKeepsTheWindowEdgesOnTheFrameEdges() {
+        double aspect = 0.75;
+        for (double[] eye : new double[][] {{0.5, 0.375, 2}, {-0.4, 0.1, 1.2}, {1.3, 0.9, 0.5}}) {
+            OffAxisFrustum f = OffAxisFrustum.through(aspect, eye[0], eye[1], eye[2], 0.05, 20);
+            // the window's corners (centre frame, y up) land on the frame's corners, wherever the eye is
+            double[] topLeft = f.project(-0.5, aspect / 2, 0), bottomRight = f.project(0.5, -aspect / 2, 0);
+            assertThat(new double[] {topLeft[0], topLeft[1], bottomRight[0], bottomRight[1]})
+                    .containsExactly(new double[] {-1, 1, 1, -1}, offset(1e-9));
+            assertThat(f.project(0, 0, 0)[0]).isBetween(-1.0, 1.0);
+        }
+        OffAxisFrustum centred = OffAxisFrustum.through(aspect, 0.5, aspect / 2, 2, 0.1, 10);
+        assertThat(centred.left()).isCloseTo(-centred.right(), offset(1e-12));
+        assertThat(centred.right()).isCloseTo(0.5 * 0.1 / 2, offset(1e-12));
+        // a point raised h above the window, seen from the left, shows to the right of its foot by x*h/(z-h)
+        OffAxisFrustum left = OffAxisFrustum.through(1, 0.0, 0.5, 2, 0.05, 20);
+        double h = 0.1, shift = (0.5 - 0.0) * h / (2 - h);
+        assertThat(left.project(0, 0, h)[0] / 2).isCloseTo(shift, offset(1e-9));   // NDC: half a window width is 1
+        assertThat(left.scaled(2).project(0, 0, 2 * h)[0]).isCloseTo(left.project(0, 0, h)[0], offset(1e-12));
+        assertThatThrownBy(() -> OffAxisFrustum.through(1, 0.5, 0.5, 0, 0.1, 1)).isInstanceOf(IllegalArgumentException.class);
+    }
+
+    @Test void litShadersShareOneSplicedPart() {
+        for (Shading s : List.of(Shading.PHONG, Shading.BLINN_PHONG, Shading.COOK_TORRANCE)) {
+            String src = ShaderSource.fragment(s, 2, List.of("SHADOWS"));
+            assertThat(src).startsWith("#version 120\n#define LIGHT_SLOTS 2\n#define SHADOWS\n");
+            assertThat(src).doesNotContainPattern("(?m)^\\s*#include").contains("void main()").contains("float specularTerm(");
+            assertThat(src.indexOf("float specularTerm(")).isLessThan(src.indexOf("void main()"));
+        }
+        assertThatThrownBy(() -> ShaderSource.fragment(Shading.PHONG, 1, List.of("bad name"))).isInstanceOf(IllegalArgumentException.class);
     }
 }

@@ -31,6 +31,7 @@ import org.treps.model.RgbaImage;
 import org.treps.render.CanvasSpace;
 import org.treps.render.Light;
 import org.treps.render.Lighting;
+import org.treps.render.OffAxisFrustum;
 
 /**
  * The seed's abstract viewer: it owns the scene graph (universe, locale, a content branch holding the canvas
@@ -252,16 +253,20 @@ public abstract class CanvasViewer implements AutoCloseable {
         applyLighting(lighting);
     }
 
-    /** The eye moved to the offset, in the canvas plane, looking through the window's edges. */
+    /**
+     * The eye moved to the offset, parallel to the window, looking through the window's edges. The window is the
+     * Java 3D canvas (x -1..1, y ±halfH) at the eye distance {@code d}; {@link OffAxisFrustum} works in window widths.
+     */
     private void offAxisProjection(View view, ViewerOffset o, double d) {
-        double halfH = HALF_WIDTH * canvas.getHeight() / Math.max(1, canvas.getWidth());
-        double ex = o.x() * HALF_WIDTH, ey = -o.y() * halfH;
-        double near = view.getFrontClipDistance(), far = view.getBackClipDistance();
+        double windowWidth = 2 * HALF_WIDTH;
+        double aspect = (double) canvas.getHeight() / Math.max(1, canvas.getWidth());
+        OffAxisFrustum f = OffAxisFrustum.through(aspect, (o.x() + 1) / 2, (o.y() + 1) / 2 * aspect, d / windowWidth,
+                view.getFrontClipDistance() / windowWidth, view.getBackClipDistance() / windowWidth).scaled(windowWidth);
         Transform3D frustum = new Transform3D();
-        frustum.frustum((-HALF_WIDTH - ex) * near / d, (HALF_WIDTH - ex) * near / d,
-                (-halfH - ey) * near / d, (halfH - ey) * near / d, near, far);
+        frustum.frustum(f.left(), f.right(), f.bottom(), f.top(), f.near(), f.far());
         Transform3D vpcToEc = new Transform3D();
-        vpcToEc.setTranslation(new Vector3d(-ex, -ey, 0));
+        // the view platform sits at the nominal eye (distance d on the axis); the eye moves within its plane
+        vpcToEc.setTranslation(new Vector3d(-f.eyeX(), -f.eyeY(), 0));
         view.setCompatibilityModeEnable(true);
         view.setLeftProjection(frustum);
         view.setVpcToEc(vpcToEc);

@@ -1,25 +1,33 @@
-package org.treps.render;
+package org.treps.cli;
 
 import java.util.ArrayList;
 import java.util.List;
 import org.treps.model.BadInputException;
+import org.treps.render.Light;
+import org.treps.render.Lighting;
 
-/** Parses the command line's light and size values: "X,Y,Z", "#RRGGBB", "WxH". */
+/**
+ * Parses the command line's light, eye and size values ("X,Y,Z", "#RRGGBB", "WxH") into the render layer's types;
+ * text parsing and its messages belong to the CLI, the render layer only takes numbers.
+ */
 public final class LightOptions {
     private LightOptions() {}
 
-    /** "X,Y,Z" in canvas units. */
-    public static double[] position(String text) {
+    /** "X,Y,Z" in canvas units, for --light. */
+    public static double[] position(String text) { return point("--light", text, "0.3,0.3,0.6"); }
+
+    /** "X,Y,Z" in canvas units for {@code option}; {@code example} goes into the message when the shape is wrong. */
+    public static double[] point(String option, String text, String example) {
         String[] parts = text.split(",");
-        if (parts.length != 3) throw new BadInputException("--light '" + text + "': need X,Y,Z, e.g. 0.3,0.3,0.6");
+        if (parts.length != 3) throw new BadInputException(option + " '" + text + "': need X,Y,Z, e.g. " + example);
         double[] p = new double[3];
         for (int i = 0; i < 3; i++) {
             try {
                 p[i] = Double.parseDouble(parts[i].trim());
             } catch (NumberFormatException e) {
-                throw new BadInputException("--light '" + text + "': '" + parts[i] + "' is not a number");
+                throw new BadInputException(option + " '" + text + "': '" + parts[i] + "' is not a number");
             }
-            if (!Double.isFinite(p[i])) throw new BadInputException("--light '" + text + "': values must be finite");
+            if (!Double.isFinite(p[i])) throw new BadInputException(option + " '" + text + "': values must be finite");
         }
         return p;
     }
