@@ -53,4 +53,20 @@ public final class TextureFit {
             }
         return new NormalMap(w, h, out);
     }
+
+    /** {@code heights} (not modified) averaged over {@code f x f} blocks. */
+    public static org.treps.model.HeightMap shrink(org.treps.model.HeightMap heights, int f) {
+        if (f == 1) return heights;
+        int w = (heights.width() + f - 1) / f, h = (heights.height() + f - 1) / f;
+        float[] out = new float[w * h];
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w; x++) {
+                double sum = 0;
+                int n = 0;
+                for (int yy = y * f; yy < Math.min(heights.height(), y * f + f); yy++)
+                    for (int xx = x * f; xx < Math.min(heights.width(), x * f + f); xx++) { sum += heights.get(xx, yy); n++; }
+                out[y * w + x] = (float) (sum / n);
+            }
+        return new org.treps.model.HeightMap(w, h, out);
+    }
 }

@@ -5,20 +5,45 @@ import java.util.List;
 
 /**
  * The uniform values a fragment shader needs, worked out once from a {@link Lighting} so that the
- * OSMesa and Java 3D hosts set exactly the same numbers. Texture units: colour 0, normals 1.
+ * OSMesa and Java 3D hosts set exactly the same numbers. Texture units: colour 0, normals 1 (with the height in
+ * alpha when a relief is drawn), horizons 2 and 3.
  */
 public final class Uniforms {
-    public static final int COLOUR_UNIT = 0, NORMAL_UNIT = 1;
+    public static final int COLOUR_UNIT = 0, NORMAL_UNIT = 1, HORIZON_LOW_UNIT = 2, HORIZON_HIGH_UNIT = 3;
 
     /** One uniform: an int (samplers, counts), a float, or {@code values.length / 3} vec3s. */
     public record Value(String name, Kind kind, float[] values) {}
 
-    public enum Kind { INT, FLOAT, VEC3, VEC3_ARRAY }
+    public enum Kind { INT, FLOAT, VEC2, VEC3, VEC3_ARRAY }
 
     private Uniforms() {}
 
     /** The uniforms {@code shading}'s fragment shader declares, for a canvas of {@code space}. */
     public static List<Value> of(Shading shading, Lighting lighting, CanvasSpace space) {
+        return of(shading, lighting, space, Relief.NONE, null);
+    }
+
+    /**
+     * As above plus the uniforms of {@code relief}'s switches, for {@code maps} as uploaded ({@code maps} may be null
+     * only when {@code relief} uses no height). The strengths are 1 for what {@code relief} switches on and 0 for the
+     * rest, so a host compiled with every switch (Java 3D) can turn one off by uniform alone.
+     */
+    public static List<Value> of(Shading shading, Lighting lighting, CanvasSpace space, Relief relief, ReliefMaps maps) {
+        List<Value> out = base(shading, lighting, space);
+        if (shading == Shading.FLAT || !shading.usesShader() || maps == null) return out;
+        out.add(new Value("horizonLow", Kind.INT, new float[] {HORIZON_LOW_UNIT}));
+        out.add(new Value("horizonHigh", Kind.INT, new float[] {HORIZON_HIGH_UNIT}));
+        out.add(scalar("depth", maps.depthInCanvasWidths()));
+        out.add(scalar("lightSize", relief.lightSize()));
+        out.add(scalar("shadowStrength", relief.shadows() ? 1 : 0));
+        out.add(scalar("occlusionStrength", relief.occlusion() ? 1 : 0));
+        double[] eye = relief.eye() != null ? space.point(relief.eye().x(), relief.eye().y(), relief.eye().z()) : space.viewer(lighting);
+        out.add(new Value("eyePos", Kind.VEC3, new float[] {(float) eye[0], (float) eye[1], (float) eye[2]}));
+        out.add(new Value("texels", Kind.VEC2, new float[] {maps.heights().width(), maps.heights().height()}));
+        return out;
+    }
+
+    private static List<Value> base(Shading shading, Lighting lighting, CanvasSpace space) {
         List<Value> out = new ArrayList<>();
         out.add(new Value("colourMap", Kind.INT, new float[] {COLOUR_UNIT}));
         if (shading == Shading.FLAT || !shading.usesShader()) return out;

@@ -7,8 +7,12 @@ import org.lwjgl.system.MemoryUtil;
 import org.treps.model.NormalMap;
 import org.treps.model.RgbaImage;
 import org.treps.render.NormalTexture;
+import org.treps.render.ReliefMaps;
 
-/** The colour and normal textures of one canvas in an {@link OffscreenRenderer}'s context. Close to free them. */
+/**
+ * The colour and normal textures of one canvas in an {@link OffscreenRenderer}'s context, and with a relief the
+ * normals-with-height and the two horizon textures. Close to free them.
+ */
 public final class CanvasTextures implements AutoCloseable {
     private final OffscreenRenderer owner;
     private final NormalMap normals;
@@ -17,8 +21,11 @@ public final class CanvasTextures implements AutoCloseable {
     private int normal;
     private double normalBump;
     private boolean closed;
+    /** The relief as uploaded (shrunk like the other textures), or null; its textures are 0 without one. */
+    final ReliefMaps relief;
+    final int normalWithHeight, horizonLow, horizonHigh;
 
-    CanvasTextures(OffscreenRenderer owner, RgbaImage colourImage, NormalMap normals) {
+    CanvasTextures(OffscreenRenderer owner, RgbaImage colourImage, NormalMap normals, ReliefMaps relief) {
         this.owner = owner;
         this.normals = normals;
         this.width = colourImage.width();
@@ -26,6 +33,14 @@ public final class CanvasTextures implements AutoCloseable {
         this.colour = upload(colourBytes(colourImage), GL_RGBA, width, height);
         this.normal = upload(NormalTexture.encode(normals, 1.0), GL_RGB, width, height);
         this.normalBump = 1.0;
+        this.relief = relief;
+        if (relief != null) {
+            normalWithHeight = upload(relief.normalsWithHeight(normals), GL_RGBA, width, height);
+            horizonLow = upload(colourBytes(new RgbaImage(width, height, relief.horizons().lowAzimuths())), GL_RGBA, width, height);
+            horizonHigh = upload(colourBytes(new RgbaImage(width, height, relief.horizons().highAzimuths())), GL_RGBA, width, height);
+        } else {
+            normalWithHeight = horizonLow = horizonHigh = 0;
+        }
     }
 
     /** The texture side the shader path samples; its bump strength is a uniform, so the texture stays as stored. */
@@ -85,5 +100,10 @@ public final class CanvasTextures implements AutoCloseable {
         owner.makeCurrent();
         glDeleteTextures(colour);
         glDeleteTextures(normal);
+        if (relief != null) {
+            glDeleteTextures(normalWithHeight);
+            glDeleteTextures(horizonLow);
+            glDeleteTextures(horizonHigh);
+        }
     }
 }

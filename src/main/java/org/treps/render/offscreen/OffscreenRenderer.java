@@ -7,6 +7,7 @@ import static org.lwjgl.opengl.GL30.*;
 
 import java.nio.ByteBuffer;
 import java.util.HashMap;
+import java.util.List;
 import java.util.Map;
 import java.util.function.Consumer;
 import org.lwjgl.system.MemoryUtil;
@@ -15,6 +16,8 @@ import org.treps.model.RgbaImage;
 import org.treps.render.CanvasSpace;
 import org.treps.render.GouraudLightMap;
 import org.treps.render.Lighting;
+import org.treps.render.Relief;
+import org.treps.render.ReliefMaps;
 import org.treps.render.Shading;
 import org.treps.render.ShaderSource;
 import org.treps.render.TextureFit;
@@ -68,6 +71,17 @@ public final class OffscreenRenderer implements AutoCloseable {
      * shrunk by a whole factor first and {@code notices} hears about it once.
      */
     public CanvasTextures upload(RgbaImage colour, NormalMap normals, Consumer<String> notices) {
+        return upload(colour, normals, null, notices);
+    }
+
+    /**
+     * As above with the height field: {@code relief} (may be null; same size) supplies the shadows, occlusion and
+     * parallax a {@link Relief} asks for, and is shrunk with the rest when it must be.
+     */
+    public CanvasTextures upload(RgbaImage colour, NormalMap normals, ReliefMaps relief, Consumer<String> notices) {
+        if (relief != null && !relief.heights().sameSize(colour.width(), colour.height()))
+            throw new IllegalArgumentException("colour is " + colour.width() + "x" + colour.height()
+                    + " but heights are " + relief.heights().width() + "x" + relief.heights().height());
         if (!normals.sameSize(colour.width(), colour.height()))
             throw new IllegalArgumentException("colour is " + colour.width() + "x" + colour.height()
                     + " but normals are " + normals.width() + "x" + normals.height());
@@ -76,21 +90,38 @@ public final class OffscreenRenderer implements AutoCloseable {
         if (f > 1) {
             colour = TextureFit.shrink(colour, f);
             normals = TextureFit.shrink(normals, f);
+            if (relief != null) relief = relief.shrink(f);
             notices.accept("textures of " + Math.max(colour.width() * f, colour.height()) + " pixels exceed this GL's limit of "
                     + textureLimit + "; shrunk by " + f + " to " + colour.width() + "x" + colour.height());
         }
-        return new CanvasTextures(this, colour, normals);
+        return new CanvasTextures(this, colour, normals, relief);
     }
 
     /** Draws and reads back one frame of {@code width x height}. */
     public RgbaImage render(CanvasTextures textures, Shading shading, Lighting lighting, int width, int height) {
-        draw(textures, shading, lighting, width, height);
+        return render(textures, shading, lighting, Relief.NONE, width, height);
+    }
+
+    /** Draws and reads back one frame with the shadows, occlusion and parallax of {@code relief}. */
+    public RgbaImage render(CanvasTextures textures, Shading shading, Lighting lighting, Relief relief, int width, int height) {
+        draw(textures, shading, lighting, relief, width, height);
         return read();
     }
 
     /** Draws one frame and waits for it to finish (the benchmark's unit of work). */
     public void draw(CanvasTextures textures, Shading shading, Lighting lighting, int width, int height) {
+        draw(textures, shading, lighting, Relief.NONE, width, height);
+    }
+
+    /**
+     * As above with {@code relief}; it needs textures uploaded with a height field. The seed's Gouraud combiners and
+     * the flat model have no relief terms and ignore it.
+     */
+    public void draw(CanvasTextures textures, Shading shading, Lighting lighting, Relief relief, int width, int height) {
         if (textures.owner() != this || textures.closed()) throw new IllegalArgumentException("textures belong to another or a closed renderer");
+        boolean withRelief = relief.usesHeight() && shading.usesShader() && shading != Shading.FLAT;
+        if (withRelief && textures.relief == null)
+            throw new IllegalArgumentException("shadows, occlusion and parallax need textures uploaded with a height map");
         makeCurrent();
         bindFramebuffer(width, height);
         glViewport(0, 0, width, height);
@@ -101,12 +132,18 @@ public final class OffscreenRenderer implements AutoCloseable {
         CanvasSpace space = CanvasSpace.of(textures.width, textures.height);
         if (shading.usesShader()) {
             int slots = lighting.lights().size();
-            ShaderProgram program = programs.computeIfAbsent(shading + "/" + slots,
-                    key -> ShaderProgram.compile(shading, ShaderSource.vertex(), ShaderSource.fragment(shading, slots)));
+            List<String> defines = withRelief ? relief.defines() : List.of();
+            ShaderProgram program = programs.computeIfAbsent(shading + "/" + slots + "/" + defines,
+                    key -> ShaderProgram.compile(shading, ShaderSource.vertex(), ShaderSource.fragment(shading, slots, defines)));
             glUseProgram(program.id());
-            program.set(Uniforms.of(shading, lighting, space));
+            program.set(withRelief ? Uniforms.of(shading, lighting, space, relief, textures.relief) : Uniforms.of(shading, lighting, space));
             bind(Uniforms.COLOUR_UNIT, textures.colour, filter);
-            bind(Uniforms.NORMAL_UNIT, textures.normalTexture(), filter);
+            bind(Uniforms.NORMAL_UNIT, withRelief ? textures.normalWithHeight : textures.normalTexture(), filter);
+            if (withRelief) {
+                // horizons are smooth across texels: always bilinear, so shadow edges do not step at texel borders
+                bind(Uniforms.HORIZON_LOW_UNIT, textures.horizonLow, GL_LINEAR);
+                bind(Uniforms.HORIZON_HIGH_UNIT, textures.horizonHigh, GL_LINEAR);
+            }
             quad(1);
             glUseProgram(0);
         } else {

@@ -39,6 +39,7 @@ record ShaderProgram(int id) {
             switch (v.kind()) {
                 case INT -> glUniform1i(at, (int) f[0]);
                 case FLOAT -> glUniform1f(at, f[0]);
+                case VEC2 -> glUniform2f(at, f[0], f[1]);
                 case VEC3 -> glUniform3f(at, f[0], f[1], f[2]);
                 case VEC3_ARRAY -> glUniform3fv(at, f);
             }

@@ -6,7 +6,10 @@ import org.treps.render.Lighting;
 import org.treps.render.NormalTexture;
 import org.treps.render.Shading;
 
-/** One pixel of the flat, Phong, Blinn-Phong and Cook-Torrance fragment shaders, line for line. */
+/**
+ * One pixel of the flat, Phong, Blinn-Phong and Cook-Torrance fragment shaders, line for line; the relief's
+ * shadow, occlusion and raised point come in from {@link ReliefTracer}.
+ */
 final class PixelShader {
     private final Shading shading;
     private final Lighting lighting;
@@ -24,14 +27,23 @@ final class PixelShader {
 
     /** @param u,v the texel centre, 0..1 from the top-left */
     int shade(int argb, byte[] normals, int at, double u, double v) {
+        return shade(argb, normals, at, u, v, 0, 1, null);
+    }
+
+    /**
+     * As above for a surface point {@code z} canvas widths above the plane, with the ambient term scaled by
+     * {@code open} (ambient occlusion, 1 = open) and light i by {@code visible[i]} (its unshadowed fraction; null: all 1).
+     */
+    int shade(int argb, byte[] normals, int at, double u, double v, double z, double open, double[] visible) {
         double br = ReferenceRenderer.channel(argb, 16), bg = ReferenceRenderer.channel(argb, 8), bb = ReferenceRenderer.channel(argb, 0);
         if (shading == Shading.FLAT) return ReferenceRenderer.pack(br, bg, bb);
 
-        double[] p = space.point(u, v, 0);
+        double[] p = space.point(u, v, z);
         double[] n = normalize(NormalTexture.fromByte(normals[at]) * lighting.bumpStrength(),
                 NormalTexture.fromByte(normals[at + 1]) * lighting.bumpStrength(), NormalTexture.fromByte(normals[at + 2]));
         double[] view = normalize(viewer[0] - p[0], viewer[1] - p[1], viewer[2] - p[2]);
-        double r = lighting.ambient() * br, g = lighting.ambient() * bg, b = lighting.ambient() * bb;
+        double ka = lighting.ambient() * open;
+        double r = ka * br, g = ka * bg, b = ka * bb;
         for (int i = 0; i < lightPositions.length; i++) {
             double[] lp = lightPositions[i];
             double dx = lp[0] - p[0], dy = lp[1] - p[1], dz = lp[2] - p[2];
@@ -39,8 +51,9 @@ final class PixelShader {
             double[] l = {dx / d, dy / d, dz / d};
             double nl = dot(n, l);
             if (nl <= 0) continue;   // the light is behind this facet: no diffuse, no highlight
+            if (visible != null && visible[i] <= 0) continue;
             double spec = specular(n, l, view, nl);
-            double att = attenuation(d);
+            double att = attenuation(d) * (visible == null ? 1 : visible[i]);
             Light light = lighting.lights().get(i);
             double kd = lighting.diffuse() * nl, ks = lighting.specular() * spec;
             r += att * light.red() * (kd * br + ks);

@@ -1,12 +1,14 @@
 package org.treps.render.reference;
 
 import java.util.stream.IntStream;
+import org.treps.model.HeightMap;
 import org.treps.model.NormalMap;
 import org.treps.model.RgbaImage;
 import org.treps.render.CanvasSpace;
 import org.treps.render.GouraudLightMap;
 import org.treps.render.Lighting;
 import org.treps.render.NormalTexture;
+import org.treps.render.Relief;
 import org.treps.render.Shading;
 
 /**
@@ -41,6 +43,49 @@ public final class ReferenceRenderer {
                     out[i] = shader.shade(colour.pixels()[i], texture, 3 * i, (x + 0.5) / w, (y + 0.5) / h);
             });
         }
+        return new RgbaImage(w, h, out);
+    }
+
+    /**
+     * As above with the height field {@code heights} (not modified, same size; a height of 1 stands {@code depthPx}
+     * pixels): cast shadows, ambient occlusion and parallax as {@code relief} asks, found by marching rays through the
+     * heights ({@link ReliefTracer}), independently of the horizon map the GPU hosts sample. Gouraud and flat ignore
+     * the relief, as on the GPU.
+     */
+    public static RgbaImage render(RgbaImage colour, NormalMap normals, HeightMap heights, double depthPx, Relief relief,
+                                   Shading shading, Lighting lighting) {
+        if (!relief.usesHeight() || !shading.usesShader() || shading == Shading.FLAT) return render(colour, normals, shading, lighting);
+        int w = colour.width(), h = colour.height();
+        if (!normals.sameSize(w, h) || !heights.sameSize(w, h))
+            throw new IllegalArgumentException("colour, normals and heights differ in size: " + w + "x" + h + ", " + normals + ", " + heights);
+        CanvasSpace space = CanvasSpace.of(w, h);
+        byte[] texture = NormalTexture.encode(normals, 1.0);
+        Lighting lit = relief.eye() == null ? lighting : lighting.withViewer(relief.eye().x(), relief.eye().y(), relief.eye().z());
+        PixelShader shader = new PixelShader(shading, lit, space);
+        ReliefTracer tracer = new ReliefTracer(heights, depthPx);
+        double[][] lights = lighting.lights().stream().map(l -> new double[] {l.x() * w, l.y() * h, l.z() * w}).toArray(double[][]::new);
+        double radius = relief.lightSize() * w / 2;
+        double[] eye = relief.eye() == null ? null : new double[] {relief.eye().x() * w, relief.eye().y() * h, relief.eye().z() * w};
+        int[] out = new int[w * h];
+        IntStream.range(0, h).parallel().forEach(y -> {
+            double[] visible = new double[lights.length];
+            for (int x = 0; x < w; x++) {
+                double sx = x + 0.5, sy = y + 0.5;
+                if (eye != null) {
+                    double[] hit = tracer.parallaxHit(sx, sy, eye[0], eye[1], eye[2]);
+                    sx = hit[0];
+                    sy = hit[1];
+                }
+                // colour and normal from the texel the surface point lies in, as a GL_NEAREST lookup would
+                int tx = Math.max(0, Math.min(w - 1, (int) Math.floor(sx))), ty = Math.max(0, Math.min(h - 1, (int) Math.floor(sy)));
+                int i = ty * w + tx;
+                for (int k = 0; k < lights.length; k++)
+                    visible[k] = relief.shadows() ? tracer.visibility(sx, sy, lights[k][0], lights[k][1], lights[k][2], radius) : 1;
+                double open = relief.occlusion() ? tracer.openness(sx, sy) : 1;
+                double z = heights.data()[i] * depthPx / w;
+                out[y * w + x] = shader.shade(colour.pixels()[i], texture, 3 * i, sx / w, sy / h, z, open, visible);
+            }
+        });
         return new RgbaImage(w, h, out);
     }
 

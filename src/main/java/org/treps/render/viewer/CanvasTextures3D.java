@@ -39,6 +39,16 @@ final class CanvasTextures3D {
         return image;
     }
 
+    /** The normal texture with the height in alpha, as the relief shaders read it (ReliefMaps#normalsWithHeight). */
+    static Texture2D normalsWithHeight(org.treps.render.ReliefMaps relief, NormalMap normals) {
+        byte[] rgba = relief.normalsWithHeight(normals);
+        int w = normals.width(), h = normals.height();
+        int[] px = new int[w * h];
+        for (int i = 0; i < px.length; i++)
+            px[i] = (rgba[4 * i + 3] & 0xff) << 24 | (rgba[4 * i] & 0xff) << 16 | (rgba[4 * i + 1] & 0xff) << 8 | rgba[4 * i + 2] & 0xff;
+        return colour(new RgbaImage(w, h, px));
+    }
+
     private static Texture2D texture(ImageComponent2D image, int format) {
         Texture2D t = new Texture2D(Texture.BASE_LEVEL, format, image.getWidth(), image.getHeight());
         t.setImage(0, image);

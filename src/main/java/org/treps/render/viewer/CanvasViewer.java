@@ -32,6 +32,8 @@ import org.treps.render.CanvasSpace;
 import org.treps.render.Light;
 import org.treps.render.Lighting;
 import org.treps.render.OffAxisFrustum;
+import org.treps.render.Relief;
+import org.treps.render.ReliefMaps;
 
 /**
  * The seed's abstract viewer: it owns the scene graph (universe, locale, a content branch holding the canvas
@@ -46,6 +48,11 @@ public abstract class CanvasViewer implements AutoCloseable {
     protected final RgbaImage colour;
     protected final NormalMap normals;
     protected final CanvasSpace space;
+    /** The height field and its horizons, or null: then the viewer lights the flat normal-mapped quad. */
+    protected final ReliefMaps reliefMaps;
+    private volatile Relief relief;
+    /** The tracked eye in off-axis mode, which drives the parallax; null elsewhere. */
+    private volatile Relief.Eye trackedEye;
     private final Canvas3D canvas;
     private volatile Lighting lighting;
     private SimpleUniverse universe;
@@ -63,6 +70,15 @@ public abstract class CanvasViewer implements AutoCloseable {
     private int offScreenFrames;
 
     protected CanvasViewer(Canvas3D canvas, RgbaImage colour, NormalMap normals, Lighting lighting) {
+        this(canvas, colour, normals, null, Relief.NONE, lighting);
+    }
+
+    protected CanvasViewer(Canvas3D canvas, RgbaImage colour, NormalMap normals, ReliefMaps reliefMaps, Relief relief, Lighting lighting) {
+        if (reliefMaps != null && !reliefMaps.heights().sameSize(colour.width(), colour.height()))
+            throw new IllegalArgumentException("colour is " + colour.width() + "x" + colour.height() + " but heights are "
+                    + reliefMaps.heights().width() + "x" + reliefMaps.heights().height());
+        this.reliefMaps = reliefMaps;
+        this.relief = Objects.requireNonNull(relief);
         if (!normals.sameSize(colour.width(), colour.height()))
             throw new IllegalArgumentException("colour is " + colour.width() + "x" + colour.height() + " but normals are "
                     + normals.width() + "x" + normals.height());
@@ -122,6 +138,25 @@ public abstract class CanvasViewer implements AutoCloseable {
     }
 
     public Canvas3D canvas() { return canvas; }
+
+    /** Whether this viewer was given a height field (without one, {@link #setRelief} changes nothing). */
+    public boolean hasRelief() { return reliefMaps != null; }
+
+    /**
+     * The relief as the shaders get it now: the one set by {@link #setRelief}, with the tracked eye as its parallax
+     * eye while off-axis head coupling runs.
+     */
+    public Relief relief() {
+        Relief r = relief;
+        Relief.Eye eye = trackedEye;
+        return eye != null && r.eye() == null ? r.withEye(eye) : r;
+    }
+
+    /** Switches shadows, occlusion or parallax; takes effect on the next frame. */
+    public void setRelief(Relief r) {
+        relief = Objects.requireNonNull(r);
+        applyLighting(lighting);
+    }
 
     public Lighting lighting() { return lighting; }
 
@@ -240,7 +275,9 @@ public abstract class CanvasViewer implements AutoCloseable {
         if (how.offAxis()) {
             tilt.setTransform(new Transform3D());
             offAxisProjection(view, o, eyeDistance);
+            trackedEye = eyeOnCanvas(o, eyeDistance);
         } else {
+            trackedEye = null;
             view.setCompatibilityModeEnable(false);
             double max = Math.toRadians(how.maxAngleDegrees());
             Transform3D ry = new Transform3D(), rx = new Transform3D();
@@ -270,6 +307,15 @@ public abstract class CanvasViewer implements AutoCloseable {
         view.setCompatibilityModeEnable(true);
         view.setLeftProjection(frustum);
         view.setVpcToEc(vpcToEc);
+    }
+
+    /**
+     * The off-axis eye in canvas units (x, y 0..1 of the canvas from its top-left, z in canvas widths): the quad is as
+     * wide as the window, and its height differs from the window's by the two aspects.
+     */
+    private Relief.Eye eyeOnCanvas(ViewerOffset o, double d) {
+        double windowAspect = (double) canvas.getHeight() / Math.max(1, canvas.getWidth());
+        return new Relief.Eye(0.5 + o.x() / 2, 0.5 + o.y() / 2 * windowAspect / space.aspect(), d / (2 * HALF_WIDTH));
     }
 
     /** The shading's viewer follows the head: the eye's position relative to the (possibly tilted) canvas. */

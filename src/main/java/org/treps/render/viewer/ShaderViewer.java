@@ -19,6 +19,8 @@ import org.jogamp.vecmath.Vector3f;
 import org.treps.model.NormalMap;
 import org.treps.model.RgbaImage;
 import org.treps.render.Lighting;
+import org.treps.render.Relief;
+import org.treps.render.ReliefMaps;
 import org.treps.render.Shading;
 import org.treps.render.ShaderSource;
 import org.treps.render.Uniforms;
@@ -29,8 +31,9 @@ final class ShaderViewer extends CanvasViewer {
     private final Map<String, ShaderAttributeObject> attributes = new HashMap<>();
     private int lightSlots;
 
-    ShaderViewer(Canvas3D canvas, RgbaImage colour, NormalMap normals, Lighting lighting, Shading shading) {
-        super(canvas, colour, normals, lighting);
+    ShaderViewer(Canvas3D canvas, RgbaImage colour, NormalMap normals, ReliefMaps relief, Relief initialRelief,
+                 Lighting lighting, Shading shading) {
+        super(canvas, colour, normals, relief, initialRelief, lighting);
         if (!shading.usesShader()) throw new IllegalArgumentException(shading + " has no shader");
         this.shading = shading;
     }
@@ -41,7 +44,7 @@ final class ShaderViewer extends CanvasViewer {
                 new SourceCodeShader(Shader.SHADING_LANGUAGE_GLSL, Shader.SHADER_TYPE_VERTEX, ShaderSource.vertex()),
                 new SourceCodeShader(Shader.SHADING_LANGUAGE_GLSL, Shader.SHADER_TYPE_FRAGMENT, fragmentSource(initial)),
         });
-        List<Uniforms.Value> values = Uniforms.of(shading, initial, space);
+        List<Uniforms.Value> values = uniforms(initial);
         program.setShaderAttrNames(values.stream().map(Uniforms.Value::name).toArray(String[]::new));
         ShaderAttributeSet set = new ShaderAttributeSet();
         for (Uniforms.Value v : values) {
@@ -55,27 +58,48 @@ final class ShaderViewer extends CanvasViewer {
         appearance.setShaderProgram(program);
         appearance.setShaderAttributeSet(set);
         TextureUnitState colourUnit = textureUnit(() -> CanvasTextures3D.colour(colour), null);
-        appearance.setTextureUnitState(shading == Shading.FLAT ? new TextureUnitState[] {colourUnit}
-                : new TextureUnitState[] {colourUnit, textureUnit(() -> CanvasTextures3D.normals(normals, 1.0), null)});
+        if (shading == Shading.FLAT) {
+            appearance.setTextureUnitState(new TextureUnitState[] {colourUnit});
+        } else if (!relieved()) {
+            appearance.setTextureUnitState(new TextureUnitState[] {colourUnit, textureUnit(() -> CanvasTextures3D.normals(normals, 1.0), null)});
+        } else {
+            int w = colour.width(), h = colour.height();
+            appearance.setTextureUnitState(new TextureUnitState[] {colourUnit,
+                    textureUnit(() -> CanvasTextures3D.normalsWithHeight(reliefMaps, normals), null),
+                    textureUnit(() -> CanvasTextures3D.colour(new RgbaImage(w, h, reliefMaps.horizons().lowAzimuths())), null),
+                    textureUnit(() -> CanvasTextures3D.colour(new RgbaImage(w, h, reliefMaps.horizons().highAzimuths())), null)});
+        }
         PolygonAttributes twoSided = new PolygonAttributes();
         twoSided.setCullFace(PolygonAttributes.CULL_NONE);
         appearance.setPolygonAttributes(twoSided);
         return appearance;
     }
 
-    /** Flat has no lights; the lit models are compiled for the initial number of lights (see ShaderSource). */
+    /**
+     * Flat has no lights; the lit models are compiled for the initial number of lights (see ShaderSource) and, with a
+     * height field, with every relief switch: the keys and menus turn shadows and occlusion off by uniform
+     * ({@link Uniforms}' strengths), and parallax follows the viewer's eye.
+     */
     private String fragmentSource(Lighting initial) {
         lightSlots = initial.lights().size();
-        return shading == Shading.FLAT ? ShaderSource.read("flat.frag") : ShaderSource.fragment(shading, lightSlots);
+        if (shading == Shading.FLAT) return ShaderSource.read("flat.frag");
+        return ShaderSource.fragment(shading, lightSlots, relieved() ? List.of("SHADOWS", "OCCLUSION", "PARALLAX") : List.of());
+    }
+
+    private boolean relieved() { return reliefMaps != null && shading != Shading.FLAT; }
+
+    private List<Uniforms.Value> uniforms(Lighting l) {
+        return relieved() ? Uniforms.of(shading, l, space, relief(), reliefMaps) : Uniforms.of(shading, l, space);
     }
 
     @Override protected void applyLighting(Lighting l) {
         if (shading != Shading.FLAT && l.lights().size() != lightSlots)
             throw new IllegalArgumentException("this viewer was built for " + lightSlots + " light(s); got " + l.lights().size()
                     + " (build a new viewer to change the number of lights)");
-        for (Uniforms.Value v : Uniforms.of(shading, l, space)) {
+        for (Uniforms.Value v : uniforms(l)) {
             ShaderAttributeObject attribute = attributes.get(v.name());
             if (attribute == null || v.name().endsWith("Map")) continue;   // samplers never change
+            if (v.name().startsWith("horizon")) continue;
             attribute.setValue(isArray(v) ? vectors(v.values()) : scalar(v));
         }
     }
@@ -90,6 +114,7 @@ final class ShaderViewer extends CanvasViewer {
         return switch (v.kind()) {
             case INT -> Integer.valueOf((int) f[0]);
             case FLOAT -> Float.valueOf(f[0]);
+            case VEC2 -> new org.jogamp.vecmath.Vector2f(f[0], f[1]);
             case VEC3, VEC3_ARRAY -> new Vector3f(f[0], f[1], f[2]);
         };
     }
