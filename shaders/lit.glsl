@@ -54,13 +54,15 @@ vec3 surfaceNormal(vec3 encoded) {
 
 #ifdef PARALLAX
 // Parallax occlusion mapping: the ray from the eye through this point of the canvas plane is marched down from the
-// top of the relief (height 1) to the plane in about one step per texel it crosses (1..32), and the crossing
-// between the last sample above the height field and the first below it is interpolated linearly.
+// top of the relief (height 1) to the plane in about one step per texel or output pixel it crosses, whichever is
+// larger (1..32), and the crossing between the last sample above the height field and the first below it is
+// interpolated linearly. A 4096 canvas drawn 1920 wide thus takes half the steps it would at full size.
 vec2 parallaxCoord(vec2 tc) {
     vec3 s = vec3(tc.s, (1.0 - tc.t) * aspect, 0.0);
     vec3 toEye = eyePos - s;
     vec2 top = vec2(toEye.x, -toEye.y / aspect) * (depth / toEye.z);   // texture offset where the ray is at height 1
-    float steps = clamp(ceil(length(top * texels)), 1.0, float(PARALLAX_MAX_STEPS));
+    vec2 cell = max(fwidth(tc), 1.0 / texels);                          // texture extent of one step
+    float steps = clamp(ceil(length(top / cell)), 1.0, float(PARALLAX_MAX_STEPS));
     float dz = 1.0 / steps;
     float z = 1.0, zAbove = 1.0, gapAbove = 0.0;
     for (int i = 0; i <= PARALLAX_MAX_STEPS; i++) {

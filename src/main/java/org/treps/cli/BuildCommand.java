@@ -10,6 +10,9 @@ import java.util.concurrent.Callable;
 import org.treps.compose.BuildOptions;
 import org.treps.compose.Surface;
 import org.treps.compose.SurfaceBuilder;
+import org.treps.compose.relief.HorizonBaker;
+import org.treps.compose.relief.ReliefDepth;
+import org.treps.model.HeightMap;
 import org.treps.filters.FilterChain;
 import org.treps.filters.NormalMapFilter.YAxis;
 import org.treps.io.PaintingFiles;
@@ -46,6 +49,10 @@ public final class BuildCommand implements Callable<Integer> {
     @Option(names = "--normal", paramLabel = "OUT.png", description = "Normal map to write (.png, .jpg, .gif).")
     Path normalOut;
 
+    @Option(names = "--ao", paramLabel = "OUT.png",
+            description = "Ambient occlusion map to write: gray, white = open, black = walled in; as deep as --bits, at the chain's NormalMap depth.")
+    Path aoOut;
+
     @Option(names = "--bits", paramLabel = "8|16", defaultValue = "8", description = "Height map depth; 16 needs PNG (default: ${DEFAULT-VALUE}).")
     int bits;
 
@@ -75,7 +82,7 @@ public final class BuildCommand implements Callable<Integer> {
 
         Path height = heightOut, normal = normalOut;
         Path[] inputs = inputs(p);
-        if (height == null && normal == null) {
+        if (height == null && normal == null && aoOut == null) {
             List<Path> written = SurfaceFiles.write(surface, Path.of(""), p.name(), bits, convention, inputs);
             height = written.get(0);
             normal = written.get(1);
@@ -84,11 +91,17 @@ public final class BuildCommand implements Callable<Integer> {
             if (normal != null) NormalMapFiles.write(surface.normalMap(), normal, convention, inputs);
         }
 
+        if (aoOut != null) {
+            HeightMap ao = HorizonBaker.bake(surface.heightMap(), ReliefDepth.of(filterChain)).ambientOcclusion();
+            HeightMapFiles.write(ao, aoOut, bits, inputs);
+        }
+
         PrintWriter out = spec.commandLine().getOut();
         out.printf(Locale.ROOT, "%s: %dx%d, %d strokes, chain %s, %d thread%s%n", p.name(), p.width(), p.height(), p.strokeCount(),
                 chain, n, n == 1 ? "" : "s");
         out.print(surface.timings().format());
         if (height != null) out.println("height map: " + height + " (" + bits + "-bit)");
+        if (aoOut != null) out.println("occlusion map: " + aoOut + " (" + bits + "-bit, depth " + ReliefDepth.of(filterChain) + " px)");
         if (normal != null) out.println("normal map: " + normal + " (+Y " + (convention == YAxis.UP ? "up, OpenGL" : "down, DirectX") + ")");
         out.flush();
         return Main.OK;

@@ -27,6 +27,8 @@ final class KioskCommand implements Callable<Integer> {
 
     @Mixin LightingMixin light;
 
+    @Mixin ReliefOptions relief;
+
     @Mixin HeadTrackingOptions tracking;
 
     @CommandLine.Spec CommandLine.Model.CommandSpec spec;
@@ -36,7 +38,8 @@ final class KioskCommand implements Callable<Integer> {
         HeadCoupling coupling = tracking.coupling();
         PaintingSurfaces.Surface surface = maps.surface();
         PrintWriter err = spec.commandLine().getErr();
-        CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(), light.lighting(),
+        CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(),
+                relief.maps(surface.heights(), surface.chainDepth()), relief.relief(null), light.lighting(),
                 notice -> err.println("treps: " + notice));
         Runnable sweepInstead = () -> viewer.setLightSweep(LightSweep.ellipse(viewer.lighting().light(), sweepSeconds));
         try (TrackedViewerOffset head = tracking.open()) {

@@ -5,6 +5,8 @@ import org.treps.compose.BuildOptions;
 import org.treps.compose.SurfaceBuilder;
 import org.treps.filters.FilterChain;
 import org.treps.io.PaintingFiles;
+import org.treps.compose.relief.ReliefDepth;
+import org.treps.model.HeightMap;
 import org.treps.model.NormalMap;
 import org.treps.model.Painting;
 import org.treps.model.RgbaImage;
@@ -16,14 +18,18 @@ public final class PaintingSurfaces {
 
     private PaintingSurfaces() {}
 
-    /** The colour image and normal map of {@code painting}, built with {@code chain}; progress on the console. */
+    /** The colour image, normal map and height map of {@code painting}, built with {@code chain}; progress on the console. */
     static Surface build(Path painting, FilterChain chain) {
         Painting p = PaintingFiles.open(painting);
         try (ConsoleProgress progress = new ConsoleProgress("build " + p.name())) {
-            NormalMap normals = SurfaceBuilder.build(p, chain, BuildOptions.defaults().withProgress(progress)).normalMap();
-            return new Surface(p.colour(), normals);
+            org.treps.compose.Surface built = SurfaceBuilder.build(p, chain, BuildOptions.defaults().withProgress(progress));
+            return new Surface(p.colour(), built.normalMap(), built.heightMap(), ReliefDepth.of(chain));
         }
     }
 
-    record Surface(RgbaImage colour, NormalMap normals) {}
+    /**
+     * What the renderers light: {@code heights} may be null (maps read without --height), {@code chainDepth} is the
+     * chain's NormalMap strength, null when the maps were read from files.
+     */
+    record Surface(RgbaImage colour, NormalMap normals, HeightMap heights, Double chainDepth) {}
 }

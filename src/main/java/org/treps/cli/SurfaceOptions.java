@@ -4,8 +4,10 @@ import java.nio.file.Path;
 import org.treps.filters.NormalMapFilter.YAxis;
 import org.treps.io.ImageFiles;
 import org.treps.io.chain.ChainPresets;
+import org.treps.io.maps.HeightMapFiles;
 import org.treps.io.maps.NormalMapFiles;
 import org.treps.model.BadInputException;
+import org.treps.model.HeightMap;
 import org.treps.model.NormalMap;
 import org.treps.model.RgbaImage;
 import picocli.CommandLine;
@@ -24,6 +26,10 @@ final class SurfaceOptions {
     @Option(names = "--normal", paramLabel = "N.png", description = "Normal map (RGB = (n+1)/2, green up; 8 or 16 bits), same size as the colour image.")
     Path normal;
 
+    @Option(names = "--height", paramLabel = "H.png",
+            description = "Height map (gray, 8 or 16 bits), same size as the colour image: gives --colour and --normal shadows, occlusion and parallax.")
+    Path height;
+
     @Option(names = "--chain", paramLabel = "standard|simple|fast|complex|FILE.xml",
             description = "The filter chain that builds PAINTING's surface: a preset or a chain file (default: " + PaintingSurfaces.DEFAULT_CHAIN + ").")
     String chain;
@@ -33,8 +39,8 @@ final class SurfaceOptions {
     /** The colour image and normal map: read from --colour/--normal, or built from PAINTING. */
     PaintingSurfaces.Surface surface() {
         CommandLine cl = spec.commandLine();
-        if (painting != null && (colour != null || normal != null))
-            throw new CommandLine.ParameterException(cl, "give either PAINTING or --colour and --normal, not both");
+        if (painting != null && (colour != null || normal != null || height != null))
+            throw new CommandLine.ParameterException(cl, "give either PAINTING or --colour and --normal (and --height), not both");
         if (painting != null)
             return PaintingSurfaces.build(painting, ChainPresets.presetOrFile(chain != null ? chain : PaintingSurfaces.DEFAULT_CHAIN));
         if (colour == null || normal == null)
@@ -47,13 +53,14 @@ final class SurfaceOptions {
             throw new BadInputException(normal, "normal map is " + size[0] + "x" + size[1] + " but the colour image "
                     + colour.getFileName() + " is " + c.width() + "x" + c.height());
         NormalMap n = NormalMapFiles.read(normal, c.width(), c.height(), YAxis.UP);
-        return new PaintingSurfaces.Surface(c, n);
+        HeightMap h = height == null ? null : HeightMapFiles.read(height, c.width(), c.height());
+        return new PaintingSurfaces.Surface(c, n, h, null);
     }
 
     /** The inputs an output must never overwrite. */
     Path[] inputs() {
         boolean chainFile = chain != null && !ChainPresets.names().contains(chain.toLowerCase(java.util.Locale.ROOT));
-        return new Path[] {painting, colour, normal, chainFile ? Path.of(chain) : null};
+        return new Path[] {painting, colour, normal, height, chainFile ? Path.of(chain) : null};
     }
 
     /** A short name for a window title. */

@@ -28,6 +28,8 @@ final class ViewCommand implements Callable<Integer> {
 
     @Mixin LightingMixin light;
 
+    @Mixin ReliefOptions relief;
+
     @Mixin HeadTrackingOptions tracking;
 
     @CommandLine.Spec CommandLine.Model.CommandSpec spec;
@@ -39,7 +41,8 @@ final class ViewCommand implements Callable<Integer> {
         int[] max = LightOptions.size(window);
         double scale = Math.min((double) max[0] / surface.colour().width(), (double) max[1] / surface.colour().height());
         PrintWriter err = spec.commandLine().getErr();
-        CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(), light.lighting(),
+        CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(),
+                relief.maps(surface.heights(), surface.chainDepth()), relief.relief(null), light.lighting(),
                 notice -> err.println("treps: " + notice));
         TrackedViewerOffset head = tracking.requested() ? tracking.open() : null;
         try {

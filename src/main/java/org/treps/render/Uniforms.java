@@ -16,6 +16,9 @@ public final class Uniforms {
 
     public enum Kind { INT, FLOAT, VEC2, VEC3, VEC3_ARRAY }
 
+    /** The eye distance (canvas widths) that stands for "head-on": its parallax is far below a texel. */
+    static final double HEAD_ON = 1e7;
+
     private Uniforms() {}
 
     /** The uniforms {@code shading}'s fragment shader declares, for a canvas of {@code space}. */
@@ -33,11 +36,13 @@ public final class Uniforms {
         if (shading == Shading.FLAT || !shading.usesShader() || maps == null) return out;
         out.add(new Value("horizonLow", Kind.INT, new float[] {HORIZON_LOW_UNIT}));
         out.add(new Value("horizonHigh", Kind.INT, new float[] {HORIZON_HIGH_UNIT}));
-        out.add(scalar("depth", maps.depthInCanvasWidths()));
+        // with every switch off the surface lies flat, as on a host compiled without them
+        out.add(scalar("depth", relief.usesHeight() ? maps.depthInCanvasWidths() : 0));
         out.add(scalar("lightSize", relief.lightSize()));
         out.add(scalar("shadowStrength", relief.shadows() ? 1 : 0));
         out.add(scalar("occlusionStrength", relief.occlusion() ? 1 : 0));
-        double[] eye = relief.eye() != null ? space.point(relief.eye().x(), relief.eye().y(), relief.eye().z()) : space.viewer(lighting);
+        // without an eye the view is head-on, as from infinitely far above: no parallax (for hosts compiled with it)
+        double[] eye = relief.eye() != null ? space.point(relief.eye().x(), relief.eye().y(), relief.eye().z()) : space.point(0.5, 0.5, HEAD_ON);
         out.add(new Value("eyePos", Kind.VEC3, new float[] {(float) eye[0], (float) eye[1], (float) eye[2]}));
         out.add(new Value("texels", Kind.VEC2, new float[] {maps.heights().width(), maps.heights().height()}));
         return out;

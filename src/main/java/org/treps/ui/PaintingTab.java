@@ -22,6 +22,8 @@ import org.treps.model.Painting;
 import org.treps.model.RgbaImage;
 import org.treps.render.Lighting;
 import org.treps.render.Shading;
+import org.treps.compose.relief.ReliefDepth;
+import org.treps.render.Relief;
 import org.treps.render.reference.ReferenceRenderer;
 
 /**
@@ -47,6 +49,9 @@ final class PaintingTab extends JPanel {
     private NormalMap litFor;
     private HeightMap shownHeight;
     private NormalMap shownNormal;
+    private final JToggleButton shadows = new JToggleButton("Shadows", true);
+    /** Counts lit-preview requests, so a preview made for an older setting is dropped when it arrives. */
+    private int litRequest;
 
     PaintingTab() {
         super(new BorderLayout());
@@ -82,6 +87,14 @@ final class PaintingTab extends JPanel {
             modeButtons.add(b);
             bar.add(b);
         }
+        shadows.setName("previewShadows");
+        shadows.setToolTipText("Cast shadows and ambient occlusion from the height map in the lit preview");
+        shadows.addActionListener(e -> {
+            image.setImage(PreviewMode.LIT, null);
+            litFor = null;
+            if (image.mode() == PreviewMode.LIT) ensureLitPreview();
+        });
+        bar.add(shadows);
         bar.addSeparator();
         JButton fit = new JButton("Fit");
         fit.setName("zoomFit");
@@ -137,20 +150,29 @@ final class PaintingTab extends JPanel {
         if (m == PreviewMode.LIT) ensureLitPreview();
     }
 
-    /** The lit preview is the render layer's CPU Phong of the maps in effect, made when first looked at. */
+    /**
+     * The lit preview is the render layer's CPU Phong of the maps in effect, made when first looked at; with the
+     * Shadows button down and a height map it casts shadows and ambient occlusion at the chain's NormalMap depth.
+     */
     private void ensureLitPreview() {
         NormalMap n = normal();
         if (n == null || painting == null || image.image(PreviewMode.LIT) != null || litFor == n) return;
         litFor = n;
         RgbaImage colour = painting.colour();
+        HeightMap h = height();
+        boolean relief = shadows.isSelected() && h != null && h.sameSize(colour.width(), colour.height());
+        double depth = depth();
+        int request = ++litRequest;
         new javax.swing.SwingWorker<java.awt.image.BufferedImage, Void>() {
             @Override protected java.awt.image.BufferedImage doInBackground() {
-                return PreviewImages.colour(ReferenceRenderer.render(colour, n, Shading.PHONG, Lighting.defaults()));
+                return PreviewImages.colour(relief
+                        ? ReferenceRenderer.render(colour, n, h, depth, Relief.DEFAULT, Shading.PHONG, Lighting.defaults())
+                        : ReferenceRenderer.render(colour, n, Shading.PHONG, Lighting.defaults()));
             }
 
             @Override protected void done() {
                 try {
-                    if (normal() == n) image.setImage(PreviewMode.LIT, get());
+                    if (normal() == n && request == litRequest) image.setImage(PreviewMode.LIT, get());
                 } catch (InterruptedException e) {
                     Thread.currentThread().interrupt();
                 } catch (java.util.concurrent.ExecutionException e) {
@@ -179,6 +201,15 @@ final class PaintingTab extends JPanel {
 
     /** The two filter trees; null until a painting is open. */
     ChainPanes chainPanes() { return chainPanes; }
+
+    /** The relief depth of the chain being edited (its NormalMap strength), the default when it cannot say. */
+    private double depth() {
+        try {
+            return ReliefDepth.of(history.value().chain().toChain());
+        } catch (IllegalArgumentException e) {
+            return ReliefDepth.DEFAULT_PX;
+        }
+    }
 
     /** The height map in effect: an imported one, else the last build's; null before either. */
     HeightMap height() {

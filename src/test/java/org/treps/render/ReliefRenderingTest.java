@@ -142,6 +142,14 @@ class ReliefRenderingTest {
         HeightMap heights = ReliefScenes.blobs(w, h, 6);
         RgbaImage expected = render(Host.REFERENCE, colour, heights, 8, relief, shading, lighting);
         RgbaImage actual = render(Host.OSMESA, colour, heights, 8, relief, shading, lighting);
+        assertClose("relief-" + name, expected, actual);
+    }
+
+    /** Within {@link #MEAN_TOLERANCE} and {@link #OUTLIER_FRACTION}; on failure the PNGs go to target/render-failures. */
+    static void assertClose(String name, RgbaImage expected, RgbaImage actual) {
+        assertThat(actual.width()).isEqualTo(expected.width());
+        assertThat(actual.height()).isEqualTo(expected.height());
+        int w = expected.width(), h = expected.height();
         double sum = 0;
         int outliers = 0;
         for (int i = 0; i < w * h; i++) {
@@ -150,7 +158,7 @@ class ReliefRenderingTest {
             if (ImageComparison.maxChannelDifference(a, b) > OUTLIER_LEVELS) outliers++;
         }
         double mean = sum / (w * h), fraction = (double) outliers / (w * h);
-        if (mean > MEAN_TOLERANCE || fraction > OUTLIER_FRACTION) ImageComparison.write("relief-" + name, expected, actual);
+        if (mean > MEAN_TOLERANCE || fraction > OUTLIER_FRACTION) ImageComparison.write(name, expected, actual);
         System.out.printf("relief %s: mean difference %.2f levels, %.1f %% of pixels over %d%n", name, mean, 100 * fraction, OUTLIER_LEVELS);
         assertThat(mean).as(name + ": mean channel difference").isLessThanOrEqualTo(MEAN_TOLERANCE);
         assertThat(fraction).as(name + ": fraction of pixels over " + OUTLIER_LEVELS + " levels apart").isLessThanOrEqualTo(OUTLIER_FRACTION);

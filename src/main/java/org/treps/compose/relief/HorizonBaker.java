@@ -1,17 +1,19 @@
 package org.treps.compose.relief;
 
-import java.util.ArrayList;
-import java.util.List;
+import java.util.Arrays;
 import java.util.stream.IntStream;
 import org.treps.model.HeightMap;
 
 /**
- * Bakes a {@link HorizonMap} in time linear in the texels: for each azimuth, every image line in that direction
- * is swept once from its far end while an upper convex hull of the heights already passed is kept on a stack
- * (the horizon of a texel is the tangent from it to that hull; a hull point under the line from a nearer texel to
- * a farther hull point can never be anyone's horizon again, so it is popped). Lines run in parallel; azimuths
- * one after another, so each texel's words are written by one thread at a time. Horizons reach to the image edge,
- * with nothing beyond it.
+ * Bakes a {@link HorizonMap} in time linear in the texels. For each azimuth every image line in that direction is
+ * swept once from its far end while an upper convex hull of the heights already passed is kept on a stack: the
+ * horizon of a texel is the tangent from it to that hull, and a hull point under the line from a nearer texel to a
+ * farther hull point can never be anyone's horizon again, so it is popped (amortised O(1) per texel).
+ * <p>
+ * Memory order decides the speed: a column or diagonal walked texel by texel misses the cache at every step (the
+ * first version took 32 s for 4096²), so lines that cross rows advance together, one row at a time, each with its
+ * own small hull stack; rows are then read in order. The eight azimuths run as independent tasks (one byte plane
+ * each) and are packed into the two ARGB words at the end.
  */
 public final class HorizonBaker {
     private HorizonBaker() {}
@@ -20,64 +22,85 @@ public final class HorizonBaker {
     public static HorizonMap bake(HeightMap heights, double depthPx) {
         if (!(depthPx >= 0 && Double.isFinite(depthPx))) throw new IllegalArgumentException("depth must be 0 or more pixels, was " + depthPx);
         int w = heights.width(), h = heights.height();
-        int[] low = new int[w * h], high = new int[w * h];
-        float[] sum = new float[w * h];
         float[] d = heights.data();
-        for (int k = 0; k < HorizonMap.DIRECTIONS; k++) {
-            int dx = HorizonMap.STEPS[k][0], dy = HorizonMap.STEPS[k][1];
-            double stepLength = Math.hypot(dx, dy);
-            int[] words = k < 4 ? low : high;
-            int shift = HorizonMap.SHIFTS[k % 4];
-            int[] ends = lineEnds(w, h, dx, dy);
-            int longest = Math.max(w, h);
-            IntStream.range(0, ends.length).parallel().forEach(new java.util.function.IntConsumer() {
-                // one hull per worker thread, reused line after line
-                final ThreadLocal<double[][]> hull = ThreadLocal.withInitial(() -> new double[][] {new double[longest], new double[longest]});
-
-                @Override public void accept(int line) {
-                    double[][] stack = hull.get();
-                    sweep(d, w, h, ends[line] % w, ends[line] / w, dx, dy, depthPx / stepLength, stack[0], stack[1], words, shift, sum);
+        byte[][] planes = new byte[HorizonMap.DIRECTIONS][];
+        IntStream.range(0, HorizonMap.DIRECTIONS).parallel().forEach(k -> planes[k] = azimuth(d, w, h, depthPx, k));
+        int[] low = new int[w * h], high = new int[w * h];
+        float[] open = new float[w * h];
+        IntStream.range(0, h).parallel().forEach(y -> {
+            for (int i = y * w, end = i + w; i < end; i++) {
+                int lo = 0, hi = 0;
+                double sum = 0;
+                for (int k = 0; k < HorizonMap.DIRECTIONS; k++) {
+                    int b = planes[k][i] & 0xff;
+                    if (k < 4) lo |= b << HorizonMap.SHIFTS[k]; else hi |= b << HorizonMap.SHIFTS[k - 4];
+                    double s = b / 255.0;
+                    sum += s * s;
                 }
-            });
-        }
-        for (int i = 0; i < sum.length; i++) sum[i] = 1 - sum[i] / HorizonMap.DIRECTIONS;
-        return new HorizonMap(w, h, depthPx, low, high, sum);
+                low[i] = lo;
+                high[i] = hi;
+                open[i] = (float) (1 - sum / HorizonMap.DIRECTIONS);
+            }
+        });
+        return new HorizonMap(w, h, depthPx, low, high, open);
     }
 
-    /**
-     * One line, walked backwards from its end texel ({@code x}, {@code y}). Distances are in steps along the line and
-     * heights in steps too ({@code scale} = depth / step length), so the slope needs no further scaling.
-     */
-    private static void sweep(float[] d, int w, int h, int x, int y, int dx, int dy, double scale,
-                              double[] hullT, double[] hullZ, int[] words, int shift, float[] sum) {
-        int top = -1;
-        for (int t = 0; x >= 0 && y >= 0 && x < w && y < h; t--, x -= dx, y -= dy) {
-            int i = y * w + x;
-            double z = d[i] * scale;
-            // pop hull points that lie under the line from this texel to the one beneath them on the stack
-            while (top >= 1 && (hullZ[top] - z) * (hullT[top - 1] - t) <= (hullZ[top - 1] - z) * (hullT[top] - t)) top--;
+    /** One azimuth's horizons as encoded bytes, row-major. Heights are measured in steps along the line. */
+    private static byte[] azimuth(float[] d, int w, int h, double depthPx, int k) {
+        int dx = HorizonMap.STEPS[k][0], dy = HorizonMap.STEPS[k][1];
+        double scale = depthPx / Math.hypot(dx, dy);
+        byte[] out = new byte[w * h];
+        if (dy == 0) {
+            Hull hull = new Hull();
+            for (int y = 0; y < h; y++) {
+                hull.clear();
+                // walk the row against its direction, from the end the horizon looks towards
+                for (int s = 0; s < w; s++) {
+                    int x = dx > 0 ? w - 1 - s : s, i = y * w + x;
+                    out[i] = hull.add(-s, d[i] * scale);
+                }
+            }
+            return out;
+        }
+        // lines that cross rows: one hull per line, all advancing a row at a time from the far end
+        int lines = w + h;
+        Hull[] hulls = new Hull[lines];
+        for (int r = 0; r < h; r++) {
+            int y = dy > 0 ? h - 1 - r : r;   // t = -r: the position along every line, decreasing away from the far end
+            for (int x = 0; x < w; x++) {
+                int line = dx == 0 ? x : dx == dy ? x - y + h - 1 : x + y;
+                Hull hull = hulls[line];
+                if (hull == null) hulls[line] = hull = new Hull();
+                int i = y * w + x;
+                out[i] = hull.add(-r, d[i] * scale);
+            }
+        }
+        return out;
+    }
+
+    /** The upper convex hull of the points (t, z) already passed on one line, nearest last. */
+    static final class Hull {
+        private double[] t = new double[8], z = new double[8];
+        private int top = -1;
+
+        void clear() { top = -1; }
+
+        /** The encoded horizon of a point at {@code pt} (smaller than every t so far) and height {@code pz}; then adds it. */
+        byte add(double pt, double pz) {
+            // pop hull points that lie under the line from this point to the one beneath them on the stack
+            while (top >= 1 && (z[top] - pz) * (t[top - 1] - pt) <= (z[top - 1] - pz) * (t[top] - pt)) top--;
             double sine = 0;
             if (top >= 0) {
-                double rise = hullZ[top] - z, run = hullT[top] - t;
+                double rise = z[top] - pz, run = t[top] - pt;
                 if (rise > 0) sine = rise / Math.sqrt(rise * rise + run * run);
             }
-            words[i] |= HorizonMap.encode(sine) << shift;
-            sum[i] += (float) sine;
-            top++;
-            hullT[top] = t;
-            hullZ[top] = z;
-        }
-    }
-
-    /** Texels whose next step in (dx, dy) leaves the image: where each line of that direction ends, once each. */
-    static int[] lineEnds(int w, int h, int dx, int dy) {
-        List<Integer> ends = new ArrayList<>();
-        for (int y = 0; y < h; y++)
-            for (int x = 0; x < w; x++) {
-                boolean edge = (dx > 0 && x == w - 1) || (dx < 0 && x == 0) || (dy > 0 && y == h - 1) || (dy < 0 && y == 0);
-                if (edge) ends.add(y * w + x);
-                else if (x > 0 && x < w - 1 && y > 0 && y < h - 1) x = w - 2;   // skip the interior of the row
+            if (++top == t.length) {
+                t = Arrays.copyOf(t, 2 * top);
+                z = Arrays.copyOf(z, 2 * top);
             }
-        return ends.stream().mapToInt(Integer::intValue).toArray();
+            t[top] = pt;
+            z[top] = pz;
+            return (byte) HorizonMap.encode(sine);
+        }
     }
 }

@@ -67,7 +67,7 @@ public final class HorizonMap {
     }
 
     /**
-     * Ambient occlusion from the unquantised horizons: 1 − mean over azimuths of the horizon's elevation sine,
+     * Ambient occlusion from the stored horizons: 1 − mean over azimuths of the horizon's elevation sine,
      * so 1 is open ground and 0 a texel walled in on every side. A fresh map the caller owns.
      */
     public HeightMap ambientOcclusion() { return new HeightMap(width, height, occlusion.clone()); }

@@ -140,9 +140,10 @@ public final class OffscreenRenderer implements AutoCloseable {
             bind(Uniforms.COLOUR_UNIT, textures.colour, filter);
             bind(Uniforms.NORMAL_UNIT, withRelief ? textures.normalWithHeight : textures.normalTexture(), filter);
             if (withRelief) {
-                // horizons are smooth across texels: always bilinear, so shadow edges do not step at texel borders
-                bind(Uniforms.HORIZON_LOW_UNIT, textures.horizonLow, GL_LINEAR);
-                bind(Uniforms.HORIZON_HIGH_UNIT, textures.horizonHigh, GL_LINEAR);
+                // magnified, horizons are bilinear so shadow edges do not step at texel borders; minified (a texel
+                // under a pixel) the nearest texel of the nearest mipmap costs a quarter of the reads
+                bindHorizon(Uniforms.HORIZON_LOW_UNIT, textures.horizonLow);
+                bindHorizon(Uniforms.HORIZON_HIGH_UNIT, textures.horizonHigh);
             }
             quad(1);
             glUseProgram(0);
@@ -182,6 +183,13 @@ public final class OffscreenRenderer implements AutoCloseable {
         glActiveTexture(GL_TEXTURE0 + unit);
         glBindTexture(GL_TEXTURE_2D, texture);
         filter(filter);
+    }
+
+    private static void bindHorizon(int unit, int texture) {
+        glActiveTexture(GL_TEXTURE0 + unit);
+        glBindTexture(GL_TEXTURE_2D, texture);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     }
 
     /** {@code GL_NEAREST} for exact texel reads, else bilinear from the nearest mipmap level (trilinear costs twice the texture reads). */

@@ -152,6 +152,9 @@ public abstract class CanvasViewer implements AutoCloseable {
         return eye != null && r.eye() == null ? r.withEye(eye) : r;
     }
 
+    /** The relief as last set, without the tracked eye. */
+    public Relief reliefSetting() { return relief; }
+
     /** Switches shadows, occlusion or parallax; takes effect on the next frame. */
     public void setRelief(Relief r) {
         relief = Objects.requireNonNull(r);

@@ -51,6 +51,8 @@ public final class LightControls {
         switch (code) {
             case KeyEvent.VK_ESCAPE -> { onEscape.run(); return; }
             case KeyEvent.VK_R -> { viewer.resetView(); return; }
+            case KeyEvent.VK_H -> { toggleShadows(viewer); return; }
+            case KeyEvent.VK_O -> { toggleOcclusion(viewer); return; }
             case KeyEvent.VK_PAGE_UP, KeyEvent.VK_ADD, KeyEvent.VK_PLUS, KeyEvent.VK_EQUALS -> l = l.withFirstLight(light.at(light.x(), light.y(), light.z() + Z_STEP));
             case KeyEvent.VK_PAGE_DOWN, KeyEvent.VK_SUBTRACT, KeyEvent.VK_MINUS ->
                     l = l.withFirstLight(light.at(light.x(), light.y(), Math.max(MIN_Z, light.z() - Z_STEP)));
@@ -71,5 +73,17 @@ public final class LightControls {
             }
         }
         viewer.setLighting(l);
+    }
+
+    /** Shadows on or off (the H key; the View menu sets them); nothing shows without a height map. */
+    static void toggleShadows(CanvasViewer viewer) {
+        org.treps.render.Relief r = viewer.relief();
+        viewer.setRelief(viewer.reliefSetting().withShadows(!r.shadows()));
+    }
+
+    /** Ambient occlusion on or off (the O key). */
+    static void toggleOcclusion(CanvasViewer viewer) {
+        org.treps.render.Relief r = viewer.relief();
+        viewer.setRelief(viewer.reliefSetting().withOcclusion(!r.occlusion()));
     }
 }

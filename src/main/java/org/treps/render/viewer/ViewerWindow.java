@@ -1,6 +1,7 @@
 package org.treps.render.viewer;
 
 import java.awt.BorderLayout;
+import java.awt.CheckboxMenuItem;
 import java.awt.Cursor;
 import java.awt.Frame;
 import java.awt.GraphicsDevice;
@@ -27,6 +28,7 @@ public final class ViewerWindow {
     private final Frame frame;
     private final CanvasViewer viewer;
     private final CountDownLatch closed = new CountDownLatch(1);
+    private CheckboxMenuItem[] reliefItems = new CheckboxMenuItem[0];
 
     private ViewerWindow(Frame frame, CanvasViewer viewer) {
         this.frame = frame;
@@ -101,12 +103,24 @@ public final class ViewerWindow {
         MenuItem quit = new MenuItem("Close", new MenuShortcut(KeyEvent.VK_W));
         quit.addActionListener(e -> close());
         view.add(reset);
+        if (viewer.hasRelief()) {
+            CheckboxMenuItem shadows = new CheckboxMenuItem("Shadows (H)", viewer.relief().shadows());
+            shadows.addItemListener(e -> viewer.setRelief(viewer.reliefSetting().withShadows(shadows.getState())));
+            CheckboxMenuItem occlusion = new CheckboxMenuItem("Ambient occlusion (O)", viewer.relief().occlusion());
+            occlusion.addItemListener(e -> viewer.setRelief(viewer.reliefSetting().withOcclusion(occlusion.getState())));
+            view.add(shadows);
+            view.add(occlusion);
+            reliefItems = new CheckboxMenuItem[] {shadows, occlusion};
+        }
         view.add(quit);
         bar.add(view);
         return bar;
     }
 
     public Frame frame() { return frame; }
+
+    /** The View menu's Shadows and Ambient occlusion items (empty without a height map), for tests. */
+    public CheckboxMenuItem[] reliefItems() { return reliefItems.clone(); }
 
     public CanvasViewer viewer() { return viewer; }
 

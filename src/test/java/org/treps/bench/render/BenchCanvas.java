@@ -30,4 +30,13 @@ final class BenchCanvas {
             }
         return new NormalMap(SIDE, SIDE, xyz);
     }
+
+    /** Ridged paint 0..1 for the relief benchmarks: strokes of a few dozen texels, like the normals above. */
+    static org.treps.model.HeightMap heights() {
+        float[] h = new float[SIDE * SIDE];
+        for (int y = 0; y < SIDE; y++)
+            for (int x = 0; x < SIDE; x++)
+                h[y * SIDE + x] = (float) (0.5 + 0.25 * Math.sin(x * 0.05 + Math.sin(y * 0.013)) + 0.25 * Math.cos(y * 0.07 + x * 0.01));
+        return new org.treps.model.HeightMap(SIDE, SIDE, h);
+    }
 }
