@@ -21,6 +21,8 @@ class ArchitectureTest {
             .layer("filters").definedBy("org.treps.filters..")
             .layer("compose").definedBy("org.treps.compose..")
             .layer("io").definedBy("org.treps.io..")
+            // the painterly renderer is an algorithm that writes a stroke file: it sits above io, beside render
+            .layer("painterly").definedBy("org.treps.painterly..")
             .layer("render").definedBy("org.treps.render..")
             .layer("track").definedBy("org.treps.track..")
             .layer("ui").definedBy("org.treps.ui..")
@@ -29,9 +31,10 @@ class ArchitectureTest {
             .whereLayer("ui").mayOnlyBeAccessedByLayers("cli")
             .whereLayer("track").mayOnlyBeAccessedByLayers("ui", "cli")
             .whereLayer("render").mayOnlyBeAccessedByLayers("ui", "cli")
-            .whereLayer("io").mayOnlyBeAccessedByLayers("render", "track", "ui", "cli")
-            .whereLayer("compose").mayOnlyBeAccessedByLayers("io", "render", "track", "ui", "cli")
-            .whereLayer("filters").mayOnlyBeAccessedByLayers("compose", "io", "render", "track", "ui", "cli")
+            .whereLayer("painterly").mayOnlyBeAccessedByLayers("ui", "cli")
+            .whereLayer("io").mayOnlyBeAccessedByLayers("painterly", "render", "track", "ui", "cli")
+            .whereLayer("compose").mayOnlyBeAccessedByLayers("io", "painterly", "render", "track", "ui", "cli")
+            .whereLayer("filters").mayOnlyBeAccessedByLayers("compose", "io", "painterly", "render", "track", "ui", "cli")
             .because("lower layers must stay usable without the ones above (a batch server has no GUI, a filter has no file)");
 
     @ArchTest

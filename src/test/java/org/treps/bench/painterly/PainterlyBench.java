@@ -20,8 +20,8 @@ import org.openjdk.jmh.annotations.State;
 import org.openjdk.jmh.annotations.TearDown;
 import org.openjdk.jmh.annotations.Warmup;
 import org.treps.io.ImageFiles;
-import org.treps.io.painterly.PainterlyRenderer;
-import org.treps.io.painterly.PainterlyStyle;
+import org.treps.painterly.PainterlyRenderer;
+import org.treps.painterly.PainterlyStyle;
 import org.treps.model.Progress;
 import org.treps.model.RgbaImage;
 

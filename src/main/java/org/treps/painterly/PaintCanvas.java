@@ -1,4 +1,4 @@
-package org.treps.io.painterly;
+package org.treps.painterly;
 
 /**
  * The canvas being painted: colour planes over a ground colour, plus how much paint covers each pixel.

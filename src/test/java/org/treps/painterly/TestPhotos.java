@@ -1,4 +1,4 @@
-package org.treps.io.painterly;
+package org.treps.painterly;
 
 import java.nio.file.Path;
 import org.treps.io.ImageFiles;

@@ -1,4 +1,4 @@
-package org.treps.io.painterly;
+package org.treps.painterly;
 
 import static org.assertj.core.api.Assertions.assertThat;
 

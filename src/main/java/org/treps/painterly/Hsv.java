@@ -1,4 +1,4 @@
-package org.treps.io.painterly;
+package org.treps.painterly;
 
 /** HSV conversions for colour jitter; hue in turns (0..1), saturation and value in 0..1. */
 final class Hsv {
