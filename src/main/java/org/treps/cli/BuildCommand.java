@@ -1,9 +1,7 @@
 package org.treps.cli;
 
 import java.io.PrintWriter;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
@@ -11,9 +9,9 @@ import org.treps.compose.BuildOptions;
 import org.treps.compose.Surface;
 import org.treps.compose.SurfaceBuilder;
 import org.treps.filters.FilterChain;
-import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.model.YAxis;
 import org.treps.io.PaintingFiles;
-import org.treps.io.StrokeFileWriter;
+import org.treps.io.InputFiles;
 import org.treps.io.chain.ChainPresets;
 import org.treps.io.maps.HeightMapFiles;
 import org.treps.io.maps.NormalMapFiles;
@@ -46,7 +44,7 @@ public final class BuildCommand implements Callable<Integer> {
     @Option(names = "--normal", paramLabel = "OUT.png", description = "Normal map to write (.png, .jpg, .gif).")
     Path normalOut;
 
-    @Option(names = "--bits", paramLabel = "8|16", defaultValue = "8", description = "Height map depth; 16 needs PNG (default: ${DEFAULT-VALUE}).")
+    @Option(names = "--bits", paramLabel = "8|16", defaultValue = "8", description = "Bits a channel of both maps; 16 needs PNG (default: ${DEFAULT-VALUE}).")
     int bits;
 
     @Option(names = "--normal-y", paramLabel = "up|down",
@@ -67,6 +65,10 @@ public final class BuildCommand implements Callable<Integer> {
 
         FilterChain filterChain = ChainPresets.presetOrFile(chain);
         Painting p = PaintingFiles.open(painting);
+        InputFiles inputFiles = InputFiles.of(p).and(ChainPresets.fileOf(chain));
+        // refused before the build, so a mistyped output costs no time
+        if (heightOut != null) inputFiles.refuse(heightOut);
+        if (normalOut != null) inputFiles.refuse(normalOut);
         Surface surface;
         try (ConsoleProgress progress = new ConsoleProgress("build " + p.name())) {
             surface = SurfaceBuilder.build(p, filterChain, BuildOptions.defaults().withThreads(n).withProgress(progress));
@@ -74,14 +76,14 @@ public final class BuildCommand implements Callable<Integer> {
         YAxis convention = y != null ? y : surface.yAxis();
 
         Path height = heightOut, normal = normalOut;
-        Path[] inputs = inputs(p);
+        Path[] inputs = inputFiles.toArray();
         if (height == null && normal == null) {
             List<Path> written = SurfaceFiles.write(surface, Path.of(""), p.name(), bits, convention, inputs);
             height = written.get(0);
             normal = written.get(1);
         } else {
             if (height != null) HeightMapFiles.write(surface.heightMap(), height, bits, inputs);
-            if (normal != null) NormalMapFiles.write(surface.normalMap(), normal, convention, inputs);
+            if (normal != null) NormalMapFiles.write(surface.normalMap(), normal, convention, bits, inputs);
         }
 
         PrintWriter out = spec.commandLine().getOut();
@@ -89,7 +91,7 @@ public final class BuildCommand implements Callable<Integer> {
                 chain, n, n == 1 ? "" : "s");
         out.print(surface.timings().format());
         if (height != null) out.println("height map: " + height + " (" + bits + "-bit)");
-        if (normal != null) out.println("normal map: " + normal + " (+Y " + (convention == YAxis.UP ? "up, OpenGL" : "down, DirectX") + ")");
+        if (normal != null) out.println("normal map: " + normal + " (" + bits + "-bit, +Y " + (convention == YAxis.UP ? "up, OpenGL" : "down, DirectX") + ")");
         out.flush();
         return Main.OK;
     }
@@ -101,15 +103,5 @@ public final class BuildCommand implements Callable<Integer> {
             case "down", "dx", "directx" -> YAxis.DOWN;
             default -> throw new CommandLine.ParameterException(spec.commandLine(), "--normal-y must be up or down, was " + normalY);
         };
-    }
-
-    /** The painting's own files, which no export may replace. */
-    private Path[] inputs(Painting p) {
-        List<Path> in = new ArrayList<>();
-        in.add(painting);
-        if (Files.isDirectory(painting)) in.add(painting.resolve(StrokeFileWriter.XML_NAME));
-        if (p.source() != null) in.add(p.source());
-        if (!ChainPresets.names().contains(chain.toLowerCase(Locale.ROOT))) in.add(Path.of(chain));
-        return in.toArray(new Path[0]);
     }
 }

@@ -8,8 +8,9 @@ import java.util.concurrent.Callable;
 import org.treps.compose.BuildOptions;
 import org.treps.compose.Surface;
 import org.treps.compose.SurfaceBuilder;
-import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.model.YAxis;
 import org.treps.io.ImageFiles;
+import org.treps.io.InputFiles;
 import org.treps.io.PaintingFiles;
 import org.treps.io.chain.ChainPresets;
 import org.treps.io.maps.HeightMapFiles;
@@ -70,8 +71,9 @@ final class DemoCommand implements Callable<Integer> {
         Path height = outDir.resolve(p.name() + "_height.png");
         Path normal = NormalMapFiles.suggestName(outDir.resolve(p.name()), YAxis.UP);
         Path render = outDir.resolve(p.name() + "_phong.png");
-        HeightMapFiles.write(surface.heightMap(), height, 16, source);
-        NormalMapFiles.write(surface.normalMap(), normal, YAxis.UP, source);
+        Path[] inputs = InputFiles.of(p).toArray();
+        HeightMapFiles.write(surface.heightMap(), height, 16, inputs);
+        NormalMapFiles.write(surface.normalMap(), normal, YAxis.UP, inputs);
         out.println("height map:  " + height + " (16-bit)");
         out.println("normal map:  " + normal + " (+Y up, OpenGL)");
         out.flush();
@@ -80,7 +82,7 @@ final class DemoCommand implements Callable<Integer> {
         try (OffscreenRenderer renderer = OffscreenRenderer.open();
              CanvasTextures textures = renderer.upload(colour, surface.normalMap(), notice -> out.println("notice: " + notice))) {
             RgbaImage lit = renderer.render(textures, Shading.PHONG, Lighting.defaults(), colour.width(), colour.height());
-            ImageFiles.writePng(lit, render, source);
+            ImageFiles.writePng(lit, render, inputs);
             out.println("phong render: " + render + " (" + renderer.describe() + ")");
         }
         out.flush();

@@ -4,6 +4,7 @@ import java.nio.file.Path;
 import org.treps.compose.BuildOptions;
 import org.treps.compose.SurfaceBuilder;
 import org.treps.filters.FilterChain;
+import org.treps.io.InputFiles;
 import org.treps.io.PaintingFiles;
 import org.treps.model.NormalMap;
 import org.treps.model.Painting;
@@ -21,9 +22,10 @@ public final class PaintingSurfaces {
         Painting p = PaintingFiles.open(painting);
         try (ConsoleProgress progress = new ConsoleProgress("build " + p.name())) {
             NormalMap normals = SurfaceBuilder.build(p, chain, BuildOptions.defaults().withProgress(progress)).normalMap();
-            return new Surface(p.colour(), normals);
+            return new Surface(p.colour(), normals, InputFiles.of(p));
         }
     }
 
-    record Surface(RgbaImage colour, NormalMap normals) {}
+    /** @param inputs the files it was read from, which no output may replace */
+    record Surface(RgbaImage colour, NormalMap normals, InputFiles inputs) {}
 }

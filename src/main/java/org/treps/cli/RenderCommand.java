@@ -30,6 +30,7 @@ final class RenderCommand implements Callable<Integer> {
 
     @Override public Integer call() {
         PaintingSurfaces.Surface surface = maps.surface();
+        surface.inputs().refuse(out);   // before the render, not after
         int[] wh = size == null ? new int[] {surface.colour().width(), surface.colour().height()} : LightOptions.size(size);
         var shading = light.shading();
         var lighting = light.lighting();
@@ -39,7 +40,7 @@ final class RenderCommand implements Callable<Integer> {
                      notice -> spec.commandLine().getErr().println("treps: " + notice))) {
             image = renderer.render(textures, shading, lighting, wh[0], wh[1]);
         }
-        ImageFiles.writePng(image, out, maps.inputs());
+        ImageFiles.writePng(image, out, surface.inputs().toArray());
         return Main.OK;
     }
 }

@@ -1,8 +1,9 @@
 package org.treps.cli;
 
 import java.nio.file.Path;
-import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.model.YAxis;
 import org.treps.io.ImageFiles;
+import org.treps.io.InputFiles;
 import org.treps.io.chain.ChainPresets;
 import org.treps.io.maps.NormalMapFiles;
 import org.treps.model.BadInputException;
@@ -30,13 +31,15 @@ final class SurfaceOptions {
 
     @CommandLine.Spec(CommandLine.Spec.Target.MIXEE) CommandLine.Model.CommandSpec spec;
 
-    /** The colour image and normal map: read from --colour/--normal, or built from PAINTING. */
+    /** The colour image and normal map, read from --colour/--normal or built from PAINTING, with every file they came from (InputFiles). */
     PaintingSurfaces.Surface surface() {
         CommandLine cl = spec.commandLine();
         if (painting != null && (colour != null || normal != null))
             throw new CommandLine.ParameterException(cl, "give either PAINTING or --colour and --normal, not both");
-        if (painting != null)
-            return PaintingSurfaces.build(painting, ChainPresets.presetOrFile(chain != null ? chain : PaintingSurfaces.DEFAULT_CHAIN));
+        if (painting != null) {
+            PaintingSurfaces.Surface built = PaintingSurfaces.build(painting, ChainPresets.presetOrFile(chain != null ? chain : PaintingSurfaces.DEFAULT_CHAIN));
+            return new PaintingSurfaces.Surface(built.colour(), built.normals(), built.inputs().and(ChainPresets.fileOf(chain)));
+        }
         if (colour == null || normal == null)
             throw new CommandLine.ParameterException(cl, "need PAINTING, or both --colour and --normal");
         if (chain != null)
@@ -47,13 +50,7 @@ final class SurfaceOptions {
             throw new BadInputException(normal, "normal map is " + size[0] + "x" + size[1] + " but the colour image "
                     + colour.getFileName() + " is " + c.width() + "x" + c.height());
         NormalMap n = NormalMapFiles.read(normal, c.width(), c.height(), YAxis.UP);
-        return new PaintingSurfaces.Surface(c, n);
-    }
-
-    /** The inputs an output must never overwrite. */
-    Path[] inputs() {
-        boolean chainFile = chain != null && !ChainPresets.names().contains(chain.toLowerCase(java.util.Locale.ROOT));
-        return new Path[] {painting, colour, normal, chainFile ? Path.of(chain) : null};
+        return new PaintingSurfaces.Surface(c, n, InputFiles.of(colour, normal));
     }
 
     /** A short name for a window title. */

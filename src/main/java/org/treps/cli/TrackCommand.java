@@ -10,6 +10,7 @@ import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.treps.io.AtomicFiles;
+import org.treps.io.InputFiles;
 import org.treps.model.BadInputException;
 import org.treps.model.CameraSettings;
 import org.treps.model.CameraSettings.Detector;
@@ -81,7 +82,7 @@ final class TrackCommand implements Callable<Integer> {
     }
 
     private void writeAtomically(FrameSource source, CameraSettings s, WindowSize fit, double limit) {
-        Path[] inputs = input.replay != null ? new Path[] {input.replay} : new Path[0];
+        Path[] inputs = InputFiles.of(input.replay, settingsFile != null ? settingsFile : CameraSettingsFile.defaultPath()).toArray();
         AtomicFiles.write(csv, temp -> {
             try (Writer out = Files.newBufferedWriter(temp, StandardCharsets.UTF_8)) {
                 write(source, s, fit, limit, out);

@@ -1,15 +1,15 @@
 package org.treps.compose;
 
 import java.util.Objects;
-import org.treps.filters.NormalMapFilter;
 import org.treps.model.HeightMap;
 import org.treps.model.NormalMap;
+import org.treps.model.YAxis;
 
 /**
  * The result of a build: the height field, its normal map (+y up, whatever {@code yAxis} says),
  * the Y convention exports should use by default, and the time each step took.
  */
-public record Surface(HeightMap heightMap, NormalMap normalMap, NormalMapFilter.YAxis yAxis, Timings timings) {
+public record Surface(HeightMap heightMap, NormalMap normalMap, YAxis yAxis, Timings timings) {
     public Surface {
         Objects.requireNonNull(heightMap, "heightMap");
         Objects.requireNonNull(normalMap, "normalMap");

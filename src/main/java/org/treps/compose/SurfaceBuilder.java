@@ -53,7 +53,10 @@ public final class SurfaceBuilder {
         } else {
             if (options.cancelled().getAsBoolean()) throw new BuildCancelledException(0);
             long t0 = System.nanoTime();
-            height = new HeightMap(painting.width(), painting.height(), startMode(chain).gray(painting.colour()));
+            Grayscale.Mode mode = startMode(chain);
+            // a 16-bit image starts from its 16-bit gray: the 8-bit colour would cut a gentle ramp into terraces
+            float[] startHeights = painting.deepColour() != null ? mode.gray(painting.deepColour()) : mode.gray(painting.colour());
+            height = new HeightMap(painting.width(), painting.height(), startHeights);
             timings.add(new FilterTiming("texture", "start from grayscale", System.nanoTime() - t0, 1));
         }
         NormalMap normals = null;

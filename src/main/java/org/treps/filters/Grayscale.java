@@ -1,6 +1,7 @@
 package org.treps.filters;
 
 import java.util.List;
+import org.treps.model.DeepImage;
 import org.treps.model.HeightMap;
 import org.treps.model.RgbaImage;
 
@@ -31,6 +32,22 @@ public record Grayscale(Mode mode) implements StrokeFilter, TextureFilter {
                 int p = px[i];
                 float v = r * ((p >> 16) & 0xFF) + g * ((p >> 8) & 0xFF) + b * (p & 0xFF);
                 out[i] = Math.min(1f, v * (p >>> 24) * scale);
+            }
+            return out;
+        }
+
+        /** As {@link #gray(RgbaImage)} at the image's full depth (a 16-bit photo keeps 65536 levels). */
+        public float[] gray(DeepImage image) {
+            int n = image.width() * image.height();
+            float[] out = new float[n];
+            boolean gray = image.isGray(), alpha = image.hasAlpha();
+            int alphaBand = gray ? 1 : 3;
+            double scale = 1.0 / 65535;
+            for (int i = 0; i < n; i++) {
+                double v = gray ? image.sample(i, 0) : r * image.sample(i, 0) + g * image.sample(i, 1) + b * image.sample(i, 2);
+                v *= scale;
+                if (alpha) v *= image.sample(i, alphaBand) * scale;
+                out[i] = (float) Math.min(1, v);
             }
             return out;
         }

@@ -3,6 +3,7 @@ package org.treps.filters;
 import java.util.List;
 import org.treps.model.HeightMap;
 import org.treps.model.NormalMap;
+import org.treps.model.YAxis;
 
 /**
  * Surface normals of z = strength * h (strength: how many pixels a height of 1 stands). FOUR_CROSS is
@@ -14,14 +15,6 @@ import org.treps.model.NormalMap;
  */
 public record NormalMapFilter(Method method, double strength, Edges edges, YAxis yAxis) implements TextureFilter {
     public enum Method { FOUR_CROSS, SOBEL }
-
-    /** Where green points in an exported normal map. */
-    public enum YAxis {
-        /** OpenGL: +y up, green = up (file suffix _normal_gl). */
-        UP,
-        /** DirectX: +y down (file suffix _normal_dx). */
-        DOWN
-    }
 
     public static final double MAX_STRENGTH = 1000;
 

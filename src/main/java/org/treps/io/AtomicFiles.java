@@ -24,10 +24,10 @@ public final class AtomicFiles {
 
     private AtomicFiles() {}
 
-    /** Writes {@code target} through {@code writer}; refuses when {@code target} is one of {@code inputs}. */
+    /** Writes {@code target} through {@code writer}; refuses when {@code target} is one of {@code inputs} ({@link InputFiles}). */
     public static void write(Path target, Writer writer, Path... inputs) {
         Path abs = target.toAbsolutePath().normalize();
-        for (Path in : inputs) refuseOverwrite(abs, in);
+        InputFiles.of(inputs).refuse(target);
         Path dir = abs.getParent();
         try {
             Files.createDirectories(dir);
@@ -70,21 +70,5 @@ public final class AtomicFiles {
                 if (attempt > 100) throw e;
             }
         }
-    }
-
-    /** Refuses to write over an input file (compared after resolving links where the file exists). */
-    public static void refuseOverwrite(Path target, Path input) {
-        if (input == null) return;
-        Path t = target.toAbsolutePath().normalize();
-        Path i = input.toAbsolutePath().normalize();
-        boolean same = t.equals(i);
-        if (!same && Files.exists(t) && Files.exists(i)) {
-            try {
-                same = Files.isSameFile(t, i);
-            } catch (IOException ignored) {
-                // cannot tell: treat as different, the paths already differ
-            }
-        }
-        if (same) throw new BadInputException(target, "refusing to overwrite an input file; choose another output name");
     }
 }

@@ -16,6 +16,7 @@ import javax.imageio.ImageIO;
 import javax.imageio.ImageReader;
 import javax.imageio.stream.ImageInputStream;
 import org.treps.model.BadInputException;
+import org.treps.model.DeepImage;
 import org.treps.model.RgbaImage;
 import org.treps.model.Sizes;
 
@@ -129,6 +130,34 @@ public final class ImageFiles {
             }
         }
         return true;
+    }
+
+    /**
+     * The samples of an image with more than 8 bits a channel (16-bit gray, gray + alpha, RGB or RGBA PNG),
+     * scaled to 0..65535; null for an image of 8 bits or fewer, or of a kind without plain samples (palette).
+     */
+    public static DeepImage deep(BufferedImage img) {
+        ColorModel cm = img.getColorModel();
+        if (!(cm instanceof ComponentColorModel) || cm.isAlphaPremultiplied()) return null;
+        int type = cm.getColorSpace().getType();
+        if (type != ColorSpace.TYPE_GRAY && type != ColorSpace.TYPE_RGB) return null;
+        Raster raster = img.getRaster();
+        int bands = raster.getNumBands();
+        if (bands != cm.getNumComponents() || bands < 1 || bands > 4) return null;
+        int bits = 0;
+        for (int b = 0; b < bands; b++) bits = Math.max(bits, cm.getComponentSize(b));
+        if (bits <= 8 || bits > 16) return null;
+        int w = img.getWidth(), h = img.getHeight();
+        char[] out = new char[Math.multiplyExact(w * h, bands)];
+        int[] row = new int[w * bands];
+        for (int y = 0; y < h; y++) {
+            raster.getPixels(0, y, w, 1, row);
+            for (int i = 0; i < row.length; i++) {
+                long max = (1L << cm.getComponentSize(i % bands)) - 1;
+                out[y * w * bands + i] = (char) ((row[i] * 65535L + max / 2) / max);
+            }
+        }
+        return new DeepImage(w, h, bands, out);
     }
 
     /** An ARGB BufferedImage sharing nothing with {@code image}. */

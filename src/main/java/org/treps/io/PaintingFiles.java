@@ -14,7 +14,8 @@ public final class PaintingFiles {
 
     /**
      * A folder (holding painting.xml) or an .xml file is read as a stroke painting; any other file as a
-     * plain image (PNG, JPEG, GIF, BMP, 16-bit gray PNG), which becomes a painting with no strokes.
+     * plain image (PNG, JPEG, GIF, BMP, 16-bit gray or RGB PNG), which becomes a painting with no strokes;
+     * a 16-bit image keeps its depth for the starting height ({@link Painting#deepColour()}).
      *
      * @throws BadInputException when the path is missing, unreadable or not a valid painting
      */
@@ -33,7 +34,8 @@ public final class PaintingFiles {
         if (!Files.exists(path)) throw new BadInputException(path, "file not found");
         if (!Files.isRegularFile(path)) throw new BadInputException(path, "is not a regular file");
         if (looksLikeXml(path)) return StrokeFileReader.read(path, progress);
-        return Painting.ofImage(baseName(path), path, ImageFiles.read(path));
+        java.awt.image.BufferedImage image = ImageFiles.readBuffered(path);
+        return Painting.ofImage(baseName(path), path, ImageFiles.toRgba(image), ImageFiles.deep(image));
     }
 
     private static String baseName(Path file) {

@@ -1,6 +1,8 @@
 package org.treps.io;
 
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
 import org.treps.model.BadInputException;
 import org.treps.model.Painting;
 import org.treps.model.Progress;
@@ -31,7 +33,9 @@ public final class StrokeFileReader {
         Path folder = scan.folder();
         String name = folder.getFileName() == null ? "painting" : folder.getFileName().toString();
         Path image = scan.image();
-        return new Painting(name, folder, scan.header().width(), scan.header().height(),
+        List<Path> files = new ArrayList<>(List.of(folder, scan.file(), image));
+        for (AtlasPage page : scan.pages().values()) files.add(page.file());
+        return new Painting(name, folder, files, scan.header().width(), scan.header().height(),
                 () -> ImageFiles.read(image), new FileStrokeSource(scan));
     }
 

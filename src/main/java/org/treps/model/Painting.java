@@ -1,6 +1,7 @@
 package org.treps.model;
 
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Objects;
 import java.util.function.Supplier;
 
@@ -11,20 +12,39 @@ import java.util.function.Supplier;
 public final class Painting {
     private final String name;
     private final Path source;
+    private final List<Path> files;
     private final int width;
     private final int height;
     private final Supplier<RgbaImage> colour;
     private final StrokeSource strokes;
     private volatile RgbaImage colourCache;
+    private final DeepImage deepColour;
 
     /**
      * @param source the folder or file it was read from, or null for a painting made in memory
      * @param colour decodes the colour image (width x height) on first use; called at most once
      */
     public Painting(String name, Path source, int width, int height, Supplier<RgbaImage> colour, StrokeSource strokes) {
+        this(name, source, source == null ? List.of() : List.of(source), width, height, colour, strokes);
+    }
+
+    /**
+     * @param files every file the painting is read from, {@code source} included (for a stroke painting:
+     *              the folder, painting.xml, the colour image and every atlas page); see {@link #files()}
+     */
+    public Painting(String name, Path source, List<Path> files, int width, int height, Supplier<RgbaImage> colour, StrokeSource strokes) {
+        this(name, source, files, width, height, colour, strokes, null);
+    }
+
+    private Painting(String name, Path source, List<Path> files, int width, int height, Supplier<RgbaImage> colour, StrokeSource strokes,
+            DeepImage deepColour) {
         Sizes.check(width, height);
+        if (deepColour != null && (deepColour.width() != width || deepColour.height() != height))
+            throw new IllegalArgumentException("deep colour is " + deepColour.width() + "x" + deepColour.height() + ", painting " + width + "x" + height);
+        this.deepColour = deepColour;
         this.name = Objects.requireNonNull(name, "name");
         this.source = source;
+        this.files = List.copyOf(files);
         this.width = width;
         this.height = height;
         this.colour = Objects.requireNonNull(colour, "colour");
@@ -33,12 +53,26 @@ public final class Painting {
 
     /** A plain image: no strokes; its grayscale is the starting height. */
     public static Painting ofImage(String name, Path source, RgbaImage image) {
-        return new Painting(name, source, image.width(), image.height(), () -> image, StrokeSource.EMPTY);
+        return ofImage(name, source, image, null);
     }
+
+    /**
+     * A plain image read with more than 8 bits a channel: {@code deep} (same size, may be null) is what
+     * its starting height is taken from, {@code image} its colour.
+     */
+    public static Painting ofImage(String name, Path source, RgbaImage image, DeepImage deep) {
+        return new Painting(name, source, source == null ? List.of() : List.of(source), image.width(), image.height(), () -> image,
+                StrokeSource.EMPTY, deep);
+    }
+
+    /** The colour at full depth when the plain image had more than 8 bits a channel, else null. */
+    public DeepImage deepColour() { return deepColour; }
 
     public String name() { return name; }
     /** Where it was read from, or null. */
     public Path source() { return source; }
+    /** Every file it is read from, {@link #source()} first; what no export may replace (io.InputFiles). Empty when made in memory. */
+    public List<Path> files() { return files; }
     public int width() { return width; }
     public int height() { return height; }
 

@@ -32,7 +32,7 @@ import org.treps.track.TrackingEvent;
  * detection time and frame rate. The settings are saved beside the GUI's when the dialog closes.
  */
 final class CameraCalibrationDialog extends JDialog {
-    private final Path settingsFile = UiSettings.configDir().resolve("camera.properties");
+    private final Path settingsFile = UiSettings.cameraSettingsFile();
     private final FramePane frame = new FramePane();
     private final JLabel stats = new JLabel("Not started");
     private final CameraSettingsForm form;

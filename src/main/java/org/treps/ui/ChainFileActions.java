@@ -3,8 +3,6 @@ package org.treps.ui;
 import java.awt.Component;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.List;
 import java.util.Locale;
 import javax.swing.JFileChooser;
 import javax.swing.JOptionPane;
@@ -40,8 +38,9 @@ final class ChainFileActions {
     boolean save(PaintingTab tab, Path file) {
         try {
             FilterChain chain = tab.history().value().chain().toChain();
-            ChainFiles.write(chain, file, inputs(tab));
+            ChainFiles.write(chain, file, tab.chainSaveInputs().toArray());
             settings.rememberFolder("chain", file);
+            tab.chainFile(file);
             tab.history().markSaved();
             return true;
         } catch (RuntimeException e) {
@@ -60,6 +59,7 @@ final class ChainFileActions {
         try {
             FilterChain chain = ChainFiles.read(file);
             settings.rememberFolder("chain", file);
+            tab.chainFile(file);
             TabState s = tab.history().value();
             tab.history().edit("load chain " + file.getFileName(), s.withChain(ChainDraft.of(chain)));
             tab.history().markSaved();
@@ -76,17 +76,6 @@ final class ChainFileActions {
         } catch (RuntimeException e) {
             tab.error(ErrorDialogs.show(parent, "loading the " + name + " preset", e));
         }
-    }
-
-    /** The painting's own files, which a chain (or export) must never overwrite. */
-    static Path[] inputs(PaintingTab tab) {
-        List<Path> in = new ArrayList<>();
-        Painting p = tab.painting();
-        if (p != null && p.source() != null) {
-            in.add(p.source());
-            if (Files.isDirectory(p.source())) in.add(p.source().resolve("painting.xml"));
-        }
-        return in.toArray(new Path[0]);
     }
 
     private JFileChooser chooser(String title) {

@@ -3,10 +3,12 @@ package org.treps.ui;
 import java.awt.Component;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import javax.swing.JCheckBox;
+import javax.swing.JComponent;
 import javax.swing.JFileChooser;
 import javax.swing.JOptionPane;
 import javax.swing.filechooser.FileNameExtensionFilter;
-import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.model.YAxis;
 import org.treps.io.maps.HeightMapFiles;
 import org.treps.io.maps.NormalMapFiles;
 import org.treps.model.HeightMap;
@@ -19,6 +21,7 @@ import org.treps.model.Painting;
  * painting's own files.
  */
 final class MapFileActions {
+    private static final String NORMAL_BITS_KEY = "export.normalBits";
     private final Component parent;
     private final UiSettings settings;
 
@@ -42,6 +45,7 @@ final class MapFileActions {
         try {
             HeightMap map = HeightMapFiles.read(file, p.width(), p.height());
             settings.rememberFolder("import", file);
+            tab.importedMap(file);
             tab.history().edit("import height map " + file.getFileName(), tab.history().value().withHeight(map));
             tab.showMode(PreviewMode.HEIGHT);
             return true;
@@ -57,6 +61,7 @@ final class MapFileActions {
         try {
             NormalMap map = NormalMapFiles.read(file, p.width(), p.height(), YAxis.UP);
             settings.rememberFolder("import", file);
+            tab.importedMap(file);
             tab.history().edit("import normal map " + file.getFileName(), tab.history().value().withNormal(map));
             tab.showMode(PreviewMode.NORMAL);
             return true;
@@ -71,15 +76,22 @@ final class MapFileActions {
         if (file != null) exportHeight(tab, file, bits);
     }
 
+    /** The chooser carries a "16 bits a channel" box (remembered), since a normal map's depth matters as much as a height map's. */
     void chooseExportNormal(PaintingTab tab, YAxis y) {
         Path suggested = NormalMapFiles.suggestName(settings.folder("export").resolve(baseName(tab) + ".png"), y);
-        Path file = chooseTarget(tab, "Export normal map (" + (y == YAxis.UP ? "OpenGL" : "DirectX") + ")", suggested.getFileName().toString());
-        if (file != null) exportNormal(tab, file, y);
+        JCheckBox deep = new JCheckBox("16 bits a channel (PNG)", settings.getInt(NORMAL_BITS_KEY, 8) == 16);
+        deep.setName("export.normal16");
+        deep.setToolTipText("16-bit RGB PNG: smooth shading on gentle slopes; 8 bits can show terraces");
+        Path file = chooseTarget(tab, "Export normal map (" + (y == YAxis.UP ? "OpenGL" : "DirectX") + ")", suggested.getFileName().toString(), deep);
+        if (file == null) return;
+        int bits = deep.isSelected() ? 16 : 8;
+        settings.put(NORMAL_BITS_KEY, Integer.toString(bits));
+        exportNormal(tab, file, y, bits);
     }
 
     boolean exportHeight(PaintingTab tab, Path file, int bits) {
         try {
-            HeightMapFiles.write(tab.height(), file, bits, ChainFileActions.inputs(tab));
+            HeightMapFiles.write(tab.height(), file, bits, tab.inputs().toArray());
             settings.rememberFolder("export", file);
             tab.error(null);
             tab.statusBar().timings("Saved " + file.getFileName());
@@ -91,8 +103,12 @@ final class MapFileActions {
     }
 
     boolean exportNormal(PaintingTab tab, Path file, YAxis y) {
+        return exportNormal(tab, file, y, 8);
+    }
+
+    boolean exportNormal(PaintingTab tab, Path file, YAxis y, int bits) {
         try {
-            NormalMapFiles.write(tab.normal(), file, y, ChainFileActions.inputs(tab));
+            NormalMapFiles.write(tab.normal(), file, y, bits, tab.inputs().toArray());
             settings.rememberFolder("export", file);
             tab.error(null);
             tab.statusBar().timings("Saved " + file.getFileName());
@@ -104,7 +120,13 @@ final class MapFileActions {
     }
 
     private Path chooseTarget(PaintingTab tab, String title, String suggestedName) {
+        return chooseTarget(tab, title, suggestedName, null);
+    }
+
+    /** @param accessory shown beside the file list (an export option), or null */
+    Path chooseTarget(PaintingTab tab, String title, String suggestedName, JComponent accessory) {
         JFileChooser c = chooser("export", title);
+        if (accessory != null) c.setAccessory(accessory);
         c.setSelectedFile(settings.folder("export").resolve(suggestedName).toFile());
         if (c.showSaveDialog(parent) != JFileChooser.APPROVE_OPTION) return null;
         Path file = c.getSelectedFile().toPath();

@@ -2,6 +2,7 @@ package org.treps.ui;
 
 import java.awt.BorderLayout;
 import java.awt.image.BufferedImage;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import javax.swing.ButtonGroup;
@@ -16,6 +17,7 @@ import java.util.function.Consumer;
 import org.treps.compose.FilterTiming;
 import org.treps.compose.Surface;
 import org.treps.filters.FilterChain;
+import org.treps.io.InputFiles;
 import org.treps.model.HeightMap;
 import org.treps.model.NormalMap;
 import org.treps.model.Painting;
@@ -37,6 +39,8 @@ final class PaintingTab extends JPanel {
     private final ButtonGroup modeGroup = new ButtonGroup();
     private final List<JToggleButton> modeButtons = new ArrayList<>();
     private Painting painting;
+    private final List<Path> importedMaps = new ArrayList<>();
+    private Path chainFile;
     private HeightMap builtHeight;
     private NormalMap builtNormal;
     private long loadMillis;
@@ -100,6 +104,8 @@ final class PaintingTab extends JPanel {
     void open(Painting p, long loadMillis, ChainDraft initialChain) {
         this.painting = p;
         this.loadMillis = loadMillis;
+        importedMaps.clear();
+        chainFile = null;
         cancelWork();
         this.builtHeight = null;
         this.builtNormal = null;
@@ -162,6 +168,20 @@ final class PaintingTab extends JPanel {
     }
 
     Painting painting() { return painting; }
+
+    /** Remembers a height or normal map read into this tab: an input from then on. */
+    void importedMap(Path file) { importedMaps.add(file); }
+
+    /** Remembers the chain file last loaded into (or saved from) this tab. */
+    void chainFile(Path file) { chainFile = file; }
+
+    /** What an export must never replace: the painting's files, the maps imported here, the tab's chain file, the camera settings. */
+    InputFiles inputs() { return chainSaveInputs().and(chainFile); }
+
+    /** What saving the chain must never replace: as {@link #inputs()} less the tab's own chain file, which a save means to replace. */
+    InputFiles chainSaveInputs() {
+        return InputFiles.of(painting).and(importedMaps.toArray(new Path[0])).and(UiSettings.cameraSettingsFile());
+    }
 
     /** The tab's title: the painting's name and a star when there are unsaved changes. */
     String title() {

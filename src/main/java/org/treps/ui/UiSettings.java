@@ -25,6 +25,9 @@ final class UiSettings {
     }
 
     /** The folder settings and the log file live in. */
+    /** The head tracker's camera settings, which the calibration dialog writes and the viewers read. */
+    static Path cameraSettingsFile() { return configDir().resolve("camera.properties"); }
+
     static Path configDir() {
         String override = System.getProperty(DIR_PROPERTY);
         if (override != null && !override.isBlank()) return Path.of(override);

@@ -77,7 +77,7 @@ final class ViewerLauncher {
     private HeadTracker followHead(CanvasViewer viewer) {
         CameraSettings settings;
         try {
-            settings = CameraSettingsFile.load(UiSettings.configDir().resolve("camera.properties"));
+            settings = CameraSettingsFile.load(UiSettings.cameraSettingsFile());
         } catch (RuntimeException e) {
             settings = CameraSettings.defaults();
         }

@@ -16,7 +16,7 @@ import org.treps.compose.SyntheticPaintings;
 import org.treps.io.ImageFiles;
 import org.treps.io.StrokeFileWriter;
 import org.treps.io.maps.NormalMapFiles;
-import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.model.YAxis;
 import org.treps.model.Painting;
 import org.treps.model.StrokeCursor;
 

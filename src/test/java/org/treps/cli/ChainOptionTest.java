@@ -61,7 +61,7 @@ class ChainOptionTest {
 
     @Test void aChainNeedsAPaintingAndMustExist() throws Exception {
         Path n = dir.resolve("n.png");
-        org.treps.io.maps.NormalMapFiles.write(org.treps.model.NormalMap.flat(48, 32), n, org.treps.filters.NormalMapFilter.YAxis.UP);
+        org.treps.io.maps.NormalMapFiles.write(org.treps.model.NormalMap.flat(48, 32), n, org.treps.model.YAxis.UP);
         assertThat(Main.run("render", "--colour", painting.toString(), "--normal", n.toString(), "--chain", "fast",
                 "--out", dir.resolve("x.png").toString())).isEqualTo(Main.USAGE);
         assertThat(Main.run("render", painting.toString(), "--chain", "fancy", "--out", dir.resolve("y.png").toString())).isEqualTo(Main.BAD_INPUT);

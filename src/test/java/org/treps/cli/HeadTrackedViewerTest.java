@@ -20,7 +20,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.treps.io.ImageFiles;
 import org.treps.io.maps.NormalMapFiles;
-import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.model.YAxis;
 import org.treps.model.CameraSettings;
 import org.treps.model.NormalMap;
 import org.treps.model.RgbaImage;

@@ -17,6 +17,7 @@ import org.treps.filters.FilterChain;
 import org.treps.filters.Grayscale;
 import org.treps.filters.Invert;
 import org.treps.filters.NormalMapFilter;
+import org.treps.model.YAxis;
 import org.treps.filters.PaintBuildup;
 import org.treps.filters.StrokeField;
 import org.treps.filters.StrokeFilter;
@@ -157,7 +158,7 @@ class SurfaceBuilderTest {
         assertThat(s.timings().steps()).extracting(FilterTiming::step)
                 .containsExactly("read strokes", "Grayscale", "EdgeDetector", "PaintBuildup", "composite", "NormalMap");
         assertThat(s.timings().format()).contains("PaintBuildup").contains("total (wall)");
-        assertThat(s.yAxis()).isEqualTo(NormalMapFilter.YAxis.UP);
+        assertThat(s.yAxis()).isEqualTo(YAxis.UP);
     }
 
     @Test

@@ -39,7 +39,7 @@ class RenderCommandTest {
         Lighting l = Lighting.defaults().withLights(java.util.List.of(new Light(0.2, 0.3, 0.5, 1, 0xcc / 255.0, 0x88 / 255.0),
                 new Light(0.9, 0.9, 0.4, 1, 0xcc / 255.0, 0x88 / 255.0)));
         // the PNG round trip of the normals is exact, so the same tolerance as the renderer's own test holds
-        RgbaImage expected = ReferenceRenderer.render(colour, org.treps.io.maps.NormalMapFiles.read(normalFile, colour.width(), colour.height(), org.treps.filters.NormalMapFilter.YAxis.UP), Shading.BLINN_PHONG, l);
+        RgbaImage expected = ReferenceRenderer.render(colour, org.treps.io.maps.NormalMapFiles.read(normalFile, colour.width(), colour.height(), org.treps.model.YAxis.UP), Shading.BLINN_PHONG, l);
         assertThat(OffscreenRendererTest.TOLERANCE.compare("cli-render", expected, actual)).isNull();
         try (var files = Files.list(dir)) {
             assertThat(files.map(p -> p.getFileName().toString())).containsExactlyInAnyOrder("colour.png", "normal.png", "lit.png");

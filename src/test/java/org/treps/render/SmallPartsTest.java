@@ -57,7 +57,7 @@ class SmallPartsTest {
         b.getRaster().setPixel(1, 0, new int[] {32768, 32768, 65535});   // +z
         Path file = dir.resolve("n16.png");
         ImageIO.write(b, "png", file.toFile());
-        NormalMap n = org.treps.io.maps.NormalMapFiles.read(file, 2, 1, org.treps.filters.NormalMapFilter.YAxis.UP);
+        NormalMap n = org.treps.io.maps.NormalMapFiles.read(file, 2, 1, org.treps.model.YAxis.UP);
         assertThat(n.x(0, 0)).isCloseTo(1f, offset(1e-3f));
         assertThat(n.z(1, 0)).isCloseTo(1f, offset(1e-3f));
     }
@@ -65,7 +65,7 @@ class SmallPartsTest {
     @Test void eightBitNormalPngsRoundTripThroughTheTextureEncodingWithinOneStep() throws Exception {
         NormalMap n = TestSurfaces.bumpy(20, 10, 4);
         Path[] files = TestSurfaces.writePngs(dir, TestSurfaces.painting(20, 10, 5), n);
-        byte[] before = NormalTexture.encode(n, 1), after = NormalTexture.encode(org.treps.io.maps.NormalMapFiles.read(files[1], 20, 10, org.treps.filters.NormalMapFilter.YAxis.UP), 1);
+        byte[] before = NormalTexture.encode(n, 1), after = NormalTexture.encode(org.treps.io.maps.NormalMapFiles.read(files[1], 20, 10, org.treps.model.YAxis.UP), 1);
         // reading renormalises the decoded 8-bit vector, which can move a component by one step
         for (int i = 0; i < before.length; i++) assertThat(Math.abs((before[i] & 0xff) - (after[i] & 0xff))).isLessThanOrEqualTo(1);
     }

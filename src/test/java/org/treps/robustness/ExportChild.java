@@ -3,7 +3,7 @@ package org.treps.robustness;
 import java.nio.file.Path;
 import java.util.SplittableRandom;
 import org.treps.filters.NormalMapFilter;
-import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.model.YAxis;
 import org.treps.io.maps.HeightMapFiles;
 import org.treps.io.maps.NormalMapFiles;
 import org.treps.model.HeightMap;

@@ -18,7 +18,7 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.treps.cli.Cli;
 import org.treps.compose.SyntheticPaintings;
-import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.model.YAxis;
 import org.treps.io.ImageFiles;
 import org.treps.io.PaintingFiles;
 import org.treps.io.chain.ChainFiles;

@@ -15,7 +15,7 @@ import org.treps.compose.Surface;
 import org.treps.compose.SurfaceBuilder;
 import org.treps.compose.SyntheticPaintings;
 import org.treps.filters.FilterChain;
-import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.model.YAxis;
 import org.treps.io.ImageFiles;
 import org.treps.io.PaintingFiles;
 import org.treps.io.StrokeFileWriter;

@@ -8,7 +8,7 @@ import javax.imageio.ImageIO;
 import org.assertj.swing.fixture.JOptionPaneFixture;
 import org.assertj.swing.timing.Timeout;
 import org.junit.jupiter.api.Test;
-import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.model.YAxis;
 
 class MapFilesGuiTest extends GuiTestBase {
 
@@ -91,5 +91,30 @@ class MapFilesGuiTest extends GuiTestBase {
         window.button("tool.build").click();
         waitFor("the image is built", () -> second.surface() != null, 30);
         assertThat(onEdt(() -> second.height().width())).isEqualTo(120);
+    }
+
+    /** Exports onto the colour image, an atlas page, an imported map or the loaded chain file: a dialog, and the file is unchanged. */
+    @Test void exports_onto_the_tabs_inputs_are_refused_and_leave_them_unchanged() throws Exception {
+        PaintingTab tab = builtStrokes();
+        Path folder = work.resolve("dabs");
+        Path imported = work.resolve("imported_normal_gl.png");
+        assertThat(onEdt(() -> main.actions().maps().exportNormal(tab, imported, YAxis.UP))).isTrue();
+        assertThat(onEdt(() -> main.actions().maps().importNormal(tab, imported))).isTrue();
+        Path chain = work.resolve("loaded.chain.xml");
+        org.treps.io.chain.ChainFiles.write(org.treps.io.chain.ChainPresets.load("fast"), chain);
+        onEdt(() -> { main.actions().chains().load(tab, chain); return null; });
+        for (Path target : new Path[] {folder.resolve("painting.png"), folder.resolve("strokes-0.png"), imported, chain}) {
+            byte[] before = java.nio.file.Files.readAllBytes(target);
+            boolean[] done = new boolean[1];
+            later(() -> done[0] = main.actions().maps().exportHeight(tab, target, 16));
+            JOptionPaneFixture dialog = window.optionPane(Timeout.timeout(10_000));
+            dialog.requireErrorMessage();
+            assertThat(dialog.target().getMessage().toString()).as(target.toString()).contains("refusing to overwrite an input")
+                    .contains(target.getFileName().toString());
+            dialog.okButton().click();
+            assertThat(java.nio.file.Files.readAllBytes(target)).as(target.toString()).isEqualTo(before);
+        }
+        // saving the chain over the file it was loaded from is what "save" means, and stays allowed
+        assertThat(onEdt(() -> main.actions().chains().save(tab, chain))).isTrue();
     }
 }

@@ -34,6 +34,12 @@ public final class ChainPresets {
     }
 
     /** A preset name, or else a chain file path. */
+    /** The chain file {@code nameOrPath} names (an input no output may replace), or null for a preset or none. */
+    public static Path fileOf(String nameOrPath) {
+        if (nameOrPath == null || NAMES.contains(nameOrPath.toLowerCase(Locale.ROOT))) return null;
+        return Path.of(nameOrPath);
+    }
+
     public static FilterChain presetOrFile(String nameOrPath) {
         if (NAMES.contains(nameOrPath.toLowerCase(Locale.ROOT))) return load(nameOrPath);
         Path file = Path.of(nameOrPath);

@@ -7,6 +7,7 @@ import java.io.IOException;
 import java.nio.file.Path;
 import javax.imageio.ImageIO;
 import org.treps.io.AtomicFiles;
+import org.treps.io.InputFiles;
 import org.treps.io.ImageFiles;
 import org.treps.model.BadInputException;
 import org.treps.model.HeightMap;
@@ -20,6 +21,7 @@ public final class HeightMapFiles {
 
     /** Writes {@code map} atomically; {@code bits} is 8 or 16 (16 only as PNG); never over one of {@code inputs}. */
     public static void write(HeightMap map, Path target, int bits, Path... inputs) {
+        InputFiles.of(inputs).refuse(target);   // before any check of the name: the worse mistake first
         MapFormat format = MapFormat.of(target);
         if (bits != 8 && bits != 16) throw new BadInputException(target, "height maps are 8 or 16 bits, not " + bits);
         if (bits == 16 && format != MapFormat.PNG)

@@ -1,6 +1,12 @@
 package org.treps.io.maps;
 
+import java.awt.Transparency;
+import java.awt.color.ColorSpace;
 import java.awt.image.BufferedImage;
+import java.awt.image.ComponentColorModel;
+import java.awt.image.DataBuffer;
+import java.awt.image.DataBufferUShort;
+import java.awt.image.WritableRaster;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -15,15 +21,17 @@ import javax.imageio.metadata.IIOMetadata;
 import javax.imageio.metadata.IIOMetadataNode;
 import javax.imageio.stream.ImageInputStream;
 import javax.imageio.stream.ImageOutputStream;
-import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.model.YAxis;
 import org.treps.io.AtomicFiles;
+import org.treps.io.InputFiles;
 import org.treps.io.ImageFiles;
 import org.treps.model.BadInputException;
 import org.treps.model.NormalMap;
 import org.w3c.dom.Node;
 
 /**
- * Normal maps as RGB images: channel c = round((n + 1) / 2 * 255), so flat (0,0,1) is (128,128,255).
+ * Normal maps as RGB images: channel c = round((n + 1) / 2 * 255), so flat (0,0,1) is (128,128,255); or,
+ * 16-bit PNG, c = round((n + 1) / 2 * 65535).
  * The Y convention (up = OpenGL, down = DirectX, where green is flipped) goes into a PNG tEXt entry
  * {@value #Y_KEYWORD} and into the file name the CLI suggests ({@code _normal_gl}, {@code _normal_dx}).
  * Imports undo the flip when that entry says down, and refuse images whose pixels are not unit normals.
@@ -45,10 +53,22 @@ public final class NormalMapFiles {
         return base.resolveSibling(name + (y == YAxis.UP ? "_normal_gl" : "_normal_dx") + ".png");
     }
 
-    /** Writes {@code map} (+y up) in convention {@code y}, atomically; never over one of {@code inputs}. */
+    /** Writes {@code map} (+y up) in convention {@code y} as an 8-bit image, atomically; never over one of {@code inputs}. */
     public static void write(NormalMap map, Path target, YAxis y, Path... inputs) {
+        write(map, target, y, 8, inputs);
+    }
+
+    /**
+     * Writes {@code map} (+y up) in convention {@code y}, atomically; never over one of {@code inputs}.
+     * {@code bits} is 8 or 16 (16 only as PNG: RGB with 16 bits a channel, c = round((n + 1) / 2 * 65535)).
+     */
+    public static void write(NormalMap map, Path target, YAxis y, int bits, Path... inputs) {
+        InputFiles.of(inputs).refuse(target);
         MapFormat format = MapFormat.of(target);
-        BufferedImage img = toImage(map, y);
+        if (bits != 8 && bits != 16) throw new BadInputException(target, "normal maps are 8 or 16 bits, not " + bits);
+        if (bits == 16 && format != MapFormat.PNG)
+            throw new BadInputException(target, "16-bit normal maps need PNG; " + format + " holds 8 bits");
+        BufferedImage img = bits == 16 ? toImage16(map, y) : toImage(map, y);
         AtomicFiles.write(target, temp -> {
             if (format == MapFormat.PNG) writePngWithConvention(img, temp, y);
             else if (!ImageIO.write(img, format.imageIoName, temp.toFile())) throw new IOException("no " + format + " writer for RGB");
@@ -65,6 +85,28 @@ public final class NormalMapFiles {
             rgb[i] = encode(n[3 * i]) << 16 | encode(sy * n[3 * i + 1]) << 8 | encode(n[3 * i + 2]);
         img.setRGB(0, 0, w, h, rgb, 0, w);
         return img;
+    }
+
+    /** A 16-bit-a-channel RGB image (what the PNG writer stores as bit depth 16, colour type 2). */
+    static BufferedImage toImage16(NormalMap map, YAxis y) {
+        int w = map.width(), h = map.height();
+        ComponentColorModel cm = new ComponentColorModel(ColorSpace.getInstance(ColorSpace.CS_sRGB), new int[] {16, 16, 16},
+                false, false, Transparency.OPAQUE, DataBuffer.TYPE_USHORT);
+        WritableRaster raster = cm.createCompatibleWritableRaster(w, h);
+        short[] out = ((DataBufferUShort) raster.getDataBuffer()).getData();
+        float[] n = map.data();
+        float sy = y == YAxis.UP ? 1f : -1f;
+        for (int i = 0; i < w * h; i++) {
+            out[3 * i] = (short) encode16(n[3 * i]);
+            out[3 * i + 1] = (short) encode16(sy * n[3 * i + 1]);
+            out[3 * i + 2] = (short) encode16(n[3 * i + 2]);
+        }
+        return new BufferedImage(cm, raster, false, null);
+    }
+
+    static int encode16(float v) {
+        int c = (int) Math.round((v + 1) * 32767.5);
+        return c < 0 ? 0 : Math.min(c, 65535);
     }
 
     static int encode(float v) {

@@ -15,7 +15,7 @@ import org.openjdk.jmh.annotations.Warmup;
 import org.treps.filters.Edges;
 import org.treps.filters.NormalMapFilter;
 import org.treps.filters.NormalMapFilter.Method;
-import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.model.YAxis;
 import org.treps.model.HeightMap;
 import org.treps.model.NormalMap;
 

@@ -10,7 +10,7 @@ import org.treps.filters.FilterType;
 import org.treps.filters.Filters;
 import org.treps.filters.Grayscale;
 import org.treps.filters.NormalMapFilter;
-import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.model.YAxis;
 import org.treps.filters.NormalsFilter;
 import org.treps.filters.StrokeField;
 import org.treps.filters.StrokeFilter;

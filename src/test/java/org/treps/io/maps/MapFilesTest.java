@@ -12,7 +12,7 @@ import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.treps.filters.NormalMapFilter;
-import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.model.YAxis;
 import org.treps.io.ImageFiles;
 import org.treps.model.BadInputException;
 import org.treps.model.HeightMap;
