@@ -103,7 +103,7 @@ public final class ImageFiles {
         int w = img.getWidth();
         int h = img.getHeight();
         int[] argb = new int[Sizes.pixelCount(w, h)];
-        if (!grayToRgba(img, argb)) img.getRGB(0, 0, w, h, argb, 0, w);
+        if (!RasterPixels.toArgb(img, argb) && !grayToRgba(img, argb)) img.getRGB(0, 0, w, h, argb, 0, w);
         return new RgbaImage(w, h, argb);
     }
 

@@ -1,6 +1,7 @@
 package org.treps.io.maps;
 
 import java.awt.image.BufferedImage;
+import java.awt.image.DataBufferInt;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -59,11 +60,11 @@ public final class NormalMapFiles {
         int w = map.width(), h = map.height();
         BufferedImage img = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
         float[] n = map.data();
-        int[] rgb = new int[w * h];
+        // straight into the raster: setRGB would go through the colour model pixel by pixel
+        int[] rgb = ((DataBufferInt) img.getRaster().getDataBuffer()).getData();
         float sy = y == YAxis.UP ? 1f : -1f;
         for (int i = 0; i < rgb.length; i++)
             rgb[i] = encode(n[3 * i]) << 16 | encode(sy * n[3 * i + 1]) << 8 | encode(n[3 * i + 2]);
-        img.setRGB(0, 0, w, h, rgb, 0, w);
         return img;
     }
 
