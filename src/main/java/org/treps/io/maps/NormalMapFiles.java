@@ -7,6 +7,7 @@ import java.awt.image.ComponentColorModel;
 import java.awt.image.DataBuffer;
 import java.awt.image.DataBufferUShort;
 import java.awt.image.WritableRaster;
+import java.awt.image.DataBufferInt;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -79,11 +80,11 @@ public final class NormalMapFiles {
         int w = map.width(), h = map.height();
         BufferedImage img = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
         float[] n = map.data();
-        int[] rgb = new int[w * h];
+        // straight into the raster: setRGB would go through the colour model pixel by pixel
+        int[] rgb = ((DataBufferInt) img.getRaster().getDataBuffer()).getData();
         float sy = y == YAxis.UP ? 1f : -1f;
         for (int i = 0; i < rgb.length; i++)
             rgb[i] = encode(n[3 * i]) << 16 | encode(sy * n[3 * i + 1]) << 8 | encode(n[3 * i + 2]);
-        img.setRGB(0, 0, w, h, rgb, 0, w);
         return img;
     }
 
