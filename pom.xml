@@ -194,6 +194,8 @@
           <systemPropertyVariables>
             <treps.test.heavy>${treps.test.heavy}</treps.test.heavy>
             <treps.noGui>true</treps.noGui>
+            <!-- the kiosk's default log goes under target/, never into the tester's ~/.local/state -->
+            <treps.state.dir>${project.build.directory}/test-state</treps.state.dir>
           </systemPropertyVariables>
           <!-- OpenCV's native logger writes warnings (no camera at an index) straight to stderr; tests print nothing -->
           <environmentVariables>

@@ -5,7 +5,9 @@ import org.treps.model.BadInputException;
 import org.treps.model.CameraSettings;
 import org.treps.render.viewer.HeadCoupling;
 import org.treps.track.CameraSettingsFile;
+import org.treps.track.FrameSources;
 import org.treps.track.HeadTracker;
+import org.treps.track.LoopingSource;
 import picocli.CommandLine.ArgGroup;
 import picocli.CommandLine.Option;
 
@@ -26,6 +28,9 @@ final class HeadTrackingOptions {
 
     @Option(names = "--settings", paramLabel = "FILE", description = "Camera settings file (default ~/.config/treps/camera.properties).")
     Path settingsFile;
+
+    @Option(names = "--loop", description = "With --replay: play the recording again and again (shows, soak tests).")
+    boolean loop;
 
     @Option(names = "--replay-fps", paramLabel = "F", defaultValue = "30", description = "Frame rate of a replay folder without timestamps.csv (default ${DEFAULT-VALUE}).")
     double replayFps;
@@ -55,12 +60,22 @@ final class HeadTrackingOptions {
         return s;
     }
 
+    private boolean replaying() { return input != null && input.replay != null; }
+
     /** A tracker (not yet started) on the camera or replay asked for; a camera by default. */
     TrackedViewerOffset open() {
+        if (loop && !replaying()) throw new BadInputException("--loop needs --replay PATH");
         CameraSettings s = settings();
-        HeadTracker tracker = input != null && input.replay != null
-                ? HeadTracker.forReplay(input.replay, replayFps, s)
-                : HeadTracker.forCamera(s);
+        HeadTracker tracker;
+        if (!replaying()) tracker = HeadTracker.forCamera(s);
+        else if (loop) tracker = new HeadTracker(() -> new LoopingSource(() -> FrameSources.replay(input.replay, replayFps, true)), s);
+        else tracker = HeadTracker.forReplay(input.replay, replayFps, s);
         return new TrackedViewerOffset(tracker);
+    }
+
+    /** What {@link #open()} reads, for messages: "camera 0", "replay frames/ (looped)". */
+    String sourceDescription() {
+        if (replaying()) return "replay " + input.replay + (loop ? " (looped)" : "");
+        return "camera " + settings().cameraIndex();
     }
 }

@@ -1,11 +1,13 @@
 package org.treps.cli;
 
+import java.awt.EventQueue;
 import java.io.PrintWriter;
+import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import org.treps.render.viewer.CanvasViewer;
 import org.treps.render.viewer.Canvases;
+import org.treps.render.viewer.GlTempFiles;
 import org.treps.render.viewer.HeadCoupling;
-import org.treps.render.viewer.LightSweep;
 import org.treps.render.viewer.ViewerWindow;
 import org.treps.render.viewer.Viewers;
 import picocli.CommandLine;
@@ -13,17 +15,44 @@ import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
-/** {@code treps kiosk}: full screen for a gallery wall; the head tracker or a slow light sweep drives it. */
+/**
+ * {@code treps kiosk}: full screen for a gallery wall; the head tracker or a slow light sweep drives it. It heals
+ * itself (a lost camera is re-opened until it answers), logs to a rotating file, can write a status file for
+ * monitoring, and locked, only the exit chord or SIGTERM ends it (docs/kiosk.md).
+ */
 @Command(name = "kiosk", mixinStandardHelpOptions = true,
-        description = "Show the lit canvas full screen, cursor hidden; Esc exits. Without a camera the light sweeps slowly.")
+        description = "Show the lit canvas full screen, cursor hidden; Esc exits (locked: only the exit chord or SIGTERM)."
+                + " Without a camera the light sweeps slowly, and the camera is re-opened every few seconds.")
 final class KioskCommand implements Callable<Integer> {
     @Mixin SurfaceOptions maps;
 
     @Option(names = "--sweep-seconds", paramLabel = "S", defaultValue = "40", description = "Period of the automatic light sweep (default ${DEFAULT-VALUE}).")
     double sweepSeconds;
 
+    @Option(names = "--locked", negatable = true, description = "Ignore Esc, other keys, window-close requests and mouse buttons;"
+            + " exit only on the exit chord or SIGTERM (default: the kiosk settings file, else off).")
+    Boolean locked;
+
+    @Option(names = "--exit-chord", paramLabel = "KEYS", description = "The keys that end a locked kiosk (default: the kiosk settings file, else "
+            + KioskLock.Chord.DEFAULT + ").")
+    String exitChord;
+
+    @Option(names = "--log-file", paramLabel = "FILE", description = "The kiosk's log, rotated at 1 MB, 4 old files kept"
+            + " (default: the kiosk settings file, else ~/.local/state/treps/kiosk.log).")
+    Path logFile;
+
+    @Option(names = "--status-file", paramLabel = "FILE", description = "Rewrite a small JSON status (uptime, fps, tracking, visitors"
+            + " in the last hour) here every 10 s and when tracking turns on or off.")
+    Path statusFile;
+
+    @Option(names = "--kiosk-settings", paramLabel = "FILE", description = "Kiosk settings file (default ~/.config/treps/kiosk.properties).")
+    Path settingsFile;
+
     @Option(names = "--exit-after", hidden = true, paramLabel = "SECONDS")
     Double exitAfter;
+
+    @Option(names = "--status-every", hidden = true, paramLabel = "SECONDS", defaultValue = "10", description = "How often the status file is rewritten (tests).")
+    double statusEvery;
 
     @Mixin LightingMixin light;
 
@@ -33,33 +62,49 @@ final class KioskCommand implements Callable<Integer> {
 
     @Override public Integer call() throws Exception {
         ViewCommand.requireDisplay("kiosk");
+        GlTempFiles.deleteOnExit();   // a kiosk restarted daily must leave the temp folder as it found it
+        KioskSettings file = KioskSettings.load(settingsFile != null ? settingsFile : KioskSettings.defaultPath());
+        boolean lockedMode = locked != null ? locked : file.locked();
+        KioskLock.Chord chord = KioskLock.Chord.parse(exitChord != null ? exitChord : file.exitChord());
+        if (!(statusEvery > 0)) throw new CommandLine.ParameterException(spec.commandLine(), "--status-every must be positive");
         HeadCoupling coupling = tracking.coupling();
         PaintingSurfaces.Surface surface = maps.surface();
         PrintWriter err = spec.commandLine().getErr();
-        CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(), light.lighting(),
-                notice -> err.println("treps: " + notice));
-        Runnable sweepInstead = () -> viewer.setLightSweep(LightSweep.ellipse(viewer.lighting().light(), sweepSeconds));
-        try (TrackedViewerOffset head = tracking.open()) {
-            viewer.setViewerOffsetSource(head, coupling);
-            String failure = head.start(ViewCommand.CAMERA_WAIT_SECONDS, later -> {
-                // the camera went away mid-session: say so once, recentre, and keep the screen moving
-                viewer.setViewerOffsetSource(null, coupling);
-                sweepInstead.run();
-                ViewCommand.say(err, ViewCommand.trackingOff(later, SWEEP));
-            });
-            String notice = null;
-            if (failure != null) {
-                viewer.setViewerOffsetSource(null, coupling);
-                sweepInstead.run();
-                notice = ViewCommand.trackingOff(failure, SWEEP);
-                ViewCommand.say(err, notice);
-            }
-            ViewerWindow w = ViewerWindow.kiosk(viewer, "TRePS kiosk", notice == null ? null : notice + " Esc exits.");
-            ViewCommand.closeAfter(w, exitAfter);
-            w.awaitClose();
+        String source = tracking.sourceDescription();
+        try (KioskLog log = KioskLog.open(logFile != null ? logFile : file.logFile(), err)) {
+            log.info("kiosk started: " + maps.title() + ", " + light.shading() + " shading, " + source + (lockedMode ? ", locked (exit: "
+                    + chord.text() + " or SIGTERM)" : "") + ", pid " + ProcessHandle.current().pid());
+            String why = run(log, new KioskStatus(statusFile != null ? statusFile : file.statusFile(), source, lockedMode),
+                    lockedMode, chord, coupling, surface, source, file.retrySeconds(), err);
+            log.info("kiosk stopped: " + why);
         }
         return Main.OK;
     }
 
-    private static final String SWEEP = "the light sweeps slowly by itself.";
+    private String run(KioskLog log, KioskStatus status, boolean lockedMode, KioskLock.Chord chord, HeadCoupling coupling,
+                       PaintingSurfaces.Surface surface, String source, double retrySeconds, PrintWriter err) throws InterruptedException {
+        CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(), light.lighting(),
+                notice -> log.info(notice));
+        String[] why = {"window closed"};
+        try (TrackedViewerOffset head = tracking.open();
+             KioskSession session = new KioskSession(viewer, coupling, head, source, retrySeconds, sweepSeconds, log, status,
+                     Math.round(statusEvery * 1000))) {
+            String notice = session.start(ViewCommand.CAMERA_WAIT_SECONDS);
+            ViewerWindow w = ViewerWindow.kiosk(viewer, "TRePS kiosk", notice == null ? null : notice + (lockedMode ? "" : " Esc exits."));
+            KioskLock lock = !lockedMode ? null : KioskLock.install(chord, () -> {
+                why[0] = "exit chord " + chord.text();
+                w.close();
+            }, what -> log.infoAtMostEvery("ignored " + what, 60, "locked: ignored " + what));
+            try (TermSignal term = TermSignal.onTerm(() -> {
+                why[0] = "SIGTERM";
+                EventQueue.invokeLater(w::close);
+            })) {
+                ViewCommand.closeAfter(w, exitAfter);
+                w.awaitClose();
+            } finally {
+                if (lock != null) lock.unlock();
+            }
+        }
+        return why[0];
+    }
 }

@@ -24,6 +24,7 @@ public final class HeadTracker implements AutoCloseable {
     private volatile CameraSettings settings;
     private volatile TrackingEvent latest = TrackingEvent.idle();
     private volatile String failure;
+    private volatile Throwable failureCause;
     private volatile TrackedFrame lastFrame;
     private volatile boolean keepFrames;
     private volatile double fps;
@@ -60,6 +61,12 @@ public final class HeadTracker implements AutoCloseable {
     /** Why the last run ended early (no camera, camera unplugged), or null. */
     public String failure() { return failure; }
 
+    /**
+     * What ended the last run early: a {@link BadInputException} (no camera, camera unplugged, replay files gone)
+     * when the source failed, any other exception when the detector or tracker did; null after a normal end.
+     */
+    public Throwable failureCause() { return failureCause; }
+
     public boolean isRunning() { return active != null; }
 
     /** Frames processed per second of wall time, averaged over about the last second; 0 before two frames. */
@@ -83,6 +90,7 @@ public final class HeadTracker implements AutoCloseable {
     public synchronized void start() {
         if (active != null) return;
         failure = null;
+        failureCause = null;
         Thread t = new Thread(this::run, THREAD_NAME);
         t.setDaemon(true);
         active = t;
@@ -109,6 +117,7 @@ public final class HeadTracker implements AutoCloseable {
 
     private void run() {
         String reason = null;
+        Throwable cause = null;
         fps = 0;
         try (FrameSource source = sources.get(); FrameProcessor processor = new FrameProcessor(settings)) {
             long last = -1;
@@ -135,8 +144,10 @@ public final class HeadTracker implements AutoCloseable {
             }
         } catch (BadInputException e) {
             reason = e.getMessage();
+            cause = e;
         } catch (RuntimeException e) {
             reason = "head tracking stopped: " + e;
+            cause = e;
         } finally {
             boolean current;
             synchronized (this) {
@@ -146,6 +157,7 @@ public final class HeadTracker implements AutoCloseable {
             // a run that was stopped and replaced reports nothing: the new run owns the status now
             if (current || active == null) {
                 failure = reason;
+                failureCause = cause;
                 for (Consumer<String> l : stopListeners) l.accept(reason);
             }
         }

@@ -1,0 +1,109 @@
+package org.treps.cli;
+
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.Instant;
+import java.util.ArrayDeque;
+import java.util.Deque;
+import java.util.Locale;
+import org.treps.io.AtomicFiles;
+import org.treps.track.TrackState;
+import org.treps.track.TrackingEvent;
+
+/**
+ * What a gallery's monitoring reads ({@code --status-file F}): a small JSON object, rewritten whole (temp file,
+ * then a move) every ten seconds and whenever tracking turns on or off, so a reader never sees half a file.
+ * A visitor is counted when a face is tracked after the view had come to rest at the centre, i.e. after the
+ * previous visitor had gone for longer than the hold and ease times.
+ */
+final class KioskStatus {
+    private static final long HOUR_NANOS = 3_600_000_000_000L;
+    private final Path file;
+    private final long startedNanos = System.nanoTime();
+    private final String started = Instant.now().toString();
+    private final String source;
+    private final boolean locked;
+    private final Deque<Long> visitors = new ArrayDeque<>();
+    private boolean tracking;
+    private boolean present;
+    private double renderFps, trackingFps;
+    private long visitorsTotal;
+    private int restarts;
+    private String state = "starting";
+
+    /** @param source what the tracker reads ("camera 0", "replay frames/"), or null without tracking */
+    KioskStatus(Path file, String source, boolean locked) {
+        this.file = file;
+        this.source = source;
+        this.locked = locked;
+    }
+
+    synchronized void tracking(boolean on) { tracking = on; }
+
+    synchronized boolean tracking() { return tracking; }
+
+    synchronized void frameRates(double render, double tracker) {
+        renderFps = render;
+        trackingFps = tracker;
+    }
+
+    synchronized void restarts(int n) { restarts = n; }
+
+    synchronized void state(String s) { state = s; }
+
+    /** Counts a visitor on the first tracked face after the view rested at the centre; called for every tracker event. */
+    synchronized void saw(TrackingEvent e) {
+        if (e.detected() && !present) {
+            present = true;
+            visitors.addLast(System.nanoTime());
+            visitorsTotal++;
+        } else if (e.state() == TrackState.CENTRED) {
+            present = false;
+        }
+    }
+
+    synchronized int visitorsLastHour() {
+        long now = System.nanoTime();
+        while (!visitors.isEmpty() && now - visitors.peekFirst() > HOUR_NANOS) visitors.removeFirst();
+        return visitors.size();
+    }
+
+    synchronized String json() {
+        int lastHour = visitorsLastHour();
+        return String.format(Locale.ROOT, """
+                {
+                  "state": "%s",
+                  "updated": "%s",
+                  "started": "%s",
+                  "uptime_s": %d,
+                  "fps": %.1f,
+                  "tracking": %s,
+                  "tracking_fps": %.1f,
+                  "source": %s,
+                  "tracking_restarts": %d,
+                  "visitors_last_hour": %d,
+                  "visitors_total": %d,
+                  "locked": %s
+                }
+                """, state, Instant.now(), started, (System.nanoTime() - startedNanos) / 1_000_000_000L, renderFps, tracking,
+                tracking ? trackingFps : 0.0, source == null ? "null" : quoted(source), restarts, lastHour, visitorsTotal, locked);
+    }
+
+    /** Rewrites the file; does nothing without one. */
+    void write() {
+        if (file == null) return;
+        String text = json();
+        AtomicFiles.write(file, temp -> Files.writeString(temp, text, StandardCharsets.UTF_8));
+    }
+
+    private static String quoted(String s) {
+        StringBuilder b = new StringBuilder("\"");
+        for (char c : s.toCharArray()) {
+            if (c == '"' || c == '\\') b.append('\\').append(c);
+            else if (c < 0x20) b.append(String.format(Locale.ROOT, "\\u%04x", (int) c));
+            else b.append(c);
+        }
+        return b.append('"').toString();
+    }
+}
