@@ -100,6 +100,7 @@ final class KioskCommand implements Callable<Integer> {
                 EventQueue.invokeLater(w::close);
             })) {
                 ViewCommand.closeAfter(w, exitAfter);
+                log.info("window open: " + w.frame().getWidth() + "x" + w.frame().getHeight() + (lockedMode ? ", locked" : ", Esc exits"));
                 w.awaitClose();
             } finally {
                 if (lock != null) lock.unlock();

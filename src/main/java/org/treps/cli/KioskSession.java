@@ -112,7 +112,7 @@ final class KioskSession implements SelfHealingTracker.Listener, AutoCloseable {
         long now = System.nanoTime(), frames = FrameCounter.framesDrawn(viewer);
         if (lastFrames >= 0 && now > lastFramesAt) {
             double fps = (frames - lastFrames) / ((now - lastFramesAt) / 1e9);
-            status.frameRates(fps, head.tracker().fps());
+            status.frameRates(fps, head.tracker().fps(), frames);
             if (now - started > FPS_GRACE_NANOS) {
                 if (!slow && fps < LOW_FPS) {
                     slow = true;

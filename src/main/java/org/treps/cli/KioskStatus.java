@@ -28,6 +28,7 @@ final class KioskStatus {
     private boolean tracking;
     private boolean present;
     private double renderFps, trackingFps;
+    private long framesDrawn;
     private long visitorsTotal;
     private int restarts;
     private String state = "starting";
@@ -43,9 +44,10 @@ final class KioskStatus {
 
     synchronized boolean tracking() { return tracking; }
 
-    synchronized void frameRates(double render, double tracker) {
+    synchronized void frameRates(double render, double tracker, long frames) {
         renderFps = render;
         trackingFps = tracker;
+        framesDrawn = frames;
     }
 
     synchronized void restarts(int n) { restarts = n; }
@@ -78,7 +80,9 @@ final class KioskStatus {
                   "started": "%s",
                   "uptime_s": %d,
                   "fps": %.1f,
+                  "frames": %d,
                   "tracking": %s,
+                  "motion": "%s",
                   "tracking_fps": %.1f,
                   "source": %s,
                   "tracking_restarts": %d,
@@ -86,7 +90,8 @@ final class KioskStatus {
                   "visitors_total": %d,
                   "locked": %s
                 }
-                """, state, Instant.now(), started, (System.nanoTime() - startedNanos) / 1_000_000_000L, renderFps, tracking,
+                """, state, Instant.now(), started, (System.nanoTime() - startedNanos) / 1_000_000_000L, renderFps, framesDrawn, tracking,
+                tracking ? "head" : "sweep",
                 tracking ? trackingFps : 0.0, source == null ? "null" : quoted(source), restarts, lastHour, visitorsTotal, locked);
     }
 
