@@ -51,7 +51,7 @@ final class ReliefScenes {
 
     /** The normals the build would make of {@code heights} at {@code depth} px. */
     static NormalMap normals(HeightMap heights, double depth) {
-        return new NormalMapFilter(NormalMapFilter.Method.FOUR_CROSS, depth, org.treps.filters.Edges.CLAMP, NormalMapFilter.YAxis.UP)
+        return new NormalMapFilter(NormalMapFilter.Method.FOUR_CROSS, depth, org.treps.filters.Edges.CLAMP, org.treps.model.YAxis.UP)
                 .normals(heights);
     }
 

@@ -65,6 +65,6 @@ class HorizonBakerTest {
         assertThat(ReliefDepth.of(FilterChain.EMPTY)).isEqualTo(8);
         assertThat(ReliefDepth.of(new FilterChain(java.util.List.of(),
                 java.util.List.of(new org.treps.filters.NormalMapFilter(org.treps.filters.NormalMapFilter.Method.SOBEL, 3,
-                        org.treps.filters.Edges.CLAMP, org.treps.filters.NormalMapFilter.YAxis.UP))))).isEqualTo(3);
+                        org.treps.filters.Edges.CLAMP, org.treps.model.YAxis.UP))))).isEqualTo(3);
     }
 }
