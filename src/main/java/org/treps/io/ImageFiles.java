@@ -28,7 +28,24 @@ public final class ImageFiles {
 
     /** The decoded image as straight-alpha ARGB. */
     public static RgbaImage read(Path file) {
-        return toRgba(readBuffered(file));
+        RgbaImage png = readCommonPng(file);
+        return png != null ? png : toRgba(readBuffered(file));
+    }
+
+    /** The common PNG layouts, decoded without ImageIO; null for any other file (or an unreadable one). */
+    private static RgbaImage readCommonPng(Path file) {
+        try (InputStream in = Files.newInputStream(file)) {
+            byte[] head = in.readNBytes(8);
+            if (!PngDecoder.isPng(head)) return null;
+            long size = Files.size(file);
+            if (size > Integer.MAX_VALUE - 16) return null;
+            byte[] all = new byte[(int) size];
+            System.arraycopy(head, 0, all, 0, head.length);
+            int n = head.length + in.readNBytes(all, head.length, all.length - head.length);
+            return n == all.length ? PngDecoder.decode(all) : null;
+        } catch (IOException | RuntimeException e) {
+            return null;  // the ImageIO path names the problem
+        }
     }
 
     /** Width and height from the header alone. */
@@ -142,6 +159,15 @@ public final class ImageFiles {
     /** Writes {@code image} as PNG through a temp file; never over one of {@code inputs}. */
     public static void writePng(RgbaImage image, Path target, Path... inputs) {
         writePng(toBuffered(image), target, inputs);
+    }
+
+    /** Writes {@code pixels} as PNG with {@code text} entries, through a temp file; never over one of {@code inputs}. */
+    public static void writePng(PngEncoder.Pixels pixels, java.util.Map<String, String> text, Path target, Path... inputs) {
+        AtomicFiles.write(target, temp -> {
+            try (java.io.OutputStream out = new java.io.BufferedOutputStream(Files.newOutputStream(temp), 1 << 16)) {
+                PngEncoder.write(pixels, text, out);
+            }
+        }, inputs);
     }
 
     public static void writePng(BufferedImage image, Path target, Path... inputs) {

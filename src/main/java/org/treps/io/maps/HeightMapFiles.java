@@ -8,6 +8,7 @@ import java.nio.file.Path;
 import javax.imageio.ImageIO;
 import org.treps.io.AtomicFiles;
 import org.treps.io.ImageFiles;
+import org.treps.io.PngEncoder;
 import org.treps.model.BadInputException;
 import org.treps.model.HeightMap;
 
@@ -24,11 +25,33 @@ public final class HeightMapFiles {
         if (bits != 8 && bits != 16) throw new BadInputException(target, "height maps are 8 or 16 bits, not " + bits);
         if (bits == 16 && format != MapFormat.PNG)
             throw new BadInputException(target, "16-bit height maps need PNG; " + format + " holds 8 bits");
+        if (format == MapFormat.PNG) {
+            ImageFiles.writePng(pngPixels(map, bits), java.util.Map.of(), target, inputs);
+            return;
+        }
         BufferedImage img = toImage(map, bits);
         AtomicFiles.write(target, temp -> {
             if (!ImageIO.write(img, format.imageIoName, temp.toFile()))
                 throw new IOException("no " + format + " writer for a " + bits + "-bit gray image");
         }, inputs);
+    }
+
+    /** The samples {@link #toImage} holds, big-endian, for the PNG encoder. */
+    static PngEncoder.Pixels pngPixels(HeightMap map, int bits) {
+        float[] d = map.data();
+        int max = bits == 16 ? 65535 : 255;
+        byte[] out = new byte[d.length * (bits / 8)];
+        for (int i = 0; i < d.length; i++) {
+            float v = d[i];
+            int s = Math.round((v < 0 ? 0 : (v > 1 ? 1 : v)) * max);
+            if (bits == 16) {
+                out[2 * i] = (byte) (s >>> 8);
+                out[2 * i + 1] = (byte) s;
+            } else {
+                out[i] = (byte) s;
+            }
+        }
+        return new PngEncoder.Pixels(map.width(), map.height(), 1, bits / 8, out);
     }
 
     static BufferedImage toImage(HeightMap map, int bits) {

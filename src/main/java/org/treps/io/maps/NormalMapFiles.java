@@ -7,18 +7,15 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Iterator;
 import java.util.Locale;
-import javax.imageio.IIOImage;
 import javax.imageio.ImageIO;
 import javax.imageio.ImageReader;
-import javax.imageio.ImageTypeSpecifier;
-import javax.imageio.ImageWriter;
 import javax.imageio.metadata.IIOMetadata;
 import javax.imageio.metadata.IIOMetadataNode;
 import javax.imageio.stream.ImageInputStream;
-import javax.imageio.stream.ImageOutputStream;
 import org.treps.filters.NormalMapFilter.YAxis;
 import org.treps.io.AtomicFiles;
 import org.treps.io.ImageFiles;
+import org.treps.io.PngEncoder;
 import org.treps.model.BadInputException;
 import org.treps.model.NormalMap;
 import org.w3c.dom.Node;
@@ -49,11 +46,37 @@ public final class NormalMapFiles {
     /** Writes {@code map} (+y up) in convention {@code y}, atomically; never over one of {@code inputs}. */
     public static void write(NormalMap map, Path target, YAxis y, Path... inputs) {
         MapFormat format = MapFormat.of(target);
+        if (format == MapFormat.PNG) {
+            ImageFiles.writePng(pngPixels(map, y), conventionText(y), target, inputs);
+            return;
+        }
         BufferedImage img = toImage(map, y);
         AtomicFiles.write(target, temp -> {
-            if (format == MapFormat.PNG) writePngWithConvention(img, temp, y);
-            else if (!ImageIO.write(img, format.imageIoName, temp.toFile())) throw new IOException("no " + format + " writer for RGB");
+            if (!ImageIO.write(img, format.imageIoName, temp.toFile())) throw new IOException("no " + format + " writer for RGB");
         }, inputs);
+    }
+
+    /** The RGB samples {@link #toImage} holds, for the PNG encoder. */
+    static PngEncoder.Pixels pngPixels(NormalMap map, YAxis y) {
+        float[] n = map.data();
+        byte[] rgb = new byte[n.length];
+        float sy = y == YAxis.UP ? 1f : -1f;
+        for (int i = 0; i < n.length; i += 3) {
+            rgb[i] = (byte) encode(n[i]);
+            rgb[i + 1] = (byte) encode(sy * n[i + 1]);
+            rgb[i + 2] = (byte) encode(n[i + 2]);
+        }
+        return new PngEncoder.Pixels(map.width(), map.height(), 3, 1, rgb);
+    }
+
+    /** The tEXt entries that record the convention (read back by {@link #recordedConvention}). */
+    static java.util.Map<String, String> conventionText(YAxis y) {
+        java.util.Map<String, String> text = new java.util.LinkedHashMap<>();
+        text.put(Y_KEYWORD, y.name().toLowerCase(Locale.ROOT));
+        text.put("Comment", y == YAxis.UP
+                ? "TRePS normal map: +Y up (OpenGL), RGB = (n + 1) / 2"
+                : "TRePS normal map: +Y down (DirectX), RGB = (n + 1) / 2");
+        return text;
     }
 
     static BufferedImage toImage(NormalMap map, YAxis y) {
@@ -71,32 +94,6 @@ public final class NormalMapFiles {
     static int encode(float v) {
         int c = Math.round((v + 1) * 127.5f);
         return c < 0 ? 0 : Math.min(c, 255);
-    }
-
-    private static void writePngWithConvention(BufferedImage img, Path temp, YAxis y) throws IOException {
-        ImageWriter writer = ImageIO.getImageWritersByFormatName("png").next();
-        try (ImageOutputStream out = ImageIO.createImageOutputStream(temp.toFile())) {
-            IIOMetadata meta = writer.getDefaultImageMetadata(ImageTypeSpecifier.createFromRenderedImage(img), null);
-            IIOMetadataNode text = new IIOMetadataNode("tEXt");
-            text.appendChild(entry(Y_KEYWORD, y.name().toLowerCase(Locale.ROOT)));
-            text.appendChild(entry("Comment", y == YAxis.UP
-                    ? "TRePS normal map: +Y up (OpenGL), RGB = (n + 1) / 2"
-                    : "TRePS normal map: +Y down (DirectX), RGB = (n + 1) / 2"));
-            IIOMetadataNode root = new IIOMetadataNode("javax_imageio_png_1.0");
-            root.appendChild(text);
-            meta.mergeTree("javax_imageio_png_1.0", root);
-            writer.setOutput(out);
-            writer.write(new IIOImage(img, null, meta));
-        } finally {
-            writer.dispose();
-        }
-    }
-
-    private static IIOMetadataNode entry(String keyword, String value) {
-        IIOMetadataNode e = new IIOMetadataNode("tEXtEntry");
-        e.setAttribute("keyword", keyword);
-        e.setAttribute("value", value);
-        return e;
     }
 
     /** The convention recorded in a PNG's tEXt entry, or null when the file records none. */

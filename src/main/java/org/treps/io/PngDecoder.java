@@ -1,0 +1,155 @@
+package org.treps.io;
+
+import java.nio.charset.StandardCharsets;
+import java.util.zip.DataFormatException;
+import java.util.zip.Inflater;
+import org.treps.model.RgbaImage;
+import org.treps.model.Sizes;
+
+/**
+ * Decodes the PNGs TRePS meets most, 8-bit gray, gray + alpha, RGB and RGBA without interlacing, into
+ * straight ARGB in one pass: the whole image is inflated at once and unfiltered in place. ImageIO gave
+ * the same pixels 2-3 times slower (a 4096² gray PNG: 1.1 s against 0.4 s for OpenCV's libpng).
+ * Everything else (palettes, transparency keys, ICC profiles, 16-bit, interlaced, and any file that
+ * looks damaged) returns null, and the caller decodes it with ImageIO as before, errors included, so
+ * the pixels of every file are those ImageIO would give (tests compare the two).
+ */
+final class PngDecoder {
+    private static final byte[] SIGNATURE = {(byte) 0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+
+    private PngDecoder() {}
+
+    static boolean isPng(byte[] data) {
+        if (data.length < SIGNATURE.length) return false;
+        for (int i = 0; i < SIGNATURE.length; i++) if (data[i] != SIGNATURE[i]) return false;
+        return true;
+    }
+
+    /** The image, or null when this decoder does not take the file (ImageIO then does). */
+    static RgbaImage decode(byte[] data) {
+        if (!isPng(data)) return null;
+        try {
+            return decodeChunks(data);
+        } catch (RuntimeException | DataFormatException e) {
+            return null;  // damaged: ImageIO names the problem
+        }
+    }
+
+    private static RgbaImage decodeChunks(byte[] data) throws DataFormatException {
+        int pos = SIGNATURE.length;
+        int w = -1, h = -1, channels = 0;
+        byte[] raw = null;
+        int filled = 0;
+        Inflater inflater = new Inflater();
+        try {
+            while (pos + 8 <= data.length) {
+                int length = readInt(data, pos);
+                String type = new String(data, pos + 4, 4, StandardCharsets.ISO_8859_1);
+                int body = pos + 8;
+                if (length < 0 || body + (long) length + 4 > data.length) return null;
+                switch (type) {
+                    case "IHDR" -> {
+                        if (length != 13) return null;
+                        w = readInt(data, body);
+                        h = readInt(data, body + 4);
+                        int depth = data[body + 8], colour = data[body + 9], interlace = data[body + 12];
+                        if (depth != 8 || interlace != 0 || data[body + 10] != 0 || data[body + 11] != 0) return null;
+                        channels = switch (colour) {
+                            case 0 -> 1;
+                            case 4 -> 2;
+                            case 2 -> 3;
+                            case 6 -> 4;
+                            default -> 0;
+                        };
+                        if (channels == 0 || Sizes.problem(w, h) != null) return null;
+                        raw = new byte[Math.multiplyExact(h, 1 + w * channels)];
+                    }
+                    // these change what ImageIO makes of the pixels: leave the file to it
+                    case "PLTE", "tRNS", "iCCP" -> { return null; }
+                    case "IDAT" -> {
+                        if (raw == null) return null;
+                        inflater.setInput(data, body, length);
+                        while (!inflater.needsInput() && !inflater.finished() && filled < raw.length) {
+                            int n = inflater.inflate(raw, filled, raw.length - filled);
+                            if (n == 0) break;
+                            filled += n;
+                        }
+                    }
+                    case "IEND" -> {
+                        if (raw == null || filled != raw.length) return null;
+                        return toArgb(unfilter(raw, w, h, channels), w, h, channels);
+                    }
+                    default -> { }
+                }
+                pos = body + length + 4;  // the CRC is not checked, as ImageIO does not
+            }
+            return null;  // no IEND: truncated
+        } finally {
+            inflater.end();
+        }
+    }
+
+    /** Undoes the per-row filters in place; returns the buffer (each row still led by its filter byte). */
+    private static byte[] unfilter(byte[] raw, int w, int h, int bpp) {
+        int stride = 1 + w * bpp, n = w * bpp;
+        for (int y = 0; y < h; y++) {
+            int row = y * stride + 1, prev = row - stride;
+            int filter = raw[row - 1];
+            // the first row has a zero row above it: Up is None, Average and Paeth lean on the left alone
+            if (y == 0 && filter == 2) filter = 0;
+            if (y == 0 && filter == 4) filter = 1;
+            switch (filter) {
+                case 0 -> { }
+                case 1 -> { for (int i = bpp; i < n; i++) raw[row + i] += raw[row + i - bpp]; }
+                case 2 -> { for (int i = 0; i < n; i++) raw[row + i] += raw[prev + i]; }
+                case 3 -> {
+                    if (y == 0) {
+                        for (int i = bpp; i < n; i++) raw[row + i] += (byte) ((raw[row + i - bpp] & 0xFF) >>> 1);
+                    } else {
+                        for (int i = 0; i < bpp; i++) raw[row + i] += (byte) ((raw[prev + i] & 0xFF) >>> 1);
+                        for (int i = bpp; i < n; i++) raw[row + i] += (byte) (((raw[row + i - bpp] & 0xFF) + (raw[prev + i] & 0xFF)) >>> 1);
+                    }
+                }
+                case 4 -> {
+                    for (int i = 0; i < bpp; i++) raw[row + i] += raw[prev + i];  // paeth(0, b, 0) = b
+                    for (int i = bpp; i < n; i++)
+                        raw[row + i] += (byte) paeth(raw[row + i - bpp] & 0xFF, raw[prev + i] & 0xFF, raw[prev + i - bpp] & 0xFF);
+                }
+                default -> throw new IllegalArgumentException("filter type " + filter);
+            }
+        }
+        return raw;
+    }
+
+    static int paeth(int a, int b, int c) {
+        int p = a + b - c;
+        int pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
+        return pa <= pb && pa <= pc ? a : (pb <= pc ? b : c);
+    }
+
+    private static RgbaImage toArgb(byte[] raw, int w, int h, int channels) {
+        int[] argb = new int[w * h];
+        int stride = 1 + w * channels;
+        for (int y = 0; y < h; y++) {
+            int i = y * stride + 1, o = y * w, end = o + w;
+            switch (channels) {
+                case 1 -> { for (; o < end; o++, i++) { int v = raw[i] & 0xFF; argb[o] = 0xFF000000 | v << 16 | v << 8 | v; } }
+                case 2 -> {
+                    for (; o < end; o++, i += 2) { int v = raw[i] & 0xFF; argb[o] = (raw[i + 1] & 0xFF) << 24 | v << 16 | v << 8 | v; }
+                }
+                case 3 -> {
+                    for (; o < end; o++, i += 3) argb[o] = 0xFF000000 | (raw[i] & 0xFF) << 16 | (raw[i + 1] & 0xFF) << 8 | (raw[i + 2] & 0xFF);
+                }
+                default -> {
+                    for (; o < end; o++, i += 4)
+                        argb[o] = (raw[i + 3] & 0xFF) << 24 | (raw[i] & 0xFF) << 16 | (raw[i + 1] & 0xFF) << 8 | (raw[i + 2] & 0xFF);
+                }
+            }
+        }
+        return new RgbaImage(w, h, argb);
+    }
+
+    private static int readInt(byte[] d, int p) {
+        return (d[p] & 0xFF) << 24 | (d[p + 1] & 0xFF) << 16 | (d[p + 2] & 0xFF) << 8 | (d[p + 3] & 0xFF);
+    }
+}
