@@ -21,7 +21,7 @@ final class HeadTrackingOptions {
 
     @ArgGroup(exclusive = true, multiplicity = "0..1") Input input;
 
-    @Option(names = "--detector", paramLabel = "NAME", description = "haar, haar-alt2, profile, lbp or blazeface (default: from the settings file, else haar).")
+    @Option(names = "--detector", paramLabel = "NAME", description = "haar, haar-alt2, profile, lbp, blazeface or blazeface-full (default: from the settings file, else blazeface-full).")
     String detector;
 
     @Option(names = "--settings", paramLabel = "FILE", description = "Camera settings file (default ~/.config/treps/camera.properties).")

@@ -35,7 +35,7 @@ final class TrackCommand implements Callable<Integer> {
 
     @ArgGroup(exclusive = true, multiplicity = "1") Input input;
 
-    @Option(names = "--detector", paramLabel = "NAME", description = "haar, haar-alt2, profile, lbp or blazeface (default: from the settings file, else haar)")
+    @Option(names = "--detector", paramLabel = "NAME", description = "haar, haar-alt2, profile, lbp, blazeface or blazeface-full (default: from the settings file, else blazeface-full)")
     String detector;
 
     @Option(names = "--csv", paramLabel = "OUT.csv", description = "write the rows here (default: standard output)") Path csv;
@@ -108,7 +108,8 @@ final class TrackCommand implements Callable<Integer> {
         try {
             return Detector.valueOf(name.trim().toUpperCase(Locale.ROOT).replace('-', '_'));
         } catch (IllegalArgumentException e) {
-            throw new BadInputException("--detector " + name + " is not one of haar, haar-alt2, profile, lbp, blazeface");
+            throw new BadInputException("--detector " + name + " is not one of "
+                    + String.join(", ", java.util.Arrays.stream(Detector.values()).map(Detector::cliName).toList()));
         }
     }
 

@@ -1,36 +1,19 @@
 package org.treps.model;
 
-/**
- * Every head-tracking setting of the 2010 calibration dialog, plus smoothing and the calibrated centre.
- * Immutable: the calibration dialog makes a new value per edit and hands it to the tracker.
- *
- * @param cameraIndex    V4L2 camera index, 0 for the first camera
- * @param windowSize     capture size asked of the camera (and used for replays larger than it)
- * @param trackingSize   smallest face searched for, in pixels of the capture window (the seed's "tracking size", at least 20)
- * @param detector       which face detector runs on each frame
- * @param trackingMode   the seed's cascade flags; OpenCV 4 ignores them, so TRePS implements their meaning itself
- * @param threshold      0..255: grey levels below it are set to black before detection (0 = off)
- * @param scaleFactor    (0..1]: the eye window is the face box shrunk by this factor about its centre
- * @param eyeX           0..1: eye point across the eye window (0.5 = between the eyes)
- * @param eyeY           0..1: eye point down the eye window (0.3 = the seed's heuristic)
- * @param eye            which eye the point follows, for a monocular view
- * @param refineEyes     run OpenCV's eye cascade inside the face box and use the pupils it finds
- * @param mirror         mirror the camera image, so moving left moves the image left as in a mirror
- * @param rotationX      0..90 degrees: how far the canvas turns about its vertical axis at viewer x = +-1
- * @param rotationY      0..90 degrees: how far the canvas turns about its horizontal axis at viewer y = +-1
- * @param minCutoffHz    One Euro filter: cutoff frequency of a still head (lower = steadier, more lag)
- * @param beta           One Euro filter: how fast the cutoff rises with speed (higher = less lag when moving)
- * @param holdSeconds    after the face is lost, keep the last pose this long
- * @param easeSeconds    then ease back to the centre over this long
- * @param centreX        calibrated centre, 0..1 of the frame width (in the mirrored view when mirror is on)
- * @param centreY        calibrated centre, 0..1 of the frame height
- */
-public record CameraSettings(int cameraIndex, WindowSize windowSize, int trackingSize, Detector detector,
-                             TrackingMode trackingMode, int threshold, double scaleFactor, double eyeX, double eyeY,
-                             Eye eye, boolean refineEyes, boolean mirror, double rotationX, double rotationY,
-                             double minCutoffHz, double beta, double holdSeconds, double easeSeconds,
-                             double centreX, double centreY) {
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Collections;
+import java.util.List;
+import java.util.StringJoiner;
 
+/**
+ * Every head-tracking setting: the 2010 calibration dialog's, plus smoothing, the calibrated centre, the camera's
+ * field of view and distance calibration, the region faces are looked for in, and the screen geometry of the
+ * off-axis window. Each setting is described once in {@link #SETTINGS} ({@link CameraSetting}: key, range,
+ * default, documentation); the properties file, the dialog's form and docs/head-tracking.md's table come from
+ * those descriptions. Immutable: the calibration dialog makes a new value per edit and hands it to the tracker.
+ */
+public final class CameraSettings {
     /** Capture sizes the seed offered. */
     public enum WindowSize {
         W640x480(640, 480), W320x240(320, 240), W160x120(160, 120);
@@ -52,8 +35,16 @@ public record CameraSettings(int cameraIndex, WindowSize windowSize, int trackin
         @Override public String toString() { return width + "x" + height; }
     }
 
-    /** Face detectors; the cascade names match the files in cascades/. */
-    public enum Detector { HAAR, HAAR_ALT2, PROFILE, LBP, BLAZEFACE }
+    /** Face detectors; the cascade names match the files in cascades/, the BlazeFace ones cascades/blazeface/. */
+    public enum Detector {
+        HAAR, HAAR_ALT2, PROFILE, LBP, BLAZEFACE, BLAZEFACE_FULL, BLAZEFACE_TILED;
+
+        /** MediaPipe's networks, which give eye keypoints and ignore the cascade settings. */
+        public boolean isBlazeFace() { return this == BLAZEFACE || this == BLAZEFACE_FULL || this == BLAZEFACE_TILED; }
+
+        /** The command line's name: "haar-alt2", "blazeface-full". */
+        public String cliName() { return name().toLowerCase(java.util.Locale.ROOT).replace('_', '-'); }
+    }
 
     /** The seed's cascade flags, kept as a choice; see docs/head-tracking.md for what each does here. */
     public enum TrackingMode { FIND_BIGGEST_OBJECT, SCALE_IMAGE, CANNY_PRUNING, ROUGH_SEARCH }
@@ -61,49 +52,186 @@ public record CameraSettings(int cameraIndex, WindowSize windowSize, int trackin
     /** Between the eyes, or one eye (the viewer's own left or right) for a monocular view. */
     public enum Eye { BETWEEN, LEFT, RIGHT }
 
-    public CameraSettings {
-        if (cameraIndex < 0) throw bad("camera index", cameraIndex, "0 or more");
-        if (windowSize == null || detector == null || trackingMode == null || eye == null)
-            throw new BadInputException("camera settings: window size, detector, tracking mode and eye must be set");
-        if (trackingSize < 20) throw bad("tracking size", trackingSize, "at least 20");
-        if (threshold < 0 || threshold > 255) throw bad("threshold", threshold, "0..255");
-        if (!(scaleFactor > 0 && scaleFactor <= 1)) throw bad("scale factor", scaleFactor, "more than 0 and at most 1");
-        if (!(eyeX >= 0 && eyeX <= 1)) throw bad("eye x", eyeX, "0..1");
-        if (!(eyeY >= 0 && eyeY <= 1)) throw bad("eye y", eyeY, "0..1");
-        if (!(rotationX >= 0 && rotationX <= 90)) throw bad("painting rotation x", rotationX, "0..90 degrees");
-        if (!(rotationY >= 0 && rotationY <= 90)) throw bad("painting rotation y", rotationY, "0..90 degrees");
-        if (!(minCutoffHz > 0 && minCutoffHz <= 100)) throw bad("smoothing min cutoff", minCutoffHz, "more than 0 and at most 100 Hz");
-        if (!(beta >= 0 && beta <= 10)) throw bad("smoothing beta", beta, "0..10");
-        if (!(holdSeconds >= 0 && holdSeconds <= 60)) throw bad("hold time", holdSeconds, "0..60 s");
-        if (!(easeSeconds >= 0 && easeSeconds <= 60)) throw bad("ease time", easeSeconds, "0..60 s");
-        if (!(centreX >= 0 && centreX <= 1)) throw bad("centre x", centreX, "0..1");
-        if (!(centreY >= 0 && centreY <= 1)) throw bad("centre y", centreY, "0..1");
+    private static final List<CameraSetting<?>> ALL = new ArrayList<>();
+    private static final double INF = Double.POSITIVE_INFINITY;
+
+    public static final CameraSetting<Integer> CAMERA_INDEX = integer("cameraIndex", "camera.index", "camera index", 0, INF, 1, 0, "",
+            "which V4L2 camera (`/dev/videoN`)");
+    public static final CameraSetting<WindowSize> WINDOW_SIZE = add("windowSize", "camera.windowSize", "window size",
+            CameraSetting.Kind.WINDOW_SIZE, WindowSize.class, WindowSize.W320x240, 0, false, 0, 0, "",
+            "capture size asked of the camera (it may deliver another); the size the 30 Hz target is measured at");
+    public static final CameraSetting<Boolean> MIRROR = bool("mirror", "camera.mirror", "mirror", true,
+            "flip the image, so the calibration view behaves like a mirror; pixel coordinates are then mirrored");
+    public static final CameraSetting<Double> FOV_DEGREES = decimal("fovDegrees", "camera.fovDegrees", "field of view", 10, false, 150, 1, 60, "degrees",
+            "the camera's horizontal field of view; turns face sizes into distances and pixels into directions");
+    public static final CameraSetting<Detector> DETECTOR = choice("detector", "tracking.detector", "detector", Detector.class, Detector.BLAZEFACE_TILED,
+            "the face detector; see the trade-offs below");
+    public static final CameraSetting<Integer> TRACKING_SIZE = integer("trackingSize", "tracking.size", "tracking size", 20, INF, 5, 40, "",
+            "the smallest face the cascades search for (the seed's sweeping window); their speed control. Ignored by BlazeFace");
+    public static final CameraSetting<TrackingMode> TRACKING_MODE = choice("trackingMode", "tracking.mode", "tracking mode", TrackingMode.class,
+            TrackingMode.FIND_BIGGEST_OBJECT, "the seed's cascade flags, implemented by TRePS (see below). Ignored by BlazeFace");
+    public static final CameraSetting<Integer> THRESHOLD = integer("threshold", "tracking.threshold", "threshold", 0, 255, 5, 0, "",
+            "grey levels below it are set to black after equalisation (0 = off), for a dark noisy background. Cascades only");
+    public static final CameraSetting<Double> ROI_LEFT = decimal("roiLeft", "tracking.roiLeft", "region left", 0, false, 1, 0.05, 0, "",
+            "region of interest, as fractions of the frame: faces whose centre lies outside are ignored");
+    public static final CameraSetting<Double> ROI_TOP = decimal("roiTop", "tracking.roiTop", "region top", 0, false, 1, 0.05, 0, "", "");
+    public static final CameraSetting<Double> ROI_RIGHT = decimal("roiRight", "tracking.roiRight", "region right", 0, false, 1, 0.05, 1, "", "");
+    public static final CameraSetting<Double> ROI_BOTTOM = decimal("roiBottom", "tracking.roiBottom", "region bottom", 0, false, 1, 0.05, 1, "", "");
+    public static final CameraSetting<Double> SCALE_FACTOR = decimal("scaleFactor", "eye.scaleFactor", "scale factor", 0, true, 1, 0.05, 1.0, "",
+            "the eye window (green in the dialog) is the face box (red) shrunk by this about its centre");
+    public static final CameraSetting<Double> EYE_X = decimal("eyeX", "eye.x", "eye x", 0, false, 1, 0.05, 0.5, "",
+            "the heuristic eye point across the eye window (0.5 = between the eyes)");
+    public static final CameraSetting<Double> EYE_Y = decimal("eyeY", "eye.y", "eye y", 0, false, 1, 0.05, 0.3, "",
+            "the heuristic eye point down the eye window (the seed's 0.3; pupils lie nearer 0.375 of a `haar` box)");
+    public static final CameraSetting<Eye> EYE = choice("eye", "eye.choice", "eye", Eye.class, Eye.BETWEEN,
+            "a monocular view follows one eye: the point moves 0.2 of the eye window towards the viewer's own left or right eye");
+    public static final CameraSetting<Boolean> REFINE_EYES = bool("refineEyes", "eye.refine", "refine eyes", true,
+            "use real pupils: BlazeFace's eye keypoints, or (cascades) OpenCV's eye cascade inside the upper face; the heuristic when two eyes are not found");
+    public static final CameraSetting<Double> ROTATION_X = decimal("rotationX", "painting.rotationX", "painting rotation x", 0, false, 90, 1, 30, "degrees",
+            "tilt mode (`--tilt`): how far the canvas turns about its vertical axis at viewer x = ±1");
+    public static final CameraSetting<Double> ROTATION_Y = decimal("rotationY", "painting.rotationY", "painting rotation y", 0, false, 90, 1, 20, "degrees",
+            "tilt mode: how far it turns about its horizontal axis at viewer y = ±1");
+    public static final CameraSetting<Double> MIN_CUTOFF_HZ = decimal("minCutoffHz", "smoothing.minCutoffHz", "smoothing min cutoff", 0, true, 100, 0.1, 0.6, "Hz",
+            "One Euro filter: cutoff of a still head (lower = steadier, more lag)");
+    public static final CameraSetting<Double> BETA = decimal("beta", "smoothing.beta", "smoothing beta", 0, false, 10, 0.01, 0.02, "",
+            "One Euro filter: rise of the cutoff per px/s of head speed (higher = less lag when moving)");
+    public static final CameraSetting<Double> HOLD_SECONDS = decimal("holdSeconds", "loss.holdSeconds", "hold time", 0, false, 60, 0.5, 1.0, "s",
+            "after the face is lost, keep the last pose this long");
+    public static final CameraSetting<Double> EASE_SECONDS = decimal("easeSeconds", "loss.easeSeconds", "ease time", 0, false, 60, 0.5, 1.5, "s",
+            "then glide back to the centre over this long");
+    public static final CameraSetting<Double> CENTRE_X = decimal("centreX", "calibration.centreX", "centre x", 0, false, 1, 0.01, 0.5, "",
+            "tilt mode: where the eye point is, as a fraction of the frame width, when the viewer stands straight on (\"set centre here\")");
+    public static final CameraSetting<Double> CENTRE_Y = decimal("centreY", "calibration.centreY", "centre y", 0, false, 1, 0.01, 0.5, "",
+            "the same, down the frame height");
+    public static final CameraSetting<Double> DISTANCE_SCALE = decimal("distanceScale", "calibration.distanceScale", "distance scale", 0.1, false, 10, 0.01, 1.0, "",
+            "multiplies the estimated distance; \"calibrate distance\" in the dialog sets it from a visitor standing at a known distance");
+    public static final CameraSetting<Double> SCREEN_WIDTH_M = decimal("screenWidthM", "screen.widthM", "screen width", 0.1, false, 20, 0.01, 0.53, "m",
+            "window mode: the width of the picture on the screen (0.53 m: a 24\" 16:9 monitor)");
+    public static final CameraSetting<Double> CAMERA_X_M = decimal("cameraXM", "screen.cameraXM", "camera x", -10, false, 10, 0.01, 0, "m",
+            "window mode: the camera's lens right of the screen centre (negative: left)");
+    public static final CameraSetting<Double> CAMERA_Y_M = decimal("cameraYM", "screen.cameraYM", "camera y", -10, false, 10, 0.01, 0.165, "m",
+            "window mode: the lens above the screen centre (0.165 m: on top of a 24\" monitor's bezel)");
+    public static final CameraSetting<Double> CAMERA_Z_M = decimal("cameraZM", "screen.cameraZM", "camera z", -2, false, 2, 0.01, 0.02, "m",
+            "window mode: the lens in front of the screen plane, towards the viewer");
+
+    /** Every setting, in the dialog's order. */
+    public static final List<CameraSetting<?>> SETTINGS = Collections.unmodifiableList(ALL);
+
+    private final Object[] values;
+
+    private CameraSettings(Object[] values) {
+        this.values = values;
+        for (CameraSetting<?> s : ALL) s.check(values[s.index()]);
+        if (!(roiLeft() < roiRight() && roiTop() < roiBottom()))
+            throw new BadInputException("camera settings: the region of interest must have left < right and top < bottom (was "
+                    + roiLeft() + ".." + roiRight() + " x " + roiTop() + ".." + roiBottom() + ")");
     }
 
-    /** The seed's defaults, with a steady but quick One Euro filter for a 30 Hz webcam. */
+    /** Every setting at its default: tiled BlazeFace with its eye keypoints, a 60° camera on top of a 24" screen. */
     public static CameraSettings defaults() {
-        return new CameraSettings(0, WindowSize.W320x240, 40, Detector.HAAR, TrackingMode.FIND_BIGGEST_OBJECT, 0,
-                1.0, 0.5, 0.3, Eye.BETWEEN, false, true, 30, 20, 0.6, 0.02, 1.0, 1.5, 0.5, 0.5);
+        Object[] v = new Object[ALL.size()];
+        for (CameraSetting<?> s : ALL) v[s.index()] = s.defaultValue();
+        return new CameraSettings(v);
     }
 
-    public CameraSettings withCameraIndex(int v) { return new CameraSettings(v, windowSize, trackingSize, detector, trackingMode, threshold, scaleFactor, eyeX, eyeY, eye, refineEyes, mirror, rotationX, rotationY, minCutoffHz, beta, holdSeconds, easeSeconds, centreX, centreY); }
-    public CameraSettings withWindowSize(WindowSize v) { return new CameraSettings(cameraIndex, v, trackingSize, detector, trackingMode, threshold, scaleFactor, eyeX, eyeY, eye, refineEyes, mirror, rotationX, rotationY, minCutoffHz, beta, holdSeconds, easeSeconds, centreX, centreY); }
-    public CameraSettings withTrackingSize(int v) { return new CameraSettings(cameraIndex, windowSize, v, detector, trackingMode, threshold, scaleFactor, eyeX, eyeY, eye, refineEyes, mirror, rotationX, rotationY, minCutoffHz, beta, holdSeconds, easeSeconds, centreX, centreY); }
-    public CameraSettings withDetector(Detector v) { return new CameraSettings(cameraIndex, windowSize, trackingSize, v, trackingMode, threshold, scaleFactor, eyeX, eyeY, eye, refineEyes, mirror, rotationX, rotationY, minCutoffHz, beta, holdSeconds, easeSeconds, centreX, centreY); }
-    public CameraSettings withTrackingMode(TrackingMode v) { return new CameraSettings(cameraIndex, windowSize, trackingSize, detector, v, threshold, scaleFactor, eyeX, eyeY, eye, refineEyes, mirror, rotationX, rotationY, minCutoffHz, beta, holdSeconds, easeSeconds, centreX, centreY); }
-    public CameraSettings withThreshold(int v) { return new CameraSettings(cameraIndex, windowSize, trackingSize, detector, trackingMode, v, scaleFactor, eyeX, eyeY, eye, refineEyes, mirror, rotationX, rotationY, minCutoffHz, beta, holdSeconds, easeSeconds, centreX, centreY); }
-    public CameraSettings withScaleFactor(double v) { return new CameraSettings(cameraIndex, windowSize, trackingSize, detector, trackingMode, threshold, v, eyeX, eyeY, eye, refineEyes, mirror, rotationX, rotationY, minCutoffHz, beta, holdSeconds, easeSeconds, centreX, centreY); }
-    public CameraSettings withEyePosition(double x, double y) { return new CameraSettings(cameraIndex, windowSize, trackingSize, detector, trackingMode, threshold, scaleFactor, x, y, eye, refineEyes, mirror, rotationX, rotationY, minCutoffHz, beta, holdSeconds, easeSeconds, centreX, centreY); }
-    public CameraSettings withEye(Eye v) { return new CameraSettings(cameraIndex, windowSize, trackingSize, detector, trackingMode, threshold, scaleFactor, eyeX, eyeY, v, refineEyes, mirror, rotationX, rotationY, minCutoffHz, beta, holdSeconds, easeSeconds, centreX, centreY); }
-    public CameraSettings withRefineEyes(boolean v) { return new CameraSettings(cameraIndex, windowSize, trackingSize, detector, trackingMode, threshold, scaleFactor, eyeX, eyeY, eye, v, mirror, rotationX, rotationY, minCutoffHz, beta, holdSeconds, easeSeconds, centreX, centreY); }
-    public CameraSettings withMirror(boolean v) { return new CameraSettings(cameraIndex, windowSize, trackingSize, detector, trackingMode, threshold, scaleFactor, eyeX, eyeY, eye, refineEyes, v, rotationX, rotationY, minCutoffHz, beta, holdSeconds, easeSeconds, centreX, centreY); }
-    public CameraSettings withRotation(double x, double y) { return new CameraSettings(cameraIndex, windowSize, trackingSize, detector, trackingMode, threshold, scaleFactor, eyeX, eyeY, eye, refineEyes, mirror, x, y, minCutoffHz, beta, holdSeconds, easeSeconds, centreX, centreY); }
-    public CameraSettings withSmoothing(double minCutoff, double b) { return new CameraSettings(cameraIndex, windowSize, trackingSize, detector, trackingMode, threshold, scaleFactor, eyeX, eyeY, eye, refineEyes, mirror, rotationX, rotationY, minCutoff, b, holdSeconds, easeSeconds, centreX, centreY); }
-    public CameraSettings withLossTiming(double hold, double ease) { return new CameraSettings(cameraIndex, windowSize, trackingSize, detector, trackingMode, threshold, scaleFactor, eyeX, eyeY, eye, refineEyes, mirror, rotationX, rotationY, minCutoffHz, beta, hold, ease, centreX, centreY); }
-    public CameraSettings withCentre(double x, double y) { return new CameraSettings(cameraIndex, windowSize, trackingSize, detector, trackingMode, threshold, scaleFactor, eyeX, eyeY, eye, refineEyes, mirror, rotationX, rotationY, minCutoffHz, beta, holdSeconds, easeSeconds, x, y); }
+    public <T> T get(CameraSetting<T> s) { return s.type().cast(values[s.index()]); }
 
-    private static BadInputException bad(String what, double value, String range) {
-        String v = value == Math.rint(value) && Math.abs(value) < 1e9 ? Long.toString((long) value) : Double.toString(value);
-        return new BadInputException("camera settings: " + what + " " + v + " is out of range (" + range + ")");
+    /** A copy with one setting changed; a BadInputException when the value is out of its range. */
+    public CameraSettings with(CameraSetting<?> s, Object value) {
+        Object[] v = values.clone();
+        v[s.index()] = s.check(value);
+        return new CameraSettings(v);
+    }
+
+    public int cameraIndex() { return get(CAMERA_INDEX); }
+    public WindowSize windowSize() { return get(WINDOW_SIZE); }
+    public boolean mirror() { return get(MIRROR); }
+    public double fovDegrees() { return get(FOV_DEGREES); }
+    public Detector detector() { return get(DETECTOR); }
+    public int trackingSize() { return get(TRACKING_SIZE); }
+    public TrackingMode trackingMode() { return get(TRACKING_MODE); }
+    public int threshold() { return get(THRESHOLD); }
+    public double roiLeft() { return get(ROI_LEFT); }
+    public double roiTop() { return get(ROI_TOP); }
+    public double roiRight() { return get(ROI_RIGHT); }
+    public double roiBottom() { return get(ROI_BOTTOM); }
+    public double scaleFactor() { return get(SCALE_FACTOR); }
+    public double eyeX() { return get(EYE_X); }
+    public double eyeY() { return get(EYE_Y); }
+    public Eye eye() { return get(EYE); }
+    public boolean refineEyes() { return get(REFINE_EYES); }
+    public double rotationX() { return get(ROTATION_X); }
+    public double rotationY() { return get(ROTATION_Y); }
+    public double minCutoffHz() { return get(MIN_CUTOFF_HZ); }
+    public double beta() { return get(BETA); }
+    public double holdSeconds() { return get(HOLD_SECONDS); }
+    public double easeSeconds() { return get(EASE_SECONDS); }
+    public double centreX() { return get(CENTRE_X); }
+    public double centreY() { return get(CENTRE_Y); }
+    public double distanceScale() { return get(DISTANCE_SCALE); }
+    public double screenWidthM() { return get(SCREEN_WIDTH_M); }
+    public double cameraXM() { return get(CAMERA_X_M); }
+    public double cameraYM() { return get(CAMERA_Y_M); }
+    public double cameraZM() { return get(CAMERA_Z_M); }
+
+    // conveniences for the settings changed together or most often
+    public CameraSettings withCameraIndex(int v) { return with(CAMERA_INDEX, v); }
+    public CameraSettings withWindowSize(WindowSize v) { return with(WINDOW_SIZE, v); }
+    public CameraSettings withTrackingSize(int v) { return with(TRACKING_SIZE, v); }
+    public CameraSettings withDetector(Detector v) { return with(DETECTOR, v); }
+    public CameraSettings withTrackingMode(TrackingMode v) { return with(TRACKING_MODE, v); }
+    public CameraSettings withThreshold(int v) { return with(THRESHOLD, v); }
+    public CameraSettings withScaleFactor(double v) { return with(SCALE_FACTOR, v); }
+    public CameraSettings withEye(Eye v) { return with(EYE, v); }
+    public CameraSettings withRefineEyes(boolean v) { return with(REFINE_EYES, v); }
+    public CameraSettings withMirror(boolean v) { return with(MIRROR, v); }
+    public CameraSettings withEyePosition(double x, double y) { return with(EYE_X, x).with(EYE_Y, y); }
+    public CameraSettings withRotation(double x, double y) { return with(ROTATION_X, x).with(ROTATION_Y, y); }
+    public CameraSettings withSmoothing(double minCutoff, double b) { return with(MIN_CUTOFF_HZ, minCutoff).with(BETA, b); }
+    public CameraSettings withLossTiming(double hold, double ease) { return with(HOLD_SECONDS, hold).with(EASE_SECONDS, ease); }
+    public CameraSettings withCentre(double x, double y) { return with(CENTRE_X, x).with(CENTRE_Y, y); }
+
+    /** The region faces are looked for in, as fractions of the frame (left, top, right, bottom). */
+    public CameraSettings withRegion(double left, double top, double right, double bottom) {
+        Object[] v = values.clone();
+        v[ROI_LEFT.index()] = ROI_LEFT.check(left);
+        v[ROI_TOP.index()] = ROI_TOP.check(top);
+        v[ROI_RIGHT.index()] = ROI_RIGHT.check(right);
+        v[ROI_BOTTOM.index()] = ROI_BOTTOM.check(bottom);
+        return new CameraSettings(v);
+    }
+
+    @Override public boolean equals(Object o) { return o instanceof CameraSettings c && Arrays.equals(values, c.values); }
+
+    @Override public int hashCode() { return Arrays.hashCode(values); }
+
+    @Override public String toString() {
+        StringJoiner j = new StringJoiner(", ", "CameraSettings[", "]");
+        for (CameraSetting<?> s : ALL) j.add(s.name() + "=" + values[s.index()]);
+        return j.toString();
+    }
+
+    private static <T> CameraSetting<T> add(String name, String key, String what, CameraSetting.Kind kind, Class<T> type, T def,
+                                            double min, boolean minOpen, double max, double step, String unit, String doc) {
+        CameraSetting<T> s = new CameraSetting<>(ALL.size(), name, key, what, kind, type, def, min, minOpen, max, step, unit, doc);
+        ALL.add(s);
+        return s;
+    }
+
+    private static CameraSetting<Integer> integer(String name, String key, String what, int min, double max, int step, int def, String unit, String doc) {
+        return add(name, key, what, CameraSetting.Kind.INT, Integer.class, def, min, false, max, step, unit, doc);
+    }
+
+    private static CameraSetting<Double> decimal(String name, String key, String what, double min, boolean minOpen, double max, double step,
+                                                 double def, String unit, String doc) {
+        return add(name, key, what, CameraSetting.Kind.DOUBLE, Double.class, def, min, minOpen, max, step, unit, doc);
+    }
+
+    private static CameraSetting<Boolean> bool(String name, String key, String what, boolean def, String doc) {
+        return add(name, key, what, CameraSetting.Kind.BOOLEAN, Boolean.class, def, 0, false, 1, 1, "", doc);
+    }
+
+    private static <E extends Enum<E>> CameraSetting<E> choice(String name, String key, String what, Class<E> type, E def, String doc) {
+        return add(name, key, what, CameraSetting.Kind.ENUM, type, def, 0, false, 0, 0, "", doc);
     }
 }

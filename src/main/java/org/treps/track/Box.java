@@ -17,6 +17,14 @@ public record Box(double x, double y, double width, double height) {
         return new PixelPoint(x + fx * width, y + fy * height);
     }
 
+    /** Intersection over union: 0 for disjoint boxes, 1 for the same box. */
+    public double iou(Box o) {
+        double ix = Math.min(x + width, o.x + o.width) - Math.max(x, o.x);
+        double iy = Math.min(y + height, o.y + o.height) - Math.max(y, o.y);
+        if (ix <= 0 || iy <= 0) return 0;
+        return ix * iy / (area() + o.area() - ix * iy);
+    }
+
     /** The same box seen in a frame of width {@code frameWidth} flipped left to right. */
     public Box mirrored(int frameWidth) {
         return new Box(frameWidth - x - width, y, width, height);

@@ -36,7 +36,7 @@ public final class CascadeFaceDetector implements FaceDetector {
             case HAAR_ALT2 -> "haarcascade_frontalface_alt2.xml";
             case PROFILE -> "haarcascade_profileface.xml";
             case LBP -> "lbpcascade_frontalface_improved.xml";
-            case BLAZEFACE -> throw new IllegalArgumentException("BlazeFace is not a cascade; use BlazeFaceDetector");
+            case BLAZEFACE, BLAZEFACE_FULL, BLAZEFACE_TILED -> throw new IllegalArgumentException("BlazeFace is not a cascade; use BlazeFaceDetector");
         };
         cascade = load(file);
         bothProfiles = detector == Detector.PROFILE;

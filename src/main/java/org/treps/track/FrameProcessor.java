@@ -29,7 +29,9 @@ public final class FrameProcessor implements AutoCloseable {
     }
 
     public static FaceDetector createDetector(CameraSettings s) {
-        return s.detector() == Detector.BLAZEFACE ? new BlazeFaceDetector()
+        return s.detector() == Detector.BLAZEFACE ? new BlazeFaceDetector(BlazeFaceDetector.Model.SHORT_RANGE)
+                : s.detector() == Detector.BLAZEFACE_TILED ? new TiledBlazeFaceDetector()
+                : s.detector() == Detector.BLAZEFACE_FULL ? new BlazeFaceDetector(BlazeFaceDetector.Model.FULL_RANGE)
                 : new CascadeFaceDetector(s.detector(), s.trackingMode(), s.trackingSize());
     }
 

@@ -3,12 +3,8 @@ package org.treps.ui;
 import java.awt.GridBagConstraints;
 import java.awt.GridBagLayout;
 import java.awt.Insets;
-import java.lang.reflect.Constructor;
-import java.lang.reflect.RecordComponent;
 import java.util.ArrayList;
-import java.util.LinkedHashMap;
 import java.util.List;
-import java.util.Map;
 import java.util.function.Consumer;
 import javax.swing.JCheckBox;
 import javax.swing.JComboBox;
@@ -18,33 +14,17 @@ import javax.swing.JPanel;
 import javax.swing.JSpinner;
 import javax.swing.SpinnerNumberModel;
 import org.treps.model.BadInputException;
+import org.treps.model.CameraSetting;
 import org.treps.model.CameraSettings;
 
 /**
- * One control per {@link CameraSettings} field, in the record's order, each bounded by the range the
- * record's constructor enforces. Every change makes a new settings value and hands it on at once.
+ * One control per {@link CameraSettings#SETTINGS} entry, in that order, bounded by the range the setting
+ * describes; its tooltip is the setting's documentation. Every change makes a new settings value and hands it
+ * on at once.
  */
 final class CameraSettingsForm extends JPanel {
-    /** Ranges and steps of the numeric fields, as CameraSettings validates them. */
-    private static final Map<String, double[]> RANGES = new LinkedHashMap<>();
-    static {
-        RANGES.put("cameraIndex", new double[] {0, 15, 1});
-        RANGES.put("trackingSize", new double[] {20, 480, 5});
-        RANGES.put("threshold", new double[] {0, 255, 5});
-        RANGES.put("scaleFactor", new double[] {0.05, 1, 0.05});
-        RANGES.put("eyeX", new double[] {0, 1, 0.05});
-        RANGES.put("eyeY", new double[] {0, 1, 0.05});
-        RANGES.put("rotationX", new double[] {0, 90, 1});
-        RANGES.put("rotationY", new double[] {0, 90, 1});
-        RANGES.put("minCutoffHz", new double[] {0.01, 100, 0.1});
-        RANGES.put("beta", new double[] {0, 10, 0.01});
-        RANGES.put("holdSeconds", new double[] {0, 60, 0.5});
-        RANGES.put("easeSeconds", new double[] {0, 60, 0.5});
-        RANGES.put("centreX", new double[] {0, 1, 0.01});
-        RANGES.put("centreY", new double[] {0, 1, 0.01});
-    }
-
-    private final RecordComponent[] fields = CameraSettings.class.getRecordComponents();
+    /** Spinners need a finite top; an open-ended count (the tracking size) stops here. */
+    private static final int LARGEST_INT = 480;
     private final List<JComponent> controls = new ArrayList<>();
     private final Consumer<CameraSettings> onChange;
     private final Consumer<String> onRefused;
@@ -60,14 +40,15 @@ final class CameraSettingsForm extends JPanel {
         GridBagConstraints c = new GridBagConstraints();
         c.insets = new Insets(2, 4, 2, 4);
         c.anchor = GridBagConstraints.WEST;
-        for (int i = 0; i < fields.length; i++) {
-            RecordComponent f = fields[i];
-            c.gridy = i;
+        for (CameraSetting<?> s : CameraSettings.SETTINGS) {
+            c.gridy = s.index();
             c.gridx = 0;
             c.fill = GridBagConstraints.NONE;
-            add(new JLabel(words(f.getName())), c);
-            JComponent control = control(i, f);
-            control.setName("camera." + f.getName());
+            String label = s.what().substring(0, 1).toUpperCase() + s.what().substring(1) + (s.unit().isEmpty() ? "" : " (" + s.unit() + ")");
+            add(new JLabel(label), c);
+            JComponent control = control(s);
+            control.setName("camera." + s.name());
+            if (!s.doc().isEmpty()) control.setToolTipText(s.doc());
             controls.add(control);
             c.gridx = 1;
             c.fill = GridBagConstraints.HORIZONTAL;
@@ -84,9 +65,9 @@ final class CameraSettingsForm extends JPanel {
         value = s;
         showing = true;
         try {
-            for (int i = 0; i < fields.length; i++) {
-                Object v = get(s, i);
-                JComponent control = controls.get(i);
+            for (CameraSetting<?> setting : CameraSettings.SETTINGS) {
+                Object v = s.get(setting);
+                JComponent control = controls.get(setting.index());
                 if (control instanceof JSpinner sp) sp.setValue(v);
                 else if (control instanceof JCheckBox cb) cb.setSelected((Boolean) v);
                 else ((JComboBox<?>) control).setSelectedItem(v);
@@ -96,72 +77,45 @@ final class CameraSettingsForm extends JPanel {
         }
     }
 
-    private JComponent control(int index, RecordComponent f) {
-        Class<?> type = f.getType();
-        Object v = get(value, index);
-        if (type == boolean.class) {
-            JCheckBox b = new JCheckBox("", (Boolean) v);
-            b.addActionListener(e -> changed(index, b.isSelected()));
-            return b;
+    private JComponent control(CameraSetting<?> s) {
+        Object v = value.get(s);
+        switch (s.kind()) {
+            case BOOLEAN -> {
+                JCheckBox b = new JCheckBox("", (Boolean) v);
+                b.addActionListener(e -> changed(s, b.isSelected()));
+                return b;
+            }
+            case ENUM, WINDOW_SIZE -> {
+                JComboBox<Object> box = new JComboBox<>(s.choices().toArray());
+                box.setSelectedItem(v);
+                box.addActionListener(e -> changed(s, box.getSelectedItem()));
+                return box;
+            }
+            case INT -> {
+                int max = Double.isInfinite(s.max()) ? LARGEST_INT : (int) s.max();
+                JSpinner sp = new JSpinner(new SpinnerNumberModel((int) (Integer) v, (int) s.min(), max, (int) s.step()));
+                sp.addChangeListener(e -> changed(s, ((Number) sp.getValue()).intValue()));
+                return sp;
+            }
+            default -> {
+                // an open lower bound (more than 0) starts one step above it
+                double min = s.minOpen() ? s.min() + Math.min(s.step(), 0.01) : s.min();
+                JSpinner sp = new JSpinner(new SpinnerNumberModel((double) (Double) v, min, s.max(), s.step()));
+                sp.setEditor(new JSpinner.NumberEditor(sp, "0.###"));
+                sp.addChangeListener(e -> changed(s, ((Number) sp.getValue()).doubleValue()));
+                return sp;
+            }
         }
-        if (type.isEnum()) {
-            JComboBox<Object> box = new JComboBox<>(type.getEnumConstants());
-            box.setSelectedItem(v);
-            box.addActionListener(e -> changed(index, box.getSelectedItem()));
-            return box;
-        }
-        double[] r = RANGES.get(f.getName());
-        if (r == null) throw new IllegalStateException("no range for camera setting " + f.getName());
-        SpinnerNumberModel model = type == int.class
-                ? new SpinnerNumberModel((int) (Integer) v, (int) r[0], (int) r[1], (int) r[2])
-                : new SpinnerNumberModel((double) (Double) v, r[0], r[1], r[2]);
-        JSpinner s = new JSpinner(model);
-        if (type == double.class) s.setEditor(new JSpinner.NumberEditor(s, "0.###"));
-        s.addChangeListener(e -> changed(index, type == int.class ? (Object) ((Number) s.getValue()).intValue() : (Object) ((Number) s.getValue()).doubleValue()));
-        return s;
     }
 
-    private void changed(int index, Object v) {
+    private void changed(CameraSetting<?> s, Object v) {
         if (showing) return;
         try {
-            value = with(value, index, v);
+            value = value.with(s, v);
             onChange.accept(value);
         } catch (BadInputException e) {
             onRefused.accept(e.getMessage());
             show(value);
         }
-    }
-
-    private Object get(CameraSettings s, int index) {
-        try {
-            return fields[index].getAccessor().invoke(s);
-        } catch (ReflectiveOperationException e) {
-            throw new IllegalStateException(e);
-        }
-    }
-
-    /** A copy of {@code s} with field {@code index} replaced, through the record's validating constructor. */
-    private CameraSettings with(CameraSettings s, int index, Object v) {
-        Object[] args = new Object[fields.length];
-        Class<?>[] types = new Class<?>[fields.length];
-        for (int i = 0; i < fields.length; i++) {
-            args[i] = i == index ? v : get(s, i);
-            types[i] = fields[i].getType();
-        }
-        try {
-            Constructor<CameraSettings> k = CameraSettings.class.getDeclaredConstructor(types);
-            return k.newInstance(args);
-        } catch (java.lang.reflect.InvocationTargetException e) {
-            if (e.getCause() instanceof BadInputException b) throw b;
-            throw new IllegalStateException(e.getCause());
-        } catch (ReflectiveOperationException e) {
-            throw new IllegalStateException(e);
-        }
-    }
-
-    /** "minCutoffHz" as "Min cutoff hz". */
-    static String words(String camel) {
-        String spaced = camel.replaceAll("([a-z])([A-Z])", "$1 $2").toLowerCase();
-        return Character.toUpperCase(spaced.charAt(0)) + spaced.substring(1);
     }
 }

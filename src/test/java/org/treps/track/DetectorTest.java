@@ -31,7 +31,7 @@ class DetectorTest {
 
     @Test
     void blazeFaceAnchorsFollowMediaPipesLayout() {
-        float[][] a = BlazeFaceDetector.anchors();
+        float[][] a = BlazeFaceDetector.anchors(BlazeFaceDetector.Model.SHORT_RANGE);
         assertThat(a).hasNumberOfRows(896);
         assertThat(a[0]).containsExactly(0.5f / 16, 0.5f / 16);
         assertThat(a[1]).containsExactly(0.5f / 16, 0.5f / 16); // two anchors per cell on the stride-8 layer
@@ -40,6 +40,11 @@ class DetectorTest {
         assertThat(a[517]).containsExactly(0.5f / 8, 0.5f / 8);
         assertThat(a[518]).containsExactly(1.5f / 8, 0.5f / 8);
         assertThat(a[895]).containsExactly(7.5f / 8, 7.5f / 8);
+        // the full-range model: one anchor per 4 px cell of its 192x192 input
+        float[][] full = BlazeFaceDetector.anchors(BlazeFaceDetector.Model.FULL_RANGE);
+        assertThat(full).hasNumberOfRows(48 * 48);
+        assertThat(full[1]).containsExactly(1.5f / 48, 0.5f / 48);
+        assertThat(full[48]).containsExactly(0.5f / 48, 1.5f / 48);
     }
 
     @Test

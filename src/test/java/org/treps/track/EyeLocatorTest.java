@@ -15,20 +15,20 @@ class EyeLocatorTest {
 
     @Test
     void theSeedsHeuristicIsHalfWayAcrossAndAThirdDown() {
-        CameraSettings s = CameraSettings.defaults();
+        CameraSettings s = CameraSettings.defaults().withRefineEyes(false);
         assertThat(eyes.locate(PLAIN, null, true, s)).isEqualTo(new PixelPoint(140, 50 + 0.3 * 80));
     }
 
     @Test
     void theScaleFactorShrinksTheEyeWindowAboutTheBoxCentre() {
-        CameraSettings s = CameraSettings.defaults().withScaleFactor(0.5).withEyePosition(0, 0);
+        CameraSettings s = CameraSettings.defaults().withRefineEyes(false).withScaleFactor(0.5).withEyePosition(0, 0);
         assertThat(EyeLocator.eyeWindow(FACE, s)).isEqualTo(new Box(120, 70, 40, 40));
         assertThat(eyes.locate(PLAIN, null, true, s)).isEqualTo(new PixelPoint(120, 70));
     }
 
     @Test
     void oneEyeForAMonocularViewIsTheViewersOwnEye() {
-        CameraSettings s = CameraSettings.defaults();
+        CameraSettings s = CameraSettings.defaults().withRefineEyes(false);
         // mirrored, the viewer's left eye is on the image's left; in the camera's own view it is on the right
         assertThat(eyes.locate(PLAIN, null, true, s.withEye(Eye.LEFT)).x()).isEqualTo(140 - 0.2 * 80);
         assertThat(eyes.locate(PLAIN, null, false, s.withEye(Eye.LEFT)).x()).isEqualTo(140 + 0.2 * 80);
@@ -43,7 +43,7 @@ class EyeLocatorTest {
         assertThat(eyes.locate(WITH_EYES, null, true, s.withEye(Eye.LEFT))).isEqualTo(IMAGE_LEFT);
         assertThat(eyes.locate(WITH_EYES, null, false, s.withEye(Eye.LEFT))).isEqualTo(IMAGE_RIGHT);
         // without refinement the pupils are ignored
-        assertThat(eyes.locate(WITH_EYES, null, true, CameraSettings.defaults())).isEqualTo(new PixelPoint(140, 74));
+        assertThat(eyes.locate(WITH_EYES, null, true, s.withRefineEyes(false))).isEqualTo(new PixelPoint(140, 74));
     }
 
     @Test

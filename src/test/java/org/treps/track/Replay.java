@@ -12,7 +12,7 @@ import org.treps.model.CameraSettings;
 /** A replay from src/test/resources/track/ (made by make_replays.py) with its ground truth, run through the tracker. */
 final class Replay {
     /** One row of truth.csv. */
-    record Truth(int frame, double seconds, boolean present, PixelPoint eye, double faceWidth) {}
+    record Truth(int frame, double seconds, boolean present, PixelPoint eye, double faceWidth, double distanceM) {}
 
     /** The truth of one frame next to what the tracker made of it. */
     record Step(Truth truth, TrackingEvent event) {}
@@ -31,7 +31,8 @@ final class Replay {
             for (String line : lines.subList(1, lines.size())) {
                 String[] f = line.split(",");
                 truth.add(new Truth(Integer.parseInt(f[0]), Double.parseDouble(f[1]), f[2].equals("1"),
-                        new PixelPoint(Double.parseDouble(f[3]), Double.parseDouble(f[4])), Double.parseDouble(f[5])));
+                        new PixelPoint(Double.parseDouble(f[3]), Double.parseDouble(f[4])), Double.parseDouble(f[5]),
+                        f.length > 6 ? Double.parseDouble(f[6]) : Double.NaN));
             }
         } catch (IOException e) {
             throw new UncheckedIOException(e);
@@ -78,7 +79,7 @@ final class Replay {
             max = Math.max(max, e);
         }
         String eyePoint = !settings.refineEyes() ? String.format(java.util.Locale.ROOT, "box %.2f,%.3f", settings.eyeX(), settings.eyeY())
-                : settings.detector() == CameraSettings.Detector.BLAZEFACE ? "keypoints" : "eye cascade";
+                : settings.detector().isBlazeFace() ? "keypoints" : "eye cascade";
         return new Accuracy(r.name, settings.detector(), eyePoint, detected / (double) present, detected == 0 ? Double.NaN : sum / detected,
                 max, detected == 0 ? Double.NaN : rel / detected, millis / steps.size());
     }

@@ -96,7 +96,7 @@ class TrackCommandTest {
         assertThat(treps("track", "--replay", mp4.toString(), "--settings", noSettings())).isEqualTo(Main.BAD_INPUT);
         assertThat(err).contains("clip.mp4").contains("cannot read mp4").doesNotContain("Exception");
         assertThat(treps("track", "--replay", mp4.toString(), "--detector", "sonar", "--settings", noSettings())).isEqualTo(Main.BAD_INPUT);
-        assertThat(err.trim()).isEqualTo("treps: --detector sonar is not one of haar, haar-alt2, profile, lbp, blazeface");
+        assertThat(err.trim()).isEqualTo("treps: --detector sonar is not one of haar, haar-alt2, profile, lbp, blazeface, blazeface-full, blazeface-tiled");
         assertThat(treps("track", "--replay", mp4.toString(), "--eye", "half", "--settings", noSettings())).isEqualTo(Main.BAD_INPUT);
         assertThat(err).contains("--eye half");
         assertThat(treps("track", "--replay", mp4.toString(), "--camera", "0")).isEqualTo(Main.USAGE);

@@ -77,7 +77,7 @@ public final class DetectionCpuTime {
                 }
                 colour.forEach(Mat::release);
                 gray.forEach(Mat::release);
-                String eye = !s.refineEyes() ? "box" : d == Detector.BLAZEFACE ? "keypoints" : "eye cascade";
+                String eye = !s.refineEyes() ? "box" : d.isBlazeFace() ? "keypoints" : "eye cascade";
                 System.out.printf(Locale.ROOT, "| %s | %s | %s | %.1f | %.1f | %.0f Hz |%n", d.name().toLowerCase(Locale.ROOT).replace('_', '-'),
                         size, eye, detect, whole, 1000 / whole);
             }

@@ -1,0 +1,64 @@
+package org.treps.track;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import org.junit.jupiter.api.AfterAll;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+import org.treps.model.CameraSettings;
+import org.treps.model.CameraSettings.Detector;
+
+/**
+ * The gallery-room replays (make_room_replays.py): far faces of 18-45 px over a busy wall, with default settings
+ * (mirroring off only because the truth is in camera pixels). The default detector must find the owner in 95% of
+ * the frames within 3 px; the others are measured for docs/head-tracking.md (table in target/room-accuracy.md).
+ */
+class RoomReplayAccuracyTest {
+    private static final List<Replay.Accuracy> TABLE = new ArrayList<>();
+
+    static CameraSettings defaults(Detector d) {
+        return CameraSettings.defaults().withMirror(false).withDetector(d);
+    }
+
+    @ParameterizedTest(name = "{0} on {1}")
+    @CsvSource({
+            // detector, replay, min detection rate, max mean error px
+            "BLAZEFACE_TILED, walk_across,  0.95, 3.0",
+            "BLAZEFACE_TILED, approach,     0.95, 3.0",
+            "BLAZEFACE_TILED, crowd,        0.95, 3.0",
+            "BLAZEFACE_TILED, leave_return, 0.95, 3.0",
+            "BLAZEFACE_FULL, walk_across,  0.0, 99",
+            "BLAZEFACE_FULL, approach,     0.0, 99",
+            "BLAZEFACE,      walk_across,  0.0, 99",
+            "BLAZEFACE,      approach,     0.0, 99",
+            "HAAR,           walk_across,  0.0, 99",
+            "HAAR,           approach,     0.0, 99",
+            "LBP,            walk_across,  0.0, 99",
+    })
+    void theDetectorFindsFarVisitors(Detector detector, String name, double minRate, double maxMean) {
+        Replay replay = new Replay(name);
+        CameraSettings settings = defaults(detector);
+        Replay.Accuracy a = Replay.accuracy(replay, replay.run(settings), settings);
+        synchronized (TABLE) {
+            TABLE.add(a);
+        }
+        assertThat(a.detectionRate()).as("detection rate").isGreaterThanOrEqualTo(minRate);
+        if (minRate > 0) assertThat(a.meanError()).as("mean eye error px").isLessThanOrEqualTo(maxMean);
+    }
+
+    @AfterAll
+    static void writeTable() throws IOException {
+        StringBuilder sb = new StringBuilder("| detector | replay | detected | mean error px | max error px | mean ms |\n|---|---|---|---|---|---|\n");
+        TABLE.stream().sorted(java.util.Comparator.comparing((Replay.Accuracy a) -> a.detector().cliName()).thenComparing(Replay.Accuracy::replay))
+                .forEach(a -> sb.append(String.format(Locale.ROOT, "| %s | %s | %.0f%% | %.1f | %.1f | %.1f |%n", a.detector().cliName(), a.replay(),
+                        100 * a.detectionRate(), a.meanError(), a.maxError(), a.meanMillis())));
+        Files.createDirectories(Path.of("target"));
+        Files.writeString(Path.of("target/room-accuracy.md"), sb.toString());
+    }
+}
