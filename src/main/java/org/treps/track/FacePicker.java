@@ -4,62 +4,79 @@ import java.util.Comparator;
 import java.util.List;
 
 /**
- * Chooses the viewer's face among a frame's detections. Only one viewer drives the view, so the largest face
- * wins; but once a face is tracked, a candidate far from it or of a very different size (a poster, a passer-by,
- * a one-frame false positive in the background) must persist for several frames before it takes the track over.
- * Not thread-safe.
+ * Chooses the visitor who owns the view among a frame's detections. Only one visitor drives the view, and in a
+ * gallery several stand in front of it, so ownership is sticky: the owner keeps the view while they are seen
+ * (followed from frame to frame by position and size); another face takes over only when it has been clearly
+ * larger ({@value #CLEARLY_LARGER} times the owner's width, so nearer) for {@value #TAKE_OVER_SECONDS} s in a row,
+ * or when the owner has been gone for {@value #OWNER_GONE_SECONDS} s. A passer-by walking close to the camera, a
+ * poster, or a one-frame false face cannot grab the canvas. With no owner the largest face is taken. Not thread-safe.
  */
 public final class FacePicker {
-    /** A plausible next box lies within this many face widths of the tracked one... */
+    /** A plausible next box of the same face lies within this many face widths of the last one... */
     static final double MAX_JUMP_WIDTHS = 0.75;
     /** ...and is at most this much larger or smaller. */
     static final double MAX_SIZE_RATIO = 1.5;
-    /** Frames an implausible candidate must be seen in a row before it replaces the track. */
-    static final int FRAMES_TO_SWITCH = 3;
+    /** A challenger must be at least this much wider than the owner... */
+    static final double CLEARLY_LARGER = 1.25;
+    /** ...for this long without a break... */
+    static final double TAKE_OVER_SECONDS = 1.0;
+    /** ...unless the owner has not been seen for this long, when any face may own the view. */
+    static final double OWNER_GONE_SECONDS = 0.5;
+    /** A challenger unseen for longer than this starts its second again (a detector dropout is shorter). */
+    static final double CHALLENGER_GAP_SECONDS = 0.2;
 
-    private final double forgetSeconds;
-    private Box track;
-    private double trackSeconds;
+    private Box owner;
+    private double ownerSeen;
     private Box challenger;
-    private int challengerFrames;
+    private double challengerSince, challengerSeen;
 
-    /** @param forgetSeconds after this long without the tracked face, any face is accepted at once */
-    public FacePicker(double forgetSeconds) {
-        this.forgetSeconds = forgetSeconds;
-    }
-
-    /** The chosen face, or null when there is none or only implausible ones this frame. */
+    /** The owner's face this frame, or null when the owner is not seen (and has not been replaced). */
     public FaceCandidate pick(List<FaceCandidate> candidates, double seconds) {
-        if (candidates.isEmpty()) return null;
         Comparator<FaceCandidate> bySize = Comparator.comparingDouble(c -> c.box().area());
-        if (track == null || seconds - trackSeconds > forgetSeconds)
-            return accept(candidates.stream().max(bySize).orElseThrow(), seconds);
-        FaceCandidate best = candidates.stream().filter(c -> plausible(track, c.box())).max(bySize).orElse(null);
-        if (best != null) return accept(best, seconds);
-        FaceCandidate other = candidates.stream().max(bySize).orElseThrow();
-        if (challenger != null && plausible(challenger, other.box())) challengerFrames++;
-        else challengerFrames = 1;
-        challenger = other.box();
-        return challengerFrames >= FRAMES_TO_SWITCH ? accept(other, seconds) : null;
+        if (owner == null || seconds - ownerSeen >= OWNER_GONE_SECONDS) {
+            FaceCandidate largest = candidates.stream().max(bySize).orElse(null);
+            return largest == null ? null : own(largest, seconds);
+        }
+        Box last = owner;
+        FaceCandidate mine = candidates.stream().filter(c -> plausible(last, c.box()))
+                .min(Comparator.comparingDouble(c -> jump(last, c.box()))).orElse(null);
+        double ownerWidth = mine != null ? mine.box().width() : last.width();
+        FaceCandidate rival = candidates.stream().filter(c -> c != mine && c.box().width() >= CLEARLY_LARGER * ownerWidth)
+                .max(bySize).orElse(null);
+        if (rival == null) {
+            challenger = null;
+        } else if (challenger != null && seconds - challengerSeen <= CHALLENGER_GAP_SECONDS && plausible(challenger, rival.box())) {
+            challenger = rival.box();
+            challengerSeen = seconds;
+            if (seconds - challengerSince >= TAKE_OVER_SECONDS - 1e-9) return own(rival, seconds);
+        } else {
+            challenger = rival.box();
+            challengerSince = challengerSeen = seconds;
+        }
+        if (mine == null) return null;
+        owner = mine.box();
+        ownerSeen = seconds;
+        return mine;
     }
 
-    /** Forgets the tracked face (the user chose "set centre here", or the source changed). */
+    /** Forgets the owner (the user chose "set centre here", or the source changed). */
     public void reset() {
-        track = challenger = null;
-        challengerFrames = 0;
+        owner = challenger = null;
     }
 
-    private FaceCandidate accept(FaceCandidate c, double seconds) {
-        track = c.box();
-        trackSeconds = seconds;
+    private FaceCandidate own(FaceCandidate c, double seconds) {
+        owner = c.box();
+        ownerSeen = seconds;
         challenger = null;
-        challengerFrames = 0;
         return c;
     }
 
+    private static double jump(Box from, Box to) {
+        return Math.hypot(to.centreX() - from.centreX(), to.centreY() - from.centreY());
+    }
+
     static boolean plausible(Box from, Box to) {
-        double jump = Math.hypot(to.centreX() - from.centreX(), to.centreY() - from.centreY());
         double ratio = Math.sqrt(to.area() / from.area());
-        return jump <= MAX_JUMP_WIDTHS * from.width() && ratio <= MAX_SIZE_RATIO && ratio >= 1 / MAX_SIZE_RATIO;
+        return jump(from, to) <= MAX_JUMP_WIDTHS * from.width() && ratio <= MAX_SIZE_RATIO && ratio >= 1 / MAX_SIZE_RATIO;
     }
 }

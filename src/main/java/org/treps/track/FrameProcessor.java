@@ -17,6 +17,7 @@ public final class FrameProcessor implements AutoCloseable {
     private FaceDetector detector;
     private final FacePicker picker;
     private final EyeLocator eyes = new EyeLocator();
+    private final DistanceEstimator distance = new DistanceEstimator();
     private PoseSmoother smoother;
     private int smootherWidth, smootherHeight;
     private Mat lastColour;
@@ -25,7 +26,7 @@ public final class FrameProcessor implements AutoCloseable {
         OpenCv.load();
         this.settings = settings;
         this.detector = createDetector(settings);
-        this.picker = new FacePicker(Math.max(0.5, settings.holdSeconds()));
+        this.picker = new FacePicker();
     }
 
     public static FaceDetector createDetector(CameraSettings s) {
@@ -66,8 +67,9 @@ public final class FrameProcessor implements AutoCloseable {
         Mat gray = prepare(colour, s.threshold());
         List<FaceCandidate> faces = detector.detect(colour, gray);
         double seconds = frame.seconds();
-        FaceCandidate face = picker.pick(faces, seconds);
+        FaceCandidate face = picker.pick(inRegion(faces, s, colour.cols(), colour.rows()), seconds);
         PixelPoint raw = face == null ? null : eyes.locate(face, gray, s.mirror(), s);
+        double metres = distance.update(face == null ? Double.NaN : DistanceEstimator.measure(face, colour.cols(), s), seconds);
         double millis = (System.nanoTime() - start) / 1e6;
         gray.release();
         int w = colour.cols(), h = colour.rows();
@@ -81,7 +83,16 @@ public final class FrameProcessor implements AutoCloseable {
         keep(colour);
         return new TrackingEvent(frame.index(), frame.timestampNanos(), face != null, smoother.state(),
                 face == null ? null : face.box(), raw, eye, vx, vy, vx * s.rotationX(), vy * s.rotationY(),
-                face == null ? 0 : face.confidence(), millis, w, h, s.mirror());
+                face == null ? 0 : face.confidence(), millis, w, h, s.mirror(), metres);
+    }
+
+    /** The faces whose centre lies in the settings' region of interest (fractions of the frame as the detector saw it). */
+    static List<FaceCandidate> inRegion(List<FaceCandidate> faces, CameraSettings s, int w, int h) {
+        if (s.roiLeft() == 0 && s.roiTop() == 0 && s.roiRight() == 1 && s.roiBottom() == 1) return faces;
+        return faces.stream().filter(f -> {
+            double x = f.box().centreX() / w, y = f.box().centreY() / h;
+            return x >= s.roiLeft() && x <= s.roiRight() && y >= s.roiTop() && y <= s.roiBottom();
+        }).toList();
     }
 
     /** Grey, histogram-equalised (evens out webcam exposure), and grey levels below the threshold set to black. */

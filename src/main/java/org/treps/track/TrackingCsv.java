@@ -5,7 +5,7 @@ import java.util.Locale;
 /** The CSV of {@code treps track}: one row per frame. Empty cells where a frame had no face. */
 public final class TrackingCsv {
     public static final String HEADER = "frame,timestamp_s,detected,face_x,face_y,face_w,face_h,raw_eye_x,raw_eye_y,"
-            + "eye_x,eye_y,viewer_x,viewer_y,detection_ms";
+            + "eye_x,eye_y,viewer_x,viewer_y,detection_ms,distance_m";
 
     private TrackingCsv() {}
 
@@ -20,6 +20,7 @@ public final class TrackingCsv {
         sb.append(',').append(f2(e.eye().x())).append(',').append(f2(e.eye().y()));
         sb.append(',').append(f4(e.viewerX())).append(',').append(f4(e.viewerY()));
         sb.append(',').append(f2(e.detectionMillis()));
+        sb.append(',').append(Double.isNaN(e.distanceM()) ? "" : String.format(Locale.ROOT, "%.3f", e.distanceM()));
         return sb.toString();
     }
 

@@ -17,15 +17,17 @@ package org.treps.track;
  * @param pitchDegrees    how far it turns about its horizontal axis: viewerY times the painting rotation y
  * @param confidence      0..1, the detector's confidence in the face; 0 without one
  * @param detectionMillis time spent preparing the frame and detecting faces
+ * @param distanceM       the eyes' depth from the camera in metres, smoothed and held like the eye point
+ *                        ({@link DistanceEstimator}); NaN before the first face
  */
 public record TrackingEvent(int frameIndex, long timestampNanos, boolean detected, TrackState state, Box face,
                             PixelPoint rawEye, PixelPoint eye, double viewerX, double viewerY, double yawDegrees,
                             double pitchDegrees, double confidence, double detectionMillis, int frameWidth,
-                            int frameHeight, boolean mirrored) {
+                            int frameHeight, boolean mirrored, double distanceM) {
 
     /** The event before any frame: the viewer at the centre. */
     public static TrackingEvent idle() {
-        return new TrackingEvent(-1, 0, false, TrackState.CENTRED, null, null, new PixelPoint(0, 0), 0, 0, 0, 0, 0, 0, 0, 0, false);
+        return new TrackingEvent(-1, 0, false, TrackState.CENTRED, null, null, new PixelPoint(0, 0), 0, 0, 0, 0, 0, 0, 0, 0, false, Double.NaN);
     }
 
     public double seconds() { return timestampNanos / 1e9; }

@@ -98,7 +98,7 @@ class KioskPartsTest {
     }
 
     private static TrackingEvent event(boolean face, TrackState state) {
-        return new TrackingEvent(0, 0, face, state, null, null, new PixelPoint(0, 0), 0, 0, 0, 0, 0, 0, 320, 240, true);
+        return new TrackingEvent(0, 0, face, state, null, null, new PixelPoint(0, 0), 0, 0, 0, 0, 0, 0, 320, 240, true, Double.NaN);
     }
 
     @Test void aVisitorIsCountedOnceFromArrivalUntilTheViewRestsAtTheCentre() {

@@ -12,14 +12,14 @@ class FacePickerTest {
 
     @Test
     void withoutATrackTheLargestFaceWins() {
-        FacePicker p = new FacePicker(1);
+        FacePicker p = new FacePicker();
         FaceCandidate big = face(200, 50, 80);
         assertThat(p.pick(List.of(face(10, 10, 40), big, face(100, 100, 60)), 0)).isSameAs(big);
     }
 
     @Test
     void aSuddenLargeFaceElsewhereIsIgnoredWhileTheTrackedOneIsSeen() {
-        FacePicker p = new FacePicker(1);
+        FacePicker p = new FacePicker();
         FaceCandidate viewer = face(50, 60, 50);
         p.pick(List.of(viewer), 0);
         FaceCandidate viewerAgain = face(52, 61, 51);
@@ -27,24 +27,39 @@ class FacePickerTest {
     }
 
     @Test
-    void anImplausibleFaceAloneTakesOverOnlyAfterSeveralFrames() {
-        FacePicker p = new FacePicker(1);
-        p.pick(List.of(face(50, 60, 50)), 0);
-        FaceCandidate other = face(200, 40, 100);
-        for (int i = 1; i < FacePicker.FRAMES_TO_SWITCH; i++)
-            assertThat(p.pick(List.of(other), i / 30.0)).isNull();
-        assertThat(p.pick(List.of(other), FacePicker.FRAMES_TO_SWITCH / 30.0)).isSameAs(other);
-        // and from then on it is the track
-        FaceCandidate near = face(202, 41, 98);
-        assertThat(p.pick(List.of(near, face(50, 60, 50)), 0.2)).isSameAs(near);
+    void aClearlyLargerFaceTakesOverAfterOneSecondNotBefore() {
+        FacePicker p = new FacePicker();
+        FaceCandidate owner = face(50, 60, 40);
+        p.pick(List.of(owner), 0);
+        FaceCandidate nearer = face(200, 40, 60);   // 1.5 times as wide: clearly larger
+        // first seen at frame 1, so a second later is frame 31
+        for (int i = 1; i < 31; i++) assertThat(p.pick(List.of(owner, nearer), i / 30.0)).as("frame %d", i).isSameAs(owner);
+        assertThat(p.pick(List.of(owner, nearer), 31 / 30.0)).isSameAs(nearer);
+        // and from then on it owns the view
+        FaceCandidate near = face(202, 41, 59);
+        assertThat(p.pick(List.of(near, owner), 32 / 30.0)).isSameAs(near);
     }
 
     @Test
-    void afterTheForgetTimeAnyFaceIsAcceptedAtOnce() {
-        FacePicker p = new FacePicker(1);
+    void aPasserByLargerForLessThanASecondNeverTakesOver() {
+        FacePicker p = new FacePicker();
+        FaceCandidate owner = face(50, 60, 40);
+        p.pick(List.of(owner), 0);
+        for (int i = 1; i < 90; i++) {
+            // a passer-by crosses close to the camera for 0.6 s, then a slightly larger face (1.1x) stands beside the owner
+            FaceCandidate other = i >= 10 && i < 28 ? face(10 + 10 * (i - 10), 150, 80) : face(150, 60, 44);
+            assertThat(p.pick(List.of(other, owner), i / 30.0)).as("frame %d", i).isSameAs(owner);
+        }
+    }
+
+    @Test
+    void theOwnerGoneForHalfASecondLetsAnotherFaceOwnTheView() {
+        FacePicker p = new FacePicker();
         p.pick(List.of(face(50, 60, 50)), 0);
-        FaceCandidate other = face(200, 40, 100);
-        assertThat(p.pick(List.of(other), 1.5)).isSameAs(other);
+        FaceCandidate other = face(200, 40, 30);
+        assertThat(p.pick(List.of(other), 0.3)).as("owner only briefly gone").isNull();
+        assertThat(p.pick(List.of(other), 0.5)).isSameAs(other);
+        assertThat(p.pick(List.of(face(50, 60, 50), face(201, 40, 30)), 0.55).box().x()).isEqualTo(201);
     }
 
     @Test

@@ -44,7 +44,7 @@ class TrackCommandTest {
         assertThat(lines).hasSize(replay.truth.size() + 1);
         for (int i = 1; i < lines.size(); i++) {
             String[] f = lines.get(i).split(",", -1);
-            assertThat(f).hasSize(14);
+            assertThat(f).hasSize(15);
             assertThat(f[0]).isEqualTo(Integer.toString(i - 1));
             assertThat(Double.parseDouble(f[1])).isCloseTo((i - 1) / 30.0, offset(1e-4));
             assertThat(f[2]).isEqualTo("1");
