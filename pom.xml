@@ -22,6 +22,7 @@
     <!-- JOGL and Java 3D reach into AWT internals; Java 17 needs them opened. Shared by ./treps and Surefire. -->
     <treps.jvm.opens>--add-exports java.base/java.lang=ALL-UNNAMED --add-exports java.desktop/sun.awt=ALL-UNNAMED --add-exports java.desktop/sun.java2d=ALL-UNNAMED --add-opens java.desktop/sun.awt=ALL-UNNAMED --add-opens java.desktop/sun.java2d=ALL-UNNAMED --add-opens java.desktop/java.awt=ALL-UNNAMED</treps.jvm.opens>
     <treps.test.heavy>false</treps.test.heavy>
+    <treps.soak.minutes>10</treps.soak.minutes>
   </properties>
 
   <dependencyManagement>
@@ -196,6 +197,7 @@
             <treps.noGui>true</treps.noGui>
             <!-- the kiosk's default log goes under target/, never into the tester's ~/.local/state -->
             <treps.state.dir>${project.build.directory}/test-state</treps.state.dir>
+            <treps.soak.minutes>${treps.soak.minutes}</treps.soak.minutes>
           </systemPropertyVariables>
           <!-- OpenCV's native logger writes warnings (no camera at an index) straight to stderr; tests print nothing -->
           <environmentVariables>
@@ -203,6 +205,8 @@
           </environmentVariables>
           <excludes>
             <exclude>**/bench/**</exclude>
+            <!-- the soak test runs for ten minutes or more: mvn -Psoak test, or scripts/soak-kiosk.sh -->
+            <exclude>**/*SoakTest.java</exclude>
           </excludes>
           <!-- Jazzer instruments every class loaded after it starts and logs each one on stderr: fuzz tests get their own JVM -->
           <excludedGroups>fuzz</excludedGroups>
@@ -277,6 +281,23 @@
       <properties>
         <bench.args>org.treps.bench</bench.args>
       </properties>
+    </profile>
+    <!-- the kiosk soak test alone (docs/performance.md): mvn -Psoak test; an hour with -Psoak,heavy -->
+    <profile>
+      <id>soak</id>
+      <build>
+        <plugins>
+          <plugin>
+            <artifactId>maven-surefire-plugin</artifactId>
+            <configuration>
+              <!-- naming the test overrides the excludes above -->
+              <test>KioskSoakTest</test>
+              <failIfNoSpecifiedTests>false</failIfNoSpecifiedTests>
+              <rerunFailingTestsCount>0</rerunFailingTestsCount>
+            </configuration>
+          </plugin>
+        </plugins>
+      </build>
     </profile>
     <!-- long stress variants: mvn verify -Pheavy -->
     <profile>

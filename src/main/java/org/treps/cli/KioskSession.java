@@ -5,6 +5,7 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 import org.treps.model.BadInputException;
+import org.treps.render.Light;
 import org.treps.render.Lighting;
 import org.treps.render.viewer.CanvasViewer;
 import org.treps.render.viewer.FrameCounter;
@@ -79,9 +80,18 @@ final class KioskSession implements SelfHealingTracker.Listener, AutoCloseable {
     SelfHealingTracker healer() { return healer; }
 
     @Override public void trackingOn(String source, double offSeconds) {
-        viewer.setLightSweep(null);
-        viewer.setLighting(lighting);
+        // the light goes back where it was put: first through a sweep that stands still, so that a frame already
+        // under way with the moving sweep cannot leave the light where that frame put it, then no sweep at all
+        Light placed = lighting.light();
+        viewer.setLightSweep(t -> placed);
         viewer.setViewerOffsetSource(head, coupling);
+        try {
+            monitor.schedule(() -> {
+                if (status.tracking()) viewer.setLightSweep(null);
+            }, 1, TimeUnit.SECONDS);
+        } catch (java.util.concurrent.RejectedExecutionException closing) {
+            // the kiosk is closing
+        }
         status.tracking(true);
         status.restarts(healer.restarts());
         log.info("head tracking is on: frames from " + source
