@@ -22,16 +22,19 @@ class ArchitectureTest {
             .layer("compose").definedBy("org.treps.compose..")
             .layer("io").definedBy("org.treps.io..")
             .layer("render").definedBy("org.treps.render..")
+            .layer("rti").definedBy("org.treps.rti..")
             .layer("track").definedBy("org.treps.track..")
             .layer("ui").definedBy("org.treps.ui..")
             .layer("cli").definedBy("org.treps.cli..")
             .whereLayer("cli").mayNotBeAccessedByAnyLayer()
             .whereLayer("ui").mayOnlyBeAccessedByLayers("cli")
             .whereLayer("track").mayOnlyBeAccessedByLayers("ui", "cli")
-            .whereLayer("render").mayOnlyBeAccessedByLayers("ui", "cli")
-            .whereLayer("io").mayOnlyBeAccessedByLayers("render", "track", "ui", "cli")
-            .whereLayer("compose").mayOnlyBeAccessedByLayers("io", "render", "track", "ui", "cli")
-            .whereLayer("filters").mayOnlyBeAccessedByLayers("compose", "io", "render", "track", "ui", "cli")
+            // rti renders its images with the CPU reference and writes files, so it sits on render and io
+            .whereLayer("rti").mayOnlyBeAccessedByLayers("ui", "cli")
+            .whereLayer("render").mayOnlyBeAccessedByLayers("rti", "ui", "cli")
+            .whereLayer("io").mayOnlyBeAccessedByLayers("render", "rti", "track", "ui", "cli")
+            .whereLayer("compose").mayOnlyBeAccessedByLayers("io", "render", "rti", "track", "ui", "cli")
+            .whereLayer("filters").mayOnlyBeAccessedByLayers("compose", "io", "render", "rti", "track", "ui", "cli")
             .because("lower layers must stay usable without the ones above (a batch server has no GUI, a filter has no file)");
 
     @ArchTest

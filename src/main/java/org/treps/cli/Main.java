@@ -17,6 +17,7 @@ import picocli.CommandLine.Option;
                 PaintCommand.class,
                 BuildCommand.class,
                 RenderCommand.class,
+                RtiCommand.class,
                 ViewCommand.class,
                 KioskCommand.class,
                 TrackCommand.class,

@@ -18,7 +18,8 @@ public record CanvasSpace(double aspect) {
         return new double[] {x, (1 - y) * aspect, z};
     }
 
-    public double[] light(Light l) { return point(l.x(), l.y(), l.z()); }
+    /** A point light's position here, or a directional light's unit direction (already in these axes). */
+    public double[] light(Light l) { return l.directional() ? new double[] {l.x(), l.y(), l.z()} : point(l.x(), l.y(), l.z()); }
 
     public double[] viewer(Lighting l) { return point(l.viewerX(), l.viewerY(), l.viewerZ()); }
 

@@ -12,7 +12,7 @@ public final class GouraudLightMap {
     /** The light map colour as 0xRRGGBB for the first light of {@code lighting} over a canvas with {@code space}. */
     public static int colour(Lighting lighting, CanvasSpace space) {
         double[] l = space.light(lighting.light());
-        double[] c = space.centre();
+        double[] c = lighting.light().directional() ? new double[3] : space.centre();
         double x = l[0] - c[0], y = l[1] - c[1], z = l[2] - c[2];
         double len = Math.sqrt(x * x + y * y + z * z);
         if (len == 0) { x = 0; y = 0; z = 1; len = 1; }

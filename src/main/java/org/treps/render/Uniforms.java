@@ -29,6 +29,8 @@ public final class Uniforms {
         float[] col = new float[3 * count];
         for (int i = 0; i < count; i++) {
             Light l = lighting.lights().get(i);
+            if (l.directional())
+                throw new IllegalArgumentException("the GPU shaders take point lights only; light " + (i + 1) + " is directional");
             double[] p = space.light(l);
             for (int k = 0; k < 3; k++) pos[3 * i + k] = (float) p[k];
             col[3 * i] = (float) l.red();

@@ -34,14 +34,22 @@ final class PixelShader {
         double r = lighting.ambient() * br, g = lighting.ambient() * bg, b = lighting.ambient() * bb;
         for (int i = 0; i < lightPositions.length; i++) {
             double[] lp = lightPositions[i];
-            double dx = lp[0] - p[0], dy = lp[1] - p[1], dz = lp[2] - p[2];
-            double d = Math.sqrt(dx * dx + dy * dy + dz * dz);
-            double[] l = {dx / d, dy / d, dz / d};
+            Light light = lighting.lights().get(i);
+            double[] l;
+            double att;
+            if (light.directional()) {
+                l = lp;   // a light at infinity: one direction for the whole canvas, no falloff
+                att = 1;
+            } else {
+                double dx = lp[0] - p[0], dy = lp[1] - p[1], dz = lp[2] - p[2];
+                double d = Math.sqrt(dx * dx + dy * dy + dz * dz);
+                l = new double[] {dx / d, dy / d, dz / d};
+                att = attenuation(d);
+            }
             double nl = dot(n, l);
             if (nl <= 0) continue;   // the light is behind this facet: no diffuse, no highlight
-            double spec = specular(n, l, view, nl);
-            double att = attenuation(d);
-            Light light = lighting.lights().get(i);
+            // k_s = 0 (RTI's diffuse images) skips the pow: 0 times a finite term is exactly 0
+            double spec = lighting.specular() == 0 ? 0 : specular(n, l, view, nl);
             double kd = lighting.diffuse() * nl, ks = lighting.specular() * spec;
             r += att * light.red() * (kd * br + ks);
             g += att * light.green() * (kd * bg + ks);
