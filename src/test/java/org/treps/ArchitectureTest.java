@@ -21,6 +21,8 @@ class ArchitectureTest {
             .layer("filters").definedBy("org.treps.filters..")
             .layer("compose").definedBy("org.treps.compose..")
             .layer("io").definedBy("org.treps.io..")
+            // the painterly renderer is an algorithm that writes a stroke file: it sits above io, beside render
+            .layer("painterly").definedBy("org.treps.painterly..")
             .layer("render").definedBy("org.treps.render..")
             .layer("rti").definedBy("org.treps.rti..")
             .layer("track").definedBy("org.treps.track..")
@@ -32,9 +34,10 @@ class ArchitectureTest {
             // rti renders its images with the CPU reference and writes files, so it sits on render and io
             .whereLayer("rti").mayOnlyBeAccessedByLayers("ui", "cli")
             .whereLayer("render").mayOnlyBeAccessedByLayers("rti", "ui", "cli")
-            .whereLayer("io").mayOnlyBeAccessedByLayers("render", "rti", "track", "ui", "cli")
-            .whereLayer("compose").mayOnlyBeAccessedByLayers("io", "render", "rti", "track", "ui", "cli")
-            .whereLayer("filters").mayOnlyBeAccessedByLayers("compose", "io", "render", "rti", "track", "ui", "cli")
+            .whereLayer("painterly").mayOnlyBeAccessedByLayers("ui", "cli")
+            .whereLayer("io").mayOnlyBeAccessedByLayers("painterly", "render", "rti", "track", "ui", "cli")
+            .whereLayer("compose").mayOnlyBeAccessedByLayers("io", "painterly", "render", "rti", "track", "ui", "cli")
+            .whereLayer("filters").mayOnlyBeAccessedByLayers("compose", "io", "painterly", "render", "rti", "track", "ui", "cli")
             .because("lower layers must stay usable without the ones above (a batch server has no GUI, a filter has no file)");
 
     @ArchTest
