@@ -92,6 +92,8 @@ float lightVisible(vec3 toLight, float d, vec4 low, vec4 high) {
 }
 #endif
 
+#include "modes.glsl"
+
 // the seed's bounding-sphere falloff: full strength at the light, nothing beyond the radius
 float attenuation(float d) {
     return attenuationRadius > 0.0 ? clamp(1.0 - d / attenuationRadius, 0.0, 1.0) : 1.0;
@@ -103,12 +105,18 @@ void main() {
     uv = parallaxCoord(texCoord);
 #endif
     vec4 normalTexel = texture2D(normalMap, uv);
+    normalTexel.rgb = modeNormalTexel(uv, normalTexel.rgb);
     vec3 base = texture2D(colourMap, uv).rgb;
     vec3 p = vec3(uv.s, (1.0 - uv.t) * aspect, 0.0);
 #ifdef HEIGHT
     p.z = normalTexel.a * depth;
 #endif
     vec3 n = surfaceNormal(normalTexel.rgb);
+    if (renderMode == MODE_NORMALS) {   // the normal map as colour, (n+1)/2, green up
+        gl_FragColor = vec4((n + 1.0) * 0.5, 1.0);
+        return;
+    }
+    base = modeAlbedo(base);
     vec3 v = normalize(viewerPos - p);
     float open = 1.0;
 #if defined(SHADOWS) || defined(OCCLUSION)
@@ -124,14 +132,19 @@ void main() {
         if (i >= lightCount) break;
         vec3 toLight = lightPos[i] - p;
         float d = length(toLight);
+        bool atInfinity = lightAtInfinity[i].x > 0.5;
+        if (atInfinity) {   // a direction, one for the whole canvas; d = 1 gives its shadow the penumbra of lightSize at one width
+            toLight = lightPos[i];
+            d = 1.0;
+        }
         vec3 l = toLight / d;
         float nl = dot(n, l);
         if (nl <= 0.0) continue;   // light behind this facet: no diffuse, no highlight
-        float lit = attenuation(d);
+        float lit = atInfinity ? 1.0 : attenuation(d);
 #ifdef SHADOWS
         lit *= lightVisible(toLight, d, low, high);
 #endif
-        sum += lit * lightColour[i] * (diffuse * nl * base + specular * specularTerm(n, l, v, nl));
+        sum += lit * lightColour[i] * modeLight(base, n, l, v, nl);
     }
     gl_FragColor = vec4(clamp(sum, 0.0, 1.0), 1.0);
 }

@@ -59,14 +59,38 @@ public final class LightOptions {
 
     /** Lights from the positions and colours given; colour i goes with light i, the last colour repeats, white by default. */
     public static List<Light> lights(List<String> positions, List<String> colours, Light fallback) {
+        return lights(positions, List.of(), colours, fallback);
+    }
+
+    /**
+     * Point lights from {@code positions} ("X,Y,Z", canvas units, y down), then directional lights from
+     * {@code directions} ("X,Y,Z" towards the light: x right, y up the canvas, z out; normalised here); colour i goes
+     * with light i in that order, the last colour repeats, white by default; {@code fallback} when neither is given.
+     */
+    public static List<Light> lights(List<String> positions, List<String> directions, List<String> colours, Light fallback) {
         List<Light> lights = new ArrayList<>();
-        if (positions.isEmpty()) positions = List.of(fallback.x() + "," + fallback.y() + "," + fallback.z());
-        if (positions.size() > Lighting.MAX_LIGHTS) throw new BadInputException("at most " + Lighting.MAX_LIGHTS + " --light options");
-        for (int i = 0; i < positions.size(); i++) {
-            double[] p = position(positions.get(i));
+        if (positions.isEmpty() && directions.isEmpty()) positions = List.of(fallback.x() + "," + fallback.y() + "," + fallback.z());
+        if (positions.size() + directions.size() > Lighting.MAX_LIGHTS)
+            throw new BadInputException("at most " + Lighting.MAX_LIGHTS + " lights (--light and --light-dir together)");
+        for (int i = 0; i < positions.size() + directions.size(); i++) {
+            boolean directional = i >= positions.size();
+            String text = directional ? directions.get(i - positions.size()) : positions.get(i);
+            double[] p = directional ? direction(text) : position(text);
             double[] c = colours.isEmpty() ? new double[] {1, 1, 1} : colour(colours.get(Math.min(i, colours.size() - 1)));
-            lights.add(new Light(p[0], p[1], p[2], c[0], c[1], c[2]));
+            lights.add(new Light(p[0], p[1], p[2], c[0], c[1], c[2], directional));
         }
         return lights;
+    }
+
+    /** "X,Y,Z" towards a light at infinity; any length but zero. */
+    public static double[] direction(String text) {
+        double[] d;
+        try {
+            d = position(text);
+        } catch (BadInputException e) {
+            throw new BadInputException(e.getMessage().replace("--light '", "--light-dir '").replace("e.g. 0.3,0.3,0.6", "e.g. -1,1,1"));
+        }
+        if (d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < 1e-18) throw new BadInputException("--light-dir '" + text + "': the direction must not be 0,0,0");
+        return d;
     }
 }

@@ -6,16 +6,20 @@ package org.treps.render;
  * {@link org.treps.model.NormalMap}'s axes, so normals need no conversion; only the y-down canvas
  * coordinates of lights and the viewer are flipped here.
  */
-public record CanvasSpace(double aspect) {
+public record CanvasSpace(int width, int height) {
     public CanvasSpace {
-        if (!(aspect > 0)) throw new IllegalArgumentException("aspect must be positive, was " + aspect);
+        if (width < 1 || height < 1) throw new IllegalArgumentException("canvas must be at least 1x1, was " + width + "x" + height);
     }
 
-    public static CanvasSpace of(int width, int height) { return new CanvasSpace((double) height / width); }
+    /** A canvas of {@code width x height} texels (the texture's size; the unsharp mode samples texel neighbours). */
+    public static CanvasSpace of(int width, int height) { return new CanvasSpace(width, height); }
+
+    /** height / width */
+    public double aspect() { return (double) height / width; }
 
     /** A point given in canvas units (x,y 0..1 from the top-left, y down; z in widths) as x,y,z here. */
     public double[] point(double x, double y, double z) {
-        return new double[] {x, (1 - y) * aspect, z};
+        return new double[] {x, (1 - y) * aspect(), z};
     }
 
     /** A point light's position here, or a directional light's unit direction (already in these axes). */

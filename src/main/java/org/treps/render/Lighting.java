@@ -16,10 +16,11 @@ import java.util.List;
  * @param roughness       Cook-Torrance m, the rms microfacet slope (> 0)
  * @param f0              Cook-Torrance Fresnel reflectance at normal incidence (0..1)
  * @param bumpStrength    scales the normals' x,y before renormalising: 0 flattens, 1 keeps, >1 exaggerates
+ * @param mode            the inspection mode ({@link RenderMode}; default shading unless set)
  */
 public record Lighting(List<Light> lights, double ambient, double diffuse, double specular, double shininess,
                        double attenuationRadius, double viewerX, double viewerY, double viewerZ,
-                       double roughness, double f0, double bumpStrength) {
+                       double roughness, double f0, double bumpStrength, RenderMode mode) {
     /** The shaders hold uniform arrays of this length. */
     public static final int MAX_LIGHTS = 4;
 
@@ -35,7 +36,22 @@ public record Lighting(List<Light> lights, double ambient, double diffuse, doubl
         if (!(f0 >= 0 && f0 <= 1)) throw new IllegalArgumentException("F0 must lie in 0..1, was " + f0);
         if (!(bumpStrength >= 0)) throw new IllegalArgumentException("bump strength must not be negative");
         if (!(viewerZ > 0)) throw new IllegalArgumentException("the viewer must be in front of the canvas (z > 0), was " + viewerZ);
+        if (mode == null) mode = RenderMode.DEFAULT;
     }
+
+    /** Default shading (no inspection mode). */
+    public Lighting(List<Light> lights, double ambient, double diffuse, double specular, double shininess,
+                    double attenuationRadius, double viewerX, double viewerY, double viewerZ,
+                    double roughness, double f0, double bumpStrength) {
+        this(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, RenderMode.DEFAULT);
+    }
+
+    public Lighting withMode(RenderMode m) {
+        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, m);
+    }
+
+    /** The lights the equations use, after the mode's preset (raking) if any. */
+    public List<Light> shadedLights() { return mode.effectiveLights(lights); }
 
     /** One white light above the top-left quarter, a viewer two canvas widths in front of the centre. */
     public static Lighting defaults() {
@@ -46,7 +62,7 @@ public record Lighting(List<Light> lights, double ambient, double diffuse, doubl
     public Light light() { return lights.get(0); }
 
     public Lighting withLights(List<Light> l) {
-        return new Lighting(l, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength);
+        return new Lighting(l, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, mode);
     }
 
     public Lighting withLight(Light l) { return withLights(List.of(l)); }
@@ -59,7 +75,7 @@ public record Lighting(List<Light> lights, double ambient, double diffuse, doubl
     }
 
     public Lighting withMaterial(double ka, double kd, double ks, double q) {
-        return new Lighting(lights, ka, kd, ks, q, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength);
+        return new Lighting(lights, ka, kd, ks, q, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, mode);
     }
 
     public Lighting withSpecular(double ks) { return withMaterial(ambient, diffuse, ks, shininess); }
@@ -67,18 +83,18 @@ public record Lighting(List<Light> lights, double ambient, double diffuse, doubl
     public Lighting withShininess(double q) { return withMaterial(ambient, diffuse, specular, q); }
 
     public Lighting withAttenuationRadius(double r) {
-        return new Lighting(lights, ambient, diffuse, specular, shininess, r, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength);
+        return new Lighting(lights, ambient, diffuse, specular, shininess, r, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, mode);
     }
 
     public Lighting withViewer(double x, double y, double z) {
-        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, x, y, z, roughness, f0, bumpStrength);
+        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, x, y, z, roughness, f0, bumpStrength, mode);
     }
 
     public Lighting withMicrofacets(double m, double fresnel0) {
-        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, m, fresnel0, bumpStrength);
+        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, m, fresnel0, bumpStrength, mode);
     }
 
     public Lighting withBumpStrength(double s) {
-        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, s);
+        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, s, mode);
     }
 }

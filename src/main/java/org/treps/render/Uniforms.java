@@ -48,23 +48,25 @@ public final class Uniforms {
         out.add(new Value("colourMap", Kind.INT, new float[] {COLOUR_UNIT}));
         if (shading == Shading.FLAT || !shading.usesShader()) return out;
         out.add(new Value("normalMap", Kind.INT, new float[] {NORMAL_UNIT}));
-        int count = lighting.lights().size();
+        List<Light> lights = lighting.shadedLights();
+        int count = lights.size();
         // arrays as long as the lights: the shaders are compiled with LIGHT_SLOTS = the light count
         float[] pos = new float[3 * count];
         float[] col = new float[3 * count];
+        float[] infinity = new float[3 * count];   // x = 1: lightPos holds a direction (vec3 so it rides the vec3-array path)
         for (int i = 0; i < count; i++) {
-            Light l = lighting.lights().get(i);
-            if (l.directional())
-                throw new IllegalArgumentException("the GPU shaders take point lights only; light " + (i + 1) + " is directional");
+            Light l = lights.get(i);
             double[] p = space.light(l);
             for (int k = 0; k < 3; k++) pos[3 * i + k] = (float) p[k];
             col[3 * i] = (float) l.red();
             col[3 * i + 1] = (float) l.green();
             col[3 * i + 2] = (float) l.blue();
+            infinity[3 * i] = l.directional() ? 1 : 0;
         }
         out.add(new Value("lightCount", Kind.INT, new float[] {count}));
         out.add(new Value("lightPos", Kind.VEC3_ARRAY, pos));
         out.add(new Value("lightColour", Kind.VEC3_ARRAY, col));
+        out.add(new Value("lightAtInfinity", Kind.VEC3_ARRAY, infinity));
         double[] v = space.viewer(lighting);
         out.add(new Value("viewerPos", Kind.VEC3, new float[] {(float) v[0], (float) v[1], (float) v[2]}));
         out.add(scalar("aspect", space.aspect()));
@@ -73,6 +75,15 @@ public final class Uniforms {
         out.add(scalar("specular", lighting.specular()));
         out.add(scalar("attenuationRadius", lighting.attenuationRadius()));
         out.add(scalar("bumpStrength", lighting.bumpStrength()));
+        RenderMode m = lighting.mode();
+        out.add(new Value("renderMode", Kind.INT, new float[] {m.kind().shaderCode()}));
+        out.add(scalar("seDiffuse", m.seDiffuse()));
+        out.add(scalar("seSpecular", m.seSpecular()));
+        out.add(scalar("seExponent", m.seExponent()));
+        out.add(scalar("gain", m.gain()));
+        out.add(scalar("unsharpGain", m.unsharpGain()));
+        // one step of the unsharp blur in texture coordinates: the radius in texels of this canvas
+        out.add(new Value("unsharpStep", Kind.VEC2, new float[] {(float) m.unsharpRadius() / space.width(), (float) m.unsharpRadius() / space.height()}));
         if (shading == Shading.COOK_TORRANCE) {
             out.add(scalar("roughness", lighting.roughness()));
             out.add(scalar("f0", lighting.f0()));

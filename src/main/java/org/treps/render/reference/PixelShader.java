@@ -3,7 +3,7 @@ package org.treps.render.reference;
 import org.treps.render.CanvasSpace;
 import org.treps.render.Light;
 import org.treps.render.Lighting;
-import org.treps.render.NormalTexture;
+import org.treps.render.RenderMode;
 import org.treps.render.Shading;
 
 /**
@@ -14,14 +14,18 @@ final class PixelShader {
     private final Shading shading;
     private final Lighting lighting;
     private final CanvasSpace space;
+    private final java.util.List<Light> lights;
     private final double[][] lightPositions;
     private final double[] viewer;
+    private final RenderMode mode;
 
     PixelShader(Shading shading, Lighting lighting, CanvasSpace space) {
         this.shading = shading;
         this.lighting = lighting;
         this.space = space;
-        this.lightPositions = lighting.lights().stream().map(space::light).toArray(double[][]::new);
+        this.lights = lighting.shadedLights();
+        this.lightPositions = lights.stream().map(space::light).toArray(double[][]::new);
+        this.mode = lighting.mode();
         this.viewer = space.viewer(lighting);
     }
 
@@ -39,14 +43,16 @@ final class PixelShader {
         if (shading == Shading.FLAT) return ReferenceRenderer.pack(br, bg, bb);
 
         double[] p = space.point(u, v, z);
-        double[] n = normalize(NormalTexture.fromByte(normals[at]) * lighting.bumpStrength(),
-                NormalTexture.fromByte(normals[at + 1]) * lighting.bumpStrength(), NormalTexture.fromByte(normals[at + 2]));
+        double[] e = Modes.encodedNormal(mode, normals, at, space.width(), space.height());
+        double[] n = normalize((e[0] * 2 - 1) * lighting.bumpStrength(), (e[1] * 2 - 1) * lighting.bumpStrength(), e[2] * 2 - 1);
+        if (mode.kind() == RenderMode.Kind.NORMALS) return ReferenceRenderer.pack((n[0] + 1) * 0.5, (n[1] + 1) * 0.5, (n[2] + 1) * 0.5);
+        if (mode.kind() == RenderMode.Kind.SPECULAR_ENHANCEMENT) { br = RenderMode.SE_GREY; bg = RenderMode.SE_GREY; bb = RenderMode.SE_GREY; }
         double[] view = normalize(viewer[0] - p[0], viewer[1] - p[1], viewer[2] - p[2]);
         double ka = lighting.ambient() * open;
         double r = ka * br, g = ka * bg, b = ka * bb;
         for (int i = 0; i < lightPositions.length; i++) {
             double[] lp = lightPositions[i];
-            Light light = lighting.lights().get(i);
+            Light light = lights.get(i);
             double[] l;
             double att;
             if (light.directional()) {
@@ -62,9 +68,25 @@ final class PixelShader {
             if (nl <= 0) continue;   // the light is behind this facet: no diffuse, no highlight
             if (visible != null && visible[i] <= 0) continue;
             // k_s = 0 (RTI's diffuse images) skips the pow: 0 times a finite term is exactly 0
-            double spec = lighting.specular() == 0 ? 0 : specular(n, l, view, nl);
             if (visible != null) att *= visible[i];
-            double kd = lighting.diffuse() * nl, ks = lighting.specular() * spec;
+            double kd, ks;
+            switch (mode.kind()) {
+                case SPECULAR_ENHANCEMENT -> {
+                    double[] h = normalize(l[0] + view[0], l[1] + view[1], l[2] + view[2]);
+                    kd = mode.seDiffuse() * nl;
+                    ks = mode.seSpecular() * Math.pow(Math.max(dot(n, h), 0), mode.seExponent());
+                }
+                case DIFFUSE_GAIN -> {
+                    kd = lighting.diffuse() * Math.max(0, Math.min(1, 1 - mode.gain() * (1 - nl)));
+                    ks = 0;
+                }
+                default -> {
+                    // k_s = 0 (RTI's diffuse images) skips the pow: 0 times a finite term is exactly 0
+                    double spec = lighting.specular() == 0 ? 0 : specular(n, l, view, nl);
+                    kd = lighting.diffuse() * nl;
+                    ks = lighting.specular() * spec;
+                }
+            }
             r += att * light.red() * (kd * br + ks);
             g += att * light.green() * (kd * bg + ks);
             b += att * light.blue() * (kd * bb + ks);

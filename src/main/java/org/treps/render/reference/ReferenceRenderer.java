@@ -6,6 +6,7 @@ import org.treps.model.NormalMap;
 import org.treps.model.RgbaImage;
 import org.treps.render.CanvasSpace;
 import org.treps.render.GouraudLightMap;
+import org.treps.render.Light;
 import org.treps.render.Lighting;
 import org.treps.render.NormalTexture;
 import org.treps.render.Relief;
@@ -63,7 +64,7 @@ public final class ReferenceRenderer {
         Lighting lit = relief.eye() == null ? lighting : lighting.withViewer(relief.eye().x(), relief.eye().y(), relief.eye().z());
         PixelShader shader = new PixelShader(shading, lit, space);
         ReliefTracer tracer = new ReliefTracer(heights, depthPx);
-        double[][] lights = lighting.lights().stream().map(l -> new double[] {l.x() * w, l.y() * h, l.z() * w}).toArray(double[][]::new);
+        double[][] lights = lighting.shadedLights().stream().map(l -> new double[] {l.x() * w, l.y() * h, l.z() * w}).toArray(double[][]::new);
         double radius = relief.lightSize() * w / 2;
         double[] eye = relief.eye() == null ? null : new double[] {relief.eye().x() * w, relief.eye().y() * h, relief.eye().z() * w};
         int[] out = new int[w * h];
@@ -79,8 +80,18 @@ public final class ReferenceRenderer {
                 // colour and normal from the texel the surface point lies in, as a GL_NEAREST lookup would
                 int tx = Math.max(0, Math.min(w - 1, (int) Math.floor(sx))), ty = Math.max(0, Math.min(h - 1, (int) Math.floor(sy)));
                 int i = ty * w + tx;
-                for (int k = 0; k < lights.length; k++)
-                    visible[k] = relief.shadows() ? tracer.visibility(sx, sy, lights[k][0], lights[k][1], lights[k][2], radius) : 1;
+                for (int k = 0; k < lights.length; k++) {
+                    if (!relief.shadows()) { visible[k] = 1; continue; }
+                    Light l = lighting.shadedLights().get(k);
+                    if (l.directional()) {
+                        // a light at infinity: a point far along its direction (y flips to the pixels' down), whose
+                        // disc subtends what a light of this size does one canvas width away, as the shaders take it
+                        double far = FAR_WIDTHS * w;
+                        visible[k] = tracer.visibility(sx, sy, sx + far * l.x(), sy - far * l.y(), far * l.z(), radius * FAR_WIDTHS);
+                    } else {
+                        visible[k] = tracer.visibility(sx, sy, lights[k][0], lights[k][1], lights[k][2], radius);
+                    }
+                }
                 double open = relief.occlusion() ? tracer.openness(sx, sy) : 1;
                 double z = heights.data()[i] * depthPx / w;
                 out[y * w + x] = shader.shade(colour.pixels()[i], texture, 3 * i, sx / w, sy / h, z, open, visible);
@@ -88,6 +99,9 @@ public final class ReferenceRenderer {
         });
         return new RgbaImage(w, h, out);
     }
+
+    /** How far (canvas widths) the reference puts a directional light when it traces its shadow. */
+    private static final double FAR_WIDTHS = 1000;
 
     static int pack(double r, double g, double b) {
         return 0xff000000 | toByte(r) << 16 | toByte(g) << 8 | toByte(b);
