@@ -28,6 +28,29 @@ class RtiCommandTest {
         for (int j = 0; j < 9; j++) assertThat(dir.resolve("plane_" + j + ".jpg")).isRegularFile();
     }
 
+    /** treps rti's images are exactly what `treps render --shader phong --specular 0 --ambient 0 --diffuse 1 --light-dir` draws on the GPU. */
+    @Test void rtiImagesAreWhatRenderDrawsWithALightDirection() {
+        org.treps.model.RgbaImage colour = org.treps.io.ImageFiles.read(Path.of(SAMPLE, "painting.png"));
+        var painting = org.treps.io.PaintingFiles.open(Path.of(SAMPLE));
+        var normals = org.treps.compose.SurfaceBuilder.build(painting, org.treps.io.chain.ChainPresets.load("standard"),
+                org.treps.compose.BuildOptions.defaults()).normalMap();
+        org.treps.rti.DiffuseImages exact = new org.treps.rti.DiffuseImages(painting.colour(), normals);
+        for (String dir : new String[] {"0,0,1", "-0.6,0.5,0.4", "0.3,-0.8,0.5"}) {
+            Path out = this.dir.resolve("lit-" + dir.replace(',', '_') + ".png");
+            Cli r = Cli.run("render", SAMPLE, "--shader", "phong", "--specular", "0", "--ambient", "0", "--diffuse", "1",
+                    "--light-dir", dir, "--out", out.toString());
+            assertThat(r.code()).as(r.toString()).isEqualTo(Main.OK);
+            String[] p = dir.split(",");
+            var expected = exact.image(org.treps.render.Light.towards(Double.parseDouble(p[0]), Double.parseDouble(p[1]), Double.parseDouble(p[2])));
+            var actual = org.treps.io.ImageFiles.read(out);
+            int worst = 0;
+            for (int i = 0; i < expected.pixels().length; i++)
+                for (int s = 0; s <= 16; s += 8) worst = Math.max(worst, Math.abs((expected.pixels()[i] >> s & 0xff) - (actual.pixels()[i] >> s & 0xff)));
+            assertThat(worst).as("worst channel difference, light %s", dir).isLessThanOrEqualTo(1);
+        }
+        assertThat(colour.width()).isEqualTo(320);
+    }
+
     @Test void usageErrorsExitTwo() {
         Cli few = Cli.run("rti", SAMPLE, "--out", dir.toString(), "--lights", "5");
         assertThat(few.code()).isEqualTo(Main.USAGE);
