@@ -24,17 +24,20 @@ class ArchitectureTest {
             // the painterly renderer is an algorithm that writes a stroke file: it sits above io, beside render
             .layer("painterly").definedBy("org.treps.painterly..")
             .layer("render").definedBy("org.treps.render..")
+            .layer("rti").definedBy("org.treps.rti..")
             .layer("track").definedBy("org.treps.track..")
             .layer("ui").definedBy("org.treps.ui..")
             .layer("cli").definedBy("org.treps.cli..")
             .whereLayer("cli").mayNotBeAccessedByAnyLayer()
             .whereLayer("ui").mayOnlyBeAccessedByLayers("cli")
             .whereLayer("track").mayOnlyBeAccessedByLayers("ui", "cli")
-            .whereLayer("render").mayOnlyBeAccessedByLayers("ui", "cli")
+            // rti renders its images with the CPU reference and writes files, so it sits on render and io
+            .whereLayer("rti").mayOnlyBeAccessedByLayers("ui", "cli")
+            .whereLayer("render").mayOnlyBeAccessedByLayers("rti", "ui", "cli")
             .whereLayer("painterly").mayOnlyBeAccessedByLayers("ui", "cli")
-            .whereLayer("io").mayOnlyBeAccessedByLayers("painterly", "render", "track", "ui", "cli")
-            .whereLayer("compose").mayOnlyBeAccessedByLayers("io", "painterly", "render", "track", "ui", "cli")
-            .whereLayer("filters").mayOnlyBeAccessedByLayers("compose", "io", "painterly", "render", "track", "ui", "cli")
+            .whereLayer("io").mayOnlyBeAccessedByLayers("painterly", "render", "rti", "track", "ui", "cli")
+            .whereLayer("compose").mayOnlyBeAccessedByLayers("io", "painterly", "render", "rti", "track", "ui", "cli")
+            .whereLayer("filters").mayOnlyBeAccessedByLayers("compose", "io", "painterly", "render", "rti", "track", "ui", "cli")
             .because("lower layers must stay usable without the ones above (a batch server has no GUI, a filter has no file)");
 
     @ArchTest
