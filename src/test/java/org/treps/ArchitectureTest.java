@@ -20,6 +20,8 @@ class ArchitectureTest {
             .layer("model").definedBy("org.treps.model..")
             .layer("filters").definedBy("org.treps.filters..")
             .layer("compose").definedBy("org.treps.compose..")
+            // height field -> error-bounded triangle mesh: pure geometry on model types, written out by io.mesh
+            .layer("mesh").definedBy("org.treps.mesh..")
             .layer("io").definedBy("org.treps.io..")
             .layer("render").definedBy("org.treps.render..")
             .layer("track").definedBy("org.treps.track..")
@@ -30,6 +32,7 @@ class ArchitectureTest {
             .whereLayer("track").mayOnlyBeAccessedByLayers("ui", "cli")
             .whereLayer("render").mayOnlyBeAccessedByLayers("ui", "cli")
             .whereLayer("io").mayOnlyBeAccessedByLayers("render", "track", "ui", "cli")
+            .whereLayer("mesh").mayOnlyBeAccessedByLayers("io", "ui", "cli")
             .whereLayer("compose").mayOnlyBeAccessedByLayers("io", "render", "track", "ui", "cli")
             .whereLayer("filters").mayOnlyBeAccessedByLayers("compose", "io", "render", "track", "ui", "cli")
             .because("lower layers must stay usable without the ones above (a batch server has no GUI, a filter has no file)");
@@ -57,7 +60,7 @@ class ArchitectureTest {
 
     @ArchTest
     static final ArchRule core_has_no_awt = noClasses()
-            .that().resideInAnyPackage("org.treps.model..", "org.treps.filters..", "org.treps.compose..")
+            .that().resideInAnyPackage("org.treps.model..", "org.treps.filters..", "org.treps.compose..", "org.treps.mesh..")
             .should().dependOnClassesThat().resideInAnyPackage("java.awt..", "javax.imageio..")
             .because("the surface model is plain arrays, so it runs headless and is easy to test");
 }

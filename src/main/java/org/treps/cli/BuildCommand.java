@@ -61,7 +61,7 @@ public final class BuildCommand implements Callable<Integer> {
         int n = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
         if (n < 1 || n > BuildOptions.MAX_THREADS)
             throw new CommandLine.ParameterException(spec.commandLine(), "--threads must lie in 1.." + BuildOptions.MAX_THREADS + ", was " + n);
-        YAxis y = parseY();
+        YAxis y = parseY(normalY, spec.commandLine());
 
         FilterChain filterChain = ChainPresets.presetOrFile(chain);
         Painting p = PaintingFiles.open(painting);
@@ -96,12 +96,13 @@ public final class BuildCommand implements Callable<Integer> {
         return Main.OK;
     }
 
-    private YAxis parseY() {
+    /** --normal-y's value (also for {@code mesh}); null when not given. */
+    static YAxis parseY(String normalY, CommandLine cl) {
         if (normalY == null) return null;
         return switch (normalY.toLowerCase(Locale.ROOT)) {
             case "up", "gl", "opengl" -> YAxis.UP;
             case "down", "dx", "directx" -> YAxis.DOWN;
-            default -> throw new CommandLine.ParameterException(spec.commandLine(), "--normal-y must be up or down, was " + normalY);
+            default -> throw new CommandLine.ParameterException(cl, "--normal-y must be up or down, was " + normalY);
         };
     }
 }

@@ -16,6 +16,7 @@ import picocli.CommandLine.Option;
                 InfoCommand.class,
                 PaintCommand.class,
                 BuildCommand.class,
+                MeshCommand.class,
                 RenderCommand.class,
                 ViewCommand.class,
                 KioskCommand.class,

@@ -75,6 +75,11 @@ public final class NormalMapFiles {
         }, inputs);
     }
 
+    /** {@code map} encoded in convention {@code y} with {@code bits} (8 or 16) a channel, for writers that embed it (GLB). */
+    public static BufferedImage toImage(NormalMap map, YAxis y, int bits) {
+        return bits == 16 ? toImage16(map, y) : toImage(map, y);
+    }
+
     static BufferedImage toImage(NormalMap map, YAxis y) {
         int w = map.width(), h = map.height();
         BufferedImage img = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);

@@ -1,0 +1,141 @@
+package org.treps.io.mesh;
+
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.OutputStream;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import org.treps.mesh.CanvasMesh;
+
+/**
+ * Binary glTF 2.0 (.glb): one mesh of one primitive (all parts), POSITION in the STL's millimetres and
+ * Z-up axes with no node transform, NORMAL, TEXCOORD_0 (v down, as glTF counts it), 32-bit indices, and a
+ * material whose baseColorTexture is the colour image and normalTexture the normal map (green up), both
+ * PNGs inside the binary chunk.
+ */
+final class GlbFile {
+    private static final int GLB_MAGIC = 0x46546C67, JSON_CHUNK = 0x4E4F534A, BIN_CHUNK = 0x004E4942;
+    private static final int FLOAT = 5126, UNSIGNED_INT = 5125, ARRAY_BUFFER = 34962, ELEMENT_ARRAY_BUFFER = 34963;
+
+    private GlbFile() {}
+
+    static void write(CanvasMesh mesh, String name, byte[] colourPng, byte[] normalPng, Path file) throws IOException {
+        int vertices = 0, indices = 0;
+        for (CanvasMesh.Part p : mesh.parts()) {
+            vertices += p.vertexCount();
+            indices += p.triangles().length;
+        }
+        ByteBuffer pos = floats(3 * vertices), nrm = floats(3 * vertices), uv = floats(2 * vertices);
+        ByteBuffer idx = ByteBuffer.allocate(4 * indices).order(ByteOrder.LITTLE_ENDIAN);
+        float[] min = {Float.MAX_VALUE, Float.MAX_VALUE, Float.MAX_VALUE}, max = {-Float.MAX_VALUE, -Float.MAX_VALUE, -Float.MAX_VALUE};
+        int base = 0;
+        for (CanvasMesh.Part p : mesh.parts()) {
+            float[] v = p.positions(), n = p.normals(), t = p.uvs();
+            for (int i = 0; i < v.length; i++) {
+                pos.putFloat(v[i]);
+                min[i % 3] = Math.min(min[i % 3], v[i]);
+                max[i % 3] = Math.max(max[i % 3], v[i]);
+            }
+            for (float f : n) nrm.putFloat(f);
+            for (int i = 0; i < t.length; i += 2) uv.putFloat(t[i]).putFloat(1 - t[i + 1]);
+            for (int k : p.triangles()) idx.putInt(base + k);
+            base += p.vertexCount();
+        }
+
+        Bin bin = new Bin();
+        int vPos = bin.add(pos.array(), ARRAY_BUFFER), vNrm = bin.add(nrm.array(), ARRAY_BUFFER), vUv = bin.add(uv.array(), ARRAY_BUFFER);
+        int vIdx = bin.add(idx.array(), ELEMENT_ARRAY_BUFFER), vColour = bin.add(colourPng, 0), vNormal = bin.add(normalPng, 0);
+
+        String json = "{\"asset\":{\"version\":\"2.0\",\"generator\":\"TRePS\"},"
+                + "\"scene\":0,\"scenes\":[{\"nodes\":[0]}],"
+                + "\"nodes\":[{\"name\":" + quote(name) + ",\"mesh\":0}],"
+                + "\"meshes\":[{\"name\":" + quote(name) + ",\"primitives\":[{\"attributes\":{\"POSITION\":0,\"NORMAL\":1,\"TEXCOORD_0\":2},"
+                + "\"indices\":3,\"material\":0,\"mode\":4}]}],"
+                + "\"materials\":[{\"name\":\"canvas\",\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0},"
+                + "\"metallicFactor\":0.0,\"roughnessFactor\":0.8},\"normalTexture\":{\"index\":1}}],"
+                + "\"samplers\":[{\"magFilter\":9729,\"minFilter\":9987,\"wrapS\":33071,\"wrapT\":33071}],"
+                + "\"textures\":[{\"sampler\":0,\"source\":0},{\"sampler\":0,\"source\":1}],"
+                + "\"images\":[{\"name\":\"colour\",\"bufferView\":" + vColour + ",\"mimeType\":\"image/png\"},"
+                + "{\"name\":\"normal\",\"bufferView\":" + vNormal + ",\"mimeType\":\"image/png\"}],"
+                + "\"accessors\":["
+                + accessor(vPos, FLOAT, vertices, "VEC3", ",\"min\":" + array(min) + ",\"max\":" + array(max)) + ","
+                + accessor(vNrm, FLOAT, vertices, "VEC3", "") + ","
+                + accessor(vUv, FLOAT, vertices, "VEC2", "") + ","
+                + accessor(vIdx, UNSIGNED_INT, indices, "SCALAR", "") + "],"
+                + "\"bufferViews\":[" + bin.views() + "],"
+                + "\"buffers\":[{\"byteLength\":" + bin.length() + "}]}";
+
+        byte[] jsonBytes = pad(json.getBytes(StandardCharsets.UTF_8), (byte) ' ');
+        byte[] binBytes = pad(bin.bytes(), (byte) 0);
+        try (OutputStream out = Files.newOutputStream(file)) {
+            ByteBuffer header = ByteBuffer.allocate(12).order(ByteOrder.LITTLE_ENDIAN);
+            header.putInt(GLB_MAGIC).putInt(2).putInt(12 + 8 + jsonBytes.length + 8 + binBytes.length);
+            out.write(header.array());
+            out.write(chunkHeader(jsonBytes.length, JSON_CHUNK));
+            out.write(jsonBytes);
+            out.write(chunkHeader(binBytes.length, BIN_CHUNK));
+            out.write(binBytes);
+        }
+    }
+
+    private static ByteBuffer floats(int n) {
+        return ByteBuffer.allocate(4 * n).order(ByteOrder.LITTLE_ENDIAN);
+    }
+
+    private static String accessor(int view, int type, int count, String kind, String extra) {
+        return "{\"bufferView\":" + view + ",\"componentType\":" + type + ",\"count\":" + count + ",\"type\":\"" + kind + "\"" + extra + "}";
+    }
+
+    /** Exactly the float values (as doubles), so the validator's min/max check matches the data bit for bit. */
+    private static String array(float[] v) {
+        StringBuilder b = new StringBuilder("[");
+        for (int i = 0; i < v.length; i++) b.append(i == 0 ? "" : ",").append((double) v[i]);
+        return b.append(']').toString();
+    }
+
+    private static String quote(String s) {
+        StringBuilder b = new StringBuilder("\"");
+        for (char c : s.toCharArray()) {
+            if (c == '"' || c == '\\') b.append('\\').append(c);
+            else if (c < 0x20) b.append(String.format("\\u%04x", (int) c));
+            else b.append(c);
+        }
+        return b.append('"').toString();
+    }
+
+    private static byte[] chunkHeader(int length, int type) {
+        return ByteBuffer.allocate(8).order(ByteOrder.LITTLE_ENDIAN).putInt(length).putInt(type).array();
+    }
+
+    private static byte[] pad(byte[] b, byte with) {
+        int n = (b.length + 3) & ~3;
+        if (n == b.length) return b;
+        byte[] out = java.util.Arrays.copyOf(b, n);
+        java.util.Arrays.fill(out, b.length, n, with);
+        return out;
+    }
+
+    /** The binary chunk: buffer views laid end to end, each starting on a 4-byte boundary. */
+    private static final class Bin {
+        private final ByteArrayOutputStream data = new ByteArrayOutputStream();
+        private final List<String> views = new ArrayList<>();
+
+        int add(byte[] bytes, int target) {
+            while (data.size() % 4 != 0) data.write(0);
+            views.add("{\"buffer\":0,\"byteOffset\":" + data.size() + ",\"byteLength\":" + bytes.length + (target != 0 ? ",\"target\":" + target : "") + "}");
+            data.writeBytes(bytes);
+            return views.size() - 1;
+        }
+
+        String views() { return String.join(",", views); }
+
+        int length() { return data.size(); }
+
+        byte[] bytes() { return data.toByteArray(); }
+    }
+}

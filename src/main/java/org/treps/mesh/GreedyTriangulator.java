@@ -1,0 +1,271 @@
+package org.treps.mesh;
+
+import java.util.Arrays;
+import org.treps.model.HeightMap;
+
+/**
+ * Greedy insertion (Garland and Heckbert 1995, "Fast polygonal approximation of terrains and height
+ * fields", the algorithm fogleman/hmm implements): start from the canvas's two corner triangles; each
+ * triangle knows the node inside it (or on its edges) farthest from its plane; repeatedly insert the
+ * worst node of all, split its triangle (or the two beside the edge it lies on), restore the Delaunay
+ * property by edge flips, and measure only the triangles that changed. Stops once no node lies farther
+ * than {@code maxError} from the mesh, or before the triangle count would pass {@code maxTriangles}.
+ *
+ * <p>Why the bound holds: every node of {@link HeightNodes} lies in (the closure of) some triangle, and
+ * each triangle's error is the largest |z - plane| over all nodes it contains, found by visiting every
+ * one of them. The run stops only when the largest error in the queue is at most maxError, so every node,
+ * and with it every pixel centre, is within maxError of the surface. Triangles are stored counter-clockwise
+ * seen from +z, as half-edges: edge e of triangle e / 3 runs from vertex {@code tri[e]} to the next, and
+ * {@code twin[e]} is the same edge in the neighbouring triangle (-1 on the canvas edge).
+ */
+public final class GreedyTriangulator {
+    private final HeightNodes nodes;
+    private double[] vx = new double[256], vy = new double[256];
+    private float[] vz = new float[256];
+    private int vertices;
+    private int[] tri = new int[768], twin = new int[768];
+    private int edges;
+    private int[] candidate = new int[256];
+    private double[] error = new double[256];
+    private final TriangleQueue queue = new TriangleQueue();
+    private int[] pending = new int[64];
+    private int pendingCount;
+    private boolean[] isPending = new boolean[256];
+
+    private GreedyTriangulator(HeightMap map) {
+        this.nodes = new HeightNodes(map);
+        int w = nodes.columns() - 1, h = nodes.rows() - 1;
+        int a = addVertex(0, 0), b = addVertex(w, 0), c = addVertex(w, h), d = addVertex(0, h);
+        int t0 = addTriangle(a, b, c, -1, -1, -1, -1);
+        addTriangle(a, c, d, t0 + 2, -1, -1, -1);
+        flush();
+    }
+
+    /**
+     * The top surface of {@code map}: every pixel centre within {@code maxError} (in height units, 0..1)
+     * of the mesh, unless the {@code maxTriangles} cap (at least 2) stopped it first.
+     */
+    public static TopSurface triangulate(HeightMap map, double maxError, int maxTriangles) {
+        if (!(maxError >= 0)) throw new IllegalArgumentException("maxError must be 0 or more, was " + maxError);
+        if (maxTriangles < 2) throw new IllegalArgumentException("maxTriangles must be at least 2, was " + maxTriangles);
+        GreedyTriangulator g = new GreedyTriangulator(map);
+        while (g.queue.size() > 0 && g.queue.topKey() > maxError && g.edges / 3 + 2 <= maxTriangles) g.step();
+        return g.result();
+    }
+
+    private TopSurface result() {
+        double worst = queue.size() == 0 ? 0 : queue.topKey();
+        return new TopSurface(nodes.w, nodes.h, Arrays.copyOf(vx, vertices), Arrays.copyOf(vy, vertices), Arrays.copyOf(vz, vertices),
+                Arrays.copyOf(tri, edges), worst);
+    }
+
+    private void step() {
+        int t = queue.pop();
+        int e0 = 3 * t, e1 = e0 + 1, e2 = e0 + 2;
+        int p0 = tri[e0], p1 = tri[e1], p2 = tri[e2];
+        int node = candidate[t];
+        int ci = node % nodes.columns(), cj = node / nodes.columns();
+        int pn = addVertex(ci, cj);
+        double px = vx[pn], py = vy[pn];
+        if (orient(p0, p1, px, py) == 0) splitEdge(pn, e0);
+        else if (orient(p1, p2, px, py) == 0) splitEdge(pn, e1);
+        else if (orient(p2, p0, px, py) == 0) splitEdge(pn, e2);
+        else {
+            int h0 = twin[e0], h1 = twin[e1], h2 = twin[e2];
+            int t0 = addTriangle(p0, p1, pn, h0, -1, -1, e0);
+            int t1 = addTriangle(p1, p2, pn, h1, -1, t0 + 1, -1);
+            int t2 = addTriangle(p2, p0, pn, h2, t0 + 2, t1 + 1, -1);
+            legalize(t0);
+            legalize(t1);
+            legalize(t2);
+        }
+        flush();
+    }
+
+    /** Inserts vertex {@code pn}, which lies on edge {@code a}, splitting the triangle on each side of it. */
+    private void splitEdge(int pn, int a) {
+        int a0 = a - a % 3, al = a0 + (a + 1) % 3, ar = a0 + (a + 2) % 3;
+        int p0 = tri[ar], pr = tri[a], pl = tri[al];
+        int hal = twin[al], har = twin[ar];
+        int b = twin[a];
+        if (b < 0) {
+            int t0 = addTriangle(pn, p0, pr, -1, har, -1, a0);
+            int t1 = addTriangle(p0, pn, pl, t0, -1, hal, -1);
+            legalize(t0 + 1);
+            legalize(t1 + 2);
+            return;
+        }
+        int b0 = b - b % 3, bl = b0 + (b + 2) % 3, br = b0 + (b + 1) % 3;
+        int p1 = tri[bl];
+        int hbl = twin[bl], hbr = twin[br];
+        queue.remove(b / 3);
+        int t0 = addTriangle(p0, pr, pn, har, -1, -1, a0);
+        int t1 = addTriangle(pr, p1, pn, hbr, -1, t0 + 1, b0);
+        int t2 = addTriangle(p1, pl, pn, hbl, -1, t1 + 1, -1);
+        int t3 = addTriangle(pl, p0, pn, hal, t0 + 2, t2 + 1, -1);
+        legalize(t0);
+        legalize(t1);
+        legalize(t2);
+        legalize(t3);
+    }
+
+    /** Flips edge {@code a} when the vertex across it lies inside its triangle's circumcircle, then the edges that exposes. */
+    private void legalize(int a) {
+        int b = twin[a];
+        if (b < 0) return;
+        int a0 = a - a % 3, b0 = b - b % 3;
+        int al = a0 + (a + 1) % 3, ar = a0 + (a + 2) % 3, bl = b0 + (b + 2) % 3, br = b0 + (b + 1) % 3;
+        int p0 = tri[ar], pr = tri[a], pl = tri[al], p1 = tri[bl];
+        if (!inCircle(p0, pr, pl, p1)) return;
+        // a flip must leave both triangles counter-clockwise; rounding in inCircle must not fold the mesh
+        if (orient(p0, p1, vx[pl], vy[pl]) <= 0 || orient(p1, p0, vx[pr], vy[pr]) <= 0) return;
+        int hal = twin[al], har = twin[ar], hbl = twin[bl], hbr = twin[br];
+        queue.remove(a / 3);
+        queue.remove(b / 3);
+        int t0 = addTriangle(p0, p1, pl, -1, hbl, hal, a0);
+        int t1 = addTriangle(p1, p0, pr, t0, har, hbr, b0);
+        legalize(t0 + 1);
+        legalize(t1 + 2);
+    }
+
+    private double orient(int a, int b, double px, double py) {
+        return (vx[b] - vx[a]) * (py - vy[a]) - (vy[b] - vy[a]) * (px - vx[a]);
+    }
+
+    /** Whether {@code d} lies strictly inside the circumcircle of the counter-clockwise triangle a, b, c. */
+    private boolean inCircle(int a, int b, int c, int d) {
+        double ax = vx[a] - vx[d], ay = vy[a] - vy[d];
+        double bx = vx[b] - vx[d], by = vy[b] - vy[d];
+        double cx = vx[c] - vx[d], cy = vy[c] - vy[d];
+        double det = (ax * ax + ay * ay) * (bx * cy - cx * by) - (bx * bx + by * by) * (ax * cy - cx * ay)
+                + (cx * cx + cy * cy) * (ax * by - bx * ay);
+        return det > 0;
+    }
+
+    private int addVertex(int i, int j) {
+        if (vertices == vx.length) {
+            int n = vertices * 2;
+            vx = Arrays.copyOf(vx, n);
+            vy = Arrays.copyOf(vy, n);
+            vz = Arrays.copyOf(vz, n);
+        }
+        vx[vertices] = nodes.x(i);
+        vy[vertices] = nodes.y(j);
+        vz[vertices] = nodes.z(i, j);
+        return vertices++;
+    }
+
+    /** Writes triangle (a, b, c) into the slot of half-edge {@code e} (a new one when -1), links its twins, marks it for measuring. */
+    private int addTriangle(int a, int b, int c, int ab, int bc, int ca, int e) {
+        if (e < 0) {
+            e = edges;
+            edges += 3;
+            if (edges > tri.length) {
+                tri = Arrays.copyOf(tri, tri.length * 2);
+                twin = Arrays.copyOf(twin, twin.length * 2);
+            }
+            int t = e / 3;
+            if (t >= candidate.length) {
+                candidate = Arrays.copyOf(candidate, candidate.length * 2);
+                error = Arrays.copyOf(error, error.length * 2);
+                isPending = Arrays.copyOf(isPending, isPending.length * 2);
+            }
+        }
+        tri[e] = a;
+        tri[e + 1] = b;
+        tri[e + 2] = c;
+        twin[e] = ab;
+        twin[e + 1] = bc;
+        twin[e + 2] = ca;
+        if (ab >= 0) twin[ab] = e;
+        if (bc >= 0) twin[bc] = e + 1;
+        if (ca >= 0) twin[ca] = e + 2;
+        int t = e / 3;
+        if (!isPending[t]) {
+            isPending[t] = true;
+            if (pendingCount == pending.length) pending = Arrays.copyOf(pending, pendingCount * 2);
+            pending[pendingCount++] = t;
+        }
+        return e;
+    }
+
+    private void flush() {
+        for (int k = 0; k < pendingCount; k++) {
+            int t = pending[k];
+            isPending[t] = false;
+            measure(t);
+            queue.put(t, error[t]);
+        }
+        pendingCount = 0;
+    }
+
+    /** Visits every node in the closed triangle {@code t} and keeps the one farthest from its plane. */
+    private void measure(int t) {
+        int a = tri[3 * t], b = tri[3 * t + 1], c = tri[3 * t + 2];
+        double ax = vx[a], ay = vy[a], az = vz[a];
+        double bx = vx[b] - ax, by = vy[b] - ay, bz = vz[b] - az;
+        double cx = vx[c] - ax, cy = vy[c] - ay, cz = vz[c] - az;
+        double det = bx * cy - cx * by;
+        double gx = (bz * cy - cz * by) / det, gy = (bx * cz - cx * bz) / det;
+        double minY = Math.min(ay, Math.min(vy[b], vy[c])), maxY = Math.max(ay, Math.max(vy[b], vy[c]));
+        int cols = nodes.columns(), w = nodes.w;
+        float[] heights = nodes.heights();
+        double best = -1;
+        int bestNode = -1;
+        for (int j = nodes.firstRowAtOrAfter(minY), jEnd = nodes.lastRowAtOrBefore(maxY); j <= jEnd; j++) {
+            double y = nodes.y(j);
+            double lo = Double.POSITIVE_INFINITY, hi = Double.NEGATIVE_INFINITY;
+            for (int k = 0; k < 3; k++) {
+                int p = tri[3 * t + k], q = tri[3 * t + (k + 1) % 3];
+                double py = vy[p], qy = vy[q];
+                if (py == qy) {
+                    if (py == y) {
+                        lo = Math.min(lo, Math.min(vx[p], vx[q]));
+                        hi = Math.max(hi, Math.max(vx[p], vx[q]));
+                    }
+                } else if ((y - py) * (y - qy) <= 0) {
+                    double x = vx[p] + (vx[q] - vx[p]) * (y - py) / (qy - py);
+                    lo = Math.min(lo, x);
+                    hi = Math.max(hi, x);
+                }
+            }
+            if (lo > hi) continue;
+            int i0 = nodes.firstColumnAtOrAfter(lo - 1e-7), i1 = nodes.lastColumnAtOrBefore(hi + 1e-7);
+            if (i0 > i1) continue;
+            int rowBase = nodes.rowOffset(j);
+            double planeAtX0 = az + gy * (y - ay) - gx * ax;   // the plane at (0, y); + gx x along the row
+            // the range may reach an ulp past an edge; a node is checked exactly only when it would become the candidate
+            if (i0 == 0) {
+                double e = Math.abs(heights[rowBase] - planeAtX0);
+                if (e > best && contains(a, b, c, 0, y)) {
+                    best = e;
+                    bestNode = j * cols;
+                }
+            }
+            int last = Math.min(i1, w);
+            for (int i = Math.max(i0, 1); i <= last; i++) {
+                double x = i - 0.5;
+                double e = Math.abs(heights[rowBase + i - 1] - (planeAtX0 + gx * x));
+                if (e > best && contains(a, b, c, x, y)) {
+                    best = e;
+                    bestNode = j * cols + i;
+                }
+            }
+            if (i1 == w + 1) {
+                double e = Math.abs(heights[rowBase + w - 1] - (planeAtX0 + gx * w));
+                if (e > best && contains(a, b, c, w, y)) {
+                    best = e;
+                    bestNode = j * cols + w + 1;
+                }
+            }
+        }
+        candidate[t] = bestNode;
+        error[t] = bestNode < 0 ? 0 : best;
+    }
+
+    /** In the closed triangle (exact on the half-pixel grid) and not one of its corners. */
+    private boolean contains(int a, int b, int c, double x, double y) {
+        if (orient(a, b, x, y) < 0 || orient(b, c, x, y) < 0 || orient(c, a, x, y) < 0) return false;
+        return !((vx[a] == x && vy[a] == y) || (vx[b] == x && vy[b] == y) || (vx[c] == x && vy[c] == y));
+    }
+}
