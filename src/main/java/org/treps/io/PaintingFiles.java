@@ -58,4 +58,25 @@ public final class PaintingFiles {
             throw new BadInputException(path, "cannot read (" + e.getMessage() + ")", e);
         }
     }
+
+    /**
+     * Decodes every image {@code painting} is read from (the colour image and each atlas page), which
+     * opening it only checks by header, and refuses the first that is truncated or corrupt.
+     *
+     * @return how many images were decoded
+     * @throws BadInputException naming the image that does not decode
+     */
+    public static int decodeEveryImage(Painting painting) {
+        if (painting.isPlainImage()) {
+            painting.colour();   // decoded when opened; here for a painting made in memory
+            return 1;
+        }
+        int n = 0;
+        for (Path f : painting.files()) {
+            if (f.equals(painting.source()) || !Files.isRegularFile(f) || looksLikeXml(f)) continue;
+            ImageFiles.readBuffered(f);
+            n++;
+        }
+        return n;
+    }
 }

@@ -142,4 +142,18 @@ class HostileInputTest {
         Runtime rt = Runtime.getRuntime();
         return rt.totalMemory() - rt.freeMemory();
     }
+
+    /** A page cut short after its header: plain info reads headers only and passes, --check decodes it and refuses it. */
+    @Test void info_check_refuses_a_truncated_atlas_page() throws IOException {
+        Path folder = TestPaintings.smallFolder(dir, "cut");
+        Path page = folder.resolve("strokes-0.png");
+        byte[] whole = Files.readAllBytes(page);
+        Files.write(page, java.util.Arrays.copyOf(whole, whole.length * 6 / 10));
+        assertThat(Cli.run("info", folder.toString()).code()).isZero();
+        refusedInOneLine(Cli.run("info", "--check", folder.toString()), "strokes-0.png", "truncated");
+        Files.write(page, whole);
+        Cli ok = Cli.run("info", "--check", folder.toString());
+        assertThat(ok.code()).as(ok.toString()).isZero();
+        assertThat(ok.out()).contains("check: 2 images decode in full");
+    }
 }
