@@ -20,6 +20,8 @@ class ArchitectureTest {
             .layer("model").definedBy("org.treps.model..")
             .layer("filters").definedBy("org.treps.filters..")
             .layer("compose").definedBy("org.treps.compose..")
+            // height field -> error-bounded triangle mesh: pure geometry on model types, written out by io.mesh
+            .layer("mesh").definedBy("org.treps.mesh..")
             .layer("io").definedBy("org.treps.io..")
             // the painterly renderer is an algorithm that writes a stroke file: it sits above io, beside render
             .layer("painterly").definedBy("org.treps.painterly..")
@@ -36,8 +38,9 @@ class ArchitectureTest {
             .whereLayer("render").mayOnlyBeAccessedByLayers("rti", "ui", "cli")
             .whereLayer("painterly").mayOnlyBeAccessedByLayers("ui", "cli")
             .whereLayer("io").mayOnlyBeAccessedByLayers("painterly", "render", "rti", "track", "ui", "cli")
-            .whereLayer("compose").mayOnlyBeAccessedByLayers("io", "painterly", "render", "rti", "track", "ui", "cli")
-            .whereLayer("filters").mayOnlyBeAccessedByLayers("compose", "io", "painterly", "render", "rti", "track", "ui", "cli")
+            .whereLayer("mesh").mayOnlyBeAccessedByLayers("io", "painterly", "render", "rti", "track", "ui", "cli")
+            .whereLayer("compose").mayOnlyBeAccessedByLayers("mesh", "io", "painterly", "render", "rti", "track", "ui", "cli")
+            .whereLayer("filters").mayOnlyBeAccessedByLayers("compose", "mesh", "io", "painterly", "render", "rti", "track", "ui", "cli")
             .because("lower layers must stay usable without the ones above (a batch server has no GUI, a filter has no file)");
 
     @ArchTest
@@ -63,7 +66,7 @@ class ArchitectureTest {
 
     @ArchTest
     static final ArchRule core_has_no_awt = noClasses()
-            .that().resideInAnyPackage("org.treps.model..", "org.treps.filters..", "org.treps.compose..")
+            .that().resideInAnyPackage("org.treps.model..", "org.treps.filters..", "org.treps.compose..", "org.treps.mesh..")
             .should().dependOnClassesThat().resideInAnyPackage("java.awt..", "javax.imageio..")
             .because("the surface model is plain arrays, so it runs headless and is easy to test");
 }

@@ -2,6 +2,10 @@ package org.treps.io.maps;
 
 import java.awt.color.ColorSpace;
 import java.awt.image.BufferedImage;
+import java.awt.image.WritableRaster;
+import java.awt.image.DataBufferUShort;
+import java.awt.image.DataBuffer;
+import java.awt.Transparency;
 import java.awt.image.ComponentColorModel;
 import java.awt.image.DataBufferInt;
 import java.io.IOException;
@@ -108,6 +112,11 @@ public final class NormalMapFiles {
         return text;
     }
 
+    /** {@code map} encoded in convention {@code y} with {@code bits} (8 or 16) a channel, for writers that embed it (GLB). */
+    public static BufferedImage toImage(NormalMap map, YAxis y, int bits) {
+        return bits == 16 ? toImage16(map, y) : toImage(map, y);
+    }
+
     static BufferedImage toImage(NormalMap map, YAxis y) {
         int w = map.width(), h = map.height();
         BufferedImage img = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
@@ -124,6 +133,23 @@ public final class NormalMapFiles {
     static int encode16(float v) {
         int c = (int) Math.round((v + 1) * 32767.5);
         return c < 0 ? 0 : Math.min(c, 65535);
+    }
+
+    /** A 16-bit-a-channel RGB image (what the PNG writer stores as bit depth 16, colour type 2). */
+    static BufferedImage toImage16(NormalMap map, YAxis y) {
+        int w = map.width(), h = map.height();
+        ComponentColorModel cm = new ComponentColorModel(ColorSpace.getInstance(ColorSpace.CS_sRGB), new int[] {16, 16, 16},
+                false, false, Transparency.OPAQUE, DataBuffer.TYPE_USHORT);
+        WritableRaster raster = cm.createCompatibleWritableRaster(w, h);
+        short[] out = ((DataBufferUShort) raster.getDataBuffer()).getData();
+        float[] n = map.data();
+        float sy = y == YAxis.UP ? 1f : -1f;
+        for (int i = 0; i < w * h; i++) {
+            out[3 * i] = (short) encode16(n[3 * i]);
+            out[3 * i + 1] = (short) encode16(sy * n[3 * i + 1]);
+            out[3 * i + 2] = (short) encode16(n[3 * i + 2]);
+        }
+        return new BufferedImage(cm, raster, false, null);
     }
 
     static int encode(float v) {
