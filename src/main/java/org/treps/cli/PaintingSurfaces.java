@@ -4,6 +4,7 @@ import java.nio.file.Path;
 import org.treps.compose.BuildOptions;
 import org.treps.compose.SurfaceBuilder;
 import org.treps.filters.FilterChain;
+import org.treps.io.InputFiles;
 import org.treps.io.PaintingFiles;
 import org.treps.compose.relief.ReliefDepth;
 import org.treps.model.HeightMap;
@@ -23,13 +24,16 @@ public final class PaintingSurfaces {
         Painting p = PaintingFiles.open(painting);
         try (ConsoleProgress progress = new ConsoleProgress("build " + p.name())) {
             org.treps.compose.Surface built = SurfaceBuilder.build(p, chain, BuildOptions.defaults().withProgress(progress));
-            return new Surface(p.colour(), built.normalMap(), built.heightMap(), ReliefDepth.of(chain));
+            return new Surface(p.colour(), built.normalMap(), built.heightMap(), ReliefDepth.of(chain), InputFiles.of(p));
         }
     }
 
     /**
-     * What the renderers light: {@code heights} may be null (maps read without --height), {@code chainDepth} is the
+     * What the renderers light. {@code heights} may be null (maps read without --height); {@code chainDepth} is the
      * chain's NormalMap strength, null when the maps were read from files.
+     * @param inputs the files it was read from, which no output may replace
      */
-    record Surface(RgbaImage colour, NormalMap normals, HeightMap heights, Double chainDepth) {}
+    record Surface(RgbaImage colour, NormalMap normals, HeightMap heights, Double chainDepth, InputFiles inputs) {
+        Surface and(InputFiles more) { return new Surface(colour, normals, heights, chainDepth, inputs.and(more)); }
+    }
 }

@@ -1,8 +1,9 @@
 package org.treps.cli;
 
 import java.nio.file.Path;
-import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.model.YAxis;
 import org.treps.io.ImageFiles;
+import org.treps.io.InputFiles;
 import org.treps.io.chain.ChainPresets;
 import org.treps.io.maps.HeightMapFiles;
 import org.treps.io.maps.NormalMapFiles;
@@ -36,13 +37,15 @@ final class SurfaceOptions {
 
     @CommandLine.Spec(CommandLine.Spec.Target.MIXEE) CommandLine.Model.CommandSpec spec;
 
-    /** The colour image and normal map: read from --colour/--normal, or built from PAINTING. */
+    /** The colour image and normal map, read from --colour/--normal or built from PAINTING, with every file they came from (InputFiles). */
     PaintingSurfaces.Surface surface() {
         CommandLine cl = spec.commandLine();
         if (painting != null && (colour != null || normal != null || height != null))
             throw new CommandLine.ParameterException(cl, "give either PAINTING or --colour and --normal (and --height), not both");
-        if (painting != null)
-            return PaintingSurfaces.build(painting, ChainPresets.presetOrFile(chain != null ? chain : PaintingSurfaces.DEFAULT_CHAIN));
+        if (painting != null) {
+            PaintingSurfaces.Surface built = PaintingSurfaces.build(painting, ChainPresets.presetOrFile(chain != null ? chain : PaintingSurfaces.DEFAULT_CHAIN));
+            return built.and(InputFiles.of(ChainPresets.fileOf(chain)));
+        }
         if (colour == null || normal == null)
             throw new CommandLine.ParameterException(cl, "need PAINTING, or both --colour and --normal");
         if (chain != null)
@@ -54,13 +57,7 @@ final class SurfaceOptions {
                     + colour.getFileName() + " is " + c.width() + "x" + c.height());
         NormalMap n = NormalMapFiles.read(normal, c.width(), c.height(), YAxis.UP);
         HeightMap h = height == null ? null : HeightMapFiles.read(height, c.width(), c.height());
-        return new PaintingSurfaces.Surface(c, n, h, null);
-    }
-
-    /** The inputs an output must never overwrite. */
-    Path[] inputs() {
-        boolean chainFile = chain != null && !ChainPresets.names().contains(chain.toLowerCase(java.util.Locale.ROOT));
-        return new Path[] {painting, colour, normal, height, chainFile ? Path.of(chain) : null};
+        return new PaintingSurfaces.Surface(c, n, h, null, height == null ? InputFiles.of(colour, normal) : InputFiles.of(colour, normal, height));
     }
 
     /** A short name for a window title. */

@@ -16,6 +16,7 @@ import javax.imageio.ImageIO;
 import javax.imageio.ImageReader;
 import javax.imageio.stream.ImageInputStream;
 import org.treps.model.BadInputException;
+import org.treps.model.DeepImage;
 import org.treps.model.RgbaImage;
 import org.treps.model.Sizes;
 
@@ -28,7 +29,24 @@ public final class ImageFiles {
 
     /** The decoded image as straight-alpha ARGB. */
     public static RgbaImage read(Path file) {
-        return toRgba(readBuffered(file));
+        RgbaImage png = readCommonPng(file);
+        return png != null ? png : toRgba(readBuffered(file));
+    }
+
+    /** The common PNG layouts, decoded without ImageIO; null for any other file (or an unreadable one). */
+    private static RgbaImage readCommonPng(Path file) {
+        try (InputStream in = Files.newInputStream(file)) {
+            byte[] head = in.readNBytes(8);
+            if (!PngDecoder.isPng(head)) return null;
+            long size = Files.size(file);
+            if (size > Integer.MAX_VALUE - 16) return null;
+            byte[] all = new byte[(int) size];
+            System.arraycopy(head, 0, all, 0, head.length);
+            int n = head.length + in.readNBytes(all, head.length, all.length - head.length);
+            return n == all.length ? PngDecoder.decode(all) : null;
+        } catch (IOException | RuntimeException e) {
+            return null;  // the ImageIO path names the problem
+        }
     }
 
     /** Width and height from the header alone. */
@@ -103,7 +121,7 @@ public final class ImageFiles {
         int w = img.getWidth();
         int h = img.getHeight();
         int[] argb = new int[Sizes.pixelCount(w, h)];
-        if (!grayToRgba(img, argb)) img.getRGB(0, 0, w, h, argb, 0, w);
+        if (!RasterPixels.toArgb(img, argb) && !grayToRgba(img, argb)) img.getRGB(0, 0, w, h, argb, 0, w);
         return new RgbaImage(w, h, argb);
     }
 
@@ -131,6 +149,34 @@ public final class ImageFiles {
         return true;
     }
 
+    /**
+     * The samples of an image with more than 8 bits a channel (16-bit gray, gray + alpha, RGB or RGBA PNG),
+     * scaled to 0..65535; null for an image of 8 bits or fewer, or of a kind without plain samples (palette).
+     */
+    public static DeepImage deep(BufferedImage img) {
+        ColorModel cm = img.getColorModel();
+        if (!(cm instanceof ComponentColorModel) || cm.isAlphaPremultiplied()) return null;
+        int type = cm.getColorSpace().getType();
+        if (type != ColorSpace.TYPE_GRAY && type != ColorSpace.TYPE_RGB) return null;
+        Raster raster = img.getRaster();
+        int bands = raster.getNumBands();
+        if (bands != cm.getNumComponents() || bands < 1 || bands > 4) return null;
+        int bits = 0;
+        for (int b = 0; b < bands; b++) bits = Math.max(bits, cm.getComponentSize(b));
+        if (bits <= 8 || bits > 16) return null;
+        int w = img.getWidth(), h = img.getHeight();
+        char[] out = new char[Math.multiplyExact(w * h, bands)];
+        int[] row = new int[w * bands];
+        for (int y = 0; y < h; y++) {
+            raster.getPixels(0, y, w, 1, row);
+            for (int i = 0; i < row.length; i++) {
+                long max = (1L << cm.getComponentSize(i % bands)) - 1;
+                out[y * w * bands + i] = (char) ((row[i] * 65535L + max / 2) / max);
+            }
+        }
+        return new DeepImage(w, h, bands, out);
+    }
+
     /** An ARGB BufferedImage sharing nothing with {@code image}. */
     public static BufferedImage toBuffered(RgbaImage image) {
         BufferedImage out = new BufferedImage(image.width(), image.height(), BufferedImage.TYPE_INT_ARGB);
@@ -142,6 +188,15 @@ public final class ImageFiles {
     /** Writes {@code image} as PNG through a temp file; never over one of {@code inputs}. */
     public static void writePng(RgbaImage image, Path target, Path... inputs) {
         writePng(toBuffered(image), target, inputs);
+    }
+
+    /** Writes {@code pixels} as PNG with {@code text} entries, through a temp file; never over one of {@code inputs}. */
+    public static void writePng(PngEncoder.Pixels pixels, java.util.Map<String, String> text, Path target, Path... inputs) {
+        AtomicFiles.write(target, temp -> {
+            try (java.io.OutputStream out = new java.io.BufferedOutputStream(Files.newOutputStream(temp), 1 << 16)) {
+                PngEncoder.write(pixels, text, out);
+            }
+        }, inputs);
     }
 
     public static void writePng(BufferedImage image, Path target, Path... inputs) {
