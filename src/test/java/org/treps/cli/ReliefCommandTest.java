@@ -27,7 +27,7 @@ class ReliefCommandTest {
         Path colour = dir.resolve("c.png"), height = dir.resolve("h.png"), normal = dir.resolve("n.png");
         ImageFiles.writePng(white, colour);
         HeightMapFiles.write(wall, height, 16);
-        NormalMapFiles.write(new NormalMapFilter().normals(wall), normal, NormalMapFilter.YAxis.UP);
+        NormalMapFiles.write(new NormalMapFilter().normals(wall), normal, org.treps.model.YAxis.UP);
         return new Path[] {colour, height, normal};
     }
 
