@@ -19,6 +19,8 @@ class ArchitectureTest {
             .withOptionalLayers(true)
             .layer("model").definedBy("org.treps.model..")
             .layer("filters").definedBy("org.treps.filters..")
+            // compose.relief (horizon-map bake, ambient occlusion, relief depth) is pure math on a HeightMap, shared by
+            // render and `build --ao`; it belongs to compose, below io, so the renderers and the CLI both reach it
             .layer("compose").definedBy("org.treps.compose..")
             // height field -> error-bounded triangle mesh: pure geometry on model types, written out by io.mesh
             .layer("mesh").definedBy("org.treps.mesh..")
