@@ -11,6 +11,8 @@ import org.treps.model.RgbaImage;
 import org.treps.render.reference.ReferenceRenderer;
 import org.treps.render.viewer.CanvasViewer;
 import org.treps.render.viewer.Canvases;
+import org.treps.render.viewer.HeadCoupling;
+import org.treps.render.viewer.ViewerOffset;
 import org.treps.render.viewer.Viewers;
 
 /**
@@ -43,6 +45,32 @@ class Java3DReliefTest {
             RgbaImage flat = Java3DViewerTest.toRgba(viewer.renderOffScreen());
             assertThat(OffscreenRendererTest.TOLERANCE.compare("java3d-relief-off",
                     ReferenceRenderer.render(colour, normals, Shading.PHONG, raking), flat)).isNull();
+        }
+    }
+
+    @Test void offAxisHeadCouplingShowsParallaxWhileTheWindowStays() {
+        int w = 128, h = 128, side = 48;
+        double depth = 16;
+        RgbaImage noise = ReliefScenes.noise(w, h, 21);
+        HeightMap plateau = ReliefScenes.plateau(w, h, side);
+        NormalMap n = ReliefScenes.normals(plateau, depth);
+        Lighting above = Lighting.defaults().withLight(Light.white(0.5, 0.5, 3)).withMaterial(0.4, 0.6, 0, 32);
+        try (CanvasViewer viewer = Viewers.create(Shading.PHONG, Canvases.offScreen(w, h), noise, n,
+                ReliefMaps.bake(plateau, depth), Relief.NONE, above, x -> {})) {
+            RgbaImage headOn = Java3DViewerTest.toRgba(viewer.renderOffScreen());
+            HeadCoupling offAxis = new HeadCoupling(15, true);
+            viewer.setViewerOffsetSource(() -> new ViewerOffset(-1, 0), offAxis);   // the head at the window's left edge
+            RgbaImage seen = Java3DViewerTest.toRgba(viewer.renderOffScreen());
+            Relief.Eye eye = viewer.relief().eye();
+            assertThat(eye).isNotNull();
+            assertThat(eye.x()).isCloseTo(0, org.assertj.core.data.Offset.offset(1e-9));
+            double hc = depth / w, shift = (0.5 - eye.x()) * hc / (eye.z() - hc) * w;
+            int lo = (w - side) / 2 + 6, hi = (w + side) / 2 - 6;
+            int[] moved = ReliefScenes.bestShift(headOn, seen, lo, lo, hi, hi, 16);
+            assertThat(moved[0]).as("plateau shift, px (expected %.1f)", shift).isCloseTo((int) Math.round(shift), org.assertj.core.data.Offset.offset(1));
+            assertThat(moved[1]).isZero();
+            // the window (the canvas plane) stays put: ground on the eye's side does not move
+            assertThat(ReliefScenes.bestShift(headOn, seen, 4, 8, 34, 120, 6)).containsExactly(0, 0);
         }
     }
 }
