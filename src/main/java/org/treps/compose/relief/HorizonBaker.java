@@ -11,7 +11,7 @@ import org.treps.model.HeightMap;
  * farther hull point can never be anyone's horizon again, so it is popped (amortised O(1) per texel).
  * <p>
  * Memory order decides the speed: a column or diagonal walked texel by texel misses the cache at every step (the
- * first version took 32 s for 4096²), so lines that cross rows advance together, one row at a time, each with its
+ * first version took 32 s wall for 4096² on the loaded build box), so lines that cross rows advance together, one row at a time, each with its
  * own small hull stack; rows are then read in order. The eight azimuths run as independent tasks (one byte plane
  * each) and are packed into the two ARGB words at the end.
  */
