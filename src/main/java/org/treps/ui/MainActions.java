@@ -26,6 +26,7 @@ final class MainActions {
     private final Map<String, UiAction> all = new LinkedHashMap<>();
     private final ChainFileActions chains;
     private final MapFileActions maps;
+    private final MeshFileActions meshes;
     private final ViewerLauncher viewers;
 
     MainActions(MainWindow window, UiSettings settings) {
@@ -33,6 +34,7 @@ final class MainActions {
         this.settings = settings;
         this.chains = new ChainFileActions(window, settings);
         this.maps = new MapFileActions(window, settings);
+        this.meshes = new MeshFileActions(window, settings, maps);
         this.viewers = new ViewerLauncher(window);
         define();
         window.onTabChange(this::refresh);
@@ -77,6 +79,8 @@ final class MainActions {
         add("exportHeight16", "Export height map (16-bit)...", "Save the height map as a 16-bit grayscale PNG (keeps fine detail)", "ctrl E", () -> maps.chooseExportHeight(tab(), 16));
         add("exportNormalGl", "Export normal map (OpenGL)...", "Save the normal map, green up (Blender, OpenGL)", "ctrl shift E", () -> maps.chooseExportNormal(tab(), YAxis.UP));
         add("exportNormalDx", "Export normal map (DirectX)...", "Save the normal map, green down (DirectX, Unreal)", null, () -> maps.chooseExportNormal(tab(), YAxis.DOWN));
+        add("exportMesh", "Export mesh (STL, OBJ, GLB)...", "Save the surface as a mesh in mm: STL to print, OBJ or GLB with colour and normal map",
+                null, () -> meshes.chooseExport(tab()));
 
         add("userGuide", "User guide", "Read how to go from a painting to exported maps and the kiosk", "F1", () -> HelpDialogs.userGuide(window));
         add("shortcuts", "Keyboard shortcuts", "List every command's shortcut", "ctrl SLASH", () -> HelpDialogs.shortcuts(window, all.values()));
@@ -110,6 +114,7 @@ final class MainActions {
             get(id).setEnabled(open);
         boolean maps = open && t.height() != null;
         for (String id : new String[] {"exportHeight8", "exportHeight16"}) get(id).setEnabled(maps);
+        get("exportMesh").setEnabled(maps && t.normal() != null);
         boolean normals = open && t.normal() != null;
         for (String id : new String[] {"exportNormalGl", "exportNormalDx"}) get(id).setEnabled(normals);
         get("closeTab").setEnabled(t != null);
@@ -138,7 +143,7 @@ final class MainActions {
                 "viewFlat", "viewGouraud", "viewPhong", "viewBlinnPhong", "viewCookTorrance", null, "kiosk", "camera", null);
         view.add(lookAndFeelMenu());
         bar.add(view);
-        bar.add(menu("Maps", 'M', "importHeight", "importNormal", null, "exportHeight8", "exportHeight16", "exportNormalGl", "exportNormalDx"));
+        bar.add(menu("Maps", 'M', "importHeight", "importNormal", null, "exportHeight8", "exportHeight16", "exportNormalGl", "exportNormalDx", "exportMesh"));
         bar.add(menu("Help", 'H', "userGuide", "shortcuts", null, "about"));
         return bar;
     }
@@ -192,7 +197,7 @@ final class MainActions {
         addButton(bar, new String[] {"camera", "Camera"});
         bar.addSeparator();
         bar.add(popupButton("Import", "Use an existing height or normal map for this painting", "importHeight", "importNormal"));
-        bar.add(popupButton("Export", "Save the height or normal map", "exportHeight8", "exportHeight16", "exportNormalGl", "exportNormalDx"));
+        bar.add(popupButton("Export", "Save the height or normal map", "exportHeight8", "exportHeight16", "exportNormalGl", "exportNormalDx", "exportMesh"));
         return bar;
     }
 
@@ -248,6 +253,8 @@ final class MainActions {
     ChainFileActions chains() { return chains; }
 
     MapFileActions maps() { return maps; }
+
+    MeshFileActions meshes() { return meshes; }
 
     ViewerLauncher viewers() { return viewers; }
 

@@ -117,4 +117,25 @@ class MapFilesGuiTest extends GuiTestBase {
         // saving the chain over the file it was loaded from is what "save" means, and stays allowed
         assertThat(onEdt(() -> main.actions().chains().save(tab, chain))).isTrue();
     }
+
+    /** Export mesh through the chooser and its size fields: an STL of the width typed in, closed (the io tests check the rest). */
+    @Test void export_a_mesh_through_the_chooser() throws Exception {
+        builtStrokes();
+        Path stl = work.resolve("out").resolve("dabs.stl");
+        java.nio.file.Files.createDirectories(stl.getParent());
+        window.menuItem("menu.exportMesh").click();
+        var chooser = window.fileChooser(Timeout.timeout(10_000));
+        chooser.spinner("mesh.width").enterTextAndCommit("96");
+        chooser.setCurrentDirectory(stl.getParent().toFile());
+        chooser.fileNameTextBox().setText(stl.getFileName().toString());
+        chooser.approve();
+        waitFor("the mesh is written", () -> exists(stl), 60);
+        java.nio.ByteBuffer b = java.nio.ByteBuffer.wrap(java.nio.file.Files.readAllBytes(stl)).order(java.nio.ByteOrder.LITTLE_ENDIAN);
+        int triangles = b.getInt(80);
+        assertThat(b.capacity()).isEqualTo(84 + 50 * triangles);
+        float maxX = 0;
+        for (int t = 0; t < triangles; t++)
+            for (int k = 0; k < 3; k++) maxX = Math.max(maxX, b.getFloat(84 + 50 * t + 12 + 12 * k));
+        assertThat(maxX).isEqualTo(96f);
+    }
 }
