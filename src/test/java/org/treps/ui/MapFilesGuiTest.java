@@ -125,9 +125,11 @@ class MapFilesGuiTest extends GuiTestBase {
         java.nio.file.Files.createDirectories(stl.getParent());
         window.menuItem("menu.exportMesh").click();
         var chooser = window.fileChooser(Timeout.timeout(10_000));
-        chooser.spinner("mesh.width").enterTextAndCommit("96");
+        new org.assertj.swing.fixture.JSpinnerFixture(window.robot(), "mesh.width").enterTextAndCommit("96");
         chooser.setCurrentDirectory(stl.getParent().toFile());
-        chooser.fileNameTextBox().setText(stl.getFileName().toString());
+        // the spinners beside the list are text fields too, so the name goes in through the chooser itself
+        var target = chooser.target();
+        onEdt(() -> { target.setSelectedFile(stl.toFile()); return null; });
         chooser.approve();
         waitFor("the mesh is written", () -> exists(stl), 60);
         java.nio.ByteBuffer b = java.nio.ByteBuffer.wrap(java.nio.file.Files.readAllBytes(stl)).order(java.nio.ByteOrder.LITTLE_ENDIAN);
