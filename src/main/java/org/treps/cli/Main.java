@@ -18,6 +18,7 @@ import picocli.CommandLine.Option;
                 BuildCommand.class,
                 MeshCommand.class,
                 RenderCommand.class,
+                RtiCommand.class,
                 ViewCommand.class,
                 KioskCommand.class,
                 TrackCommand.class,
