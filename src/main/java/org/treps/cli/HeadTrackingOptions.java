@@ -35,21 +35,45 @@ final class HeadTrackingOptions {
     @Option(names = "--replay-fps", paramLabel = "F", defaultValue = "30", description = "Frame rate of a replay folder without timestamps.csv (default ${DEFAULT-VALUE}).")
     double replayFps;
 
-    @Option(names = "--tilt", paramLabel = "DEGREES", defaultValue = "15", description = "Largest canvas tilt the head drives (default ${DEFAULT-VALUE}).")
-    double tilt;
+    @Option(names = "--tilt", paramLabel = "DEGREES", arity = "0..1", fallbackValue = "NaN",
+            description = "Tilt the canvas as the head moves (the seed's mode): by the settings' painting rotation x/y, or DEGREES both ways (view's default).")
+    Double tilt;
 
-    @Option(names = "--off-axis", description = "Head-coupled off-axis projection instead of tilting the canvas.")
+    @Option(names = "--off-axis", description = "A true window: off-axis projection from the tracked eye's position and distance (kiosk's default).")
     boolean offAxis;
 
     /** Whether the user asked for tracking (a camera or a replay). */
     boolean requested() { return input != null; }
 
-    HeadCoupling coupling() {
+    /** Whether the head drives a true window: asked for, or by default when {@code windowByDefault} (the kiosk). */
+    boolean window(boolean windowByDefault) {
+        if (offAxis && tilt != null) throw new BadInputException("--tilt and --off-axis are two ways of coupling the head: choose one");
+        return offAxis || windowByDefault && tilt == null;
+    }
+
+    /** The largest tilt: --tilt DEGREES, else the larger of the settings' painting rotations. */
+    double tiltDegrees() {
+        if (tilt != null && !tilt.isNaN()) return tilt;
+        CameraSettings s = settings();
+        return Math.max(s.rotationX(), s.rotationY());
+    }
+
+    HeadCoupling coupling(boolean windowByDefault) {
         try {
-            return new HeadCoupling(tilt, offAxis);
+            return new HeadCoupling(window(windowByDefault) ? HeadCoupling.DEFAULT.maxAngleDegrees() : tiltDegrees(), window(windowByDefault));
         } catch (IllegalArgumentException e) {
             throw new BadInputException("--tilt: " + e.getMessage());
         }
+    }
+
+    /**
+     * Maps the tracker's events for the coupling: a window in the viewer's canvas, or the tilt by the settings'
+     * rotation (or --tilt DEGREES, the same both ways).
+     */
+    TrackedViewerOffset couple(TrackedViewerOffset head, HeadCoupling how, java.awt.Component canvas) {
+        if (how.offAxis()) return head.asWindow(() -> canvas.getHeight() / (double) Math.max(1, canvas.getWidth()));
+        if (tilt != null && !tilt.isNaN()) return head;   // the plain offsets, scaled by --tilt DEGREES both ways
+        return head.asTilt();
     }
 
     /** The user's camera settings with the options laid over them. */

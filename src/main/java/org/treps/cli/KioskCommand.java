@@ -67,7 +67,7 @@ final class KioskCommand implements Callable<Integer> {
         boolean lockedMode = locked != null ? locked : file.locked();
         KioskLock.Chord chord = KioskLock.Chord.parse(exitChord != null ? exitChord : file.exitChord());
         if (!(statusEvery > 0)) throw new CommandLine.ParameterException(spec.commandLine(), "--status-every must be positive");
-        HeadCoupling coupling = tracking.coupling();
+        HeadCoupling coupling = tracking.coupling(true);
         PaintingSurfaces.Surface surface = maps.surface();
         PrintWriter err = spec.commandLine().getErr();
         String source = tracking.sourceDescription();
@@ -86,7 +86,7 @@ final class KioskCommand implements Callable<Integer> {
         CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(), light.lighting(),
                 notice -> log.info(notice));
         String[] why = {"window closed"};
-        try (TrackedViewerOffset head = tracking.open();
+        try (TrackedViewerOffset head = tracking.couple(tracking.open(), coupling, viewer.canvas());
              KioskSession session = new KioskSession(viewer, coupling, head, source, retrySeconds, sweepSeconds, log, status,
                      Math.round(statusEvery * 1000))) {
             String notice = session.start(ViewCommand.CAMERA_WAIT_SECONDS);

@@ -3,6 +3,9 @@ package org.treps.cli;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.function.Consumer;
+import java.util.function.DoubleSupplier;
+import java.util.function.Function;
+import org.treps.ui.TrackedView;
 import org.treps.render.viewer.ViewerOffset;
 import org.treps.track.HeadTracker;
 import org.treps.track.TrackingEvent;
@@ -15,6 +18,7 @@ import org.treps.track.TrackingEvent;
 final class TrackedViewerOffset implements ViewerOffset.Source, AutoCloseable {
     private final HeadTracker tracker;
     private volatile TrackingEvent handedOut = TrackingEvent.idle();
+    private volatile Function<TrackingEvent, ViewerOffset> mapping = TrackedViewerOffset::offsetOf;
 
     TrackedViewerOffset(HeadTracker tracker) {
         this.tracker = tracker;
@@ -25,10 +29,28 @@ final class TrackedViewerOffset implements ViewerOffset.Source, AutoCloseable {
         return new ViewerOffset(e.viewerX(), -e.viewerY());
     }
 
+    /**
+     * A true window (the kiosk's default): the eye's full position from the tracker's pixels, distance and the
+     * settings' screen geometry ({@link WindowEye}), in the window {@code aspect} (height / width) gives now.
+     * Used with an off-axis {@code HeadCoupling}.
+     */
+    TrackedViewerOffset asWindow(DoubleSupplier aspect) {
+        mapping = e -> TrackedView.window(e, tracker.settings(), aspect.getAsDouble());
+        return this;
+    }
+
+    /**
+     * The seed's tilt with the settings' painting rotation (under {@link TrackedView#tiltCoupling}).
+     */
+    TrackedViewerOffset asTilt() {
+        mapping = e -> TrackedView.tilt(e, tracker.settings());
+        return this;
+    }
+
     @Override public ViewerOffset current() {
         TrackingEvent e = tracker.latest();
         handedOut = e;
-        return offsetOf(e);
+        return mapping.apply(e);
     }
 
     /** The event behind the offset {@link #current()} last returned (tests compare the viewer's pose with it). */

@@ -34,14 +34,14 @@ final class ViewCommand implements Callable<Integer> {
 
     @Override public Integer call() throws InterruptedException {
         requireDisplay("view");
-        HeadCoupling coupling = tracking.coupling();
+        HeadCoupling coupling = tracking.coupling(false);
         PaintingSurfaces.Surface surface = maps.surface();
         int[] max = LightOptions.size(window);
         double scale = Math.min((double) max[0] / surface.colour().width(), (double) max[1] / surface.colour().height());
         PrintWriter err = spec.commandLine().getErr();
         CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(), light.lighting(),
                 notice -> err.println("treps: " + notice));
-        TrackedViewerOffset head = tracking.requested() ? tracking.open() : null;
+        TrackedViewerOffset head = tracking.requested() ? tracking.couple(tracking.open(), coupling, viewer.canvas()) : null;
         try {
             if (head != null) {
                 viewer.setViewerOffsetSource(head, coupling);

@@ -63,8 +63,10 @@ final class MainActions {
             add(id, "View as " + ViewerLauncher.label(sh), "Open the lit 3D canvas: " + what[sh.ordinal()] + " (builds first when needed)",
                     "ctrl " + (sh.ordinal() + 1), () -> viewers.view(tab(), sh));
         }
-        add("kiosk", "Kiosk (fullscreen)", "Show the lit canvas fullscreen with Phong, as a gallery wall would; Esc leaves", "F11",
-                () -> viewers.kiosk(tab(), Shading.PHONG));
+        add("kiosk", "Kiosk (fullscreen)", "Show the lit canvas fullscreen with Phong as a window onto the painting: it follows the visitor's eye; Esc leaves", "F11",
+                () -> viewers.kiosk(tab(), Shading.PHONG, true));
+        add("kioskTilt", "Kiosk, tilting (fullscreen)", "The kiosk as in 2010: the canvas tilts by the camera settings' painting rotation as the visitor moves", "shift F11",
+                () -> viewers.kiosk(tab(), Shading.PHONG, false));
         add("camera", "Camera calibration...", "Set up the head-tracking camera: face box, eye window, centre", null, this::openCamera);
         for (PreviewMode m : PreviewMode.values())
             add("preview" + m.label, "Show " + m.label.toLowerCase(), m.tooltip, "alt " + (m.ordinal() + 1), () -> tab().showMode(m));
@@ -103,7 +105,7 @@ final class MainActions {
     void refresh() {
         PaintingTab t = tab();
         boolean open = t != null && t.painting() != null;
-        for (String id : new String[] {"saveChain", "loadChain", "kiosk", "importHeight", "importNormal",
+        for (String id : new String[] {"saveChain", "loadChain", "kiosk", "kioskTilt", "importHeight", "importNormal",
                 "viewFlat", "viewGouraud", "viewPhong", "viewBlinnPhong", "viewCookTorrance", "zoomFit", "zoomActual",
                 "presetStandard", "presetSimple", "presetFast", "presetComplex",
                 "previewColour", "previewHeight", "previewNormal", "previewLit"})
@@ -135,7 +137,7 @@ final class MainActions {
         bar.add(chain);
         bar.add(menu("Build", 'B', "build", "buildView", "cancelBuild"));
         JMenu view = menu("View", 'V', "previewColour", "previewHeight", "previewNormal", "previewLit", null, "zoomFit", "zoomActual", null,
-                "viewFlat", "viewGouraud", "viewPhong", "viewBlinnPhong", "viewCookTorrance", null, "kiosk", "camera", null);
+                "viewFlat", "viewGouraud", "viewPhong", "viewBlinnPhong", "viewCookTorrance", null, "kiosk", "kioskTilt", "camera", null);
         view.add(lookAndFeelMenu());
         bar.add(view);
         bar.add(menu("Maps", 'M', "importHeight", "importNormal", null, "exportHeight8", "exportHeight16", "exportNormalGl", "exportNormalDx"));

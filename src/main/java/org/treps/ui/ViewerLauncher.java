@@ -10,14 +10,12 @@ import org.treps.render.Lighting;
 import org.treps.render.Shading;
 import org.treps.render.viewer.CanvasViewer;
 import org.treps.render.viewer.HeadCoupling;
-import org.treps.render.viewer.ViewerOffset;
 import org.treps.render.viewer.Canvases;
 import org.treps.render.viewer.LightSweep;
 import org.treps.render.viewer.ViewerWindow;
 import org.treps.render.viewer.Viewers;
 import org.treps.track.CameraSettingsFile;
 import org.treps.track.HeadTracker;
-import org.treps.track.TrackingEvent;
 
 /**
  * Opens the render layer's Java 3D viewers on a tab's colour image and normal map: a window per
@@ -41,10 +39,14 @@ final class ViewerLauncher {
         else show(tab, shading, false);
     }
 
-    void kiosk(PaintingTab tab, Shading shading) {
+    /** @param window a true window (off-axis from the tracked eye), else the seed's tilt by the settings' painting rotation */
+    void kiosk(PaintingTab tab, Shading shading, boolean window) {
+        this.window = window;
         if (tab.normal() == null) tab.build(s -> show(tab, shading, true));
         else show(tab, shading, true);
     }
+
+    private boolean window = true;
 
     private void show(PaintingTab tab, Shading shading, boolean kiosk) {
         try {
@@ -82,15 +84,16 @@ final class ViewerLauncher {
             settings = CameraSettings.defaults();
         }
         HeadTracker head = HeadTracker.forCamera(settings);
-        // the tracker's y points up, the viewer's down the canvas
-        viewer.setViewerOffsetSource(() -> {
-            TrackingEvent ev = head.latest();
-            return new ViewerOffset(ev.viewerX(), -ev.viewerY());
-        }, HeadCoupling.DEFAULT);
+        java.awt.Component canvas = viewer.canvas();
+        HeadCoupling how = window ? TrackedView.WINDOW : TrackedView.tiltCoupling(settings);
+        boolean asWindow = window;
+        viewer.setViewerOffsetSource(() -> asWindow
+                ? TrackedView.window(head.latest(), head.settings(), canvas.getHeight() / (double) Math.max(1, canvas.getWidth()))
+                : TrackedView.tilt(head.latest(), head.settings()), how);
         head.addStopListener(reason -> java.awt.EventQueue.invokeLater(() -> {
             if (reason == null) return;
             UiLog.get().info("kiosk: " + reason + "; sweeping the light instead");
-            viewer.setViewerOffsetSource(null, HeadCoupling.DEFAULT);
+            viewer.setViewerOffsetSource(null, how);
             viewer.setLightSweep(LightSweep.ellipse(viewer.lighting().light(), SWEEP_SECONDS));
             sweeping = true;
         }));

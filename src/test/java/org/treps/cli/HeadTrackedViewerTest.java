@@ -171,7 +171,7 @@ class HeadTrackedViewerTest {
         assertThat(Double.parseDouble(view[2])).as("seconds it kept running").isGreaterThanOrEqualTo(1.5);
         String[] kiosk = run("kiosk", "--colour", colour.toString(), "--normal", normal.toString(), "--camera", "97",
                 "--settings", settings.toString(), "--exit-after", "1.5");
-        assertThat(kiosk[0]).isEqualTo("0");
+        assertThat(kiosk[0]).as(kiosk[1]).isEqualTo("0");
         assertThat(kiosk[1]).contains("treps: No camera found at index 97; head tracking is off, the light sweeps slowly by itself.");
         assertThat(Double.parseDouble(kiosk[2])).isGreaterThanOrEqualTo(1.5);
     }

@@ -271,10 +271,12 @@ public abstract class CanvasViewer implements AutoCloseable {
         appliedOffset = o;
         HeadCoupling how = coupling;
         View view = universe.getViewer().getView();
-        double eyeDistance = HALF_WIDTH / Math.tan(view.getFieldOfView() / 2);
+        double nominal = HALF_WIDTH / Math.tan(view.getFieldOfView() / 2);
+        // a tracker that knows the eye's distance (a true window) moves the eye in depth too
+        double eyeDistance = Double.isNaN(o.z()) ? nominal : o.z() * 2 * HALF_WIDTH;
         if (how.offAxis()) {
             tilt.setTransform(new Transform3D());
-            offAxisProjection(view, o, eyeDistance);
+            offAxisProjection(view, o, eyeDistance, nominal);
             trackedEye = eyeOnCanvas(o, eyeDistance);
         } else {
             trackedEye = null;
@@ -294,16 +296,17 @@ public abstract class CanvasViewer implements AutoCloseable {
      * The eye moved to the offset, parallel to the window, looking through the window's edges. The window is the
      * Java 3D canvas (x -1..1, y ±halfH) at the eye distance {@code d}; {@link OffAxisFrustum} works in window widths.
      */
-    private void offAxisProjection(View view, ViewerOffset o, double d) {
+    private void offAxisProjection(View view, ViewerOffset o, double d, double platform) {
         double windowWidth = 2 * HALF_WIDTH;
-        double aspect = (double) canvas.getHeight() / Math.max(1, canvas.getWidth());
+        // before the window is laid out the canvas has no size: the painting's own aspect until it has
+        double aspect = canvas.getWidth() > 0 && canvas.getHeight() > 0 ? (double) canvas.getHeight() / canvas.getWidth() : space.aspect();
         OffAxisFrustum f = OffAxisFrustum.through(aspect, (o.x() + 1) / 2, (o.y() + 1) / 2 * aspect, d / windowWidth,
                 view.getFrontClipDistance() / windowWidth, view.getBackClipDistance() / windowWidth).scaled(windowWidth);
         Transform3D frustum = new Transform3D();
         frustum.frustum(f.left(), f.right(), f.bottom(), f.top(), f.near(), f.far());
         Transform3D vpcToEc = new Transform3D();
-        // the view platform sits at the nominal eye (distance d on the axis); the eye moves within its plane
-        vpcToEc.setTranslation(new Vector3d(-f.eyeX(), -f.eyeY(), 0));
+        // the view platform sits at the nominal eye (distance platform on the axis); the eye moves from there
+        vpcToEc.setTranslation(new Vector3d(-f.eyeX(), -f.eyeY(), -(d - platform)));
         view.setCompatibilityModeEnable(true);
         view.setLeftProjection(frustum);
         view.setVpcToEc(vpcToEc);
@@ -314,7 +317,7 @@ public abstract class CanvasViewer implements AutoCloseable {
      * wide as the window, and its height differs from the window's by the two aspects.
      */
     private Relief.Eye eyeOnCanvas(ViewerOffset o, double d) {
-        double windowAspect = (double) canvas.getHeight() / Math.max(1, canvas.getWidth());
+        double windowAspect = canvas.getWidth() > 0 && canvas.getHeight() > 0 ? (double) canvas.getHeight() / canvas.getWidth() : space.aspect();
         return new Relief.Eye(0.5 + o.x() / 2, 0.5 + o.y() / 2 * windowAspect / space.aspect(), d / (2 * HALF_WIDTH));
     }
 

@@ -1,0 +1,44 @@
+package org.treps.ui;
+
+import org.treps.model.CameraSettings;
+import org.treps.render.viewer.HeadCoupling;
+import org.treps.render.viewer.ViewerOffset;
+import org.treps.track.TrackingEvent;
+import org.treps.track.WindowEye;
+
+/**
+ * From a tracker's event to what a viewer takes, for the two head couplings (here because it needs both track and
+ * render, which must not know each other; the CLI's kiosk and the GUI's use it alike). Pure.
+ */
+public final class TrackedView {
+    private TrackedView() {}
+
+    /**
+     * A true window: the eye's position and distance ({@link WindowEye}) in a full-screen window {@code aspect}
+     * (height / width) times as high as the settings' screen width, as -1..1 of the window's half-width and
+     * half-height (y down) and z in window widths. The centre until the tracker has a distance.
+     */
+    public static ViewerOffset window(TrackingEvent e, CameraSettings s, double aspect) {
+        if (!(aspect > 0)) return ViewerOffset.CENTRE;   // a window not laid out yet
+        WindowEye.Point p = WindowEye.of(e, s, aspect);
+        if (p == null || !(p.z() > 0)) return ViewerOffset.CENTRE;
+        return new ViewerOffset(2 * p.x() - 1, 2 * p.y() / aspect - 1, p.z());
+    }
+
+    /**
+     * The seed's tilt with the settings' painting rotation: the canvas turns by rotation x (y) degrees at viewer
+     * x (y) = ±1, under a coupling whose largest tilt is {@link #tiltCoupling}'s.
+     */
+    public static ViewerOffset tilt(TrackingEvent e, CameraSettings s) {
+        double max = Math.max(s.rotationX(), s.rotationY());
+        return max == 0 ? ViewerOffset.CENTRE : new ViewerOffset(e.viewerX() * s.rotationX() / max, -e.viewerY() * s.rotationY() / max);
+    }
+
+    /** The tilt coupling the settings' rotation asks for. */
+    public static HeadCoupling tiltCoupling(CameraSettings s) {
+        return new HeadCoupling(Math.max(s.rotationX(), s.rotationY()), false);
+    }
+
+    /** The window coupling (the largest tilt is unused off-axis). */
+    public static final HeadCoupling WINDOW = new HeadCoupling(HeadCoupling.DEFAULT.maxAngleDegrees(), true);
+}
