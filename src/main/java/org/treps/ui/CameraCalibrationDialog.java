@@ -39,6 +39,7 @@ final class CameraCalibrationDialog extends JDialog {
     private final Timer refresh;
     private HeadTracker tracker;
     private int lastFrameIndex = -1;
+    private final javax.swing.JSpinner knownDistance = new javax.swing.JSpinner(new javax.swing.SpinnerNumberModel(2.0, 0.3, 10.0, 0.1));
     private long fpsStart;
     private int fpsFrames;
     private double fps;
@@ -61,12 +62,22 @@ final class CameraCalibrationDialog extends JDialog {
         replay.addActionListener(e -> chooseReplay());
         JButton centre = button("setCentre", "Set centre here", "Take the current eye position as the centre: a visitor standing here sees the painting straight on");
         centre.addActionListener(e -> setCentreHere());
+        knownDistance.setName("knownDistance");
+        knownDistance.setEditor(new javax.swing.JSpinner.NumberEditor(knownDistance, "0.00"));
+        knownDistance.setToolTipText("How far the visitor stands from the camera, in metres, when you calibrate the distance");
+        JButton calibrate = button("calibrateDistance", "Calibrate distance",
+                "A visitor stands at the distance set beside this button, facing the camera: the estimate is scaled to match it");
+        calibrate.addActionListener(e -> calibrateDistance(((Number) knownDistance.getValue()).doubleValue()));
         JButton close = button("closeCamera", "Close", "Stop tracking, save the settings and close");
         close.addActionListener(e -> dispose());
         JPanel top = new JPanel(new FlowLayout(FlowLayout.LEFT));
         top.add(camera);
         top.add(replay);
         top.add(centre);
+        top.add(new javax.swing.JLabel("at"));
+        top.add(knownDistance);
+        top.add(new javax.swing.JLabel("m"));
+        top.add(calibrate);
         top.add(stats);
         JPanel bottom = new JPanel(new FlowLayout(FlowLayout.RIGHT));
         bottom.add(close);
@@ -129,8 +140,9 @@ final class CameraCalibrationDialog extends JDialog {
         }
         frame.show(f);
         TrackingEvent ev = f.event();
-        stats.setText(String.format(Locale.ROOT, "%s, detection %.1f ms, %.1f fps", ev.detected() ? "face found" : "no face",
-                ev.detectionMillis(), fps));
+        String where = Double.isNaN(ev.distanceM()) ? "" : String.format(Locale.ROOT, " at %.2f m", ev.distanceM());
+        stats.setText(String.format(Locale.ROOT, "%s%s, detection %.1f ms, %.1f fps", ev.detected() ? "face found" : "no face",
+                where, ev.detectionMillis(), fps));
     }
 
     /** The current eye point becomes the calibrated centre (in the frame as shown, mirrored or not). */
@@ -143,6 +155,28 @@ final class CameraCalibrationDialog extends JDialog {
         CameraSettings s = form.value().withCentre(clamp(ev.eye().x() / ev.frameWidth()), clamp(ev.eye().y() / ev.frameHeight()));
         form.show(s);
         tracker.settings(s);
+    }
+
+    /**
+     * A visitor stands {@code metres} from the camera: the distance scale becomes what makes the current estimate
+     * read that. The estimate is already proportional to the true distance, so one known distance calibrates all.
+     */
+    void calibrateDistance(double metres) {
+        TrackingEvent ev = tracker == null ? null : tracker.latest();
+        if (ev == null || !ev.detected() || Double.isNaN(ev.distanceM())) {
+            stats.setText("No face in view: stand facing the camera at the distance given, then try again");
+            return;
+        }
+        CameraSettings now = tracker.settings();
+        double scale = now.distanceScale() * metres / ev.distanceM();
+        try {
+            CameraSettings s = form.value().with(CameraSettings.DISTANCE_SCALE, scale);
+            form.show(s);
+            tracker.settings(s);
+            stats.setText(String.format(Locale.ROOT, "Distance calibrated: scale %.3f", scale));
+        } catch (org.treps.model.BadInputException e) {
+            stats.setText(e.getMessage());
+        }
     }
 
     private static double clamp(double v) { return Math.max(0, Math.min(1, v)); }

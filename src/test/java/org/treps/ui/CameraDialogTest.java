@@ -46,4 +46,26 @@ class CameraDialogTest extends GuiTestBase {
         dialog.button("closeCamera").click();
         assertThat(CameraSettingsFile.load(UiSettings.configDir().resolve("camera.properties"))).isEqualTo(s);
     }
+
+    @Test void the_dialog_shows_the_distance_live_and_one_known_distance_calibrates_it() throws Exception {
+        window.menuItem("menu.camera").click();
+        DialogFixture dialog = window.dialog("cameraDialog");
+        CameraCalibrationDialog d = onEdt(() -> main.actions().cameraDialog());
+        Path still = replay("still");   // a still head: one distance all along
+        onEdt(() -> { d.startReplay(still); return null; });
+        waitFor("a face with a distance", () -> d.tracker() != null && d.tracker().latest().detected()
+                && !Double.isNaN(d.tracker().latest().distanceM()), 60);
+        dialog.label("cameraStats").requireText(java.util.regex.Pattern.compile("face found at [0-9.]+ m, detection .*"));
+        double before = d.tracker().latest().distanceM();
+        dialog.spinner("knownDistance").enterTextAndCommit("2.5");
+        dialog.button("calibrateDistance").click();
+        double scale = onEdt(() -> d.settings().distanceScale());
+        assertThat(scale).isCloseTo(2.5 / before, org.assertj.core.data.Percentage.withPercentage(10));
+        assertThat(onEdt(() -> d.tracker().settings().distanceScale())).isEqualTo(scale);
+        int calibratedAt = d.tracker().latest().frameIndex();
+        waitFor("a later frame", () -> d.tracker().latest().frameIndex() > calibratedAt + 5, 30);
+        assertThat(d.tracker().latest().distanceM()).isCloseTo(2.5, org.assertj.core.data.Percentage.withPercentage(10));
+        dialog.button("closeCamera").click();
+        assertThat(CameraSettingsFile.load(UiSettings.configDir().resolve("camera.properties")).distanceScale()).isEqualTo(scale);
+    }
 }
