@@ -201,6 +201,15 @@ public final class CameraSettings {
         return new CameraSettings(v);
     }
 
+    /** The settings table of docs/head-tracking.md, one row per setting (CameraSettingsDocsTest keeps the doc in step). */
+    public static String markdownTable() {
+        StringBuilder sb = new StringBuilder("| setting | properties key | range | default | what it does |\n|---|---|---|---|---|\n");
+        for (CameraSetting<?> s : ALL)
+            sb.append("| ").append(s.what()).append(" | `").append(s.key()).append("` | ").append(s.range()).append(" | ")
+                    .append(s.format(s.defaultValue())).append(" | ").append(s.doc().isEmpty() ? "(as above)" : s.doc()).append(" |\n");
+        return sb.toString();
+    }
+
     @Override public boolean equals(Object o) { return o instanceof CameraSettings c && Arrays.equals(values, c.values); }
 
     @Override public int hashCode() { return Arrays.hashCode(values); }
