@@ -52,6 +52,15 @@ public final class FrameProcessor implements AutoCloseable {
         }
     }
 
+    /**
+     * Forgets the smoothed pose and the face being followed, for frames from a new source with a clock of its own;
+     * keeps the detector, whose model is slow to load and costs a few MB of native memory.
+     */
+    public void reset() {
+        smoother = null;
+        picker.reset();
+    }
+
     /** Processes one frame. The frame is not modified and stays the caller's to close. */
     public TrackingEvent process(Frame frame) {
         CameraSettings s = settings;

@@ -30,6 +30,12 @@ public final class HeadTracker implements AutoCloseable {
     private volatile double fps;
     /** The thread of the current run, or null; an older thread that is still stuck in a camera read sees it is not this and ends. */
     private volatile Thread active;
+    /**
+     * The processor of the last run that ended by itself, for the next run. A kiosk re-opens a lost camera all day;
+     * a fresh detector each time would load its model again (a few MB of native memory) on a fresh thread, and glibc
+     * spreads those over its per-thread arenas, which the soak test saw as resident memory creeping up.
+     */
+    private FrameProcessor spare;   // guarded by this
 
     /** @param sources opens the frame source on the tracker thread (so a slow camera never blocks the caller) */
     public HeadTracker(Supplier<FrameSource> sources, CameraSettings settings) {
@@ -97,13 +103,25 @@ public final class HeadTracker implements AutoCloseable {
         t.start();
     }
 
+    private synchronized FrameProcessor takeSpare() {
+        FrameProcessor p = spare;
+        spare = null;
+        if (p == null) return new FrameProcessor(settings);
+        if (p.settings() != settings) p.settings(settings);
+        return p;
+    }
+
     /** Asks the thread to stop and waits up to two seconds for it; safe to call from any thread, any number of times. */
     public void stop() {
         Thread t;
+        FrameProcessor idle;
         synchronized (this) {
             t = active;
             active = null;
+            idle = spare;
+            spare = null;
         }
+        if (idle != null) idle.close();
         if (t == null || t == Thread.currentThread()) return;
         t.interrupt();
         try {
@@ -119,7 +137,10 @@ public final class HeadTracker implements AutoCloseable {
         String reason = null;
         Throwable cause = null;
         fps = 0;
-        try (FrameSource source = sources.get(); FrameProcessor processor = new FrameProcessor(settings)) {
+        FrameProcessor processor = null;
+        boolean keep = false;
+        try (FrameSource source = sources.get()) {
+            processor = takeSpare();
             long last = -1;
             double interval = 0;
             while (active == Thread.currentThread()) {
@@ -142,9 +163,11 @@ public final class HeadTracker implements AutoCloseable {
                 if (keepFrames) lastFrame = snapshot(processor, event);
                 for (Consumer<TrackingEvent> l : listeners) l.accept(event);
             }
+            keep = true;
         } catch (BadInputException e) {
             reason = e.getMessage();
             cause = e;
+            keep = true;   // the source failed, not the processor
         } catch (RuntimeException e) {
             reason = "head tracking stopped: " + e;
             cause = e;
@@ -153,7 +176,13 @@ public final class HeadTracker implements AutoCloseable {
             synchronized (this) {
                 current = active == Thread.currentThread();
                 if (current) active = null;
+                if (current && keep && processor != null && spare == null) {
+                    processor.reset();
+                    spare = processor;
+                    processor = null;
+                }
             }
+            if (processor != null) processor.close();
             // a run that was stopped and replaced reports nothing: the new run owns the status now
             if (current || active == null) {
                 failure = reason;
