@@ -26,6 +26,7 @@ final class MainActions {
     private final Map<String, UiAction> all = new LinkedHashMap<>();
     private final ChainFileActions chains;
     private final MapFileActions maps;
+    private final MeshFileActions meshes;
     private final ViewerLauncher viewers;
 
     MainActions(MainWindow window, UiSettings settings) {
@@ -33,6 +34,7 @@ final class MainActions {
         this.settings = settings;
         this.chains = new ChainFileActions(window, settings);
         this.maps = new MapFileActions(window, settings);
+        this.meshes = new MeshFileActions(window, settings, maps);
         this.viewers = new ViewerLauncher(window);
         define();
         window.onTabChange(this::refresh);
@@ -63,8 +65,10 @@ final class MainActions {
             add(id, "View as " + ViewerLauncher.label(sh), "Open the lit 3D canvas: " + what[sh.ordinal()] + " (builds first when needed)",
                     "ctrl " + (sh.ordinal() + 1), () -> viewers.view(tab(), sh));
         }
-        add("kiosk", "Kiosk (fullscreen)", "Show the lit canvas fullscreen with Phong, as a gallery wall would; Esc leaves", "F11",
-                () -> viewers.kiosk(tab(), Shading.PHONG));
+        add("kiosk", "Kiosk (fullscreen)", "Show the lit canvas fullscreen with Phong as a window onto the painting: it follows the visitor's eye; Esc leaves", "F11",
+                () -> viewers.kiosk(tab(), Shading.PHONG, true));
+        add("kioskTilt", "Kiosk, tilting (fullscreen)", "The kiosk as in 2010: the canvas tilts by the camera settings' painting rotation as the visitor moves", "shift F11",
+                () -> viewers.kiosk(tab(), Shading.PHONG, false));
         add("camera", "Camera calibration...", "Set up the head-tracking camera: face box, eye window, centre", null, this::openCamera);
         for (PreviewMode m : PreviewMode.values())
             add("preview" + m.label, "Show " + m.label.toLowerCase(), m.tooltip, "alt " + (m.ordinal() + 1), () -> tab().showMode(m));
@@ -77,6 +81,8 @@ final class MainActions {
         add("exportHeight16", "Export height map (16-bit)...", "Save the height map as a 16-bit grayscale PNG (keeps fine detail)", "ctrl E", () -> maps.chooseExportHeight(tab(), 16));
         add("exportNormalGl", "Export normal map (OpenGL)...", "Save the normal map, green up (Blender, OpenGL)", "ctrl shift E", () -> maps.chooseExportNormal(tab(), YAxis.UP));
         add("exportNormalDx", "Export normal map (DirectX)...", "Save the normal map, green down (DirectX, Unreal)", null, () -> maps.chooseExportNormal(tab(), YAxis.DOWN));
+        add("exportMesh", "Export mesh (STL, OBJ, GLB)...", "Save the surface as a mesh in mm: STL to print, OBJ or GLB with colour and normal map",
+                null, () -> meshes.chooseExport(tab()));
 
         add("userGuide", "User guide", "Read how to go from a painting to exported maps and the kiosk", "F1", () -> HelpDialogs.userGuide(window));
         add("shortcuts", "Keyboard shortcuts", "List every command's shortcut", "ctrl SLASH", () -> HelpDialogs.shortcuts(window, all.values()));
@@ -103,13 +109,14 @@ final class MainActions {
     void refresh() {
         PaintingTab t = tab();
         boolean open = t != null && t.painting() != null;
-        for (String id : new String[] {"saveChain", "loadChain", "kiosk", "importHeight", "importNormal",
+        for (String id : new String[] {"saveChain", "loadChain", "kiosk", "kioskTilt", "importHeight", "importNormal",
                 "viewFlat", "viewGouraud", "viewPhong", "viewBlinnPhong", "viewCookTorrance", "zoomFit", "zoomActual",
                 "presetStandard", "presetSimple", "presetFast", "presetComplex",
                 "previewColour", "previewHeight", "previewNormal", "previewLit"})
             get(id).setEnabled(open);
         boolean maps = open && t.height() != null;
         for (String id : new String[] {"exportHeight8", "exportHeight16"}) get(id).setEnabled(maps);
+        get("exportMesh").setEnabled(maps && t.normal() != null);
         boolean normals = open && t.normal() != null;
         for (String id : new String[] {"exportNormalGl", "exportNormalDx"}) get(id).setEnabled(normals);
         get("closeTab").setEnabled(t != null);
@@ -135,10 +142,10 @@ final class MainActions {
         bar.add(chain);
         bar.add(menu("Build", 'B', "build", "buildView", "cancelBuild"));
         JMenu view = menu("View", 'V', "previewColour", "previewHeight", "previewNormal", "previewLit", null, "zoomFit", "zoomActual", null,
-                "viewFlat", "viewGouraud", "viewPhong", "viewBlinnPhong", "viewCookTorrance", null, "kiosk", "camera", null);
+                "viewFlat", "viewGouraud", "viewPhong", "viewBlinnPhong", "viewCookTorrance", null, "kiosk", "kioskTilt", "camera", null);
         view.add(lookAndFeelMenu());
         bar.add(view);
-        bar.add(menu("Maps", 'M', "importHeight", "importNormal", null, "exportHeight8", "exportHeight16", "exportNormalGl", "exportNormalDx"));
+        bar.add(menu("Maps", 'M', "importHeight", "importNormal", null, "exportHeight8", "exportHeight16", "exportNormalGl", "exportNormalDx", "exportMesh"));
         bar.add(menu("Help", 'H', "userGuide", "shortcuts", null, "about"));
         return bar;
     }
@@ -192,7 +199,7 @@ final class MainActions {
         addButton(bar, new String[] {"camera", "Camera"});
         bar.addSeparator();
         bar.add(popupButton("Import", "Use an existing height or normal map for this painting", "importHeight", "importNormal"));
-        bar.add(popupButton("Export", "Save the height or normal map", "exportHeight8", "exportHeight16", "exportNormalGl", "exportNormalDx"));
+        bar.add(popupButton("Export", "Save the height or normal map", "exportHeight8", "exportHeight16", "exportNormalGl", "exportNormalDx", "exportMesh"));
         return bar;
     }
 
@@ -248,6 +255,8 @@ final class MainActions {
     ChainFileActions chains() { return chains; }
 
     MapFileActions maps() { return maps; }
+
+    MeshFileActions meshes() { return meshes; }
 
     ViewerLauncher viewers() { return viewers; }
 
