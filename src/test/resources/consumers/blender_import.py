@@ -58,7 +58,8 @@ if len(args) > 1:
     scene.world = bpy.data.worlds.new("world")
     scene.world.color = (0.05, 0.05, 0.06)
     scene.render.engine = 'CYCLES'
-    scene.cycles.samples = 24
+    scene.cycles.samples = 16
+    scene.cycles.use_denoising = False   # Debian's Blender is built without OpenImageDenoise
     scene.cycles.device = 'CPU'
     scene.render.resolution_x, scene.render.resolution_y = 960, 600
     scene.render.filepath = args[1]
