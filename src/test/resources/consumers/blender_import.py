@@ -7,7 +7,7 @@ from mathutils import Vector
 try:
     # Debian's Blender 3.4 glTF importer still says np.bool, which numpy 1.24 (Debian 12) removed
     import numpy
-    if not hasattr(numpy, "bool"):
+    if "bool" not in vars(numpy):
         numpy.bool = bool
 except ImportError:
     pass
