@@ -140,4 +140,20 @@ class MapFilesGuiTest extends GuiTestBase {
             for (int k = 0; k < 3; k++) maxX = Math.max(maxX, b.getFloat(84 + 50 * t + 12 + 12 * k));
         assertThat(maxX).isEqualTo(96f);
     }
+
+    @Test void the_normal_map_chooser_writes_16_bits_when_ticked() throws Exception {
+        builtStrokes();
+        Path normal = work.resolve("out").resolve("dabs16_normal_gl.png");
+        java.nio.file.Files.createDirectories(normal.getParent());
+        window.menuItem("menu.exportNormalGl").click();
+        var chooser = window.fileChooser(Timeout.timeout(10_000));
+        new org.assertj.swing.fixture.JCheckBoxFixture(window.robot(), "export.normal16").check();
+        chooser.setCurrentDirectory(normal.getParent().toFile());
+        var target = chooser.target();
+        onEdt(() -> { target.setSelectedFile(normal.toFile()); return null; });
+        chooser.approve();
+        waitFor("the normal map is written", () -> exists(normal), 10);
+        BufferedImage n = ImageIO.read(normal.toFile());
+        assertThat(n.getColorModel().getComponentSize()).containsExactly(16, 16, 16);
+    }
 }
