@@ -52,6 +52,9 @@ final class HeadTrackingOptions {
         }
     }
 
+    /** The camera settings file read: --settings, else the default one (an input no output may replace). */
+    Path settingsFileOrDefault() { return settingsFile != null ? settingsFile : CameraSettingsFile.defaultPath(); }
+
     /** The user's camera settings with the options laid over them. */
     CameraSettings settings() {
         CameraSettings s = CameraSettingsFile.load(settingsFile != null ? settingsFile : CameraSettingsFile.defaultPath());

@@ -4,6 +4,7 @@ import java.awt.EventQueue;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
+import org.treps.io.InputFiles;
 import org.treps.render.viewer.CanvasViewer;
 import org.treps.render.viewer.Canvases;
 import org.treps.render.viewer.GlTempFiles;
@@ -69,14 +70,20 @@ final class KioskCommand implements Callable<Integer> {
         if (!(statusEvery > 0)) throw new CommandLine.ParameterException(spec.commandLine(), "--status-every must be positive");
         HeadCoupling coupling = tracking.coupling();
         PaintingSurfaces.Surface surface = maps.surface();
+        Path log = logFile != null ? logFile : file.logFile(), status = statusFile != null ? statusFile : file.statusFile();
+        // the log is appended to and the status rewritten: neither may be the painting, a map or a settings file
+        InputFiles inputs = surface.inputs().and(settingsFile != null ? settingsFile : KioskSettings.defaultPath(), tracking.settingsFileOrDefault(),
+                tracking.input != null ? tracking.input.replay : null);
+        inputs.refuse(log);
+        inputs.refuse(status);
         PrintWriter err = spec.commandLine().getErr();
         String source = tracking.sourceDescription();
-        try (KioskLog log = KioskLog.open(logFile != null ? logFile : file.logFile(), err)) {
-            log.info("kiosk started: " + maps.title() + ", " + light.shading() + " shading, " + source + (lockedMode ? ", locked (exit: "
+        try (KioskLog kioskLog = KioskLog.open(log, err)) {
+            kioskLog.info("kiosk started: " + maps.title() + ", " + light.shading() + " shading, " + source + (lockedMode ? ", locked (exit: "
                     + chord.text() + " or SIGTERM)" : "") + ", pid " + ProcessHandle.current().pid());
-            String why = run(log, new KioskStatus(statusFile != null ? statusFile : file.statusFile(), source, lockedMode),
+            String why = run(kioskLog, new KioskStatus(status, source, lockedMode),
                     lockedMode, chord, coupling, surface, source, file.retrySeconds(), err);
-            log.info("kiosk stopped: " + why);
+            kioskLog.info("kiosk stopped: " + why);
         }
         return Main.OK;
     }

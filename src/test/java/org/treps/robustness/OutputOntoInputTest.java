@@ -81,6 +81,11 @@ class OutputOntoInputTest {
         refusedAndUnchanged(Cli.run("render", folder.toString(), "--chain", "fast", "--out", page.toString()), page, page);
     }
 
+    @Test void the_kiosk_log_onto_the_colour_image_is_refused() {
+        Path colour = folder.resolve("painting.png");
+        refusedAndUnchanged(Cli.run("kiosk", folder.toString(), "--chain", "fast", "--log-file", colour.toString(), "--exit-after", "1"), colour, colour);
+    }
+
     private Path atlasPage() {
         try (var files = Files.list(folder)) {
             return files.filter(p -> p.getFileName().toString().startsWith("strokes")).findFirst().orElseThrow();
