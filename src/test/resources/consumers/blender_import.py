@@ -7,7 +7,7 @@ from mathutils import Vector
 try:
     # Debian's Blender 3.4 glTF importer still says np.bool, which numpy 1.24 (Debian 12) removed
     import numpy
-    if not hasattr(numpy, "bool"):
+    if "bool" not in vars(numpy):
         numpy.bool = bool
 except ImportError:
     pass
@@ -58,7 +58,8 @@ if len(args) > 1:
     scene.world = bpy.data.worlds.new("world")
     scene.world.color = (0.05, 0.05, 0.06)
     scene.render.engine = 'CYCLES'
-    scene.cycles.samples = 24
+    scene.cycles.samples = 16
+    scene.cycles.use_denoising = False   # Debian's Blender is built without OpenImageDenoise
     scene.cycles.device = 'CPU'
     scene.render.resolution_x, scene.render.resolution_y = 960, 600
     scene.render.filepath = args[1]
