@@ -70,6 +70,11 @@ class ReliefCommandTest {
         assertThat(r.err()).contains("--shadows 'maybe'");
         r = Cli.run("render", "--colour", m[0].toString(), "--height", m[0].toString() + ".missing", "--normal", m[2].toString(), "--out", out.toString());
         assertThat(r.code()).isEqualTo(Main.BAD_INPUT);
+        Path small = dir.resolve("small.png");
+        HeightMapFiles.write(new HeightMap(10, 10), small, 8);
+        r = Cli.run("render", "--colour", m[0].toString(), "--height", small.toString(), "--normal", m[2].toString(), "--out", out.toString());
+        assertThat(r.code()).isEqualTo(Main.BAD_INPUT);
+        assertThat(r.err()).contains("small.png").contains("10x10").doesNotContain("Exception");
     }
 
     @Test void buildWritesAnOcclusionMap() throws IOException {
