@@ -76,6 +76,7 @@ public final class BuildCommand implements Callable<Integer> {
         // refused before the build, so a mistyped output costs no time
         if (heightOut != null) inputFiles.refuse(heightOut);
         if (normalOut != null) inputFiles.refuse(normalOut);
+        if (aoOut != null) inputFiles.refuse(aoOut);
         Surface surface;
         try (ConsoleProgress progress = new ConsoleProgress("build " + p.name())) {
             surface = SurfaceBuilder.build(p, filterChain, BuildOptions.defaults().withThreads(n).withProgress(progress));
