@@ -13,7 +13,7 @@ import java.util.zip.CRC32;
 import java.util.zip.Deflater;
 
 /**
- * Writes gray (8 or 16 bits), RGB and RGBA PNGs with the rows deflated in parallel bands, the way pigz
+ * Writes gray, RGB and RGBA PNGs of 8 or 16 bits a sample with the rows deflated in parallel bands, the way pigz
  * does: each band is compressed on its own and ends on a byte boundary, so the bands join into one
  * valid zlib stream. Each row gets the filter (None, Sub, Up or Paeth) whose residuals look smallest. ImageIO took 3 to 5 times as long for the same
  * pixels (it tries every filter on every row, on one thread). The pixels read back are the same as
@@ -31,7 +31,7 @@ public final class PngEncoder {
     public record Pixels(int width, int height, int channels, int bytesPerSample, byte[] samples) {
         public Pixels {
             if (channels != 1 && channels != 3 && channels != 4) throw new IllegalArgumentException("channels " + channels);
-            if (bytesPerSample != 1 && !(bytesPerSample == 2 && channels == 1)) throw new IllegalArgumentException("bytes " + bytesPerSample);
+            if (bytesPerSample != 1 && bytesPerSample != 2) throw new IllegalArgumentException("bytes " + bytesPerSample);
             if (samples.length != (long) width * height * channels * bytesPerSample) throw new IllegalArgumentException("sample count");
         }
 

@@ -1,6 +1,8 @@
 package org.treps.io.maps;
 
+import java.awt.color.ColorSpace;
 import java.awt.image.BufferedImage;
+import java.awt.image.ComponentColorModel;
 import java.awt.image.DataBufferInt;
 import java.io.IOException;
 import java.nio.file.Files;
@@ -12,8 +14,9 @@ import javax.imageio.ImageReader;
 import javax.imageio.metadata.IIOMetadata;
 import javax.imageio.metadata.IIOMetadataNode;
 import javax.imageio.stream.ImageInputStream;
-import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.model.YAxis;
 import org.treps.io.AtomicFiles;
+import org.treps.io.InputFiles;
 import org.treps.io.ImageFiles;
 import org.treps.io.PngEncoder;
 import org.treps.model.BadInputException;
@@ -21,7 +24,8 @@ import org.treps.model.NormalMap;
 import org.w3c.dom.Node;
 
 /**
- * Normal maps as RGB images: channel c = round((n + 1) / 2 * 255), so flat (0,0,1) is (128,128,255).
+ * Normal maps as RGB images: channel c = round((n + 1) / 2 * 255), so flat (0,0,1) is (128,128,255); or,
+ * 16-bit PNG, c = round((n + 1) / 2 * 65535).
  * The Y convention (up = OpenGL, down = DirectX, where green is flipped) goes into a PNG tEXt entry
  * {@value #Y_KEYWORD} and into the file name the CLI suggests ({@code _normal_gl}, {@code _normal_dx}).
  * Imports undo the flip when that entry says down, and refuse images whose pixels are not unit normals.
@@ -43,11 +47,23 @@ public final class NormalMapFiles {
         return base.resolveSibling(name + (y == YAxis.UP ? "_normal_gl" : "_normal_dx") + ".png");
     }
 
-    /** Writes {@code map} (+y up) in convention {@code y}, atomically; never over one of {@code inputs}. */
+    /** Writes {@code map} (+y up) in convention {@code y} as an 8-bit image, atomically; never over one of {@code inputs}. */
     public static void write(NormalMap map, Path target, YAxis y, Path... inputs) {
+        write(map, target, y, 8, inputs);
+    }
+
+    /**
+     * Writes {@code map} (+y up) in convention {@code y}, atomically; never over one of {@code inputs}.
+     * {@code bits} is 8 or 16 (16 only as PNG: RGB with 16 bits a channel, c = round((n + 1) / 2 * 65535)).
+     */
+    public static void write(NormalMap map, Path target, YAxis y, int bits, Path... inputs) {
+        InputFiles.of(inputs).refuse(target);
         MapFormat format = MapFormat.of(target);
+        if (bits != 8 && bits != 16) throw new BadInputException(target, "normal maps are 8 or 16 bits, not " + bits);
+        if (bits == 16 && format != MapFormat.PNG)
+            throw new BadInputException(target, "16-bit normal maps need PNG; " + format + " holds 8 bits");
         if (format == MapFormat.PNG) {
-            ImageFiles.writePng(pngPixels(map, y), conventionText(y), target, inputs);
+            ImageFiles.writePng(pngPixels(map, y, bits), conventionText(y), target, inputs);
             return;
         }
         BufferedImage img = toImage(map, y);
@@ -56,11 +72,20 @@ public final class NormalMapFiles {
         }, inputs);
     }
 
-    /** The RGB samples {@link #toImage} holds, for the PNG encoder. */
-    static PngEncoder.Pixels pngPixels(NormalMap map, YAxis y) {
+    /** The RGB samples: the 8-bit samples {@link #toImage} holds, or 16-bit ones (big-endian, c = round((n + 1) / 2 * 65535)), for the PNG encoder. */
+    static PngEncoder.Pixels pngPixels(NormalMap map, YAxis y, int bits) {
         float[] n = map.data();
-        byte[] rgb = new byte[n.length];
         float sy = y == YAxis.UP ? 1f : -1f;
+        if (bits == 16) {
+            byte[] rgb = new byte[2 * n.length];
+            for (int i = 0; i < n.length; i++) {
+                int c = encode16(i % 3 == 1 ? sy * n[i] : n[i]);
+                rgb[2 * i] = (byte) (c >>> 8);
+                rgb[2 * i + 1] = (byte) c;
+            }
+            return new PngEncoder.Pixels(map.width(), map.height(), 3, 2, rgb);
+        }
+        byte[] rgb = new byte[n.length];
         for (int i = 0; i < n.length; i += 3) {
             rgb[i] = (byte) encode(n[i]);
             rgb[i + 1] = (byte) encode(sy * n[i + 1]);
@@ -89,6 +114,11 @@ public final class NormalMapFiles {
         for (int i = 0; i < rgb.length; i++)
             rgb[i] = encode(n[3 * i]) << 16 | encode(sy * n[3 * i + 1]) << 8 | encode(n[3 * i + 2]);
         return img;
+    }
+
+    static int encode16(float v) {
+        int c = (int) Math.round((v + 1) * 32767.5);
+        return c < 0 ? 0 : Math.min(c, 65535);
     }
 
     static int encode(float v) {
