@@ -31,8 +31,21 @@ import picocli.CommandLine.Spec;
 @Command(name = "build", mixinStandardHelpOptions = true,
         description = "Build the height map and normal map of a painting (stroke folder, painting.xml or image) through a filter chain.")
 public final class BuildCommand implements Callable<Integer> {
-    @Parameters(paramLabel = "PAINTING", description = "A stroke-painting folder, its painting.xml, or a PNG/JPEG/GIF/BMP image.")
-    Path painting;
+    @Parameters(paramLabel = "PAINTING", arity = "1..*",
+            description = {"A stroke-painting folder, its painting.xml, or a PNG/JPEG/GIF/BMP image.",
+                    "Several, or a folder holding several, build one after another into --out-dir (default: here)."})
+    List<Path> paintings;
+
+    @Option(names = "--out-dir", paramLabel = "DIR",
+            description = "Write each painting's maps as DIR/NAME_height.png and DIR/NAME_normal_gl.png (_normal_dx.png with --normal-y down).")
+    Path outDir;
+
+    @Option(names = "--shard", paramLabel = "I/N",
+            description = "Build only the I-th of N shares of the paintings (I from 1 to N; every N-th painting from the I-th), for a scheduler that splits a collection.")
+    String shard;
+
+    @Option(names = "--jobs", paramLabel = "K", description = "Paintings in flight at once in a batch (default: one per core).")
+    Integer jobs;
 
     @Option(names = "--chain", paramLabel = "standard|simple|fast|complex|FILE.xml", defaultValue = "standard",
             description = "A preset or a chain file (default: ${DEFAULT-VALUE}).")
@@ -62,6 +75,10 @@ public final class BuildCommand implements Callable<Integer> {
         if (n < 1 || n > BuildOptions.MAX_THREADS)
             throw new CommandLine.ParameterException(spec.commandLine(), "--threads must lie in 1.." + BuildOptions.MAX_THREADS + ", was " + n);
         YAxis y = parseY();
+        List<Path> all = BatchBuild.expand(paintings);
+        boolean batch = all.size() > 1 || outDir != null || shard != null || !all.equals(paintings);
+        if (batch) return batch(all, y);
+        Path painting = paintings.get(0);
 
         FilterChain filterChain = ChainPresets.presetOrFile(chain);
         Painting p = PaintingFiles.open(painting);
@@ -94,6 +111,32 @@ public final class BuildCommand implements Callable<Integer> {
         if (normal != null) out.println("normal map: " + normal + " (" + bits + "-bit, +Y " + (convention == YAxis.UP ? "up, OpenGL" : "down, DirectX") + ")");
         out.flush();
         return Main.OK;
+    }
+
+    private int batch(List<Path> all, YAxis y) {
+        if (heightOut != null || normalOut != null)
+            throw new CommandLine.ParameterException(spec.commandLine(), "--height and --normal name one painting's maps; for several use --out-dir");
+        List<Path> mine = all;
+        if (shard != null) {
+            java.util.regex.Matcher m = java.util.regex.Pattern.compile("(\\d{1,9})/(\\d{1,9})").matcher(shard.trim());
+            int i = m.matches() ? Integer.parseInt(m.group(1)) : 0, n = m.matches() ? Integer.parseInt(m.group(2)) : 0;
+            if (n < 1 || i < 1 || i > n)
+                throw new CommandLine.ParameterException(spec.commandLine(), "--shard must be I/N with 1 <= I <= N, was " + shard);
+            mine = BatchBuild.shard(all, i, n);
+        }
+        int cores = Runtime.getRuntime().availableProcessors();
+        int k = jobs == null ? cores : jobs;
+        if (k < 1 || k > BuildOptions.MAX_THREADS)
+            throw new CommandLine.ParameterException(spec.commandLine(), "--jobs must lie in 1.." + BuildOptions.MAX_THREADS + ", was " + k);
+        // the cores are shared between the paintings in flight; any split gives the same maps
+        int each = threads != null ? threads : Math.max(1, cores / Math.min(k, Math.max(1, mine.size())));
+        PrintWriter out = spec.commandLine().getOut(), err = spec.commandLine().getErr();
+        if (mine.isEmpty()) {
+            out.println("shard " + shard + " of " + all.size() + " paintings is empty; nothing to build");
+            out.flush();
+            return Main.OK;
+        }
+        return new BatchBuild(chain, outDir == null ? Path.of("") : outDir, bits, y, k, each).run(mine, out, err);
     }
 
     private YAxis parseY() {

@@ -34,7 +34,7 @@ public final class ImageFiles {
     }
 
     /** The common PNG layouts, decoded without ImageIO; null for any other file (or an unreadable one). */
-    private static RgbaImage readCommonPng(Path file) {
+    static RgbaImage readCommonPng(Path file) {
         try (InputStream in = Files.newInputStream(file)) {
             byte[] head = in.readNBytes(8);
             if (!PngDecoder.isPng(head)) return null;

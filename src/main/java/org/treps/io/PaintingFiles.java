@@ -34,12 +34,24 @@ public final class PaintingFiles {
         if (!Files.exists(path)) throw new BadInputException(path, "file not found");
         if (!Files.isRegularFile(path)) throw new BadInputException(path, "is not a regular file");
         if (looksLikeXml(path)) return StrokeFileReader.read(path, progress);
+        // 8-bit PNGs (the common case) skip ImageIO; they have no deeper samples to keep
+        org.treps.model.RgbaImage png = ImageFiles.readCommonPng(path);
+        if (png != null) return Painting.ofImage(nameOf(path), path, png, null);
         java.awt.image.BufferedImage image = ImageFiles.readBuffered(path);
-        return Painting.ofImage(baseName(path), path, ImageFiles.toRgba(image), ImageFiles.deep(image));
+        return Painting.ofImage(nameOf(path), path, ImageFiles.toRgba(image), ImageFiles.deep(image));
     }
 
-    private static String baseName(Path file) {
-        String name = file.getFileName().toString();
+    /**
+     * The name {@link #open} gives the painting at {@code path}, known without reading it: a folder's
+     * own name, a stroke file's folder name, an image's file name without its extension. Batch builds
+     * name their outputs by it before any painting is open.
+     */
+    public static String nameOf(Path path) {
+        Path abs = path.toAbsolutePath().normalize();
+        if (!Files.isDirectory(abs) && abs.getFileName() != null && abs.getFileName().toString().toLowerCase(java.util.Locale.ROOT).endsWith(".xml"))
+            abs = abs.getParent();
+        if (Files.isDirectory(abs)) return abs.getFileName() == null ? "painting" : abs.getFileName().toString();
+        String name = abs.getFileName().toString();
         int dot = name.lastIndexOf('.');
         return dot > 0 ? name.substring(0, dot) : name;
     }
