@@ -70,15 +70,29 @@
       <artifactId>vecmath</artifactId>
       <version>${java3d.version}</version>
     </dependency>
+    <!-- JOGL and its natives for Linux x86-64 only, the one platform the README supports (the *-main
+         artifacts pulled in Android, macOS, Windows, FreeBSD and ARM natives: 16 jars nobody loads) -->
     <dependency>
       <groupId>org.jogamp.gluegen</groupId>
-      <artifactId>gluegen-rt-main</artifactId>
+      <artifactId>gluegen-rt</artifactId>
+      <version>${jogl.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.jogamp.gluegen</groupId>
+      <artifactId>gluegen-rt</artifactId>
+      <version>${jogl.version}</version>
+      <classifier>natives-linux-amd64</classifier>
+    </dependency>
+    <dependency>
+      <groupId>org.jogamp.jogl</groupId>
+      <artifactId>jogl-all</artifactId>
       <version>${jogl.version}</version>
     </dependency>
     <dependency>
       <groupId>org.jogamp.jogl</groupId>
-      <artifactId>jogl-all-main</artifactId>
+      <artifactId>jogl-all</artifactId>
       <version>${jogl.version}</version>
+      <classifier>natives-linux-amd64</classifier>
     </dependency>
     <!-- headless rendering through OSMesa -->
     <dependency><groupId>org.lwjgl</groupId><artifactId>lwjgl</artifactId></dependency>
@@ -206,9 +220,8 @@
           </excludes>
           <!-- Jazzer instruments every class loaded after it starts and logs each one on stderr: fuzz tests get their own JVM -->
           <excludedGroups>fuzz</excludedGroups>
-          <!-- the GUI tests drive a real robot over Xvfb; on a loaded 2-core machine a menu click is
-               occasionally lost, so a failing test gets two more tries (Surefire reports it as flaky) -->
-          <rerunFailingTestsCount>2</rerunFailingTestsCount>
+          <!-- no retries: a test that fails once is a bug to fix; the GUI tests choose menu
+               items through their actions and wait on conditions, since the robot lost menu clicks under load -->
         </configuration>
         <executions>
           <execution>

@@ -56,15 +56,18 @@ final class DemoCommand implements Callable<Integer> {
 
     @Override public Integer call() throws Exception {
         PrintWriter out = spec.commandLine().getOut();
+        DemoSteps steps = DemoSteps.start(System.getenv(DemoSteps.LAUNCHER_VARIABLE));
         Path source = painting != null ? painting : findSample();
         Painting p = PaintingFiles.open(source);
         PaintingSummary.lines(p).forEach(out::println);
         out.flush();
+        steps.done("read painting");
 
         Surface surface;
         try (ConsoleProgress progress = new ConsoleProgress("build " + p.name())) {
             surface = SurfaceBuilder.build(p, ChainPresets.load("standard"), BuildOptions.defaults().withProgress(progress));
         }
+        steps.done("build");
         out.println("chain standard:");
         out.print(surface.timings().format());
 
@@ -77,6 +80,7 @@ final class DemoCommand implements Callable<Integer> {
         out.println("height map:  " + height + " (16-bit)");
         out.println("normal map:  " + normal + " (+Y up, OpenGL)");
         out.flush();
+        steps.done("write maps");
 
         RgbaImage colour = p.colour();
         try (OffscreenRenderer renderer = OffscreenRenderer.open();
@@ -85,7 +89,8 @@ final class DemoCommand implements Callable<Integer> {
             ImageFiles.writePng(lit, render, inputs);
             out.println("phong render: " + render + " (" + renderer.describe() + ")");
         }
-        out.flush();
+        steps.done("render (OSMesa)");
+        steps.print(out);
 
         if (!noView && displayPresent()) {
             out.println("opening the Phong viewer; close its window to finish");

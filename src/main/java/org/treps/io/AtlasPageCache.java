@@ -19,6 +19,10 @@ final class AtlasPageCache implements StrokeImageSource {
     private final Map<Integer, AtlasPage> pages;
     private final long budgetPixels;
     private final LinkedHashMap<Integer, RgbaImage> decoded = new LinkedHashMap<>(16, 0.75f, true);
+    /** Pages being decoded ahead, on one background thread, while the strokes of earlier pages are built. */
+    private final Map<Integer, java.util.concurrent.Future<RgbaImage>> ahead = new java.util.HashMap<>();
+    private java.util.concurrent.ExecutorService decoder;
+    private boolean aheadStarted;
     private long heldPixels;
     private int decodes;
     private boolean closed;
@@ -30,9 +34,35 @@ final class AtlasPageCache implements StrokeImageSource {
         this.budgetPixels = bytes / Integer.BYTES;
     }
 
+    /**
+     * Starts decoding the other used pages, in id order, on a background thread, as many as fit the
+     * budget beside page {@code now}, which the first stroke image asked for: on two cores the second
+     * page is ready when its first stroke comes. Nothing is decoded ahead for a cursor that never asks
+     * for an image. What goes wrong there is reported when a stroke asks for that page.
+     */
+    private void decodeAhead(int now) {
+        if (closed || aheadStarted) return;
+        aheadStarted = true;
+        long planned = (long) pages.get(now).width() * pages.get(now).height();
+        for (AtlasPage page : pages.values()) {
+            if (page.lastUse() < 0 || page.id() == now) continue;
+            long px = (long) page.width() * page.height();
+            if (!ahead.isEmpty() && planned + px > budgetPixels) break;
+            planned += px;
+            if (decoder == null) decoder = java.util.concurrent.Executors.newSingleThreadExecutor(r -> {
+                Thread t = new Thread(r, "treps-atlas-decoder");
+                t.setDaemon(true);
+                return t;
+            });
+            ahead.put(page.id(), decoder.submit(() -> ImageFiles.read(page.file())));
+        }
+        if (decoder != null) decoder.shutdown();
+    }
+
     @Override public synchronized RgbaImage read(Stroke stroke) {
         AtlasPage page = pages.get(stroke.atlasPage());
         if (page == null) throw new BadInputException(null, "stroke " + stroke.id() + ": atlas " + stroke.atlasPage() + " is not declared");
+        if (!aheadStarted) decodeAhead(page.id());
         RgbaImage image = decoded.get(page.id());
         if (image == null) {
             image = decode(page);
@@ -57,6 +87,8 @@ final class AtlasPageCache implements StrokeImageSource {
 
     synchronized void close() {
         closed = true;
+        for (java.util.concurrent.Future<RgbaImage> f : ahead.values()) f.cancel(true);
+        ahead.clear();
         decoded.clear();
         heldPixels = 0;
     }
@@ -67,12 +99,27 @@ final class AtlasPageCache implements StrokeImageSource {
     synchronized int pagesHeld() { return decoded.size(); }
 
     private RgbaImage decode(AtlasPage page) {
-        RgbaImage image = ImageFiles.read(page.file());
+        java.util.concurrent.Future<RgbaImage> early = ahead.remove(page.id());
+        RgbaImage image = early != null ? await(early, page) : ImageFiles.read(page.file());
         decodes++;
         if (image.width() != page.width() || image.height() != page.height())
             throw new BadInputException(page.file(), "atlas page changed while reading: now " + image.width() + "x" + image.height()
                     + ", was " + page.width() + "x" + page.height());
         return image;
+    }
+
+    private static RgbaImage await(java.util.concurrent.Future<RgbaImage> f, AtlasPage page) {
+        try {
+            return f.get();
+        } catch (java.util.concurrent.ExecutionException e) {
+            if (e.getCause() instanceof RuntimeException r) throw r;
+            throw new IllegalStateException(e.getCause());
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            return ImageFiles.read(page.file());
+        } catch (java.util.concurrent.CancellationException e) {
+            return ImageFiles.read(page.file());
+        }
     }
 
     private void keep(int id, RgbaImage image) {

@@ -18,6 +18,9 @@ class DemoCommandTest {
 
         assertThat(r.code()).as(r.toString()).isZero();
         assertThat(r.out()).contains("astronaut-strokes").contains("strokes:").contains("total (wall)");
+        // every step the demo runs is timed, so a newcomer sees where the time goes
+        assertThat(r.out()).contains("steps:").containsPattern("read painting +[0-9.]+ s").containsPattern("build +[0-9.]+ s")
+                .containsPattern("write maps +[0-9.]+ s").containsPattern("render \\(OSMesa\\) +[0-9.]+ s");
         RgbaImage height = ImageFiles.read(dir.resolve("astronaut-strokes_height.png"));
         RgbaImage normal = ImageFiles.read(dir.resolve("astronaut-strokes_normal_gl.png"));
         RgbaImage lit = ImageFiles.read(dir.resolve("astronaut-strokes_phong.png"));

@@ -50,12 +50,12 @@ class BuildTest extends GuiTestBase {
         int[] previewAfter = onEdt(() -> pixels(tab.imagePane().image(PreviewMode.HEIGHT)));
         assertThat(Arrays.equals(previewAfter, previewBefore)).isFalse();
 
-        window.menuItem("menu.undo").click();
+        chooseMenu("menu.undo");
         assertThat(onEdt(() -> tab.history().value().chain())).isEqualTo(chainBefore);
         window.button("tool.build").click();
         waitFor("the undone chain is built", () -> !tab.building() && tab.height().equals(expected.heightMap()), 60);
         assertThat(onEdt(() -> pixels(tab.imagePane().image(PreviewMode.HEIGHT)))).isEqualTo(previewBefore);
-        window.menuItem("menu.redo").click();
+        chooseMenu("menu.redo");
         window.button("tool.build").click();
         waitFor("the redone chain is built", () -> !tab.building() && !tab.height().equals(expected.heightMap()), 60);
         assertThat(onEdt(() -> pixels(tab.imagePane().image(PreviewMode.HEIGHT)))).isEqualTo(previewAfter);
@@ -69,7 +69,7 @@ class BuildTest extends GuiTestBase {
         assertThat(onEdt(tab::dirty)).isTrue();
 
         Path file = work.resolve("mine.chain.xml");
-        window.menuItem("menu.saveChain").click();
+        chooseMenu("menu.saveChain");
         var chooser = window.fileChooser();
         chooser.setCurrentDirectory(work.toFile());
         chooser.fileNameTextBox().setText(file.getFileName().toString());
@@ -77,7 +77,7 @@ class BuildTest extends GuiTestBase {
         waitFor("the chain is saved", () -> Files.exists(file) && !tab.dirty(), 10);
         assertThat(ChainFiles.read(file)).isEqualTo(edited.toChain());
 
-        window.menuItem("menu.presetSimple").click();
+        chooseMenu("menu.presetSimple");
         assertThat(onEdt(() -> tab.history().value().chain())).isNotEqualTo(edited);
         onEdt(() -> { main.actions().chains().load(tab, file); return null; });
         assertThat(onEdt(() -> tab.history().value().chain())).isEqualTo(edited);

@@ -21,7 +21,7 @@ class CameraDialogTest extends GuiTestBase {
     }
 
     @Test void replay_shows_face_and_eye_boxes_and_settings_apply_at_once() throws Exception {
-        window.menuItem("menu.camera").click();
+        chooseMenu("menu.camera");
         DialogFixture dialog = window.dialog("cameraDialog");
         CameraCalibrationDialog d = onEdt(() -> main.actions().cameraDialog());
         Path moving = replay("moving");

@@ -59,11 +59,11 @@ class FilterTreeTest extends GuiTestBase {
         assertThat(chain(tab).strokes().get(0).filter()).isEqualTo(edited);
         ChainDraft after = chain(tab);
 
-        for (int i = 0; i < 3; i++) window.menuItem("menu.undo").click();
+        for (int i = 0; i < 3; i++) chooseMenu("menu.undo");
         assertThat(chain(tab)).isEqualTo(before);
         assertThat(onEdt(tab::dirty)).isFalse();
         window.tabbedPane("tabs").requireTitle("astronaut-dabs", org.assertj.swing.data.Index.atIndex(0));
-        for (int i = 0; i < 3; i++) window.menuItem("menu.redo").click();
+        for (int i = 0; i < 3; i++) chooseMenu("menu.redo");
         assertThat(chain(tab)).isEqualTo(after);
         assertThat(onEdt(() -> tree.target().getRowCount())).isGreaterThan(4);
     }
@@ -93,7 +93,7 @@ class FilterTreeTest extends GuiTestBase {
         java.nio.file.Path file = work.resolve("off.chain.xml");
         assertThat(onEdt(() -> main.actions().chains().save(tab, file))).isTrue();
         assertThat(java.nio.file.Files.readString(file)).contains("name=\"EdgeDetector\" enabled=\"false\"");
-        window.menuItem("menu.presetSimple").click();
+        chooseMenu("menu.presetSimple");
         onEdt(() -> { main.actions().chains().load(tab, file); return null; });
         assertThat(chain(tab)).isEqualTo(off);
         assertThat(chain(tab).strokes()).extracting(ChainDraft.Entry::enabled).containsExactly(true, false, true);
@@ -123,7 +123,7 @@ class FilterTreeTest extends GuiTestBase {
         double start = chain(tab).strokeAlpha();
         window.slider("strokeAlpha").slideTo(20);
         assertThat(chain(tab).strokeAlpha()).isEqualTo(0.2);
-        window.menuItem("menu.undo").click();
+        chooseMenu("menu.undo");
         assertThat(chain(tab).strokeAlpha()).isEqualTo(start);
         assertThat(window.slider("strokeAlpha").target().getValue()).isEqualTo((int) Math.round(start * 100));
     }

@@ -131,7 +131,7 @@ class GuiMonkeyTest extends GuiTestBase {
     @Test void m6_view_as_phong_without_a_surface_opens_a_flat_lit_canvas() {
         PaintingTab tab = openStrokes("unpainted", 0);
         assertThat(onEdt(tab::normal)).isNull();
-        window.menuItem("menu.viewPhong").click();
+        chooseMenu("menu.viewPhong");
         waitFor("a viewer window is showing", () -> main.actions().viewers().openWindows().stream().anyMatch(w -> w.frame().isShowing()), 60);
         assertThat(flat(onEdt(tab::normal))).isTrue();
         ViewerWindow viewer = onEdt(() -> main.actions().viewers().openWindows().get(0));
@@ -199,12 +199,15 @@ class GuiMonkeyTest extends GuiTestBase {
     }
 
     @Test void m8_camera_calibration_without_a_camera_says_so_and_the_window_lives_on() throws Exception {
-        window.menuItem("menu.camera").click();
+        chooseMenu("menu.camera");
         var dialog = window.dialog("cameraDialog");
-        dialog.spinner("camera.cameraIndex").enterTextAndCommit("15");
+        // set on the event thread: a keystroke the robot lost while typing "15" left index 1 or 5, whose
+        // message never matched; the first start also loads OpenCV's native library, slow on a busy machine
+        var index = dialog.spinner("camera.cameraIndex").target();
+        onEdt(() -> { index.setValue(15); return null; });
         dialog.button("startCamera").click();
         waitFor("the no-camera message", () -> main.actions().cameraDialog() != null
-                && dialog.label("cameraStats").target().getText().contains("No camera found at index 15"), 30);
+                && dialog.label("cameraStats").target().getText().contains("No camera found at index 15"), 60);
         assertThat(anyDialogShowing()).isFalse();
         dialog.button("closeCamera").click();
         // still usable: open and build a painting

@@ -68,6 +68,21 @@ abstract class GuiTestBase {
         window.menuItem("add." + name).click();
     }
 
+    /**
+     * Chooses the menu item named {@code name} as a click on it does: the item must exist and be enabled,
+     * and its action runs on the event thread (queued, so that a modal dialog it opens does not block the
+     * test), which the robot then waits to drain. The robot's own walk through a menu (open it, move
+     * down, click) lost clicks on a loaded 2-core machine: at_most_ten_tabs counted 9 tabs after 10
+     * clicks, and the second tab of a_second_tab_holds_an_image... never came. The item and its action
+     * are under test here, not Swing's pop-up menus.
+     */
+    void chooseMenu(String name) {
+        javax.swing.JMenuItem item = (javax.swing.JMenuItem) robot.finder().find(new org.assertj.swing.core.NameMatcher(name, javax.swing.JMenuItem.class));
+        org.assertj.core.api.Assertions.assertThat(onEdt(item::isEnabled)).as("menu item %s is enabled", name).isTrue();
+        later(item::doClick);
+        robot.waitForIdle();
+    }
+
     <T> T onEdt(java.util.concurrent.Callable<T> c) {
         return GuiActionRunner.execute(c);
     }

@@ -45,26 +45,26 @@ class MainWindowTest extends GuiTestBase {
         window.tree("textureTree").clickRow(0);
         window.button("texture.toggle").click();
         window.tabbedPane("tabs").requireTitle("a *", org.assertj.swing.data.Index.atIndex(0));
-        window.menuItem("menu.closeTab").click();
+        chooseMenu("menu.closeTab");
         JOptionPaneFixture ask = window.optionPane();
         ask.requireWarningMessage();
         ask.buttonWithText("Cancel").click();
         assertThat(onEdt(() -> main.tabs().getTabCount())).isEqualTo(1);
-        window.menuItem("menu.closeTab").click();
+        chooseMenu("menu.closeTab");
         window.optionPane().buttonWithText("Discard changes").click();
         assertThat(onEdt(() -> main.tabs().getTabCount())).isZero();
     }
 
     @Test void at_most_ten_tabs() {
-        for (int i = 1; i < MainWindow.MAX_TABS; i++) window.menuItem("menu.newTab").click();
+        for (int i = 1; i < MainWindow.MAX_TABS; i++) chooseMenu("menu.newTab");
         assertThat(onEdt(() -> main.tabs().getTabCount())).isEqualTo(MainWindow.MAX_TABS);
-        window.menuItem("menu.newTab").click();
+        chooseMenu("menu.newTab");
         window.optionPane().requireErrorMessage().okButton().click();
         assertThat(onEdt(() -> main.tabs().getTabCount())).isEqualTo(MainWindow.MAX_TABS);
     }
 
     @Test void look_and_feel_choice_is_remembered() {
-        window.menuItem("laf.FLAT_DARK").click();
+        chooseMenu("laf.FLAT_DARK");
         assertThat(onEdt(() -> LookAndFeelChoice.FLAT_DARK.isCurrent())).isTrue();
         assertThat(UiSettings.load().get("laf", null)).isEqualTo("FLAT_DARK");
         // later switches straight through the window: menu navigation after a look change is slow under a robot
@@ -75,7 +75,7 @@ class MainWindowTest extends GuiTestBase {
     }
 
     @Test void the_about_box_names_the_log_file() {
-        window.menuItem("menu.about").click();
+        chooseMenu("menu.about");
         JOptionPaneFixture about = window.optionPane();
         assertThat(about.textBox("aboutText").text()).contains(UiLog.path().toString());
         about.okButton().click();
@@ -124,7 +124,7 @@ class MainWindowTest extends GuiTestBase {
     }
 
     @Test void the_shortcut_list_names_every_accelerator() {
-        window.menuItem("menu.shortcuts").click();
+        chooseMenu("menu.shortcuts");
         JOptionPaneFixture list = window.optionPane();
         var table = list.table("shortcutTable");
         assertThat(table.target().getRowCount()).isGreaterThan(20);

@@ -26,7 +26,7 @@ class MapFilesGuiTest extends GuiTestBase {
         builtStrokes();
         Path height = work.resolve("out").resolve("dabs_height16.png");
         java.nio.file.Files.createDirectories(height.getParent());
-        window.menuItem("menu.exportHeight16").click();
+        chooseMenu("menu.exportHeight16");
         var chooser = window.fileChooser(Timeout.timeout(10_000));
         chooser.setCurrentDirectory(height.getParent().toFile());
         chooser.fileNameTextBox().setText(height.getFileName().toString());
@@ -38,7 +38,7 @@ class MapFilesGuiTest extends GuiTestBase {
         assertThat(h.getColorModel().getComponentSize(0)).isEqualTo(16);
 
         Path normal = height.resolveSibling("dabs_normal_gl.png");
-        window.menuItem("menu.exportNormalGl").click();
+        chooseMenu("menu.exportNormalGl");
         chooser = window.fileChooser(Timeout.timeout(10_000));
         chooser.setCurrentDirectory(normal.getParent().toFile());
         chooser.fileNameTextBox().setText(normal.getFileName().toString());
@@ -72,15 +72,15 @@ class MapFilesGuiTest extends GuiTestBase {
         assertThat(onEdt(() -> main.actions().maps().importNormal(tab, file))).isTrue();
         assertThat(onEdt(tab::normal)).isNotSameAs(built);
         assertThat(onEdt(() -> tab.imagePane().mode())).isEqualTo(PreviewMode.NORMAL);
-        window.menuItem("menu.undo").click();
+        chooseMenu("menu.undo");
         assertThat(onEdt(tab::normal)).isSameAs(built);
     }
 
     @Test void a_second_tab_holds_an_image_next_to_the_stroke_painting() throws Exception {
         builtStrokes();
         Path img = image("photo.png", 120, 80);
-        window.menuItem("menu.newTab").click();
-        window.menuItem("menu.openImage").click();
+        chooseMenu("menu.newTab");
+        chooseMenu("menu.openImage");
         var chooser = window.fileChooser(Timeout.timeout(10_000));
         chooser.selectFile(img.toFile());
         chooser.approve();

@@ -56,14 +56,14 @@ class ScreenshotsTest extends GuiTestBase {
         settle();
         save(capture(main), out.resolve("ui-normal-map.png"));
 
-        window.menuItem("menu.viewPhong").click();
+        chooseMenu("menu.viewPhong");
         waitFor("the Phong viewer is showing", () -> main.actions().viewers().openWindows().stream().anyMatch(w -> w.frame().isShowing()), 60);
         ViewerWindow viewer = onEdt(() -> main.actions().viewers().openWindows().get(0));
         Pause.pause(3000);
         save(capture(viewer.frame()), out.resolve("ui-phong-view.png"));
         onEdt(() -> { viewer.close(); return null; });
 
-        window.menuItem("menu.camera").click();
+        chooseMenu("menu.camera");
         CameraCalibrationDialog d = onEdt(() -> main.actions().cameraDialog());
         Path replay = Path.of(ScreenshotsTest.class.getResource("/track/moving/0000.png").toURI()).getParent();
         onEdt(() -> { d.startReplay(replay); return null; });

@@ -35,7 +35,7 @@ class ViewerGuiTest extends GuiTestBase {
         Path folder = TestPaintings.strokes(work.resolve("dabs"), 96, 64, 40);
         onEdt(() -> { main.openPainting(folder); return null; });
         waitFor("the stroke painting is open", () -> main.currentTab().painting() != null, 20);
-        window.menuItem("menu.kiosk").click();
+        chooseMenu("menu.kiosk");
         waitFor("the kiosk is showing", () -> main.actions().viewers().openWindows().stream().anyMatch(w -> w.frame().isShowing()), 60);
         ViewerWindow kiosk = onEdt(() -> main.actions().viewers().openWindows().get(0));
         java.awt.Rectangle screen = onEdt(() -> kiosk.frame().getGraphicsConfiguration().getBounds());
