@@ -34,7 +34,7 @@ class BuildTest extends GuiTestBase {
         onEdt(() -> { main.openPainting(sample); return null; });
         waitFor("the sample is open", () -> main.currentTab().painting() != null, 30);
         PaintingTab tab = onEdt(main::currentTab);
-        window.button("tool.build").click();
+        press(window.button("tool.build"));
         waitForBuild(tab);
         assertThat(onEdt(() -> PreviewImages.isFlat(tab.height()))).isFalse();
         // the GUI calls the builder, so it must give what the builder gives for the same chain
@@ -45,18 +45,18 @@ class BuildTest extends GuiTestBase {
         int[] previewBefore = onEdt(() -> pixels(tab.imagePane().image(PreviewMode.HEIGHT)));
 
         addFilter("stroke", "Blur");
-        window.button("tool.build").click();
+        press(window.button("tool.build"));
         waitFor("the second build finished", () -> !tab.building() && tab.surface() != null && !tab.surface().heightMap().equals(expected.heightMap()), 60);
         int[] previewAfter = onEdt(() -> pixels(tab.imagePane().image(PreviewMode.HEIGHT)));
         assertThat(Arrays.equals(previewAfter, previewBefore)).isFalse();
 
         chooseMenu("menu.undo");
         assertThat(onEdt(() -> tab.history().value().chain())).isEqualTo(chainBefore);
-        window.button("tool.build").click();
+        press(window.button("tool.build"));
         waitFor("the undone chain is built", () -> !tab.building() && tab.height().equals(expected.heightMap()), 60);
         assertThat(onEdt(() -> pixels(tab.imagePane().image(PreviewMode.HEIGHT)))).isEqualTo(previewBefore);
         chooseMenu("menu.redo");
-        window.button("tool.build").click();
+        press(window.button("tool.build"));
         waitFor("the redone chain is built", () -> !tab.building() && !tab.height().equals(expected.heightMap()), 60);
         assertThat(onEdt(() -> pixels(tab.imagePane().image(PreviewMode.HEIGHT)))).isEqualTo(previewAfter);
     }

@@ -38,12 +38,12 @@ class CameraDialogTest extends GuiTestBase {
         assertThat(onEdt(() -> d.tracker().settings().eye().name())).isEqualTo("LEFT");
 
         waitFor("a face to centre on", () -> d.tracker().latest().detected(), 30);
-        dialog.button("setCentre").click();
+        press(dialog.button("setCentre"));
         var s = onEdt(d::settings);
         assertThat(s.centreX()).isBetween(0.0, 1.0).isNotEqualTo(0.5);
         assertThat(onEdt(() -> d.tracker().settings())).isEqualTo(s);
 
-        dialog.button("closeCamera").click();
+        press(dialog.button("closeCamera"));
         assertThat(CameraSettingsFile.load(UiSettings.configDir().resolve("camera.properties"))).isEqualTo(s);
     }
 }

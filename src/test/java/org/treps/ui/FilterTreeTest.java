@@ -46,7 +46,7 @@ class FilterTreeTest extends GuiTestBase {
         window.tabbedPane("tabs").requireTitle("astronaut-dabs *", org.assertj.swing.data.Index.atIndex(0));
 
         JTreeFixture tree = window.tree("strokeTree");
-        tree.doubleClickRow(row(tree.target(), 3, 0));
+        editRow(tree, row(tree.target(), 3, 0));
         window.comboBox("paramEditor.operator").selectItem("prewitt");
         Filter edited = chain(tab).strokes().get(3).filter();
         assertThat(edited).isEqualTo(new EdgeDetector(EdgeDetector.Operator.PREWITT, EdgeDetector.Normalisation.MAXIMUM));
@@ -71,24 +71,24 @@ class FilterTreeTest extends GuiTestBase {
     @Test void switching_a_filter_off_keeps_it_but_leaves_it_out_of_the_chain() {
         PaintingTab tab = openStrokes();
         JTreeFixture tree = window.tree("strokeTree");
-        tree.clickRow(row(tree.target(), 1, -1));
-        window.button("stroke.toggle").click();
+        selectRow(tree, row(tree.target(), 1, -1));
+        press(window.button("stroke.toggle"));
         assertThat(chain(tab).strokes().get(1).enabled()).isFalse();
         assertThat(onEdt(() -> chain(tab).toChain().enabledOnly().strokeFilters())).extracting(Filter::name).containsExactly("Grayscale", "PaintBuildup");
         assertThat(onEdt(() -> chain(tab).toChain().strokeEnabled(1))).isFalse();
-        window.button("stroke.remove").click();
+        press(window.button("stroke.remove"));
         assertThat(chain(tab).strokes()).hasSize(2);
-        window.button("stroke.duplicate").click();
+        press(window.button("stroke.duplicate"));
         assertThat(chain(tab).strokes()).extracting(e -> e.filter().name()).containsExactly("Grayscale", "PaintBuildup", "PaintBuildup");
-        window.button("stroke.up").click();
+        press(window.button("stroke.up"));
         assertThat(onEdt(() -> tab.chainPanes().strokes().selectedIndex())).isEqualTo(1);
     }
 
     @Test void a_switched_off_filter_survives_save_and_load_switched_off_and_the_build_skips_it() throws Exception {
         PaintingTab tab = openStrokes();
         JTreeFixture tree = window.tree("strokeTree");
-        tree.clickRow(row(tree.target(), 1, -1));
-        window.button("stroke.toggle").click();
+        selectRow(tree, row(tree.target(), 1, -1));
+        press(window.button("stroke.toggle"));
         ChainDraft off = chain(tab);
         java.nio.file.Path file = work.resolve("off.chain.xml");
         assertThat(onEdt(() -> main.actions().chains().save(tab, file))).isTrue();
@@ -98,7 +98,7 @@ class FilterTreeTest extends GuiTestBase {
         assertThat(chain(tab)).isEqualTo(off);
         assertThat(chain(tab).strokes()).extracting(ChainDraft.Entry::enabled).containsExactly(true, false, true);
         assertThat(onEdt(() -> tree.target().getPathForRow(row(tree.target(), 1, -1)).getLastPathComponent().toString())).endsWith("(off)");
-        window.button("tool.build").click();
+        press(window.button("tool.build"));
         waitFor("the build finished", () -> !tab.building() && tab.surface() != null, 60);
         var without = org.treps.compose.SurfaceBuilder.build(tab.painting(), new org.treps.filters.FilterChain(
                 java.util.List.of(new org.treps.filters.Grayscale(), new org.treps.filters.PaintBuildup()), off.toChain().textureFilters(), off.strokeAlpha()));
@@ -110,7 +110,7 @@ class FilterTreeTest extends GuiTestBase {
         addFilter("stroke", "DifferenceOfGaussians");
         ChainDraft before = chain(tab);
         JTreeFixture tree = window.tree("strokeTree");
-        tree.doubleClickRow(row(tree.target(), 3, 0)); // sigmaSmall 1.0, sigmaLarge 2.0
+        editRow(tree, row(tree.target(), 3, 0)); // sigmaSmall 1.0, sigmaLarge 2.0
         window.spinner("paramEditor.sigmaSmall").enterTextAndCommit("3");
         onEdt(() -> tree.target().stopEditing());
         assertThat(chain(tab)).isEqualTo(before);

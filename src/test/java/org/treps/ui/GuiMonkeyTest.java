@@ -40,7 +40,7 @@ class GuiMonkeyTest extends GuiTestBase {
     }
 
     void build(PaintingTab tab) {
-        window.button("tool.build").click();
+        press(window.button("tool.build"));
         waitFor("the build finished", () -> !tab.building() && tab.surface() != null, 60);
     }
 
@@ -173,7 +173,7 @@ class GuiMonkeyTest extends GuiTestBase {
             });
         }
         assertThat(chain(tab).problem()).isNull();
-        window.button("tool.build").click();
+        press(window.button("tool.build"));
         waitFor("the build finished", () -> !tab.building() && tab.surface() != null, 90);
         assertThat(anyDialogShowing()).as("no error dialog").isFalse();
         for (float v : onEdt(tab::height).data()) assertThat(v).isFinite();
@@ -205,11 +205,11 @@ class GuiMonkeyTest extends GuiTestBase {
         // message never matched; the first start also loads OpenCV's native library, slow on a busy machine
         var index = dialog.spinner("camera.cameraIndex").target();
         onEdt(() -> { index.setValue(15); return null; });
-        dialog.button("startCamera").click();
+        press(dialog.button("startCamera"));
         waitFor("the no-camera message", () -> main.actions().cameraDialog() != null
                 && dialog.label("cameraStats").target().getText().contains("No camera found at index 15"), 60);
         assertThat(anyDialogShowing()).isFalse();
-        dialog.button("closeCamera").click();
+        press(dialog.button("closeCamera"));
         // still usable: open and build a painting
         PaintingTab tab = openImage(image("after.png", 64, 48));
         build(tab);
@@ -220,8 +220,8 @@ class GuiMonkeyTest extends GuiTestBase {
         PaintingTab tab = openStrokes("dabs", 20);
         for (String side : new String[] {"stroke", "texture"}) {
             while (!onEdt(() -> (side.equals("stroke") ? tab.chainPanes().strokes() : tab.chainPanes().textures()).entries().isEmpty())) {
-                window.tree(side + "Tree").clickRow(0);
-                window.button(side + ".remove").click();
+                selectRow(window.tree(side + "Tree"), 0);
+                press(window.button(side + ".remove"));
             }
         }
         assertThat(chain(tab).strokes()).isEmpty();

@@ -83,6 +83,42 @@ abstract class GuiTestBase {
         robot.waitForIdle();
     }
 
+    /**
+     * Starts editing a tree row as F2 does (the tree's own startEditingAtPath), and waits for the editor.
+     * A robot double click is two clicks that must land within the desktop's double-click interval: on
+     * a loaded machine they arrived as two single clicks, the editor never opened, and FilterTreeTest
+     * failed looking for it.
+     */
+    void editRow(org.assertj.swing.fixture.JTreeFixture tree, int row) {
+        onEdt(() -> {
+            javax.swing.JTree t = tree.target();
+            t.setSelectionRow(row);
+            t.startEditingAtPath(t.getPathForRow(row));
+            return null;
+        });
+        waitFor("the editor of row " + row, () -> tree.target().isEditing(), 10);
+        robot.waitForIdle();
+    }
+
+    /**
+     * Presses a button as a click on it does (its doClick, queued on the event thread), once it is
+     * showing and enabled, and waits for the event queue to drain. On a machine at load 20-30 the
+     * robot's press and release were now and then lost, and the test went on as if it had clicked.
+     */
+    void press(org.assertj.swing.fixture.AbstractButtonFixture<?, ?> button) {
+        javax.swing.AbstractButton b = button.target();
+        waitFor("button " + b.getName() + " showing and enabled", () -> b.isShowing() && b.isEnabled(), 10);
+        later(b::doClick);
+        robot.waitForIdle();
+    }
+
+    /** Selects a tree row as a click on it does, and waits until it is selected (the robot's click was lost under load). */
+    void selectRow(org.assertj.swing.fixture.JTreeFixture tree, int row) {
+        onEdt(() -> { tree.target().setSelectionRow(row); return null; });
+        waitFor("row " + row + " selected", () -> tree.target().isRowSelected(row), 10);
+        robot.waitForIdle();
+    }
+
     <T> T onEdt(java.util.concurrent.Callable<T> c) {
         return GuiActionRunner.execute(c);
     }

@@ -42,8 +42,8 @@ class MainWindowTest extends GuiTestBase {
 
     @Test void closing_a_tab_with_unsaved_changes_asks_and_cancel_keeps_it() throws Exception {
         PaintingTab tab = openImage(image("a.png", 32, 32));
-        window.tree("textureTree").clickRow(0);
-        window.button("texture.toggle").click();
+        selectRow(window.tree("textureTree"), 0);
+        press(window.button("texture.toggle"));
         window.tabbedPane("tabs").requireTitle("a *", org.assertj.swing.data.Index.atIndex(0));
         chooseMenu("menu.closeTab");
         JOptionPaneFixture ask = window.optionPane();
@@ -100,15 +100,25 @@ class MainWindowTest extends GuiTestBase {
         ImagePane pane = tab.imagePane();
         double fit = onEdt(pane::zoom);
         assertThat(fit).isLessThan(1);
-        window.button("zoomActual").click();
+        press(window.button("zoomActual"));
         assertThat(onEdt(pane::zoom)).isEqualTo(1.0);
         java.awt.Point centre = onEdt(() -> new java.awt.Point(pane.getWidth() / 2, pane.getHeight() / 2));
         java.awt.Point before = onEdt(pane::origin);
-        robot.pressMouse(pane, centre, org.assertj.swing.core.MouseButton.LEFT_BUTTON);
-        robot.moveMouse(pane, centre.x + 60, centre.y + 40);
-        robot.releaseMouse(org.assertj.swing.core.MouseButton.LEFT_BUTTON);
+        // the drag as the pane's listeners receive it, posted on the event thread: the robot's press,
+        // move and release through Xvfb were lost now and then at load 20-30 (the origin never moved)
+        onEdt(() -> {
+            long t = System.currentTimeMillis();
+            int b1 = java.awt.event.InputEvent.BUTTON1_DOWN_MASK;
+            pane.dispatchEvent(new java.awt.event.MouseEvent(pane, java.awt.event.MouseEvent.MOUSE_PRESSED, t, b1, centre.x, centre.y, 1, false,
+                    java.awt.event.MouseEvent.BUTTON1));
+            pane.dispatchEvent(new java.awt.event.MouseEvent(pane, java.awt.event.MouseEvent.MOUSE_DRAGGED, t + 20, b1, centre.x + 60, centre.y + 40, 0,
+                    false, java.awt.event.MouseEvent.NOBUTTON));
+            pane.dispatchEvent(new java.awt.event.MouseEvent(pane, java.awt.event.MouseEvent.MOUSE_RELEASED, t + 40, 0, centre.x + 60, centre.y + 40, 1,
+                    false, java.awt.event.MouseEvent.BUTTON1));
+            return null;
+        });
         assertThat(onEdt(pane::origin)).isEqualTo(new java.awt.Point(before.x + 60, before.y + 40));
-        window.button("zoomFit").click();
+        press(window.button("zoomFit"));
         assertThat(onEdt(pane::zoom)).isEqualTo(fit);
     }
 
@@ -134,8 +144,8 @@ class MainWindowTest extends GuiTestBase {
 
     @Test void closing_the_window_with_unsaved_changes_asks_first() throws Exception {
         openImage(image("b.png", 32, 32));
-        window.tree("textureTree").clickRow(0);
-        window.button("texture.toggle").click();
+        selectRow(window.tree("textureTree"), 0);
+        press(window.button("texture.toggle"));
         window.close();
         JOptionPaneFixture ask = window.optionPane();
         assertThat(ask.target().getMessage().toString()).contains("not saved");

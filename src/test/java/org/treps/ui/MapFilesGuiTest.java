@@ -17,7 +17,7 @@ class MapFilesGuiTest extends GuiTestBase {
         onEdt(() -> { main.openPainting(folder); return null; });
         waitFor("the stroke painting is open", () -> main.currentTab().painting() != null, 20);
         PaintingTab tab = onEdt(main::currentTab);
-        window.button("tool.build").click();
+        press(window.button("tool.build"));
         waitFor("the build finished", () -> !tab.building() && tab.surface() != null, 60);
         return tab;
     }
@@ -88,7 +88,7 @@ class MapFilesGuiTest extends GuiTestBase {
         window.tabbedPane("tabs").requireTabTitles("dabs", "photo");
         PaintingTab second = onEdt(main::currentTab);
         assertThat(onEdt(() -> second.history().value().chain().toChain().hasStrokeFilters())).isFalse();
-        window.button("tool.build").click();
+        press(window.button("tool.build"));
         waitFor("the image is built", () -> second.surface() != null, 30);
         assertThat(onEdt(() -> second.height().width())).isEqualTo(120);
     }

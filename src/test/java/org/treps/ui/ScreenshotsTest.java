@@ -33,7 +33,7 @@ class ScreenshotsTest extends GuiTestBase {
         settle();
         save(capture(main), out.resolve("ui-open.png"));
 
-        window.button("tool.build").click();
+        press(window.button("tool.build"));
         waitFor("the build finished", () -> !tab.building() && tab.surface() != null, 120);
         onEdt(() -> { tab.showMode(PreviewMode.HEIGHT); return null; });
         settle();
@@ -45,7 +45,7 @@ class ScreenshotsTest extends GuiTestBase {
             DefaultMutableTreeNode edge = (DefaultMutableTreeNode) root.getChildAt(1).getChildAt(0);
             return tree.getRowForPath(new TreePath(edge.getPath()));
         });
-        window.tree("strokeTree").doubleClickRow(row);
+        editRow(window.tree("strokeTree"), row);
         javax.swing.JComboBox<?> operator = window.comboBox("paramEditor.operator").target();
         onEdt(() -> { operator.showPopup(); return null; });
         settle();

@@ -16,7 +16,7 @@ class ViewerGuiTest extends GuiTestBase {
         PaintingTab tab = onEdt(main::currentTab);
         assertThat(onEdt(tab::normal)).isNull();
 
-        window.button("tool.buildView").click();
+        press(window.button("tool.buildView"));
         waitFor("a viewer window is showing", () -> main.actions().viewers().openWindows().stream().anyMatch(w -> w.frame().isShowing()), 60);
         assertThat(onEdt(tab::normal)).isNotNull();
         ViewerWindow viewer = onEdt(() -> main.actions().viewers().openWindows().get(0));
