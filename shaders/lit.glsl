@@ -54,13 +54,15 @@ vec3 surfaceNormal(vec3 encoded) {
 
 #ifdef PARALLAX
 // Parallax occlusion mapping: the ray from the eye through this point of the canvas plane is marched down from the
-// top of the relief (height 1) to the plane in about one step per texel it crosses (1..32), and the crossing
-// between the last sample above the height field and the first below it is interpolated linearly.
+// top of the relief (height 1) to the plane in about one step per texel or output pixel it crosses, whichever is
+// larger (1..32), and the crossing between the last sample above the height field and the first below it is
+// interpolated linearly. A 4096 canvas drawn 1920 wide thus takes half the steps it would at full size.
 vec2 parallaxCoord(vec2 tc) {
     vec3 s = vec3(tc.s, (1.0 - tc.t) * aspect, 0.0);
     vec3 toEye = eyePos - s;
     vec2 top = vec2(toEye.x, -toEye.y / aspect) * (depth / toEye.z);   // texture offset where the ray is at height 1
-    float steps = clamp(ceil(length(top * texels)), 1.0, float(PARALLAX_MAX_STEPS));
+    vec2 cell = max(fwidth(tc), 1.0 / texels);                          // texture extent of one step
+    float steps = clamp(ceil(length(top / cell)), 1.0, float(PARALLAX_MAX_STEPS));
     float dz = 1.0 / steps;
     float z = 1.0, zAbove = 1.0, gapAbove = 0.0;
     for (int i = 0; i <= PARALLAX_MAX_STEPS; i++) {
@@ -92,6 +94,8 @@ float lightVisible(vec3 toLight, float d, vec4 low, vec4 high) {
 }
 #endif
 
+#include "modes.glsl"
+
 // the seed's bounding-sphere falloff: full strength at the light, nothing beyond the radius
 float attenuation(float d) {
     return attenuationRadius > 0.0 ? clamp(1.0 - d / attenuationRadius, 0.0, 1.0) : 1.0;
@@ -103,12 +107,18 @@ void main() {
     uv = parallaxCoord(texCoord);
 #endif
     vec4 normalTexel = texture2D(normalMap, uv);
+    normalTexel.rgb = modeNormalTexel(uv, normalTexel.rgb);
     vec3 base = texture2D(colourMap, uv).rgb;
     vec3 p = vec3(uv.s, (1.0 - uv.t) * aspect, 0.0);
 #ifdef HEIGHT
     p.z = normalTexel.a * depth;
 #endif
     vec3 n = surfaceNormal(normalTexel.rgb);
+    if (renderMode == MODE_NORMALS) {   // the normal map as colour, (n+1)/2, green up
+        gl_FragColor = vec4((n + 1.0) * 0.5, 1.0);
+        return;
+    }
+    base = modeAlbedo(base);
     vec3 v = normalize(viewerPos - p);
     float open = 1.0;
 #if defined(SHADOWS) || defined(OCCLUSION)
@@ -124,14 +134,19 @@ void main() {
         if (i >= lightCount) break;
         vec3 toLight = lightPos[i] - p;
         float d = length(toLight);
+        bool atInfinity = lightAtInfinity[i].x > 0.5;
+        if (atInfinity) {   // a direction, one for the whole canvas; d = 1 gives its shadow the penumbra of lightSize at one width
+            toLight = lightPos[i];
+            d = 1.0;
+        }
         vec3 l = toLight / d;
         float nl = dot(n, l);
         if (nl <= 0.0) continue;   // light behind this facet: no diffuse, no highlight
-        float lit = attenuation(d);
+        float lit = atInfinity ? 1.0 : attenuation(d);
 #ifdef SHADOWS
         lit *= lightVisible(toLight, d, low, high);
 #endif
-        sum += lit * lightColour[i] * (diffuse * nl * base + specular * specularTerm(n, l, v, nl));
+        sum += lit * lightColour[i] * modeLight(base, n, l, v, nl);
     }
     gl_FragColor = vec4(clamp(sum, 0.0, 1.0), 1.0);
 }

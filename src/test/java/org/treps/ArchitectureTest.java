@@ -19,22 +19,30 @@ class ArchitectureTest {
             .withOptionalLayers(true)
             .layer("model").definedBy("org.treps.model..")
             .layer("filters").definedBy("org.treps.filters..")
+            // compose.relief (horizon-map bake, ambient occlusion, relief depth) is pure math on a HeightMap, shared by
+            // render and `build --ao`; it belongs to compose, below io, so the renderers and the CLI both reach it
             .layer("compose").definedBy("org.treps.compose..")
+            // height field -> error-bounded triangle mesh: pure geometry on model types, written out by io.mesh
+            .layer("mesh").definedBy("org.treps.mesh..")
             .layer("io").definedBy("org.treps.io..")
             // the painterly renderer is an algorithm that writes a stroke file: it sits above io, beside render
             .layer("painterly").definedBy("org.treps.painterly..")
             .layer("render").definedBy("org.treps.render..")
+            .layer("rti").definedBy("org.treps.rti..")
             .layer("track").definedBy("org.treps.track..")
             .layer("ui").definedBy("org.treps.ui..")
             .layer("cli").definedBy("org.treps.cli..")
             .whereLayer("cli").mayNotBeAccessedByAnyLayer()
             .whereLayer("ui").mayOnlyBeAccessedByLayers("cli")
             .whereLayer("track").mayOnlyBeAccessedByLayers("ui", "cli")
-            .whereLayer("render").mayOnlyBeAccessedByLayers("ui", "cli")
+            // rti renders its images with the CPU reference and writes files, so it sits on render and io
+            .whereLayer("rti").mayOnlyBeAccessedByLayers("ui", "cli")
+            .whereLayer("render").mayOnlyBeAccessedByLayers("rti", "ui", "cli")
             .whereLayer("painterly").mayOnlyBeAccessedByLayers("ui", "cli")
-            .whereLayer("io").mayOnlyBeAccessedByLayers("painterly", "render", "track", "ui", "cli")
-            .whereLayer("compose").mayOnlyBeAccessedByLayers("io", "painterly", "render", "track", "ui", "cli")
-            .whereLayer("filters").mayOnlyBeAccessedByLayers("compose", "io", "painterly", "render", "track", "ui", "cli")
+            .whereLayer("io").mayOnlyBeAccessedByLayers("painterly", "render", "rti", "track", "ui", "cli")
+            .whereLayer("mesh").mayOnlyBeAccessedByLayers("io", "painterly", "render", "rti", "track", "ui", "cli")
+            .whereLayer("compose").mayOnlyBeAccessedByLayers("mesh", "io", "painterly", "render", "rti", "track", "ui", "cli")
+            .whereLayer("filters").mayOnlyBeAccessedByLayers("compose", "mesh", "io", "painterly", "render", "rti", "track", "ui", "cli")
             .because("lower layers must stay usable without the ones above (a batch server has no GUI, a filter has no file)");
 
     @ArchTest
@@ -60,7 +68,7 @@ class ArchitectureTest {
 
     @ArchTest
     static final ArchRule core_has_no_awt = noClasses()
-            .that().resideInAnyPackage("org.treps.model..", "org.treps.filters..", "org.treps.compose..")
+            .that().resideInAnyPackage("org.treps.model..", "org.treps.filters..", "org.treps.compose..", "org.treps.mesh..")
             .should().dependOnClassesThat().resideInAnyPackage("java.awt..", "javax.imageio..")
             .because("the surface model is plain arrays, so it runs headless and is easy to test");
 }

@@ -56,6 +56,8 @@ final class KioskCommand implements Callable<Integer> {
 
     @Mixin LightingMixin light;
 
+    @Mixin ReliefOptions relief;
+
     @Mixin HeadTrackingOptions tracking;
 
     @CommandLine.Spec CommandLine.Model.CommandSpec spec;
@@ -67,7 +69,7 @@ final class KioskCommand implements Callable<Integer> {
         boolean lockedMode = locked != null ? locked : file.locked();
         KioskLock.Chord chord = KioskLock.Chord.parse(exitChord != null ? exitChord : file.exitChord());
         if (!(statusEvery > 0)) throw new CommandLine.ParameterException(spec.commandLine(), "--status-every must be positive");
-        HeadCoupling coupling = tracking.coupling();
+        HeadCoupling coupling = tracking.coupling(true);
         PaintingSurfaces.Surface surface = maps.surface();
         PrintWriter err = spec.commandLine().getErr();
         String source = tracking.sourceDescription();
@@ -83,10 +85,11 @@ final class KioskCommand implements Callable<Integer> {
 
     private String run(KioskLog log, KioskStatus status, boolean lockedMode, KioskLock.Chord chord, HeadCoupling coupling,
                        PaintingSurfaces.Surface surface, String source, double retrySeconds, PrintWriter err) throws InterruptedException {
-        CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(), light.lighting(),
+        CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(),
+                relief.maps(surface.heights(), surface.chainDepth()), relief.relief(null), light.lighting(),
                 notice -> log.info(notice));
         String[] why = {"window closed"};
-        try (TrackedViewerOffset head = tracking.open();
+        try (TrackedViewerOffset head = tracking.couple(tracking.open(), coupling, viewer.canvas());
              KioskSession session = new KioskSession(viewer, coupling, head, source, retrySeconds, sweepSeconds, log, status,
                      Math.round(statusEvery * 1000))) {
             String notice = session.start(ViewCommand.CAMERA_WAIT_SECONDS);

@@ -2,6 +2,10 @@ package org.treps.io.maps;
 
 import java.awt.color.ColorSpace;
 import java.awt.image.BufferedImage;
+import java.awt.image.WritableRaster;
+import java.awt.image.DataBufferUShort;
+import java.awt.image.DataBuffer;
+import java.awt.Transparency;
 import java.awt.image.ComponentColorModel;
 import java.awt.image.DataBufferInt;
 import java.io.IOException;
@@ -63,7 +67,7 @@ public final class NormalMapFiles {
         if (bits == 16 && format != MapFormat.PNG)
             throw new BadInputException(target, "16-bit normal maps need PNG; " + format + " holds 8 bits");
         if (format == MapFormat.PNG) {
-            ImageFiles.writePng(pngPixels(map, y, bits), conventionText(y), target, inputs);
+            ImageFiles.writePng(bits == 16 ? pngPixels16(map, y) : pngPixels(map, y), conventionText(y), target, inputs);
             return;
         }
         BufferedImage img = toImage(map, y);
@@ -72,26 +76,30 @@ public final class NormalMapFiles {
         }, inputs);
     }
 
-    /** The RGB samples: the 8-bit samples {@link #toImage} holds, or 16-bit ones (big-endian, c = round((n + 1) / 2 * 65535)), for the PNG encoder. */
-    static PngEncoder.Pixels pngPixels(NormalMap map, YAxis y, int bits) {
+    /** The RGB samples {@link #toImage} holds, for the PNG encoder. */
+    static PngEncoder.Pixels pngPixels(NormalMap map, YAxis y) {
         float[] n = map.data();
-        float sy = y == YAxis.UP ? 1f : -1f;
-        if (bits == 16) {
-            byte[] rgb = new byte[2 * n.length];
-            for (int i = 0; i < n.length; i++) {
-                int c = encode16(i % 3 == 1 ? sy * n[i] : n[i]);
-                rgb[2 * i] = (byte) (c >>> 8);
-                rgb[2 * i + 1] = (byte) c;
-            }
-            return new PngEncoder.Pixels(map.width(), map.height(), 3, 2, rgb);
-        }
         byte[] rgb = new byte[n.length];
+        float sy = y == YAxis.UP ? 1f : -1f;
         for (int i = 0; i < n.length; i += 3) {
             rgb[i] = (byte) encode(n[i]);
             rgb[i + 1] = (byte) encode(sy * n[i + 1]);
             rgb[i + 2] = (byte) encode(n[i + 2]);
         }
         return new PngEncoder.Pixels(map.width(), map.height(), 3, 1, rgb);
+    }
+
+    /** The map as 16-bit RGB samples (big-endian, c = round((n + 1) / 2 * 65535)), for the PNG encoder. */
+    static PngEncoder.Pixels pngPixels16(NormalMap map, YAxis y) {
+        float[] n = map.data();
+        byte[] rgb = new byte[2 * n.length];
+        float sy = y == YAxis.UP ? 1f : -1f;
+        for (int i = 0; i < n.length; i++) {
+            int c = encode16(i % 3 == 1 ? sy * n[i] : n[i]);
+            rgb[2 * i] = (byte) (c >>> 8);
+            rgb[2 * i + 1] = (byte) c;
+        }
+        return new PngEncoder.Pixels(map.width(), map.height(), 3, 2, rgb);
     }
 
     /** The tEXt entries that record the convention (read back by {@link #recordedConvention}). */
@@ -102,6 +110,11 @@ public final class NormalMapFiles {
                 ? "TRePS normal map: +Y up (OpenGL), RGB = (n + 1) / 2"
                 : "TRePS normal map: +Y down (DirectX), RGB = (n + 1) / 2");
         return text;
+    }
+
+    /** {@code map} encoded in convention {@code y} with {@code bits} (8 or 16) a channel, for writers that embed it (GLB). */
+    public static BufferedImage toImage(NormalMap map, YAxis y, int bits) {
+        return bits == 16 ? toImage16(map, y) : toImage(map, y);
     }
 
     static BufferedImage toImage(NormalMap map, YAxis y) {
@@ -116,9 +129,27 @@ public final class NormalMapFiles {
         return img;
     }
 
+
     static int encode16(float v) {
         int c = (int) Math.round((v + 1) * 32767.5);
         return c < 0 ? 0 : Math.min(c, 65535);
+    }
+
+    /** A 16-bit-a-channel RGB image (what the PNG writer stores as bit depth 16, colour type 2). */
+    static BufferedImage toImage16(NormalMap map, YAxis y) {
+        int w = map.width(), h = map.height();
+        ComponentColorModel cm = new ComponentColorModel(ColorSpace.getInstance(ColorSpace.CS_sRGB), new int[] {16, 16, 16},
+                false, false, Transparency.OPAQUE, DataBuffer.TYPE_USHORT);
+        WritableRaster raster = cm.createCompatibleWritableRaster(w, h);
+        short[] out = ((DataBufferUShort) raster.getDataBuffer()).getData();
+        float[] n = map.data();
+        float sy = y == YAxis.UP ? 1f : -1f;
+        for (int i = 0; i < w * h; i++) {
+            out[3 * i] = (short) encode16(n[3 * i]);
+            out[3 * i + 1] = (short) encode16(sy * n[3 * i + 1]);
+            out[3 * i + 2] = (short) encode16(n[3 * i + 2]);
+        }
+        return new BufferedImage(cm, raster, false, null);
     }
 
     static int encode(float v) {
