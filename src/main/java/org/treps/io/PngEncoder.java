@@ -13,7 +13,7 @@ import java.util.zip.CRC32;
 import java.util.zip.Deflater;
 
 /**
- * Writes gray (8 or 16 bits), RGB and RGBA PNGs with the rows deflated in parallel bands, the way pigz
+ * Writes gray, RGB and RGBA PNGs of 8 or 16 bits a sample with the rows deflated in parallel bands, the way pigz
  * does: each band is compressed on its own and ends on a byte boundary, so the bands join into one
  * valid zlib stream. Each row gets the filter (None, Sub, Up or Paeth) whose residuals look smallest. ImageIO took 3 to 5 times as long for the same
  * pixels (it tries every filter on every row, on one thread). The pixels read back are the same as

@@ -40,7 +40,7 @@ class GuiMonkeyTest extends GuiTestBase {
     }
 
     void build(PaintingTab tab) {
-        window.button("tool.build").click();
+        press(window.button("tool.build"));
         waitFor("the build finished", () -> !tab.building() && tab.surface() != null, 60);
     }
 
@@ -131,7 +131,7 @@ class GuiMonkeyTest extends GuiTestBase {
     @Test void m6_view_as_phong_without_a_surface_opens_a_flat_lit_canvas() {
         PaintingTab tab = openStrokes("unpainted", 0);
         assertThat(onEdt(tab::normal)).isNull();
-        window.menuItem("menu.viewPhong").click();
+        chooseMenu("menu.viewPhong");
         waitFor("a viewer window is showing", () -> main.actions().viewers().openWindows().stream().anyMatch(w -> w.frame().isShowing()), 60);
         assertThat(flat(onEdt(tab::normal))).isTrue();
         ViewerWindow viewer = onEdt(() -> main.actions().viewers().openWindows().get(0));
@@ -173,7 +173,7 @@ class GuiMonkeyTest extends GuiTestBase {
             });
         }
         assertThat(chain(tab).problem()).isNull();
-        window.button("tool.build").click();
+        press(window.button("tool.build"));
         waitFor("the build finished", () -> !tab.building() && tab.surface() != null, 90);
         assertThat(anyDialogShowing()).as("no error dialog").isFalse();
         for (float v : onEdt(tab::height).data()) assertThat(v).isFinite();
@@ -199,14 +199,17 @@ class GuiMonkeyTest extends GuiTestBase {
     }
 
     @Test void m8_camera_calibration_without_a_camera_says_so_and_the_window_lives_on() throws Exception {
-        window.menuItem("menu.camera").click();
+        chooseMenu("menu.camera");
         var dialog = window.dialog("cameraDialog");
-        dialog.spinner("camera.cameraIndex").enterTextAndCommit("15");
-        dialog.button("startCamera").click();
+        // set on the event thread: a keystroke the robot lost while typing "15" left index 1 or 5, whose
+        // message never matched; the first start also loads OpenCV's native library, slow on a busy machine
+        var index = dialog.spinner("camera.cameraIndex").target();
+        onEdt(() -> { index.setValue(15); return null; });
+        press(dialog.button("startCamera"));
         waitFor("the no-camera message", () -> main.actions().cameraDialog() != null
-                && dialog.label("cameraStats").target().getText().contains("No camera found at index 15"), 30);
+                && dialog.label("cameraStats").target().getText().contains("No camera found at index 15"), 60);
         assertThat(anyDialogShowing()).isFalse();
-        dialog.button("closeCamera").click();
+        press(dialog.button("closeCamera"));
         // still usable: open and build a painting
         PaintingTab tab = openImage(image("after.png", 64, 48));
         build(tab);
@@ -217,8 +220,8 @@ class GuiMonkeyTest extends GuiTestBase {
         PaintingTab tab = openStrokes("dabs", 20);
         for (String side : new String[] {"stroke", "texture"}) {
             while (!onEdt(() -> (side.equals("stroke") ? tab.chainPanes().strokes() : tab.chainPanes().textures()).entries().isEmpty())) {
-                window.tree(side + "Tree").clickRow(0);
-                window.button(side + ".remove").click();
+                selectRow(window.tree(side + "Tree"), 0);
+                press(window.button(side + ".remove"));
             }
         }
         assertThat(chain(tab).strokes()).isEmpty();

@@ -33,7 +33,7 @@ class ScreenshotsTest extends GuiTestBase {
         settle();
         save(capture(main), out.resolve("ui-open.png"));
 
-        window.button("tool.build").click();
+        press(window.button("tool.build"));
         waitFor("the build finished", () -> !tab.building() && tab.surface() != null, 120);
         onEdt(() -> { tab.showMode(PreviewMode.HEIGHT); return null; });
         settle();
@@ -45,7 +45,7 @@ class ScreenshotsTest extends GuiTestBase {
             DefaultMutableTreeNode edge = (DefaultMutableTreeNode) root.getChildAt(1).getChildAt(0);
             return tree.getRowForPath(new TreePath(edge.getPath()));
         });
-        window.tree("strokeTree").doubleClickRow(row);
+        editRow(window.tree("strokeTree"), row);
         javax.swing.JComboBox<?> operator = window.comboBox("paramEditor.operator").target();
         onEdt(() -> { operator.showPopup(); return null; });
         settle();
@@ -56,14 +56,14 @@ class ScreenshotsTest extends GuiTestBase {
         settle();
         save(capture(main), out.resolve("ui-normal-map.png"));
 
-        window.menuItem("menu.viewPhong").click();
+        chooseMenu("menu.viewPhong");
         waitFor("the Phong viewer is showing", () -> main.actions().viewers().openWindows().stream().anyMatch(w -> w.frame().isShowing()), 60);
         ViewerWindow viewer = onEdt(() -> main.actions().viewers().openWindows().get(0));
         Pause.pause(3000);
         save(capture(viewer.frame()), out.resolve("ui-phong-view.png"));
         onEdt(() -> { viewer.close(); return null; });
 
-        window.menuItem("menu.camera").click();
+        chooseMenu("menu.camera");
         CameraCalibrationDialog d = onEdt(() -> main.actions().cameraDialog());
         Path replay = Path.of(ScreenshotsTest.class.getResource("/track/moving/0000.png").toURI()).getParent();
         onEdt(() -> { d.startReplay(replay); return null; });
