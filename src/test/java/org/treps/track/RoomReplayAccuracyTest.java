@@ -33,13 +33,6 @@ class RoomReplayAccuracyTest {
             "BLAZEFACE_TILED, approach,     0.95, 3.0",
             "BLAZEFACE_TILED, crowd,        0.95, 3.0",
             "BLAZEFACE_TILED, leave_return, 0.95, 3.0",
-            "BLAZEFACE_FULL, walk_across,  0.0, 99",
-            "BLAZEFACE_FULL, approach,     0.0, 99",
-            "BLAZEFACE,      walk_across,  0.0, 99",
-            "BLAZEFACE,      approach,     0.0, 99",
-            "HAAR,           walk_across,  0.0, 99",
-            "HAAR,           approach,     0.0, 99",
-            "LBP,            walk_across,  0.0, 99",
     })
     void theDetectorFindsFarVisitors(Detector detector, String name, double minRate, double maxMean) {
         Replay replay = new Replay(name);
@@ -50,6 +43,33 @@ class RoomReplayAccuracyTest {
         }
         assertThat(a.detectionRate()).as("detection rate").isGreaterThanOrEqualTo(minRate);
         if (minRate > 0) assertThat(a.meanError()).as("mean eye error px").isLessThanOrEqualTo(maxMean);
+    }
+
+    /** The short-range model alone, over the whole frame, never sees a visitor this far away: why the tiles exist. */
+    @org.junit.jupiter.api.Test
+    void theShortRangeModelAloneMissesTheFarVisitor() {
+        Replay replay = new Replay("walk_across");
+        CameraSettings settings = defaults(Detector.BLAZEFACE);
+        Replay.Accuracy a = Replay.accuracy(replay, replay.run(settings), settings);
+        synchronized (TABLE) {
+            TABLE.add(a);
+        }
+        assertThat(a.detectionRate()).isLessThan(0.5);
+    }
+
+    /** Every detector on every room replay, for the table in docs/head-tracking.md (-Pheavy: about two minutes). */
+    @ParameterizedTest(name = "{0} measured on the room replays")
+    @org.junit.jupiter.params.provider.EnumSource(Detector.class)
+    @org.junit.jupiter.api.condition.EnabledIfSystemProperty(named = "treps.test.heavy", matches = "true")
+    void everyDetectorIsMeasured(Detector detector) {
+        for (String name : new String[] {"walk_across", "approach", "crowd", "leave_return"}) {
+            Replay replay = new Replay(name);
+            CameraSettings settings = defaults(detector);
+            Replay.Accuracy a = Replay.accuracy(replay, replay.run(settings), settings);
+            synchronized (TABLE) {
+                TABLE.add(a);
+            }
+        }
     }
 
     @AfterAll
