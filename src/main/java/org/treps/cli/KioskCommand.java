@@ -56,6 +56,8 @@ final class KioskCommand implements Callable<Integer> {
 
     @Mixin LightingMixin light;
 
+    @Mixin ReliefOptions relief;
+
     @Mixin HeadTrackingOptions tracking;
 
     @CommandLine.Spec CommandLine.Model.CommandSpec spec;
@@ -83,7 +85,8 @@ final class KioskCommand implements Callable<Integer> {
 
     private String run(KioskLog log, KioskStatus status, boolean lockedMode, KioskLock.Chord chord, HeadCoupling coupling,
                        PaintingSurfaces.Surface surface, String source, double retrySeconds, PrintWriter err) throws InterruptedException {
-        CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(), light.lighting(),
+        CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(),
+                relief.maps(surface.heights(), surface.chainDepth()), relief.relief(null), light.lighting(),
                 notice -> log.info(notice));
         String[] why = {"window closed"};
         try (TrackedViewerOffset head = tracking.couple(tracking.open(), coupling, viewer.canvas());
