@@ -49,7 +49,9 @@ final class KioskProcess implements AutoCloseable {
                 "--settings", dir.resolve("no-camera.properties").toString(), "--status-file", dir.resolve("status/kiosk.json").toString(),
                 "--status-every", "1"));
         ProcessBuilder pb = new ProcessBuilder(cmd).redirectErrorStream(true).redirectOutput(dir.resolve("kiosk-output.txt").toFile());
+        // what ./treps sets for a kiosk
         pb.environment().put("OPENCV_LOG_LEVEL", "ERROR");
+        pb.environment().put("MALLOC_ARENA_MAX", "2");
         return new KioskProcess(dir, pb.start());
     }
 

@@ -28,7 +28,7 @@ import org.treps.render.viewer.Canvases;
  * with -Pheavy). Every 30 s it is sampled from outside: heap after a full GC (through JMX), resident set size,
  * OS threads and open file descriptors (from /proc), and the frame rate from its status file. Not in the default
  * suite: {@code scripts/soak-kiosk.sh} or {@code mvn -Psoak test} runs it. It fails on a trend, fitted by least
- * squares after a warm-up (JIT, Java 3D's caches, malloc arenas): see docs/performance.md for the thresholds and
+ * Theil-Sen line after a warm-up (JIT, Java 3D's caches, malloc arenas): see docs/performance.md for the thresholds and
  * why they mean "no leak".
  */
 class KioskSoakTest {
@@ -107,22 +107,28 @@ class KioskSoakTest {
         }
     }
 
-    /** Least-squares slope and intercept of {@code y} over {@code x}. */
+    /**
+     * The Theil-Sen line through the samples: the median of the slopes between every pair of samples, and the
+     * median intercept for it. Resident memory has short spikes (a camera re-open's buffers, given back seconds
+     * later); a leak raises the floor under them. The median ignores up to ~29% of outlying samples, where a
+     * least-squares line is dragged up by a single spike near the end.
+     */
     static double[] fit(double[] x, double[] y) {
-        double mx = 0, my = 0;
-        for (int i = 0; i < x.length; i++) {
-            mx += x[i];
-            my += y[i];
-        }
-        mx /= x.length;
-        my /= x.length;
-        double sxy = 0, sxx = 0;
-        for (int i = 0; i < x.length; i++) {
-            sxy += (x[i] - mx) * (y[i] - my);
-            sxx += (x[i] - mx) * (x[i] - mx);
-        }
-        double slope = sxx == 0 ? 0 : sxy / sxx;
-        return new double[] {slope, my - slope * mx};
+        List<Double> slopes = new ArrayList<>();
+        for (int i = 0; i < x.length; i++)
+            for (int j = i + 1; j < x.length; j++)
+                if (x[j] != x[i]) slopes.add((y[j] - y[i]) / (x[j] - x[i]));
+        double slope = median(slopes);
+        List<Double> intercepts = new ArrayList<>();
+        for (int i = 0; i < x.length; i++) intercepts.add(y[i] - slope * x[i]);
+        return new double[] {slope, median(intercepts)};
+    }
+
+    private static double median(List<Double> v) {
+        if (v.isEmpty()) return 0;
+        List<Double> s = v.stream().sorted().toList();
+        int n = s.size();
+        return n % 2 == 1 ? s.get(n / 2) : (s.get(n / 2 - 1) + s.get(n / 2)) / 2;
     }
 
     private static void report(List<Sample> samples, double warmUp, Path out) throws IOException {
