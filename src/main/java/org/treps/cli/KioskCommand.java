@@ -1,6 +1,5 @@
 package org.treps.cli;
 
-import java.awt.EventQueue;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
@@ -99,8 +98,9 @@ final class KioskCommand implements Callable<Integer> {
                 w.close();
             }, what -> log.infoAtMostEvery("ignored " + what, 60, "locked: ignored " + what));
             try (TermSignal term = TermSignal.onTerm(() -> {
-                why[0] = "SIGTERM";
-                EventQueue.invokeLater(w::close);
+                session.close();
+                log.info("kiosk stopped: SIGTERM");
+                log.close();
             })) {
                 ViewCommand.closeAfter(w, exitAfter);
                 log.info("window open: " + w.frame().getWidth() + "x" + w.frame().getHeight() + (lockedMode ? ", locked" : ", Esc exits"));

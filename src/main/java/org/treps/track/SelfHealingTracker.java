@@ -148,11 +148,12 @@ public final class SelfHealingTracker implements AutoCloseable {
 
     private void restart() {
         synchronized (this) {
+            // under the lock, so that close() cannot come between the check and the start and leave a run behind
             if (closed || tracker.isRunning()) return;
             restarts++;
+            lastFrameNanos = System.nanoTime();
+            tracker.start();
         }
-        lastFrameNanos = System.nanoTime();
-        tracker.start();
     }
 
     /** Stops the watchdog and the tracker; safe to call twice. */

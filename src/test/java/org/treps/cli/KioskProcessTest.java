@@ -100,7 +100,7 @@ class KioskProcessTest {
         assertThat(seconds).as("seconds from SIGTERM to exit").isLessThan(2.0);
         k.awaitLog("kiosk stopped: SIGTERM", on.index(), 5);
         assertThat(leftovers(k.tmp)).as("left in the temp folder").isEmpty();
-        assertThat(leftovers(k.status.getParent())).as("next to the status file").contains("k.process.json");
+        assertThat(leftovers(k.status.getParent())).as("next to the status file").contains("kiosk.json");
         assertThat(leftovers(k.state)).as("next to the log").contains("k.process.log");
     }
 }
