@@ -101,6 +101,6 @@ class KioskProcessTest {
         k.awaitLog("kiosk stopped: SIGTERM", on.index(), 5);
         assertThat(leftovers(k.tmp)).as("left in the temp folder").isEmpty();
         assertThat(leftovers(k.status.getParent())).as("next to the status file").contains("kiosk.json");
-        assertThat(leftovers(k.state)).as("next to the log").contains("k.process.log");
+        assertThat(leftovers(k.state)).as("next to the log").contains("kiosk.log");
     }
 }
