@@ -17,9 +17,11 @@ public record Light(double x, double y, double z, double red, double green, doub
         if (directional) {
             double len = Math.sqrt(x * x + y * y + z * z);
             if (!(len > 1e-12)) throw new IllegalArgumentException("a light direction must not be 0,0,0");
-            x /= len;
-            y /= len;
-            z /= len;
+            if (Math.abs(len - 1) > 1e-12) {   // a unit vector stays bit for bit as given, so saved states read back equal
+                x /= len;
+                y /= len;
+                z /= len;
+            }
         }
     }
 

@@ -33,6 +33,7 @@ import org.treps.render.Light;
 import org.treps.render.Lighting;
 import org.treps.render.OffAxisFrustum;
 import org.treps.render.Relief;
+import org.treps.render.Shading;
 import org.treps.render.ReliefMaps;
 
 /**
@@ -159,6 +160,29 @@ public abstract class CanvasViewer implements AutoCloseable {
     }
 
     public Lighting lighting() { return lighting; }
+
+    /** The lighting as last set (before the head tracker's viewer offset), what a saved view state keeps. */
+    public Lighting userLighting() { return userLighting; }
+
+    /** The relief as last set (without the tracked eye). */
+    public Relief userRelief() { return relief; }
+
+    /** The shading model this viewer was built for. */
+    public abstract Shading shading();
+
+    /**
+     * The frame as shown: an off-screen canvas renders one; an on-screen one is read back from the screen (what the
+     * user sees, menus excluded), which needs the window to be showing.
+     */
+    public BufferedImage snapshot() {
+        if (canvas.isOffScreen()) return renderOffScreen();
+        try {
+            java.awt.Point at = canvas.getLocationOnScreen();
+            return new java.awt.Robot().createScreenCapture(new java.awt.Rectangle(at.x, at.y, canvas.getWidth(), canvas.getHeight()));
+        } catch (java.awt.AWTException | java.awt.IllegalComponentStateException e) {
+            throw new IllegalStateException("cannot read the viewer's window back: " + e.getMessage(), e);
+        }
+    }
 
     /** Replaces the lighting (light positions, colours, material); takes effect on the next frame. */
     public void setLighting(Lighting l) {

@@ -25,6 +25,8 @@ final class GouraudViewer extends CanvasViewer {
         super(canvas, colour, normals, lighting);
     }
 
+    @Override public org.treps.render.Shading shading() { return org.treps.render.Shading.GOURAUD; }
+
     @Override protected Appearance createAppearance(Lighting initial) {
         bump = initial.bumpStrength();
 

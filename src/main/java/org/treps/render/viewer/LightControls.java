@@ -4,9 +4,12 @@ import java.awt.event.KeyAdapter;
 import java.awt.event.KeyEvent;
 import java.awt.event.MouseEvent;
 import java.awt.event.MouseMotionAdapter;
+import java.nio.file.Path;
 import java.util.List;
+import java.util.function.Consumer;
 import org.treps.render.Light;
 import org.treps.render.Lighting;
+import org.treps.render.RenderMode;
 
 /**
  * Mouse and keyboard control of a viewer's light and material (docs/rendering.md lists the keys). Moving the
@@ -18,9 +21,14 @@ public final class LightControls {
     static final List<double[]> COLOURS = List.of(new double[] {1, 1, 1}, new double[] {1.0, 0.72, 0.42}, new double[] {0.75, 0.85, 1.0});
     static final double Z_STEP = 0.05, MIN_Z = 0.02;
 
+    /** Where F5 saves the view state (and the snapshot beside it) and F9 reads it, unless set. */
+    public static final Path DEFAULT_STATE_FILE = Path.of("treps-view.json");
+
     private final CanvasViewer viewer;
     private final Runnable onEscape;
     private int colourIndex;
+    private volatile Path stateFile = DEFAULT_STATE_FILE;
+    private volatile Consumer<String> messages = System.err::println;
 
     private LightControls(CanvasViewer viewer, Runnable onEscape) {
         this.viewer = viewer;
@@ -39,18 +47,103 @@ public final class LightControls {
         return controls;
     }
 
+    /** The view-state file F5 and F9 use. */
+    public void setStateFile(Path file) { stateFile = file; }
+
+    public Path stateFile() { return stateFile; }
+
+    /** Where the keys report what they did (saved files, a state that would not load). */
+    public void setMessages(Consumer<String> sink) { messages = sink; }
+
     void moveTo(int x, int y) {
         int w = Math.max(1, viewer.canvas().getWidth()), h = Math.max(1, viewer.canvas().getHeight());
-        Light l = viewer.lighting().light();
-        viewer.setLighting(viewer.lighting().withFirstLight(l.at((double) x / w, (double) y / h, l.z())));
+        Lighting current = viewer.userLighting();
+        Light l = current.light();
+        if (l.directional()) {
+            // RTIViewer's light ball: the window is the disc of directions seen from above, its edge the horizon
+            double dx = 2.0 * x / w - 1, dy = 1 - 2.0 * y / h, r2 = dx * dx + dy * dy;
+            if (r2 > MAX_BALL_RADIUS * MAX_BALL_RADIUS) { double k = MAX_BALL_RADIUS / Math.sqrt(r2); dx *= k; dy *= k; r2 = MAX_BALL_RADIUS * MAX_BALL_RADIUS; }
+            viewer.setLighting(current.withFirstLight(l.at(dx, dy, Math.sqrt(1 - r2))));
+        } else {
+            viewer.setLighting(current.withFirstLight(l.at((double) x / w, (double) y / h, l.z())));
+        }
+    }
+
+    /** The light ball stops short of the horizon (about 3 degrees up). */
+    static final double MAX_BALL_RADIUS = 0.9986;
+
+    /** Saves the view state to {@link #stateFile()} and a snapshot PNG beside it. */
+    public void saveState() {
+        Path file = stateFile;
+        try {
+            ViewState.of(viewer, viewer.shading()).save(file, viewer.snapshot());
+            messages.accept("treps: saved the view to " + file + " and " + ViewState.snapshotOf(file));
+        } catch (RuntimeException e) {
+            messages.accept("treps: could not save the view: " + e.getMessage());
+        }
+    }
+
+    /** Restores the view state from {@link #stateFile()}; a bad or missing file is reported, not thrown. */
+    public void restoreState() {
+        Path file = stateFile;
+        try {
+            ViewState state = ViewState.read(file);
+            if (state.shading() != viewer.shading())
+                messages.accept("treps: " + file + " was saved with " + state.shading() + "; this viewer runs " + viewer.shading()
+                        + " (start it with --shader " + state.shading().cliName() + " for that)");
+            if (state.lighting().lights().size() != viewer.userLighting().lights().size() && viewer.shading() != org.treps.render.Shading.GOURAUD) {
+                messages.accept("treps: " + file + " has " + state.lighting().lights().size() + " light(s); this viewer was built for "
+                        + viewer.userLighting().lights().size());
+                return;
+            }
+            state.applyTo(viewer);
+            messages.accept("treps: restored the view from " + file + " (" + state.lighting().mode().describe() + ")");
+        } catch (RuntimeException e) {
+            messages.accept("treps: " + e.getMessage());
+        }
+    }
+
+    /** Switches to the next inspection mode. */
+    public void nextMode() { setMode(viewer.userLighting().mode().kind().next()); }
+
+    public void setMode(RenderMode.Kind kind) {
+        Lighting l = viewer.userLighting();
+        viewer.setLighting(l.withMode(l.mode().withKind(kind)));
+    }
+
+    /** The current mode's first (+1/-1) or second (+2/-2) parameter, one step. */
+    void adjustMode(int which) {
+        Lighting l = viewer.userLighting();
+        RenderMode m = l.mode();
+        int sign = which > 0 ? 1 : -1;
+        boolean first = Math.abs(which) == 1;
+        RenderMode next = switch (m.kind()) {
+            case SPECULAR_ENHANCEMENT -> first
+                    ? m.withSpecularEnhancement(m.seDiffuse(), m.seSpecular(), Math.max(1, Math.min(1000, m.seExponent() * (sign > 0 ? 1.25 : 0.8))))
+                    : m.withSpecularEnhancement(m.seDiffuse(), Math.max(0, m.seSpecular() + 0.1 * sign), m.seExponent());
+            case DIFFUSE_GAIN -> first ? m.withGain(Math.max(0, m.gain() + 0.5 * sign)) : m;
+            case RAKING -> first ? m.withRaking(m.rakingElevation(), m.rakingAzimuth() + 15 * sign)
+                    : m.withRaking(Math.max(1, Math.min(89, m.rakingElevation() + sign)), m.rakingAzimuth());
+            case UNSHARP -> first ? m.withUnsharp(Math.max(0, m.unsharpGain() + 0.5 * sign), m.unsharpRadius())
+                    : m.withUnsharp(m.unsharpGain(), Math.max(1, Math.min(RenderMode.MAX_UNSHARP_RADIUS, m.unsharpRadius() + sign)));
+            default -> m;
+        };
+        viewer.setLighting(l.withMode(next));
     }
 
     void key(int code, char c) {
-        Lighting l = viewer.lighting();
+        Lighting l = viewer.userLighting();
         Light light = l.light();
         switch (code) {
             case KeyEvent.VK_ESCAPE -> { onEscape.run(); return; }
             case KeyEvent.VK_R -> { viewer.resetView(); return; }
+            case KeyEvent.VK_M -> { nextMode(); return; }
+            case KeyEvent.VK_OPEN_BRACKET -> { adjustMode(-1); return; }
+            case KeyEvent.VK_CLOSE_BRACKET -> { adjustMode(1); return; }
+            case KeyEvent.VK_COMMA -> { adjustMode(-2); return; }
+            case KeyEvent.VK_PERIOD -> { adjustMode(2); return; }
+            case KeyEvent.VK_F5 -> { saveState(); return; }
+            case KeyEvent.VK_F9 -> { restoreState(); return; }
             case KeyEvent.VK_PAGE_UP, KeyEvent.VK_ADD, KeyEvent.VK_PLUS, KeyEvent.VK_EQUALS -> l = l.withFirstLight(light.at(light.x(), light.y(), light.z() + Z_STEP));
             case KeyEvent.VK_PAGE_DOWN, KeyEvent.VK_SUBTRACT, KeyEvent.VK_MINUS ->
                     l = l.withFirstLight(light.at(light.x(), light.y(), Math.max(MIN_Z, light.z() - Z_STEP)));

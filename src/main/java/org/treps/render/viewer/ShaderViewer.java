@@ -38,6 +38,8 @@ final class ShaderViewer extends CanvasViewer {
         this.shading = shading;
     }
 
+    @Override public Shading shading() { return shading; }
+
     @Override protected Appearance createAppearance(Lighting initial) {
         GLSLShaderProgram program = new GLSLShaderProgram();
         program.setShaders(new Shader[] {

@@ -10,6 +10,7 @@ import java.awt.Menu;
 import java.awt.MenuBar;
 import java.awt.MenuItem;
 import java.awt.MenuShortcut;
+import org.treps.render.RenderMode;
 import java.awt.Point;
 import java.awt.Toolkit;
 import java.awt.event.KeyEvent;
@@ -27,6 +28,7 @@ public final class ViewerWindow {
     private final Frame frame;
     private final CanvasViewer viewer;
     private final CountDownLatch closed = new CountDownLatch(1);
+    private LightControls controls;
 
     private ViewerWindow(Frame frame, CanvasViewer viewer) {
         this.frame = frame;
@@ -70,7 +72,7 @@ public final class ViewerWindow {
         GraphicsDevice screen = GraphicsEnvironment.getLocalGraphicsEnvironment().getDefaultScreenDevice();
         if (screen.isFullScreenSupported()) {
             frame.addWindowListener(window.closer());
-            LightControls.attach(viewer, window::close);
+            window.controls = LightControls.attach(viewer, window::close);
             screen.setFullScreenWindow(frame);
         } else {
             frame.setBounds(screen.getDefaultConfiguration().getBounds());
@@ -82,7 +84,7 @@ public final class ViewerWindow {
 
     private void show() {
         frame.addWindowListener(closer());
-        LightControls.attach(viewer, this::close);
+        controls = LightControls.attach(viewer, this::close);
         frame.setVisible(true);
         viewer.canvas().requestFocus();
     }
@@ -100,11 +102,32 @@ public final class ViewerWindow {
         reset.addActionListener(e -> viewer.resetView());
         MenuItem quit = new MenuItem("Close", new MenuShortcut(KeyEvent.VK_W));
         quit.addActionListener(e -> close());
+        MenuItem save = new MenuItem("Save view state and snapshot (F5)");
+        save.addActionListener(e -> controls.saveState());
+        MenuItem restore = new MenuItem("Restore view state (F9)");
+        restore.addActionListener(e -> controls.restoreState());
         view.add(reset);
+        view.add(save);
+        view.add(restore);
+        view.addSeparator();
         view.add(quit);
         bar.add(view);
+        Menu mode = new Menu("Mode");
+        for (RenderMode.Kind k : RenderMode.Kind.values()) {
+            MenuItem item = new MenuItem(k.cliName());
+            item.addActionListener(e -> controls.setMode(k));
+            mode.add(item);
+        }
+        mode.addSeparator();
+        MenuItem next = new MenuItem("Next mode (M)");
+        next.addActionListener(e -> controls.nextMode());
+        mode.add(next);
+        bar.add(mode);
         return bar;
     }
+
+    /** The keyboard and mouse controls of this window (mode, view state). */
+    public LightControls controls() { return controls; }
 
     public Frame frame() { return frame; }
 
