@@ -23,6 +23,7 @@ import org.treps.model.NormalMap;
 import org.treps.model.Painting;
 import org.treps.model.RgbaImage;
 import org.treps.render.Lighting;
+import org.treps.render.RenderMode;
 import org.treps.render.Shading;
 import org.treps.render.reference.ReferenceRenderer;
 
@@ -97,6 +98,9 @@ final class PaintingTab extends JPanel {
         one.addActionListener(e -> image.actualSize());
         bar.add(fit);
         bar.add(one);
+        bar.addSeparator();
+        bar.add(litModeBox());
+        bar.add(litAmountSpinner());
         return bar;
     }
 
@@ -143,20 +147,64 @@ final class PaintingTab extends JPanel {
         if (m == PreviewMode.LIT) ensureLitPreview();
     }
 
-    /** The lit preview is the render layer's CPU Phong of the maps in effect, made when first looked at. */
+    /** The inspection mode of the lit preview (RTIViewer's modes, docs/rendering.md). */
+    private RenderMode litMode = RenderMode.DEFAULT;
+
+    private javax.swing.JComboBox<RenderMode.Kind> litModeBox() {
+        javax.swing.JComboBox<RenderMode.Kind> box = new javax.swing.JComboBox<>(RenderMode.Kind.values());
+        box.setName("litMode");
+        box.setToolTipText("Inspection mode of the lit preview: default, normals, specular enhancement, diffuse gain, raking light, unsharp normals");
+        box.setMaximumSize(box.getPreferredSize());
+        box.addActionListener(e -> setLitMode(litMode.withKind((RenderMode.Kind) box.getSelectedItem())));
+        return box;
+    }
+
+    /** The mode's main parameter: exponent, gain, azimuth or sharpening gain; ignored by default and normals. */
+    private javax.swing.JSpinner litAmountSpinner() {
+        javax.swing.JSpinner spinner = new javax.swing.JSpinner(new javax.swing.SpinnerNumberModel(4.0, 0.0, 360.0, 0.5));
+        spinner.setName("litAmount");
+        spinner.setToolTipText("The mode's strength: specular exponent / 15, diffuse gain, raking azimuth / 45, or unsharp gain");
+        spinner.setMaximumSize(spinner.getPreferredSize());
+        spinner.addChangeListener(e -> {
+            double v = ((Number) spinner.getValue()).doubleValue();
+            RenderMode m = litMode;
+            setLitMode(switch (m.kind()) {
+                case SPECULAR_ENHANCEMENT -> m.withSpecularEnhancement(m.seDiffuse(), m.seSpecular(), Math.max(1, v * 15));
+                case DIFFUSE_GAIN -> m.withGain(v);
+                case RAKING -> m.withRaking(m.rakingElevation(), v * 45);
+                case UNSHARP -> m.withUnsharp(v, m.unsharpRadius());
+                default -> m;
+            });
+        });
+        return spinner;
+    }
+
+    /** Changes the lit preview's mode and relights it if it is showing. */
+    void setLitMode(RenderMode m) {
+        if (m.equals(litMode)) return;
+        litMode = m;
+        image.setImage(PreviewMode.LIT, null);
+        litFor = null;
+        if (image.mode() == PreviewMode.LIT) ensureLitPreview();
+    }
+
+    RenderMode litMode() { return litMode; }
+
+    /** The lit preview is the render layer's CPU Phong of the maps in effect, in the chosen mode, made when first looked at. */
     private void ensureLitPreview() {
         NormalMap n = normal();
         if (n == null || painting == null || image.image(PreviewMode.LIT) != null || litFor == n) return;
         litFor = n;
         RgbaImage colour = painting.colour();
+        RenderMode mode = litMode;
         new javax.swing.SwingWorker<java.awt.image.BufferedImage, Void>() {
             @Override protected java.awt.image.BufferedImage doInBackground() {
-                return PreviewImages.colour(ReferenceRenderer.render(colour, n, Shading.PHONG, Lighting.defaults()));
+                return PreviewImages.colour(ReferenceRenderer.render(colour, n, Shading.PHONG, Lighting.defaults().withMode(mode)));
             }
 
             @Override protected void done() {
                 try {
-                    if (normal() == n) image.setImage(PreviewMode.LIT, get());
+                    if (normal() == n && mode.equals(litMode)) image.setImage(PreviewMode.LIT, get());
                 } catch (InterruptedException e) {
                     Thread.currentThread().interrupt();
                 } catch (java.util.concurrent.ExecutionException e) {

@@ -1,0 +1,37 @@
+package org.treps.ui;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.treps.model.RgbaImage;
+import org.treps.render.Lighting;
+import org.treps.render.RenderMode;
+import org.treps.render.Shading;
+import org.treps.render.reference.ReferenceRenderer;
+
+/** The lit preview's inspection-mode box and strength spinner relight the preview with the CPU reference. */
+class LitModeTest extends GuiTestBase {
+    @Test void theModeBoxRelightsThePreview() throws Exception {
+        Path sample = Path.of("samples", "astronaut-dabs").toAbsolutePath();
+        onEdt(() -> { main.openPainting(sample); return null; });
+        waitFor("the sample is open", () -> main.currentTab().painting() != null, 30);
+        PaintingTab tab = onEdt(main::currentTab);
+        window.button("tool.build").click();
+        waitFor("the build finished", () -> !tab.building() && tab.surface() != null, 60);
+        window.toggleButton("previewLit").click();
+        waitFor("the lit preview", () -> tab.imagePane().image(PreviewMode.LIT) != null, 30);
+
+        window.comboBox("litMode").selectItem(RenderMode.Kind.DIFFUSE_GAIN.toString());
+        waitFor("the diffuse-gain preview", () -> tab.litMode().kind() == RenderMode.Kind.DIFFUSE_GAIN
+                && tab.imagePane().image(PreviewMode.LIT) != null, 30);
+        RgbaImage colour = onEdt(() -> tab.painting().colour());
+        var normal = onEdt(tab::normal);
+        RgbaImage expected = ReferenceRenderer.render(colour, normal, Shading.PHONG, Lighting.defaults().withMode(onEdt(tab::litMode)));
+        var shown = onEdt(() -> tab.imagePane().image(PreviewMode.LIT));
+        assertThat(shown.getRGB(0, 0, shown.getWidth(), shown.getHeight(), null, 0, shown.getWidth())).isEqualTo(expected.pixels());
+
+        window.spinner("litAmount").enterTextAndCommit("6");
+        waitFor("gain 6", () -> tab.litMode().gain() == 6.0 && tab.imagePane().image(PreviewMode.LIT) != null, 30);
+    }
+}
