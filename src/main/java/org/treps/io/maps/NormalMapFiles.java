@@ -1,31 +1,28 @@
 package org.treps.io.maps;
 
-import java.awt.Transparency;
 import java.awt.color.ColorSpace;
 import java.awt.image.BufferedImage;
-import java.awt.image.ComponentColorModel;
-import java.awt.image.DataBuffer;
-import java.awt.image.DataBufferUShort;
 import java.awt.image.WritableRaster;
+import java.awt.image.DataBufferUShort;
+import java.awt.image.DataBuffer;
+import java.awt.Transparency;
+import java.awt.image.ComponentColorModel;
 import java.awt.image.DataBufferInt;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Iterator;
 import java.util.Locale;
-import javax.imageio.IIOImage;
 import javax.imageio.ImageIO;
 import javax.imageio.ImageReader;
-import javax.imageio.ImageTypeSpecifier;
-import javax.imageio.ImageWriter;
 import javax.imageio.metadata.IIOMetadata;
 import javax.imageio.metadata.IIOMetadataNode;
 import javax.imageio.stream.ImageInputStream;
-import javax.imageio.stream.ImageOutputStream;
 import org.treps.model.YAxis;
 import org.treps.io.AtomicFiles;
 import org.treps.io.InputFiles;
 import org.treps.io.ImageFiles;
+import org.treps.io.PngEncoder;
 import org.treps.model.BadInputException;
 import org.treps.model.NormalMap;
 import org.w3c.dom.Node;
@@ -69,11 +66,55 @@ public final class NormalMapFiles {
         if (bits != 8 && bits != 16) throw new BadInputException(target, "normal maps are 8 or 16 bits, not " + bits);
         if (bits == 16 && format != MapFormat.PNG)
             throw new BadInputException(target, "16-bit normal maps need PNG; " + format + " holds 8 bits");
-        BufferedImage img = bits == 16 ? toImage16(map, y) : toImage(map, y);
+        if (format == MapFormat.PNG) {
+            ImageFiles.writePng(bits == 16 ? pngPixels16(map, y) : pngPixels(map, y), conventionText(y), target, inputs);
+            return;
+        }
+        BufferedImage img = toImage(map, y);
         AtomicFiles.write(target, temp -> {
-            if (format == MapFormat.PNG) writePngWithConvention(img, temp, y);
-            else if (!ImageIO.write(img, format.imageIoName, temp.toFile())) throw new IOException("no " + format + " writer for RGB");
+            if (!ImageIO.write(img, format.imageIoName, temp.toFile())) throw new IOException("no " + format + " writer for RGB");
         }, inputs);
+    }
+
+    /** The RGB samples {@link #toImage} holds, for the PNG encoder. */
+    static PngEncoder.Pixels pngPixels(NormalMap map, YAxis y) {
+        float[] n = map.data();
+        byte[] rgb = new byte[n.length];
+        float sy = y == YAxis.UP ? 1f : -1f;
+        for (int i = 0; i < n.length; i += 3) {
+            rgb[i] = (byte) encode(n[i]);
+            rgb[i + 1] = (byte) encode(sy * n[i + 1]);
+            rgb[i + 2] = (byte) encode(n[i + 2]);
+        }
+        return new PngEncoder.Pixels(map.width(), map.height(), 3, 1, rgb);
+    }
+
+    /** The map as 16-bit RGB samples (big-endian, c = round((n + 1) / 2 * 65535)), for the PNG encoder. */
+    static PngEncoder.Pixels pngPixels16(NormalMap map, YAxis y) {
+        float[] n = map.data();
+        byte[] rgb = new byte[2 * n.length];
+        float sy = y == YAxis.UP ? 1f : -1f;
+        for (int i = 0; i < n.length; i++) {
+            int c = encode16(i % 3 == 1 ? sy * n[i] : n[i]);
+            rgb[2 * i] = (byte) (c >>> 8);
+            rgb[2 * i + 1] = (byte) c;
+        }
+        return new PngEncoder.Pixels(map.width(), map.height(), 3, 2, rgb);
+    }
+
+    /** The tEXt entries that record the convention (read back by {@link #recordedConvention}). */
+    static java.util.Map<String, String> conventionText(YAxis y) {
+        java.util.Map<String, String> text = new java.util.LinkedHashMap<>();
+        text.put(Y_KEYWORD, y.name().toLowerCase(Locale.ROOT));
+        text.put("Comment", y == YAxis.UP
+                ? "TRePS normal map: +Y up (OpenGL), RGB = (n + 1) / 2"
+                : "TRePS normal map: +Y down (DirectX), RGB = (n + 1) / 2");
+        return text;
+    }
+
+    /** {@code map} encoded in convention {@code y} with {@code bits} (8 or 16) a channel, for writers that embed it (GLB). */
+    public static BufferedImage toImage(NormalMap map, YAxis y, int bits) {
+        return bits == 16 ? toImage16(map, y) : toImage(map, y);
     }
 
     static BufferedImage toImage(NormalMap map, YAxis y) {
@@ -86,6 +127,12 @@ public final class NormalMapFiles {
         for (int i = 0; i < rgb.length; i++)
             rgb[i] = encode(n[3 * i]) << 16 | encode(sy * n[3 * i + 1]) << 8 | encode(n[3 * i + 2]);
         return img;
+    }
+
+
+    static int encode16(float v) {
+        int c = (int) Math.round((v + 1) * 32767.5);
+        return c < 0 ? 0 : Math.min(c, 65535);
     }
 
     /** A 16-bit-a-channel RGB image (what the PNG writer stores as bit depth 16, colour type 2). */
@@ -105,40 +152,9 @@ public final class NormalMapFiles {
         return new BufferedImage(cm, raster, false, null);
     }
 
-    static int encode16(float v) {
-        int c = (int) Math.round((v + 1) * 32767.5);
-        return c < 0 ? 0 : Math.min(c, 65535);
-    }
-
     static int encode(float v) {
         int c = Math.round((v + 1) * 127.5f);
         return c < 0 ? 0 : Math.min(c, 255);
-    }
-
-    private static void writePngWithConvention(BufferedImage img, Path temp, YAxis y) throws IOException {
-        ImageWriter writer = ImageIO.getImageWritersByFormatName("png").next();
-        try (ImageOutputStream out = ImageIO.createImageOutputStream(temp.toFile())) {
-            IIOMetadata meta = writer.getDefaultImageMetadata(ImageTypeSpecifier.createFromRenderedImage(img), null);
-            IIOMetadataNode text = new IIOMetadataNode("tEXt");
-            text.appendChild(entry(Y_KEYWORD, y.name().toLowerCase(Locale.ROOT)));
-            text.appendChild(entry("Comment", y == YAxis.UP
-                    ? "TRePS normal map: +Y up (OpenGL), RGB = (n + 1) / 2"
-                    : "TRePS normal map: +Y down (DirectX), RGB = (n + 1) / 2"));
-            IIOMetadataNode root = new IIOMetadataNode("javax_imageio_png_1.0");
-            root.appendChild(text);
-            meta.mergeTree("javax_imageio_png_1.0", root);
-            writer.setOutput(out);
-            writer.write(new IIOImage(img, null, meta));
-        } finally {
-            writer.dispose();
-        }
-    }
-
-    private static IIOMetadataNode entry(String keyword, String value) {
-        IIOMetadataNode e = new IIOMetadataNode("tEXtEntry");
-        e.setAttribute("keyword", keyword);
-        e.setAttribute("value", value);
-        return e;
     }
 
     /** The convention recorded in a PNG's tEXt entry, or null when the file records none. */
