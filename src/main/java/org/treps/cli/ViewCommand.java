@@ -28,6 +28,11 @@ final class ViewCommand implements Callable<Integer> {
 
     @Mixin LightingMixin light;
 
+    @Option(names = "--view-state", paramLabel = "FILE.json",
+            description = "Where F5 saves the view state (and FILE.png, the snapshot) and F9 restores it; if FILE exists the viewer starts in that state "
+                    + "(its shader, lights, mode, relief and zoom/pan win over the options). Default: treps-view.json here.")
+    java.nio.file.Path viewState;
+
     @Mixin HeadTrackingOptions tracking;
 
     @CommandLine.Spec CommandLine.Model.CommandSpec spec;
@@ -39,8 +44,10 @@ final class ViewCommand implements Callable<Integer> {
         int[] max = LightOptions.size(window);
         double scale = Math.min((double) max[0] / surface.colour().width(), (double) max[1] / surface.colour().height());
         PrintWriter err = spec.commandLine().getErr();
-        CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(), light.lighting(),
-                notice -> err.println("treps: " + notice));
+        org.treps.render.viewer.ViewState saved = viewState != null && java.nio.file.Files.exists(viewState)
+                ? org.treps.render.viewer.ViewState.read(viewState) : null;
+        CanvasViewer viewer = Viewers.create(saved != null ? saved.shading() : light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(),
+                saved != null ? saved.lighting() : light.lighting(), notice -> err.println("treps: " + notice));
         TrackedViewerOffset head = tracking.requested() ? tracking.open() : null;
         try {
             if (head != null) {
@@ -53,6 +60,9 @@ final class ViewCommand implements Callable<Integer> {
                 if (failure != null) off.accept(failure);
             }
             ViewerWindow w = ViewerWindow.open(viewer, "TRePS - " + maps.title(), (int) (surface.colour().width() * scale), (int) (surface.colour().height() * scale));
+            if (viewState != null) w.controls().setStateFile(viewState);
+            w.controls().setMessages(line -> say(err, line.replaceFirst("^treps: ", "")));
+            if (saved != null) saved.applyTo(viewer);
             closeAfter(w, exitAfter);
             w.awaitClose();
         } finally {

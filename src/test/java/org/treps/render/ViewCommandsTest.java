@@ -24,6 +24,19 @@ class ViewCommandsTest {
                 "--exit-after", "1.5")).isEqualTo(Main.OK);
     }
 
+    @Test void viewStartsInASavedViewStateAndRefusesABadOne() throws Exception {
+        Lighting l = Lighting.defaults().withLight(Light.towards(0.3, 0.4, 0.8)).withMode(RenderMode.DEFAULT.withKind(RenderMode.Kind.RAKING));
+        double[] m = new double[16];
+        new org.jogamp.java3d.Transform3D().get(m);
+        Path state = dir.resolve("state.json");
+        new org.treps.render.viewer.ViewState(Shading.BLINN_PHONG, l, Relief.NONE, m).save(state, null);
+        assertThat(Main.run("view", "--colour", maps[0].toString(), "--normal", maps[1].toString(), "--mode", "raking",
+                "--view-state", state.toString(), "--exit-after", "1.5")).isEqualTo(Main.OK);
+        java.nio.file.Files.writeString(state, "[1, 2");
+        assertThat(Main.run("view", "--colour", maps[0].toString(), "--normal", maps[1].toString(),
+                "--view-state", state.toString(), "--exit-after", "1.5")).isEqualTo(Main.BAD_INPUT);
+    }
+
     @Test void kioskWithoutACameraSweepsTheLightAndCloses() {
         assertThat(Main.run("kiosk", "--colour", maps[0].toString(), "--normal", maps[1].toString(), "--shader", "gouraud",
                 "--exit-after", "1.5")).isEqualTo(Main.OK);
