@@ -5,8 +5,10 @@ import org.treps.model.YAxis;
 import org.treps.io.ImageFiles;
 import org.treps.io.InputFiles;
 import org.treps.io.chain.ChainPresets;
+import org.treps.io.maps.HeightMapFiles;
 import org.treps.io.maps.NormalMapFiles;
 import org.treps.model.BadInputException;
+import org.treps.model.HeightMap;
 import org.treps.model.NormalMap;
 import org.treps.model.RgbaImage;
 import picocli.CommandLine;
@@ -25,6 +27,10 @@ final class SurfaceOptions {
     @Option(names = "--normal", paramLabel = "N.png", description = "Normal map (RGB = (n+1)/2, green up; 8 or 16 bits), same size as the colour image.")
     Path normal;
 
+    @Option(names = "--height", paramLabel = "H.png",
+            description = "Height map (gray, 8 or 16 bits), same size as the colour image: gives --colour and --normal shadows, occlusion and parallax.")
+    Path height;
+
     @Option(names = "--chain", paramLabel = "standard|simple|fast|complex|FILE.xml",
             description = "The filter chain that builds PAINTING's surface: a preset or a chain file (default: " + PaintingSurfaces.DEFAULT_CHAIN + ").")
     String chain;
@@ -34,11 +40,11 @@ final class SurfaceOptions {
     /** The colour image and normal map, read from --colour/--normal or built from PAINTING, with every file they came from (InputFiles). */
     PaintingSurfaces.Surface surface() {
         CommandLine cl = spec.commandLine();
-        if (painting != null && (colour != null || normal != null))
-            throw new CommandLine.ParameterException(cl, "give either PAINTING or --colour and --normal, not both");
+        if (painting != null && (colour != null || normal != null || height != null))
+            throw new CommandLine.ParameterException(cl, "give either PAINTING or --colour and --normal (and --height), not both");
         if (painting != null) {
             PaintingSurfaces.Surface built = PaintingSurfaces.build(painting, ChainPresets.presetOrFile(chain != null ? chain : PaintingSurfaces.DEFAULT_CHAIN));
-            return new PaintingSurfaces.Surface(built.colour(), built.normals(), built.inputs().and(ChainPresets.fileOf(chain)));
+            return built.and(InputFiles.of(ChainPresets.fileOf(chain)));
         }
         if (colour == null || normal == null)
             throw new CommandLine.ParameterException(cl, "need PAINTING, or both --colour and --normal");
@@ -50,7 +56,8 @@ final class SurfaceOptions {
             throw new BadInputException(normal, "normal map is " + size[0] + "x" + size[1] + " but the colour image "
                     + colour.getFileName() + " is " + c.width() + "x" + c.height());
         NormalMap n = NormalMapFiles.read(normal, c.width(), c.height(), YAxis.UP);
-        return new PaintingSurfaces.Surface(c, n, InputFiles.of(colour, normal));
+        HeightMap h = height == null ? null : HeightMapFiles.read(height, c.width(), c.height());
+        return new PaintingSurfaces.Surface(c, n, h, null, height == null ? InputFiles.of(colour, normal) : InputFiles.of(colour, normal, height));
     }
 
     /** A short name for a window title. */

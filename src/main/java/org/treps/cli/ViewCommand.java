@@ -33,13 +33,15 @@ final class ViewCommand implements Callable<Integer> {
                     + "(its shader, lights, mode, relief and zoom/pan win over the options). Default: treps-view.json here.")
     java.nio.file.Path viewState;
 
+    @Mixin ReliefOptions relief;
+
     @Mixin HeadTrackingOptions tracking;
 
     @CommandLine.Spec CommandLine.Model.CommandSpec spec;
 
     @Override public Integer call() throws InterruptedException {
         requireDisplay("view");
-        HeadCoupling coupling = tracking.coupling();
+        HeadCoupling coupling = tracking.coupling(false);
         PaintingSurfaces.Surface surface = maps.surface();
         int[] max = LightOptions.size(window);
         double scale = Math.min((double) max[0] / surface.colour().width(), (double) max[1] / surface.colour().height());
@@ -47,8 +49,9 @@ final class ViewCommand implements Callable<Integer> {
         org.treps.render.viewer.ViewState saved = viewState != null && java.nio.file.Files.exists(viewState)
                 ? org.treps.render.viewer.ViewState.read(viewState) : null;
         CanvasViewer viewer = Viewers.create(saved != null ? saved.shading() : light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(),
-                saved != null ? saved.lighting() : light.lighting(), notice -> err.println("treps: " + notice));
-        TrackedViewerOffset head = tracking.requested() ? tracking.open() : null;
+                relief.maps(surface.heights(), surface.chainDepth()), relief.relief(null), saved != null ? saved.lighting() : light.lighting(),
+                notice -> err.println("treps: " + notice));
+        TrackedViewerOffset head = tracking.requested() ? tracking.couple(tracking.open(), coupling, viewer.canvas()) : null;
         try {
             if (head != null) {
                 viewer.setViewerOffsetSource(head, coupling);

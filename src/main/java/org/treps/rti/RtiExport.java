@@ -15,7 +15,7 @@ import org.treps.render.reference.ReferenceRenderer;
 /**
  * {@code treps rti}: lights a surface from a dome of directions, diffuse only, fits an RTI basis per pixel and
  * writes it for RTIViewer (PTM) or OpenLIME (Relight folder). The images are the CPU reference renderer's,
- * which is exactly what {@code treps render --shader phong --specular 0 --ambient 0 --diffuse 1 --light-dir}
+ * which is exactly what {@code treps render --shader phong --specular 0 --ambient 0 --diffuse 1 --shadows off --occlusion off --light-dir}
  * gives (docs/rti.md).
  */
 public final class RtiExport {

@@ -28,7 +28,7 @@ class RtiCommandTest {
         for (int j = 0; j < 9; j++) assertThat(dir.resolve("plane_" + j + ".jpg")).isRegularFile();
     }
 
-    /** treps rti's images are exactly what `treps render --shader phong --specular 0 --ambient 0 --diffuse 1 --light-dir` draws on the GPU. */
+    /** treps rti's images are exactly what `treps render --shader phong --specular 0 --ambient 0 --diffuse 1 --shadows off --occlusion off --light-dir` draws on the GPU. */
     @Test void rtiImagesAreWhatRenderDrawsWithALightDirection() {
         org.treps.model.RgbaImage colour = org.treps.io.ImageFiles.read(Path.of(SAMPLE, "painting.png"));
         var painting = org.treps.io.PaintingFiles.open(Path.of(SAMPLE));
@@ -38,7 +38,7 @@ class RtiCommandTest {
         for (String dir : new String[] {"0,0,1", "-0.6,0.5,0.4", "0.3,-0.8,0.5"}) {
             Path out = this.dir.resolve("lit-" + dir.replace(',', '_') + ".png");
             Cli r = Cli.run("render", SAMPLE, "--shader", "phong", "--specular", "0", "--ambient", "0", "--diffuse", "1",
-                    "--light-dir", dir, "--out", out.toString());
+                    "--shadows", "off", "--occlusion", "off", "--light-dir", dir, "--out", out.toString());
             assertThat(r.code()).as(r.toString()).isEqualTo(Main.OK);
             String[] p = dir.split(",");
             var expected = exact.image(org.treps.render.Light.towards(Double.parseDouble(p[0]), Double.parseDouble(p[1]), Double.parseDouble(p[2])));

@@ -19,6 +19,7 @@ class LitModeTest extends GuiTestBase {
         PaintingTab tab = onEdt(main::currentTab);
         window.button("tool.build").click();
         waitFor("the build finished", () -> !tab.building() && tab.surface() != null, 60);
+        window.toggleButton("previewShadows").click();   // off: the plain reference, no height field
         window.toggleButton("previewLit").click();
         waitFor("the lit preview", () -> tab.imagePane().image(PreviewMode.LIT) != null, 30);
 

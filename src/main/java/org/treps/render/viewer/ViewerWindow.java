@@ -1,6 +1,7 @@
 package org.treps.render.viewer;
 
 import java.awt.BorderLayout;
+import java.awt.CheckboxMenuItem;
 import java.awt.Cursor;
 import java.awt.Frame;
 import java.awt.GraphicsDevice;
@@ -29,6 +30,7 @@ public final class ViewerWindow {
     private final CanvasViewer viewer;
     private final CountDownLatch closed = new CountDownLatch(1);
     private LightControls controls;
+    private CheckboxMenuItem[] reliefItems = new CheckboxMenuItem[0];
 
     private ViewerWindow(Frame frame, CanvasViewer viewer) {
         this.frame = frame;
@@ -107,6 +109,15 @@ public final class ViewerWindow {
         MenuItem restore = new MenuItem("Restore view state (F9)");
         restore.addActionListener(e -> controls.restoreState());
         view.add(reset);
+        if (viewer.hasRelief()) {
+            CheckboxMenuItem shadows = new CheckboxMenuItem("Shadows (H)", viewer.relief().shadows());
+            shadows.addItemListener(e -> viewer.setRelief(viewer.reliefSetting().withShadows(shadows.getState())));
+            CheckboxMenuItem occlusion = new CheckboxMenuItem("Ambient occlusion (O)", viewer.relief().occlusion());
+            occlusion.addItemListener(e -> viewer.setRelief(viewer.reliefSetting().withOcclusion(occlusion.getState())));
+            view.add(shadows);
+            view.add(occlusion);
+            reliefItems = new CheckboxMenuItem[] {shadows, occlusion};
+        }
         view.add(save);
         view.add(restore);
         view.addSeparator();
@@ -130,6 +141,9 @@ public final class ViewerWindow {
     public LightControls controls() { return controls; }
 
     public Frame frame() { return frame; }
+
+    /** The View menu's Shadows and Ambient occlusion items (empty without a height map), for tests. */
+    public CheckboxMenuItem[] reliefItems() { return reliefItems.clone(); }
 
     public CanvasViewer viewer() { return viewer; }
 
