@@ -23,6 +23,7 @@ import org.treps.model.NormalMap;
 import org.treps.model.Painting;
 import org.treps.model.RgbaImage;
 import org.treps.render.Lighting;
+import org.treps.render.RenderMode;
 import org.treps.render.Shading;
 import org.treps.compose.relief.ReliefDepth;
 import org.treps.render.Relief;
@@ -110,6 +111,9 @@ final class PaintingTab extends JPanel {
         one.addActionListener(e -> image.actualSize());
         bar.add(fit);
         bar.add(one);
+        bar.addSeparator();
+        bar.add(litModeBox());
+        bar.add(litAmountSpinner());
         return bar;
     }
 
@@ -156,29 +160,75 @@ final class PaintingTab extends JPanel {
         if (m == PreviewMode.LIT) ensureLitPreview();
     }
 
+    /** The inspection mode of the lit preview (RTIViewer's modes, docs/rendering.md). */
+    private RenderMode litMode = RenderMode.DEFAULT;
+
+    private javax.swing.JComboBox<RenderMode.Kind> litModeBox() {
+        javax.swing.JComboBox<RenderMode.Kind> box = new javax.swing.JComboBox<>(RenderMode.Kind.values());
+        box.setName("litMode");
+        box.setToolTipText("Inspection mode of the lit preview: default, normals, specular enhancement, diffuse gain, raking light, unsharp normals");
+        box.setMaximumSize(box.getPreferredSize());
+        box.addActionListener(e -> setLitMode(litMode.withKind((RenderMode.Kind) box.getSelectedItem())));
+        return box;
+    }
+
+    /** The mode's main parameter: exponent, gain, azimuth or sharpening gain; ignored by default and normals. */
+    private javax.swing.JSpinner litAmountSpinner() {
+        javax.swing.JSpinner spinner = new javax.swing.JSpinner(new javax.swing.SpinnerNumberModel(4.0, 0.0, 360.0, 0.5));
+        spinner.setName("litAmount");
+        spinner.setToolTipText("The mode's strength: specular exponent / 15, diffuse gain, raking azimuth / 45, or unsharp gain");
+        spinner.setMaximumSize(spinner.getPreferredSize());
+        spinner.addChangeListener(e -> {
+            double v = ((Number) spinner.getValue()).doubleValue();
+            RenderMode m = litMode;
+            setLitMode(switch (m.kind()) {
+                case SPECULAR_ENHANCEMENT -> m.withSpecularEnhancement(m.seDiffuse(), m.seSpecular(), Math.max(1, v * 15));
+                case DIFFUSE_GAIN -> m.withGain(v);
+                case RAKING -> m.withRaking(m.rakingElevation(), v * 45);
+                case UNSHARP -> m.withUnsharp(v, m.unsharpRadius());
+                default -> m;
+            });
+        });
+        return spinner;
+    }
+
+    /** Changes the lit preview's mode and relights it if it is showing. */
+    void setLitMode(RenderMode m) {
+        if (m.equals(litMode)) return;
+        litMode = m;
+        image.setImage(PreviewMode.LIT, null);
+        litFor = null;
+        if (image.mode() == PreviewMode.LIT) ensureLitPreview();
+    }
+
+    RenderMode litMode() { return litMode; }
+
     /**
-     * The lit preview is the render layer's CPU Phong of the maps in effect, made when first looked at; with the
-     * Shadows button down and a height map it casts shadows and ambient occlusion at the chain's NormalMap depth.
+     * The lit preview is the render layer's CPU Phong of the maps in effect, in the chosen inspection mode, made when
+     * first looked at; with the Shadows button down and a height map it casts shadows and ambient occlusion at the
+     * chain's NormalMap depth.
      */
     private void ensureLitPreview() {
         NormalMap n = normal();
         if (n == null || painting == null || image.image(PreviewMode.LIT) != null || litFor == n) return;
         litFor = n;
         RgbaImage colour = painting.colour();
+        RenderMode mode = litMode;
         HeightMap h = height();
         boolean relief = shadows.isSelected() && h != null && h.sameSize(colour.width(), colour.height());
         double depth = depth();
         int request = ++litRequest;
         new javax.swing.SwingWorker<java.awt.image.BufferedImage, Void>() {
             @Override protected java.awt.image.BufferedImage doInBackground() {
+                Lighting lighting = Lighting.defaults().withMode(mode);
                 return PreviewImages.colour(relief
-                        ? ReferenceRenderer.render(colour, n, h, depth, Relief.DEFAULT, Shading.PHONG, Lighting.defaults())
-                        : ReferenceRenderer.render(colour, n, Shading.PHONG, Lighting.defaults()));
+                        ? ReferenceRenderer.render(colour, n, h, depth, Relief.DEFAULT, Shading.PHONG, lighting)
+                        : ReferenceRenderer.render(colour, n, Shading.PHONG, lighting));
             }
 
             @Override protected void done() {
                 try {
-                    if (normal() == n && request == litRequest) image.setImage(PreviewMode.LIT, get());
+                    if (normal() == n && request == litRequest && mode.equals(litMode)) image.setImage(PreviewMode.LIT, get());
                 } catch (InterruptedException e) {
                     Thread.currentThread().interrupt();
                 } catch (java.util.concurrent.ExecutionException e) {
