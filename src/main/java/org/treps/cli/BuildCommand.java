@@ -12,6 +12,8 @@ import org.treps.compose.Surface;
 import org.treps.compose.SurfaceBuilder;
 import org.treps.filters.FilterChain;
 import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.compose.colour.ColourMix;
+import org.treps.io.ImageFiles;
 import org.treps.io.PaintingFiles;
 import org.treps.io.StrokeFileWriter;
 import org.treps.io.chain.ChainPresets;
@@ -46,6 +48,17 @@ public final class BuildCommand implements Callable<Integer> {
     @Option(names = "--normal", paramLabel = "OUT.png", description = "Normal map to write (.png, .jpg, .gif).")
     Path normalOut;
 
+    @Option(names = "--colour", paramLabel = "OUT.png",
+            description = "Colour image composited from the strokes in paint order, over a white canvas (PNG).")
+    Path colourOut;
+
+    @Option(names = "--colour-mix", paramLabel = "alpha|km",
+            description = "How --colour mixes a stroke with the paint beneath: alpha (sRGB over, like painting.png) or km (Kubelka-Munk pigment mixing; the default).")
+    String colourMix;
+
+    @Option(names = "--ground", paramLabel = "#RRGGBB", description = "The canvas colour under the strokes for --colour (default: #FFFFFF, white gesso).")
+    String ground;
+
     @Option(names = "--bits", paramLabel = "8|16", defaultValue = "8", description = "Height map depth; 16 needs PNG (default: ${DEFAULT-VALUE}).")
     int bits;
 
@@ -64,18 +77,26 @@ public final class BuildCommand implements Callable<Integer> {
         if (n < 1 || n > BuildOptions.MAX_THREADS)
             throw new CommandLine.ParameterException(spec.commandLine(), "--threads must lie in 1.." + BuildOptions.MAX_THREADS + ", was " + n);
         YAxis y = parseY();
+        BuildOptions.Colour colour = null;
+        if (colourOut != null) {
+            if (!colourOut.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".png"))
+                throw new CommandLine.ParameterException(spec.commandLine(), "--colour writes a PNG; name it .png, was " + colourOut);
+            colour = ColourChoice.parse(spec.commandLine(), colourMix, ground, ColourMix.KM);
+        } else if (colourMix != null || ground != null) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--colour-mix and --ground need --colour OUT.png");
+        }
 
         FilterChain filterChain = ChainPresets.presetOrFile(chain);
         Painting p = PaintingFiles.open(painting);
         Surface surface;
         try (ConsoleProgress progress = new ConsoleProgress("build " + p.name())) {
-            surface = SurfaceBuilder.build(p, filterChain, BuildOptions.defaults().withThreads(n).withProgress(progress));
+            surface = SurfaceBuilder.build(p, filterChain, BuildOptions.defaults().withThreads(n).withProgress(progress).withColour(colour));
         }
         YAxis convention = y != null ? y : surface.yAxis();
 
         Path height = heightOut, normal = normalOut;
         Path[] inputs = inputs(p);
-        if (height == null && normal == null) {
+        if (height == null && normal == null && colourOut == null) {
             List<Path> written = SurfaceFiles.write(surface, Path.of(""), p.name(), bits, convention, inputs);
             height = written.get(0);
             normal = written.get(1);
@@ -84,12 +105,15 @@ public final class BuildCommand implements Callable<Integer> {
             if (normal != null) NormalMapFiles.write(surface.normalMap(), normal, convention, inputs);
         }
 
+        if (colourOut != null) ImageFiles.writePng(surface.colour(), colourOut, inputs);
+
         PrintWriter out = spec.commandLine().getOut();
         out.printf(Locale.ROOT, "%s: %dx%d, %d strokes, chain %s, %d thread%s%n", p.name(), p.width(), p.height(), p.strokeCount(),
                 chain, n, n == 1 ? "" : "s");
         out.print(surface.timings().format());
         if (height != null) out.println("height map: " + height + " (" + bits + "-bit)");
         if (normal != null) out.println("normal map: " + normal + " (+Y " + (convention == YAxis.UP ? "up, OpenGL" : "down, DirectX") + ")");
+        if (colourOut != null) out.printf(Locale.ROOT, "colour image: %s (%s over #%06X)%n", colourOut, colour.mix().label, colour.groundRgb());
         out.flush();
         return Main.OK;
     }

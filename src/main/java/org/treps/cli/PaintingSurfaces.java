@@ -16,12 +16,16 @@ public final class PaintingSurfaces {
 
     private PaintingSurfaces() {}
 
-    /** The colour image and normal map of {@code painting}, built with {@code chain}; progress on the console. */
-    static Surface build(Path painting, FilterChain chain) {
+    /**
+     * The colour image and normal map of {@code painting}, built with {@code chain}; progress on the console.
+     *
+     * @param colour how to composite the strokes' colours, or null for the painting's own colour image
+     */
+    static Surface build(Path painting, FilterChain chain, BuildOptions.Colour colour) {
         Painting p = PaintingFiles.open(painting);
         try (ConsoleProgress progress = new ConsoleProgress("build " + p.name())) {
-            NormalMap normals = SurfaceBuilder.build(p, chain, BuildOptions.defaults().withProgress(progress)).normalMap();
-            return new Surface(p.colour(), normals);
+            org.treps.compose.Surface built = SurfaceBuilder.build(p, chain, BuildOptions.defaults().withProgress(progress).withColour(colour));
+            return new Surface(colour != null ? built.colour() : p.colour(), built.normalMap());
         }
     }
 

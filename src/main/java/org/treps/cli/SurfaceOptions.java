@@ -28,6 +28,13 @@ final class SurfaceOptions {
             description = "The filter chain that builds PAINTING's surface: a preset or a chain file (default: " + PaintingSurfaces.DEFAULT_CHAIN + ").")
     String chain;
 
+    @Option(names = "--colour-mix", paramLabel = "alpha|km",
+            description = "Light PAINTING in a colour composited from its strokes (alpha: sRGB over; km: Kubelka-Munk) instead of its painting.png.")
+    String colourMix;
+
+    @Option(names = "--ground", paramLabel = "#RRGGBB", description = "The canvas colour under the strokes for --colour-mix (default: #FFFFFF).")
+    String ground;
+
     @CommandLine.Spec(CommandLine.Spec.Target.MIXEE) CommandLine.Model.CommandSpec spec;
 
     /** The colour image and normal map: read from --colour/--normal, or built from PAINTING. */
@@ -35,8 +42,12 @@ final class SurfaceOptions {
         CommandLine cl = spec.commandLine();
         if (painting != null && (colour != null || normal != null))
             throw new CommandLine.ParameterException(cl, "give either PAINTING or --colour and --normal, not both");
+        if (painting == null && (colourMix != null || ground != null))
+            throw new CommandLine.ParameterException(cl, "--colour-mix and --ground composite the strokes of a PAINTING");
+        if (ground != null && colourMix == null) throw new CommandLine.ParameterException(cl, "--ground needs --colour-mix alpha|km");
         if (painting != null)
-            return PaintingSurfaces.build(painting, ChainPresets.presetOrFile(chain != null ? chain : PaintingSurfaces.DEFAULT_CHAIN));
+            return PaintingSurfaces.build(painting, ChainPresets.presetOrFile(chain != null ? chain : PaintingSurfaces.DEFAULT_CHAIN),
+                    colourMix == null ? null : ColourChoice.parse(cl, colourMix, ground, null));
         if (colour == null || normal == null)
             throw new CommandLine.ParameterException(cl, "need PAINTING, or both --colour and --normal");
         if (chain != null)

@@ -9,6 +9,7 @@ import java.util.concurrent.Future;
 import java.util.concurrent.ThreadFactory;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.LongAdder;
+import org.treps.compose.colour.ColourCanvas;
 import org.treps.filters.StrokeField;
 import org.treps.filters.StrokeFilter;
 import org.treps.filters.StrokeInfo;
@@ -28,15 +29,21 @@ final class StrokeCompositor {
     private static final int IN_FLIGHT_PER_THREAD = 4;
     private static final int PROGRESS_EVERY = 64;
 
-    /** A stroke's height stamp and its blend weight (coverage times stroke alpha), placed on the canvas. */
-    private record Stamp(int x, int y, int width, int height, float[] heights, float[] weights) {}
+    /**
+     * A stroke's height stamp and its blend weight (coverage times stroke alpha), placed on the canvas;
+     * its pixels too when colours are composited (else null).
+     */
+    private record Stamp(int x, int y, int width, int height, float[] heights, float[] weights, RgbaImage image) {}
 
     private final List<StrokeFilter> filters;
     private final float strokeAlpha;
     private final BuildOptions options;
     private final LongAdder[] filterNanos;
+    /** Null when the build composites no colour. */
+    private ColourCanvas colour;
     private long readNanos;
     private long blendNanos;
+    private long colourNanos;
 
     StrokeCompositor(List<StrokeFilter> filters, double strokeAlpha, BuildOptions options) {
         this.filters = filters;
@@ -50,6 +57,7 @@ final class StrokeCompositor {
     HeightMap compose(Painting painting) {
         int w = painting.width(), h = painting.height();
         float[] canvas = new float[w * h];
+        if (options.colour() != null) colour = options.colour().mix().canvas(w, h, options.colour().groundRgb());
         int total = Math.max(1, painting.strokeCount());
         int threads = options.threads();
         ExecutorService pool = threads > 1 ? Executors.newFixedThreadPool(threads, workerThreads()) : null;
@@ -111,7 +119,7 @@ final class StrokeCompositor {
             heights[i] = v < 0 ? 0 : (v > 1 ? 1 : v);
             weights[i] = coverage[i] * strokeAlpha;
         }
-        return new Stamp(stroke.x(), stroke.y(), stroke.width(), stroke.height(), heights, weights);
+        return new Stamp(stroke.x(), stroke.y(), stroke.width(), stroke.height(), heights, weights, colour != null ? image : null);
     }
 
     /** Alpha-blends one stamp over the canvas, clipped at the canvas edges. */
@@ -128,7 +136,13 @@ final class StrokeCompositor {
                 canvas[d] = canvas[d] * (1 - a) + s.heights[src + col] * a;
             }
         }
-        blendNanos += System.nanoTime() - t0;
+        long t1 = System.nanoTime();
+        blendNanos += t1 - t0;
+        if (colour != null) {
+            // the stroke's own alpha, not the chain's stroke alpha (a height setting)
+            colour.paint(s.image, s.x, s.y);
+            colourNanos += System.nanoTime() - t1;
+        }
     }
 
     private static Stamp await(Future<Stamp> f) {
@@ -157,4 +171,7 @@ final class StrokeCompositor {
     long filterNanos(int i) { return filterNanos[i].sum(); }
     long readNanos() { return readNanos; }
     long blendNanos() { return blendNanos; }
+    long colourNanos() { return colourNanos; }
+    /** The composited colour image; null when the build asked for none. */
+    RgbaImage colourImage() { return colour == null ? null : colour.image(); }
 }

@@ -26,6 +26,8 @@ import org.treps.model.RgbaImage;
  * <li>a chain without a NormalMap filter gets the default one's normals.</li>
  * </ol>
  * Switched-off filters are skipped, as if the chain did not hold them.
+ * When {@link BuildOptions#colour()} asks, the strokes' colours are composited in the same paint-order pass
+ * (a pass of their own when the chain has no stroke filters); a plain image's colour is the image itself.
  * Thread-safe: builds share nothing. The painting and chain are not modified.
  */
 public final class SurfaceBuilder {
@@ -41,6 +43,7 @@ public final class SurfaceBuilder {
         long start = System.nanoTime();
         List<FilterTiming> timings = new ArrayList<>();
         HeightMap height;
+        RgbaImage colour = null;
         // a stroke file without strokes is an unpainted canvas, not a photo: its colour image must not become relief
         if (chain.hasStrokeFilters() && !painting.isPlainImage()) {
             StrokeCompositor compositor = new StrokeCompositor(chain.strokeFilters(), chain.strokeAlpha(), options);
@@ -50,11 +53,21 @@ public final class SurfaceBuilder {
             for (int i = 0; i < chain.strokeFilters().size(); i++)
                 timings.add(new FilterTiming("strokes", chain.strokeFilters().get(i).name(), compositor.filterNanos(i), n));
             timings.add(new FilterTiming("strokes", "composite", compositor.blendNanos(), n));
+            if (options.colour() != null) {
+                long t0 = System.nanoTime();
+                colour = compositor.colourImage();
+                timings.add(new FilterTiming("strokes", "colour " + options.colour().mix().label, compositor.colourNanos() + System.nanoTime() - t0, n));
+            }
         } else {
             if (options.cancelled().getAsBoolean()) throw new BuildCancelledException(0);
             long t0 = System.nanoTime();
             height = new HeightMap(painting.width(), painting.height(), startMode(chain).gray(painting.colour()));
             timings.add(new FilterTiming("texture", "start from grayscale", System.nanoTime() - t0, 1));
+            if (options.colour() != null) {
+                long t1 = System.nanoTime();
+                colour = painting.isPlainImage() ? painting.colour() : ColourPass.composite(painting, options);
+                timings.add(new FilterTiming("strokes", "colour " + options.colour().mix().label, System.nanoTime() - t1, painting.strokeCount()));
+            }
         }
         NormalMap normals = null;
         for (TextureFilter f : chain.textureFilters()) {
@@ -72,7 +85,7 @@ public final class SurfaceBuilder {
             normals = nm.normals(height);
             timings.add(new FilterTiming("texture", "NormalMap (default)", System.nanoTime() - t0, 1));
         }
-        return new Surface(height, normals, nm.yAxis(), new Timings(timings, System.nanoTime() - start));
+        return new Surface(height, normals, nm.yAxis(), new Timings(timings, System.nanoTime() - start), colour);
     }
 
     /**
