@@ -1,7 +1,11 @@
 package org.treps.cli;
 
 import java.nio.file.Path;
+import org.treps.compose.BuildOptions;
+import org.treps.filters.FilterChain;
 import org.treps.filters.NormalMapFilter.YAxis;
+import org.treps.io.PaintingFiles;
+import org.treps.model.Painting;
 import org.treps.io.ImageFiles;
 import org.treps.io.chain.ChainPresets;
 import org.treps.io.maps.NormalMapFiles;
@@ -60,6 +64,22 @@ final class SurfaceOptions {
         NormalMap n = NormalMapFiles.read(normal, c.width(), c.height(), YAxis.UP);
         return new PaintingSurfaces.Surface(c, n);
     }
+
+    /**
+     * For a live view: the PAINTING opened but not built, its chain and colour choice; usage errors as
+     * {@link #surface()} has them, and PAINTING is required.
+     */
+    LiveStart live() {
+        CommandLine cl = spec.commandLine();
+        if (painting == null || colour != null || normal != null)
+            throw new CommandLine.ParameterException(cl, "--live builds a PAINTING while it shows it; give a PAINTING, not --colour and --normal");
+        if (ground != null && colourMix == null) throw new CommandLine.ParameterException(cl, "--ground needs --colour-mix alpha|km");
+        BuildOptions.Colour mix = colourMix == null ? null : ColourChoice.parse(cl, colourMix, ground, null);
+        FilterChain c = ChainPresets.presetOrFile(chain != null ? chain : PaintingSurfaces.DEFAULT_CHAIN);
+        return new LiveStart(PaintingFiles.open(painting), c, mix);
+    }
+
+    record LiveStart(Painting painting, FilterChain chain, BuildOptions.Colour colour) {}
 
     /** The inputs an output must never overwrite. */
     Path[] inputs() {

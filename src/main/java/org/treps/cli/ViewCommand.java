@@ -4,6 +4,7 @@ import java.io.PrintWriter;
 import java.util.function.Consumer;
 import java.util.concurrent.Callable;
 import org.treps.model.BadInputException;
+import org.treps.model.NormalMap;
 import org.treps.render.viewer.CanvasViewer;
 import org.treps.render.viewer.Canvases;
 import org.treps.render.viewer.HeadCoupling;
@@ -23,8 +24,11 @@ final class ViewCommand implements Callable<Integer> {
     @Option(names = "--window", paramLabel = "WxH", defaultValue = "1280x800", description = "Largest window size; the canvas's aspect is kept (default ${DEFAULT-VALUE}).")
     String window;
 
-    @Option(names = "--exit-after", hidden = true, paramLabel = "SECONDS", description = "Close by itself after this long (demos, tests).")
+    @Option(names = "--exit-after", hidden = true, paramLabel = "SECONDS", description = "Close by itself after this long (demos, tests); with --live, this long after the build finished.")
     Double exitAfter;
+
+    @Option(names = "--live", description = "Open the window at once and show the lit surface growing while PAINTING builds.")
+    boolean live;
 
     @Mixin LightingMixin light;
 
@@ -35,12 +39,16 @@ final class ViewCommand implements Callable<Integer> {
     @Override public Integer call() throws InterruptedException {
         requireDisplay("view");
         HeadCoupling coupling = tracking.coupling();
-        PaintingSurfaces.Surface surface = maps.surface();
+        SurfaceOptions.LiveStart start = live ? maps.live() : null;
+        PaintingSurfaces.Surface surface = live
+                ? new PaintingSurfaces.Surface(start.painting().colour(), NormalMap.flat(start.painting().width(), start.painting().height()))
+                : maps.surface();
         int[] max = LightOptions.size(window);
         double scale = Math.min((double) max[0] / surface.colour().width(), (double) max[1] / surface.colour().height());
         PrintWriter err = spec.commandLine().getErr();
         CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(), light.lighting(),
                 notice -> err.println("treps: " + notice));
+        java.util.concurrent.CompletableFuture<Void> built = live ? LiveBuild.start(start, viewer, err) : null;
         TrackedViewerOffset head = tracking.requested() ? tracking.open() : null;
         try {
             if (head != null) {
@@ -53,7 +61,8 @@ final class ViewCommand implements Callable<Integer> {
                 if (failure != null) off.accept(failure);
             }
             ViewerWindow w = ViewerWindow.open(viewer, "TRePS - " + maps.title(), (int) (surface.colour().width() * scale), (int) (surface.colour().height() * scale));
-            closeAfter(w, exitAfter);
+            if (built != null && exitAfter != null) built.whenComplete((v, e) -> closeAfter(w, exitAfter));
+            else closeAfter(w, exitAfter);
             w.awaitClose();
         } finally {
             if (head != null) head.close();

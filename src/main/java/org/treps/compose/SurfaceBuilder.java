@@ -69,9 +69,28 @@ public final class SurfaceBuilder {
                 timings.add(new FilterTiming("strokes", "colour " + options.colour().mix().label, System.nanoTime() - t1, painting.strokeCount()));
             }
         }
+        Textured t = texture(height, chain, options, painting.strokeCount(), timings);
+        height = t.height();
+        NormalMap normals = t.normals();
+        NormalMapFilter nm = t.filter();
+        return new Surface(height, normals, nm.yAxis(), new Timings(timings, System.nanoTime() - start), colour);
+    }
+
+    /**
+     * The normal map {@code given}'s texture filters make of {@code height}, as a build would: the lit
+     * live view of a canvas still being painted ({@link LiveNormals}). Not modified.
+     */
+    public static NormalMap normalsOf(HeightMap height, FilterChain given) {
+        return texture(height, given.enabledOnly(), BuildOptions.defaults(), 0, new ArrayList<>()).normals();
+    }
+
+    private record Textured(HeightMap height, NormalMap normals, NormalMapFilter filter) {}
+
+    /** Steps 2 and 3: the texture filters in order, then the default normals when the chain has no NormalMap. */
+    private static Textured texture(HeightMap height, FilterChain chain, BuildOptions options, long strokes, List<FilterTiming> timings) {
         NormalMap normals = null;
         for (TextureFilter f : chain.textureFilters()) {
-            if (options.cancelled().getAsBoolean()) throw new BuildCancelledException(painting.strokeCount());
+            if (options.cancelled().getAsBoolean()) throw new BuildCancelledException(strokes);
             long t0 = System.nanoTime();
             if (normals != null) normals = ((NormalsFilter) f).apply(normals);
             else if (f instanceof NormalMapFilter nm) normals = nm.normals(height);
@@ -85,7 +104,7 @@ public final class SurfaceBuilder {
             normals = nm.normals(height);
             timings.add(new FilterTiming("texture", "NormalMap (default)", System.nanoTime() - t0, 1));
         }
-        return new Surface(height, normals, nm.yAxis(), new Timings(timings, System.nanoTime() - start), colour);
+        return new Textured(height, normals, nm);
     }
 
     /**

@@ -44,6 +44,8 @@ final class PaintingTab extends JPanel {
     private BuildWorker build;
     private Surface surface;
     private int liveUpdates;
+    private int liveLitUpdates;
+    private volatile boolean showingLit;
     private NormalMap litFor;
     private HeightMap shownHeight;
     private NormalMap shownNormal;
@@ -133,6 +135,7 @@ final class PaintingTab extends JPanel {
 
     void showMode(PreviewMode m) {
         image.setMode(m);
+        showingLit = m == PreviewMode.LIT;
         modeButtons.get(m.ordinal()).setSelected(true);
         if (m == PreviewMode.LIT) ensureLitPreview();
     }
@@ -202,6 +205,19 @@ final class PaintingTab extends JPanel {
         fireChange();
     }
 
+    /** Shows the lit partial surface while a build runs (the lit live view); on the event thread. {@code changed}: it differs from the frame before. */
+    void liveLit(java.awt.image.BufferedImage lit, boolean changed) {
+        if (build == null) return;   // a frame that arrives after the build ended must not replace the final preview
+        if (changed) liveLitUpdates++;
+        image.setImage(PreviewMode.LIT, lit);
+    }
+
+    /** Whether the Lit preview is showing; read by the build's threads. */
+    boolean showsLit() { return showingLit; }
+
+    /** How many lit live frames the builds of this tab have shown that differed from the frame before. */
+    int liveLitUpdates() { return liveLitUpdates; }
+
     /** Shows a partial height map while a build runs (the live view). */
     void liveHeight(HeightMap partial) {
         liveUpdates++;
@@ -259,7 +275,8 @@ final class PaintingTab extends JPanel {
         status.error(null);
         status.progress(0, painting.strokeCount(), Double.NaN);
         status.cancelButton().setEnabled(true);
-        if (painting.hasStrokes() && chain.hasStrokeFilters()) showMode(PreviewMode.HEIGHT);
+        // the Lit preview grows live too; any other preview switches to the live height
+        if (painting.hasStrokes() && chain.hasStrokeFilters() && !showingLit) showMode(PreviewMode.HEIGHT);
         build = new BuildWorker(this, chain, done -> {
             surface = done;
             builtMaps(done.heightMap(), done.normalMap());

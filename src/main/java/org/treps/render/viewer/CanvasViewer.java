@@ -43,8 +43,9 @@ public abstract class CanvasViewer implements AutoCloseable {
     /** The quad spans x -1..1 and y -aspect..aspect at z = 0, so the nominal view shows its full width. */
     static final double HALF_WIDTH = 1.0;
 
-    protected final RgbaImage colour;
-    protected final NormalMap normals;
+    /** The maps shown; replaced by {@link #setMaps} (the texture suppliers read them when they run). */
+    protected volatile RgbaImage colour;
+    protected volatile NormalMap normals;
     protected final CanvasSpace space;
     private final Canvas3D canvas;
     private volatile Lighting lighting;
@@ -177,6 +178,22 @@ public abstract class CanvasViewer implements AutoCloseable {
     }
 
     /**
+     * Shows new maps of the same size in the running scene, as a live build does (treps view --live): every
+     * texture is made again from them. Any thread.
+     */
+    public synchronized void setMaps(RgbaImage newColour, NormalMap newNormals) {
+        if (newColour.width() != colour.width() || newColour.height() != colour.height() || !newNormals.sameSize(colour.width(), colour.height()))
+            throw new IllegalArgumentException("the viewer shows " + colour.width() + "x" + colour.height() + "; got a colour image "
+                    + newColour.width() + "x" + newColour.height() + " and normals " + newNormals.width() + "x" + newNormals.height());
+        colour = newColour;
+        normals = newNormals;
+        for (TextureUnitState u : units.stream().map(Map.Entry::getKey).toList()) renewTexture(u);
+    }
+
+    /** The texture unit now in {@code slot} of the canvas's appearance (renewing replaces units). */
+    protected final TextureUnitState unitAt(int slot) { return appearance.getTextureUnitState(slot); }
+
+    /**
      * A texture unit whose texture {@code make} builds; subclasses get their units here so that off-screen
      * frames can re-create the textures (see {@link #renderOffScreen()}).
      */
@@ -188,7 +205,7 @@ public abstract class CanvasViewer implements AutoCloseable {
     }
 
     /** Swaps {@code unit} (from {@link #textureUnit}) for one with a freshly made texture; returns the new unit. */
-    protected final TextureUnitState renewTexture(TextureUnitState unit) {
+    protected final synchronized TextureUnitState renewTexture(TextureUnitState unit) {
         for (int i = 0; i < units.size(); i++) {
             Map.Entry<TextureUnitState, Supplier<Texture2D>> u = units.get(i);
             if (u.getKey() != unit) continue;
@@ -208,7 +225,7 @@ public abstract class CanvasViewer implements AutoCloseable {
      * off-screen canvas's first with black textures ; giving the appearance fresh TextureUnitStates with fresh
      * Texture2D objects before each later frame works around it (setting a new texture on the old unit does not).
      */
-    public BufferedImage renderOffScreen() {
+    public synchronized BufferedImage renderOffScreen() {
         frame();   // frame-driven behaviours do not wake for off-screen canvases; do their work here
         if (offScreenFrames++ > 0)
             for (TextureUnitState u : units.stream().map(Map.Entry::getKey).toList()) renewTexture(u);

@@ -18,7 +18,6 @@ import org.treps.render.Lighting;
  */
 final class GouraudViewer extends CanvasViewer {
     private TextureAttributes lightMap, lightColour;
-    private TextureUnitState normalUnit;
     private double bump = 1.0;
 
     GouraudViewer(Canvas3D canvas, RgbaImage colour, NormalMap normals, Lighting lighting) {
@@ -37,7 +36,7 @@ final class GouraudViewer extends CanvasViewer {
 
         Appearance appearance = new Appearance();
         appearance.setTextureUnitState(new TextureUnitState[] {
-                normalUnit = textureUnit(() -> CanvasTextures3D.normals(normals, bump), lightMap),
+                textureUnit(() -> CanvasTextures3D.normals(normals, bump), lightMap),
                 textureUnit(() -> CanvasTextures3D.colour(colour), modulate),
                 textureUnit(() -> CanvasTextures3D.colour(colour), lightColour),   // any texture enables the unit; only its constant is read
         });
@@ -66,7 +65,7 @@ final class GouraudViewer extends CanvasViewer {
         setColours(l);
         if (l.bumpStrength() != bump) {
             bump = l.bumpStrength();
-            normalUnit = renewTexture(normalUnit);
+            renewTexture(unitAt(0));
         }
     }
 

@@ -1,0 +1,54 @@
+package org.treps.render;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import java.nio.file.Path;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.EnumSource;
+import org.junit.jupiter.api.Test;
+import org.treps.cli.Cli;
+import org.treps.model.NormalMap;
+import org.treps.model.RgbaImage;
+import org.treps.render.reference.ReferenceRenderer;
+import org.treps.render.viewer.CanvasViewer;
+import org.treps.render.viewer.Canvases;
+import org.treps.render.viewer.Viewers;
+
+/** The live 3-D view: a running viewer takes new maps (as a build grows) and {@code treps view --live} feeds it. Needs xvfb-run. */
+class LiveViewerTest {
+    private static final int W = 96, H = 64;
+
+    @BeforeAll static void needsADisplay() {
+        Assumptions.assumeTrue(Canvases.displayAvailable(), "Java 3D needs an X display (run under xvfb-run)");
+    }
+
+    @ParameterizedTest @EnumSource(value = Shading.class, names = {"PHONG", "GOURAUD", "COOK_TORRANCE"})
+    void newMapsShowInTheNextFrame(Shading shading) {
+        RgbaImage first = TestSurfaces.painting(W, H, 31), second = TestSurfaces.painting(W, H, 32);
+        NormalMap bumpy = TestSurfaces.bumpy(W, H, 33);
+        Lighting l = Lighting.defaults();
+        try (CanvasViewer viewer = Viewers.create(shading, Canvases.offScreen(W, H), first, NormalMap.flat(W, H), l)) {
+            viewer.renderOffScreen();
+            viewer.setMaps(second, bumpy);
+            RgbaImage actual = Java3DViewerTest.toRgba(viewer.renderOffScreen());
+            assertThat(Java3DViewerTest.TOLERANCE.compare("live-" + shading.cliName(), ReferenceRenderer.render(second, bumpy, shading, l), actual)).isNull();
+            assertThatThrownBy(() -> viewer.setMaps(TestSurfaces.painting(W + 1, H, 1), NormalMap.flat(W + 1, H)))
+                    .isInstanceOf(IllegalArgumentException.class).hasMessageContaining("shows 96x64");
+        }
+    }
+
+    @Test void viewLiveBuildsWhileTheWindowIsOpenAndSaysHowManyFramesItShowed() {
+        Cli r = Cli.run("view", Path.of("samples", "astronaut-dabs").toString(), "--live", "--exit-after", "0.5");
+        assertThat(r.code()).as(r.toString()).isZero();
+        assertThat(r.err()).containsPattern("live view: built astronaut-dabs in [0-9.]+ s, [1-9][0-9]* frames? on the way");
+    }
+
+    @Test void viewLiveNeedsAPainting() {
+        Cli r = Cli.run("view", "--colour", "a.png", "--normal", "b.png", "--live");
+        assertThat(r.code()).isEqualTo(2);
+        assertThat(r.err()).contains("--live builds a PAINTING while it shows it");
+    }
+}
