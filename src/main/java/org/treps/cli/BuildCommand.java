@@ -1,9 +1,7 @@
 package org.treps.cli;
 
 import java.io.PrintWriter;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
@@ -11,11 +9,11 @@ import org.treps.compose.BuildOptions;
 import org.treps.compose.Surface;
 import org.treps.compose.SurfaceBuilder;
 import org.treps.filters.FilterChain;
-import org.treps.filters.NormalMapFilter.YAxis;
 import org.treps.compose.colour.ColourMix;
 import org.treps.io.ImageFiles;
+import org.treps.model.YAxis;
 import org.treps.io.PaintingFiles;
-import org.treps.io.StrokeFileWriter;
+import org.treps.io.InputFiles;
 import org.treps.io.chain.ChainPresets;
 import org.treps.io.maps.HeightMapFiles;
 import org.treps.io.maps.NormalMapFiles;
@@ -59,7 +57,7 @@ public final class BuildCommand implements Callable<Integer> {
     @Option(names = "--ground", paramLabel = "#RRGGBB", description = "The canvas colour under the strokes for --colour (default: #FFFFFF, white gesso).")
     String ground;
 
-    @Option(names = "--bits", paramLabel = "8|16", defaultValue = "8", description = "Height map depth; 16 needs PNG (default: ${DEFAULT-VALUE}).")
+    @Option(names = "--bits", paramLabel = "8|16", defaultValue = "8", description = "Bits a channel of both maps; 16 needs PNG (default: ${DEFAULT-VALUE}).")
     int bits;
 
     @Option(names = "--normal-y", paramLabel = "up|down",
@@ -76,7 +74,7 @@ public final class BuildCommand implements Callable<Integer> {
         int n = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
         if (n < 1 || n > BuildOptions.MAX_THREADS)
             throw new CommandLine.ParameterException(spec.commandLine(), "--threads must lie in 1.." + BuildOptions.MAX_THREADS + ", was " + n);
-        YAxis y = parseY();
+        YAxis y = parseY(normalY, spec.commandLine());
         BuildOptions.Colour colour = null;
         if (colourOut != null) {
             if (!colourOut.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".png"))
@@ -88,6 +86,11 @@ public final class BuildCommand implements Callable<Integer> {
 
         FilterChain filterChain = ChainPresets.presetOrFile(chain);
         Painting p = PaintingFiles.open(painting);
+        InputFiles inputFiles = InputFiles.of(p).and(ChainPresets.fileOf(chain));
+        // refused before the build, so a mistyped output costs no time
+        if (heightOut != null) inputFiles.refuse(heightOut);
+        if (normalOut != null) inputFiles.refuse(normalOut);
+        if (colourOut != null) inputFiles.refuse(colourOut);
         Surface surface;
         try (ConsoleProgress progress = new ConsoleProgress("build " + p.name())) {
             surface = SurfaceBuilder.build(p, filterChain, BuildOptions.defaults().withThreads(n).withProgress(progress).withColour(colour));
@@ -95,14 +98,14 @@ public final class BuildCommand implements Callable<Integer> {
         YAxis convention = y != null ? y : surface.yAxis();
 
         Path height = heightOut, normal = normalOut;
-        Path[] inputs = inputs(p);
+        Path[] inputs = inputFiles.toArray();
         if (height == null && normal == null && colourOut == null) {
             List<Path> written = SurfaceFiles.write(surface, Path.of(""), p.name(), bits, convention, inputs);
             height = written.get(0);
             normal = written.get(1);
         } else {
             if (height != null) HeightMapFiles.write(surface.heightMap(), height, bits, inputs);
-            if (normal != null) NormalMapFiles.write(surface.normalMap(), normal, convention, inputs);
+            if (normal != null) NormalMapFiles.write(surface.normalMap(), normal, convention, bits, inputs);
         }
 
         if (colourOut != null) ImageFiles.writePng(surface.colour(), colourOut, inputs);
@@ -112,28 +115,19 @@ public final class BuildCommand implements Callable<Integer> {
                 chain, n, n == 1 ? "" : "s");
         out.print(surface.timings().format());
         if (height != null) out.println("height map: " + height + " (" + bits + "-bit)");
-        if (normal != null) out.println("normal map: " + normal + " (+Y " + (convention == YAxis.UP ? "up, OpenGL" : "down, DirectX") + ")");
+        if (normal != null) out.println("normal map: " + normal + " (" + bits + "-bit, +Y " + (convention == YAxis.UP ? "up, OpenGL" : "down, DirectX") + ")");
         if (colourOut != null) out.printf(Locale.ROOT, "colour image: %s (%s over #%06X)%n", colourOut, colour.mix().label, colour.groundRgb());
         out.flush();
         return Main.OK;
     }
 
-    private YAxis parseY() {
+    /** --normal-y's value (also for {@code mesh}); null when not given. */
+    static YAxis parseY(String normalY, CommandLine cl) {
         if (normalY == null) return null;
         return switch (normalY.toLowerCase(Locale.ROOT)) {
             case "up", "gl", "opengl" -> YAxis.UP;
             case "down", "dx", "directx" -> YAxis.DOWN;
-            default -> throw new CommandLine.ParameterException(spec.commandLine(), "--normal-y must be up or down, was " + normalY);
+            default -> throw new CommandLine.ParameterException(cl, "--normal-y must be up or down, was " + normalY);
         };
-    }
-
-    /** The painting's own files, which no export may replace. */
-    private Path[] inputs(Painting p) {
-        List<Path> in = new ArrayList<>();
-        in.add(painting);
-        if (Files.isDirectory(painting)) in.add(painting.resolve(StrokeFileWriter.XML_NAME));
-        if (p.source() != null) in.add(p.source());
-        if (!ChainPresets.names().contains(chain.toLowerCase(Locale.ROOT))) in.add(Path.of(chain));
-        return in.toArray(new Path[0]);
     }
 }

@@ -4,6 +4,7 @@ import java.nio.file.Path;
 import org.treps.compose.BuildOptions;
 import org.treps.compose.SurfaceBuilder;
 import org.treps.filters.FilterChain;
+import org.treps.io.InputFiles;
 import org.treps.io.PaintingFiles;
 import org.treps.model.NormalMap;
 import org.treps.model.Painting;
@@ -25,9 +26,10 @@ public final class PaintingSurfaces {
         Painting p = PaintingFiles.open(painting);
         try (ConsoleProgress progress = new ConsoleProgress("build " + p.name())) {
             org.treps.compose.Surface built = SurfaceBuilder.build(p, chain, BuildOptions.defaults().withProgress(progress).withColour(colour));
-            return new Surface(colour != null ? built.colour() : p.colour(), built.normalMap());
+            return new Surface(colour != null ? built.colour() : p.colour(), built.normalMap(), InputFiles.of(p));
         }
     }
 
-    record Surface(RgbaImage colour, NormalMap normals) {}
+    /** @param inputs the files it was read from, which no output may replace */
+    record Surface(RgbaImage colour, NormalMap normals, InputFiles inputs) {}
 }

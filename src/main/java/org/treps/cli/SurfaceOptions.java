@@ -3,10 +3,11 @@ package org.treps.cli;
 import java.nio.file.Path;
 import org.treps.compose.BuildOptions;
 import org.treps.filters.FilterChain;
-import org.treps.filters.NormalMapFilter.YAxis;
 import org.treps.io.PaintingFiles;
 import org.treps.model.Painting;
+import org.treps.model.YAxis;
 import org.treps.io.ImageFiles;
+import org.treps.io.InputFiles;
 import org.treps.io.chain.ChainPresets;
 import org.treps.io.maps.NormalMapFiles;
 import org.treps.model.BadInputException;
@@ -41,7 +42,7 @@ final class SurfaceOptions {
 
     @CommandLine.Spec(CommandLine.Spec.Target.MIXEE) CommandLine.Model.CommandSpec spec;
 
-    /** The colour image and normal map: read from --colour/--normal, or built from PAINTING. */
+    /** The colour image and normal map, read from --colour/--normal or built from PAINTING, with every file they came from (InputFiles). */
     PaintingSurfaces.Surface surface() {
         CommandLine cl = spec.commandLine();
         if (painting != null && (colour != null || normal != null))
@@ -49,9 +50,11 @@ final class SurfaceOptions {
         if (painting == null && (colourMix != null || ground != null))
             throw new CommandLine.ParameterException(cl, "--colour-mix and --ground composite the strokes of a PAINTING");
         if (ground != null && colourMix == null) throw new CommandLine.ParameterException(cl, "--ground needs --colour-mix alpha|km");
-        if (painting != null)
-            return PaintingSurfaces.build(painting, ChainPresets.presetOrFile(chain != null ? chain : PaintingSurfaces.DEFAULT_CHAIN),
+        if (painting != null) {
+            PaintingSurfaces.Surface built = PaintingSurfaces.build(painting, ChainPresets.presetOrFile(chain != null ? chain : PaintingSurfaces.DEFAULT_CHAIN),
                     colourMix == null ? null : ColourChoice.parse(cl, colourMix, ground, null));
+            return new PaintingSurfaces.Surface(built.colour(), built.normals(), built.inputs().and(ChainPresets.fileOf(chain)));
+        }
         if (colour == null || normal == null)
             throw new CommandLine.ParameterException(cl, "need PAINTING, or both --colour and --normal");
         if (chain != null)
@@ -62,7 +65,7 @@ final class SurfaceOptions {
             throw new BadInputException(normal, "normal map is " + size[0] + "x" + size[1] + " but the colour image "
                     + colour.getFileName() + " is " + c.width() + "x" + c.height());
         NormalMap n = NormalMapFiles.read(normal, c.width(), c.height(), YAxis.UP);
-        return new PaintingSurfaces.Surface(c, n);
+        return new PaintingSurfaces.Surface(c, n, InputFiles.of(colour, normal));
     }
 
     /**
@@ -80,12 +83,6 @@ final class SurfaceOptions {
     }
 
     record LiveStart(Painting painting, FilterChain chain, BuildOptions.Colour colour) {}
-
-    /** The inputs an output must never overwrite. */
-    Path[] inputs() {
-        boolean chainFile = chain != null && !ChainPresets.names().contains(chain.toLowerCase(java.util.Locale.ROOT));
-        return new Path[] {painting, colour, normal, chainFile ? Path.of(chain) : null};
-    }
 
     /** A short name for a window title. */
     String title() { return (painting != null ? painting : colour != null ? colour : Path.of("canvas")).getFileName().toString(); }

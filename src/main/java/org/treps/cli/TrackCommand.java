@@ -10,6 +10,7 @@ import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.treps.io.AtomicFiles;
+import org.treps.io.InputFiles;
 import org.treps.model.BadInputException;
 import org.treps.model.CameraSettings;
 import org.treps.model.CameraSettings.Detector;
@@ -35,7 +36,7 @@ final class TrackCommand implements Callable<Integer> {
 
     @ArgGroup(exclusive = true, multiplicity = "1") Input input;
 
-    @Option(names = "--detector", paramLabel = "NAME", description = "haar, haar-alt2, profile, lbp or blazeface (default: from the settings file, else haar)")
+    @Option(names = "--detector", paramLabel = "NAME", description = "haar, haar-alt2, profile, lbp, blazeface or blazeface-full (default: from the settings file, else blazeface-full)")
     String detector;
 
     @Option(names = "--csv", paramLabel = "OUT.csv", description = "write the rows here (default: standard output)") Path csv;
@@ -81,7 +82,7 @@ final class TrackCommand implements Callable<Integer> {
     }
 
     private void writeAtomically(FrameSource source, CameraSettings s, WindowSize fit, double limit) {
-        Path[] inputs = input.replay != null ? new Path[] {input.replay} : new Path[0];
+        Path[] inputs = InputFiles.of(input.replay, settingsFile != null ? settingsFile : CameraSettingsFile.defaultPath()).toArray();
         AtomicFiles.write(csv, temp -> {
             try (Writer out = Files.newBufferedWriter(temp, StandardCharsets.UTF_8)) {
                 write(source, s, fit, limit, out);
@@ -108,7 +109,8 @@ final class TrackCommand implements Callable<Integer> {
         try {
             return Detector.valueOf(name.trim().toUpperCase(Locale.ROOT).replace('-', '_'));
         } catch (IllegalArgumentException e) {
-            throw new BadInputException("--detector " + name + " is not one of haar, haar-alt2, profile, lbp, blazeface");
+            throw new BadInputException("--detector " + name + " is not one of "
+                    + String.join(", ", java.util.Arrays.stream(Detector.values()).map(Detector::cliName).toList()));
         }
     }
 

@@ -41,7 +41,7 @@ final class ViewCommand implements Callable<Integer> {
         HeadCoupling coupling = tracking.coupling();
         SurfaceOptions.LiveStart start = live ? maps.live() : null;
         PaintingSurfaces.Surface surface = live
-                ? new PaintingSurfaces.Surface(start.painting().colour(), NormalMap.flat(start.painting().width(), start.painting().height()))
+                ? new PaintingSurfaces.Surface(start.painting().colour(), NormalMap.flat(start.painting().width(), start.painting().height()), org.treps.io.InputFiles.of(start.painting()))
                 : maps.surface();
         int[] max = LightOptions.size(window);
         double scale = Math.min((double) max[0] / surface.colour().width(), (double) max[1] / surface.colour().height());

@@ -1,18 +1,18 @@
 package org.treps.compose;
 
 import java.util.Objects;
-import org.treps.filters.NormalMapFilter;
 import org.treps.model.HeightMap;
 import org.treps.model.NormalMap;
 import org.treps.model.RgbaImage;
+import org.treps.model.YAxis;
 
 /**
  * The result of a build: the height field, its normal map (+y up, whatever {@code yAxis} says),
  * the Y convention exports should use by default, the time each step took, and the colour image
  * composited from the strokes when the build asked for one ({@link BuildOptions#colour()}; else null).
  */
-public record Surface(HeightMap heightMap, NormalMap normalMap, NormalMapFilter.YAxis yAxis, Timings timings, RgbaImage colour) {
-    public Surface(HeightMap heightMap, NormalMap normalMap, NormalMapFilter.YAxis yAxis, Timings timings) {
+public record Surface(HeightMap heightMap, NormalMap normalMap, YAxis yAxis, Timings timings, RgbaImage colour) {
+    public Surface(HeightMap heightMap, NormalMap normalMap, YAxis yAxis, Timings timings) {
         this(heightMap, normalMap, yAxis, timings, null);
     }
 

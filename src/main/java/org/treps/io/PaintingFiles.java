@@ -14,7 +14,8 @@ public final class PaintingFiles {
 
     /**
      * A folder (holding painting.xml) or an .xml file is read as a stroke painting; any other file as a
-     * plain image (PNG, JPEG, GIF, BMP, 16-bit gray PNG), which becomes a painting with no strokes.
+     * plain image (PNG, JPEG, GIF, BMP, 16-bit gray or RGB PNG), which becomes a painting with no strokes;
+     * a 16-bit image keeps its depth for the starting height ({@link Painting#deepColour()}).
      *
      * @throws BadInputException when the path is missing, unreadable or not a valid painting
      */
@@ -33,7 +34,8 @@ public final class PaintingFiles {
         if (!Files.exists(path)) throw new BadInputException(path, "file not found");
         if (!Files.isRegularFile(path)) throw new BadInputException(path, "is not a regular file");
         if (looksLikeXml(path)) return StrokeFileReader.read(path, progress);
-        return Painting.ofImage(baseName(path), path, ImageFiles.read(path));
+        java.awt.image.BufferedImage image = ImageFiles.readBuffered(path);
+        return Painting.ofImage(baseName(path), path, ImageFiles.toRgba(image), ImageFiles.deep(image));
     }
 
     private static String baseName(Path file) {
@@ -55,5 +57,26 @@ public final class PaintingFiles {
         } catch (IOException e) {
             throw new BadInputException(path, "cannot read (" + e.getMessage() + ")", e);
         }
+    }
+
+    /**
+     * Decodes every image {@code painting} is read from (the colour image and each atlas page), which
+     * opening it only checks by header, and refuses the first that is truncated or corrupt.
+     *
+     * @return how many images were decoded
+     * @throws BadInputException naming the image that does not decode
+     */
+    public static int decodeEveryImage(Painting painting) {
+        if (painting.isPlainImage()) {
+            painting.colour();   // decoded when opened; here for a painting made in memory
+            return 1;
+        }
+        int n = 0;
+        for (Path f : painting.files()) {
+            if (f.equals(painting.source()) || !Files.isRegularFile(f) || looksLikeXml(f)) continue;
+            ImageFiles.readBuffered(f);
+            n++;
+        }
+        return n;
     }
 }

@@ -5,39 +5,68 @@ import java.util.List;
 
 /**
  * The uniform values a fragment shader needs, worked out once from a {@link Lighting} so that the
- * OSMesa and Java 3D hosts set exactly the same numbers. Texture units: colour 0, normals 1.
+ * OSMesa and Java 3D hosts set exactly the same numbers. Texture units: colour 0, normals 1 (with the height in
+ * alpha when a relief is drawn), horizons 2 and 3.
  */
 public final class Uniforms {
-    public static final int COLOUR_UNIT = 0, NORMAL_UNIT = 1;
+    public static final int COLOUR_UNIT = 0, NORMAL_UNIT = 1, HORIZON_LOW_UNIT = 2, HORIZON_HIGH_UNIT = 3;
 
     /** One uniform: an int (samplers, counts), a float, or {@code values.length / 3} vec3s. */
     public record Value(String name, Kind kind, float[] values) {}
 
-    public enum Kind { INT, FLOAT, VEC3, VEC3_ARRAY }
+    public enum Kind { INT, FLOAT, VEC2, VEC3, VEC3_ARRAY }
 
     private Uniforms() {}
 
     /** The uniforms {@code shading}'s fragment shader declares, for a canvas of {@code space}. */
     public static List<Value> of(Shading shading, Lighting lighting, CanvasSpace space) {
+        return of(shading, lighting, space, Relief.NONE, null);
+    }
+
+    /**
+     * As above plus the uniforms of {@code relief}'s switches, for {@code maps} as uploaded ({@code maps} may be null
+     * only when {@code relief} uses no height). The strengths are 1 for what {@code relief} switches on and 0 for the
+     * rest, so a host compiled with every switch (Java 3D) can turn one off by uniform alone.
+     */
+    public static List<Value> of(Shading shading, Lighting lighting, CanvasSpace space, Relief relief, ReliefMaps maps) {
+        List<Value> out = base(shading, lighting, space);
+        if (shading == Shading.FLAT || !shading.usesShader() || maps == null) return out;
+        out.add(new Value("horizonLow", Kind.INT, new float[] {HORIZON_LOW_UNIT}));
+        out.add(new Value("horizonHigh", Kind.INT, new float[] {HORIZON_HIGH_UNIT}));
+        out.add(scalar("depth", maps.depthInCanvasWidths()));
+        out.add(scalar("lightSize", relief.lightSize()));
+        out.add(scalar("shadowStrength", relief.shadows() ? 1 : 0));
+        out.add(scalar("occlusionStrength", relief.occlusion() ? 1 : 0));
+        double[] eye = relief.eye() != null ? space.point(relief.eye().x(), relief.eye().y(), relief.eye().z()) : space.viewer(lighting);
+        out.add(new Value("eyePos", Kind.VEC3, new float[] {(float) eye[0], (float) eye[1], (float) eye[2]}));
+        out.add(new Value("texels", Kind.VEC2, new float[] {maps.heights().width(), maps.heights().height()}));
+        return out;
+    }
+
+    private static List<Value> base(Shading shading, Lighting lighting, CanvasSpace space) {
         List<Value> out = new ArrayList<>();
         out.add(new Value("colourMap", Kind.INT, new float[] {COLOUR_UNIT}));
         if (shading == Shading.FLAT || !shading.usesShader()) return out;
         out.add(new Value("normalMap", Kind.INT, new float[] {NORMAL_UNIT}));
-        int count = lighting.lights().size();
+        List<Light> lights = lighting.shadedLights();
+        int count = lights.size();
         // arrays as long as the lights: the shaders are compiled with LIGHT_SLOTS = the light count
         float[] pos = new float[3 * count];
         float[] col = new float[3 * count];
+        float[] infinity = new float[3 * count];   // x = 1: lightPos holds a direction (vec3 so it rides the vec3-array path)
         for (int i = 0; i < count; i++) {
-            Light l = lighting.lights().get(i);
+            Light l = lights.get(i);
             double[] p = space.light(l);
             for (int k = 0; k < 3; k++) pos[3 * i + k] = (float) p[k];
             col[3 * i] = (float) l.red();
             col[3 * i + 1] = (float) l.green();
             col[3 * i + 2] = (float) l.blue();
+            infinity[3 * i] = l.directional() ? 1 : 0;
         }
         out.add(new Value("lightCount", Kind.INT, new float[] {count}));
         out.add(new Value("lightPos", Kind.VEC3_ARRAY, pos));
         out.add(new Value("lightColour", Kind.VEC3_ARRAY, col));
+        out.add(new Value("lightAtInfinity", Kind.VEC3_ARRAY, infinity));
         double[] v = space.viewer(lighting);
         out.add(new Value("viewerPos", Kind.VEC3, new float[] {(float) v[0], (float) v[1], (float) v[2]}));
         out.add(scalar("aspect", space.aspect()));
@@ -46,6 +75,15 @@ public final class Uniforms {
         out.add(scalar("specular", lighting.specular()));
         out.add(scalar("attenuationRadius", lighting.attenuationRadius()));
         out.add(scalar("bumpStrength", lighting.bumpStrength()));
+        RenderMode m = lighting.mode();
+        out.add(new Value("renderMode", Kind.INT, new float[] {m.kind().shaderCode()}));
+        out.add(scalar("seDiffuse", m.seDiffuse()));
+        out.add(scalar("seSpecular", m.seSpecular()));
+        out.add(scalar("seExponent", m.seExponent()));
+        out.add(scalar("gain", m.gain()));
+        out.add(scalar("unsharpGain", m.unsharpGain()));
+        // one step of the unsharp blur in texture coordinates: the radius in texels of this canvas
+        out.add(new Value("unsharpStep", Kind.VEC2, new float[] {(float) m.unsharpRadius() / space.width(), (float) m.unsharpRadius() / space.height()}));
         if (shading == Shading.COOK_TORRANCE) {
             out.add(scalar("roughness", lighting.roughness()));
             out.add(scalar("f0", lighting.f0()));
