@@ -23,6 +23,9 @@ uniform float diffuse;
 uniform float specular;
 uniform float attenuationRadius; // 0 = no attenuation
 uniform float bumpStrength;
+uniform float varnish;           // clear-coat gloss, 0 = none (render.Varnish)
+uniform float varnishRoughness;  // its Beckmann m
+uniform vec2 varnishStep;        // the blur of the coat's normals: tap spacing in texture coordinates
 varying vec2 texCoord;
 
 #if defined(SHADOWS) || defined(OCCLUSION) || defined(PARALLAX)
@@ -94,6 +97,37 @@ float lightVisible(vec3 toLight, float d, vec4 low, vec4 high) {
 
 #include "modes.glsl"
 
+// Varnish follows the levelled surface: the normal of a 5x5 binomial blur (1 4 6 4 1 in each direction, a
+// Gaussian of sigma = one tap spacing) of the normal texture whose taps lie varnishStep apart, on texel centres at
+// the texture's own size so GL_NEAREST and GL_LINEAR agree; relief that repeats every two taps vanishes exactly
+vec3 varnishNormal(vec2 uv) {
+    vec3 blur = vec3(0.0);
+    for (int j = -2; j <= 2; j++)
+        for (int i = -2; i <= 2; i++) {
+            float wi = i == 0 ? 6.0 : (i == 1 || i == -1 ? 4.0 : 1.0);
+            float wj = j == 0 ? 6.0 : (j == 1 || j == -1 ? 4.0 : 1.0);
+            blur += wi * wj * texture2D(normalMap, uv + vec2(float(i), float(j)) * varnishStep).rgb;
+        }
+    return surfaceNormal(blur / 256.0);
+}
+
+// The coat's highlight, D F G / (4 (n.v)(n.l)) times n.l: normalised Beckmann D, Schlick F with F0 = 0.04
+// (a dielectric of index 1.5), the Cook-Torrance G
+float varnishLobe(vec3 n, vec3 l, vec3 v) {
+    float nl = dot(n, l);
+    if (nl <= 0.0) return 0.0;
+    vec3 h = normalize(l + v);
+    float nh = max(dot(n, h), 1e-4);
+    float nv = max(dot(n, v), 1e-4);
+    float vh = max(dot(v, h), 1e-4);
+    float m2 = varnishRoughness * varnishRoughness;
+    float c2 = nh * nh;
+    float beckmann = exp(-(1.0 - c2) / (c2 * m2)) / (3.14159265 * m2 * c2 * c2);
+    float fresnel = 0.04 + 0.96 * pow(1.0 - vh, 5.0);
+    float geometric = min(1.0, min(2.0 * nh * nv / vh, 2.0 * nh * nl / vh));
+    return beckmann * fresnel * geometric / (4.0 * nv);
+}
+
 // the seed's bounding-sphere falloff: full strength at the light, nothing beyond the radius
 float attenuation(float d) {
     return attenuationRadius > 0.0 ? clamp(1.0 - d / attenuationRadius, 0.0, 1.0) : 1.0;
@@ -128,6 +162,8 @@ void main() {
     open = 1.0 - occlusionStrength * (dot(low, vec4(1.0)) + dot(high, vec4(1.0))) * 0.125;
 #endif
     vec3 sum = ambient * open * base;
+    bool varnished = varnish > 0.0 && renderMode == 0;   // the inspection modes show the paint alone
+    vec3 nCoat = varnished ? varnishNormal(uv) : n;
     for (int i = 0; i < LIGHT_SLOTS; i++) {
         if (i >= lightCount) break;
         vec3 toLight = lightPos[i] - p;
@@ -144,7 +180,9 @@ void main() {
 #ifdef SHADOWS
         lit *= lightVisible(toLight, d, low, high);
 #endif
-        sum += lit * lightColour[i] * modeLight(base, n, l, v, nl);
+        vec3 light = modeLight(base, n, l, v, nl);
+        if (varnished) light += vec3(varnish * varnishLobe(nCoat, l, v));
+        sum += lit * lightColour[i] * light;
     }
     gl_FragColor = vec4(clamp(sum, 0.0, 1.0), 1.0);
 }

@@ -6,6 +6,7 @@ import org.treps.model.BadInputException;
 import org.treps.render.Lighting;
 import org.treps.render.RenderMode;
 import org.treps.render.Shading;
+import org.treps.render.Varnish;
 import picocli.CommandLine.Option;
 
 /** The shading and light options that render, view and kiosk share. */
@@ -76,6 +77,13 @@ final class LightingMixin {
     @Option(names = "--f0", paramLabel = "F0", description = "Cook-Torrance Fresnel reflectance at normal incidence (default 0.2).")
     Double f0;
 
+    @Option(names = "--varnish", paramLabel = "GLOSS",
+            description = "Clear coat over the paint: a sharp Fresnel highlight (F0 0.04) on the smoothed surface; 0 none, 1 freshly varnished (default 0). Lit shaders only.")
+    Double varnish;
+
+    @Option(names = "--varnish-roughness", paramLabel = "R", description = "The coat's microfacet slope, smaller is sharper (default " + Varnish.DEFAULT_ROUGHNESS + ").")
+    Double varnishRoughness;
+
     Shading shading() { return Shading.parse(shader); }
 
     RenderMode renderMode() {
@@ -98,6 +106,9 @@ final class LightingMixin {
             if (bump != null) l = l.withBumpStrength(bump);
             if (roughness != null || f0 != null)
                 l = l.withMicrofacets(roughness == null ? l.roughness() : roughness, f0 == null ? l.f0() : f0);
+            if (varnish != null || varnishRoughness != null)
+                l = l.withVarnish(new Varnish(varnish == null ? 0 : varnish,
+                        varnishRoughness == null ? Varnish.DEFAULT_ROUGHNESS : varnishRoughness, Varnish.DEFAULT_BLUR_TEXELS));
         } catch (IllegalArgumentException e) {
             throw new BadInputException(e.getMessage());
         }

@@ -17,10 +17,11 @@ import java.util.List;
  * @param f0              Cook-Torrance Fresnel reflectance at normal incidence (0..1)
  * @param bumpStrength    scales the normals' x,y before renormalising: 0 flattens, 1 keeps, >1 exaggerates
  * @param mode            the inspection mode ({@link RenderMode}; default shading unless set)
+ * @param varnish         the clear coat ({@link Varnish#NONE} unless set)
  */
 public record Lighting(List<Light> lights, double ambient, double diffuse, double specular, double shininess,
                        double attenuationRadius, double viewerX, double viewerY, double viewerZ,
-                       double roughness, double f0, double bumpStrength, RenderMode mode) {
+                       double roughness, double f0, double bumpStrength, RenderMode mode, Varnish varnish) {
     /** The shaders hold uniform arrays of this length. */
     public static final int MAX_LIGHTS = 4;
 
@@ -37,6 +38,18 @@ public record Lighting(List<Light> lights, double ambient, double diffuse, doubl
         if (!(bumpStrength >= 0)) throw new IllegalArgumentException("bump strength must not be negative");
         if (!(viewerZ > 0)) throw new IllegalArgumentException("the viewer must be in front of the canvas (z > 0), was " + viewerZ);
         if (mode == null) mode = RenderMode.DEFAULT;
+        if (varnish == null) varnish = Varnish.NONE;
+    }
+
+    /** No varnish. */
+    public Lighting(List<Light> lights, double ambient, double diffuse, double specular, double shininess,
+                    double attenuationRadius, double viewerX, double viewerY, double viewerZ,
+                    double roughness, double f0, double bumpStrength, RenderMode mode) {
+        this(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, mode, Varnish.NONE);
+    }
+
+    public Lighting withVarnish(Varnish v) {
+        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, mode, v);
     }
 
     /** Default shading (no inspection mode). */
@@ -47,7 +60,7 @@ public record Lighting(List<Light> lights, double ambient, double diffuse, doubl
     }
 
     public Lighting withMode(RenderMode m) {
-        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, m);
+        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, m, varnish);
     }
 
     /** The lights the equations use, after the mode's preset (raking) if any. */
@@ -62,7 +75,7 @@ public record Lighting(List<Light> lights, double ambient, double diffuse, doubl
     public Light light() { return lights.get(0); }
 
     public Lighting withLights(List<Light> l) {
-        return new Lighting(l, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, mode);
+        return new Lighting(l, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, mode, varnish);
     }
 
     public Lighting withLight(Light l) { return withLights(List.of(l)); }
@@ -75,7 +88,7 @@ public record Lighting(List<Light> lights, double ambient, double diffuse, doubl
     }
 
     public Lighting withMaterial(double ka, double kd, double ks, double q) {
-        return new Lighting(lights, ka, kd, ks, q, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, mode);
+        return new Lighting(lights, ka, kd, ks, q, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, mode, varnish);
     }
 
     public Lighting withSpecular(double ks) { return withMaterial(ambient, diffuse, ks, shininess); }
@@ -83,18 +96,18 @@ public record Lighting(List<Light> lights, double ambient, double diffuse, doubl
     public Lighting withShininess(double q) { return withMaterial(ambient, diffuse, specular, q); }
 
     public Lighting withAttenuationRadius(double r) {
-        return new Lighting(lights, ambient, diffuse, specular, shininess, r, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, mode);
+        return new Lighting(lights, ambient, diffuse, specular, shininess, r, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, mode, varnish);
     }
 
     public Lighting withViewer(double x, double y, double z) {
-        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, x, y, z, roughness, f0, bumpStrength, mode);
+        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, x, y, z, roughness, f0, bumpStrength, mode, varnish);
     }
 
     public Lighting withMicrofacets(double m, double fresnel0) {
-        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, m, fresnel0, bumpStrength, mode);
+        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, m, fresnel0, bumpStrength, mode, varnish);
     }
 
     public Lighting withBumpStrength(double s) {
-        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, s, mode);
+        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, s, mode, varnish);
     }
 }

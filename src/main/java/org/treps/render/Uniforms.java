@@ -84,6 +84,10 @@ public final class Uniforms {
         out.add(scalar("unsharpGain", m.unsharpGain()));
         // one step of the unsharp blur in texture coordinates: the radius in texels of this canvas
         out.add(new Value("unsharpStep", Kind.VEC2, new float[] {(float) m.unsharpRadius() / space.width(), (float) m.unsharpRadius() / space.height()}));
+        Varnish coat = lighting.varnish();
+        out.add(scalar("varnish", coat.gloss()));
+        out.add(scalar("varnishRoughness", coat.roughness()));
+        out.add(new Value("varnishStep", Kind.VEC2, new float[] {(float) coat.blurTexels() / space.width(), (float) coat.blurTexels() / space.height()}));
         if (shading == Shading.COOK_TORRANCE) {
             out.add(scalar("roughness", lighting.roughness()));
             out.add(scalar("f0", lighting.f0()));

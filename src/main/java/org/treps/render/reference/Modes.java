@@ -27,5 +27,22 @@ final class Modes {
         return e;
     }
 
+    private static final int[] BINOMIAL = {1, 4, 6, 4, 1};
+
+    /** lit.glsl's varnishNormal: the encoded normal of a 5x5 binomial blur of taps {@code r} texels apart, edges clamped. */
+    static double[] varnishTexel(byte[] texture, int at, int w, int h, int r) {
+        int texel = at / 3, tx = texel % w, ty = texel / w;
+        double[] blur = new double[3];
+        for (int j = -2; j <= 2; j++)
+            for (int i = -2; i <= 2; i++) {
+                double weight = BINOMIAL[i + 2] * BINOMIAL[j + 2];
+                int x = Math.max(0, Math.min(w - 1, tx + i * r)), y = Math.max(0, Math.min(h - 1, ty + j * r));
+                int o = 3 * (y * w + x);
+                for (int c = 0; c < 3; c++) blur[c] += weight * unit(texture[o + c]);
+            }
+        for (int c = 0; c < 3; c++) blur[c] /= 256;
+        return blur;
+    }
+
     private static double unit(byte b) { return (b & 0xff) / 255.0; }
 }

@@ -5,6 +5,7 @@ import org.treps.render.Light;
 import org.treps.render.Lighting;
 import org.treps.render.RenderMode;
 import org.treps.render.Shading;
+import org.treps.render.Varnish;
 
 /**
  * One pixel of the flat, Phong, Blinn-Phong and Cook-Torrance fragment shaders, line for line; the relief's
@@ -49,6 +50,13 @@ final class PixelShader {
         if (mode.kind() == RenderMode.Kind.SPECULAR_ENHANCEMENT) { br = RenderMode.SE_GREY; bg = RenderMode.SE_GREY; bb = RenderMode.SE_GREY; }
         double[] view = normalize(viewer[0] - p[0], viewer[1] - p[1], viewer[2] - p[2]);
         double ka = lighting.ambient() * open;
+        Varnish coat = lighting.varnish();
+        boolean varnished = coat.gloss() > 0 && mode.kind().shaderCode() == 0;
+        double[] nCoat = null;
+        if (varnished) {
+            double[] c = Modes.varnishTexel(normals, at, space.width(), space.height(), coat.blurTexels());
+            nCoat = normalize((c[0] * 2 - 1) * lighting.bumpStrength(), (c[1] * 2 - 1) * lighting.bumpStrength(), c[2] * 2 - 1);
+        }
         double r = ka * br, g = ka * bg, b = ka * bb;
         for (int i = 0; i < lightPositions.length; i++) {
             double[] lp = lightPositions[i];
@@ -87,6 +95,7 @@ final class PixelShader {
                     ks = lighting.specular() * spec;
                 }
             }
+            if (varnished) ks += coat.gloss() * Varnish.lobe(nCoat, l, view, coat.roughness());
             r += att * light.red() * (kd * br + ks);
             g += att * light.green() * (kd * bg + ks);
             b += att * light.blue() * (kd * bb + ks);

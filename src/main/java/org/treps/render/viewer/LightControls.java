@@ -64,6 +64,11 @@ public final class LightControls {
             case KeyEvent.VK_A -> l = l.withShininess(Math.max(1, l.shininess() / 1.25));
             case KeyEvent.VK_E -> l = l.withBumpStrength(l.bumpStrength() + 0.25);
             case KeyEvent.VK_D -> l = l.withBumpStrength(Math.max(0, l.bumpStrength() - 0.25));
+            // the varnish: V more gloss, B less; Y a sharper coat, H a duller one
+            case KeyEvent.VK_V -> l = l.withVarnish(l.varnish().withGloss(Math.min(1, round(l.varnish().gloss() + 0.1))));
+            case KeyEvent.VK_B -> l = l.withVarnish(l.varnish().withGloss(Math.max(0, round(l.varnish().gloss() - 0.1))));
+            case KeyEvent.VK_Y -> l = l.withVarnish(l.varnish().withRoughness(Math.max(0.01, l.varnish().roughness() / 1.25)));
+            case KeyEvent.VK_H -> l = l.withVarnish(l.varnish().withRoughness(Math.min(1, l.varnish().roughness() * 1.25)));
             default -> {
                 if (c == '+') l = l.withFirstLight(light.at(light.x(), light.y(), light.z() + Z_STEP));
                 else if (c == '-') l = l.withFirstLight(light.at(light.x(), light.y(), Math.max(MIN_Z, light.z() - Z_STEP)));
@@ -72,4 +77,7 @@ public final class LightControls {
         }
         viewer.setLighting(l);
     }
+
+    /** Tenths stay tenths: 0.1 + 0.2 must not drift away from 0.3 after a few presses. */
+    private static double round(double v) { return Math.round(v * 10) / 10.0; }
 }
