@@ -8,6 +8,9 @@ import java.util.concurrent.Callable;
 import org.treps.compose.BuildOptions;
 import org.treps.compose.Surface;
 import org.treps.compose.SurfaceBuilder;
+import org.treps.compose.relief.HorizonBaker;
+import org.treps.compose.relief.ReliefDepth;
+import org.treps.model.HeightMap;
 import org.treps.filters.FilterChain;
 import org.treps.compose.colour.ColourMix;
 import org.treps.io.ImageFiles;
@@ -57,6 +60,10 @@ public final class BuildCommand implements Callable<Integer> {
     @Option(names = "--ground", paramLabel = "#RRGGBB", description = "The canvas colour under the strokes for --colour (default: #FFFFFF, white gesso).")
     String ground;
 
+    @Option(names = "--ao", paramLabel = "OUT.png",
+            description = "Ambient occlusion map to write: gray, white = open, black = walled in; as deep as --bits, at the chain's NormalMap depth.")
+    Path aoOut;
+
     @Option(names = "--bits", paramLabel = "8|16", defaultValue = "8", description = "Bits a channel of both maps; 16 needs PNG (default: ${DEFAULT-VALUE}).")
     int bits;
 
@@ -99,7 +106,7 @@ public final class BuildCommand implements Callable<Integer> {
 
         Path height = heightOut, normal = normalOut;
         Path[] inputs = inputFiles.toArray();
-        if (height == null && normal == null && colourOut == null) {
+        if (height == null && normal == null && colourOut == null && aoOut == null) {
             List<Path> written = SurfaceFiles.write(surface, Path.of(""), p.name(), bits, convention, inputs);
             height = written.get(0);
             normal = written.get(1);
@@ -109,12 +116,17 @@ public final class BuildCommand implements Callable<Integer> {
         }
 
         if (colourOut != null) ImageFiles.writePng(surface.colour(), colourOut, inputs);
+        if (aoOut != null) {
+            HeightMap ao = HorizonBaker.bake(surface.heightMap(), ReliefDepth.of(filterChain)).ambientOcclusion();
+            HeightMapFiles.write(ao, aoOut, bits, inputs);
+        }
 
         PrintWriter out = spec.commandLine().getOut();
         out.printf(Locale.ROOT, "%s: %dx%d, %d strokes, chain %s, %d thread%s%n", p.name(), p.width(), p.height(), p.strokeCount(),
                 chain, n, n == 1 ? "" : "s");
         out.print(surface.timings().format());
         if (height != null) out.println("height map: " + height + " (" + bits + "-bit)");
+        if (aoOut != null) out.println("occlusion map: " + aoOut + " (" + bits + "-bit, depth " + ReliefDepth.of(filterChain) + " px)");
         if (normal != null) out.println("normal map: " + normal + " (" + bits + "-bit, +Y " + (convention == YAxis.UP ? "up, OpenGL" : "down, DirectX") + ")");
         if (colourOut != null) out.printf(Locale.ROOT, "colour image: %s (%s over #%06X)%n", colourOut, colour.mix().label, colour.groundRgb());
         out.flush();

@@ -6,6 +6,8 @@ import org.treps.compose.SurfaceBuilder;
 import org.treps.filters.FilterChain;
 import org.treps.io.InputFiles;
 import org.treps.io.PaintingFiles;
+import org.treps.compose.relief.ReliefDepth;
+import org.treps.model.HeightMap;
 import org.treps.model.NormalMap;
 import org.treps.model.Painting;
 import org.treps.model.RgbaImage;
@@ -26,10 +28,16 @@ public final class PaintingSurfaces {
         Painting p = PaintingFiles.open(painting);
         try (ConsoleProgress progress = new ConsoleProgress("build " + p.name())) {
             org.treps.compose.Surface built = SurfaceBuilder.build(p, chain, BuildOptions.defaults().withProgress(progress).withColour(colour));
-            return new Surface(colour != null ? built.colour() : p.colour(), built.normalMap(), InputFiles.of(p));
+            return new Surface(colour != null ? built.colour() : p.colour(), built.normalMap(), built.heightMap(), ReliefDepth.of(chain), InputFiles.of(p));
         }
     }
 
-    /** @param inputs the files it was read from, which no output may replace */
-    record Surface(RgbaImage colour, NormalMap normals, InputFiles inputs) {}
+    /**
+     * What the renderers light. {@code heights} may be null (maps read without --height); {@code chainDepth} is the
+     * chain's NormalMap strength, null when the maps were read from files.
+     * @param inputs the files it was read from, which no output may replace
+     */
+    record Surface(RgbaImage colour, NormalMap normals, HeightMap heights, Double chainDepth, InputFiles inputs) {
+        Surface and(InputFiles more) { return new Surface(colour, normals, heights, chainDepth, inputs.and(more)); }
+    }
 }

@@ -32,24 +32,27 @@ final class ViewCommand implements Callable<Integer> {
 
     @Mixin LightingMixin light;
 
+    @Mixin ReliefOptions relief;
+
     @Mixin HeadTrackingOptions tracking;
 
     @CommandLine.Spec CommandLine.Model.CommandSpec spec;
 
     @Override public Integer call() throws InterruptedException {
         requireDisplay("view");
-        HeadCoupling coupling = tracking.coupling();
+        HeadCoupling coupling = tracking.coupling(false);
         SurfaceOptions.LiveStart start = live ? maps.live() : null;
         PaintingSurfaces.Surface surface = live
-                ? new PaintingSurfaces.Surface(start.painting().colour(), NormalMap.flat(start.painting().width(), start.painting().height()), org.treps.io.InputFiles.of(start.painting()))
+                ? new PaintingSurfaces.Surface(start.painting().colour(), NormalMap.flat(start.painting().width(), start.painting().height()), null, null, org.treps.io.InputFiles.of(start.painting()))
                 : maps.surface();
         int[] max = LightOptions.size(window);
         double scale = Math.min((double) max[0] / surface.colour().width(), (double) max[1] / surface.colour().height());
         PrintWriter err = spec.commandLine().getErr();
-        CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(), light.lighting(),
+        CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(),
+                relief.maps(surface.heights(), surface.chainDepth()), relief.relief(null), light.lighting(),
                 notice -> err.println("treps: " + notice));
         java.util.concurrent.CompletableFuture<Void> built = live ? LiveBuild.start(start, viewer, err) : null;
-        TrackedViewerOffset head = tracking.requested() ? tracking.open() : null;
+        TrackedViewerOffset head = tracking.requested() ? tracking.couple(tracking.open(), coupling, viewer.canvas()) : null;
         try {
             if (head != null) {
                 viewer.setViewerOffsetSource(head, coupling);

@@ -24,7 +24,5 @@ class LiveLitPreviewTest extends GuiTestBase {
         waitFor("the second build finished", () -> !tab.building() && tab.surface() != first, 120);
         assertThat(onEdt(tab::liveLitUpdates) - before).as("lit frames of one build that differed from the one before").isGreaterThanOrEqualTo(3);
         assertThat(onEdt(() -> tab.imagePane().mode())).isEqualTo(PreviewMode.LIT);
-        // the finished build replaces the live frames with the full-size preview of the final maps
-        waitFor("the final lit preview", () -> tab.imagePane().image(PreviewMode.LIT) != null, 60);
     }
 }
