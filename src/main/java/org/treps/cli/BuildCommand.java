@@ -12,6 +12,8 @@ import org.treps.compose.relief.HorizonBaker;
 import org.treps.compose.relief.ReliefDepth;
 import org.treps.model.HeightMap;
 import org.treps.filters.FilterChain;
+import org.treps.compose.colour.ColourMix;
+import org.treps.io.ImageFiles;
 import org.treps.model.YAxis;
 import org.treps.io.PaintingFiles;
 import org.treps.io.InputFiles;
@@ -60,6 +62,17 @@ public final class BuildCommand implements Callable<Integer> {
     @Option(names = "--normal", paramLabel = "OUT.png", description = "Normal map to write (.png, .jpg, .gif).")
     Path normalOut;
 
+    @Option(names = "--colour", paramLabel = "OUT.png",
+            description = "Colour image composited from the strokes in paint order, over a white canvas (PNG).")
+    Path colourOut;
+
+    @Option(names = "--colour-mix", paramLabel = "alpha|km",
+            description = "How --colour mixes a stroke with the paint beneath: alpha (sRGB over, like painting.png) or km (Kubelka-Munk pigment mixing; the default).")
+    String colourMix;
+
+    @Option(names = "--ground", paramLabel = "#RRGGBB", description = "The canvas colour under the strokes for --colour (default: #FFFFFF, white gesso).")
+    String ground;
+
     @Option(names = "--ao", paramLabel = "OUT.png",
             description = "Ambient occlusion map to write: gray, white = open, black = walled in; as deep as --bits, at the chain's NormalMap depth.")
     Path aoOut;
@@ -82,8 +95,18 @@ public final class BuildCommand implements Callable<Integer> {
         if (n < 1 || n > BuildOptions.MAX_THREADS)
             throw new CommandLine.ParameterException(spec.commandLine(), "--threads must lie in 1.." + BuildOptions.MAX_THREADS + ", was " + n);
         YAxis y = parseY(normalY, spec.commandLine());
+        BuildOptions.Colour colour = null;
+        if (colourOut != null) {
+            if (!colourOut.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".png"))
+                throw new CommandLine.ParameterException(spec.commandLine(), "--colour writes a PNG; name it .png, was " + colourOut);
+            colour = ColourChoice.parse(spec.commandLine(), colourMix, ground, ColourMix.KM);
+        } else if (colourMix != null || ground != null) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--colour-mix and --ground need --colour OUT.png");
+        }
         List<Path> all = BatchBuild.expand(paintings);
         boolean batch = all.size() > 1 || outDir != null || shard != null || !all.equals(paintings);
+        if (batch && colourOut != null)
+            throw new CommandLine.ParameterException(spec.commandLine(), "--colour writes one painting's colour image; a batch build does not take it");
         if (batch) return batch(all, y);
         Path painting = paintings.get(0);
 
@@ -94,15 +117,16 @@ public final class BuildCommand implements Callable<Integer> {
         if (heightOut != null) inputFiles.refuse(heightOut);
         if (normalOut != null) inputFiles.refuse(normalOut);
         if (aoOut != null) inputFiles.refuse(aoOut);
+        if (colourOut != null) inputFiles.refuse(colourOut);
         Surface surface;
         try (ConsoleProgress progress = new ConsoleProgress("build " + p.name())) {
-            surface = SurfaceBuilder.build(p, filterChain, BuildOptions.defaults().withThreads(n).withProgress(progress));
+            surface = SurfaceBuilder.build(p, filterChain, BuildOptions.defaults().withThreads(n).withProgress(progress).withColour(colour));
         }
         YAxis convention = y != null ? y : surface.yAxis();
 
         Path height = heightOut, normal = normalOut;
         Path[] inputs = inputFiles.toArray();
-        if (height == null && normal == null && aoOut == null) {
+        if (height == null && normal == null && colourOut == null && aoOut == null) {
             List<Path> written = SurfaceFiles.write(surface, Path.of(""), p.name(), bits, convention, inputs);
             height = written.get(0);
             normal = written.get(1);
@@ -111,6 +135,7 @@ public final class BuildCommand implements Callable<Integer> {
             if (normal != null) NormalMapFiles.write(surface.normalMap(), normal, convention, bits, inputs);
         }
 
+        if (colourOut != null) ImageFiles.writePng(surface.colour(), colourOut, inputs);
         if (aoOut != null) {
             HeightMap ao = HorizonBaker.bake(surface.heightMap(), ReliefDepth.of(filterChain)).ambientOcclusion();
             HeightMapFiles.write(ao, aoOut, bits, inputs);
@@ -123,6 +148,7 @@ public final class BuildCommand implements Callable<Integer> {
         if (height != null) out.println("height map: " + height + " (" + bits + "-bit)");
         if (aoOut != null) out.println("occlusion map: " + aoOut + " (" + bits + "-bit, depth " + ReliefDepth.of(filterChain) + " px)");
         if (normal != null) out.println("normal map: " + normal + " (" + bits + "-bit, +Y " + (convention == YAxis.UP ? "up, OpenGL" : "down, DirectX") + ")");
+        if (colourOut != null) out.printf(Locale.ROOT, "colour image: %s (%s over #%06X)%n", colourOut, colour.mix().label, colour.groundRgb());
         out.flush();
         return Main.OK;
     }

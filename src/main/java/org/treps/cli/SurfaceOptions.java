@@ -1,6 +1,10 @@
 package org.treps.cli;
 
 import java.nio.file.Path;
+import org.treps.compose.BuildOptions;
+import org.treps.filters.FilterChain;
+import org.treps.io.PaintingFiles;
+import org.treps.model.Painting;
 import org.treps.model.YAxis;
 import org.treps.io.ImageFiles;
 import org.treps.io.InputFiles;
@@ -35,6 +39,13 @@ final class SurfaceOptions {
             description = "The filter chain that builds PAINTING's surface: a preset or a chain file (default: " + PaintingSurfaces.DEFAULT_CHAIN + ").")
     String chain;
 
+    @Option(names = "--colour-mix", paramLabel = "alpha|km",
+            description = "Light PAINTING in a colour composited from its strokes (alpha: sRGB over; km: Kubelka-Munk) instead of its painting.png.")
+    String colourMix;
+
+    @Option(names = "--ground", paramLabel = "#RRGGBB", description = "The canvas colour under the strokes for --colour-mix (default: #FFFFFF).")
+    String ground;
+
     @CommandLine.Spec(CommandLine.Spec.Target.MIXEE) CommandLine.Model.CommandSpec spec;
 
     /** The colour image and normal map, read from --colour/--normal or built from PAINTING, with every file they came from (InputFiles). */
@@ -42,8 +53,12 @@ final class SurfaceOptions {
         CommandLine cl = spec.commandLine();
         if (painting != null && (colour != null || normal != null || height != null))
             throw new CommandLine.ParameterException(cl, "give either PAINTING or --colour and --normal (and --height), not both");
+        if (painting == null && (colourMix != null || ground != null))
+            throw new CommandLine.ParameterException(cl, "--colour-mix and --ground composite the strokes of a PAINTING");
+        if (ground != null && colourMix == null) throw new CommandLine.ParameterException(cl, "--ground needs --colour-mix alpha|km");
         if (painting != null) {
-            PaintingSurfaces.Surface built = PaintingSurfaces.build(painting, ChainPresets.presetOrFile(chain != null ? chain : PaintingSurfaces.DEFAULT_CHAIN));
+            PaintingSurfaces.Surface built = PaintingSurfaces.build(painting, ChainPresets.presetOrFile(chain != null ? chain : PaintingSurfaces.DEFAULT_CHAIN),
+                    colourMix == null ? null : ColourChoice.parse(cl, colourMix, ground, null));
             return built.and(InputFiles.of(ChainPresets.fileOf(chain)));
         }
         if (colour == null || normal == null)
@@ -59,6 +74,22 @@ final class SurfaceOptions {
         HeightMap h = height == null ? null : HeightMapFiles.read(height, c.width(), c.height());
         return new PaintingSurfaces.Surface(c, n, h, null, height == null ? InputFiles.of(colour, normal) : InputFiles.of(colour, normal, height));
     }
+
+    /**
+     * For a live view: the PAINTING opened but not built, its chain and colour choice; usage errors as
+     * {@link #surface()} has them, and PAINTING is required.
+     */
+    LiveStart live() {
+        CommandLine cl = spec.commandLine();
+        if (painting == null || colour != null || normal != null)
+            throw new CommandLine.ParameterException(cl, "--live builds a PAINTING while it shows it; give a PAINTING, not --colour and --normal");
+        if (ground != null && colourMix == null) throw new CommandLine.ParameterException(cl, "--ground needs --colour-mix alpha|km");
+        BuildOptions.Colour mix = colourMix == null ? null : ColourChoice.parse(cl, colourMix, ground, null);
+        FilterChain c = ChainPresets.presetOrFile(chain != null ? chain : PaintingSurfaces.DEFAULT_CHAIN);
+        return new LiveStart(PaintingFiles.open(painting), c, mix);
+    }
+
+    record LiveStart(Painting painting, FilterChain chain, BuildOptions.Colour colour) {}
 
     /** A short name for a window title. */
     String title() { return (painting != null ? painting : colour != null ? colour : Path.of("canvas")).getFileName().toString(); }

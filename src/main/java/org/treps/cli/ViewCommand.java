@@ -4,6 +4,7 @@ import java.io.PrintWriter;
 import java.util.function.Consumer;
 import java.util.concurrent.Callable;
 import org.treps.model.BadInputException;
+import org.treps.model.NormalMap;
 import org.treps.render.viewer.CanvasViewer;
 import org.treps.render.viewer.Canvases;
 import org.treps.render.viewer.HeadCoupling;
@@ -23,8 +24,11 @@ final class ViewCommand implements Callable<Integer> {
     @Option(names = "--window", paramLabel = "WxH", defaultValue = "1280x800", description = "Largest window size; the canvas's aspect is kept (default ${DEFAULT-VALUE}).")
     String window;
 
-    @Option(names = "--exit-after", hidden = true, paramLabel = "SECONDS", description = "Close by itself after this long (demos, tests).")
+    @Option(names = "--exit-after", hidden = true, paramLabel = "SECONDS", description = "Close by itself after this long (demos, tests); with --live, this long after the build finished.")
     Double exitAfter;
+
+    @Option(names = "--live", description = "Open the window at once and show the lit surface growing while PAINTING builds.")
+    boolean live;
 
     @Mixin LightingMixin light;
 
@@ -42,7 +46,10 @@ final class ViewCommand implements Callable<Integer> {
     @Override public Integer call() throws InterruptedException {
         requireDisplay("view");
         HeadCoupling coupling = tracking.coupling(false);
-        PaintingSurfaces.Surface surface = maps.surface();
+        SurfaceOptions.LiveStart start = live ? maps.live() : null;
+        PaintingSurfaces.Surface surface = live
+                ? new PaintingSurfaces.Surface(start.painting().colour(), NormalMap.flat(start.painting().width(), start.painting().height()), null, null, org.treps.io.InputFiles.of(start.painting()))
+                : maps.surface();
         int[] max = LightOptions.size(window);
         double scale = Math.min((double) max[0] / surface.colour().width(), (double) max[1] / surface.colour().height());
         PrintWriter err = spec.commandLine().getErr();
@@ -51,6 +58,7 @@ final class ViewCommand implements Callable<Integer> {
         CanvasViewer viewer = Viewers.create(saved != null ? saved.shading() : light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(),
                 relief.maps(surface.heights(), surface.chainDepth()), relief.relief(null), saved != null ? saved.lighting() : light.lighting(),
                 notice -> err.println("treps: " + notice));
+        java.util.concurrent.CompletableFuture<Void> built = live ? LiveBuild.start(start, viewer, err) : null;
         TrackedViewerOffset head = tracking.requested() ? tracking.couple(tracking.open(), coupling, viewer.canvas()) : null;
         try {
             if (head != null) {
@@ -66,7 +74,8 @@ final class ViewCommand implements Callable<Integer> {
             if (viewState != null) w.controls().setStateFile(viewState);
             w.controls().setMessages(line -> say(err, line.replaceFirst("^treps: ", "")));
             if (saved != null) saved.applyTo(viewer);
-            closeAfter(w, exitAfter);
+            if (built != null && exitAfter != null) built.whenComplete((v, e) -> closeAfter(w, exitAfter));
+            else closeAfter(w, exitAfter);
             w.awaitClose();
         } finally {
             if (head != null) head.close();
