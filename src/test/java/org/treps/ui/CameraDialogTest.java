@@ -55,7 +55,8 @@ class CameraDialogTest extends GuiTestBase {
         onEdt(() -> { d.startReplay(still); return null; });
         waitFor("a face with a distance", () -> d.tracker() != null && d.tracker().latest().detected()
                 && !Double.isNaN(d.tracker().latest().distanceM()), 60);
-        dialog.label("cameraStats").requireText(java.util.regex.Pattern.compile("face found at [0-9.]+ m, detection .*"));
+        // the label follows the tracker on the event thread, a moment after the event
+        waitFor("the distance on the label", () -> dialog.label("cameraStats").target().getText().matches("face found at [0-9.]+ m, detection .*"), 30);
         double before = d.tracker().latest().distanceM();
         dialog.spinner("knownDistance").enterTextAndCommit("2.5");
         dialog.button("calibrateDistance").click();
