@@ -164,8 +164,13 @@ void main() {
     open = 1.0 - occlusionStrength * (dot(low, vec4(1.0)) + dot(high, vec4(1.0))) * 0.125;
 #endif
     vec3 sum = ambient * open * base;
+#ifdef VARNISH
+    // compiled only for a coat: llvmpipe runs both sides of a branch, and the coat's 25 taps doubled every frame
     bool varnished = varnish > 0.0 && renderMode == 0;   // the inspection modes show the paint alone
     vec3 nCoat = varnished ? varnishNormal(uv) : n;
+#else
+    if (varnish < 0.0) sum += vec3(varnishRoughness + varnishStep.x);   // never true: keeps the hosts' uniforms active
+#endif
     for (int i = 0; i < LIGHT_SLOTS; i++) {
         if (i >= lightCount) break;
         vec3 toLight = lightPos[i] - p;
@@ -183,7 +188,9 @@ void main() {
         lit *= lightVisible(toLight, d, low, high);
 #endif
         vec3 light = modeLight(base, n, l, v, nl);
+#ifdef VARNISH
         if (varnished) light += vec3(varnish * varnishLobe(nCoat, l, v));
+#endif
         sum += lit * lightColour[i] * light;
     }
     gl_FragColor = vec4(clamp(sum, 0.0, 1.0), 1.0);

@@ -132,7 +132,8 @@ public final class OffscreenRenderer implements AutoCloseable {
         CanvasSpace space = CanvasSpace.of(textures.width, textures.height);
         if (shading.usesShader()) {
             int slots = lighting.lights().size();
-            List<String> defines = withRelief ? relief.defines() : List.of();
+            List<String> defines = new java.util.ArrayList<>(withRelief ? relief.defines() : List.of());
+            if (lighting.varnish().gloss() > 0) defines.add("VARNISH");
             ShaderProgram program = programs.computeIfAbsent(shading + "/" + slots + "/" + defines,
                     key -> ShaderProgram.compile(shading, ShaderSource.vertex(), ShaderSource.fragment(shading, slots, defines)));
             glUseProgram(program.id());

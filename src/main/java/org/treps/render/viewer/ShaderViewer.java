@@ -85,7 +85,10 @@ final class ShaderViewer extends CanvasViewer {
     private String fragmentSource(Lighting initial) {
         lightSlots = initial.lights().size();
         if (shading == Shading.FLAT) return ShaderSource.read("flat.frag");
-        return ShaderSource.fragment(shading, lightSlots, relieved() ? List.of("SHADOWS", "OCCLUSION", "PARALLAX") : List.of());
+        List<String> defines = new java.util.ArrayList<>(relieved() ? List.of("SHADOWS", "OCCLUSION", "PARALLAX") : List.of());
+        // the coat is compiled in only when the viewer starts with one (it doubles a frame's cost on llvmpipe)
+        if (initial.varnish().gloss() > 0) defines.add("VARNISH");
+        return ShaderSource.fragment(shading, lightSlots, defines);
     }
 
     private boolean relieved() { return reliefMaps != null && shading != Shading.FLAT; }
