@@ -306,7 +306,6 @@
               <!-- naming the test overrides the excludes above -->
               <test>KioskSoakTest</test>
               <failIfNoSpecifiedTests>false</failIfNoSpecifiedTests>
-              <rerunFailingTestsCount>0</rerunFailingTestsCount>
             </configuration>
           </plugin>
         </plugins>
