@@ -48,7 +48,7 @@ class CameraDialogTest extends GuiTestBase {
     }
 
     @Test void the_dialog_shows_the_distance_live_and_one_known_distance_calibrates_it() throws Exception {
-        window.menuItem("menu.camera").click();
+        chooseMenu("menu.camera");
         DialogFixture dialog = window.dialog("cameraDialog");
         CameraCalibrationDialog d = onEdt(() -> main.actions().cameraDialog());
         Path still = replay("still");   // a still head: one distance all along
@@ -58,15 +58,16 @@ class CameraDialogTest extends GuiTestBase {
         // the label follows the tracker on the event thread, a moment after the event
         waitFor("the distance on the label", () -> dialog.label("cameraStats").target().getText().matches("face found at [0-9.]+ m, detection .*"), 30);
         double before = d.tracker().latest().distanceM();
-        dialog.spinner("knownDistance").enterTextAndCommit("2.5");
-        dialog.button("calibrateDistance").click();
+        // set on the event thread and pressed through the button: the robot's typing and clicks get lost under load
+        onEdt(() -> { dialog.spinner("knownDistance").target().setValue(2.5); return null; });
+        press(dialog.button("calibrateDistance"));
         double scale = onEdt(() -> d.settings().distanceScale());
         assertThat(scale).isCloseTo(2.5 / before, org.assertj.core.data.Percentage.withPercentage(10));
         assertThat(onEdt(() -> d.tracker().settings().distanceScale())).isEqualTo(scale);
         int calibratedAt = d.tracker().latest().frameIndex();
         waitFor("a later frame", () -> d.tracker().latest().frameIndex() > calibratedAt + 5, 30);
         assertThat(d.tracker().latest().distanceM()).isCloseTo(2.5, org.assertj.core.data.Percentage.withPercentage(10));
-        dialog.button("closeCamera").click();
+        press(dialog.button("closeCamera"));
         assertThat(CameraSettingsFile.load(UiSettings.configDir().resolve("camera.properties")).distanceScale()).isEqualTo(scale);
     }
 }
