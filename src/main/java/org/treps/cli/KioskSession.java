@@ -83,8 +83,7 @@ final class KioskSession implements SelfHealingTracker.Listener, AutoCloseable {
         // the light goes back where it was put: first through a sweep that stands still, so that a frame already
         // under way with the moving sweep cannot leave the light where that frame put it, then no sweep at all
         Light placed = lighting.light();
-        viewer.setLightSweep(t -> placed);
-        viewer.setViewerOffsetSource(head, coupling);
+        viewer.handOver(head, coupling, t -> placed);
         try {
             monitor.schedule(() -> {
                 if (status.tracking()) viewer.setLightSweep(null);
@@ -113,8 +112,7 @@ final class KioskSession implements SelfHealingTracker.Listener, AutoCloseable {
     }
 
     private void sweep() {
-        viewer.setViewerOffsetSource(null, coupling);
-        viewer.setLightSweep(LightSweep.ellipse(lighting.light(), sweepSeconds));
+        viewer.handOver(null, coupling, LightSweep.ellipse(lighting.light(), sweepSeconds));
     }
 
     /** Once a second: the frame rate over that second; a drop below {@link #LOW_FPS} is logged, and the recovery. */

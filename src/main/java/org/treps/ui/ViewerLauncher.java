@@ -93,8 +93,7 @@ final class ViewerLauncher {
         head.addStopListener(reason -> java.awt.EventQueue.invokeLater(() -> {
             if (reason == null) return;
             UiLog.get().info("kiosk: " + reason + "; sweeping the light instead");
-            viewer.setViewerOffsetSource(null, how);
-            viewer.setLightSweep(LightSweep.ellipse(viewer.lighting().light(), SWEEP_SECONDS));
+            viewer.handOver(null, how, LightSweep.ellipse(viewer.lighting().light(), SWEEP_SECONDS));
             sweeping = true;
         }));
         head.start();

@@ -61,9 +61,13 @@ public abstract class CanvasViewer implements AutoCloseable {
     private TransformGroup tilt;
     private OrbitBehavior orbit;
     private final Transform3D home = new Transform3D();
-    private volatile ViewerOffset.Source offsetSource;
+    /**
+     * What moves the view and the light each frame, replaced as one: a frame reads both at once, so a hand-over
+     * from the light sweep to the head (or back) never shows the old sweep's light with the new head's view.
+     */
+    private record Drivers(ViewerOffset.Source offsets, DoubleFunction<Light> sweep) {}
+    private volatile Drivers drivers = new Drivers(null, null);
     private volatile HeadCoupling coupling = HeadCoupling.DEFAULT;
-    private volatile DoubleFunction<Light> sweep;
     private ViewerOffset appliedOffset = ViewerOffset.CENTRE;
     private Lighting userLighting;
     private final long started = System.nanoTime();
@@ -196,17 +200,27 @@ public abstract class CanvasViewer implements AutoCloseable {
     }
 
     /** Feeds head-tracker offsets in; null stops it and recentres the view. */
-    public void setViewerOffsetSource(ViewerOffset.Source source, HeadCoupling how) {
-        this.coupling = Objects.requireNonNull(how);
-        this.offsetSource = source;
-        if (source == null) applyOffset(ViewerOffset.CENTRE);
+    public synchronized void setViewerOffsetSource(ViewerOffset.Source source, HeadCoupling how) {
+        handOver(source, how, drivers.sweep());
     }
 
     /**
      * Moves the first light along {@code path} (seconds since start -> light) every frame, for a gallery screen
      * with no camera; null stops it.
      */
-    public void setLightSweep(DoubleFunction<Light> path) { this.sweep = path; }
+    public synchronized void setLightSweep(DoubleFunction<Light> path) { drivers = new Drivers(drivers.offsets(), path); }
+
+    /**
+     * Sets the offset source and the light sweep together ({@link #setViewerOffsetSource}, {@link #setLightSweep}):
+     * the next frame sees both or neither. A kiosk hands over between tracking and sweeping from the tracker's
+     * thread while frames are drawn; set one after the other, a frame could take the old sweep's light and the new
+     * head's view (KioskSessionTest read the swept light after tracking came back).
+     */
+    public synchronized void handOver(ViewerOffset.Source source, HeadCoupling how, DoubleFunction<Light> sweep) {
+        coupling = Objects.requireNonNull(how);
+        drivers = new Drivers(source, sweep);
+        if (source == null) applyOffset(ViewerOffset.CENTRE);
+    }
 
     /** Back to the initial view: orbit home, no tilt. */
     public void resetView() {
@@ -297,18 +311,24 @@ public abstract class CanvasViewer implements AutoCloseable {
     }
 
     private void frame() {
-        DoubleFunction<Light> path = sweep;
+        Drivers d = drivers;
+        DoubleFunction<Light> path = d.sweep();
         if (path != null) {
             Lighting base = userLighting.withFirstLight(path.apply((System.nanoTime() - started) / 1e9));
             userLighting = base;
             lighting = withViewerOffset(base, appliedOffset);
             applyLighting(lighting);
         }
-        ViewerOffset.Source source = offsetSource;
+        ViewerOffset.Source source = d.offsets();
         if (source != null) {
             ViewerOffset o = source.current();
-            if (o != null && !o.equals(appliedOffset)) applyOffset(o);
+            if (o != null) applyOffsetOf(d, o);
         }
+    }
+
+    /** Applies {@code o} read from {@code d}'s source, unless a hand-over came since (its centre or source wins). */
+    private synchronized void applyOffsetOf(Drivers d, ViewerOffset o) {
+        if (drivers == d && !o.equals(appliedOffset)) applyOffset(o);
     }
 
     private synchronized void applyOffset(ViewerOffset o) {
