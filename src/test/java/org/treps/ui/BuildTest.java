@@ -64,7 +64,7 @@ class BuildTest extends GuiTestBase {
     @Test void save_then_load_gives_the_same_chain_and_clears_the_dirty_marker() {
         PaintingTab tab = openStrokes("dabs", 20);
         addFilter("stroke", "EdgeDetector");
-        window.slider("strokeAlpha").slideTo(30);
+        slide(window.slider("strokeAlpha"), 30);
         ChainDraft edited = onEdt(() -> tab.history().value().chain());
         assertThat(onEdt(tab::dirty)).isTrue();
 
@@ -73,7 +73,7 @@ class BuildTest extends GuiTestBase {
         var chooser = window.fileChooser();
         chooser.setCurrentDirectory(work.toFile());
         chooser.fileNameTextBox().setText(file.getFileName().toString());
-        chooser.approve();
+        approve(chooser);
         waitFor("the chain is saved", () -> Files.exists(file) && !tab.dirty(), 10);
         assertThat(ChainFiles.read(file)).isEqualTo(edited.toChain());
 
@@ -99,7 +99,7 @@ class BuildTest extends GuiTestBase {
         onEdt(() -> { tab.build(s -> {}); return null; });
         waitForBuild(tab);
         var before = onEdt(tab::height);
-        window.slider("strokeAlpha").slideTo(90);
+        slide(window.slider("strokeAlpha"), 90);
         onEdt(() -> {
             tab.build(s -> {});
             // pressed right after the start (doClick's default 68 ms press would let this small build finish)

@@ -32,9 +32,9 @@ class CameraDialogTest extends GuiTestBase {
         assertThat(hasColour(shown, 0x00ff00)).as("green eye window").isTrue();
         dialog.label("cameraStats").requireText(java.util.regex.Pattern.compile(".*detection [0-9.]+ ms, [0-9.]+ fps"));
 
-        dialog.spinner("camera.threshold").enterTextAndCommit("40");
+        setSpinner(dialog.spinner("camera.threshold"), 40);
         assertThat(onEdt(() -> d.tracker().settings().threshold())).isEqualTo(40);
-        dialog.comboBox("camera.eye").selectItem("LEFT");
+        select(dialog.comboBox("camera.eye"), "LEFT");
         assertThat(onEdt(() -> d.tracker().settings().eye().name())).isEqualTo("LEFT");
 
         waitFor("a face to centre on", () -> d.tracker().latest().detected(), 30);

@@ -47,7 +47,7 @@ class FilterTreeTest extends GuiTestBase {
 
         JTreeFixture tree = window.tree("strokeTree");
         editRow(tree, row(tree.target(), 3, 0));
-        window.comboBox("paramEditor.operator").selectItem("prewitt");
+        select(window.comboBox("paramEditor.operator"), "prewitt");
         Filter edited = chain(tab).strokes().get(3).filter();
         assertThat(edited).isEqualTo(new EdgeDetector(EdgeDetector.Operator.PREWITT, EdgeDetector.Normalisation.MAXIMUM));
         assertThat(onEdt(() -> tree.target().isEditing())).isFalse();
@@ -111,7 +111,7 @@ class FilterTreeTest extends GuiTestBase {
         ChainDraft before = chain(tab);
         JTreeFixture tree = window.tree("strokeTree");
         editRow(tree, row(tree.target(), 3, 0)); // sigmaSmall 1.0, sigmaLarge 2.0
-        window.spinner("paramEditor.sigmaSmall").enterTextAndCommit("3");
+        setSpinner(window.spinner("paramEditor.sigmaSmall"), 3.0);
         onEdt(() -> tree.target().stopEditing());
         assertThat(chain(tab)).isEqualTo(before);
         assertThat(chain(tab).strokes().get(3).filter()).isEqualTo(DifferenceOfGaussians.TYPE.defaults());
@@ -121,7 +121,7 @@ class FilterTreeTest extends GuiTestBase {
     @Test void the_stroke_alpha_slider_is_one_undoable_edit() {
         PaintingTab tab = openStrokes();
         double start = chain(tab).strokeAlpha();
-        window.slider("strokeAlpha").slideTo(20);
+        slide(window.slider("strokeAlpha"), 20);
         assertThat(chain(tab).strokeAlpha()).isEqualTo(0.2);
         chooseMenu("menu.undo");
         assertThat(chain(tab).strokeAlpha()).isEqualTo(start);
@@ -131,10 +131,30 @@ class FilterTreeTest extends GuiTestBase {
     @Test void the_right_click_menu_offers_the_same_actions() {
         PaintingTab tab = openStrokes();
         JTreeFixture tree = window.tree("texture" + "Tree");
-        tree.rightClickRow(row(tree.target(), 0, -1));
-        window.menuItem(new org.assertj.swing.core.GenericTypeMatcher<javax.swing.JMenuItem>(javax.swing.JMenuItem.class) {
-            @Override protected boolean isMatching(javax.swing.JMenuItem item) { return "Duplicate".equals(item.getText()) && item.isShowing(); }
-        }).click();
+        // the right button's press as the tree's listener receives it (the popup trigger on X11), posted on the event
+        // thread, and the item pressed through itself: the robot's right click and its click into the pop-up were lost
+        // under load like its other clicks
+        int r = row(tree.target(), 0, -1);
+        onEdt(() -> {
+            JTree t = tree.target();
+            java.awt.Rectangle at = t.getRowBounds(r);
+            t.dispatchEvent(new java.awt.event.MouseEvent(t, java.awt.event.MouseEvent.MOUSE_PRESSED, System.currentTimeMillis(),
+                    java.awt.event.InputEvent.BUTTON3_DOWN_MASK, at.x + at.width / 2, at.y + at.height / 2, 1, true, java.awt.event.MouseEvent.BUTTON3));
+            return null;
+        });
+        var duplicate = new org.assertj.swing.core.GenericTypeMatcher<javax.swing.JMenuItem>(javax.swing.JMenuItem.class, true) {
+            @Override protected boolean isMatching(javax.swing.JMenuItem item) {
+                return "Duplicate".equals(item.getText()) && javax.swing.SwingUtilities.getAncestorNamed("filterPopup", item) != null;
+            }
+        };
+        waitFor("the pop-up menu offers Duplicate", () -> robot.finder().findAll(duplicate).size() == 1, 10);
+        javax.swing.JMenuItem item = robot.finder().find(duplicate);
+        onEdt(() -> {
+            item.doClick(0);
+            javax.swing.MenuSelectionManager.defaultManager().clearSelectedPath();
+            return null;
+        });
+        waitFor("the pop-up menu is closed", () -> !item.isShowing(), 10);
         // a second NormalMap is refused by the chain, so the tree stays as it was and says why
         assertThat(chain(tab).textures()).hasSize(1);
         window.label("lastError").requireText(java.util.regex.Pattern.compile(".*NormalMap.*"));

@@ -75,7 +75,7 @@ class GuiMonkeyTest extends GuiTestBase {
         byte[] half = java.util.Arrays.copyOf(whole, whole.length / 2);
         Files.write(xml, half);
         onEdt(() -> { main.openPainting(folder); return null; });
-        errorDialog("painting.xml").okButton().click();
+        ok(errorDialog("painting.xml"));
         waitFor("the failed tab is gone", () -> main.tabs().getTabCount() == 1, 10);
         assertThat(onEdt(main::currentTab)).isSameAs(first);
         assertThat(onEdt(() -> first.painting().source())).isEqualTo(photo);
@@ -98,7 +98,7 @@ class GuiMonkeyTest extends GuiTestBase {
         HeightMap before = onEdt(tab::height);
         Path wrong = image("wrong_height.png", 50, 40);
         later(() -> main.actions().maps().importHeight(tab, wrong));
-        errorDialog("wrong_height.png", "50x40", "96x64").okButton().click();
+        ok(errorDialog("wrong_height.png", "50x40", "96x64"));
         assertThat(onEdt(tab::height)).isSameAs(before);
         assertThat(onEdt(tab::dirty)).isFalse();
     }
@@ -114,14 +114,14 @@ class GuiMonkeyTest extends GuiTestBase {
         Path file = work.resolve("noise.png");
         ImageIO.write(noise, "png", file.toFile());
         later(() -> main.actions().maps().importNormal(tab, file));
-        errorDialog("noise.png", "not a normal map").okButton().click();
+        ok(errorDialog("noise.png", "not a normal map"));
         assertThat(onEdt(tab::normal)).isSameAs(before);
         assertThat(onEdt(() -> tab.history().canUndo())).isEqualTo(undoBefore);
     }
 
     @Test void m5_stroke_alpha_zero_builds_a_flat_surface() {
         PaintingTab tab = openStrokes("dabs", 40);
-        window.slider("strokeAlpha").slideTo(0);
+        slide(window.slider("strokeAlpha"), 0);
         assertThat(chain(tab).strokeAlpha()).isZero();
         build(tab);
         assertThat(onEdt(() -> PreviewImages.isFlat(tab.height()))).isTrue();
@@ -245,7 +245,7 @@ class GuiMonkeyTest extends GuiTestBase {
         Path file = work.resolve("sharpen.chain.xml");
         Files.writeString(file, "<chain version=\"1\"><strokes><filter name=\"Sharpen\"/></strokes></chain>");
         later(() -> main.actions().chains().load(tab, file));
-        errorDialog("sharpen.chain.xml", "unknown filter 'Sharpen'").okButton().click();
+        ok(errorDialog("sharpen.chain.xml", "unknown filter 'Sharpen'"));
         assertThat(chain(tab)).isEqualTo(before);
         assertThat(onEdt(() -> tab.history().canUndo())).isFalse();
         assertThat(onEdt(tab::dirty)).isFalse();

@@ -6,10 +6,12 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.TimeUnit;
 import javax.imageio.ImageIO;
+import javax.swing.JOptionPane;
 import org.assertj.swing.core.BasicRobot;
 import org.assertj.swing.core.Robot;
 import org.assertj.swing.edt.GuiActionRunner;
 import org.assertj.swing.fixture.FrameFixture;
+import org.assertj.swing.fixture.JOptionPaneFixture;
 import org.assertj.swing.timing.Condition;
 import org.assertj.swing.timing.Pause;
 import org.assertj.swing.timing.Timeout;
@@ -58,14 +60,93 @@ abstract class GuiTestBase {
         javax.swing.SwingUtilities.invokeLater(r);
     }
 
-    /** Adds a filter through the pane's Add button and its pop-up list, waiting for the list to show. */
+    /**
+     * Adds a filter through the pane's Add button and its pop-up list, as a click on each does: the list
+     * must show the item, the item's action runs on the event thread, and the list closes. The robot's
+     * clicks into the pop-up were lost under load, and a list left open put a second "add.NAME" item in
+     * reach of the finder.
+     */
     void addFilter(String side, String name) {
-        window.button(side + ".add").click();
+        press(window.button(side + ".add"));
         var matcher = new org.assertj.swing.core.NameMatcher("add." + name, javax.swing.JMenuItem.class, true);
-        Pause.pause(new Condition("the add list shows " + name) {
-            @Override public boolean test() { return !robot.finder().findAll(matcher).isEmpty(); }
-        }, Timeout.timeout(10, TimeUnit.SECONDS));
-        window.menuItem("add." + name).click();
+        waitFor("the add list shows " + name, () -> robot.finder().findAll(matcher).size() == 1, 10);
+        javax.swing.JMenuItem item = (javax.swing.JMenuItem) robot.finder().find(matcher);
+        onEdt(() -> {
+            item.doClick(0);
+            javax.swing.MenuSelectionManager.defaultManager().clearSelectedPath();
+            return null;
+        });
+        waitFor("the add list is closed", () -> !item.isShowing(), 10);
+        robot.waitForIdle();
+    }
+
+    /**
+     * Answers the option pane by its button labelled {@code text}, as a click on it does, and waits until
+     * the dialog is gone. A robot click on the button was now and then lost under Xvfb: the dialog stayed,
+     * the test went on, and the next {@code optionPane()} found two (MainWindowTest, MapFilesGuiTest).
+     */
+    void answer(JOptionPaneFixture pane, String text) {
+        JOptionPane target = pane.target();
+        javax.swing.JButton button = (javax.swing.JButton) robot.finder().find(target, new org.assertj.swing.core.GenericTypeMatcher<javax.swing.JButton>(javax.swing.JButton.class, true) {
+            @Override protected boolean isMatching(javax.swing.JButton b) { return text.equals(b.getText()); }
+        });
+        waitFor("button " + text + " showing and enabled", () -> button.isShowing() && button.isEnabled(), 10);
+        later(() -> button.doClick(0));
+        waitFor("the dialog answered " + text + " is gone", () -> !target.isShowing(), 10);
+        robot.waitForIdle();
+    }
+
+    void ok(JOptionPaneFixture pane) { answer(pane, "OK"); }
+
+    /**
+     * Approves the file chooser as its approve button does (which also takes the name typed in the name
+     * field) and waits until the chooser is gone. The robot's click on the button was lost at load 7-10:
+     * the chooser stayed open and the export never ran ("Timed out waiting for the normal map is written").
+     */
+    void approve(org.assertj.swing.fixture.JFileChooserFixture chooser) {
+        javax.swing.JFileChooser target = chooser.target();
+        press(chooser.approveButton());
+        waitFor("the file chooser is gone", () -> !target.isShowing(), 10);
+    }
+
+    /**
+     * Sets a number spinner's value as a typed and committed entry does, in the model's own number type
+     * (the robot's typing lost keystrokes under load).
+     */
+    void setSpinner(org.assertj.swing.fixture.JSpinnerFixture spinner, double value) {
+        javax.swing.JSpinner target = spinner.target();
+        onEdt(() -> {
+            target.setValue(target.getValue() instanceof Integer ? (Object) (int) value : (Object) value);
+            return null;
+        });
+        robot.waitForIdle();
+    }
+
+    /** Selects the combo box entry shown as {@code text}, as picking it from the open list does. */
+    void select(org.assertj.swing.fixture.JComboBoxFixture combo, String text) {
+        int index = java.util.Arrays.asList(combo.contents()).indexOf(text);
+        org.assertj.core.api.Assertions.assertThat(index).as("%s offers %s", combo.target().getName(), text).isNotNegative();
+        javax.swing.JComboBox<?> target = combo.target();
+        onEdt(() -> { target.setSelectedIndex(index); return null; });
+        robot.waitForIdle();
+    }
+
+    /**
+     * Drags a slider to {@code value} as a mouse drag does: the value passes through the steps between
+     * while it is adjusting, and lands when the drag ends. The robot's press, moves and release were lost
+     * under load like its clicks.
+     */
+    void slide(org.assertj.swing.fixture.JSliderFixture slider, int value) {
+        javax.swing.JSlider target = slider.target();
+        onEdt(() -> {
+            target.setValueIsAdjusting(true);
+            int from = target.getValue(), step = value > from ? 1 : -1;
+            for (int v = from; v != value; v += step) target.setValue(v);
+            target.setValue(value);
+            target.setValueIsAdjusting(false);
+            return null;
+        });
+        robot.waitForIdle();
     }
 
     /**

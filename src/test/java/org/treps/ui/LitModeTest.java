@@ -17,13 +17,13 @@ class LitModeTest extends GuiTestBase {
         onEdt(() -> { main.openPainting(sample); return null; });
         waitFor("the sample is open", () -> main.currentTab().painting() != null, 30);
         PaintingTab tab = onEdt(main::currentTab);
-        window.button("tool.build").click();
+        press(window.button("tool.build"));
         waitFor("the build finished", () -> !tab.building() && tab.surface() != null, 60);
-        window.toggleButton("previewShadows").click();   // off: the plain reference, no height field
-        window.toggleButton("previewLit").click();
+        press(window.toggleButton("previewShadows"));   // off: the plain reference, no height field
+        press(window.toggleButton("previewLit"));
         waitFor("the lit preview", () -> tab.imagePane().image(PreviewMode.LIT) != null, 30);
 
-        window.comboBox("litMode").selectItem(RenderMode.Kind.DIFFUSE_GAIN.toString());
+        select(window.comboBox("litMode"), RenderMode.Kind.DIFFUSE_GAIN.toString());
         waitFor("the diffuse-gain preview", () -> tab.litMode().kind() == RenderMode.Kind.DIFFUSE_GAIN
                 && tab.imagePane().image(PreviewMode.LIT) != null, 30);
         RgbaImage colour = onEdt(() -> tab.painting().colour());
@@ -32,7 +32,7 @@ class LitModeTest extends GuiTestBase {
         var shown = onEdt(() -> tab.imagePane().image(PreviewMode.LIT));
         assertThat(shown.getRGB(0, 0, shown.getWidth(), shown.getHeight(), null, 0, shown.getWidth())).isEqualTo(expected.pixels());
 
-        window.spinner("litAmount").enterTextAndCommit("6");
+        setSpinner(window.spinner("litAmount"), 6.0);
         waitFor("gain 6", () -> tab.litMode().gain() == 6.0 && tab.imagePane().image(PreviewMode.LIT) != null, 30);
     }
 }

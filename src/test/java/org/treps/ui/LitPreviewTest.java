@@ -22,7 +22,7 @@ class LitPreviewTest extends GuiTestBase {
         onEdt(() -> { tab.build(s -> {}); return null; });
         waitFor("the build finished", () -> !tab.building() && tab.surface() != null, 60);
 
-        window.toggleButton("previewLit").click();
+        press(window.toggleButton("previewLit"));
         waitFor("the lit preview", () -> tab.imagePane().image(PreviewMode.LIT) != null, 60);
         RgbaImage colour = onEdt(() -> tab.painting().colour());
         double depth = onEdt(() -> ReliefDepth.of(tab.history().value().chain().toChain()));
@@ -30,7 +30,7 @@ class LitPreviewTest extends GuiTestBase {
                 Shading.PHONG, Lighting.defaults());
         assertThat(pixels(onEdt(() -> tab.imagePane().image(PreviewMode.LIT)))).isEqualTo(withRelief.pixels());
 
-        window.toggleButton("previewShadows").click();
+        press(window.toggleButton("previewShadows"));
         RgbaImage plain = ReferenceRenderer.render(colour, onEdt(tab::normal), Shading.PHONG, Lighting.defaults());
         assertThat(plain.pixels()).isNotEqualTo(withRelief.pixels());
         waitFor("the preview without shadows", () -> {

@@ -36,7 +36,7 @@ class MainWindowTest extends GuiTestBase {
         JOptionPaneFixture dialog = window.optionPane(org.assertj.swing.timing.Timeout.timeout(10_000));
         dialog.requireErrorMessage();
         assertThat(dialog.target().getMessage().toString()).contains("notes.png").doesNotContain("Exception");
-        dialog.okButton().click();
+        ok(dialog);
         assertThat(onEdt(() -> main.currentTab().painting())).isNull();
     }
 
@@ -48,10 +48,10 @@ class MainWindowTest extends GuiTestBase {
         chooseMenu("menu.closeTab");
         JOptionPaneFixture ask = window.optionPane();
         ask.requireWarningMessage();
-        ask.buttonWithText("Cancel").click();
+        answer(ask, "Cancel");
         assertThat(onEdt(() -> main.tabs().getTabCount())).isEqualTo(1);
         chooseMenu("menu.closeTab");
-        window.optionPane().buttonWithText("Discard changes").click();
+        answer(window.optionPane(), "Discard changes");
         assertThat(onEdt(() -> main.tabs().getTabCount())).isZero();
     }
 
@@ -59,7 +59,7 @@ class MainWindowTest extends GuiTestBase {
         for (int i = 1; i < MainWindow.MAX_TABS; i++) chooseMenu("menu.newTab");
         assertThat(onEdt(() -> main.tabs().getTabCount())).isEqualTo(MainWindow.MAX_TABS);
         chooseMenu("menu.newTab");
-        window.optionPane().requireErrorMessage().okButton().click();
+        ok(window.optionPane().requireErrorMessage());
         assertThat(onEdt(() -> main.tabs().getTabCount())).isEqualTo(MainWindow.MAX_TABS);
     }
 
@@ -78,7 +78,7 @@ class MainWindowTest extends GuiTestBase {
         chooseMenu("menu.about");
         JOptionPaneFixture about = window.optionPane();
         assertThat(about.textBox("aboutText").text()).contains(UiLog.path().toString());
-        about.okButton().click();
+        ok(about);
     }
 
     @Test void window_layout_and_last_folder_come_back_after_a_restart() throws Exception {
@@ -128,7 +128,7 @@ class MainWindowTest extends GuiTestBase {
         JOptionPaneFixture dialog = window.optionPane();
         String text = dialog.target().getMessage().toString();
         assertThat(text).contains("building the sample").contains(UiLog.path().toString()).doesNotContain("IllegalStateException");
-        dialog.okButton().click();
+        ok(dialog);
         for (var h : UiLog.get().getHandlers()) h.flush();
         assertThat(java.nio.file.Files.readString(UiLog.path())).contains("IllegalStateException: index 7 out of bounds");
     }
@@ -139,7 +139,7 @@ class MainWindowTest extends GuiTestBase {
         var table = list.table("shortcutTable");
         assertThat(table.target().getRowCount()).isGreaterThan(20);
         assertThat(java.util.Arrays.stream(table.contents()).map(row -> row[1])).contains("F5", "Ctrl+Z");
-        list.okButton().click();
+        ok(list);
     }
 
     @Test void closing_the_window_with_unsaved_changes_asks_first() throws Exception {
@@ -149,7 +149,7 @@ class MainWindowTest extends GuiTestBase {
         window.close();
         JOptionPaneFixture ask = window.optionPane();
         assertThat(ask.target().getMessage().toString()).contains("not saved");
-        ask.buttonWithText("Cancel").click();
+        answer(ask, "Cancel");
         assertThat(onEdt(main::isDisplayable)).isTrue();
     }
 }

@@ -30,7 +30,7 @@ class MapFilesGuiTest extends GuiTestBase {
         var chooser = window.fileChooser(Timeout.timeout(10_000));
         chooser.setCurrentDirectory(height.getParent().toFile());
         chooser.fileNameTextBox().setText(height.getFileName().toString());
-        chooser.approve();
+        approve(chooser);
         waitFor("the height map is written", () -> exists(height), 10);
         BufferedImage h = ImageIO.read(height.toFile());
         assertThat(h.getWidth()).isEqualTo(96);
@@ -42,7 +42,7 @@ class MapFilesGuiTest extends GuiTestBase {
         chooser = window.fileChooser(Timeout.timeout(10_000));
         chooser.setCurrentDirectory(normal.getParent().toFile());
         chooser.fileNameTextBox().setText(normal.getFileName().toString());
-        chooser.approve();
+        approve(chooser);
         waitFor("the normal map is written", () -> exists(normal), 10);
         BufferedImage n = ImageIO.read(normal.toFile());
         assertThat(new int[] {n.getWidth(), n.getHeight()}).containsExactly(96, 64);
@@ -57,7 +57,7 @@ class MapFilesGuiTest extends GuiTestBase {
         JOptionPaneFixture dialog = window.optionPane(Timeout.timeout(10_000));
         dialog.requireErrorMessage();
         assertThat(dialog.target().getMessage().toString()).contains("wrong_normal.png").contains("50x40").contains("96x64");
-        dialog.okButton().click();
+        ok(dialog);
         assertThat(onEdt(tab::normal)).isSameAs(normalBefore);
         assertThat(onEdt(() -> tab.history().canUndo())).isEqualTo(undoBefore);
         assertThat(onEdt(tab::dirty)).isFalse();
@@ -83,7 +83,7 @@ class MapFilesGuiTest extends GuiTestBase {
         chooseMenu("menu.openImage");
         var chooser = window.fileChooser(Timeout.timeout(10_000));
         chooser.selectFile(img.toFile());
-        chooser.approve();
+        approve(chooser);
         waitFor("the image opened in the second tab", () -> main.tabs().getTabCount() == 2 && main.currentTab().painting() != null, 20);
         window.tabbedPane("tabs").requireTabTitles("dabs", "photo");
         PaintingTab second = onEdt(main::currentTab);
@@ -111,7 +111,7 @@ class MapFilesGuiTest extends GuiTestBase {
             dialog.requireErrorMessage();
             assertThat(dialog.target().getMessage().toString()).as(target.toString()).contains("refusing to overwrite an input")
                     .contains(target.getFileName().toString());
-            dialog.okButton().click();
+            ok(dialog);
             assertThat(java.nio.file.Files.readAllBytes(target)).as(target.toString()).isEqualTo(before);
         }
         // saving the chain over the file it was loaded from is what "save" means, and stays allowed
@@ -123,14 +123,14 @@ class MapFilesGuiTest extends GuiTestBase {
         builtStrokes();
         Path stl = work.resolve("out").resolve("dabs.stl");
         java.nio.file.Files.createDirectories(stl.getParent());
-        window.menuItem("menu.exportMesh").click();
+        chooseMenu("menu.exportMesh");
         var chooser = window.fileChooser(Timeout.timeout(10_000));
-        new org.assertj.swing.fixture.JSpinnerFixture(window.robot(), "mesh.width").enterTextAndCommit("96");
+        setSpinner(new org.assertj.swing.fixture.JSpinnerFixture(window.robot(), "mesh.width"), 96);
         chooser.setCurrentDirectory(stl.getParent().toFile());
         // the spinners beside the list are text fields too, so the name goes in through the chooser itself
         var target = chooser.target();
         onEdt(() -> { target.setSelectedFile(stl.toFile()); return null; });
-        chooser.approve();
+        approve(chooser);
         waitFor("the mesh is written", () -> exists(stl), 60);
         java.nio.ByteBuffer b = java.nio.ByteBuffer.wrap(java.nio.file.Files.readAllBytes(stl)).order(java.nio.ByteOrder.LITTLE_ENDIAN);
         int triangles = b.getInt(80);
@@ -145,13 +145,15 @@ class MapFilesGuiTest extends GuiTestBase {
         builtStrokes();
         Path normal = work.resolve("out").resolve("dabs16_normal_gl.png");
         java.nio.file.Files.createDirectories(normal.getParent());
-        window.menuItem("menu.exportNormalGl").click();
+        chooseMenu("menu.exportNormalGl");
         var chooser = window.fileChooser(Timeout.timeout(10_000));
-        new org.assertj.swing.fixture.JCheckBoxFixture(window.robot(), "export.normal16").check();
+        var sixteen = new org.assertj.swing.fixture.JCheckBoxFixture(window.robot(), "export.normal16");
+        if (!onEdt(sixteen.target()::isSelected)) press(sixteen);
+        assertThat(onEdt(sixteen.target()::isSelected)).isTrue();
         chooser.setCurrentDirectory(normal.getParent().toFile());
         var target = chooser.target();
         onEdt(() -> { target.setSelectedFile(normal.toFile()); return null; });
-        chooser.approve();
+        approve(chooser);
         waitFor("the normal map is written", () -> exists(normal), 10);
         BufferedImage n = ImageIO.read(normal.toFile());
         assertThat(n.getColorModel().getComponentSize()).containsExactly(16, 16, 16);
