@@ -203,7 +203,9 @@
         <artifactId>maven-surefire-plugin</artifactId>
         <configuration>
           <enableAssertions>true</enableAssertions>
-          <argLine>-Xmx2g ${treps.jvm.opens} -Djava.awt.headless=false</argLine>
+          <!-- java.util is opened for AssertJ Swing's window monitor, whose timer task reads TimerTask's state by
+               reflection; closed, every task threw InaccessibleObjectException and no window left "pending" -->
+          <argLine>-Xmx2g ${treps.jvm.opens} --add-opens java.base/java.util=ALL-UNNAMED -Djava.awt.headless=false</argLine>
           <redirectTestOutputToFile>true</redirectTestOutputToFile>
           <trimStackTrace>false</trimStackTrace>
           <systemPropertyVariables>
@@ -221,35 +223,13 @@
             <exclude>**/bench/**</exclude>
             <!-- the soak test runs for ten minutes or more: mvn -Psoak test, or scripts/soak-kiosk.sh -->
             <exclude>**/*SoakTest.java</exclude>
-            <!-- run by the robot-gui execution below -->
-            <exclude>**/ui/**</exclude>
-            <exclude>**/KioskSessionTest.java</exclude>
           </excludes>
           <!-- Jazzer instruments every class loaded after it starts and logs each one on stderr: fuzz tests get their own JVM -->
           <excludedGroups>fuzz</excludedGroups>
-          <!-- no retries here: a test that fails once is a bug to fix (the robot-driven GUI tests alone have a
-               narrow retry, in the robot-gui execution below, with its reason) -->
+          <!-- no retries anywhere: a test that fails once is a bug to fix. The robot-driven GUI tests act through
+               their components on the event thread and wait on conditions (docs/robustness.md, "Flakes found") -->
         </configuration>
         <executions>
-          <execution>
-            <!-- The one place a retry remains, and only for these named tests: the AssertJ Swing GUI tests
-                 (org.treps.ui) and KioskSessionTest. Under Xvfb the AWT robot still now and then loses or doubles
-                 an event (three fresh-clone runs of 2026-12-15: a JOptionPane found twice, a lost spinner click,
-                 the kiosk light read before the head's event landed); their causes are being removed one by one
-                 (docs/robustness.md), and a test that fails twice more still fails the build. -->
-            <id>robot-gui</id>
-            <goals><goal>test</goal></goals>
-            <configuration>
-              <includes>
-                <include>**/ui/**/*Test.java</include>
-                <include>**/KioskSessionTest.java</include>
-              </includes>
-              <excludes combine.self="override">
-                <exclude>**/bench/**</exclude>
-              </excludes>
-              <rerunFailingTestsCount>2</rerunFailingTestsCount>
-            </configuration>
-          </execution>
           <execution>
             <id>fuzz-regression</id>
             <goals><goal>test</goal></goals>
