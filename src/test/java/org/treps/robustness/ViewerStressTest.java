@@ -20,6 +20,7 @@ import org.treps.render.Lighting;
 import org.treps.render.Shading;
 import org.treps.render.viewer.CanvasViewer;
 import org.treps.render.viewer.Canvases;
+import org.treps.render.viewer.FrameCounter;
 import org.treps.render.viewer.ViewerWindow;
 import org.treps.render.viewer.Viewers;
 
@@ -45,7 +46,14 @@ class ViewerStressTest {
 
         List<ViewerWindow> windows = new ArrayList<>();
         for (int i = 0; i < SHADINGS.length; i++) windows.add(open(paintings.get(i), surfaces.get(i), SHADINGS[i], i));
-        Thread.sleep(1500); // let every universe render a few frames
+        // every universe draws a few frames (Java 3D's own count), however long a loaded machine takes: a fixed
+        // 1.5 s sleep said nothing about whether they had
+        long deadline = System.nanoTime() + 60_000_000_000L;
+        for (ViewerWindow w : windows)
+            while (FrameCounter.framesDrawn(w.viewer()) < 3) {
+                assertThat(System.nanoTime()).as("%s drew 3 frames within 60 s", w.frame().getTitle()).isLessThan(deadline);
+                Thread.sleep(20);
+            }
         for (ViewerWindow w : windows) assertThat(w.frame().isShowing()).isTrue();
         closeAll(windows);
 

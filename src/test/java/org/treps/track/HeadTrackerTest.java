@@ -132,7 +132,7 @@ class HeadTrackerTest {
             tracker.removeListener(l);
             assertThat(tracker.isRunning()).isFalse();
         }
-        Thread.sleep(50);
+        // stop() joins the thread, so none may be left; no pause before looking (a 50 ms sleep stood here)
         assertThat(Thread.getAllStackTraces().keySet().stream().filter(t -> t.getName().equals(HeadTracker.THREAD_NAME) && t.isAlive()))
                 .isEmpty();
     }
