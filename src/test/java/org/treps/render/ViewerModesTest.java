@@ -87,8 +87,9 @@ class ViewerModesTest {
         }
     }
 
-    @Test void viewStateJsonReadsBackExactly() {
-        Lighting l = lit(RenderMode.Kind.UNSHARP).withMode(RenderMode.DEFAULT.withKind(RenderMode.Kind.UNSHARP).withUnsharp(3.5, 4));
+    @Test void viewStateJsonReadsBackExactly() throws Exception {
+        Lighting l = lit(RenderMode.Kind.UNSHARP).withMode(RenderMode.DEFAULT.withKind(RenderMode.Kind.UNSHARP).withUnsharp(3.5, 4))
+                .withVarnish(new Varnish(0.7, 0.09, 3));
         double[] m = new double[16];
         new Transform3D().get(m);
         ViewState s = new ViewState(Shading.COOK_TORRANCE, l, Relief.DEFAULT.withLightSize(0.05), m);
@@ -99,5 +100,11 @@ class ViewerModesTest {
         assertThat(back.shading()).isEqualTo(Shading.COOK_TORRANCE);
         assertThat(back.relief()).isEqualTo(Relief.DEFAULT.withLightSize(0.05));
         assertThat(back.view()).containsExactly(m);
+        // a state saved before the varnish existed reads as no coat
+        String old = s.toJson().replaceAll("(?m)^  \"varnish\".*\n", "");
+        assertThat(old).doesNotContain("varnish");
+        Path oldFile = dir.resolve("old.json");
+        Files.writeString(oldFile, old);
+        assertThat(ViewState.read(oldFile).lighting().varnish()).isEqualTo(Varnish.NONE);
     }
 }

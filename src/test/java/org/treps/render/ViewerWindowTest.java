@@ -128,6 +128,58 @@ class ViewerWindowTest {
         assertThat(viewer.lighting().viewerX()).isEqualTo(0.5);
     }
 
+    /** The Varnish menu of the window and of the kiosk's pop-up menu (F10) put a coat on and take it off. */
+    @Test void theVarnishMenusChangeTheCoatLive() throws Exception {
+        CanvasViewer viewer = window.viewer();
+        java.awt.Menu varnish = menu(window.frame().getMenuBar(), "Varnish");
+        EventQueue.invokeAndWait(() -> { for (int i = 0; i < 3; i++) fire(item(varnish, "More gloss (V)")); });
+        assertThat(viewer.userLighting().varnish().gloss()).isEqualTo(0.3);
+        EventQueue.invokeAndWait(() -> fire(item(varnish, "Sharper coat (Y)")));
+        assertThat(viewer.userLighting().varnish().roughness()).isLessThan(Varnish.DEFAULT_ROUGHNESS);
+        EventQueue.invokeAndWait(() -> fire(item(varnish, "No varnish")));
+        assertThat(viewer.userLighting().varnish().gloss()).isEqualTo(0.0);
+        assertThat(window.kioskMenu()).as("a plain window has a menu bar instead").isNull();
+
+        AtomicReference<ViewerWindow> kiosk = new AtomicReference<>();
+        EventQueue.invokeAndWait(() -> kiosk.set(ViewerWindow.kiosk(Viewers.create(Shading.PHONG, Canvases.onScreen(),
+                TestSurfaces.painting(160, 100, 31), TestSurfaces.bumpy(160, 100, 32), Lighting.defaults()), "kiosk", null)));
+        try {
+            java.awt.PopupMenu popup = kiosk.get().kioskMenu();
+            assertThat(popup).isNotNull();
+            CanvasViewer k = kiosk.get().viewer();
+            EventQueue.invokeAndWait(() -> {
+                fire(item(menu(popup, "Mode"), "raking"));
+                fire(item(menu(popup, "Varnish"), "More gloss (V)"));
+                // F10 opens the pop-up over the canvas (its items are what is under test; showing must not throw)
+                k.canvas().getKeyListeners()[k.canvas().getKeyListeners().length - 1].keyPressed(
+                        new KeyEvent(k.canvas(), KeyEvent.KEY_PRESSED, 0, 0, KeyEvent.VK_F10, KeyEvent.CHAR_UNDEFINED));
+            });
+            assertThat(k.userLighting().mode().kind()).isEqualTo(RenderMode.Kind.RAKING);
+            assertThat(k.userLighting().varnish().gloss()).isEqualTo(0.1);
+        } finally {
+            EventQueue.invokeAndWait(kiosk.get()::close);
+        }
+    }
+
+    private static java.awt.Menu menu(java.awt.MenuBar bar, String label) {
+        for (int i = 0; i < bar.getMenuCount(); i++) if (bar.getMenu(i).getLabel().equals(label)) return bar.getMenu(i);
+        throw new AssertionError("no menu " + label);
+    }
+
+    private static java.awt.Menu menu(java.awt.Menu parent, String label) {
+        return (java.awt.Menu) item(parent, label);
+    }
+
+    private static java.awt.MenuItem item(java.awt.Menu menu, String label) {
+        for (int i = 0; i < menu.getItemCount(); i++) if (label.equals(menu.getItem(i).getLabel())) return menu.getItem(i);
+        throw new AssertionError("no item " + label + " in " + menu.getLabel());
+    }
+
+    /** What choosing the item does: its listeners hear an action event. */
+    private static void fire(java.awt.MenuItem item) {
+        for (var l : item.getActionListeners()) l.actionPerformed(new java.awt.event.ActionEvent(item, java.awt.event.ActionEvent.ACTION_PERFORMED, item.getLabel()));
+    }
+
     private static double meanDifference(BufferedImage a, BufferedImage b) {
         double sum = 0;
         for (int y = 0; y < a.getHeight(); y++)

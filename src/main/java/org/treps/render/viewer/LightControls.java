@@ -160,10 +160,10 @@ public final class LightControls {
             case KeyEvent.VK_E -> l = l.withBumpStrength(l.bumpStrength() + 0.25);
             case KeyEvent.VK_D -> l = l.withBumpStrength(Math.max(0, l.bumpStrength() - 0.25));
             // the varnish: V more gloss, B less; Y a sharper coat, U a duller one
-            case KeyEvent.VK_V -> l = l.withVarnish(l.varnish().withGloss(Math.min(1, round(l.varnish().gloss() + 0.1))));
-            case KeyEvent.VK_B -> l = l.withVarnish(l.varnish().withGloss(Math.max(0, round(l.varnish().gloss() - 0.1))));
-            case KeyEvent.VK_Y -> l = l.withVarnish(l.varnish().withRoughness(Math.max(0.01, l.varnish().roughness() / 1.25)));
-            case KeyEvent.VK_U -> l = l.withVarnish(l.varnish().withRoughness(Math.min(1, l.varnish().roughness() * 1.25)));
+            case KeyEvent.VK_V -> l = glossier(l, 1);
+            case KeyEvent.VK_B -> l = glossier(l, -1);
+            case KeyEvent.VK_Y -> l = sharper(l, 1);
+            case KeyEvent.VK_U -> l = sharper(l, -1);
             default -> {
                 if (c == '+') l = l.withFirstLight(light.at(light.x(), light.y(), light.z() + Z_STEP));
                 else if (c == '-') l = l.withFirstLight(light.at(light.x(), light.y(), Math.max(MIN_Z, light.z() - Z_STEP)));
@@ -171,6 +171,27 @@ public final class LightControls {
             }
         }
         viewer.setLighting(l);
+    }
+
+    /** The varnish gloss one step (0.1) up (+1) or down (-1), within 0..1: the V and B keys and the Varnish menu. */
+    public void varnishGloss(int sign) { viewer.setLighting(glossier(viewer.userLighting(), sign)); }
+
+    /** The coat sharper (+1, roughness / 1.25) or duller (-1, x 1.25): the Y and U keys and the Varnish menu. */
+    public void varnishSharpness(int sign) { viewer.setLighting(sharper(viewer.userLighting(), sign)); }
+
+    /** No coat at all (the Varnish menu). */
+    public void varnishOff() {
+        Lighting l = viewer.userLighting();
+        viewer.setLighting(l.withVarnish(l.varnish().withGloss(0)));
+    }
+
+    private static Lighting glossier(Lighting l, int sign) {
+        return l.withVarnish(l.varnish().withGloss(Math.max(0, Math.min(1, round(l.varnish().gloss() + 0.1 * sign)))));
+    }
+
+    private static Lighting sharper(Lighting l, int sign) {
+        double m = l.varnish().roughness();
+        return l.withVarnish(l.varnish().withRoughness(sign > 0 ? Math.max(0.01, m / 1.25) : Math.min(1, m * 1.25)));
     }
 
     /** Tenths stay tenths: 0.1 + 0.2 must not drift away from 0.3 after a few presses. */

@@ -30,6 +30,10 @@ final class ShaderViewer extends CanvasViewer {
     private final Shading shading;
     private final Map<String, ShaderAttributeObject> attributes = new HashMap<>();
     private int lightSlots;
+    private ShaderAppearance shaderAppearance;
+    private String[] attributeNames;
+    /** The switches the running program was compiled with; a lighting that needs others gets a new program. */
+    private List<String> compiledDefines;
 
     ShaderViewer(Canvas3D canvas, RgbaImage colour, NormalMap normals, ReliefMaps relief, Relief initialRelief,
                  Lighting lighting, Shading shading) {
@@ -41,13 +45,10 @@ final class ShaderViewer extends CanvasViewer {
     @Override public Shading shading() { return shading; }
 
     @Override protected Appearance createAppearance(Lighting initial) {
-        GLSLShaderProgram program = new GLSLShaderProgram();
-        program.setShaders(new Shader[] {
-                new SourceCodeShader(Shader.SHADING_LANGUAGE_GLSL, Shader.SHADER_TYPE_VERTEX, ShaderSource.vertex()),
-                new SourceCodeShader(Shader.SHADING_LANGUAGE_GLSL, Shader.SHADER_TYPE_FRAGMENT, fragmentSource(initial)),
-        });
+        lightSlots = initial.lights().size();
         List<Uniforms.Value> values = uniforms(initial);
-        program.setShaderAttrNames(values.stream().map(Uniforms.Value::name).toArray(String[]::new));
+        attributeNames = values.stream().map(Uniforms.Value::name).toArray(String[]::new);
+        compiledDefines = defines(initial);
         ShaderAttributeSet set = new ShaderAttributeSet();
         for (Uniforms.Value v : values) {
             ShaderAttributeObject attribute = isArray(v)
@@ -57,8 +58,10 @@ final class ShaderViewer extends CanvasViewer {
             attributes.put(v.name(), attribute);
         }
         ShaderAppearance appearance = new ShaderAppearance();
-        appearance.setShaderProgram(program);
+        appearance.setCapability(ShaderAppearance.ALLOW_SHADER_PROGRAM_WRITE);
+        appearance.setShaderProgram(program(compiledDefines));
         appearance.setShaderAttributeSet(set);
+        shaderAppearance = appearance;
         TextureUnitState colourUnit = textureUnit(() -> CanvasTextures3D.colour(colour), null);
         if (shading == Shading.FLAT) {
             appearance.setTextureUnitState(new TextureUnitState[] {colourUnit});
@@ -82,14 +85,41 @@ final class ShaderViewer extends CanvasViewer {
      * height field, with every relief switch: the keys and menus turn shadows and occlusion off by uniform
      * ({@link Uniforms}' strengths), and parallax follows the viewer's eye.
      */
-    private String fragmentSource(Lighting initial) {
-        lightSlots = initial.lights().size();
-        if (shading == Shading.FLAT) return ShaderSource.read("flat.frag");
-        List<String> defines = new java.util.ArrayList<>(relieved() ? List.of("SHADOWS", "OCCLUSION", "PARALLAX") : List.of());
-        // the coat is compiled in only when the viewer starts with one (it doubles a frame's cost on llvmpipe)
-        if (initial.varnish().gloss() > 0) defines.add("VARNISH");
-        return ShaderSource.fragment(shading, lightSlots, defines);
+    private GLSLShaderProgram program(List<String> defines) {
+        String fragment = shading == Shading.FLAT ? ShaderSource.read("flat.frag") : ShaderSource.fragment(shading, lightSlots, defines);
+        GLSLShaderProgram program = new GLSLShaderProgram();
+        program.setShaders(new Shader[] {
+                new SourceCodeShader(Shader.SHADING_LANGUAGE_GLSL, Shader.SHADER_TYPE_VERTEX, ShaderSource.vertex()),
+                new SourceCodeShader(Shader.SHADING_LANGUAGE_GLSL, Shader.SHADER_TYPE_FRAGMENT, fragment),
+        });
+        program.setShaderAttrNames(attributeNames);
+        return program;
     }
+
+    /**
+     * The compile-time switches {@code l} needs. The varnish coat is compiled in only while it shows (gloss above 0):
+     * llvmpipe runs both sides of a branch, and the coat's 25 taps doubled a frame's cost even at gloss 0.
+     */
+    private List<String> defines(Lighting l) {
+        if (shading == Shading.FLAT) return List.of();
+        List<String> defines = new java.util.ArrayList<>(relieved() ? List.of("SHADOWS", "OCCLUSION", "PARALLAX") : List.of());
+        if (l.varnish().gloss() > 0) defines.add("VARNISH");
+        return List.copyOf(defines);
+    }
+
+    /**
+     * Swaps in a program compiled for {@code l}'s switches when they differ from the running one's (a coat put on a
+     * bare canvas, or taken off); the uniforms stay, as both programs declare the same names.
+     */
+    private void useProgramFor(Lighting l) {
+        List<String> wanted = defines(l);
+        if (shaderAppearance == null || wanted.equals(compiledDefines)) return;
+        compiledDefines = wanted;
+        shaderAppearance.setShaderProgram(program(wanted));
+    }
+
+    /** The switches of the program now running (tests). */
+    List<String> compiledDefines() { return compiledDefines; }
 
     private boolean relieved() { return reliefMaps != null && shading != Shading.FLAT; }
 
@@ -101,6 +131,7 @@ final class ShaderViewer extends CanvasViewer {
         if (shading != Shading.FLAT && l.lights().size() != lightSlots)
             throw new IllegalArgumentException("this viewer was built for " + lightSlots + " light(s); got " + l.lights().size()
                     + " (build a new viewer to change the number of lights)");
+        useProgramFor(l);
         for (Uniforms.Value v : uniforms(l)) {
             ShaderAttributeObject attribute = attributes.get(v.name());
             if (attribute == null || v.name().endsWith("Map")) continue;   // samplers never change

@@ -16,10 +16,11 @@ import org.treps.render.Lighting;
 import org.treps.render.Relief;
 import org.treps.render.RenderMode;
 import org.treps.render.Shading;
+import org.treps.render.Varnish;
 
 /**
  * What a viewer shows, as a small JSON file (docs/rendering.md, "View state"): the shader, the lights, the material,
- * the inspection mode and its parameters, the relief switches and the view transform (zoom, pan, orbit). RTI users
+ * the inspection mode and its parameters, the varnish, the relief switches and the view transform (zoom, pan, orbit). RTI users
  * save and restore views; the snapshot PNG goes beside it.
  */
 public record ViewState(Shading shading, Lighting lighting, Relief relief, double[] view) {
@@ -64,6 +65,9 @@ public record ViewState(Shading shading, Lighting lighting, Relief relief, doubl
                 .append(", \"seExponent\": ").append(n(m.seExponent())).append(", \"gain\": ").append(n(m.gain()))
                 .append(", \"rakingElevation\": ").append(n(m.rakingElevation())).append(", \"rakingAzimuth\": ").append(n(m.rakingAzimuth()))
                 .append(", \"unsharpGain\": ").append(n(m.unsharpGain())).append(", \"unsharpRadius\": ").append(m.unsharpRadius()).append("},\n");
+        Varnish coat = lighting.varnish();
+        s.append("  \"varnish\": {\"gloss\": ").append(n(coat.gloss())).append(", \"roughness\": ").append(n(coat.roughness()))
+                .append(", \"blurTexels\": ").append(coat.blurTexels()).append("},\n");
         s.append("  \"relief\": {\"shadows\": ").append(relief.shadows()).append(", \"occlusion\": ").append(relief.occlusion())
                 .append(", \"lightSize\": ").append(n(relief.lightSize())).append("},\n");
         s.append("  \"view\": [");
@@ -120,10 +124,18 @@ public record ViewState(Shading shading, Lighting lighting, Relief relief, doubl
                 num(m, "seExponent"), num(m, "gain"), num(m, "rakingElevation"), num(m, "rakingAzimuth"), num(m, "unsharpGain"),
                 (int) Math.round(num(m, "unsharpRadius")));
         Lighting lighting = new Lighting(lights, num(o, "ambient"), num(o, "diffuse"), num(o, "specular"), num(o, "shininess"),
-                num(o, "attenuationRadius"), viewer[0], viewer[1], viewer[2], num(o, "roughness"), num(o, "f0"), num(o, "bump"), mode);
+                num(o, "attenuationRadius"), viewer[0], viewer[1], viewer[2], num(o, "roughness"), num(o, "f0"), num(o, "bump"), mode, varnish(o));
         Map<String, Object> r = (Map<String, Object>) o.get("relief");
         Relief relief = new Relief(Boolean.TRUE.equals(r.get("shadows")), num(r, "lightSize"), Boolean.TRUE.equals(r.get("occlusion")), null);
         return new ViewState(Shading.parse((String) o.get("shader")), lighting, relief, numbers(o.get("view"), 16));
+    }
+
+    /** The coat; a state saved before varnish existed has none. */
+    @SuppressWarnings("unchecked")
+    private static Varnish varnish(Map<String, Object> o) {
+        Map<String, Object> v = (Map<String, Object>) o.get("varnish");
+        if (v == null) return Varnish.NONE;
+        return new Varnish(num(v, "gloss"), num(v, "roughness"), (int) Math.round(num(v, "blurTexels")));
     }
 
     private static double num(Map<String, Object> o, String key) {

@@ -31,6 +31,8 @@ public final class ViewerWindow {
     private final CountDownLatch closed = new CountDownLatch(1);
     private LightControls controls;
     private CheckboxMenuItem[] reliefItems = new CheckboxMenuItem[0];
+    /** The kiosk's menu (it has no menu bar): F10 or the context-menu key opens it over the canvas. */
+    private java.awt.PopupMenu kioskMenu;
 
     private ViewerWindow(Frame frame, CanvasViewer viewer) {
         this.frame = frame;
@@ -72,6 +74,7 @@ public final class ViewerWindow {
         frame.setCursor(blank);
         viewer.canvas().setCursor(blank);
         GraphicsDevice screen = GraphicsEnvironment.getLocalGraphicsEnvironment().getDefaultScreenDevice();
+        window.addKioskMenu();
         if (screen.isFullScreenSupported()) {
             frame.addWindowListener(window.closer());
             window.controls = LightControls.attach(viewer, window::close);
@@ -82,6 +85,20 @@ public final class ViewerWindow {
         }
         viewer.canvas().requestFocus();
         return window;
+    }
+
+    /** Mode and Varnish as a pop-up menu over the full-screen canvas, for staff with a keyboard. */
+    private void addKioskMenu() {
+        kioskMenu = new java.awt.PopupMenu("TRePS");
+        kioskMenu.add(modeMenu());
+        kioskMenu.add(varnishMenu());
+        viewer.canvas().add(kioskMenu);
+        viewer.canvas().addKeyListener(new java.awt.event.KeyAdapter() {
+            @Override public void keyPressed(KeyEvent e) {
+                if (e.getKeyCode() == KeyEvent.VK_F10 || e.getKeyCode() == KeyEvent.VK_CONTEXT_MENU)
+                    kioskMenu.show(viewer.canvas(), viewer.canvas().getWidth() / 2, viewer.canvas().getHeight() / 2);
+            }
+        });
     }
 
     private void show() {
@@ -123,6 +140,12 @@ public final class ViewerWindow {
         view.addSeparator();
         view.add(quit);
         bar.add(view);
+        bar.add(modeMenu());
+        bar.add(varnishMenu());
+        return bar;
+    }
+
+    private Menu modeMenu() {
         Menu mode = new Menu("Mode");
         for (RenderMode.Kind k : RenderMode.Kind.values()) {
             MenuItem item = new MenuItem(k.cliName());
@@ -133,9 +156,26 @@ public final class ViewerWindow {
         MenuItem next = new MenuItem("Next mode (M)");
         next.addActionListener(e -> controls.nextMode());
         mode.add(next);
-        bar.add(mode);
-        return bar;
+        return mode;
     }
+
+    /** The clear coat's live controls (the lit shaders draw it; flat and Gouraud ignore it). */
+    private Menu varnishMenu() {
+        Menu varnish = new Menu("Varnish");
+        String[] labels = {"More gloss (V)", "Less gloss (B)", "Sharper coat (Y)", "Duller coat (U)", "No varnish"};
+        Runnable[] actions = {() -> controls.varnishGloss(1), () -> controls.varnishGloss(-1),
+                () -> controls.varnishSharpness(1), () -> controls.varnishSharpness(-1), () -> controls.varnishOff()};
+        for (int i = 0; i < labels.length; i++) {
+            MenuItem item = new MenuItem(labels[i]);
+            Runnable action = actions[i];
+            item.addActionListener(e -> action.run());
+            varnish.add(item);
+        }
+        return varnish;
+    }
+
+    /** The kiosk's pop-up menu (null in a plain window), for tests. */
+    public java.awt.PopupMenu kioskMenu() { return kioskMenu; }
 
     /** The keyboard and mouse controls of this window (mode, view state). */
     public LightControls controls() { return controls; }
