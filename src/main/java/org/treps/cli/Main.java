@@ -1,6 +1,7 @@
 package org.treps.cli;
 
 import java.io.PrintWriter;
+import java.util.List;
 import org.treps.model.BadInputException;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -10,22 +11,8 @@ import picocli.CommandLine.Option;
 @Command(name = "treps",
         mixinStandardHelpOptions = true,
         version = "TRePS 0.1.0",
-        description = "Thick Realistic Paint Surfaces: impasto height and normal maps from paintings, lit in 3D.",
-        subcommands = {
-                DemoCommand.class,
-                InfoCommand.class,
-                PaintCommand.class,
-                BuildCommand.class,
-                MeshCommand.class,
-                RenderCommand.class,
-                RtiCommand.class,
-                ViewCommand.class,
-                KioskCommand.class,
-                TrackCommand.class,
-                RecordCommand.class,
-                GuiCommand.class,
-                CommandLine.HelpCommand.class,
-        })
+        description = "Thick Realistic Paint Surfaces: impasto height and normal maps from paintings, lit in 3D.")
+// the subcommands are added in run(): the one named alone when the line starts with its name
 public final class Main implements Runnable {
     /** Exit codes of the CLI conventions (docs/cli.md). */
     public static final int OK = 0, INTERNAL_ERROR = 1, USAGE = 2, BAD_INPUT = 3;
@@ -46,6 +33,34 @@ public final class Main implements Runnable {
         spec.commandLine().usage(spec.commandLine().getOut());
     }
 
+    /** Every subcommand's name, in the order the usage lists them. */
+    static final List<String> COMMANDS = List.of("demo", "info", "paint", "build", "mesh", "render", "rti", "view", "kiosk",
+            "track", "record", "gui", "help");
+
+    /**
+     * A new instance of the subcommand {@code name}. A switch, not a map of constructor references: the
+     * JDK 25 AOT cache dump crashed on a lambda that names a picocli class (pre-Java-6 class files,
+     * which the cache cannot hold).
+     */
+    static Object command(String name) {
+        return switch (name) {
+            case "demo" -> new DemoCommand();
+            case "info" -> new InfoCommand();
+            case "paint" -> new PaintCommand();
+            case "build" -> new BuildCommand();
+            case "mesh" -> new MeshCommand();
+            case "render" -> new RenderCommand();
+            case "rti" -> new RtiCommand();
+            case "view" -> new ViewCommand();
+            case "kiosk" -> new KioskCommand();
+            case "track" -> new TrackCommand();
+            case "record" -> new RecordCommand();
+            case "gui" -> new GuiCommand();
+            case "help" -> new CommandLine.HelpCommand();
+            default -> throw new IllegalArgumentException("no command " + name);
+        };
+    }
+
     public static void main(String[] args) {
         System.exit(run(args));
     }
@@ -54,6 +69,14 @@ public final class Main implements Runnable {
     public static int run(String... args) {
         Main main = new Main();
         CommandLine cl = new CommandLine(main);
+        // picocli reflects over every command it is given (~0.3 s of a 2 s build for all twelve): a line
+        // that starts with a command's name gets that command alone; anything else (help, --version,
+        // a typo) gets them all, so usage and "did you mean" are as before
+        if (args.length > 0 && COMMANDS.contains(args[0])) {
+            cl.addSubcommand(args[0], command(args[0]));
+        } else {
+            for (String name : COMMANDS) cl.addSubcommand(name, command(name));
+        }
         // every command answers --help and --version, whether or not its class asks for them
         cl.getSubcommands().values().forEach(sub -> sub.getCommandSpec().mixinStandardHelpOptions(true));
         cl.setExecutionExceptionHandler((ex, commandLine, parseResult) -> report(ex, main.debug, commandLine.getErr()));
