@@ -1,25 +1,36 @@
 package org.treps.io;
 
+import java.util.Iterator;
 import java.util.NoSuchElementException;
 import org.treps.io.StrokeXmlParser.Item;
 import org.treps.io.StrokeXmlParser.StrokeRecord;
 import org.treps.model.Stroke;
 import org.treps.model.StrokeCursor;
 
-/** Strokes parsed one at a time from a painting.xml that {@link StrokeFileScan} has already checked. */
+/**
+ * Strokes of a painting.xml that {@link StrokeFileScan} has already checked: the records the scan kept,
+ * or else parsed again one at a time.
+ */
 final class StrokeFileCursor implements StrokeCursor {
+    /** Null when the scan kept the strokes. */
     private final StrokeXmlParser parser;
+    /** The scan's records, or null when they are parsed again. */
+    private final Iterator<StrokeRecord> kept;
     private final AtlasPageCache pages;
     private Stroke next;
     private boolean done;
 
     StrokeFileCursor(StrokeFileScan.Result scan) {
-        this.parser = new StrokeXmlParser(scan.file());
+        this.kept = scan.strokes() == null ? null : scan.strokes().iterator();
+        this.parser = kept == null ? new StrokeXmlParser(scan.file()) : null;
         this.pages = new AtlasPageCache(scan.pages());
     }
 
     @Override public boolean hasNext() {
-        if (next == null && !done) {
+        if (next == null && !done && kept != null) {
+            if (kept.hasNext()) next = kept.next().toStroke(pages);
+            else done = true;
+        } else if (next == null && !done) {
             Item item = parser.next();
             while (item != null && !(item instanceof StrokeRecord)) item = parser.next();
             if (item == null) {
@@ -47,7 +58,7 @@ final class StrokeFileCursor implements StrokeCursor {
     @Override public void close() {
         done = true;
         next = null;
-        parser.close();
+        if (parser != null) parser.close();
         pages.close();
     }
 }

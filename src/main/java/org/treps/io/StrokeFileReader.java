@@ -12,8 +12,10 @@ import org.treps.model.StrokeStats;
 
 /**
  * Reads a stroke painting in format v1 (docs/stroke-format.md). {@link #read} makes one validating
- * pass over painting.xml, keeping only counts and a packed id set, and returns a painting whose strokes
- * are parsed again, lazily, each time they are opened: a million-stroke painting never sits in memory.
+ * pass over painting.xml, keeping counts, a packed id set and, while they fit
+ * {@link StrokeFileScan#KEEP_BYTES}, the checked strokes themselves, so a build reads the file once; the
+ * strokes of a larger painting are parsed again, lazily, each time they are opened: a million-stroke
+ * painting never sits in memory.
  */
 public final class StrokeFileReader {
     private StrokeFileReader() {}
@@ -29,7 +31,12 @@ public final class StrokeFileReader {
 
     /** As {@link #read(Path)}; {@code progress} hears bytes of painting.xml checked out of its size. */
     public static Painting read(Path paintingXml, Progress progress) {
-        StrokeFileScan.Result scan = StrokeFileScan.scan(paintingXml, progress);
+        return read(paintingXml, progress, StrokeFileScan.KEEP_BYTES);
+    }
+
+    /** As {@link #read(Path, Progress)}, keeping the checked strokes in memory while they fit {@code keepBytes}. */
+    static Painting read(Path paintingXml, Progress progress, long keepBytes) {
+        StrokeFileScan.Result scan = StrokeFileScan.scan(paintingXml, progress, keepBytes);
         Path folder = scan.folder();
         String name = folder.getFileName() == null ? "painting" : folder.getFileName().toString();
         Path image = scan.image();
@@ -39,7 +46,7 @@ public final class StrokeFileReader {
                 () -> ImageFiles.read(image), new FileStrokeSource(scan));
     }
 
-    /** Strokes streamed from the file; every {@link #open()} parses it again from the top. */
+    /** Strokes the scan kept, or streamed from the file, every {@link #open()} parsing it again from the top. */
     private static final class FileStrokeSource implements StrokeSource {
         private final StrokeFileScan.Result scan;
 

@@ -2,8 +2,10 @@ package org.treps.io;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.BitSet;
 import java.util.HashMap;
+import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
 import java.util.TreeSet;
@@ -29,8 +31,21 @@ final class StrokeFileScan {
     /** Most strokes in one file; the packed id set needs 8 bytes each. */
     static final int MAX_STROKES = 20_000_000;
 
-    /** What the pass found: enough to open the painting and stream its strokes again. */
-    record Result(Path file, Path folder, Header header, Path image, Map<Integer, AtlasPage> pages, StrokeStats stats) {}
+    /**
+     * Strokes kept in memory from this pass while their estimated size stays under this, so a build reads
+     * the file once (the second parse cost ~0.2 s of a 2 s whole-process build of a 5,000-stroke painting);
+     * a larger painting is parsed again on every open, never held.
+     */
+    static final long KEEP_BYTES = 32L << 20;
+    /** Rough heap bytes of one kept stroke and of one of its control points. */
+    private static final int STROKE_BYTES = 200, POINT_BYTES = 48;
+
+    /**
+     * What the pass found: enough to open the painting and stream its strokes again; {@code strokes} holds
+     * them all, checked, when they fitted {@link #KEEP_BYTES}, else it is null.
+     */
+    record Result(Path file, Path folder, Header header, Path image, Map<Integer, AtlasPage> pages, StrokeStats stats,
+                  List<StrokeRecord> strokes) {}
 
     /** The furthest reach into one atlas page seen so far, with the stroke that reached it. */
     private static final class PageUse {
@@ -58,6 +73,9 @@ final class StrokeFileScan {
     private final BitSet layers = new BitSet();
     private int strokes;
     private int smooth;
+    private List<StrokeRecord> kept = new ArrayList<>();
+    private long keptBytes;
+    private long keepBytes = KEEP_BYTES;
 
     private StrokeFileScan(Path file) {
         this.file = file;
@@ -72,7 +90,14 @@ final class StrokeFileScan {
 
     /** As {@link #scan(Path)}, reporting bytes of the xml read so far. */
     static Result scan(Path xmlFile, Progress progress) {
-        return new StrokeFileScan(xmlFile).run(progress);
+        return scan(xmlFile, progress, KEEP_BYTES);
+    }
+
+    /** As {@link #scan(Path, Progress)}, keeping the strokes while they fit {@code keepBytes} (tests try 0). */
+    static Result scan(Path xmlFile, Progress progress, long keepBytes) {
+        StrokeFileScan scan = new StrokeFileScan(xmlFile);
+        scan.keepBytes = keepBytes;
+        return scan.run(progress);
     }
 
     private Result run(Progress progress) {
@@ -90,7 +115,7 @@ final class StrokeFileScan {
                 if (item instanceof AtlasDeclaration a) declare(a);
                 else count((StrokeRecord) item);
             }
-            return new Result(file, folder, header, image, finish(), stats());
+            return new Result(file, folder, header, image, finish(), stats(), kept == null ? null : List.copyOf(kept));
         }
     }
 
@@ -141,6 +166,11 @@ final class StrokeFileScan {
         if (p.layer() >= 0) layers.set(p.layer());
         if (s.smooth()) smooth++;
         strokes++;
+        if (kept != null) {
+            keptBytes += STROKE_BYTES + (long) POINT_BYTES * s.points().size();
+            if (keptBytes <= keepBytes) kept.add(s);
+            else kept = null;
+        }
     }
 
     private Map<Integer, AtlasPage> finish() {
