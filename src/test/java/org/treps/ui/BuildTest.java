@@ -72,7 +72,7 @@ class BuildTest extends GuiTestBase {
         chooseMenu("menu.saveChain");
         var chooser = window.fileChooser();
         chooser.setCurrentDirectory(work.toFile());
-        chooser.fileNameTextBox().setText(file.getFileName().toString());
+        fileName(chooser, file.getFileName().toString());
         approve(chooser);
         waitFor("the chain is saved", () -> Files.exists(file) && !tab.dirty(), 10);
         assertThat(ChainFiles.read(file)).isEqualTo(edited.toChain());

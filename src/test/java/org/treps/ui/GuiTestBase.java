@@ -110,6 +110,15 @@ abstract class GuiTestBase {
     }
 
     /**
+     * Puts {@code name} in the chooser's file-name field as typing it would leave it. The fixture's setText
+     * first moves the keyboard focus there through the robot, which fails when the focus change is slow to come.
+     */
+    void fileName(org.assertj.swing.fixture.JFileChooserFixture chooser, String name) {
+        javax.swing.text.JTextComponent field = chooser.fileNameTextBox().target();
+        onEdt(() -> { field.setText(name); return null; });
+    }
+
+    /**
      * Sets a number spinner's value as a typed and committed entry does, in the model's own number type
      * (the robot's typing lost keystrokes under load).
      */

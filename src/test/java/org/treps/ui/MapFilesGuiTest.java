@@ -29,7 +29,7 @@ class MapFilesGuiTest extends GuiTestBase {
         chooseMenu("menu.exportHeight16");
         var chooser = window.fileChooser(Timeout.timeout(10_000));
         chooser.setCurrentDirectory(height.getParent().toFile());
-        chooser.fileNameTextBox().setText(height.getFileName().toString());
+        fileName(chooser, height.getFileName().toString());
         approve(chooser);
         waitFor("the height map is written", () -> exists(height), 10);
         BufferedImage h = ImageIO.read(height.toFile());
@@ -41,7 +41,7 @@ class MapFilesGuiTest extends GuiTestBase {
         chooseMenu("menu.exportNormalGl");
         chooser = window.fileChooser(Timeout.timeout(10_000));
         chooser.setCurrentDirectory(normal.getParent().toFile());
-        chooser.fileNameTextBox().setText(normal.getFileName().toString());
+        fileName(chooser, normal.getFileName().toString());
         approve(chooser);
         waitFor("the normal map is written", () -> exists(normal), 10);
         BufferedImage n = ImageIO.read(normal.toFile());
