@@ -80,6 +80,17 @@ public final class SurfaceBuilder {
     }
 
     /**
+     * The strokes' colours alone, composited as {@code options.colour()} says (which must not be null), without the
+     * heights: what the GUI shows when only the colour choice changed. A plain image's colour is the image itself.
+     *
+     * @throws BuildCancelledException when {@code options.cancelled()} turns true between strokes
+     */
+    public static RgbaImage colour(Painting painting, BuildOptions options) {
+        if (options.colour() == null) throw new IllegalArgumentException("no colour choice in the build options");
+        return painting.isPlainImage() ? painting.colour() : ColourPass.composite(painting, options);
+    }
+
+    /**
      * The normal map {@code given}'s texture filters make of {@code height}, as a build would: the lit
      * live view of a canvas still being painted ({@link LiveNormals}). Not modified.
      */

@@ -44,10 +44,16 @@ final class BuildWorker extends SwingWorker<Surface, BuildWorker.Tick> {
     private final long started = System.nanoTime();
     private volatile long lastTick;
 
-    BuildWorker(PaintingTab tab, FilterChain chain, Consumer<Surface> onDone) {
+    /** The colour choice the build composites the strokes' colours for, or null for none. */
+    private final BuildOptions.Colour colourChoice;
+
+    /** @param colourChoice composite the strokes' colours too (null: no) */
+    BuildWorker(PaintingTab tab, FilterChain chain, BuildOptions.Colour colourChoice, Consumer<Surface> onDone) {
         this.tab = tab;
         this.painting = tab.painting();
-        this.colour = painting.colour();
+        this.colourChoice = colourChoice;
+        // the live frames are lit in the colour now in effect; the composite of this build comes with its end
+        this.colour = tab.colour();
         this.chain = chain;
         this.onDone = onDone;
     }
@@ -74,6 +80,7 @@ final class BuildWorker extends SwingWorker<Surface, BuildWorker.Tick> {
      */
     private Surface build(LiveNormals lit) {
         BuildOptions options = BuildOptions.defaults()
+                .withColour(colourChoice)
                 .withCancel(cancel::get)
                 .withProgress((done, total) -> {
                     long now = System.nanoTime();

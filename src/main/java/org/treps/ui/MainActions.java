@@ -81,6 +81,8 @@ final class MainActions {
         add("exportHeight16", "Export height map (16-bit)...", "Save the height map as a 16-bit grayscale PNG (keeps fine detail)", "ctrl E", () -> maps.chooseExportHeight(tab(), 16));
         add("exportNormalGl", "Export normal map (OpenGL)...", "Save the normal map, green up (Blender, OpenGL)", "ctrl shift E", () -> maps.chooseExportNormal(tab(), YAxis.UP));
         add("exportNormalDx", "Export normal map (DirectX)...", "Save the normal map, green down (DirectX, Unreal)", null, () -> maps.chooseExportNormal(tab(), YAxis.DOWN));
+        add("exportColour", "Export composited colour...", "Save the strokes' colours composited as the Lit bar's colour choice says (alpha or Kubelka-Munk) as a PNG",
+                null, () -> maps.chooseExportColour(tab()));
         add("exportMesh", "Export mesh (STL, OBJ, GLB)...", "Save the surface as a mesh in mm: STL to print, OBJ or GLB with colour and normal map",
                 null, () -> meshes.chooseExport(tab()));
 
@@ -117,6 +119,7 @@ final class MainActions {
         boolean maps = open && t.height() != null;
         for (String id : new String[] {"exportHeight8", "exportHeight16"}) get(id).setEnabled(maps);
         get("exportMesh").setEnabled(maps && t.normal() != null);
+        get("exportColour").setEnabled(open && t.litControls().colour() != null && t.composite().imageFor(t.litControls().colour()) != null);
         boolean normals = open && t.normal() != null;
         for (String id : new String[] {"exportNormalGl", "exportNormalDx"}) get(id).setEnabled(normals);
         get("closeTab").setEnabled(t != null);
@@ -145,7 +148,7 @@ final class MainActions {
                 "viewFlat", "viewGouraud", "viewPhong", "viewBlinnPhong", "viewCookTorrance", null, "kiosk", "kioskTilt", "camera", null);
         view.add(lookAndFeelMenu());
         bar.add(view);
-        bar.add(menu("Maps", 'M', "importHeight", "importNormal", null, "exportHeight8", "exportHeight16", "exportNormalGl", "exportNormalDx", "exportMesh"));
+        bar.add(menu("Maps", 'M', "importHeight", "importNormal", null, "exportHeight8", "exportHeight16", "exportNormalGl", "exportNormalDx", "exportMesh", "exportColour"));
         bar.add(menu("Help", 'H', "userGuide", "shortcuts", null, "about"));
         return bar;
     }
@@ -199,7 +202,7 @@ final class MainActions {
         addButton(bar, new String[] {"camera", "Camera"});
         bar.addSeparator();
         bar.add(popupButton("Import", "Use an existing height or normal map for this painting", "importHeight", "importNormal"));
-        bar.add(popupButton("Export", "Save the height or normal map", "exportHeight8", "exportHeight16", "exportNormalGl", "exportNormalDx", "exportMesh"));
+        bar.add(popupButton("Export", "Save the height or normal map", "exportHeight8", "exportHeight16", "exportNormalGl", "exportNormalDx", "exportMesh", "exportColour"));
         return bar;
     }
 

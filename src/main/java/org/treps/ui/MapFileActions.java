@@ -8,6 +8,7 @@ import javax.swing.JComponent;
 import javax.swing.JFileChooser;
 import javax.swing.JOptionPane;
 import javax.swing.filechooser.FileNameExtensionFilter;
+import org.treps.compose.BuildOptions;
 import org.treps.model.YAxis;
 import org.treps.io.maps.HeightMapFiles;
 import org.treps.io.maps.NormalMapFiles;
@@ -115,6 +116,27 @@ final class MapFileActions {
             return true;
         } catch (RuntimeException e) {
             tab.error(ErrorDialogs.show(parent, "exporting the normal map", e));
+            return false;
+        }
+    }
+
+    void chooseExportColour(PaintingTab tab) {
+        BuildOptions.Colour choice = tab.litControls().colour();
+        if (choice == null || tab.composite().imageFor(choice) == null) return;
+        Path file = chooseTarget(tab, "Export composited colour", baseName(tab) + "_colour_" + choice.mix().label + ".png");
+        if (file != null) exportColour(tab, file);
+    }
+
+    /** Writes the strokes' composited colours (the tab's colour choice; build --colour's image) as a PNG. */
+    boolean exportColour(PaintingTab tab, Path file) {
+        try {
+            org.treps.io.ImageFiles.writePng(tab.colour(), file, tab.inputs().toArray());
+            settings.rememberFolder("export", file);
+            tab.error(null);
+            tab.statusBar().timings("Saved " + file.getFileName());
+            return true;
+        } catch (RuntimeException e) {
+            tab.error(ErrorDialogs.show(parent, "exporting the composited colour", e));
             return false;
         }
     }

@@ -71,7 +71,7 @@ final class MeshFileActions {
     SwingWorker<List<Path>, Void> export(PaintingTab tab, Path file, MeshSize size, double error, Consumer<List<Path>> done) {
         HeightMap height = tab.height();
         NormalMap normals = tab.normal();
-        RgbaImage colour = tab.painting().colour();
+        RgbaImage colour = tab.colour();
         YAxis objY = tab.surface() != null ? tab.surface().yAxis() : YAxis.UP;
         Path[] inputs = tab.inputs().toArray();
         MeshFiles.Format.of(file);

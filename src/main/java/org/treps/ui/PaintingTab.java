@@ -14,6 +14,7 @@ import javax.swing.JToggleButton;
 import javax.swing.JToolBar;
 import javax.swing.SwingConstants;
 import java.util.function.Consumer;
+import org.treps.compose.BuildOptions;
 import org.treps.compose.FilterTiming;
 import org.treps.compose.Surface;
 import org.treps.filters.FilterChain;
@@ -55,10 +56,15 @@ final class PaintingTab extends JPanel {
     private volatile boolean showingLit;
     private NormalMap litFor;
     private HeightMap shownHeight;
+    private RgbaImage shownColour;
+    /** The colour the Lit preview was last asked to light. */
+    private RgbaImage litColour;
     private NormalMap shownNormal;
     private final JToggleButton shadows = new JToggleButton("Shadows", true);
     /** Counts lit-preview requests, so a preview made for an older setting is dropped when it arrives. */
     private int litRequest;
+    private final LitControls lit = new LitControls(this::relight, this::colourChoiceChanged, this::error);
+    private final CompositeColour composite = new CompositeColour(this);
 
     PaintingTab() {
         super(new BorderLayout());
@@ -66,7 +72,10 @@ final class PaintingTab extends JPanel {
         filters.setName("filterPanes");
         filters.add(new JLabel("No painting open", SwingConstants.CENTER));
         JPanel right = new JPanel(new BorderLayout());
-        right.add(previewBar(), BorderLayout.NORTH);
+        JPanel bars = new JPanel(new java.awt.GridLayout(2, 1));
+        bars.add(previewBar());
+        bars.add(lit.bar());
+        right.add(bars, BorderLayout.NORTH);
         right.add(image, BorderLayout.CENTER);
         JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, filters, right);
         split.setName("tabSplit");
@@ -113,9 +122,6 @@ final class PaintingTab extends JPanel {
         one.addActionListener(e -> image.actualSize());
         bar.add(fit);
         bar.add(one);
-        bar.addSeparator();
-        bar.add(litModeBox());
-        bar.add(litAmountSpinner());
         return bar;
     }
 
@@ -130,7 +136,9 @@ final class PaintingTab extends JPanel {
         this.builtNormal = null;
         this.surface = null;
         status.timings(" ");
-        image.setImage(PreviewMode.COLOUR, PreviewImages.colour(p.colour()));
+        composite.reset();
+        shownColour = p.colour();
+        image.setImage(PreviewMode.COLOUR, PreviewImages.colour(shownColour));
         image.setImage(PreviewMode.HEIGHT, null);
         image.setImage(PreviewMode.NORMAL, null);
         image.setImage(PreviewMode.LIT, null);
@@ -163,48 +171,23 @@ final class PaintingTab extends JPanel {
         if (m == PreviewMode.LIT) ensureLitPreview();
     }
 
-    /** The inspection mode of the lit preview (RTIViewer's modes, docs/rendering.md). */
-    private RenderMode litMode = RenderMode.DEFAULT;
+    /** Changes the lit preview's mode (and the mode box) and relights it if it is showing. */
+    void setLitMode(RenderMode m) { lit.setMode(m); }
 
-    private javax.swing.JComboBox<RenderMode.Kind> litModeBox() {
-        javax.swing.JComboBox<RenderMode.Kind> box = new javax.swing.JComboBox<>(RenderMode.Kind.values());
-        box.setName("litMode");
-        box.setToolTipText("Inspection mode of the lit preview: default, normals, specular enhancement, diffuse gain, raking light, unsharp normals");
-        box.setMaximumSize(box.getPreferredSize());
-        box.addActionListener(e -> setLitMode(litMode.withKind((RenderMode.Kind) box.getSelectedItem())));
-        return box;
-    }
+    RenderMode litMode() { return lit.mode(); }
 
-    /** The mode's main parameter: exponent, gain, azimuth or sharpening gain; ignored by default and normals. */
-    private javax.swing.JSpinner litAmountSpinner() {
-        javax.swing.JSpinner spinner = new javax.swing.JSpinner(new javax.swing.SpinnerNumberModel(4.0, 0.0, 360.0, 0.5));
-        spinner.setName("litAmount");
-        spinner.setToolTipText("The mode's strength: specular exponent / 15, diffuse gain, raking azimuth / 45, or unsharp gain");
-        spinner.setMaximumSize(spinner.getPreferredSize());
-        spinner.addChangeListener(e -> {
-            double v = ((Number) spinner.getValue()).doubleValue();
-            RenderMode m = litMode;
-            setLitMode(switch (m.kind()) {
-                case SPECULAR_ENHANCEMENT -> m.withSpecularEnhancement(m.seDiffuse(), m.seSpecular(), Math.max(1, v * 15));
-                case DIFFUSE_GAIN -> m.withGain(v);
-                case RAKING -> m.withRaking(m.rakingElevation(), v * 45);
-                case UNSHARP -> m.withUnsharp(v, m.unsharpRadius());
-                default -> m;
-            });
-        });
-        return spinner;
-    }
+    /** The lit preview's (and the viewers') controls: mode, varnish, colour choice. */
+    LitControls litControls() { return lit; }
 
-    /** Changes the lit preview's mode and relights it if it is showing. */
-    void setLitMode(RenderMode m) {
-        if (m.equals(litMode)) return;
-        litMode = m;
+    /** The lighting of the Lit preview and of the viewers opened from this tab. */
+    Lighting litLighting() { return lit.lighting(); }
+
+    /** After a mode or varnish change: the Lit preview is made again when it is looked at. */
+    private void relight() {
         image.setImage(PreviewMode.LIT, null);
         litFor = null;
         if (image.mode() == PreviewMode.LIT) ensureLitPreview();
     }
-
-    RenderMode litMode() { return litMode; }
 
     /**
      * The lit preview is the render layer's CPU Phong of the maps in effect, in the chosen inspection mode, made when
@@ -215,15 +198,15 @@ final class PaintingTab extends JPanel {
         NormalMap n = normal();
         if (n == null || painting == null || image.image(PreviewMode.LIT) != null || litFor == n) return;
         litFor = n;
-        RgbaImage colour = painting.colour();
-        RenderMode mode = litMode;
+        RgbaImage colour = colour();
+        litColour = colour;
+        Lighting lighting = lit.lighting();
         HeightMap h = height();
         boolean relief = shadows.isSelected() && h != null && h.sameSize(colour.width(), colour.height());
         double depth = depth();
         int request = ++litRequest;
         new javax.swing.SwingWorker<java.awt.image.BufferedImage, Void>() {
             @Override protected java.awt.image.BufferedImage doInBackground() {
-                Lighting lighting = Lighting.defaults().withMode(mode);
                 return PreviewImages.colour(relief
                         ? ReferenceRenderer.render(colour, n, h, depth, Relief.DEFAULT, Shading.PHONG, lighting)
                         : ReferenceRenderer.render(colour, n, Shading.PHONG, lighting));
@@ -231,7 +214,8 @@ final class PaintingTab extends JPanel {
 
             @Override protected void done() {
                 try {
-                    if (normal() == n && request == litRequest && mode.equals(litMode)) image.setImage(PreviewMode.LIT, get());
+                    if (normal() == n && request == litRequest && lighting.equals(lit.lighting()) && colour == colour())
+                        image.setImage(PreviewMode.LIT, get());
                 } catch (InterruptedException e) {
                     Thread.currentThread().interrupt();
                 } catch (java.util.concurrent.ExecutionException e) {
@@ -378,8 +362,10 @@ final class PaintingTab extends JPanel {
         status.cancelButton().setEnabled(true);
         // the Lit preview grows live too; any other preview switches to the live height
         if (painting.hasStrokes() && chain.hasStrokeFilters() && !showingLit) showMode(PreviewMode.HEIGHT);
-        build = new BuildWorker(this, chain, done -> {
+        BuildOptions.Colour choice = lit.colour();
+        build = new BuildWorker(this, chain, choice, done -> {
             surface = done;
+            if (done.colour() != null) composite.built(choice, done.colour());
             builtMaps(done.heightMap(), done.normalMap());
             status.timings(timingText(done));
             status.timingsTooltip("<html><pre>" + done.timings().format() + "</pre></html>");
@@ -391,6 +377,41 @@ final class PaintingTab extends JPanel {
 
     void buildFinished(BuildWorker w) {
         if (build == w) build = null;
+        fireChange();
+        // the choice may have changed while the build ran (it composited the one it started with)
+        if (painting != null && lit.colour() != null && composite.imageFor(lit.colour()) == null) composite.request(painting, lit.colour());
+        else colourReady();
+    }
+
+    /**
+     * The colour the previews, the viewers and the mesh export use: the strokes' composited colours when the tab's
+     * colour choice asks and they are made, else the painting's own colour image.
+     */
+    RgbaImage colour() {
+        RgbaImage c = composite.imageFor(lit.colour());
+        return c != null ? c : painting.colour();
+    }
+
+    /** The composited colours and what makes them (tests). */
+    CompositeColour composite() { return composite; }
+
+    /** The colour choice changed: previews follow at once for painting.png, or once the composite is made. */
+    private void colourChoiceChanged() {
+        if (painting == null) return;
+        BuildOptions.Colour choice = lit.colour();
+        if (choice == null || composite.imageFor(choice) != null) colourReady();
+        else if (build == null) composite.request(painting, choice);
+    }
+
+    /** The colour in effect changed: the Colour preview shows it, the Lit preview is lit in it. */
+    void colourReady() {
+        if (painting == null) return;
+        RgbaImage c = colour();
+        if (c != shownColour) {
+            shownColour = c;
+            image.setImage(PreviewMode.COLOUR, PreviewImages.colour(c));
+        }
+        if (c != litColour) relight();
         fireChange();
     }
 

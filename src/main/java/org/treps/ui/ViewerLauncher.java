@@ -50,9 +50,10 @@ final class ViewerLauncher {
 
     private void show(PaintingTab tab, Shading shading, boolean kiosk) {
         try {
-            RgbaImage colour = tab.painting().colour();
+            // the tab's colour in effect and its lit preview's mode and varnish
+            RgbaImage colour = tab.colour();
             NormalMap normals = tab.normal();
-            CanvasViewer viewer = Viewers.create(shading, Canvases.onScreen(), colour, normals, Lighting.defaults());
+            CanvasViewer viewer = Viewers.create(shading, Canvases.onScreen(), colour, normals, tab.litLighting());
             String title = "TRePS - " + tab.painting().name() + " (" + label(shading) + ")";
             ViewerWindow w;
             if (kiosk) {

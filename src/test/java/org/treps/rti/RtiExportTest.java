@@ -16,6 +16,8 @@ import org.treps.render.Light;
  */
 class RtiExportTest {
     private static final double MIN_PSNR = 30;
+    /** "About 1": the sample's largest is 1.29 (docs/rti.md). */
+    private static final double MAX_SCALE = 1.5;
 
     @TempDir Path dir;
 
@@ -26,7 +28,13 @@ class RtiExportTest {
         assertThat(ptm.sawCarriageReturn).isFalse();
         assertThat(ptm.width).isEqualTo(1024);
         assertThat(ptm.height).isEqualTo(768);
-        for (int k = 0; k < 6; k++) assertThat(ptm.scales[k]).as("scale %d", k).isGreaterThan(0).isLessThan(4);
+        // issue 13: in 0..255 units the scales are about 1 (never below: RTIViewer truncates, so a finer step is lost;
+        // above 1 only where a coefficient spans more than 255 levels; the sample's are 1.00 to 1.29), and each
+        // coefficient's range includes 0 (the bias is a byte, so byte = bias decodes to exactly 0)
+        for (int k = 0; k < 6; k++) {
+            assertThat(ptm.scales[k]).as("scale %d", k).isBetween(1.0, MAX_SCALE);
+            assertThat(ptm.biases[k]).as("bias %d", k).isBetween(0, 255);
+        }
         DiffuseImages exact = new DiffuseImages(s.colour(), s.normals());
         for (Light l : LightDome.heldOut(RtiExport.HELD_OUT)) {
             double psnr = Psnr.of(exact.image(l), ptm.relight(l.x(), l.y()));

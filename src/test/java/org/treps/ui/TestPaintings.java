@@ -9,11 +9,16 @@ import org.treps.model.Stroke;
 import org.treps.model.Stroke.Placement;
 import org.treps.model.StrokeImageSource;
 
-/** A small seeded stroke painting written with the real writer: opaque round dabs of paint. */
+/** A small seeded stroke painting written with the real writer: round dabs of paint, opaque unless asked. */
 final class TestPaintings {
     private TestPaintings() {}
 
     static Path strokes(Path folder, int width, int height, int count) {
+        return strokes(folder, width, height, count, 0xff);
+    }
+
+    /** As above with every dab's pixels of coverage {@code alpha} (0..255): thin paint, for the colour mixes. */
+    static Path strokes(Path folder, int width, int height, int count, int alpha) {
         Random rnd = new Random(7);
         int side = 16;
         RgbaImage page = new RgbaImage(side * 4, side * 4);
@@ -22,7 +27,7 @@ final class TestPaintings {
             for (int y = 0; y < side; y++)
                 for (int x = 0; x < side; x++) {
                     double dx = x - side / 2.0 + 0.5, dy = y - side / 2.0 + 0.5;
-                    if (dx * dx + dy * dy < (side / 2.0) * (side / 2.0)) page.setArgb(ox + x, oy + y, 0xff000000 | rgb);
+                    if (dx * dx + dy * dy < (side / 2.0) * (side / 2.0)) page.setArgb(ox + x, oy + y, alpha << 24 | rgb);
                 }
         }
         RgbaImage colour = new RgbaImage(width, height);
