@@ -97,7 +97,20 @@ class LitControlsTest extends GuiTestBase {
         assertThat(window.label("lastError").text()).contains("#RRGGBB").contains("#not");
         assertThat(onEdt(() -> ground.getText())).isEqualTo("#FFFFFF");
         onEdt(() -> { ground.setText("#204060"); ground.postActionEvent(); return null; });
-        RgbaImage onBlue = SurfaceBuilder.colour(painting, BuildOptions.defaults().withColour(new BuildOptions.Colour(ColourMix.KM, 0x204060)));
+        waitForColour(tab, SurfaceBuilder.colour(painting, BuildOptions.defaults().withColour(new BuildOptions.Colour(ColourMix.KM, 0x204060))));
+
+        // the "..." button's colour chooser sets the ground too
+        javax.swing.JButton choose = (javax.swing.JButton) window.button("groundChoose").target();
+        later(choose::doClick);
+        var dialog = org.assertj.swing.finder.WindowFinder.findDialog(new org.assertj.swing.core.GenericTypeMatcher<javax.swing.JDialog>(javax.swing.JDialog.class) {
+            @Override protected boolean isMatching(javax.swing.JDialog d) { return "Ground colour".equals(d.getTitle()) && d.isShowing(); }
+        }).withTimeout(10_000).using(robot);
+        javax.swing.JColorChooser chooser = robot.finder().findByType(dialog.target(), javax.swing.JColorChooser.class);
+        assertThat(onEdt(() -> chooser.getColor().getRGB() & 0xFFFFFF)).as("the chooser opens on the ground now").isEqualTo(0x204060);
+        onEdt(() -> { chooser.setColor(new java.awt.Color(0x336699)); return null; });
+        press(dialog.button(org.assertj.swing.core.matcher.JButtonMatcher.withText("OK")));
+        waitFor("the chosen ground", () -> ground.getText().equals("#336699"), 10);
+        RgbaImage onBlue = SurfaceBuilder.colour(painting, BuildOptions.defaults().withColour(new BuildOptions.Colour(ColourMix.KM, 0x336699)));
         waitForColour(tab, onBlue);
 
         // a build with the choice on composites in its own pass, and gives the same colours
