@@ -14,12 +14,18 @@ import org.treps.model.HeightMap;
  * <p>Why the bound holds: every node of {@link HeightNodes} lies in (the closure of) some triangle, and
  * each triangle's error is the largest |z - plane| over all nodes it contains, found by visiting every
  * one of them. The run stops only when the largest error in the queue is at most maxError, so every node,
- * and with it every pixel centre, is within maxError of the surface. Triangles are stored counter-clockwise
- * seen from +z, as half-edges: edge e of triangle e / 3 runs from vertex {@code tri[e]} to the next, and
+ * and with it every pixel centre, is within maxError of the surface. (A triangle at or below maxError is
+ * never queued at all, which keeps the heap small; the result's maxError is the largest over all triangles.)
+ * The queue pops equal errors in ascending slot order, so the run is reproducible bit for bit.
+ *
+ * <p>Triangles are stored counter-clockwise seen from +z, as half-edges: edge e of triangle e / 3 runs from vertex {@code tri[e]} to the next, and
  * {@code twin[e]} is the same edge in the neighbouring triangle (-1 on the canvas edge).
  */
 public final class GreedyTriangulator {
     private final HeightNodes nodes;
+    /** Triangles at or below this error are never queued: the run stops before it would pop one of them. */
+    private final double threshold;
+    private final PlaneScan scan;
     private double[] vx = new double[256], vy = new double[256];
     private float[] vz = new float[256];
     private int vertices;
@@ -32,8 +38,10 @@ public final class GreedyTriangulator {
     private int pendingCount;
     private boolean[] isPending = new boolean[256];
 
-    private GreedyTriangulator(HeightMap map) {
+    private GreedyTriangulator(HeightMap map, double threshold) {
         this.nodes = new HeightNodes(map);
+        this.threshold = threshold;
+        this.scan = new PlaneScan(nodes);
         int w = nodes.columns() - 1, h = nodes.rows() - 1;
         int a = addVertex(0, 0), b = addVertex(w, 0), c = addVertex(w, h), d = addVertex(0, h);
         int t0 = addTriangle(a, b, c, -1, -1, -1, -1);
@@ -48,19 +56,20 @@ public final class GreedyTriangulator {
     public static TopSurface triangulate(HeightMap map, double maxError, int maxTriangles) {
         if (!(maxError >= 0)) throw new IllegalArgumentException("maxError must be 0 or more, was " + maxError);
         if (maxTriangles < 2) throw new IllegalArgumentException("maxTriangles must be at least 2, was " + maxTriangles);
-        GreedyTriangulator g = new GreedyTriangulator(map);
-        while (g.queue.size() > 0 && g.queue.topKey() > maxError && g.edges / 3 + 2 <= maxTriangles) g.step();
+        GreedyTriangulator g = new GreedyTriangulator(map, maxError);
+        while (g.queue.size() > 0 && g.edges / 3 + 2 <= maxTriangles) g.step();
         return g.result();
     }
 
     private TopSurface result() {
-        double worst = queue.size() == 0 ? 0 : queue.topKey();
+        double worst = 0;
+        for (int t = 0, n = edges / 3; t < n; t++) worst = Math.max(worst, error[t]);
         return new TopSurface(nodes.w, nodes.h, Arrays.copyOf(vx, vertices), Arrays.copyOf(vy, vertices), Arrays.copyOf(vz, vertices),
                 Arrays.copyOf(tri, edges), worst);
     }
 
     private void step() {
-        int t = queue.pop();
+        int t = queue.top();   // stays queued: its slot is rewritten below and re-keyed in flush()
         int e0 = 3 * t, e1 = e0 + 1, e2 = e0 + 2;
         int p0 = tri[e0], p1 = tri[e1], p2 = tri[e2];
         int node = candidate[t];
@@ -98,7 +107,6 @@ public final class GreedyTriangulator {
         int b0 = b - b % 3, bl = b0 + (b + 2) % 3, br = b0 + (b + 1) % 3;
         int p1 = tri[bl];
         int hbl = twin[bl], hbr = twin[br];
-        queue.remove(b / 3);
         int t0 = addTriangle(p0, pr, pn, har, -1, -1, a0);
         int t1 = addTriangle(pr, p1, pn, hbr, -1, t0 + 1, b0);
         int t2 = addTriangle(p1, pl, pn, hbl, -1, t1 + 1, -1);
@@ -120,8 +128,6 @@ public final class GreedyTriangulator {
         // a flip must leave both triangles counter-clockwise; rounding in inCircle must not fold the mesh
         if (orient(p0, p1, vx[pl], vy[pl]) <= 0 || orient(p1, p0, vx[pr], vy[pr]) <= 0) return;
         int hal = twin[al], har = twin[ar], hbl = twin[bl], hbr = twin[br];
-        queue.remove(a / 3);
-        queue.remove(b / 3);
         int t0 = addTriangle(p0, p1, pl, -1, hbl, hal, a0);
         int t1 = addTriangle(p1, p0, pr, t0, har, hbr, b0);
         legalize(t0 + 1);
@@ -194,78 +200,17 @@ public final class GreedyTriangulator {
             int t = pending[k];
             isPending[t] = false;
             measure(t);
-            queue.put(t, error[t]);
+            if (error[t] > threshold) queue.put(t, error[t]);
+            else queue.remove(t);
         }
         pendingCount = 0;
     }
 
-    /** Visits every node in the closed triangle {@code t} and keeps the one farthest from its plane. */
+    /** Finds the node in triangle {@code t} farthest from its plane ({@link PlaneScan}). */
     private void measure(int t) {
         int a = tri[3 * t], b = tri[3 * t + 1], c = tri[3 * t + 2];
-        double ax = vx[a], ay = vy[a], az = vz[a];
-        double bx = vx[b] - ax, by = vy[b] - ay, bz = vz[b] - az;
-        double cx = vx[c] - ax, cy = vy[c] - ay, cz = vz[c] - az;
-        double det = bx * cy - cx * by;
-        double gx = (bz * cy - cz * by) / det, gy = (bx * cz - cx * bz) / det;
-        double minY = Math.min(ay, Math.min(vy[b], vy[c])), maxY = Math.max(ay, Math.max(vy[b], vy[c]));
-        int cols = nodes.columns(), w = nodes.w;
-        float[] heights = nodes.heights();
-        double best = -1;
-        int bestNode = -1;
-        for (int j = nodes.firstRowAtOrAfter(minY), jEnd = nodes.lastRowAtOrBefore(maxY); j <= jEnd; j++) {
-            double y = nodes.y(j);
-            double lo = Double.POSITIVE_INFINITY, hi = Double.NEGATIVE_INFINITY;
-            for (int k = 0; k < 3; k++) {
-                int p = tri[3 * t + k], q = tri[3 * t + (k + 1) % 3];
-                double py = vy[p], qy = vy[q];
-                if (py == qy) {
-                    if (py == y) {
-                        lo = Math.min(lo, Math.min(vx[p], vx[q]));
-                        hi = Math.max(hi, Math.max(vx[p], vx[q]));
-                    }
-                } else if ((y - py) * (y - qy) <= 0) {
-                    double x = vx[p] + (vx[q] - vx[p]) * (y - py) / (qy - py);
-                    lo = Math.min(lo, x);
-                    hi = Math.max(hi, x);
-                }
-            }
-            if (lo > hi) continue;
-            int i0 = nodes.firstColumnAtOrAfter(lo - 1e-7), i1 = nodes.lastColumnAtOrBefore(hi + 1e-7);
-            if (i0 > i1) continue;
-            int rowBase = nodes.rowOffset(j);
-            double planeAtX0 = az + gy * (y - ay) - gx * ax;   // the plane at (0, y); + gx x along the row
-            // the range may reach an ulp past an edge; a node is checked exactly only when it would become the candidate
-            if (i0 == 0) {
-                double e = Math.abs(heights[rowBase] - planeAtX0);
-                if (e > best && contains(a, b, c, 0, y)) {
-                    best = e;
-                    bestNode = j * cols;
-                }
-            }
-            int last = Math.min(i1, w);
-            for (int i = Math.max(i0, 1); i <= last; i++) {
-                double x = i - 0.5;
-                double e = Math.abs(heights[rowBase + i - 1] - (planeAtX0 + gx * x));
-                if (e > best && contains(a, b, c, x, y)) {
-                    best = e;
-                    bestNode = j * cols + i;
-                }
-            }
-            if (i1 == w + 1) {
-                double e = Math.abs(heights[rowBase + w - 1] - (planeAtX0 + gx * w));
-                if (e > best && contains(a, b, c, w, y)) {
-                    best = e;
-                    bestNode = j * cols + w + 1;
-                }
-            }
-        }
-        candidate[t] = bestNode;
-        error[t] = bestNode < 0 ? 0 : best;
-    }
-
-    /** In the closed triangle (exact on the half-pixel grid) and not one of its corners. */
-    private boolean contains(int a, int b, int c, double x, double y) {
-        if (orient(a, b, x, y) < 0 || orient(b, c, x, y) < 0 || orient(c, a, x, y) < 0) return false;
-        return !((vx[a] == x && vy[a] == y) || (vx[b] == x && vy[b] == y) || (vx[c] == x && vy[c] == y));
+        scan.measure(vx[a], vy[a], vz[a], vx[b], vy[b], vz[b], vx[c], vy[c], vz[c]);
+        candidate[t] = scan.node;
+        error[t] = scan.error;
     }
 }

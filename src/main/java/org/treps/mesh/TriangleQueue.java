@@ -2,10 +2,15 @@ package org.treps.mesh;
 
 import java.util.Arrays;
 
-/** A max-heap of triangle ids keyed by their error, with each id's position kept so a changed triangle can be moved or removed. */
+/**
+ * A max-heap of triangle ids keyed by their error, with each id's position kept so a changed triangle can be
+ * moved or removed. Equal errors pop in ascending id, so the order is a total one and the greedy run does not
+ * depend on how the heap happens to be laid out (which triangles it holds, in which order they came). The
+ * keys sit beside the ids in heap order, so sifting reads one array region instead of chasing ids.
+ */
 final class TriangleQueue {
     private int[] heap = new int[64];
-    private double[] key = new double[64];
+    private double[] heapKey = new double[64];
     private int[] position = new int[64];
     private int size;
 
@@ -19,20 +24,24 @@ final class TriangleQueue {
 
     int top() { return heap[0]; }
 
-    double topKey() { return key[heap[0]]; }
+    double topKey() { return heapKey[0]; }
 
     /** Adds {@code t}, or moves it when already queued. */
     void put(int t, double k) {
         grow(t);
-        key[t] = k;
-        if (position[t] >= 0) {
-            int i = position[t];
+        int i = position[t];
+        if (i >= 0) {
+            heapKey[i] = k;
             up(i);
             down(position[t]);
             return;
         }
-        if (size == heap.length) heap = Arrays.copyOf(heap, size * 2);
+        if (size == heap.length) {
+            heap = Arrays.copyOf(heap, size * 2);
+            heapKey = Arrays.copyOf(heapKey, size * 2);
+        }
         heap[size] = t;
+        heapKey[size] = k;
         position[t] = size;
         up(size++);
     }
@@ -51,6 +60,7 @@ final class TriangleQueue {
         if (i == size) return;
         int last = heap[size];
         heap[i] = last;
+        heapKey[i] = heapKey[size];
         position[last] = i;
         up(i);
         down(position[last]);
@@ -62,34 +72,44 @@ final class TriangleQueue {
         int old = position.length;
         position = Arrays.copyOf(position, n);
         Arrays.fill(position, old, n, -1);
-        key = Arrays.copyOf(key, n);
+    }
+
+    /** Whether (key k, id t) pops before (key l, id u). */
+    private static boolean before(double k, int t, double l, int u) {
+        return k > l || (k == l && t < u);
     }
 
     private void up(int i) {
         int t = heap[i];
+        double k = heapKey[i];
         while (i > 0) {
             int parent = (i - 1) >>> 1;
-            if (key[heap[parent]] >= key[t]) break;
+            if (!before(k, t, heapKey[parent], heap[parent])) break;
             heap[i] = heap[parent];
+            heapKey[i] = heapKey[parent];
             position[heap[i]] = i;
             i = parent;
         }
         heap[i] = t;
+        heapKey[i] = k;
         position[t] = i;
     }
 
     private void down(int i) {
         int t = heap[i];
+        double k = heapKey[i];
         while (true) {
             int child = 2 * i + 1;
             if (child >= size) break;
-            if (child + 1 < size && key[heap[child + 1]] > key[heap[child]]) child++;
-            if (key[heap[child]] <= key[t]) break;
+            if (child + 1 < size && before(heapKey[child + 1], heap[child + 1], heapKey[child], heap[child])) child++;
+            if (!before(heapKey[child], heap[child], k, t)) break;
             heap[i] = heap[child];
+            heapKey[i] = heapKey[child];
             position[heap[i]] = i;
             i = child;
         }
         heap[i] = t;
+        heapKey[i] = k;
         position[t] = i;
     }
 }

@@ -1,0 +1,80 @@
+package org.treps.mesh;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.Random;
+import org.junit.jupiter.api.Test;
+import org.treps.model.HeightMap;
+
+/** {@link PlaneScan}'s sliced, trimmed row walk against visiting every node of the map with exact tests. */
+class PlaneScanTest {
+    /** Every node (i, j), row order, exact closed-triangle test, corners skipped: the largest |z - plane|. */
+    private static double[] naive(HeightNodes n, double[] x, double[] y, double[] z) {
+        double det = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+        double best = -1;
+        int node = -1;
+        for (int j = 0; j < n.rows(); j++)
+            for (int i = 0; i < n.columns(); i++) {
+                double px = n.x(i), py = n.y(j);
+                boolean in = true, corner = false;
+                for (int k = 0; k < 3; k++) {
+                    int l = (k + 1) % 3;
+                    in &= (x[l] - x[k]) * (py - y[k]) - (y[l] - y[k]) * (px - x[k]) >= 0;
+                    corner |= x[k] == px && y[k] == py;
+                }
+                if (!in || corner) continue;
+                // barycentric weights: a different sum from PlaneScan's, so the error agrees only to rounding
+                double l1 = ((x[2] - x[1]) * (py - y[1]) - (y[2] - y[1]) * (px - x[1])) / det;
+                double l2 = ((x[0] - x[2]) * (py - y[2]) - (y[0] - y[2]) * (px - x[2])) / det;
+                double e = Math.abs(n.z(i, j) - (l1 * z[0] + l2 * z[1] + (1 - l1 - l2) * z[2]));
+                if (e > best) {
+                    best = e;
+                    node = j * n.columns() + i;
+                }
+            }
+        return new double[] {node, node < 0 ? 0 : best};
+    }
+
+    @Test void finds_the_same_node_as_visiting_every_node() {
+        Random rnd = new Random(17);
+        int w = 37, h = 29;
+        HeightMap map = new HeightMap(w, h);
+        for (int i = 0; i < w * h; i++) map.data()[i] = rnd.nextFloat();
+        HeightNodes n = new HeightNodes(map);
+        PlaneScan scan = new PlaneScan(n);
+        int checked = 0;
+        while (checked < 3000) {
+            double[] x = new double[3], y = new double[3], z = new double[3];
+            for (int k = 0; k < 3; k++) {
+                // corners on nodes, often on the canvas edge and on shared rows, so horizontal edges and edge columns are covered
+                int i = rnd.nextInt(4) == 0 ? (rnd.nextBoolean() ? 0 : w + 1) : rnd.nextInt(w + 2);
+                int j = rnd.nextInt(4) == 0 ? (rnd.nextBoolean() ? 0 : h + 1) : rnd.nextInt(h + 2);
+                x[k] = n.x(i);
+                y[k] = n.y(j);
+                z[k] = n.z(i, j);
+            }
+            double area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+            if (area == 0) continue;
+            if (area < 0) {
+                double s = x[1]; x[1] = x[2]; x[2] = s;
+                s = y[1]; y[1] = y[2]; y[2] = s;
+                s = z[1]; z[1] = z[2]; z[2] = s;
+            }
+            scan.measure(x[0], y[0], z[0], x[1], y[1], z[1], x[2], y[2], z[2]);
+            double[] expected = naive(n, x, y, z);
+            String what = String.format("triangle %d at (%s, %s) (%s, %s) (%s, %s): error %s, expected %s", checked, x[0], y[0], x[1], y[1], x[2], y[2], scan.error, expected[1]);
+            assertThat(scan.node).as(what).isEqualTo((int) expected[0]);
+            assertThat(scan.error).as(what).isCloseTo(expected[1], org.assertj.core.data.Offset.offset(1e-9));
+            checked++;
+        }
+    }
+
+    @Test void a_triangle_holding_only_its_corners_has_no_node() {
+        HeightNodes n = new HeightNodes(new HeightMap(4, 4));
+        PlaneScan scan = new PlaneScan(n);
+        // corners at nodes (1, 1), (2, 1), (1, 2): the half-pixel grid puts no other node inside
+        scan.measure(0.5, 0.5, 0, 1.5, 0.5, 0, 0.5, 1.5, 0);
+        assertThat(scan.node).isEqualTo(-1);
+        assertThat(scan.error).isZero();
+    }
+}
