@@ -22,6 +22,13 @@ import java.util.zip.Deflater;
 public final class PngEncoder {
     /** zlib level 3: levels 1 to 6 made files within 2% of each other here, 6 cost 15% more CPU than 3. */
     private static final int LEVEL = 3;
+    /**
+     * A band whose filtered bytes are less than this share zeros is Huffman-coded alone, without LZ77
+     * matching: the maps (5 to 26% zeros) came out 4 to 10% smaller and deflated 3 to 5 times faster
+     * (the 4096² normal map: 39.4 MB → 37.6 MB). Flat areas, mostly zeros after filtering, still get
+     * the matches that shrink them a thousandfold.
+     */
+    private static final double LZ_ZERO_SHARE = 0.4;
     /** Rows are cut into bands of about this many bytes; each band is one task. */
     private static final int BAND_BYTES = 1 << 20;
 
@@ -92,16 +99,18 @@ public final class PngEncoder {
         int rowBytes = p.rowBytes(), bpp = p.bytesPerPixel();
         byte[] filtered = new byte[(y1 - y0) * (1 + rowBytes)];
         byte[] s = p.samples();
-        byte[][] trial = new byte[4][rowBytes];
+        long zeros = 0;
         for (int y = y0, o = 0; y < y1; y++) {
-            int best = filterRow(s, y * rowBytes, y > 0 ? (y - 1) * rowBytes : -1, rowBytes, bpp, trial);
+            int row = y * rowBytes, prev = y > 0 ? (y - 1) * rowBytes : -1;
+            int best = bestFilter(s, row, prev, rowBytes, bpp);
             filtered[o++] = (byte) (best == 3 ? 4 : best);  // PNG numbers Paeth 4 (Average, 3, is not tried)
-            System.arraycopy(trial[best], 0, filtered, o, rowBytes);
+            zeros += filterRow(best, s, row, prev, rowBytes, bpp, filtered, o);
             o += rowBytes;
         }
         Adler32 adler = new Adler32();
         adler.update(filtered);
         Deflater deflater = new Deflater(LEVEL, true);
+        if (zeros < filtered.length * LZ_ZERO_SHARE) deflater.setStrategy(Deflater.HUFFMAN_ONLY);
         List<byte[]> out = new ArrayList<>();
         try {
             deflater.setInput(filtered);
@@ -110,7 +119,8 @@ public final class PngEncoder {
             while (true) {
                 int n = deflater.deflate(buf, 0, buf.length, last ? Deflater.NO_FLUSH : Deflater.SYNC_FLUSH);
                 if (n > 0) out.add(java.util.Arrays.copyOf(buf, n));
-                if (last ? deflater.finished() : n < buf.length) break;
+                // needsInput: the first call after a change of strategy may return having only switched it
+                if (last ? deflater.finished() : n < buf.length && deflater.needsInput()) break;
             }
         } finally {
             deflater.end();
@@ -119,27 +129,21 @@ public final class PngEncoder {
     }
 
     /**
-     * Fills {@code trial[f]} with the row under filters None, Sub, Up and Paeth and returns the one whose
-     * residuals, read as signed bytes, sum smallest (libpng's heuristic). Noisy normal maps come out
-     * best unfiltered, smooth height maps with Up or Paeth.
+     * Of filters None, Sub, Up and Paeth, the one whose residuals on this row, read as signed bytes, sum
+     * smallest (libpng's heuristic). Noisy normal maps come out best unfiltered, smooth height maps with
+     * Up or Paeth. Only sums here; the chosen filter alone is written afterwards.
      */
-    private static int filterRow(byte[] s, int row, int prev, int n, int bpp, byte[][] trial) {
-        byte[] none = trial[0], sub = trial[1], up = trial[2], pae = trial[3];
+    private static int bestFilter(byte[] s, int row, int prev, int n, int bpp) {
         long sNone = 0, sSub = 0, sUp = 0, sPae = 0;
         for (int i = 0; i < n; i++) {
             int x = s[row + i] & 0xFF;
             int a = i >= bpp ? s[row + i - bpp] & 0xFF : 0;
             int b = prev >= 0 ? s[prev + i] & 0xFF : 0;
             int c = i >= bpp && prev >= 0 ? s[prev + i - bpp] & 0xFF : 0;
-            byte r0 = (byte) x, r1 = (byte) (x - a), r2 = (byte) (x - b), r4 = (byte) (x - PngDecoder.paeth(a, b, c));
-            none[i] = r0;
-            sub[i] = r1;
-            up[i] = r2;
-            pae[i] = r4;
-            sNone += Math.abs(r0);
-            sSub += Math.abs(r1);
-            sUp += Math.abs(r2);
-            sPae += Math.abs(r4);
+            sNone += Math.abs((byte) x);
+            sSub += Math.abs((byte) (x - a));
+            sUp += Math.abs((byte) (x - b));
+            sPae += Math.abs((byte) (x - PngDecoder.paeth(a, b, c)));
         }
         int best = 0;
         long min = sNone;
@@ -147,6 +151,25 @@ public final class PngEncoder {
         if (sUp < min) { min = sUp; best = 2; }
         if (sPae < min) best = 3;
         return best;
+    }
+
+    /** Writes the row under filter {@code f} (0 None, 1 Sub, 2 Up, 3 Paeth) at {@code out[o..]}; returns its zero bytes. */
+    private static int filterRow(int f, byte[] s, int row, int prev, int n, int bpp, byte[] out, int o) {
+        int zeros = 0;
+        for (int i = 0; i < n; i++) {
+            int x = s[row + i] & 0xFF;
+            int a = i >= bpp ? s[row + i - bpp] & 0xFF : 0;
+            int b = prev >= 0 ? s[prev + i] & 0xFF : 0;
+            byte r = switch (f) {
+                case 0 -> (byte) x;
+                case 1 -> (byte) (x - a);
+                case 2 -> (byte) (x - b);
+                default -> (byte) (x - PngDecoder.paeth(a, b, i >= bpp && prev >= 0 ? s[prev + i - bpp] & 0xFF : 0));
+            };
+            out[o + i] = r;
+            if (r == 0) zeros++;
+        }
+        return zeros;
     }
 
     /** zlib's adler32_combine: the Adler-32 of A then B from those of A and B and B's length. */

@@ -116,6 +116,25 @@ class PngCodecTest {
         }
     }
 
+    @Test void noisy_bands_are_huffman_coded_and_flat_ones_keep_their_matches() throws Exception {
+        // 2048x1024 gray: two 1 MB bands, the first noise (Huffman only), the second flat (LZ77 matches)
+        int w = 2048, h = 1024;
+        byte[] samples = new byte[w * h];
+        Random r = new Random(16);
+        for (int i = 0; i < w * h / 2; i++) samples[i] = (byte) r.nextInt();
+        Path f = dir.resolve("mixed.png");
+        try (var out = Files.newOutputStream(f)) {
+            PngEncoder.write(new PngEncoder.Pixels(w, h, 1, 1, samples), Map.of(), out);
+        }
+        BufferedImage back = ImageIO.read(f.toFile());
+        byte[] got = new byte[w * h];
+        back.getRaster().getDataElements(0, 0, w, h, got);
+        assertThat(got).isEqualTo(samples);
+        assertThat(viaDecoder(f).pixels()).isEqualTo(viaImageIo(f).pixels());
+        // the noise cannot shrink; the flat half, Huffman-coded, would take at least 1 bit a pixel (128 KB)
+        assertThat(Files.size(f)).isBetween((long) w * h / 2, (long) w * h / 2 + 40_000);
+    }
+
     @Test void adler_of_joined_bands_is_the_adler_of_the_whole() {
         byte[] all = new byte[200_003];
         new Random(3).nextBytes(all);
