@@ -29,6 +29,8 @@ public final class PngEncoder {
      * the matches that shrink them a thousandfold.
      */
     private static final double LZ_ZERO_SHARE = 0.4;
+    /** The filter of a row is chosen from every this-many-th of its bytes. */
+    private static final int SAMPLE_STEP = 4;
     /** Rows are cut into bands of about this many bytes; each band is one task. */
     private static final int BAND_BYTES = 1 << 20;
 
@@ -131,11 +133,13 @@ public final class PngEncoder {
     /**
      * Of filters None, Sub, Up and Paeth, the one whose residuals on this row, read as signed bytes, sum
      * smallest (libpng's heuristic). Noisy normal maps come out best unfiltered, smooth height maps with
-     * Up or Paeth. Only sums here; the chosen filter alone is written afterwards.
+     * Up or Paeth. Only sums, over every {@value #SAMPLE_STEP}th byte, which picks the same filter as all
+     * of them on nearly every row of the maps at a quarter of the cost; the chosen filter alone is written
+     * afterwards.
      */
     private static int bestFilter(byte[] s, int row, int prev, int n, int bpp) {
         long sNone = 0, sSub = 0, sUp = 0, sPae = 0;
-        for (int i = 0; i < n; i++) {
+        for (int i = 0; i < n; i += SAMPLE_STEP) {
             int x = s[row + i] & 0xFF;
             int a = i >= bpp ? s[row + i - bpp] & 0xFF : 0;
             int b = prev >= 0 ? s[prev + i] & 0xFF : 0;
