@@ -15,6 +15,7 @@
     <maven.compiler.release>17</maven.compiler.release>
     <java3d.version>1.7.2</java3d.version>
     <jogl.version>2.6.0</jogl.version>
+    <opencv.version>4.9.0-0</opencv.version>
     <lwjgl.version>3.4.3</lwjgl.version>
     <lwjgl.natives>natives-linux</lwjgl.natives>
     <junit.version>5.14.3</junit.version>
@@ -106,7 +107,7 @@
     <dependency>
       <groupId>org.openpnp</groupId>
       <artifactId>opencv</artifactId>
-      <version>4.9.0-0</version>
+      <version>${opencv.version}</version>
     </dependency>
     <!-- look and feel -->
     <dependency>
@@ -187,6 +188,7 @@
         <plugin><artifactId>maven-deploy-plugin</artifactId><version>3.1.4</version></plugin>
         <plugin><artifactId>maven-site-plugin</artifactId><version>3.21.0</version></plugin>
         <plugin><groupId>org.codehaus.mojo</groupId><artifactId>exec-maven-plugin</artifactId><version>3.5.1</version></plugin>
+        <plugin><artifactId>maven-antrun-plugin</artifactId><version>3.2.0</version></plugin>
       </plugins>
     </pluginManagement>
     <plugins>
@@ -288,6 +290,35 @@
             <configuration>
               <includeScope>runtime</includeScope>
               <outputDirectory>${project.build.directory}/lib</outputDirectory>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <!-- The OpenCV jar carries natives for seven platforms (110 MB); the copy in target/lib keeps the
+           Linux x86-64 one, the platform the README supports, and the Java classes, so that
+           nu.pattern.OpenCV.loadLocally() finds its library as before. Skipped once trimmed. Tests run
+           against the untouched jar in the local repository. -->
+      <plugin>
+        <artifactId>maven-antrun-plugin</artifactId>
+        <executions>
+          <execution>
+            <id>trim-opencv-natives</id>
+            <phase>package</phase>
+            <goals><goal>run</goal></goals>
+            <configuration>
+              <target xmlns:if="ant:if">
+                <property name="opencv.jar" value="${project.build.directory}/lib/opencv-${opencv.version}.jar"/>
+                <condition property="opencv.untrimmed">
+                  <resourcecount when="greater" count="0">
+                    <zipfileset src="${opencv.jar}" includes="nu/pattern/opencv/osx/**,nu/pattern/opencv/windows/**"/>
+                  </resourcecount>
+                </condition>
+                <zip if:set="opencv.untrimmed" destfile="${project.build.directory}/opencv-trimmed.jar">
+                  <zipfileset src="${opencv.jar}"
+                              excludes="nu/pattern/opencv/osx/**,nu/pattern/opencv/windows/**,nu/pattern/opencv/linux/ARMv7/**,nu/pattern/opencv/linux/ARMv8/**"/>
+                </zip>
+                <move if:set="opencv.untrimmed" file="${project.build.directory}/opencv-trimmed.jar" tofile="${opencv.jar}"/>
+              </target>
             </configuration>
           </execution>
         </executions>
