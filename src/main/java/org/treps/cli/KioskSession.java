@@ -4,6 +4,7 @@ import java.util.Locale;
 import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
+import java.util.function.DoubleFunction;
 import org.treps.model.BadInputException;
 import org.treps.render.Light;
 import org.treps.render.Lighting;
@@ -83,11 +84,12 @@ final class KioskSession implements SelfHealingTracker.Listener, AutoCloseable {
         // the light goes back where it was put: first through a sweep that stands still, so that a frame already
         // under way with the moving sweep cannot leave the light where that frame put it, then no sweep at all
         Light placed = lighting.light();
-        viewer.handOver(head, coupling, t -> placed);
+        DoubleFunction<Light> standStill = t -> placed;
+        viewer.handOver(head, coupling, standStill);
         try {
-            monitor.schedule(() -> {
-                if (status.tracking()) viewer.setLightSweep(null);
-            }, 1, TimeUnit.SECONDS);
+            // only that sweep goes: reading "still tracking?" instead raced with a trackingOff that had just put the
+            // moving sweep in, and the light then stood still for good (KioskSessionTest: "the light at ten places")
+            monitor.schedule(() -> viewer.replaceLightSweep(standStill, null), 1, TimeUnit.SECONDS);
         } catch (java.util.concurrent.RejectedExecutionException closing) {
             // the kiosk is closing
         }

@@ -210,6 +210,13 @@ public abstract class CanvasViewer implements AutoCloseable {
      */
     public synchronized void setLightSweep(DoubleFunction<Light> path) { drivers = new Drivers(drivers.offsets(), path); }
 
+    /** Sets the light sweep to {@code next} only while {@code expected} is the one running; says whether it did. */
+    public synchronized boolean replaceLightSweep(DoubleFunction<Light> expected, DoubleFunction<Light> next) {
+        if (drivers.sweep() != expected) return false;
+        setLightSweep(next);
+        return true;
+    }
+
     /**
      * Sets the offset source and the light sweep together ({@link #setViewerOffsetSource}, {@link #setLightSweep}):
      * the next frame sees both or neither. A kiosk hands over between tracking and sweeping from the tracker's
