@@ -18,8 +18,8 @@ import org.treps.render.reference.LivePreview;
 
 /**
  * Runs one tab's build off the event thread through the surface builder, reporting progress with an
- * ETA, a live height preview every few hundred strokes and, while the Lit preview shows, the lit
- * surface growing as the strokes land. Each tab has its own worker, so
+ * ETA, a live height preview every few hundred strokes and, while the Lit preview shows or a viewer
+ * opened from the tab is open, the lit surface growing as the strokes land. Each tab has its own worker, so
  * several tabs build at once; the builder shares nothing between builds.
  */
 final class BuildWorker extends SwingWorker<Surface, BuildWorker.Tick> {
@@ -90,7 +90,7 @@ final class BuildWorker extends SwingWorker<Surface, BuildWorker.Tick> {
                 })
                 .withLiveView((partial, done, total) -> {
                     publish(new Tick(done, total, partial));
-                    if (tab.showsLit()) lit.update(partial, done, total);
+                    if (tab.showsLit() || tab.hasLiveViewers()) lit.update(partial, done, total);
                 }, liveEvery(painting.strokeCount()));
         return SurfaceBuilder.build(painting, chain, options);
     }
@@ -102,6 +102,9 @@ final class BuildWorker extends SwingWorker<Surface, BuildWorker.Tick> {
      */
     private void lightFrame(LiveNormals.Frame f) {
         if (cancel.get()) return;
+        // the viewers opened from this tab grow too (they light the frame themselves, on the GPU)
+        tab.showInViewers(colour, f.normals());
+        if (!tab.showsLit()) return;
         if (preview == null) preview = new LivePreview(colour, LIVE_LIT_SIDE);
         RgbaImage lit = preview.light(f.normals());
         boolean changed = !java.util.Arrays.equals(lit.pixels(), lastLit);

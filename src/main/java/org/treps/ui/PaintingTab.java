@@ -25,10 +25,7 @@ import org.treps.model.Painting;
 import org.treps.model.RgbaImage;
 import org.treps.render.Lighting;
 import org.treps.render.RenderMode;
-import org.treps.render.Shading;
 import org.treps.compose.relief.ReliefDepth;
-import org.treps.render.Relief;
-import org.treps.render.reference.ReferenceRenderer;
 
 /**
  * One open painting: its filter panes on the left, the image pane on the right, its status bar
@@ -54,15 +51,11 @@ final class PaintingTab extends JPanel {
     private int liveUpdates;
     private int liveLitUpdates;
     private volatile boolean showingLit;
-    private NormalMap litFor;
     private HeightMap shownHeight;
     private RgbaImage shownColour;
-    /** The colour the Lit preview was last asked to light. */
-    private RgbaImage litColour;
     private NormalMap shownNormal;
     private final JToggleButton shadows = new JToggleButton("Shadows", true);
-    /** Counts lit-preview requests, so a preview made for an older setting is dropped when it arrives. */
-    private int litRequest;
+    private final LitPreview litPreview = new LitPreview(this);
     private final LitControls lit = new LitControls(this::relight, this::colourChoiceChanged, this::error);
     private final CompositeColour composite = new CompositeColour(this);
 
@@ -105,11 +98,7 @@ final class PaintingTab extends JPanel {
         }
         shadows.setName("previewShadows");
         shadows.setToolTipText("Cast shadows and ambient occlusion from the height map in the lit preview");
-        shadows.addActionListener(e -> {
-            image.setImage(PreviewMode.LIT, null);
-            litFor = null;
-            if (image.mode() == PreviewMode.LIT) ensureLitPreview();
-        });
+        shadows.addActionListener(e -> relight());
         bar.add(shadows);
         bar.addSeparator();
         JButton fit = new JButton("Fit");
@@ -141,11 +130,10 @@ final class PaintingTab extends JPanel {
         image.setImage(PreviewMode.COLOUR, PreviewImages.colour(shownColour));
         image.setImage(PreviewMode.HEIGHT, null);
         image.setImage(PreviewMode.NORMAL, null);
-        image.setImage(PreviewMode.LIT, null);
         shownHeight = null;
         shownNormal = null;
-        litFor = null;
         history.reset(TabState.of(initialChain));
+        relight();
         if (chainPanes == null) {
             chainPanes = new ChainPanes(history, this::error);
             filters.removeAll();
@@ -168,7 +156,7 @@ final class PaintingTab extends JPanel {
         image.setMode(m);
         showingLit = m == PreviewMode.LIT;
         modeButtons.get(m.ordinal()).setSelected(true);
-        if (m == PreviewMode.LIT) ensureLitPreview();
+        if (m == PreviewMode.LIT) litPreview.ensure();
     }
 
     /** Changes the lit preview's mode (and the mode box) and relights it if it is showing. */
@@ -182,49 +170,14 @@ final class PaintingTab extends JPanel {
     /** The lighting of the Lit preview and of the viewers opened from this tab. */
     Lighting litLighting() { return lit.lighting(); }
 
-    /** After a mode or varnish change: the Lit preview is made again when it is looked at. */
-    private void relight() {
-        image.setImage(PreviewMode.LIT, null);
-        litFor = null;
-        if (image.mode() == PreviewMode.LIT) ensureLitPreview();
-    }
+    /** After a mode, varnish, shadows or colour change: the Lit preview is made again when it is looked at. */
+    private void relight() { litPreview.invalidate(); }
 
-    /**
-     * The lit preview is the render layer's CPU Phong of the maps in effect, in the chosen inspection mode, made when
-     * first looked at; with the Shadows button down and a height map it casts shadows and ambient occlusion at the
-     * chain's NormalMap depth.
-     */
-    private void ensureLitPreview() {
-        NormalMap n = normal();
-        if (n == null || painting == null || image.image(PreviewMode.LIT) != null || litFor == n) return;
-        litFor = n;
-        RgbaImage colour = colour();
-        litColour = colour;
-        Lighting lighting = lit.lighting();
-        HeightMap h = height();
-        boolean relief = shadows.isSelected() && h != null && h.sameSize(colour.width(), colour.height());
-        double depth = depth();
-        int request = ++litRequest;
-        new javax.swing.SwingWorker<java.awt.image.BufferedImage, Void>() {
-            @Override protected java.awt.image.BufferedImage doInBackground() {
-                return PreviewImages.colour(relief
-                        ? ReferenceRenderer.render(colour, n, h, depth, Relief.DEFAULT, Shading.PHONG, lighting)
-                        : ReferenceRenderer.render(colour, n, Shading.PHONG, lighting));
-            }
+    /** Whether the Lit preview casts the relief's shadows (the Shadows button). */
+    boolean previewShadows() { return shadows.isSelected(); }
 
-            @Override protected void done() {
-                try {
-                    if (normal() == n && request == litRequest && lighting.equals(lit.lighting()) && colour == colour())
-                        image.setImage(PreviewMode.LIT, get());
-                } catch (InterruptedException e) {
-                    Thread.currentThread().interrupt();
-                } catch (java.util.concurrent.ExecutionException e) {
-                    error(ErrorDialogs.plainMessage("lighting the preview", e.getCause()));
-                    UiLog.get().log(java.util.logging.Level.WARNING, "lit preview", e.getCause());
-                }
-            }
-        }.execute();
-    }
+    /** The lit preview's renders (tests). */
+    LitPreview litPreview() { return litPreview; }
 
     Painting painting() { return painting; }
 
@@ -260,7 +213,7 @@ final class PaintingTab extends JPanel {
     ChainPanes chainPanes() { return chainPanes; }
 
     /** The relief depth of the chain being edited (its NormalMap strength), the default when it cannot say. */
-    private double depth() {
+    double reliefDepth() {
         try {
             return ReliefDepth.of(history.value().chain().toChain());
         } catch (IllegalArgumentException e) {
@@ -297,6 +250,34 @@ final class PaintingTab extends JPanel {
         image.setImage(PreviewMode.LIT, lit);
     }
 
+    /** The Java 3D viewers opened from this tab and still open: a build shows its canvas growing in them. */
+    private final List<org.treps.render.viewer.CanvasViewer> liveViewers = new java.util.concurrent.CopyOnWriteArrayList<>();
+    private final java.util.concurrent.atomic.AtomicInteger viewerFrames = new java.util.concurrent.atomic.AtomicInteger();
+
+    /** A viewer opened on this tab's maps; {@code closed} is called when it goes. */
+    void addLiveViewer(org.treps.render.viewer.CanvasViewer v) { liveViewers.add(v); }
+
+    void removeLiveViewer(org.treps.render.viewer.CanvasViewer v) { liveViewers.remove(v); }
+
+    /** Whether a viewer opened from this tab is open; read by the build's threads. */
+    boolean hasLiveViewers() { return !liveViewers.isEmpty(); }
+
+    /** Hands {@code normals} (with {@code colour}) to every viewer of this tab that shows a canvas of that size; any thread. */
+    void showInViewers(RgbaImage colour, NormalMap normals) {
+        for (org.treps.render.viewer.CanvasViewer v : liveViewers) {
+            try {
+                v.setMaps(colour, normals);
+                viewerFrames.incrementAndGet();
+            } catch (RuntimeException e) {
+                // a viewer of maps of another size, or one closing just now, keeps what it shows
+                UiLog.get().fine("live viewer skipped a frame: " + e.getMessage());
+            }
+        }
+    }
+
+    /** How many maps the builds of this tab have handed to its viewers (tests). */
+    int viewerFrames() { return viewerFrames.get(); }
+
     /** Whether the Lit preview is showing; read by the build's threads. */
     boolean showsLit() { return showingLit; }
 
@@ -318,9 +299,7 @@ final class PaintingTab extends JPanel {
         if (h != shownHeight) image.setImage(PreviewMode.HEIGHT, h == null ? null : PreviewImages.height(h));
         if (n != shownNormal) {
             image.setImage(PreviewMode.NORMAL, n == null ? null : PreviewImages.normal(n));
-            image.setImage(PreviewMode.LIT, null);
-            litFor = null;
-            if (image.mode() == PreviewMode.LIT) ensureLitPreview();
+            relight();
         }
         shownHeight = h;
         shownNormal = n;
@@ -367,6 +346,7 @@ final class PaintingTab extends JPanel {
             surface = done;
             if (done.colour() != null) composite.built(choice, done.colour());
             builtMaps(done.heightMap(), done.normalMap());
+            showInViewers(colour(), done.normalMap());
             status.timings(timingText(done));
             status.timingsTooltip("<html><pre>" + done.timings().format() + "</pre></html>");
             then.accept(done);
@@ -411,7 +391,7 @@ final class PaintingTab extends JPanel {
             shownColour = c;
             image.setImage(PreviewMode.COLOUR, PreviewImages.colour(c));
         }
-        if (c != litColour) relight();
+        if (c != litPreview.colourAsked()) relight();
         fireChange();
     }
 

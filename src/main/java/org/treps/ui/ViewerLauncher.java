@@ -68,6 +68,11 @@ final class ViewerLauncher {
                 w = ViewerWindow.open(viewer, title, Math.max(320, (int) (colour.width() * scale)), Math.max(240, (int) (colour.height() * scale)));
             }
             open.add(w);
+            // a later build of the tab grows in this window too, until it closes
+            tab.addLiveViewer(viewer);
+            w.frame().addWindowListener(new java.awt.event.WindowAdapter() {
+                @Override public void windowClosed(java.awt.event.WindowEvent e) { tab.removeLiveViewer(viewer); }
+            });
         } catch (RuntimeException | LinkageError e) {
             tab.error(ErrorDialogs.show(parent, "opening the 3D viewer", e));
         }

@@ -45,6 +45,28 @@ class ViewerGuiTest extends GuiTestBase {
         onEdt(() -> { kiosk.close(); return null; });
     }
 
+    /** Issue 14: a viewer opened from the tab shows the surface growing while the tab builds again, then the finished maps. */
+    @Test void an_open_viewer_grows_with_the_next_build() {
+        Path sample = Path.of("samples", "astronaut-strokes").toAbsolutePath();
+        onEdt(() -> { main.openPainting(sample); return null; });
+        waitFor("the sample is open", () -> main.currentTab().painting() != null, 30);
+        PaintingTab tab = onEdt(main::currentTab);
+        press(window.button("tool.buildView"));
+        waitFor("a viewer window is showing", () -> main.actions().viewers().openWindows().stream().anyMatch(w -> w.frame().isShowing()), 120);
+        waitFor("the first build finished", () -> !tab.building() && tab.surface() != null, 120);
+        assertThat(onEdt(tab::hasLiveViewers)).isTrue();
+        assertThat(onEdt(tab::showsLit)).as("the Lit preview is not showing: the frames are the viewer's").isFalse();
+        var first = onEdt(tab::surface);
+        int before = onEdt(tab::viewerFrames);
+        press(window.button("tool.build"));
+        waitFor("the second build finished", () -> !tab.building() && tab.surface() != first, 120);
+        // live frames (every ~100 ms while the strokes land) and the finished maps
+        assertThat(onEdt(tab::viewerFrames) - before).as("maps handed to the open viewer during one build").isGreaterThanOrEqualTo(3);
+        ViewerWindow viewer = onEdt(() -> main.actions().viewers().openWindows().get(0));
+        onEdt(() -> { viewer.close(); return null; });
+        waitFor("the closed viewer is forgotten", () -> !tab.hasLiveViewers(), 10);
+    }
+
     static BufferedImage capture(java.awt.Rectangle r) {
         try {
             return new java.awt.Robot().createScreenCapture(r);
