@@ -173,7 +173,7 @@ final class BatchBuild {
 
     private Outcome buildOne(Path path) {
         try {
-            Painting p = PaintingFiles.open(path);
+            Painting p = PaintingFiles.openToBuild(path);
             InputFiles inputs = InputFiles.of(p).and(ChainPresets.fileOf(chain));
             Surface surface = SurfaceBuilder.build(p, filterChain, BuildOptions.defaults().withThreads(threadsEach));
             List<Path> written = SurfaceFiles.write(surface, outDir, p.name(), bits, y, inputs.toArray());

@@ -110,8 +110,20 @@ public final class BuildCommand implements Callable<Integer> {
         if (batch) return batch(all, y);
         Path painting = paintings.get(0);
 
-        FilterChain filterChain = ChainPresets.presetOrFile(chain);
-        Painting p = PaintingFiles.open(painting);
+        // the chain file is read (Simple XML: ~0.1 s of class loading at start) while the painting is checked;
+        // a bad chain is still the error reported first
+        java.util.concurrent.FutureTask<FilterChain> chainLoad = new java.util.concurrent.FutureTask<>(() -> ChainPresets.presetOrFile(chain));
+        Thread loader = new Thread(chainLoad, "treps-chain-reader");
+        loader.setDaemon(true);
+        loader.start();
+        Painting p;
+        try {
+            p = PaintingFiles.openToBuild(painting);
+        } catch (RuntimeException e) {
+            awaitChain(chainLoad);
+            throw e;
+        }
+        FilterChain filterChain = awaitChain(chainLoad);
         InputFiles inputFiles = InputFiles.of(p).and(ChainPresets.fileOf(chain));
         // refused before the build, so a mistyped output costs no time
         if (heightOut != null) inputFiles.refuse(heightOut);
@@ -177,6 +189,18 @@ public final class BuildCommand implements Callable<Integer> {
             return Main.OK;
         }
         return new BatchBuild(chain, outDir == null ? Path.of("") : outDir, bits, y, k, each).run(mine, out, err);
+    }
+
+    private static FilterChain awaitChain(java.util.concurrent.FutureTask<FilterChain> load) {
+        try {
+            return load.get();
+        } catch (java.util.concurrent.ExecutionException e) {
+            if (e.getCause() instanceof RuntimeException r) throw r;
+            throw new IllegalStateException(e.getCause());
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IllegalStateException("interrupted while reading the chain", e);
+        }
     }
 
     /** --normal-y's value (also for {@code mesh}); null when not given. */

@@ -81,7 +81,7 @@ public final class MeshCommand implements Callable<Integer> {
         YAxis y = BuildCommand.parseY(normalY, cl);
 
         FilterChain filterChain = ChainPresets.presetOrFile(chain);
-        Painting p = PaintingFiles.open(painting);
+        Painting p = PaintingFiles.openToBuild(painting);
         InputFiles inputs = InputFiles.of(p).and(ChainPresets.fileOf(chain));
         for (Path o : MeshFiles.outputs(out)) inputs.refuse(o);   // before the build, not after it
         Surface surface;

@@ -25,7 +25,7 @@ public final class PaintingSurfaces {
      * @param colour how to composite the strokes' colours, or null for the painting's own colour image
      */
     static Surface build(Path painting, FilterChain chain, BuildOptions.Colour colour) {
-        Painting p = PaintingFiles.open(painting);
+        Painting p = PaintingFiles.openToBuild(painting);
         try (ConsoleProgress progress = new ConsoleProgress("build " + p.name())) {
             org.treps.compose.Surface built = SurfaceBuilder.build(p, chain, BuildOptions.defaults().withProgress(progress).withColour(colour));
             return new Surface(colour != null ? built.colour() : p.colour(), built.normalMap(), built.heightMap(), ReliefDepth.of(chain), InputFiles.of(p));

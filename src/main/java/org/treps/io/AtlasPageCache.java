@@ -28,10 +28,28 @@ final class AtlasPageCache implements StrokeImageSource {
     private boolean closed;
 
     AtlasPageCache(Map<Integer, AtlasPage> pages) {
+        this(pages, Map.of());
+    }
+
+    /** As {@link #AtlasPageCache(Map)}, with pages already decoding ({@link StrokeFileScan.EarlyPages}). */
+    AtlasPageCache(Map<Integer, AtlasPage> pages, Map<Integer, java.util.concurrent.Future<RgbaImage>> early) {
         this.pages = pages;
-        // a quarter of the heap for pages, at most 64 MB; one page is always allowed
-        long bytes = Math.min(64L << 20, Runtime.getRuntime().maxMemory() / 4);
-        this.budgetPixels = bytes / Integer.BYTES;
+        this.budgetPixels = budgetPixels();
+        ahead.putAll(early);
+    }
+
+    /** A quarter of the heap for pages, at most 64 MB, in pixels; one page is always allowed. */
+    static long budgetPixels() {
+        return Math.min(64L << 20, Runtime.getRuntime().maxMemory() / 4) / Integer.BYTES;
+    }
+
+    /** The one daemon thread pages are decoded ahead on. */
+    static java.util.concurrent.ExecutorService decoderThread() {
+        return java.util.concurrent.Executors.newSingleThreadExecutor(r -> {
+            Thread t = new Thread(r, "treps-atlas-decoder");
+            t.setDaemon(true);
+            return t;
+        });
     }
 
     /**
@@ -44,16 +62,13 @@ final class AtlasPageCache implements StrokeImageSource {
         if (closed || aheadStarted) return;
         aheadStarted = true;
         long planned = (long) pages.get(now).width() * pages.get(now).height();
+        for (int id : ahead.keySet()) if (id != now) planned += (long) pages.get(id).width() * pages.get(id).height();
         for (AtlasPage page : pages.values()) {
-            if (page.lastUse() < 0 || page.id() == now) continue;
+            if (page.lastUse() < 0 || page.id() == now || ahead.containsKey(page.id())) continue;
             long px = (long) page.width() * page.height();
             if (!ahead.isEmpty() && planned + px > budgetPixels) break;
             planned += px;
-            if (decoder == null) decoder = java.util.concurrent.Executors.newSingleThreadExecutor(r -> {
-                Thread t = new Thread(r, "treps-atlas-decoder");
-                t.setDaemon(true);
-                return t;
-            });
+            if (decoder == null) decoder = decoderThread();
             ahead.put(page.id(), decoder.submit(() -> ImageFiles.read(page.file())));
         }
         if (decoder != null) decoder.shutdown();

@@ -23,7 +23,7 @@ final class StrokeFileCursor implements StrokeCursor {
     StrokeFileCursor(StrokeFileScan.Result scan) {
         this.kept = scan.strokes() == null ? null : scan.strokes().iterator();
         this.parser = kept == null ? new StrokeXmlParser(scan.file()) : null;
-        this.pages = new AtlasPageCache(scan.pages());
+        this.pages = new AtlasPageCache(scan.pages(), scan.early().take());
     }
 
     @Override public boolean hasNext() {

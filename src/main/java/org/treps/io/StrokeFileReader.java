@@ -36,7 +36,16 @@ public final class StrokeFileReader {
 
     /** As {@link #read(Path, Progress)}, keeping the checked strokes in memory while they fit {@code keepBytes}. */
     static Painting read(Path paintingXml, Progress progress, long keepBytes) {
-        StrokeFileScan.Result scan = StrokeFileScan.scan(paintingXml, progress, keepBytes);
+        return read(paintingXml, progress, keepBytes, false);
+    }
+
+    /** As {@link #read(Path, Progress)}, for a build: the first atlas pages start decoding as the scan meets them. */
+    static Painting readToBuild(Path paintingXml) {
+        return read(paintingXml, Progress.NONE, StrokeFileScan.KEEP_BYTES, true);
+    }
+
+    private static Painting read(Path paintingXml, Progress progress, long keepBytes, boolean decodeAhead) {
+        StrokeFileScan.Result scan = StrokeFileScan.scan(paintingXml, progress, keepBytes, decodeAhead);
         Path folder = scan.folder();
         String name = folder.getFileName() == null ? "painting" : folder.getFileName().toString();
         Path image = scan.image();

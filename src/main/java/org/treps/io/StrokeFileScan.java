@@ -9,12 +9,15 @@ import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
 import java.util.TreeSet;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Future;
 import org.treps.io.StrokeXmlParser.AtlasDeclaration;
 import org.treps.io.StrokeXmlParser.Header;
 import org.treps.io.StrokeXmlParser.Item;
 import org.treps.io.StrokeXmlParser.StrokeRecord;
 import org.treps.model.BadInputException;
 import org.treps.model.Progress;
+import org.treps.model.RgbaImage;
 import org.treps.model.Sizes;
 import org.treps.model.Stroke.Placement;
 import org.treps.model.StrokeStats;
@@ -45,7 +48,22 @@ final class StrokeFileScan {
      * them all, checked, when they fitted {@link #KEEP_BYTES}, else it is null.
      */
     record Result(Path file, Path folder, Header header, Path image, Map<Integer, AtlasPage> pages, StrokeStats stats,
-                  List<StrokeRecord> strokes) {}
+                  List<StrokeRecord> strokes, EarlyPages early) {}
+
+    /**
+     * Atlas pages decoding on a background thread since the scan met their declaration, for a painting
+     * opened to be built: the decode of the first pages overlaps the rest of the scan. The first cursor
+     * takes them; a failure is reported when a stroke asks for that page, as for any page decoded ahead.
+     */
+    static final class EarlyPages {
+        private Map<Integer, Future<RgbaImage>> pages = new HashMap<>();
+
+        synchronized Map<Integer, Future<RgbaImage>> take() {
+            Map<Integer, Future<RgbaImage>> taken = pages;
+            pages = Map.of();
+            return taken;
+        }
+    }
 
     /** The furthest reach into one atlas page seen so far, with the stroke that reached it. */
     private static final class PageUse {
@@ -76,6 +94,10 @@ final class StrokeFileScan {
     private List<StrokeRecord> kept = new ArrayList<>();
     private long keptBytes;
     private long keepBytes = KEEP_BYTES;
+    private boolean decodeAhead;
+    private final EarlyPages early = new EarlyPages();
+    private ExecutorService decoder;
+    private long earlyPixels;
 
     private StrokeFileScan(Path file) {
         this.file = file;
@@ -95,8 +117,14 @@ final class StrokeFileScan {
 
     /** As {@link #scan(Path, Progress)}, keeping the strokes while they fit {@code keepBytes} (tests try 0). */
     static Result scan(Path xmlFile, Progress progress, long keepBytes) {
+        return scan(xmlFile, progress, keepBytes, false);
+    }
+
+    /** As {@link #scan(Path, Progress, long)}; with {@code decodeAhead} the first pages start decoding when declared. */
+    static Result scan(Path xmlFile, Progress progress, long keepBytes, boolean decodeAhead) {
         StrokeFileScan scan = new StrokeFileScan(xmlFile);
         scan.keepBytes = keepBytes;
+        scan.decodeAhead = decodeAhead;
         return scan.run(progress);
     }
 
@@ -115,7 +143,12 @@ final class StrokeFileScan {
                 if (item instanceof AtlasDeclaration a) declare(a);
                 else count((StrokeRecord) item);
             }
-            return new Result(file, folder, header, image, finish(), stats(), kept == null ? null : List.copyOf(kept));
+            return new Result(file, folder, header, image, finish(), stats(), kept == null ? null : List.copyOf(kept), early);
+        } catch (RuntimeException e) {
+            for (Future<RgbaImage> f : early.take().values()) f.cancel(true);
+            throw e;
+        } finally {
+            if (decoder != null) decoder.shutdown();
         }
     }
 
@@ -131,6 +164,12 @@ final class StrokeFileScan {
         if (problem != null) throw new BadInputException(file, a.line(), "atlas " + a.id() + ": page " + a.file() + " " + problem);
         AtlasPage declaredPage = new AtlasPage(a.id(), page, size[0], size[1], -1);
         declared.put(a.id(), declaredPage);
+        long px = (long) size[0] * size[1];
+        if (decodeAhead && earlyPixels + px <= AtlasPageCache.budgetPixels()) {
+            earlyPixels += px;
+            if (decoder == null) decoder = AtlasPageCache.decoderThread();
+            early.pages.put(a.id(), decoder.submit(() -> ImageFiles.read(page)));
+        }
         PageUse use = uses.get(a.id());
         // strokes read before this declaration: their widest and tallest reach must fit
         if (use != null) checkReach(declaredPage, use);

@@ -35,6 +35,20 @@ class StrokeFileOnePassTest {
         assertThat(kept).hasSize(2_000).containsExactlyElementsOf(reparsed);
     }
 
+    @Test void pagesDecodedDuringTheScanServeTheFirstOpenOnly() {
+        Path folder = dir.resolve("p");
+        GeneratedStrokePainting.write(folder, 1_500, 1_000);
+        Painting toBuild = PaintingFiles.openToBuild(folder);
+        List<String> plain = describe(PaintingFiles.open(folder));
+        assertThat(describe(toBuild)).containsExactlyElementsOf(plain);
+        // a second open decodes its pages itself, the same
+        assertThat(describe(toBuild)).containsExactlyElementsOf(plain);
+        try (StrokeFileCursor c = (StrokeFileCursor) PaintingFiles.openToBuild(folder).strokes()) {
+            while (c.hasNext()) c.next().image();
+            assertThat(c.pages().decodes()).as("each page decoded once, early or not").isEqualTo(6);
+        }
+    }
+
     @Test void keptStrokesNeedNoSecondReadOfTheFile() throws Exception {
         Path folder = dir.resolve("p");
         GeneratedStrokePainting.write(folder, 300, 1_000);
