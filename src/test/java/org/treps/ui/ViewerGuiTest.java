@@ -60,8 +60,10 @@ class ViewerGuiTest extends GuiTestBase {
         int before = onEdt(tab::viewerFrames);
         press(window.button("tool.build"));
         waitFor("the second build finished", () -> !tab.building() && tab.surface() != first, 120);
-        // live frames (every ~100 ms while the strokes land) and the finished maps
-        assertThat(onEdt(tab::viewerFrames) - before).as("maps handed to the open viewer during one build").isGreaterThanOrEqualTo(3);
+        // at least one live frame and the finished maps: the first canvas a build offers is always taken, and the
+        // live thread is joined before the maps come back. How many more come depends on this machine's speed
+        // (frames >= 100 ms apart, at most half the time), as in LiveLitPreviewTest, so they are not counted
+        assertThat(onEdt(tab::viewerFrames) - before).as("maps handed to the open viewer during one build").isGreaterThanOrEqualTo(2);
         ViewerWindow viewer = onEdt(() -> main.actions().viewers().openWindows().get(0));
         onEdt(() -> { viewer.close(); return null; });
         waitFor("the closed viewer is forgotten", () -> !tab.hasLiveViewers(), 10);
