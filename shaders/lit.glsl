@@ -8,6 +8,9 @@
 //   OCCLUSION  horizon-based ambient occlusion on the ambient term
 //   PARALLAX   parallax occlusion mapping for the eye at eyePos (the canvas plane stays put in the frame)
 // With any of them the normal texture carries the height (0..1) in alpha and the surface point is raised by it.
+// VARNISH compiles the clear coat in, and modes.glsl lists the inspection modes' switches. Every switch is a define,
+// never a uniform flag: llvmpipe runs both sides of a branch, so a feature switched off by uniform still costs its
+// full price on every fragment. A host compiles one program per combination it meets (render.ShaderVariant).
 #ifndef LIGHT_SLOTS
 #define LIGHT_SLOTS 4
 #endif
@@ -23,10 +26,12 @@ uniform float diffuse;
 uniform float specular;
 uniform float attenuationRadius; // 0 = no attenuation
 uniform float bumpStrength;
-uniform float varnish;           // clear-coat gloss, 0 = none (render.Varnish)
+varying vec2 texCoord;
+#ifdef VARNISH
+uniform float varnish;           // clear-coat gloss (render.Varnish); compiled in only for a coat
 uniform float varnishRoughness;  // its Beckmann m
 uniform vec2 varnishStep;        // the blur of the coat's normals: tap spacing in texture coordinates
-varying vec2 texCoord;
+#endif
 
 #if defined(SHADOWS) || defined(OCCLUSION) || defined(PARALLAX)
 #define HEIGHT
@@ -38,10 +43,6 @@ uniform sampler2D horizonHigh;   // azimuths 4..7; azimuth k looks along image (
 #endif
 #ifdef SHADOWS
 uniform float lightSize;         // light diameter, canvas widths
-uniform float shadowStrength;    // 1 casts shadows, 0 lets a host switch them off without recompiling
-#endif
-#ifdef OCCLUSION
-uniform float occlusionStrength; // 1 applies the occlusion, 0 ignores it
 #endif
 #ifdef PARALLAX
 uniform vec3 eyePos;             // canvas space, like the lights
@@ -93,12 +94,13 @@ float lightVisible(vec3 toLight, float d, vec4 low, vec4 high) {
     vec4 wHigh = max(1.0 - abs(mod(az - vec4(4.0, 5.0, 6.0, 7.0) + 4.0, 8.0) - 4.0), 0.0);
     float horizon = dot(low, wLow) + dot(high, wHigh);
     float r = 0.5 * lightSize / d + 0.004;
-    return mix(1.0, smoothstep(-r, r, toLight.z / d - horizon), shadowStrength);
+    return smoothstep(-r, r, toLight.z / d - horizon);
 }
 #endif
 
 #include "modes.glsl"
 
+#ifdef VARNISH
 // Varnish follows the levelled surface: the normal of a 5x5 binomial blur (1 4 6 4 1 in each direction, a
 // Gaussian of sigma = one tap spacing) of the normal texture whose taps lie varnishStep apart, on texel centres at
 // the texture's own size so GL_NEAREST and GL_LINEAR agree; relief that repeats every two taps vanishes exactly
@@ -129,6 +131,7 @@ float varnishLobe(vec3 n, vec3 l, vec3 v) {
     float geometric = min(1.0, min(2.0 * nh * nv / vh, 2.0 * nh * nl / vh));
     return beckmann * fresnel * geometric / (4.0 * nv);
 }
+#endif
 
 // the seed's bounding-sphere falloff: full strength at the light, nothing beyond the radius
 float attenuation(float d) {
@@ -142,17 +145,15 @@ void main() {
 #endif
     vec4 normalTexel = texture2D(normalMap, uv);
     normalTexel.rgb = modeNormalTexel(uv, normalTexel.rgb);
-    vec3 base = texture2D(colourMap, uv).rgb;
+    vec3 n = surfaceNormal(normalTexel.rgb);
+#ifdef MODE_NORMALS
+    gl_FragColor = vec4((n + 1.0) * 0.5, 1.0);   // the normal map as colour, (n+1)/2, green up
+#else
+    vec3 base = modeAlbedo(texture2D(colourMap, uv).rgb);
     vec3 p = vec3(uv.s, (1.0 - uv.t) * aspect, 0.0);
 #ifdef HEIGHT
     p.z = normalTexel.a * depth;
 #endif
-    vec3 n = surfaceNormal(normalTexel.rgb);
-    if (renderMode == MODE_NORMALS) {   // the normal map as colour, (n+1)/2, green up
-        gl_FragColor = vec4((n + 1.0) * 0.5, 1.0);
-        return;
-    }
-    base = modeAlbedo(base);
     vec3 v = normalize(viewerPos - p);
     float open = 1.0;
 #if defined(SHADOWS) || defined(OCCLUSION)
@@ -161,15 +162,12 @@ void main() {
     high *= high;
 #endif
 #ifdef OCCLUSION
-    open = 1.0 - occlusionStrength * (dot(low, vec4(1.0)) + dot(high, vec4(1.0))) * 0.125;
+    open = 1.0 - (dot(low, vec4(1.0)) + dot(high, vec4(1.0))) * 0.125;
 #endif
     vec3 sum = ambient * open * base;
 #ifdef VARNISH
-    // compiled only for a coat: llvmpipe runs both sides of a branch, and the coat's 25 taps doubled every frame
-    bool varnished = varnish > 0.0 && renderMode == 0;   // the inspection modes show the paint alone
-    vec3 nCoat = varnished ? varnishNormal(uv) : n;
-#else
-    if (varnish < 0.0) sum += vec3(varnishRoughness + varnishStep.x);   // never true: keeps the hosts' uniforms active
+    // compiled only for a coat in default shading (the inspection modes show the paint alone): its 25 taps double a frame
+    vec3 nCoat = varnishNormal(uv);
 #endif
     for (int i = 0; i < LIGHT_SLOTS; i++) {
         if (i >= lightCount) break;
@@ -189,9 +187,10 @@ void main() {
 #endif
         vec3 light = modeLight(base, n, l, v, nl);
 #ifdef VARNISH
-        if (varnished) light += vec3(varnish * varnishLobe(nCoat, l, v));
+        light += vec3(varnish * varnishLobe(nCoat, l, v));
 #endif
         sum += lit * lightColour[i] * light;
     }
     gl_FragColor = vec4(clamp(sum, 0.0, 1.0), 1.0);
+#endif
 }

@@ -1,8 +1,5 @@
 package org.treps.render;
 
-import java.util.ArrayList;
-import java.util.List;
-
 /**
  * How the height field takes part in a frame (docs/rendering.md, "Relief"): cast shadows from every light, ambient
  * occlusion, and parallax for an eye at a given point. Immutable; the "with" methods return copies. The relief's
@@ -44,16 +41,4 @@ public record Relief(boolean shadows, double lightSize, boolean occlusion, Eye e
 
     /** Whether any of it needs the height map. */
     public boolean usesHeight() { return shadows || occlusion || eye != null; }
-
-    /**
-     * The lit shaders' compile-time switches for this relief ({@code SHADOWS}, {@code OCCLUSION}, {@code PARALLAX}),
-     * so a frame pays only for what it shows.
-     */
-    public List<String> defines() {
-        List<String> d = new ArrayList<>();
-        if (shadows) d.add("SHADOWS");
-        if (occlusion) d.add("OCCLUSION");
-        if (eye != null) d.add("PARALLAX");
-        return d;
-    }
 }

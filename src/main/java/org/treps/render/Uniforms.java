@@ -21,38 +21,77 @@ public final class Uniforms {
 
     private Uniforms() {}
 
-    /** The uniforms {@code shading}'s fragment shader declares, for a canvas of {@code space}. */
+    /** The uniforms of {@code shading}'s default variant for {@code lighting} (no relief), for a canvas of {@code space}. */
     public static List<Value> of(Shading shading, Lighting lighting, CanvasSpace space) {
-        return of(shading, lighting, space, Relief.NONE, null);
+        return of(ShaderVariant.of(shading, lighting, Relief.NONE), lighting, space, Relief.NONE, null);
     }
 
     /**
-     * As above plus the uniforms of {@code relief}'s switches, for {@code maps} as uploaded ({@code maps} may be null
-     * only when {@code relief} uses no height). The strengths are 1 for what {@code relief} switches on and 0 for the
-     * rest, so a host compiled with every switch (Java 3D) can turn one off by uniform alone.
+     * Exactly the uniforms that {@code variant}'s program declares and uses (a host that names an unused one gets
+     * Java 3D's "Attribute name lookup failed"), for {@code lighting}, {@code relief} and {@code maps} as uploaded
+     * ({@code maps} may be null only when the variant uses no height).
      */
-    public static List<Value> of(Shading shading, Lighting lighting, CanvasSpace space, Relief relief, ReliefMaps maps) {
-        List<Value> out = base(shading, lighting, space);
-        if (shading == Shading.FLAT || !shading.usesShader() || maps == null) return out;
-        out.add(new Value("horizonLow", Kind.INT, new float[] {HORIZON_LOW_UNIT}));
-        out.add(new Value("horizonHigh", Kind.INT, new float[] {HORIZON_HIGH_UNIT}));
-        // with every switch off the surface lies flat, as on a host compiled without them
-        out.add(scalar("depth", relief.usesHeight() ? maps.depthInCanvasWidths() : 0));
-        out.add(scalar("lightSize", relief.lightSize()));
-        out.add(scalar("shadowStrength", relief.shadows() ? 1 : 0));
-        out.add(scalar("occlusionStrength", relief.occlusion() ? 1 : 0));
-        // without an eye the view is head-on, as from infinitely far above: no parallax (for hosts compiled with it)
-        double[] eye = relief.eye() != null ? space.point(relief.eye().x(), relief.eye().y(), relief.eye().z()) : space.point(0.5, 0.5, HEAD_ON);
-        out.add(new Value("eyePos", Kind.VEC3, new float[] {(float) eye[0], (float) eye[1], (float) eye[2]}));
-        out.add(new Value("texels", Kind.VEC2, new float[] {maps.heights().width(), maps.heights().height()}));
+    public static List<Value> of(ShaderVariant variant, Lighting lighting, CanvasSpace space, Relief relief, ReliefMaps maps) {
+        List<Value> out = new ArrayList<>();
+        boolean normalsOnly = variant.mode() == RenderMode.Kind.NORMALS;
+        // the normals mode shows no colour, and specular enhancement paints the canvas grey
+        if (!normalsOnly && variant.mode() != RenderMode.Kind.SPECULAR_ENHANCEMENT) out.add(new Value("colourMap", Kind.INT, new float[] {COLOUR_UNIT}));
+        if (variant.shading() == Shading.FLAT) return out;
+        out.add(new Value("normalMap", Kind.INT, new float[] {NORMAL_UNIT}));
+        out.add(scalar("bumpStrength", lighting.bumpStrength()));
+        if (variant.usesHeight()) {
+            if (maps == null) throw new IllegalArgumentException("shadows, occlusion and parallax need a height field");
+            out.add(scalar("depth", maps.depthInCanvasWidths()));
+        }
+        if (variant.parallax() || !normalsOnly) out.add(scalar("aspect", space.aspect()));
+        if (variant.parallax()) {
+            // without an eye the view is head-on, as from infinitely far above (a variant compiled with parallax anyway)
+            double[] eye = relief.eye() != null ? space.point(relief.eye().x(), relief.eye().y(), relief.eye().z()) : space.point(0.5, 0.5, HEAD_ON);
+            out.add(new Value("eyePos", Kind.VEC3, new float[] {(float) eye[0], (float) eye[1], (float) eye[2]}));
+            out.add(new Value("texels", Kind.VEC2, new float[] {maps.heights().width(), maps.heights().height()}));
+        }
+        if (normalsOnly) return out;
+        if (variant.usesHorizons()) {
+            out.add(new Value("horizonLow", Kind.INT, new float[] {HORIZON_LOW_UNIT}));
+            out.add(new Value("horizonHigh", Kind.INT, new float[] {HORIZON_HIGH_UNIT}));
+        }
+        if (variant.shadows()) out.add(scalar("lightSize", relief.lightSize()));
+        lights(lighting, space, out);
+        out.add(scalar("ambient", lighting.ambient()));
+        out.add(scalar("attenuationRadius", lighting.attenuationRadius()));
+        RenderMode m = lighting.mode();
+        switch (variant.mode()) {
+            case SPECULAR_ENHANCEMENT -> {
+                viewer(lighting, space, out);
+                out.add(scalar("seDiffuse", m.seDiffuse()));
+                out.add(scalar("seSpecular", m.seSpecular()));
+                out.add(scalar("seExponent", m.seExponent()));
+                return out;   // the grey diffuse and the mode's own highlight replace the material's
+            }
+            case DIFFUSE_GAIN -> {
+                out.add(scalar("diffuse", lighting.diffuse()));
+                out.add(scalar("gain", m.gain()));
+                return out;   // diffuse only
+            }
+            case UNSHARP -> {
+                out.add(scalar("unsharpGain", m.unsharpGain()));
+                // one step of the unsharp blur in texture coordinates: the radius in texels of this canvas
+                out.add(new Value("unsharpStep", Kind.VEC2, new float[] {(float) m.unsharpRadius() / space.width(), (float) m.unsharpRadius() / space.height()}));
+            }
+            default -> { }
+        }
+        viewer(lighting, space, out);
+        material(variant.shading(), lighting, out);
+        if (variant.varnish()) {
+            Varnish coat = lighting.varnish();
+            out.add(scalar("varnish", coat.gloss()));
+            out.add(scalar("varnishRoughness", coat.roughness()));
+            out.add(new Value("varnishStep", Kind.VEC2, new float[] {(float) coat.blurTexels() / space.width(), (float) coat.blurTexels() / space.height()}));
+        }
         return out;
     }
 
-    private static List<Value> base(Shading shading, Lighting lighting, CanvasSpace space) {
-        List<Value> out = new ArrayList<>();
-        out.add(new Value("colourMap", Kind.INT, new float[] {COLOUR_UNIT}));
-        if (shading == Shading.FLAT || !shading.usesShader()) return out;
-        out.add(new Value("normalMap", Kind.INT, new float[] {NORMAL_UNIT}));
+    private static void lights(Lighting lighting, CanvasSpace space, List<Value> out) {
         List<Light> lights = lighting.shadedLights();
         int count = lights.size();
         // arrays as long as the lights: the shaders are compiled with LIGHT_SLOTS = the light count
@@ -72,34 +111,24 @@ public final class Uniforms {
         out.add(new Value("lightPos", Kind.VEC3_ARRAY, pos));
         out.add(new Value("lightColour", Kind.VEC3_ARRAY, col));
         out.add(new Value("lightAtInfinity", Kind.VEC3_ARRAY, infinity));
+    }
+
+    /** The viewer, for the highlights (diffuse gain has none, so its program drops the viewer). */
+    private static void viewer(Lighting lighting, CanvasSpace space, List<Value> out) {
         double[] v = space.viewer(lighting);
         out.add(new Value("viewerPos", Kind.VEC3, new float[] {(float) v[0], (float) v[1], (float) v[2]}));
-        out.add(scalar("aspect", space.aspect()));
-        out.add(scalar("ambient", lighting.ambient()));
+    }
+
+    /** The material of default shading: k_d, k_s and the model's specular parameters. */
+    private static void material(Shading shading, Lighting lighting, List<Value> out) {
         out.add(scalar("diffuse", lighting.diffuse()));
         out.add(scalar("specular", lighting.specular()));
-        out.add(scalar("attenuationRadius", lighting.attenuationRadius()));
-        out.add(scalar("bumpStrength", lighting.bumpStrength()));
-        RenderMode m = lighting.mode();
-        out.add(new Value("renderMode", Kind.INT, new float[] {m.kind().shaderCode()}));
-        out.add(scalar("seDiffuse", m.seDiffuse()));
-        out.add(scalar("seSpecular", m.seSpecular()));
-        out.add(scalar("seExponent", m.seExponent()));
-        out.add(scalar("gain", m.gain()));
-        out.add(scalar("unsharpGain", m.unsharpGain()));
-        // one step of the unsharp blur in texture coordinates: the radius in texels of this canvas
-        out.add(new Value("unsharpStep", Kind.VEC2, new float[] {(float) m.unsharpRadius() / space.width(), (float) m.unsharpRadius() / space.height()}));
-        Varnish coat = lighting.varnish();
-        out.add(scalar("varnish", coat.gloss()));
-        out.add(scalar("varnishRoughness", coat.roughness()));
-        out.add(new Value("varnishStep", Kind.VEC2, new float[] {(float) coat.blurTexels() / space.width(), (float) coat.blurTexels() / space.height()}));
         if (shading == Shading.COOK_TORRANCE) {
             out.add(scalar("roughness", lighting.roughness()));
             out.add(scalar("f0", lighting.f0()));
         } else {
             out.add(scalar("shininess", lighting.shininess()));
         }
-        return out;
     }
 
     private static Value scalar(String name, double v) { return new Value(name, Kind.FLOAT, new float[] {(float) v}); }

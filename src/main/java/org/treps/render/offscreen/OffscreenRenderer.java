@@ -7,7 +7,6 @@ import static org.lwjgl.opengl.GL30.*;
 
 import java.nio.ByteBuffer;
 import java.util.HashMap;
-import java.util.List;
 import java.util.Map;
 import java.util.function.Consumer;
 import org.lwjgl.system.MemoryUtil;
@@ -20,6 +19,7 @@ import org.treps.render.Relief;
 import org.treps.render.ReliefMaps;
 import org.treps.render.Shading;
 import org.treps.render.ShaderSource;
+import org.treps.render.ShaderVariant;
 import org.treps.render.TextureFit;
 import org.treps.render.Uniforms;
 
@@ -36,8 +36,8 @@ public final class OffscreenRenderer implements AutoCloseable {
     private final OsMesaContext context;
     private final int maxTextureSize;
     private final int textureLimit;
-    /** Compiled programs by shading model and light count. */
-    private final Map<String, ShaderProgram> programs = new HashMap<>();
+    /** Compiled programs by variant: a frame compiles in only what it uses (mode, relief, coat; see ShaderVariant). */
+    private final Map<ShaderVariant, ShaderProgram> programs = new HashMap<>();
     private int framebuffer, renderbuffer, fbWidth, fbHeight;
 
     private OffscreenRenderer(OsMesaContext context, int textureLimit) {
@@ -131,16 +131,15 @@ public final class OffscreenRenderer implements AutoCloseable {
         int filter = width == textures.width && height == textures.height ? GL_NEAREST : GL_LINEAR;
         CanvasSpace space = CanvasSpace.of(textures.width, textures.height);
         if (shading.usesShader()) {
-            int slots = lighting.lights().size();
-            List<String> defines = new java.util.ArrayList<>(withRelief ? relief.defines() : List.of());
-            if (lighting.varnish().gloss() > 0) defines.add("VARNISH");
-            ShaderProgram program = programs.computeIfAbsent(shading + "/" + slots + "/" + defines,
-                    key -> ShaderProgram.compile(shading, ShaderSource.vertex(), ShaderSource.fragment(shading, slots, defines)));
+            Relief drawn = withRelief ? relief : Relief.NONE;
+            ShaderVariant variant = ShaderVariant.of(shading, lighting, drawn);
+            ShaderProgram program = programs.computeIfAbsent(variant,
+                    v -> ShaderProgram.compile(shading, ShaderSource.vertex(), v.fragmentSource()));
             glUseProgram(program.id());
-            program.set(withRelief ? Uniforms.of(shading, lighting, space, relief, textures.relief) : Uniforms.of(shading, lighting, space));
+            program.set(Uniforms.of(variant, lighting, space, drawn, textures.relief));
             bind(Uniforms.COLOUR_UNIT, textures.colour, filter);
-            bind(Uniforms.NORMAL_UNIT, withRelief ? textures.normalWithHeight : textures.normalTexture(), filter);
-            if (withRelief) {
+            bind(Uniforms.NORMAL_UNIT, variant.usesHeight() ? textures.normalWithHeight : textures.normalTexture(), filter);
+            if (variant.usesHorizons()) {
                 // magnified, horizons are bilinear so shadow edges do not step at texel borders; minified (a texel
                 // under a pixel) the nearest texel of the nearest mipmap costs a quarter of the reads
                 bindHorizon(Uniforms.HORIZON_LOW_UNIT, textures.horizonLow);

@@ -69,6 +69,7 @@ public abstract class CanvasViewer implements AutoCloseable {
     private final long started = System.nanoTime();
     private final List<Map.Entry<TextureUnitState, Supplier<Texture2D>>> units = new ArrayList<>();
     private Appearance appearance;
+    private Shape3D shape;
     private int offScreenFrames;
 
     protected CanvasViewer(Canvas3D canvas, RgbaImage colour, NormalMap normals, Lighting lighting) {
@@ -119,9 +120,10 @@ public abstract class CanvasViewer implements AutoCloseable {
         tilt.setCapability(TransformGroup.ALLOW_TRANSFORM_WRITE);
         tilt.setCapability(TransformGroup.ALLOW_TRANSFORM_READ);
         appearance = createAppearance(lighting);
-        appearance.setCapability(Appearance.ALLOW_TEXTURE_UNIT_STATE_READ);
-        appearance.setCapability(Appearance.ALLOW_TEXTURE_UNIT_STATE_WRITE);
-        tilt.addChild(new Shape3D(quad(), appearance));
+        allowUnitSwaps(appearance);
+        shape = new Shape3D(quad(), appearance);
+        shape.setCapability(Shape3D.ALLOW_APPEARANCE_WRITE);
+        tilt.addChild(shape);
         content.addChild(tilt);
         FrameTick tick = new FrameTick();
         tick.setSchedulingBounds(everywhere);
@@ -250,6 +252,25 @@ public abstract class CanvasViewer implements AutoCloseable {
         colour = newColour;
         normals = newNormals;
         for (TextureUnitState u : units.stream().map(Map.Entry::getKey).toList()) renewTexture(u);
+    }
+
+    private static void allowUnitSwaps(Appearance a) {
+        if (a.isLive() || a.isCompiled()) return;   // an appearance shown before has them already
+        a.setCapability(Appearance.ALLOW_TEXTURE_UNIT_STATE_READ);
+        a.setCapability(Appearance.ALLOW_TEXTURE_UNIT_STATE_WRITE);
+    }
+
+    /**
+     * Shows the canvas quad with {@code next} in place of its appearance, keeping the texture units in use (so a
+     * subclass builds {@code next} without textures). One scene-graph change, so no frame mixes the two: a shader
+     * viewer swaps programs this way when the user switches a compiled-in feature (ShaderVariant).
+     */
+    protected final synchronized void replaceAppearance(Appearance next) {
+        if (next == appearance) return;
+        allowUnitSwaps(next);
+        next.setTextureUnitState(appearance.getTextureUnitState());
+        shape.setAppearance(next);
+        appearance = next;
     }
 
     /** The texture unit now in {@code slot} of the canvas's appearance (renewing replaces units). */

@@ -23,12 +23,21 @@ import org.treps.render.Relief;
 import org.treps.render.ReliefMaps;
 import org.treps.render.Shading;
 import org.treps.render.ShaderSource;
+import org.treps.render.ShaderVariant;
 import org.treps.render.Uniforms;
 
-/** Flat, Phong, Blinn-Phong and Cook-Torrance in Java 3D: a ShaderAppearance running the shaders/ files. */
+/**
+ * Flat, Phong, Blinn-Phong and Cook-Torrance in Java 3D: a ShaderAppearance running the shaders/ files. Each
+ * {@link ShaderVariant} the viewer meets (inspection mode, relief switches, varnish, the tracked eye's parallax) gets
+ * its own program and appearance, built when first needed and kept, and the canvas quad swaps appearances when the
+ * variant changes: llvmpipe would pay for every feature on every fragment if they were switched by uniforms.
+ */
 final class ShaderViewer extends CanvasViewer {
     private final Shading shading;
-    private final Map<String, ShaderAttributeObject> attributes = new HashMap<>();
+    /** A variant's appearance and its live uniforms by name. */
+    private record Program(ShaderAppearance appearance, Map<String, ShaderAttributeObject> attributes) {}
+    private final Map<ShaderVariant, Program> programs = new HashMap<>();
+    private ShaderVariant shown;
     private int lightSlots;
 
     ShaderViewer(Canvas3D canvas, RgbaImage colour, NormalMap normals, ReliefMaps relief, Relief initialRelief,
@@ -40,72 +49,89 @@ final class ShaderViewer extends CanvasViewer {
 
     @Override public Shading shading() { return shading; }
 
+    /** The variant drawn now (tests and the performance notes read it). */
+    synchronized ShaderVariant variant() { return shown; }
+
     @Override protected Appearance createAppearance(Lighting initial) {
-        GLSLShaderProgram program = new GLSLShaderProgram();
-        program.setShaders(new Shader[] {
-                new SourceCodeShader(Shader.SHADING_LANGUAGE_GLSL, Shader.SHADER_TYPE_VERTEX, ShaderSource.vertex()),
-                new SourceCodeShader(Shader.SHADING_LANGUAGE_GLSL, Shader.SHADER_TYPE_FRAGMENT, fragmentSource(initial)),
-        });
-        List<Uniforms.Value> values = uniforms(initial);
-        program.setShaderAttrNames(values.stream().map(Uniforms.Value::name).toArray(String[]::new));
-        ShaderAttributeSet set = new ShaderAttributeSet();
-        for (Uniforms.Value v : values) {
-            ShaderAttributeObject attribute = isArray(v)
-                    ? new ShaderAttributeArray(v.name(), vectors(v.values())) : new ShaderAttributeValue(v.name(), scalar(v));
-            attribute.setCapability(ShaderAttributeObject.ALLOW_VALUE_WRITE);
-            set.put(attribute);
-            attributes.put(v.name(), attribute);
-        }
-        ShaderAppearance appearance = new ShaderAppearance();
-        appearance.setShaderProgram(program);
-        appearance.setShaderAttributeSet(set);
+        lightSlots = initial.lights().size();
+        shown = variant(initial);
+        Program first = program(shown, initial);
         TextureUnitState colourUnit = textureUnit(() -> CanvasTextures3D.colour(colour), null);
         if (shading == Shading.FLAT) {
-            appearance.setTextureUnitState(new TextureUnitState[] {colourUnit});
+            first.appearance().setTextureUnitState(new TextureUnitState[] {colourUnit});
         } else if (!relieved()) {
-            appearance.setTextureUnitState(new TextureUnitState[] {colourUnit, textureUnit(() -> CanvasTextures3D.normals(normals, 1.0), null)});
+            first.appearance().setTextureUnitState(new TextureUnitState[] {colourUnit, textureUnit(() -> CanvasTextures3D.normals(normals, 1.0), null)});
         } else {
+            // the relief's units stay bound whatever the variant: a texture no program samples costs nothing
             int w = colour.width(), h = colour.height();
-            appearance.setTextureUnitState(new TextureUnitState[] {colourUnit,
+            first.appearance().setTextureUnitState(new TextureUnitState[] {colourUnit,
                     textureUnit(() -> CanvasTextures3D.normalsWithHeight(reliefMaps, normals), null),
                     textureUnit(() -> CanvasTextures3D.colour(new RgbaImage(w, h, reliefMaps.horizons().lowAzimuths())), null),
                     textureUnit(() -> CanvasTextures3D.colour(new RgbaImage(w, h, reliefMaps.horizons().highAzimuths())), null)});
         }
+        return first.appearance();
+    }
+
+    /** A program and appearance (without textures; {@link #replaceAppearance} brings the live ones) for {@code v}. */
+    private Program program(ShaderVariant v, Lighting l) {
+        Program known = programs.get(v);
+        if (known != null) return known;
+        GLSLShaderProgram program = new GLSLShaderProgram();
+        program.setShaders(new Shader[] {
+                new SourceCodeShader(Shader.SHADING_LANGUAGE_GLSL, Shader.SHADER_TYPE_VERTEX, ShaderSource.vertex()),
+                new SourceCodeShader(Shader.SHADING_LANGUAGE_GLSL, Shader.SHADER_TYPE_FRAGMENT, v.fragmentSource()),
+        });
+        List<Uniforms.Value> values = uniforms(v, l);
+        program.setShaderAttrNames(values.stream().map(Uniforms.Value::name).toArray(String[]::new));
+        ShaderAttributeSet set = new ShaderAttributeSet();
+        Map<String, ShaderAttributeObject> attributes = new HashMap<>();
+        for (Uniforms.Value u : values) {
+            ShaderAttributeObject attribute = isArray(u)
+                    ? new ShaderAttributeArray(u.name(), vectors(u.values())) : new ShaderAttributeValue(u.name(), scalar(u));
+            attribute.setCapability(ShaderAttributeObject.ALLOW_VALUE_WRITE);
+            set.put(attribute);
+            attributes.put(u.name(), attribute);
+        }
+        ShaderAppearance appearance = new ShaderAppearance();
+        appearance.setShaderProgram(program);
+        appearance.setShaderAttributeSet(set);
         PolygonAttributes twoSided = new PolygonAttributes();
         twoSided.setCullFace(PolygonAttributes.CULL_NONE);
         appearance.setPolygonAttributes(twoSided);
-        return appearance;
+        Program made = new Program(appearance, attributes);
+        programs.put(v, made);
+        return made;
     }
 
     /**
-     * Flat has no lights; the lit models are compiled for the initial number of lights (see ShaderSource) and, with a
-     * height field, with every relief switch: the keys and menus turn shadows and occlusion off by uniform
-     * ({@link Uniforms}' strengths), and parallax follows the viewer's eye.
+     * The variant for {@code l} and the relief now: flat has no lights; the lit models keep the light count they were
+     * built with (see ShaderSource), and compile in the relief features that are on (the tracked eye's parallax too).
      */
-    private String fragmentSource(Lighting initial) {
-        lightSlots = initial.lights().size();
-        if (shading == Shading.FLAT) return ShaderSource.read("flat.frag");
-        List<String> defines = new java.util.ArrayList<>(relieved() ? List.of("SHADOWS", "OCCLUSION", "PARALLAX") : List.of());
-        // the coat is compiled in only when the viewer starts with one (it doubles a frame's cost on llvmpipe)
-        if (initial.varnish().gloss() > 0) defines.add("VARNISH");
-        return ShaderSource.fragment(shading, lightSlots, defines);
+    private ShaderVariant variant(Lighting l) {
+        return ShaderVariant.of(shading, l, relieved() ? relief() : Relief.NONE);
     }
 
     private boolean relieved() { return reliefMaps != null && shading != Shading.FLAT; }
 
-    private List<Uniforms.Value> uniforms(Lighting l) {
-        return relieved() ? Uniforms.of(shading, l, space, relief(), reliefMaps) : Uniforms.of(shading, l, space);
+    private List<Uniforms.Value> uniforms(ShaderVariant v, Lighting l) {
+        return Uniforms.of(v, l, space, relieved() ? relief() : Relief.NONE, reliefMaps);
     }
 
-    @Override protected void applyLighting(Lighting l) {
+    @Override protected synchronized void applyLighting(Lighting l) {
         if (shading != Shading.FLAT && l.lights().size() != lightSlots)
             throw new IllegalArgumentException("this viewer was built for " + lightSlots + " light(s); got " + l.lights().size()
                     + " (build a new viewer to change the number of lights)");
-        for (Uniforms.Value v : uniforms(l)) {
-            ShaderAttributeObject attribute = attributes.get(v.name());
-            if (attribute == null || v.name().endsWith("Map")) continue;   // samplers never change
-            if (v.name().startsWith("horizon")) continue;
-            attribute.setValue(isArray(v) ? vectors(v.values()) : scalar(v));
+        ShaderVariant v = variant(l);
+        Program p = program(v, l);
+        for (Uniforms.Value u : uniforms(v, l)) {
+            ShaderAttributeObject attribute = p.attributes().get(u.name());
+            if (attribute == null || u.kind() == Uniforms.Kind.INT && (u.name().endsWith("Map") || u.name().startsWith("horizon")))
+                continue;   // samplers never change
+            attribute.setValue(isArray(u) ? vectors(u.values()) : scalar(u));
+        }
+        if (!v.equals(shown)) {
+            replaceAppearance(p.appearance());
+            shown = v;
         }
     }
 
