@@ -87,12 +87,18 @@ vec2 parallaxCoord(vec2 tc) {
 #ifdef SHADOWS
 // How much of a light of diameter lightSize shows above the horizon in its azimuth: the horizon sine is
 // interpolated between the two nearest baked azimuths and compared with the light's elevation sine over a
-// penumbra as wide as the light's angular size (plus a floor that hides the 8-bit quantisation).
+// penumbra as wide as the light's angular size (plus a floor that hides the 8-bit quantisation). No atan: an azimuth
+// at angle a < 45 degrees from the light's weighs sin(45 degrees - a) = (cos a - sin a) / sqrt 2, from the cosines and
+// sines between the light's direction and the baked ones, the two weights normalised; within 1 % of interpolating
+// linearly in angle. Azimuths 4..7 are 0..3 turned half a circle: their cosines and sines are the negated ones. An
+// atan and nine mods cost some 12 ms a frame more on llvmpipe (docs/performance.md).
 float lightVisible(vec3 toLight, float d, vec4 low, vec4 high) {
-    float az = mod(atan(-toLight.y, toLight.x) * 1.2732395 + 8.0, 8.0);   // image azimuth in units of 45 degrees
-    vec4 wLow = max(1.0 - abs(mod(az - vec4(0.0, 1.0, 2.0, 3.0) + 4.0, 8.0) - 4.0), 0.0);
-    vec4 wHigh = max(1.0 - abs(mod(az - vec4(4.0, 5.0, 6.0, 7.0) + 4.0, 8.0) - 4.0), 0.0);
-    float horizon = dot(low, wLow) + dot(high, wHigh);
+    vec2 dir = vec2(toLight.x, -toLight.y) * inversesqrt(max(dot(toLight.xy, toLight.xy), 1e-12));   // image azimuth, y down
+    const vec4 C = vec4(1.0, 0.70710678, 0.0, -0.70710678), S = vec4(0.0, 0.70710678, 1.0, 0.70710678);
+    vec4 cosines = dir.x * C + dir.y * S, sines = abs(dir.y * C - dir.x * S);
+    vec4 wLow = max(cosines - sines, 0.0), wHigh = max(-cosines - sines, 0.0);
+    // a light straight above has no azimuth: every weight is 0, the horizon 0, and the light shows
+    float horizon = (dot(low, wLow) + dot(high, wHigh)) / max(dot(wLow + wHigh, vec4(1.0)), 1e-6);
     float r = 0.5 * lightSize / d + 0.004;
     return smoothstep(-r, r, toLight.z / d - horizon);
 }

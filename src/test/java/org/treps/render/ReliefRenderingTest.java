@@ -67,7 +67,10 @@ class ReliefRenderingTest {
         double expected = depth * (wallRight - lightX) / (lightZ - depth);   // 42 px behind the wall
         int end = wallRight + 1;
         double litLevel = brightness(lit, wallRight + 60, 10, 30), darkLevel = brightness(shadowed, wallRight + 3, 10, 30);
-        while (end < w && brightness(shadowed, end, 10, 30) < (litLevel + darkLevel) / 2) end++;
+        // the band's end is measured on the rows through the light (18..22): the formula is the light's plane's; rows
+        // further off it (10 px: 3.4 degrees) take a few per cent of their horizon from the 45-degree neighbour
+        // azimuths on the GPU, which see past the canvas's top edge, and end 3-4 px earlier (docs/rendering.md, limits)
+        while (end < w && brightness(shadowed, end, 18, 22) < (litLevel + darkLevel) / 2) end++;
         double ambientOnly = 0.1 * 255;
         assertThat(darkLevel).as("inside the shadow").isLessThan(ambientOnly + 0.15 * (litLevel - ambientOnly));
         assertThat(end - wallRight).as("shadow length, px").isCloseTo((int) Math.round(expected), offset(3));

@@ -18,13 +18,14 @@ import org.treps.render.offscreen.OffscreenRenderer;
 /**
  * CPU time per OSMesa frame with the relief switched on (1920x1080 of a 4096x4096 canvas, as {@link FrameCost}), and
  * the horizon bake's time at 1024x768 and 4096x4096. Run with LP_NUM_THREADS=0 (see {@link FrameCost}):
- * <pre>LP_NUM_THREADS=0 java -cp target/test-classes:target/classes:DEPS org.treps.bench.render.ReliefFrameCost [frames | bake]</pre>
+ * <pre>LP_NUM_THREADS=0 java -cp target/test-classes:target/classes:DEPS org.treps.bench.render.ReliefFrameCost [frames [frames-only] | bake]</pre>
+ * ({@code frames-only} skips the bake timing, a minute of CPU on a 4096² field).
  */
 public final class ReliefFrameCost {
     public static void main(String[] args) {
         if (args.length > 0 && args[0].equals("bake")) { bakeTimes(); return; }
         int frames = args.length > 0 ? Integer.parseInt(args[0]) : 10;
-        bakeTimes();
+        if (args.length < 2 || !args[1].equals("frames-only")) bakeTimes();
         ThreadMXBean cpu = ManagementFactory.getThreadMXBean();
         HeightMap heights = BenchCanvas.heights();
         ReliefMaps relief = ReliefMaps.bake(heights, 8);
