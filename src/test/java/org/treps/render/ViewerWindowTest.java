@@ -97,6 +97,36 @@ class ViewerWindowTest {
         assertThat(viewer.viewTransform().epsilonEquals(viewer.homeTransform(), 1e-6)).isTrue();
     }
 
+    @Test void theViewMenusCheckMarksFollowTheShadowAndOcclusionKeys() throws Exception {
+        RgbaImage colour = TestSurfaces.painting(96, 72, 5);
+        var heights = ReliefScenes.blobs(96, 72, 6);
+        var normals = ReliefScenes.normals(heights, 8);
+        AtomicReference<ViewerWindow> w = new AtomicReference<>();
+        EventQueue.invokeAndWait(() -> w.set(ViewerWindow.open(Viewers.create(Shading.PHONG, Canvases.onScreen(), colour, normals,
+                ReliefMaps.bake(heights, 8), Relief.DEFAULT, Lighting.defaults(), n -> {}), "relief", 320, 240)));
+        ViewerWindow relief = w.get();
+        try {
+            var items = relief.reliefItems();
+            assertThat(items).hasSize(2);
+            assertThat(items[0].getState()).isTrue();
+            assertThat(items[1].getState()).isTrue();
+            var canvas = relief.viewer().canvas();
+            EventQueue.invokeAndWait(() -> canvas.dispatchEvent(new KeyEvent(canvas, KeyEvent.KEY_PRESSED, System.currentTimeMillis(), 0, KeyEvent.VK_H, 'h')));
+            EventQueue.invokeAndWait(() -> { });   // the menu follows on the event queue, after the key
+            assertThat(relief.viewer().reliefSetting().shadows()).isFalse();
+            assertThat(items[0].getState()).as("Shadows item after H").isFalse();
+            assertThat(items[1].getState()).as("Ambient occlusion item after H").isTrue();
+            EventQueue.invokeAndWait(() -> canvas.dispatchEvent(new KeyEvent(canvas, KeyEvent.KEY_PRESSED, System.currentTimeMillis(), 0, KeyEvent.VK_O, 'o')));
+            EventQueue.invokeAndWait(() -> { });
+            assertThat(items[1].getState()).as("Ambient occlusion item after O").isFalse();
+            EventQueue.invokeAndWait(() -> canvas.dispatchEvent(new KeyEvent(canvas, KeyEvent.KEY_PRESSED, System.currentTimeMillis(), 0, KeyEvent.VK_H, 'h')));
+            EventQueue.invokeAndWait(() -> { });
+            assertThat(items[0].getState()).as("Shadows item after a second H").isTrue();
+        } finally {
+            EventQueue.invokeAndWait(relief::close);
+        }
+    }
+
     @Test void theMouseMovesTheLightAndTheKeysRaiseIt() throws Exception {
         litScreenshot();
         CanvasViewer viewer = window.viewer();

@@ -53,6 +53,8 @@ public abstract class CanvasViewer implements AutoCloseable {
     /** The height field and its horizons, or null: then the viewer lights the flat normal-mapped quad. */
     protected final ReliefMaps reliefMaps;
     private volatile Relief relief;
+    /** Hear every {@link #setRelief}, whoever calls it (keys, menus, a restored view state). */
+    private final List<java.util.function.Consumer<Relief>> reliefListeners = new java.util.concurrent.CopyOnWriteArrayList<>();
     /** The tracked eye in off-axis mode, which drives the parallax; null elsewhere. */
     private volatile Relief.Eye trackedEye;
     private final Canvas3D canvas;
@@ -163,7 +165,11 @@ public abstract class CanvasViewer implements AutoCloseable {
     public void setRelief(Relief r) {
         relief = Objects.requireNonNull(r);
         applyLighting(lighting);
+        for (var l : reliefListeners) l.accept(r);
     }
+
+    /** {@code listener} hears each relief set from now on, on the caller's thread (a window's menu follows the keys). */
+    public void addReliefListener(java.util.function.Consumer<Relief> listener) { reliefListeners.add(Objects.requireNonNull(listener)); }
 
     public Lighting lighting() { return lighting; }
 

@@ -117,6 +117,11 @@ public final class ViewerWindow {
             view.add(shadows);
             view.add(occlusion);
             reliefItems = new CheckboxMenuItem[] {shadows, occlusion};
+            // the check marks follow the relief however it changes: the H and O keys, a restored view state
+            viewer.addReliefListener(r -> java.awt.EventQueue.invokeLater(() -> {
+                shadows.setState(r.shadows());   // setState fires no item event, so this does not loop
+                occlusion.setState(r.occlusion());
+            }));
         }
         view.add(save);
         view.add(restore);
