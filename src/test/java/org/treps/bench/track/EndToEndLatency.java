@@ -1,0 +1,175 @@
+package org.treps.bench.track;
+
+import java.awt.EventQueue;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.atomic.AtomicReference;
+import org.jogamp.java3d.Canvas3D;
+import org.jogamp.java3d.utils.universe.SimpleUniverse;
+import org.treps.filters.Edges;
+import org.treps.filters.NormalMapFilter;
+import org.treps.model.CameraSettings;
+import org.treps.model.HeightMap;
+import org.treps.model.NormalMap;
+import org.treps.model.RgbaImage;
+import org.treps.model.YAxis;
+import org.treps.render.Light;
+import org.treps.render.Lighting;
+import org.treps.render.Relief;
+import org.treps.render.ReliefMaps;
+import org.treps.render.Shading;
+import org.treps.render.viewer.CanvasViewer;
+import org.treps.render.viewer.ViewerOffset;
+import org.treps.render.viewer.ViewerWindow;
+import org.treps.render.viewer.Viewers;
+import org.treps.track.Frame;
+import org.treps.track.FrameSource;
+import org.treps.track.FrameSources;
+import org.treps.track.HeadTracker;
+import org.treps.track.LoopingSource;
+import org.treps.track.OpenCv;
+import org.treps.track.TrackingEvent;
+import org.treps.ui.TrackedView;
+
+/**
+ * Head-tracking latency end to end, as the kiosk runs it: a recorded visitor replayed in real time at 30 fps (each
+ * frame released at its timestamp, as a camera delivers it), the head tracker with default settings, and a real Java 3D
+ * viewer (Phong with shadows and occlusion, true-window off-axis coupling, so the tracked eye drives the projection and
+ * the parallax) in an on-screen window, free-running as in the kiosk. Three times per frame, on one clock
+ * (System.nanoTime):
+ * <ul>
+ * <li>capture: when the paced replay hands the frame out (a camera's exposure and driver delay come before this and
+ *     are not measured here);</li>
+ * <li>event: when the tracker's listeners hear its {@link TrackingEvent};</li>
+ * <li>rendered: the end of the buffer swap (Canvas3D.postSwap) of the first frame that can show it. The viewer reads
+ *     the tracker's latest event in a behaviour before each frame; a Java 3D frame shows changes made before its
+ *     preRender, so "rendered" is the first postSwap whose preRender began after the viewer took the event — the
+ *     upper bound, "next frame", one frame later, is reported too.</li>
+ * </ul>
+ * Events superseded before any frame took them are counted, not timed. Run under Xvfb (or a desktop):
+ * <pre>xvfb-run -a -s "-screen 0 1920x1080x24" java -cp target/test-classes:target/classes:$(cat cp.txt) \
+ *     org.treps.bench.track.EndToEndLatency [seconds [width height [replay]]]</pre>
+ */
+public final class EndToEndLatency {
+    /** A Canvas3D that notes when each frame's rendering begins and when its swap ends. */
+    private static final class TimedCanvas extends Canvas3D {
+        volatile long preRenderNanos, lastPreRenderNanos;
+        final List<long[]> swaps = java.util.Collections.synchronizedList(new ArrayList<>());   // {preRender, postSwap}
+
+        TimedCanvas() { super(SimpleUniverse.getPreferredConfiguration()); }
+
+        @Override public void preRender() { preRenderNanos = System.nanoTime(); }
+
+        @Override public void postSwap() { swaps.add(new long[] {preRenderNanos, System.nanoTime()}); }
+    }
+
+    public static void main(String[] args) throws Exception {
+        double seconds = args.length > 0 ? Double.parseDouble(args[0]) : 20;
+        int width = args.length > 2 ? Integer.parseInt(args[1]) : 1280, height = args.length > 2 ? Integer.parseInt(args[2]) : 720;
+        String replay = args.length > 3 ? args[3] : "walk_across";
+        OpenCv.load();
+        Path folder = Path.of(EndToEndLatency.class.getResource("/track/" + replay + "/truth.csv").toURI()).getParent();
+
+        Map<Integer, Long> captured = new ConcurrentHashMap<>(), heard = new ConcurrentHashMap<>(), taken = new ConcurrentHashMap<>();
+        FrameSource paced = new LoopingSource(() -> FrameSources.replay(folder, 30, true));
+        FrameSource stamped = new FrameSource() {
+            @Override public Frame next() {
+                Frame f = paced.next();
+                if (f != null) captured.put(f.index(), System.nanoTime());
+                return f;
+            }
+            @Override public String description() { return paced.description(); }
+            @Override public void close() { paced.close(); }
+        };
+        CameraSettings settings = CameraSettings.defaults();
+        HeadTracker tracker = new HeadTracker(() -> stamped, settings);
+        tracker.addListener(e -> heard.put(e.frameIndex(), System.nanoTime()));
+
+        int cw = 1024, ch = 768;
+        HeightMap heights = ridges(cw, ch);
+        NormalMap normals = new NormalMapFilter(NormalMapFilter.Method.FOUR_CROSS, 8, Edges.CLAMP, YAxis.UP).normals(heights);
+        RgbaImage colour = gradient(cw, ch);
+        ReliefMaps relief = ReliefMaps.bake(heights, 8);
+        TimedCanvas canvas = new TimedCanvas();
+        AtomicReference<ViewerWindow> window = new AtomicReference<>();
+        EventQueue.invokeAndWait(() -> window.set(ViewerWindow.open(Viewers.create(Shading.PHONG, canvas, colour, normals, relief,
+                Relief.DEFAULT, Lighting.defaults().withLight(Light.white(0.2, 0.3, 0.4)), n -> {}), "latency", width, height)));
+        CanvasViewer viewer = window.get().viewer();
+        viewer.setViewerOffsetSource(() -> {
+            TrackingEvent e = tracker.latest();
+            if (e.frameIndex() >= 0) taken.putIfAbsent(e.frameIndex(), System.nanoTime());
+            return TrackedView.window(e, settings, canvas.getHeight() / (double) Math.max(1, canvas.getWidth()));
+        }, TrackedView.WINDOW);
+        Thread.sleep(3000);   // first frames, shader compiles
+        canvas.swaps.clear();
+        long start = System.nanoTime();
+        tracker.start();
+        Thread.sleep((long) (seconds * 1000));
+        tracker.stop();
+        List<long[]> swaps;
+        synchronized (canvas.swaps) { swaps = new ArrayList<>(canvas.swaps); }
+        EventQueue.invokeAndWait(() -> window.get().close());
+
+        List<Double> toEvent = new ArrayList<>(), toRender = new ArrayList<>(), total = new ArrayList<>(), totalNext = new ArrayList<>();
+        int events = 0, superseded = 0;
+        for (Map.Entry<Integer, Long> h : heard.entrySet()) {
+            Long c = captured.get(h.getKey()), t = taken.get(h.getKey());
+            if (c == null) continue;
+            events++;
+            toEvent.add((h.getValue() - c) / 1e6);
+            if (t == null) { superseded++; continue; }
+            int i = 0;
+            while (i < swaps.size() && swaps.get(i)[0] <= t) i++;
+            if (i + 1 >= swaps.size()) continue;   // taken after the last frame we saw
+            toRender.add((swaps.get(i)[1] - h.getValue()) / 1e6);
+            total.add((swaps.get(i)[1] - c) / 1e6);
+            totalNext.add((swaps.get(i + 1)[1] - c) / 1e6);
+        }
+        double run = (System.nanoTime() - start) / 1e9;
+        double[] frameMs = new double[Math.max(0, swaps.size() - 1)];
+        for (int i = 1; i < swaps.size(); i++) frameMs[i - 1] = (swaps.get(i)[1] - swaps.get(i - 1)[1]) / 1e6;
+        System.out.printf(Locale.ROOT, "# %s replay '%s' at 30 fps, %.0f s; viewer %dx%d window, canvas %dx%d, Phong + shadows + AO, true window%n",
+                java.time.Instant.now(), replay, seconds, width, height, cw, ch);
+        System.out.printf(Locale.ROOT, "tracker events %d (%.1f /s), superseded before any frame took them %d; rendered frames %d (%.1f /s), frame interval median %.1f ms%n",
+                events, events / seconds, superseded, swaps.size(), swaps.size() / run, median(frameMs));
+        System.out.println("| stage | median ms | 95th percentile ms | max ms |");
+        System.out.println("|---|---|---|---|");
+        row("capture → tracker event", toEvent);
+        row("tracker event → rendered frame", toRender);
+        row("capture → rendered frame", total);
+        row("capture → rendered frame (upper bound: one frame later)", totalNext);
+        System.exit(0);   // Java 3D's threads linger
+    }
+
+    private static void row(String what, List<Double> ms) {
+        double[] v = ms.stream().mapToDouble(Double::doubleValue).sorted().toArray();
+        if (v.length == 0) { System.out.println("| " + what + " | – | – | – |"); return; }
+        System.out.printf(Locale.ROOT, "| %s | %.1f | %.1f | %.1f |%n", what, v[v.length / 2], v[(int) Math.min(v.length - 1, Math.ceil(0.95 * v.length) - 1)], v[v.length - 1]);
+    }
+
+    private static double median(double[] v) {
+        if (v.length == 0) return Double.NaN;
+        double[] s = v.clone();
+        Arrays.sort(s);
+        return s[s.length / 2];
+    }
+
+    private static HeightMap ridges(int w, int h) {
+        float[] z = new float[w * h];
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w; x++) z[y * w + x] = (float) (0.5 + 0.25 * Math.sin(x * 0.05 + Math.sin(y * 0.013)) + 0.25 * Math.cos(y * 0.07 + x * 0.01));
+        return new HeightMap(w, h, z);
+    }
+
+    private static RgbaImage gradient(int w, int h) {
+        int[] px = new int[w * h];
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w; x++) px[y * w + x] = 0xff000000 | (x * 255 / w) << 16 | (y * 255 / h) << 8 | 0x80;
+        return new RgbaImage(w, h, px);
+    }
+}
