@@ -2,17 +2,22 @@ package org.treps.io;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.BitSet;
 import java.util.HashMap;
+import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
 import java.util.TreeSet;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Future;
 import org.treps.io.StrokeXmlParser.AtlasDeclaration;
 import org.treps.io.StrokeXmlParser.Header;
 import org.treps.io.StrokeXmlParser.Item;
 import org.treps.io.StrokeXmlParser.StrokeRecord;
 import org.treps.model.BadInputException;
 import org.treps.model.Progress;
+import org.treps.model.RgbaImage;
 import org.treps.model.Sizes;
 import org.treps.model.Stroke.Placement;
 import org.treps.model.StrokeStats;
@@ -29,8 +34,36 @@ final class StrokeFileScan {
     /** Most strokes in one file; the packed id set needs 8 bytes each. */
     static final int MAX_STROKES = 20_000_000;
 
-    /** What the pass found: enough to open the painting and stream its strokes again. */
-    record Result(Path file, Path folder, Header header, Path image, Map<Integer, AtlasPage> pages, StrokeStats stats) {}
+    /**
+     * Strokes kept in memory from this pass while their estimated size stays under this, so a build reads
+     * the file once (the second parse cost ~0.2 s of a 2 s whole-process build of a 5,000-stroke painting);
+     * a larger painting is parsed again on every open, never held.
+     */
+    static final long KEEP_BYTES = 32L << 20;
+    /** Rough heap bytes of one kept stroke and of one of its control points. */
+    private static final int STROKE_BYTES = 200, POINT_BYTES = 48;
+
+    /**
+     * What the pass found: enough to open the painting and stream its strokes again; {@code strokes} holds
+     * them all, checked, when they fitted {@link #KEEP_BYTES}, else it is null.
+     */
+    record Result(Path file, Path folder, Header header, Path image, Map<Integer, AtlasPage> pages, StrokeStats stats,
+                  List<StrokeRecord> strokes, EarlyPages early) {}
+
+    /**
+     * Atlas pages decoding on a background thread since the scan met their declaration, for a painting
+     * opened to be built: the decode of the first pages overlaps the rest of the scan. The first cursor
+     * takes them; a failure is reported when a stroke asks for that page, as for any page decoded ahead.
+     */
+    static final class EarlyPages {
+        private Map<Integer, Future<RgbaImage>> pages = new HashMap<>();
+
+        synchronized Map<Integer, Future<RgbaImage>> take() {
+            Map<Integer, Future<RgbaImage>> taken = pages;
+            pages = Map.of();
+            return taken;
+        }
+    }
 
     /** The furthest reach into one atlas page seen so far, with the stroke that reached it. */
     private static final class PageUse {
@@ -58,6 +91,13 @@ final class StrokeFileScan {
     private final BitSet layers = new BitSet();
     private int strokes;
     private int smooth;
+    private List<StrokeRecord> kept = new ArrayList<>();
+    private long keptBytes;
+    private long keepBytes = KEEP_BYTES;
+    private boolean decodeAhead;
+    private final EarlyPages early = new EarlyPages();
+    private ExecutorService decoder;
+    private long earlyPixels;
 
     private StrokeFileScan(Path file) {
         this.file = file;
@@ -72,7 +112,20 @@ final class StrokeFileScan {
 
     /** As {@link #scan(Path)}, reporting bytes of the xml read so far. */
     static Result scan(Path xmlFile, Progress progress) {
-        return new StrokeFileScan(xmlFile).run(progress);
+        return scan(xmlFile, progress, KEEP_BYTES);
+    }
+
+    /** As {@link #scan(Path, Progress)}, keeping the strokes while they fit {@code keepBytes} (tests try 0). */
+    static Result scan(Path xmlFile, Progress progress, long keepBytes) {
+        return scan(xmlFile, progress, keepBytes, false);
+    }
+
+    /** As {@link #scan(Path, Progress, long)}; with {@code decodeAhead} the first pages start decoding when declared. */
+    static Result scan(Path xmlFile, Progress progress, long keepBytes, boolean decodeAhead) {
+        StrokeFileScan scan = new StrokeFileScan(xmlFile);
+        scan.keepBytes = keepBytes;
+        scan.decodeAhead = decodeAhead;
+        return scan.run(progress);
     }
 
     private Result run(Progress progress) {
@@ -90,7 +143,12 @@ final class StrokeFileScan {
                 if (item instanceof AtlasDeclaration a) declare(a);
                 else count((StrokeRecord) item);
             }
-            return new Result(file, folder, header, image, finish(), stats());
+            return new Result(file, folder, header, image, finish(), stats(), kept == null ? null : List.copyOf(kept), early);
+        } catch (RuntimeException e) {
+            for (Future<RgbaImage> f : early.take().values()) f.cancel(true);
+            throw e;
+        } finally {
+            if (decoder != null) decoder.shutdown();
         }
     }
 
@@ -106,6 +164,12 @@ final class StrokeFileScan {
         if (problem != null) throw new BadInputException(file, a.line(), "atlas " + a.id() + ": page " + a.file() + " " + problem);
         AtlasPage declaredPage = new AtlasPage(a.id(), page, size[0], size[1], -1);
         declared.put(a.id(), declaredPage);
+        long px = (long) size[0] * size[1];
+        if (decodeAhead && earlyPixels + px <= AtlasPageCache.budgetPixels()) {
+            earlyPixels += px;
+            if (decoder == null) decoder = AtlasPageCache.decoderThread();
+            early.pages.put(a.id(), decoder.submit(() -> ImageFiles.read(page)));
+        }
         PageUse use = uses.get(a.id());
         // strokes read before this declaration: their widest and tallest reach must fit
         if (use != null) checkReach(declaredPage, use);
@@ -141,6 +205,11 @@ final class StrokeFileScan {
         if (p.layer() >= 0) layers.set(p.layer());
         if (s.smooth()) smooth++;
         strokes++;
+        if (kept != null) {
+            keptBytes += STROKE_BYTES + (long) POINT_BYTES * s.points().size();
+            if (keptBytes <= keepBytes) kept.add(s);
+            else kept = null;
+        }
     }
 
     private Map<Integer, AtlasPage> finish() {

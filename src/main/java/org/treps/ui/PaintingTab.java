@@ -14,6 +14,7 @@ import javax.swing.JToggleButton;
 import javax.swing.JToolBar;
 import javax.swing.SwingConstants;
 import java.util.function.Consumer;
+import org.treps.compose.BuildOptions;
 import org.treps.compose.FilterTiming;
 import org.treps.compose.Surface;
 import org.treps.filters.FilterChain;
@@ -24,10 +25,7 @@ import org.treps.model.Painting;
 import org.treps.model.RgbaImage;
 import org.treps.render.Lighting;
 import org.treps.render.RenderMode;
-import org.treps.render.Shading;
 import org.treps.compose.relief.ReliefDepth;
-import org.treps.render.Relief;
-import org.treps.render.reference.ReferenceRenderer;
 
 /**
  * One open painting: its filter panes on the left, the image pane on the right, its status bar
@@ -53,12 +51,13 @@ final class PaintingTab extends JPanel {
     private int liveUpdates;
     private int liveLitUpdates;
     private volatile boolean showingLit;
-    private NormalMap litFor;
     private HeightMap shownHeight;
+    private RgbaImage shownColour;
     private NormalMap shownNormal;
     private final JToggleButton shadows = new JToggleButton("Shadows", true);
-    /** Counts lit-preview requests, so a preview made for an older setting is dropped when it arrives. */
-    private int litRequest;
+    private final LitPreview litPreview = new LitPreview(this);
+    private final LitControls lit = new LitControls(this::relight, this::colourChoiceChanged, this::error);
+    private final CompositeColour composite = new CompositeColour(this);
 
     PaintingTab() {
         super(new BorderLayout());
@@ -66,7 +65,10 @@ final class PaintingTab extends JPanel {
         filters.setName("filterPanes");
         filters.add(new JLabel("No painting open", SwingConstants.CENTER));
         JPanel right = new JPanel(new BorderLayout());
-        right.add(previewBar(), BorderLayout.NORTH);
+        JPanel bars = new JPanel(new java.awt.GridLayout(2, 1));
+        bars.add(previewBar());
+        bars.add(lit.bar());
+        right.add(bars, BorderLayout.NORTH);
         right.add(image, BorderLayout.CENTER);
         JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, filters, right);
         split.setName("tabSplit");
@@ -96,11 +98,7 @@ final class PaintingTab extends JPanel {
         }
         shadows.setName("previewShadows");
         shadows.setToolTipText("Cast shadows and ambient occlusion from the height map in the lit preview");
-        shadows.addActionListener(e -> {
-            image.setImage(PreviewMode.LIT, null);
-            litFor = null;
-            if (image.mode() == PreviewMode.LIT) ensureLitPreview();
-        });
+        shadows.addActionListener(e -> relight());
         bar.add(shadows);
         bar.addSeparator();
         JButton fit = new JButton("Fit");
@@ -113,9 +111,6 @@ final class PaintingTab extends JPanel {
         one.addActionListener(e -> image.actualSize());
         bar.add(fit);
         bar.add(one);
-        bar.addSeparator();
-        bar.add(litModeBox());
-        bar.add(litAmountSpinner());
         return bar;
     }
 
@@ -130,14 +125,15 @@ final class PaintingTab extends JPanel {
         this.builtNormal = null;
         this.surface = null;
         status.timings(" ");
-        image.setImage(PreviewMode.COLOUR, PreviewImages.colour(p.colour()));
+        composite.reset();
+        shownColour = p.colour();
+        image.setImage(PreviewMode.COLOUR, PreviewImages.colour(shownColour));
         image.setImage(PreviewMode.HEIGHT, null);
         image.setImage(PreviewMode.NORMAL, null);
-        image.setImage(PreviewMode.LIT, null);
         shownHeight = null;
         shownNormal = null;
-        litFor = null;
         history.reset(TabState.of(initialChain));
+        relight();
         if (chainPanes == null) {
             chainPanes = new ChainPanes(history, this::error);
             filters.removeAll();
@@ -160,87 +156,28 @@ final class PaintingTab extends JPanel {
         image.setMode(m);
         showingLit = m == PreviewMode.LIT;
         modeButtons.get(m.ordinal()).setSelected(true);
-        if (m == PreviewMode.LIT) ensureLitPreview();
+        if (m == PreviewMode.LIT) litPreview.ensure();
     }
 
-    /** The inspection mode of the lit preview (RTIViewer's modes, docs/rendering.md). */
-    private RenderMode litMode = RenderMode.DEFAULT;
+    /** Changes the lit preview's mode (and the mode box) and relights it if it is showing. */
+    void setLitMode(RenderMode m) { lit.setMode(m); }
 
-    private javax.swing.JComboBox<RenderMode.Kind> litModeBox() {
-        javax.swing.JComboBox<RenderMode.Kind> box = new javax.swing.JComboBox<>(RenderMode.Kind.values());
-        box.setName("litMode");
-        box.setToolTipText("Inspection mode of the lit preview: default, normals, specular enhancement, diffuse gain, raking light, unsharp normals");
-        box.setMaximumSize(box.getPreferredSize());
-        box.addActionListener(e -> setLitMode(litMode.withKind((RenderMode.Kind) box.getSelectedItem())));
-        return box;
-    }
+    RenderMode litMode() { return lit.mode(); }
 
-    /** The mode's main parameter: exponent, gain, azimuth or sharpening gain; ignored by default and normals. */
-    private javax.swing.JSpinner litAmountSpinner() {
-        javax.swing.JSpinner spinner = new javax.swing.JSpinner(new javax.swing.SpinnerNumberModel(4.0, 0.0, 360.0, 0.5));
-        spinner.setName("litAmount");
-        spinner.setToolTipText("The mode's strength: specular exponent / 15, diffuse gain, raking azimuth / 45, or unsharp gain");
-        spinner.setMaximumSize(spinner.getPreferredSize());
-        spinner.addChangeListener(e -> {
-            double v = ((Number) spinner.getValue()).doubleValue();
-            RenderMode m = litMode;
-            setLitMode(switch (m.kind()) {
-                case SPECULAR_ENHANCEMENT -> m.withSpecularEnhancement(m.seDiffuse(), m.seSpecular(), Math.max(1, v * 15));
-                case DIFFUSE_GAIN -> m.withGain(v);
-                case RAKING -> m.withRaking(m.rakingElevation(), v * 45);
-                case UNSHARP -> m.withUnsharp(v, m.unsharpRadius());
-                default -> m;
-            });
-        });
-        return spinner;
-    }
+    /** The lit preview's (and the viewers') controls: mode, varnish, colour choice. */
+    LitControls litControls() { return lit; }
 
-    /** Changes the lit preview's mode and relights it if it is showing. */
-    void setLitMode(RenderMode m) {
-        if (m.equals(litMode)) return;
-        litMode = m;
-        image.setImage(PreviewMode.LIT, null);
-        litFor = null;
-        if (image.mode() == PreviewMode.LIT) ensureLitPreview();
-    }
+    /** The lighting of the Lit preview and of the viewers opened from this tab. */
+    Lighting litLighting() { return lit.lighting(); }
 
-    RenderMode litMode() { return litMode; }
+    /** After a mode, varnish, shadows or colour change: the Lit preview is made again when it is looked at. */
+    private void relight() { litPreview.invalidate(); }
 
-    /**
-     * The lit preview is the render layer's CPU Phong of the maps in effect, in the chosen inspection mode, made when
-     * first looked at; with the Shadows button down and a height map it casts shadows and ambient occlusion at the
-     * chain's NormalMap depth.
-     */
-    private void ensureLitPreview() {
-        NormalMap n = normal();
-        if (n == null || painting == null || image.image(PreviewMode.LIT) != null || litFor == n) return;
-        litFor = n;
-        RgbaImage colour = painting.colour();
-        RenderMode mode = litMode;
-        HeightMap h = height();
-        boolean relief = shadows.isSelected() && h != null && h.sameSize(colour.width(), colour.height());
-        double depth = depth();
-        int request = ++litRequest;
-        new javax.swing.SwingWorker<java.awt.image.BufferedImage, Void>() {
-            @Override protected java.awt.image.BufferedImage doInBackground() {
-                Lighting lighting = Lighting.defaults().withMode(mode);
-                return PreviewImages.colour(relief
-                        ? ReferenceRenderer.render(colour, n, h, depth, Relief.DEFAULT, Shading.PHONG, lighting)
-                        : ReferenceRenderer.render(colour, n, Shading.PHONG, lighting));
-            }
+    /** Whether the Lit preview casts the relief's shadows (the Shadows button). */
+    boolean previewShadows() { return shadows.isSelected(); }
 
-            @Override protected void done() {
-                try {
-                    if (normal() == n && request == litRequest && mode.equals(litMode)) image.setImage(PreviewMode.LIT, get());
-                } catch (InterruptedException e) {
-                    Thread.currentThread().interrupt();
-                } catch (java.util.concurrent.ExecutionException e) {
-                    error(ErrorDialogs.plainMessage("lighting the preview", e.getCause()));
-                    UiLog.get().log(java.util.logging.Level.WARNING, "lit preview", e.getCause());
-                }
-            }
-        }.execute();
-    }
+    /** The lit preview's renders (tests). */
+    LitPreview litPreview() { return litPreview; }
 
     Painting painting() { return painting; }
 
@@ -276,7 +213,7 @@ final class PaintingTab extends JPanel {
     ChainPanes chainPanes() { return chainPanes; }
 
     /** The relief depth of the chain being edited (its NormalMap strength), the default when it cannot say. */
-    private double depth() {
+    double reliefDepth() {
         try {
             return ReliefDepth.of(history.value().chain().toChain());
         } catch (IllegalArgumentException e) {
@@ -313,6 +250,34 @@ final class PaintingTab extends JPanel {
         image.setImage(PreviewMode.LIT, lit);
     }
 
+    /** The Java 3D viewers opened from this tab and still open: a build shows its canvas growing in them. */
+    private final List<org.treps.render.viewer.CanvasViewer> liveViewers = new java.util.concurrent.CopyOnWriteArrayList<>();
+    private final java.util.concurrent.atomic.AtomicInteger viewerFrames = new java.util.concurrent.atomic.AtomicInteger();
+
+    /** A viewer opened on this tab's maps; {@code closed} is called when it goes. */
+    void addLiveViewer(org.treps.render.viewer.CanvasViewer v) { liveViewers.add(v); }
+
+    void removeLiveViewer(org.treps.render.viewer.CanvasViewer v) { liveViewers.remove(v); }
+
+    /** Whether a viewer opened from this tab is open; read by the build's threads. */
+    boolean hasLiveViewers() { return !liveViewers.isEmpty(); }
+
+    /** Hands {@code normals} (with {@code colour}) to every viewer of this tab that shows a canvas of that size; any thread. */
+    void showInViewers(RgbaImage colour, NormalMap normals) {
+        for (org.treps.render.viewer.CanvasViewer v : liveViewers) {
+            try {
+                v.setMaps(colour, normals);
+                viewerFrames.incrementAndGet();
+            } catch (RuntimeException e) {
+                // a viewer of maps of another size, or one closing just now, keeps what it shows
+                UiLog.get().fine("live viewer skipped a frame: " + e.getMessage());
+            }
+        }
+    }
+
+    /** How many maps the builds of this tab have handed to its viewers (tests). */
+    int viewerFrames() { return viewerFrames.get(); }
+
     /** Whether the Lit preview is showing; read by the build's threads. */
     boolean showsLit() { return showingLit; }
 
@@ -334,9 +299,7 @@ final class PaintingTab extends JPanel {
         if (h != shownHeight) image.setImage(PreviewMode.HEIGHT, h == null ? null : PreviewImages.height(h));
         if (n != shownNormal) {
             image.setImage(PreviewMode.NORMAL, n == null ? null : PreviewImages.normal(n));
-            image.setImage(PreviewMode.LIT, null);
-            litFor = null;
-            if (image.mode() == PreviewMode.LIT) ensureLitPreview();
+            relight();
         }
         shownHeight = h;
         shownNormal = n;
@@ -378,9 +341,12 @@ final class PaintingTab extends JPanel {
         status.cancelButton().setEnabled(true);
         // the Lit preview grows live too; any other preview switches to the live height
         if (painting.hasStrokes() && chain.hasStrokeFilters() && !showingLit) showMode(PreviewMode.HEIGHT);
-        build = new BuildWorker(this, chain, done -> {
+        BuildOptions.Colour choice = lit.colour();
+        build = new BuildWorker(this, chain, choice, done -> {
             surface = done;
+            if (done.colour() != null) composite.built(choice, done.colour());
             builtMaps(done.heightMap(), done.normalMap());
+            showInViewers(colour(), done.normalMap());
             status.timings(timingText(done));
             status.timingsTooltip("<html><pre>" + done.timings().format() + "</pre></html>");
             then.accept(done);
@@ -391,6 +357,41 @@ final class PaintingTab extends JPanel {
 
     void buildFinished(BuildWorker w) {
         if (build == w) build = null;
+        fireChange();
+        // the choice may have changed while the build ran (it composited the one it started with)
+        if (painting != null && lit.colour() != null && composite.imageFor(lit.colour()) == null) composite.request(painting, lit.colour());
+        else colourReady();
+    }
+
+    /**
+     * The colour the previews, the viewers and the mesh export use: the strokes' composited colours when the tab's
+     * colour choice asks and they are made, else the painting's own colour image.
+     */
+    RgbaImage colour() {
+        RgbaImage c = composite.imageFor(lit.colour());
+        return c != null ? c : painting.colour();
+    }
+
+    /** The composited colours and what makes them (tests). */
+    CompositeColour composite() { return composite; }
+
+    /** The colour choice changed: previews follow at once for painting.png, or once the composite is made. */
+    private void colourChoiceChanged() {
+        if (painting == null) return;
+        BuildOptions.Colour choice = lit.colour();
+        if (choice == null || composite.imageFor(choice) != null) colourReady();
+        else if (build == null) composite.request(painting, choice);
+    }
+
+    /** The colour in effect changed: the Colour preview shows it, the Lit preview is lit in it. */
+    void colourReady() {
+        if (painting == null) return;
+        RgbaImage c = colour();
+        if (c != shownColour) {
+            shownColour = c;
+            image.setImage(PreviewMode.COLOUR, PreviewImages.colour(c));
+        }
+        if (c != litPreview.colourAsked()) relight();
         fireChange();
     }
 
