@@ -63,6 +63,7 @@ final class LitControls {
         modeBox.addActionListener(e -> setMode(mode.withKind((RenderMode.Kind) modeBox.getSelectedItem())));
         amount.setName("litAmount");
         amount.setToolTipText("The mode's strength: specular exponent / 15, diffuse gain, raking azimuth / 45, or unsharp gain");
+        ((JSpinner.DefaultEditor) amount.getEditor()).getTextField().setColumns(3);
         amount.setMaximumSize(amount.getPreferredSize());
         amount.addChangeListener(e -> setMode(withAmount(mode, ((Number) amount.getValue()).doubleValue())));
         slider(gloss, "varnishGloss", "Varnish gloss: 0 no coat, 1 freshly varnished (a sharp Fresnel highlight on the smoothed surface)");
@@ -108,7 +109,7 @@ final class LitControls {
     private static void slider(JSlider s, String name, String tooltip) {
         s.setName(name);
         s.setToolTipText(tooltip);
-        s.setPreferredSize(new java.awt.Dimension(110, s.getPreferredSize().height));
+        s.setPreferredSize(new java.awt.Dimension(90, s.getPreferredSize().height));
         s.setMaximumSize(s.getPreferredSize());
     }
 
