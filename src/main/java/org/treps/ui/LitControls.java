@@ -75,6 +75,12 @@ final class LitControls {
         composited.addActionListener(e -> onColour.run());
         mixBox.setName("colourMix");
         mixBox.setToolTipText("alpha: over-compositing of sRGB, as paint programs do; km: Kubelka-Munk pigment mixing (blue over yellow gives green)");
+        mixBox.setRenderer(new javax.swing.DefaultListCellRenderer() {
+            @Override public java.awt.Component getListCellRendererComponent(javax.swing.JList<?> list, Object value, int index, boolean selected, boolean focus) {
+                // the CLI's names: --colour-mix alpha|km
+                return super.getListCellRendererComponent(list, value instanceof ColourMix m ? m.label : value, index, selected, focus);
+            }
+        });
         mixBox.setMaximumSize(mixBox.getPreferredSize());
         mixBox.addActionListener(e -> { if (composited.isSelected()) onColour.run(); });
         ground.setName("groundColour");
