@@ -164,6 +164,14 @@
       <version>${jmh.version}</version>
       <scope>test</scope>
     </dependency>
+    <!-- only for MeshLibraryBenchmark: JTS's Delaunay triangulation timed on the points our greedy insertion keeps
+         (docs/decisions/mesh-greedy-insertion.md); nothing in main uses it -->
+    <dependency>
+      <groupId>org.locationtech.jts</groupId>
+      <artifactId>jts-core</artifactId>
+      <version>1.20.0</version>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
 
   <build>
