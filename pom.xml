@@ -15,6 +15,7 @@
     <maven.compiler.release>17</maven.compiler.release>
     <java3d.version>1.7.2</java3d.version>
     <jogl.version>2.6.0</jogl.version>
+    <opencv.version>4.9.0-0</opencv.version>
     <lwjgl.version>3.4.3</lwjgl.version>
     <lwjgl.natives>natives-linux</lwjgl.natives>
     <junit.version>5.14.3</junit.version>
@@ -106,7 +107,7 @@
     <dependency>
       <groupId>org.openpnp</groupId>
       <artifactId>opencv</artifactId>
-      <version>4.9.0-0</version>
+      <version>${opencv.version}</version>
     </dependency>
     <!-- look and feel -->
     <dependency>
@@ -195,6 +196,7 @@
         <plugin><artifactId>maven-deploy-plugin</artifactId><version>3.1.4</version></plugin>
         <plugin><artifactId>maven-site-plugin</artifactId><version>3.21.0</version></plugin>
         <plugin><groupId>org.codehaus.mojo</groupId><artifactId>exec-maven-plugin</artifactId><version>3.5.1</version></plugin>
+        <plugin><artifactId>maven-antrun-plugin</artifactId><version>3.2.0</version></plugin>
       </plugins>
     </pluginManagement>
     <plugins>
@@ -211,7 +213,9 @@
         <artifactId>maven-surefire-plugin</artifactId>
         <configuration>
           <enableAssertions>true</enableAssertions>
-          <argLine>-Xmx2g ${treps.jvm.opens} -Djava.awt.headless=false</argLine>
+          <!-- java.util is opened for AssertJ Swing's window monitor, whose timer task reads TimerTask's state by
+               reflection; closed, every task threw InaccessibleObjectException and no window left "pending" -->
+          <argLine>-Xmx2g ${treps.jvm.opens} --add-opens java.base/java.util=ALL-UNNAMED -Djava.awt.headless=false</argLine>
           <redirectTestOutputToFile>true</redirectTestOutputToFile>
           <trimStackTrace>false</trimStackTrace>
           <systemPropertyVariables>
@@ -229,35 +233,13 @@
             <exclude>**/bench/**</exclude>
             <!-- the soak test runs for ten minutes or more: mvn -Psoak test, or scripts/soak-kiosk.sh -->
             <exclude>**/*SoakTest.java</exclude>
-            <!-- run by the robot-gui execution below -->
-            <exclude>**/ui/**</exclude>
-            <exclude>**/KioskSessionTest.java</exclude>
           </excludes>
           <!-- Jazzer instruments every class loaded after it starts and logs each one on stderr: fuzz tests get their own JVM -->
           <excludedGroups>fuzz</excludedGroups>
-          <!-- no retries here: a test that fails once is a bug to fix (the robot-driven GUI tests alone have a
-               narrow retry, in the robot-gui execution below, with its reason) -->
+          <!-- no retries anywhere: a test that fails once is a bug to fix. The robot-driven GUI tests act through
+               their components on the event thread and wait on conditions (docs/robustness.md, "Flakes found") -->
         </configuration>
         <executions>
-          <execution>
-            <!-- The one place a retry remains, and only for these named tests: the AssertJ Swing GUI tests
-                 (org.treps.ui) and KioskSessionTest. Under Xvfb the AWT robot still now and then loses or doubles
-                 an event (three fresh-clone runs of 2026-12-15: a JOptionPane found twice, a lost spinner click,
-                 the kiosk light read before the head's event landed); their causes are being removed one by one
-                 (docs/robustness.md), and a test that fails twice more still fails the build. -->
-            <id>robot-gui</id>
-            <goals><goal>test</goal></goals>
-            <configuration>
-              <includes>
-                <include>**/ui/**/*Test.java</include>
-                <include>**/KioskSessionTest.java</include>
-              </includes>
-              <excludes combine.self="override">
-                <exclude>**/bench/**</exclude>
-              </excludes>
-              <rerunFailingTestsCount>2</rerunFailingTestsCount>
-            </configuration>
-          </execution>
           <execution>
             <id>fuzz-regression</id>
             <goals><goal>test</goal></goals>
@@ -296,6 +278,35 @@
             <configuration>
               <includeScope>runtime</includeScope>
               <outputDirectory>${project.build.directory}/lib</outputDirectory>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <!-- The OpenCV jar carries natives for seven platforms (110 MB); the copy in target/lib keeps the
+           Linux x86-64 one, the platform the README supports, and the Java classes, so that
+           nu.pattern.OpenCV.loadLocally() finds its library as before. Skipped once trimmed. Tests run
+           against the untouched jar in the local repository. -->
+      <plugin>
+        <artifactId>maven-antrun-plugin</artifactId>
+        <executions>
+          <execution>
+            <id>trim-opencv-natives</id>
+            <phase>package</phase>
+            <goals><goal>run</goal></goals>
+            <configuration>
+              <target xmlns:if="ant:if">
+                <property name="opencv.jar" value="${project.build.directory}/lib/opencv-${opencv.version}.jar"/>
+                <condition property="opencv.untrimmed">
+                  <resourcecount when="greater" count="0">
+                    <zipfileset src="${opencv.jar}" includes="nu/pattern/opencv/osx/**,nu/pattern/opencv/windows/**"/>
+                  </resourcecount>
+                </condition>
+                <zip if:set="opencv.untrimmed" destfile="${project.build.directory}/opencv-trimmed.jar">
+                  <zipfileset src="${opencv.jar}"
+                              excludes="nu/pattern/opencv/osx/**,nu/pattern/opencv/windows/**,nu/pattern/opencv/linux/ARMv7/**,nu/pattern/opencv/linux/ARMv8/**"/>
+                </zip>
+                <move if:set="opencv.untrimmed" file="${project.build.directory}/opencv-trimmed.jar" tofile="${opencv.jar}"/>
+              </target>
             </configuration>
           </execution>
         </executions>
