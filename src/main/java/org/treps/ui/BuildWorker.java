@@ -18,8 +18,8 @@ import org.treps.render.reference.LivePreview;
 
 /**
  * Runs one tab's build off the event thread through the surface builder, reporting progress with an
- * ETA, a live height preview every few hundred strokes and, while the Lit preview shows, the lit
- * surface growing as the strokes land. Each tab has its own worker, so
+ * ETA, a live height preview every few hundred strokes and, while the Lit preview shows or a viewer
+ * opened from the tab is open, the lit surface growing as the strokes land. Each tab has its own worker, so
  * several tabs build at once; the builder shares nothing between builds.
  */
 final class BuildWorker extends SwingWorker<Surface, BuildWorker.Tick> {
@@ -44,10 +44,16 @@ final class BuildWorker extends SwingWorker<Surface, BuildWorker.Tick> {
     private final long started = System.nanoTime();
     private volatile long lastTick;
 
-    BuildWorker(PaintingTab tab, FilterChain chain, Consumer<Surface> onDone) {
+    /** The colour choice the build composites the strokes' colours for, or null for none. */
+    private final BuildOptions.Colour colourChoice;
+
+    /** @param colourChoice composite the strokes' colours too (null: no) */
+    BuildWorker(PaintingTab tab, FilterChain chain, BuildOptions.Colour colourChoice, Consumer<Surface> onDone) {
         this.tab = tab;
         this.painting = tab.painting();
-        this.colour = painting.colour();
+        this.colourChoice = colourChoice;
+        // the live frames are lit in the colour now in effect; the composite of this build comes with its end
+        this.colour = tab.colour();
         this.chain = chain;
         this.onDone = onDone;
     }
@@ -74,6 +80,7 @@ final class BuildWorker extends SwingWorker<Surface, BuildWorker.Tick> {
      */
     private Surface build(LiveNormals lit) {
         BuildOptions options = BuildOptions.defaults()
+                .withColour(colourChoice)
                 .withCancel(cancel::get)
                 .withProgress((done, total) -> {
                     long now = System.nanoTime();
@@ -83,7 +90,7 @@ final class BuildWorker extends SwingWorker<Surface, BuildWorker.Tick> {
                 })
                 .withLiveView((partial, done, total) -> {
                     publish(new Tick(done, total, partial));
-                    if (tab.showsLit()) lit.update(partial, done, total);
+                    if (tab.showsLit() || tab.hasLiveViewers()) lit.update(partial, done, total);
                 }, liveEvery(painting.strokeCount()));
         return SurfaceBuilder.build(painting, chain, options);
     }
@@ -95,6 +102,9 @@ final class BuildWorker extends SwingWorker<Surface, BuildWorker.Tick> {
      */
     private void lightFrame(LiveNormals.Frame f) {
         if (cancel.get()) return;
+        // the viewers opened from this tab grow too (they light the frame themselves, on the GPU)
+        tab.showInViewers(colour, f.normals());
+        if (!tab.showsLit()) return;
         if (preview == null) preview = new LivePreview(colour, LIVE_LIT_SIDE);
         RgbaImage lit = preview.light(f.normals());
         boolean changed = !java.util.Arrays.equals(lit.pixels(), lastLit);

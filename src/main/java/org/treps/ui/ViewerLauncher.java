@@ -50,9 +50,10 @@ final class ViewerLauncher {
 
     private void show(PaintingTab tab, Shading shading, boolean kiosk) {
         try {
-            RgbaImage colour = tab.painting().colour();
+            // the tab's colour in effect and its lit preview's mode and varnish
+            RgbaImage colour = tab.colour();
             NormalMap normals = tab.normal();
-            CanvasViewer viewer = Viewers.create(shading, Canvases.onScreen(), colour, normals, Lighting.defaults());
+            CanvasViewer viewer = Viewers.create(shading, Canvases.onScreen(), colour, normals, tab.litLighting());
             String title = "TRePS - " + tab.painting().name() + " (" + label(shading) + ")";
             ViewerWindow w;
             if (kiosk) {
@@ -67,6 +68,11 @@ final class ViewerLauncher {
                 w = ViewerWindow.open(viewer, title, Math.max(320, (int) (colour.width() * scale)), Math.max(240, (int) (colour.height() * scale)));
             }
             open.add(w);
+            // a later build of the tab grows in this window too, until it closes
+            tab.addLiveViewer(viewer);
+            w.frame().addWindowListener(new java.awt.event.WindowAdapter() {
+                @Override public void windowClosed(java.awt.event.WindowEvent e) { tab.removeLiveViewer(viewer); }
+            });
         } catch (RuntimeException | LinkageError e) {
             tab.error(ErrorDialogs.show(parent, "opening the 3D viewer", e));
         }
@@ -93,8 +99,7 @@ final class ViewerLauncher {
         head.addStopListener(reason -> java.awt.EventQueue.invokeLater(() -> {
             if (reason == null) return;
             UiLog.get().info("kiosk: " + reason + "; sweeping the light instead");
-            viewer.setViewerOffsetSource(null, how);
-            viewer.setLightSweep(LightSweep.ellipse(viewer.lighting().light(), SWEEP_SECONDS));
+            viewer.handOver(null, how, LightSweep.ellipse(viewer.lighting().light(), SWEEP_SECONDS));
             sweeping = true;
         }));
         head.start();
