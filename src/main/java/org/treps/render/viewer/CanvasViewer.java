@@ -53,6 +53,8 @@ public abstract class CanvasViewer implements AutoCloseable {
     /** The height field and its horizons, or null: then the viewer lights the flat normal-mapped quad. */
     protected final ReliefMaps reliefMaps;
     private volatile Relief relief;
+    /** Hear every {@link #setRelief}, whoever calls it (keys, menus, a restored view state). */
+    private final List<java.util.function.Consumer<Relief>> reliefListeners = new java.util.concurrent.CopyOnWriteArrayList<>();
     /** The tracked eye in off-axis mode, which drives the parallax; null elsewhere. */
     private volatile Relief.Eye trackedEye;
     private final Canvas3D canvas;
@@ -73,6 +75,7 @@ public abstract class CanvasViewer implements AutoCloseable {
     private final long started = System.nanoTime();
     private final List<Map.Entry<TextureUnitState, Supplier<Texture2D>>> units = new ArrayList<>();
     private Appearance appearance;
+    private Shape3D shape;
     private int offScreenFrames;
 
     protected CanvasViewer(Canvas3D canvas, RgbaImage colour, NormalMap normals, Lighting lighting) {
@@ -123,9 +126,10 @@ public abstract class CanvasViewer implements AutoCloseable {
         tilt.setCapability(TransformGroup.ALLOW_TRANSFORM_WRITE);
         tilt.setCapability(TransformGroup.ALLOW_TRANSFORM_READ);
         appearance = createAppearance(lighting);
-        appearance.setCapability(Appearance.ALLOW_TEXTURE_UNIT_STATE_READ);
-        appearance.setCapability(Appearance.ALLOW_TEXTURE_UNIT_STATE_WRITE);
-        tilt.addChild(new Shape3D(quad(), appearance));
+        allowUnitSwaps(appearance);
+        shape = new Shape3D(quad(), appearance);
+        shape.setCapability(Shape3D.ALLOW_APPEARANCE_WRITE);
+        tilt.addChild(shape);
         content.addChild(tilt);
         FrameTick tick = new FrameTick();
         tick.setSchedulingBounds(everywhere);
@@ -165,7 +169,11 @@ public abstract class CanvasViewer implements AutoCloseable {
     public void setRelief(Relief r) {
         relief = Objects.requireNonNull(r);
         applyLighting(lighting);
+        for (var l : reliefListeners) l.accept(r);
     }
+
+    /** {@code listener} hears each relief set from now on, on the caller's thread (a window's menu follows the keys). */
+    public void addReliefListener(java.util.function.Consumer<Relief> listener) { reliefListeners.add(Objects.requireNonNull(listener)); }
 
     public Lighting lighting() { return lighting; }
 
@@ -209,6 +217,13 @@ public abstract class CanvasViewer implements AutoCloseable {
      * with no camera; null stops it.
      */
     public synchronized void setLightSweep(DoubleFunction<Light> path) { drivers = new Drivers(drivers.offsets(), path); }
+
+    /** Sets the light sweep to {@code next} only while {@code expected} is the one running; says whether it did. */
+    public synchronized boolean replaceLightSweep(DoubleFunction<Light> expected, DoubleFunction<Light> next) {
+        if (drivers.sweep() != expected) return false;
+        setLightSweep(next);
+        return true;
+    }
 
     /**
      * Sets the offset source and the light sweep together ({@link #setViewerOffsetSource}, {@link #setLightSweep}):
@@ -264,6 +279,25 @@ public abstract class CanvasViewer implements AutoCloseable {
         colour = newColour;
         normals = newNormals;
         for (TextureUnitState u : units.stream().map(Map.Entry::getKey).toList()) renewTexture(u);
+    }
+
+    private static void allowUnitSwaps(Appearance a) {
+        if (a.isLive() || a.isCompiled()) return;   // an appearance shown before has them already
+        a.setCapability(Appearance.ALLOW_TEXTURE_UNIT_STATE_READ);
+        a.setCapability(Appearance.ALLOW_TEXTURE_UNIT_STATE_WRITE);
+    }
+
+    /**
+     * Shows the canvas quad with {@code next} in place of its appearance, keeping the texture units in use (so a
+     * subclass builds {@code next} without textures). One scene-graph change, so no frame mixes the two: a shader
+     * viewer swaps programs this way when the user switches a compiled-in feature (ShaderVariant).
+     */
+    protected final synchronized void replaceAppearance(Appearance next) {
+        if (next == appearance) return;
+        allowUnitSwaps(next);
+        next.setTextureUnitState(appearance.getTextureUnitState());
+        shape.setAppearance(next);
+        appearance = next;
     }
 
     /** The texture unit now in {@code slot} of the canvas's appearance (renewing replaces units). */
