@@ -75,7 +75,9 @@ public class MeshLibraryBenchmark {
         return b.getSubdivision();
     }
 
-    @Benchmark public QuadEdgeSubdivision jtsIncremental() {
+    /** One shot, no warm-up: on the sample it takes minutes (its walks cross the canvas at every insertion). */
+    @Benchmark @Warmup(iterations = 0) @Measurement(iterations = 1)
+    public QuadEdgeSubdivision jtsIncremental() {
         QuadEdgeSubdivision sub = new QuadEdgeSubdivision(canvas, TOLERANCE);
         IncrementalDelaunayTriangulator t = new IncrementalDelaunayTriangulator(sub);
         for (Coordinate c : sites) t.insertSite(new Vertex(c.x, c.y, c.getZ()));
