@@ -65,12 +65,44 @@ final class XmlAttributes {
         String v = required(name).trim();
         double d;
         try {
-            d = Double.parseDouble(v);
+            d = parseDecimal(v);
         } catch (NumberFormatException e) {
             throw error("'" + name + "' is '" + shorten(v) + "', not a number");
         }
         if (!Double.isFinite(d)) throw error("'" + name + "' is '" + shorten(v) + "', not a finite number");
         return d;
+    }
+
+    private static final double[] POWERS_OF_TEN = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
+            1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+    /**
+     * {@link Double#parseDouble}'s value, bit for bit, with a fast path for the short decimals a stroke file
+     * holds ("648.5", "-0.79"): at most 15 digits make an integer below 2^53 and 10^k up to 22 is exact, so
+     * one division, correctly rounded, gives the correctly rounded value. The 150,000 coordinates of a
+     * 5,000-stroke painting took ~0.1 s of CPU in parseDouble at start-up. Anything else goes to parseDouble.
+     */
+    static double parseDecimal(String v) {
+        int n = v.length(), i = 0;
+        boolean negative = n > 0 && v.charAt(0) == '-';
+        if (negative) i++;
+        long mantissa = 0;
+        int digits = 0, fraction = -1;
+        for (; i < n; i++) {
+            char c = v.charAt(i);
+            if (c >= '0' && c <= '9') {
+                mantissa = mantissa * 10 + (c - '0');
+                digits++;
+                if (fraction >= 0) fraction++;
+            } else if (c == '.' && fraction < 0 && digits > 0) {
+                fraction = 0;
+            } else {
+                return Double.parseDouble(v);
+            }
+        }
+        if (digits == 0 || digits > 15 || fraction == 0) return Double.parseDouble(v);
+        double d = fraction > 0 ? mantissa / POWERS_OF_TEN[fraction] : mantissa;
+        return negative ? -d : d;
     }
 
     /** A colour written #RRGGBB, as 0xRRGGBB. */
