@@ -71,8 +71,8 @@ public final class Main implements Runnable {
         CommandLine cl = new CommandLine(main);
         // picocli reflects over every command it is given (~0.3 s of a 2 s build for all twelve): a line
         // that starts with a command's name gets that command alone; anything else (help, --version,
-        // a typo) gets them all, so usage and "did you mean" are as before
-        if (args.length > 0 && COMMANDS.contains(args[0])) {
+        // a typo, `help COMMAND`) gets them all, so usage and "did you mean" are as before
+        if (args.length > 0 && COMMANDS.contains(args[0]) && !args[0].equals("help")) {
             cl.addSubcommand(args[0], command(args[0]));
         } else {
             for (String name : COMMANDS) cl.addSubcommand(name, command(name));

@@ -1,0 +1,37 @@
+package org.treps.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import org.junit.jupiter.api.Test;
+
+/**
+ * Main hands picocli only the command a line starts with; every other line (usage, help COMMAND, a typo)
+ * still sees all of them.
+ */
+class MainCommandsTest {
+    @Test void usage_lists_every_command_in_order() {
+        Cli r = Cli.run("--help");
+        assertThat(r.code()).isEqualTo(Main.OK);
+        int last = -1;
+        for (String name : Main.COMMANDS) {
+            int at = r.out().indexOf("\n  " + name + " ");
+            assertThat(at).as(name + " in the usage: " + r.out()).isGreaterThan(last);
+            last = at;
+        }
+    }
+
+    @Test void help_names_any_command() {
+        Cli r = Cli.run("help", "build");
+        assertThat(r.code()).as(r.toString()).isEqualTo(Main.OK);
+        assertThat(r.out()).startsWith("Usage: treps build ");
+    }
+
+    @Test void a_command_alone_answers_its_help_and_a_typo_gets_a_suggestion() {
+        Cli build = Cli.run("build", "--help");
+        assertThat(build.code()).isEqualTo(Main.OK);
+        assertThat(build.out()).startsWith("Usage: treps build ").contains("--chain");
+        Cli typo = Cli.run("bild", "x");
+        assertThat(typo.code()).isEqualTo(Main.USAGE);
+        assertThat(typo.err()).contains("Did you mean: treps build?");
+    }
+}
