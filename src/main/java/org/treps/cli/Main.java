@@ -78,7 +78,11 @@ public final class Main implements Runnable {
             for (String name : COMMANDS) cl.addSubcommand(name, command(name));
         }
         // every command answers --help and --version, whether or not its class asks for them
-        cl.getSubcommands().values().forEach(sub -> sub.getCommandSpec().mixinStandardHelpOptions(true));
+        cl.getSubcommands().values().forEach(sub -> {
+            sub.getCommandSpec().mixinStandardHelpOptions(true);
+            // `treps build --version` printed an empty line: a subcommand has no version string of its own
+            if (sub.getCommandSpec().version().length == 0) sub.getCommandSpec().version(cl.getCommandSpec().version());
+        });
         cl.setExecutionExceptionHandler((ex, commandLine, parseResult) -> report(ex, main.debug, commandLine.getErr()));
         return cl.execute(args);
     }

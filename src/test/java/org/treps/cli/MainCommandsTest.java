@@ -34,4 +34,13 @@ class MainCommandsTest {
         assertThat(typo.code()).isEqualTo(Main.USAGE);
         assertThat(typo.err()).contains("Did you mean: treps build?");
     }
+
+    @Test void every_command_answers_version_with_the_programs() {
+        for (String name : Main.COMMANDS) {
+            if (name.equals("help")) continue;
+            Cli r = Cli.run(name, "--version");
+            assertThat(r.code()).as(name).isEqualTo(Main.OK);
+            assertThat(r.out().trim()).as(name + " --version").isEqualTo("TRePS 0.1.0");
+        }
+    }
 }
