@@ -60,9 +60,9 @@ class ViewerGuiTest extends GuiTestBase {
         int before = onEdt(tab::viewerFrames);
         press(window.button("tool.build"));
         waitFor("the second build finished", () -> !tab.building() && tab.surface() != first, 120);
-        // at least one live frame and the finished maps: the first canvas a build offers is always taken, and the
-        // live thread is joined before the maps come back. How many more come depends on this machine's speed
-        // (frames >= 100 ms apart, at most half the time), as in LiveLitPreviewTest, so they are not counted
+        // at least one live frame (the first canvas offered is always taken, and LiveNormals is joined before the build
+        // hands back its maps) and then the finished maps; how many live frames a build shows is a speed figure
+        // (LiveViewerPairs, docs/performance.md), not counted here (see LiveLitPreviewTest)
         assertThat(onEdt(tab::viewerFrames) - before).as("maps handed to the open viewer during one build").isGreaterThanOrEqualTo(2);
         ViewerWindow viewer = onEdt(() -> main.actions().viewers().openWindows().get(0));
         onEdt(() -> { viewer.close(); return null; });
