@@ -111,20 +111,32 @@ class ViewerWindowTest {
             assertThat(items[0].getState()).isTrue();
             assertThat(items[1].getState()).isTrue();
             var canvas = relief.viewer().canvas();
-            EventQueue.invokeAndWait(() -> canvas.dispatchEvent(new KeyEvent(canvas, KeyEvent.KEY_PRESSED, System.currentTimeMillis(), 0, KeyEvent.VK_H, 'h')));
+            key(canvas, KeyEvent.VK_H, 'h');
             EventQueue.invokeAndWait(() -> { });   // the menu follows on the event queue, after the key
             assertThat(relief.viewer().reliefSetting().shadows()).isFalse();
             assertThat(items[0].getState()).as("Shadows item after H").isFalse();
             assertThat(items[1].getState()).as("Ambient occlusion item after H").isTrue();
-            EventQueue.invokeAndWait(() -> canvas.dispatchEvent(new KeyEvent(canvas, KeyEvent.KEY_PRESSED, System.currentTimeMillis(), 0, KeyEvent.VK_O, 'o')));
+            key(canvas, KeyEvent.VK_O, 'o');
             EventQueue.invokeAndWait(() -> { });
             assertThat(items[1].getState()).as("Ambient occlusion item after O").isFalse();
-            EventQueue.invokeAndWait(() -> canvas.dispatchEvent(new KeyEvent(canvas, KeyEvent.KEY_PRESSED, System.currentTimeMillis(), 0, KeyEvent.VK_H, 'h')));
+            key(canvas, KeyEvent.VK_H, 'h');
             EventQueue.invokeAndWait(() -> { });
             assertThat(items[0].getState()).as("Shadows item after a second H").isTrue();
         } finally {
             EventQueue.invokeAndWait(relief::close);
         }
+    }
+
+    /**
+     * A key pressed on the window just opened, as its listeners hear it, on the event thread. Dispatched to the
+     * canvas instead, AWT holds a key back while the new window's focus change is still under way and delivers
+     * it after the check that follows.
+     */
+    private static void key(java.awt.Component c, int code, char ch) throws Exception {
+        EventQueue.invokeAndWait(() -> {
+            KeyEvent e = new KeyEvent(c, KeyEvent.KEY_PRESSED, System.currentTimeMillis(), 0, code, ch);
+            for (java.awt.event.KeyListener l : c.getKeyListeners()) l.keyPressed(e);
+        });
     }
 
     @Test void theMouseMovesTheLightAndTheKeysRaiseIt() throws Exception {
