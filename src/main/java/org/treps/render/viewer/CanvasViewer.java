@@ -25,13 +25,11 @@ import org.jogamp.java3d.WakeupOnElapsedFrames;
 import org.jogamp.java3d.utils.behaviors.vp.OrbitBehavior;
 import org.jogamp.java3d.utils.universe.SimpleUniverse;
 import org.jogamp.vecmath.Point3d;
-import org.jogamp.vecmath.Vector3d;
 import org.treps.model.NormalMap;
 import org.treps.model.RgbaImage;
 import org.treps.render.CanvasSpace;
 import org.treps.render.Light;
 import org.treps.render.Lighting;
-import org.treps.render.OffAxisFrustum;
 import org.treps.render.Relief;
 import org.treps.render.Shading;
 import org.treps.render.ReliefMaps;
@@ -374,8 +372,10 @@ public abstract class CanvasViewer implements AutoCloseable {
         double eyeDistance = Double.isNaN(o.z()) ? nominal : o.z() * 2 * HALF_WIDTH;
         if (how.offAxis()) {
             tilt.setTransform(new Transform3D());
-            offAxisProjection(view, o, eyeDistance, nominal);
-            trackedEye = eyeOnCanvas(o, eyeDistance);
+            // before the window is laid out the canvas has no size: the painting's own aspect until it has
+            double windowAspect = canvas.getWidth() > 0 && canvas.getHeight() > 0 ? (double) canvas.getHeight() / canvas.getWidth() : space.aspect();
+            WindowProjection.apply(view, o, windowAspect, eyeDistance, nominal);
+            trackedEye = WindowProjection.eyeOnCanvas(o, windowAspect, space.aspect(), eyeDistance);
         } else {
             trackedEye = null;
             view.setCompatibilityModeEnable(false);
@@ -388,35 +388,6 @@ public abstract class CanvasViewer implements AutoCloseable {
         }
         lighting = withViewerOffset(userLighting, o);
         applyLighting(lighting);
-    }
-
-    /**
-     * The eye moved to the offset, parallel to the window, looking through the window's edges. The window is the
-     * Java 3D canvas (x -1..1, y ±halfH) at the eye distance {@code d}; {@link OffAxisFrustum} works in window widths.
-     */
-    private void offAxisProjection(View view, ViewerOffset o, double d, double platform) {
-        double windowWidth = 2 * HALF_WIDTH;
-        // before the window is laid out the canvas has no size: the painting's own aspect until it has
-        double aspect = canvas.getWidth() > 0 && canvas.getHeight() > 0 ? (double) canvas.getHeight() / canvas.getWidth() : space.aspect();
-        OffAxisFrustum f = OffAxisFrustum.through(aspect, (o.x() + 1) / 2, (o.y() + 1) / 2 * aspect, d / windowWidth,
-                view.getFrontClipDistance() / windowWidth, view.getBackClipDistance() / windowWidth).scaled(windowWidth);
-        Transform3D frustum = new Transform3D();
-        frustum.frustum(f.left(), f.right(), f.bottom(), f.top(), f.near(), f.far());
-        Transform3D vpcToEc = new Transform3D();
-        // the view platform sits at the nominal eye (distance platform on the axis); the eye moves from there
-        vpcToEc.setTranslation(new Vector3d(-f.eyeX(), -f.eyeY(), -(d - platform)));
-        view.setCompatibilityModeEnable(true);
-        view.setLeftProjection(frustum);
-        view.setVpcToEc(vpcToEc);
-    }
-
-    /**
-     * The off-axis eye in canvas units (x, y 0..1 of the canvas from its top-left, z in canvas widths): the quad is as
-     * wide as the window, and its height differs from the window's by the two aspects.
-     */
-    private Relief.Eye eyeOnCanvas(ViewerOffset o, double d) {
-        double windowAspect = canvas.getWidth() > 0 && canvas.getHeight() > 0 ? (double) canvas.getHeight() / canvas.getWidth() : space.aspect();
-        return new Relief.Eye(0.5 + o.x() / 2, 0.5 + o.y() / 2 * windowAspect / space.aspect(), d / (2 * HALF_WIDTH));
     }
 
     /** The shading's viewer follows the head: the eye's position relative to the (possibly tilted) canvas. */
