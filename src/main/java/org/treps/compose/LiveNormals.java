@@ -9,10 +9,17 @@ import org.treps.model.NormalMap;
 /**
  * A {@link LiveView} that turns the partial canvas into a normal map (the chain's texture filters, as a
  * build would) on a thread of its own and hands it, with whatever the receiver does with it (lighting it,
- * uploading a texture), to {@code sink} on that thread. So that watching never slows the build much, a
- * canvas is taken only when no frame is in the works, at least {@code minGapNanos} after the last one
- * began, and after a pause long enough that frames use at most {@code maxShare} of the wall time.
- * Canvases offered meanwhile are dropped: a live view wants the latest, not every one.
+ * uploading a texture), to {@code sink} on that thread.
+ *
+ * <p>Which canvases become frames: the compositor offers one every few hundred strokes. Two of them are always
+ * lit, whatever the machine's speed: the first offered (a refresh with no refresh before it to wait for) and the
+ * first at or past half the strokes; if a frame is in the works they wait for it rather than being dropped, and
+ * {@link #close()} lights them before it returns. Every other canvas is taken only when no frame is in the works
+ * or waiting, at least {@code minGapNanos} after the last one was taken, and after a pause long enough that frames
+ * use at most {@code maxShare} of the wall time; it is dropped otherwise (a live view wants the latest, not every
+ * one). So a build's frames are "every few hundred strokes or every ~100 ms, whichever is later", and even a build
+ * that lands all its strokes within 100 ms shows the surface a few hundred strokes in and half painted before the
+ * receiver shows it finished: three steps of growth, counted by strokes, not by the clock.
  */
 public final class LiveNormals implements LiveView, AutoCloseable {
     /** The refresh the GUI and treps view --live use: every ~100 ms at most, frames at most half the time. */
@@ -28,8 +35,9 @@ public final class LiveNormals implements LiveView, AutoCloseable {
     private final double maxShare;
     private final Thread worker;
     private final Object lock = new Object();
-    private Frame pending;
-    private boolean busy, closed;
+    /** Canvases taken and not yet lit: at most the two milestones, or one other. */
+    private final java.util.ArrayDeque<Frame> pending = new java.util.ArrayDeque<>();
+    private boolean busy, closed, firstTaken, halfTaken;
     private long lastStart = Long.MIN_VALUE / 2, nextAllowed = Long.MIN_VALUE / 2;
     private int frames;
     private long frameNanos;
@@ -55,10 +63,14 @@ public final class LiveNormals implements LiveView, AutoCloseable {
     @Override public void update(HeightMap partial, long done, long total) {
         long now = System.nanoTime();
         synchronized (lock) {
-            if (closed || busy || now - lastStart < minGapNanos || now < nextAllowed) return;
-            busy = true;
+            if (closed) return;
+            boolean half = 2 * done >= total;
+            boolean milestone = !firstTaken || half && !halfTaken;
+            if (!milestone && (busy || !pending.isEmpty() || now - lastStart < minGapNanos || now < nextAllowed)) return;
+            firstTaken = true;
+            if (half) halfTaken = true;
             lastStart = now;
-            pending = new Frame(partial, null, done, total);
+            pending.add(new Frame(partial, null, done, total));
             lock.notifyAll();
         }
     }
@@ -80,7 +92,7 @@ public final class LiveNormals implements LiveView, AutoCloseable {
     /** The last exception a frame threw, or null: previews fail quietly, the receiver may report it. */
     public RuntimeException failure() { return failure; }
 
-    /** Stops the worker after the frame in the works, if any; waits for it. */
+    /** Stops the worker after the frames taken (the one in the works and a milestone waiting), if any; waits for them. */
     @Override public void close() {
         synchronized (lock) {
             closed = true;
@@ -97,16 +109,16 @@ public final class LiveNormals implements LiveView, AutoCloseable {
         while (true) {
             Frame f;
             synchronized (lock) {
-                while (pending == null && !closed) {
+                while (pending.isEmpty() && !closed) {
                     try {
                         lock.wait();
                     } catch (InterruptedException e) {
                         return;
                     }
                 }
-                if (pending == null) return;
-                f = pending;
-                pending = null;
+                if (pending.isEmpty()) return;
+                f = pending.poll();
+                busy = true;
             }
             long t0 = System.nanoTime();
             try {

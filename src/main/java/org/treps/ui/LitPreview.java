@@ -69,7 +69,10 @@ final class LitPreview {
                 renders++;
                 try {
                     BufferedImage made = get();
-                    if (asked == generation) tab.imagePane().setImage(PreviewMode.LIT, made);
+                    if (asked == generation) {
+                        tab.imagePane().setImage(PreviewMode.LIT, made);
+                        tab.litRendered();
+                    }
                 } catch (InterruptedException e) {
                     Thread.currentThread().interrupt();
                 } catch (ExecutionException e) {

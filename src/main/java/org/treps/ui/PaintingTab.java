@@ -49,7 +49,7 @@ final class PaintingTab extends JPanel {
     private BuildWorker build;
     private Surface surface;
     private int liveUpdates;
-    private int liveLitUpdates;
+    private int liveLitUpdates, litPicturesShown;
     private volatile boolean showingLit;
     private HeightMap shownHeight;
     private RgbaImage shownColour;
@@ -246,9 +246,18 @@ final class PaintingTab extends JPanel {
     /** Shows the lit partial surface while a build runs (the lit live view); on the event thread. {@code changed}: it differs from the frame before. */
     void liveLit(java.awt.image.BufferedImage lit, boolean changed) {
         if (build == null) return;   // a frame that arrives after the build ended must not replace the final preview
-        if (changed) liveLitUpdates++;
+        if (changed) {
+            liveLitUpdates++;
+            litPicturesShown++;
+        }
         image.setImage(PreviewMode.LIT, lit);
     }
+
+    /** The Lit preview's own render of the maps in effect reached the pane (LitPreview); on the event thread. */
+    void litRendered() { litPicturesShown++; }
+
+    /** How many new pictures the Lit preview has shown: live frames that differ from the one before, and its renders (tests). */
+    int litPicturesShown() { return litPicturesShown; }
 
     /** The Java 3D viewers opened from this tab and still open: a build shows its canvas growing in them. */
     private final List<org.treps.render.viewer.CanvasViewer> liveViewers = new java.util.concurrent.CopyOnWriteArrayList<>();

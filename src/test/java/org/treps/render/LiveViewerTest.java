@@ -40,6 +40,29 @@ class LiveViewerTest {
         }
     }
 
+    /**
+     * A live build refills the normal texture in place (and leaves the colour texture alone); its last maps must show
+     * exactly as a viewer opened on them does. The first off-screen frame draws the refilled texture itself (later
+     * ones are made afresh, see CanvasViewer#renderOffScreen), so this compares the in-place path pixel for pixel.
+     */
+    @ParameterizedTest @EnumSource(value = Shading.class, names = {"PHONG", "GOURAUD"})
+    void theLastMapsOfALiveBuildShowExactlyAsAViewerOpenedOnThem(Shading shading) {
+        RgbaImage colour = TestSurfaces.painting(W, H, 41);
+        NormalMap finished = TestSurfaces.bumpy(W, H, 44);
+        Lighting l = Lighting.defaults();
+        RgbaImage expected, actual;
+        try (CanvasViewer fresh = Viewers.create(shading, Canvases.offScreen(W, H), colour, finished, l)) {
+            expected = Java3DViewerTest.toRgba(fresh.renderOffScreen());
+        }
+        try (CanvasViewer live = Viewers.create(shading, Canvases.offScreen(W, H), colour, NormalMap.flat(W, H), l)) {
+            live.setMaps(colour, TestSurfaces.bumpy(W, H, 42));
+            live.setMaps(new RgbaImage(W, H, colour.pixels().clone()), TestSurfaces.bumpy(W, H, 43));   // same pixels, another image
+            live.setMaps(colour, finished);
+            actual = Java3DViewerTest.toRgba(live.renderOffScreen());
+        }
+        assertThat(actual.pixels()).as("the live viewer's frame of the finished maps").isEqualTo(expected.pixels());
+    }
+
     @Test void viewLiveBuildsWhileTheWindowIsOpenAndSaysHowManyFramesItShowed() {
         Cli r = Cli.run("view", Path.of("samples", "astronaut-dabs").toString(), "--live", "--exit-after", "0.5");
         assertThat(r.code()).as(r.toString()).isZero();

@@ -60,10 +60,10 @@ class ViewerGuiTest extends GuiTestBase {
         int before = onEdt(tab::viewerFrames);
         press(window.button("tool.build"));
         waitFor("the second build finished", () -> !tab.building() && tab.surface() != first, 120);
-        // at least one live frame (the first canvas offered is always taken, and LiveNormals is joined before the build
-        // hands back its maps) and then the finished maps; how many live frames a build shows is a speed figure
-        // (LiveViewerPairs, docs/performance.md), not counted here (see LiveLitPreviewTest)
-        assertThat(onEdt(tab::viewerFrames) - before).as("maps handed to the open viewer during one build").isGreaterThanOrEqualTo(2);
+        // two live frames (LiveNormals always lights the first canvas and the first at half the strokes, and is joined
+        // before the build hands back its maps) and then the finished maps, on any machine (see LiveLitPreviewTest);
+        // further frames on top are a speed figure (LiveViewerPairs, docs/performance.md)
+        assertThat(onEdt(tab::viewerFrames) - before).as("maps handed to the open viewer during one build").isGreaterThanOrEqualTo(3);
         ViewerWindow viewer = onEdt(() -> main.actions().viewers().openWindows().get(0));
         onEdt(() -> { viewer.close(); return null; });
         waitFor("the closed viewer is forgotten", () -> !tab.hasLiveViewers(), 10);

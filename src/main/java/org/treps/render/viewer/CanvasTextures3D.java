@@ -23,20 +23,37 @@ final class CanvasTextures3D {
     }
 
     static Texture2D normals(NormalMap normals, double bump) {
-        Texture2D t = texture(normalImage(normals, bump), Texture.RGB);
+        int w = normals.width(), h = normals.height();
+        BufferedImage b = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
+        pack(normals, bump, b);
+        // by reference, so that a live build's next normals are written into this image in place (refillNormals)
+        ImageComponent2D image = new ImageComponent2D(ImageComponent.FORMAT_RGB, b, true, true);
+        image.setCapability(ImageComponent.ALLOW_IMAGE_READ);
+        image.setCapability(ImageComponent.ALLOW_IMAGE_WRITE);
+        Texture2D t = texture(image, Texture.RGB);
         t.setCapability(Texture.ALLOW_IMAGE_WRITE);
+        t.setCapability(Texture.ALLOW_IMAGE_READ);
         return t;
     }
 
-    static ImageComponent2D normalImage(NormalMap normals, double bump) {
+    /**
+     * Writes {@code normals} into {@code t} (made by {@link #normals}, of the same size) in place: Java 3D uploads the
+     * new pixels into the texture it has, where a new Texture2D is a new texture object, an image copy and a
+     * scene-graph change. False when {@code t} is not such a texture.
+     */
+    static boolean refillNormals(Texture2D t, NormalMap normals, double bump) {
+        if (t == null || !(t.getImage(0) instanceof ImageComponent2D image) || !image.isByReference()
+                || !(image.getRenderedImage() instanceof BufferedImage b) || b.getType() != BufferedImage.TYPE_INT_RGB
+                || b.getWidth() != normals.width() || b.getHeight() != normals.height()) return false;
+        image.updateData((ic, x, y, w, h) -> pack(normals, bump, b), 0, 0, b.getWidth(), b.getHeight());
+        return true;
+    }
+
+    /** The 8-bit normal encoding straight into {@code b}'s pixels (TYPE_INT_RGB, the normals' size). */
+    private static void pack(NormalMap normals, double bump, BufferedImage b) {
         byte[] rgb = NormalTexture.encode(normals, bump);
-        int w = normals.width(), h = normals.height();
-        int[] px = new int[w * h];
+        int[] px = ((java.awt.image.DataBufferInt) b.getRaster().getDataBuffer()).getData();
         for (int i = 0; i < px.length; i++) px[i] = (rgb[3 * i] & 0xff) << 16 | (rgb[3 * i + 1] & 0xff) << 8 | rgb[3 * i + 2] & 0xff;
-        BufferedImage b = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
-        b.setRGB(0, 0, w, h, px, 0, w);
-        ImageComponent2D image = new ImageComponent2D(ImageComponent.FORMAT_RGB, b, false, true);
-        return image;
     }
 
     /** The normal texture with the height in alpha, as the relief shaders read it (ReliefMaps#normalsWithHeight). */

@@ -72,6 +72,17 @@ public abstract class CanvasViewer implements AutoCloseable {
     private Lighting userLighting;
     private final long started = System.nanoTime();
     private final List<Map.Entry<TextureUnitState, Supplier<Texture2D>>> units = new ArrayList<>();
+    /** What each unit's texture (keyed by its maker, which outlives renewals) is made from, and how to refill it. */
+    private final Map<Supplier<Texture2D>, Source> sources = new java.util.IdentityHashMap<>();
+
+    /** What a texture unit's texture is made from: {@link #setMaps} remakes only those whose maps changed. */
+    protected enum Reads { COLOUR, NORMALS, FIXED }
+
+    /**
+     * {@code refill} writes the current maps into the unit's texture in place and says whether it could (a live build
+     * hands new normals several times a second: a new 1024x768 Texture2D each time cost more than the frame); null: none.
+     */
+    private record Source(Reads reads, java.util.function.Predicate<Texture2D> refill) {}
     private Appearance appearance;
     private Shape3D shape;
     private int offScreenFrames;
@@ -267,16 +278,26 @@ public abstract class CanvasViewer implements AutoCloseable {
     }
 
     /**
-     * Shows new maps of the same size in the running scene, as a live build does (treps view --live): every
-     * texture is made again from them. Any thread.
+     * Shows new maps of the same size in the running scene, as a live build does (treps view --live): the textures
+     * made from a map that changed are made again from it, or refilled in place where the unit can be (the normal
+     * texture of a viewer without relief); a colour image with the same pixels leaves the colour textures alone.
+     * Any thread.
      */
     public synchronized void setMaps(RgbaImage newColour, NormalMap newNormals) {
         if (newColour.width() != colour.width() || newColour.height() != colour.height() || !newNormals.sameSize(colour.width(), colour.height()))
             throw new IllegalArgumentException("the viewer shows " + colour.width() + "x" + colour.height() + "; got a colour image "
                     + newColour.width() + "x" + newColour.height() + " and normals " + newNormals.width() + "x" + newNormals.height());
+        boolean colourChanged = newColour.pixels() != colour.pixels() && !java.util.Arrays.equals(newColour.pixels(), colour.pixels());
+        boolean normalsChanged = newNormals != normals;
         colour = newColour;
         normals = newNormals;
-        for (TextureUnitState u : units.stream().map(Map.Entry::getKey).toList()) renewTexture(u);
+        for (Map.Entry<TextureUnitState, Supplier<Texture2D>> u : List.copyOf(units)) {
+            Source s = sources.get(u.getValue());
+            Reads reads = s == null ? null : s.reads();
+            if (reads == Reads.FIXED || reads == Reads.COLOUR && !colourChanged || reads == Reads.NORMALS && !normalsChanged) continue;
+            if (reads == Reads.NORMALS && s.refill() != null && s.refill().test((Texture2D) u.getKey().getTexture())) continue;
+            renewTexture(u.getKey());
+        }
     }
 
     private static void allowUnitSwaps(Appearance a) {
@@ -306,6 +327,16 @@ public abstract class CanvasViewer implements AutoCloseable {
      * frames can re-create the textures (see {@link #renderOffScreen()}).
      */
     protected final TextureUnitState textureUnit(Supplier<Texture2D> make, TextureAttributes attributes) {
+        return textureUnit(make, attributes, null, null);
+    }
+
+    /**
+     * A texture unit as above, made from {@code reads} (null: from both maps); {@code refill} (or null) writes the
+     * current normals into the unit's texture in place and returns whether it could.
+     */
+    protected final TextureUnitState textureUnit(Supplier<Texture2D> make, TextureAttributes attributes, Reads reads,
+            java.util.function.Predicate<Texture2D> refill) {
+        if (reads != null) sources.put(make, new Source(reads, refill));
         TextureUnitState unit = new TextureUnitState(make.get(), attributes, null);
         unit.setCapability(TextureUnitState.ALLOW_STATE_READ);
         units.add(Map.entry(unit, make));
