@@ -37,7 +37,7 @@ final class LiveBuild {
 
     private static void run(SurfaceOptions.LiveStart s, CanvasViewer viewer, PrintWriter err) {
         long t0 = System.nanoTime();
-        try (LiveNormals lit = new LiveNormals(s.chain(), f -> viewer.setMaps(s.painting().colour(), f.normals()))) {
+        try (LiveNormals lit = new LiveNormals(s.chain(), f -> viewer.showGrowing(s.painting().colour(), f.normals()))) {
             Surface built = SurfaceBuilder.build(s.painting(), s.chain(),
                     BuildOptions.defaults().withLiveView(lit, EVERY).withColour(s.colour()));
             lit.close();

@@ -15,14 +15,20 @@ public final class NormalTexture {
         float[] n = normals.data();
         byte[] rgb = new byte[n.length];
         for (int i = 0; i < n.length; i += 3) {
-            double x = n[i] * bump, y = n[i + 1] * bump, z = n[i + 2];
-            double len = Math.sqrt(x * x + y * y + z * z);
-            if (len == 0) { x = 0; y = 0; z = 1; len = 1; }
-            rgb[i] = toByte(x / len);
-            rgb[i + 1] = toByte(y / len);
-            rgb[i + 2] = toByte(z / len);
+            int p = packed(n, i, bump);
+            rgb[i] = (byte) (p >> 16);
+            rgb[i + 1] = (byte) (p >> 8);
+            rgb[i + 2] = (byte) p;
         }
         return rgb;
+    }
+
+    /** The normal at {@code n[i..i+2]} encoded as {@link #encode} does, as one 0xRRGGBB value. */
+    public static int packed(float[] n, int i, double bump) {
+        double x = n[i] * bump, y = n[i + 1] * bump, z = n[i + 2];
+        double len = Math.sqrt(x * x + y * y + z * z);
+        if (len == 0) { x = 0; y = 0; z = 1; len = 1; }
+        return (toByte(x / len) & 0xff) << 16 | (toByte(y / len) & 0xff) << 8 | toByte(z / len) & 0xff;
     }
 
     public static byte toByte(double c) {

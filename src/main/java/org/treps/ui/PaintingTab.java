@@ -271,11 +271,15 @@ final class PaintingTab extends JPanel {
     /** Whether a viewer opened from this tab is open; read by the build's threads. */
     boolean hasLiveViewers() { return !liveViewers.isEmpty(); }
 
-    /** Hands {@code normals} (with {@code colour}) to every viewer of this tab that shows a canvas of that size; any thread. */
-    void showInViewers(RgbaImage colour, NormalMap normals) {
+    /**
+     * Hands {@code normals} (with {@code colour}) to every viewer of this tab that shows a canvas of that size; any
+     * thread. {@code growing}: a live frame of a build under way, shown at the viewers' reduced live resolution.
+     */
+    void showInViewers(RgbaImage colour, NormalMap normals, boolean growing) {
         for (org.treps.render.viewer.CanvasViewer v : liveViewers) {
             try {
-                v.setMaps(colour, normals);
+                if (growing) v.showGrowing(colour, normals);
+                else v.setMaps(colour, normals);
                 viewerFrames.incrementAndGet();
             } catch (RuntimeException e) {
                 // a viewer of maps of another size, or one closing just now, keeps what it shows
@@ -355,7 +359,7 @@ final class PaintingTab extends JPanel {
             surface = done;
             if (done.colour() != null) composite.built(choice, done.colour());
             builtMaps(done.heightMap(), done.normalMap());
-            showInViewers(colour(), done.normalMap());
+            showInViewers(colour(), done.normalMap(), false);
             status.timings(timingText(done));
             status.timingsTooltip("<html><pre>" + done.timings().format() + "</pre></html>");
             then.accept(done);

@@ -41,26 +41,39 @@ class LiveViewerTest {
     }
 
     /**
-     * A live build refills the normal texture in place (and leaves the colour texture alone); its last maps must show
+     * A live build refills the normal texture in place (and leaves the colour texture alone), at reduced resolution
+     * while it grows (a 1200x64 canvas: one normal in 3 x 3 texels); its last maps must show
      * exactly as a viewer opened on them does. The first off-screen frame draws the refilled texture itself (later
      * ones are made afresh, see CanvasViewer#renderOffScreen), so this compares the in-place path pixel for pixel.
      */
     @ParameterizedTest @EnumSource(value = Shading.class, names = {"PHONG", "GOURAUD"})
     void theLastMapsOfALiveBuildShowExactlyAsAViewerOpenedOnThem(Shading shading) {
-        RgbaImage colour = TestSurfaces.painting(W, H, 41);
-        NormalMap finished = TestSurfaces.bumpy(W, H, 44);
+        int w = 1200, h = 64;
+        RgbaImage colour = TestSurfaces.painting(w, h, 41);
+        NormalMap finished = TestSurfaces.bumpy(w, h, 44);
         Lighting l = Lighting.defaults();
-        RgbaImage expected, actual;
-        try (CanvasViewer fresh = Viewers.create(shading, Canvases.offScreen(W, H), colour, finished, l)) {
+        RgbaImage expected, growing, actual;
+        try (CanvasViewer fresh = Viewers.create(shading, Canvases.offScreen(w, h), colour, finished, l)) {
             expected = Java3DViewerTest.toRgba(fresh.renderOffScreen());
         }
-        try (CanvasViewer live = Viewers.create(shading, Canvases.offScreen(W, H), colour, NormalMap.flat(W, H), l)) {
-            live.setMaps(colour, TestSurfaces.bumpy(W, H, 42));
-            live.setMaps(new RgbaImage(W, H, colour.pixels().clone()), TestSurfaces.bumpy(W, H, 43));   // same pixels, another image
+        try (CanvasViewer live = Viewers.create(shading, Canvases.offScreen(w, h), colour, NormalMap.flat(w, h), l)) {
+            live.showGrowing(colour, finished);
+            growing = Java3DViewerTest.toRgba(live.renderOffScreen());
+        }
+        try (CanvasViewer live = Viewers.create(shading, Canvases.offScreen(w, h), colour, NormalMap.flat(w, h), l)) {
+            live.showGrowing(colour, TestSurfaces.bumpy(w, h, 42));
+            live.showGrowing(new RgbaImage(w, h, colour.pixels().clone()), TestSurfaces.bumpy(w, h, 43));   // same pixels, another image
             live.setMaps(colour, finished);
             actual = Java3DViewerTest.toRgba(live.renderOffScreen());
         }
-        assertThat(actual.pixels()).as("the live viewer's frame of the finished maps").isEqualTo(expected.pixels());
+        assertThat(differing(growing, expected)).as("pixels where a growing frame (reduced resolution) differs from the full one").isPositive();
+        assertThat(differing(actual, expected)).as("pixels where the live viewer's frame of the finished maps differs from a fresh viewer's").isZero();
+    }
+
+    private static int differing(RgbaImage a, RgbaImage b) {
+        int n = 0;
+        for (int i = 0; i < a.pixels().length; i++) if (a.pixels()[i] != b.pixels()[i]) n++;
+        return n;
     }
 
     @Test void viewLiveBuildsWhileTheWindowIsOpenAndSaysHowManyFramesItShowed() {

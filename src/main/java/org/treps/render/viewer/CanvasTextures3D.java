@@ -25,7 +25,7 @@ final class CanvasTextures3D {
     static Texture2D normals(NormalMap normals, double bump) {
         int w = normals.width(), h = normals.height();
         BufferedImage b = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
-        pack(normals, bump, b);
+        pack(normals, bump, b, 1);
         // by reference, so that a live build's next normals are written into this image in place (refillNormals)
         ImageComponent2D image = new ImageComponent2D(ImageComponent.FORMAT_RGB, b, true, true);
         image.setCapability(ImageComponent.ALLOW_IMAGE_READ);
@@ -39,21 +39,34 @@ final class CanvasTextures3D {
     /**
      * Writes {@code normals} into {@code t} (made by {@link #normals}, of the same size) in place: Java 3D uploads the
      * new pixels into the texture it has, where a new Texture2D is a new texture object, an image copy and a
-     * scene-graph change. False when {@code t} is not such a texture.
+     * scene-graph change. With {@code step} > 1 only every step-th normal of every step-th row is encoded and fills
+     * its step x step block (a growing surface's glimpse; step 1 is exactly {@link #normals}'s texture). False when
+     * {@code t} is not such a texture.
      */
-    static boolean refillNormals(Texture2D t, NormalMap normals, double bump) {
+    static boolean refillNormals(Texture2D t, NormalMap normals, double bump, int step) {
         if (t == null || !(t.getImage(0) instanceof ImageComponent2D image) || !image.isByReference()
                 || !(image.getRenderedImage() instanceof BufferedImage b) || b.getType() != BufferedImage.TYPE_INT_RGB
                 || b.getWidth() != normals.width() || b.getHeight() != normals.height()) return false;
-        image.updateData((ic, x, y, w, h) -> pack(normals, bump, b), 0, 0, b.getWidth(), b.getHeight());
+        image.updateData((ic, x, y, w, h) -> pack(normals, bump, b, step), 0, 0, b.getWidth(), b.getHeight());
         return true;
     }
 
-    /** The 8-bit normal encoding straight into {@code b}'s pixels (TYPE_INT_RGB, the normals' size). */
-    private static void pack(NormalMap normals, double bump, BufferedImage b) {
-        byte[] rgb = NormalTexture.encode(normals, bump);
+    /** The 8-bit normal encoding straight into {@code b}'s pixels (TYPE_INT_RGB, the normals' size), one in step x step. */
+    private static void pack(NormalMap normals, double bump, BufferedImage b, int step) {
+        float[] n = normals.data();
+        int w = normals.width(), h = normals.height();
         int[] px = ((java.awt.image.DataBufferInt) b.getRaster().getDataBuffer()).getData();
-        for (int i = 0; i < px.length; i++) px[i] = (rgb[3 * i] & 0xff) << 16 | (rgb[3 * i + 1] & 0xff) << 8 | rgb[3 * i + 2] & 0xff;
+        if (step == 1) {
+            for (int i = 0; i < px.length; i++) px[i] = NormalTexture.packed(n, 3 * i, bump);
+            return;
+        }
+        for (int y = 0; y < h; y += step) {
+            int rows = Math.min(step, h - y);
+            for (int x = 0; x < w; x += step) {
+                int p = NormalTexture.packed(n, 3 * (y * w + x), bump), cols = Math.min(step, w - x);
+                for (int dy = 0; dy < rows; dy++) java.util.Arrays.fill(px, (y + dy) * w + x, (y + dy) * w + x + cols, p);
+            }
+        }
     }
 
     /** The normal texture with the height in alpha, as the relief shaders read it (ReliefMaps#normalsWithHeight). */

@@ -74,6 +74,8 @@ public abstract class CanvasViewer implements AutoCloseable {
     private final List<Map.Entry<TextureUnitState, Supplier<Texture2D>>> units = new ArrayList<>();
     /** What each unit's texture (keyed by its maker, which outlives renewals) is made from, and how to refill it. */
     private final Map<Supplier<Texture2D>, Source> sources = new java.util.IdentityHashMap<>();
+    /** The step the normal textures were last refilled at: 1 is full resolution ({@link #showGrowing}). */
+    private int normalsStep = 1;
 
     /** What a texture unit's texture is made from: {@link #setMaps} remakes only those whose maps changed. */
     protected enum Reads { COLOUR, NORMALS, FIXED }
@@ -82,7 +84,15 @@ public abstract class CanvasViewer implements AutoCloseable {
      * {@code refill} writes the current maps into the unit's texture in place and says whether it could (a live build
      * hands new normals several times a second: a new 1024x768 Texture2D each time cost more than the frame); null: none.
      */
-    private record Source(Reads reads, java.util.function.Predicate<Texture2D> refill) {}
+    private record Source(Reads reads, Refill refill) {}
+
+    /** Writes the viewer's current normals into {@code t} in place, one normal in {@code step} x {@code step}; false when it cannot. */
+    @FunctionalInterface protected interface Refill {
+        boolean refill(Texture2D t, int step);
+    }
+
+    /** A growing surface's normals are shown at most this many texels along the longer side ({@link #showGrowing}). */
+    public static final int GROWING_SIDE = 512;
     private Appearance appearance;
     private Shape3D shape;
     private int offScreenFrames;
@@ -284,18 +294,33 @@ public abstract class CanvasViewer implements AutoCloseable {
      * Any thread.
      */
     public synchronized void setMaps(RgbaImage newColour, NormalMap newNormals) {
+        setMaps(newColour, newNormals, 1);
+    }
+
+    /**
+     * As {@link #setMaps}, for a frame of a surface still being built: the normal texture is refilled at a reduced
+     * resolution (one normal in every block of so many texels that the longer side holds at most
+     * {@link #GROWING_SIDE}), which makes a live frame a fraction of the cost. The finished maps go in through
+     * {@link #setMaps}, which shows them exactly as a viewer opened on them would. Any thread.
+     */
+    public synchronized void showGrowing(RgbaImage newColour, NormalMap newNormals) {
+        setMaps(newColour, newNormals, Math.max(1, (Math.max(colour.width(), colour.height()) + GROWING_SIDE - 1) / GROWING_SIDE));
+    }
+
+    private void setMaps(RgbaImage newColour, NormalMap newNormals, int step) {
         if (newColour.width() != colour.width() || newColour.height() != colour.height() || !newNormals.sameSize(colour.width(), colour.height()))
             throw new IllegalArgumentException("the viewer shows " + colour.width() + "x" + colour.height() + "; got a colour image "
                     + newColour.width() + "x" + newColour.height() + " and normals " + newNormals.width() + "x" + newNormals.height());
         boolean colourChanged = newColour.pixels() != colour.pixels() && !java.util.Arrays.equals(newColour.pixels(), colour.pixels());
-        boolean normalsChanged = newNormals != normals;
+        boolean normalsChanged = newNormals != normals || step != normalsStep;
+        normalsStep = step;
         colour = newColour;
         normals = newNormals;
         for (Map.Entry<TextureUnitState, Supplier<Texture2D>> u : List.copyOf(units)) {
             Source s = sources.get(u.getValue());
             Reads reads = s == null ? null : s.reads();
             if (reads == Reads.FIXED || reads == Reads.COLOUR && !colourChanged || reads == Reads.NORMALS && !normalsChanged) continue;
-            if (reads == Reads.NORMALS && s.refill() != null && s.refill().test((Texture2D) u.getKey().getTexture())) continue;
+            if (reads == Reads.NORMALS && s.refill() != null && s.refill().refill((Texture2D) u.getKey().getTexture(), step)) continue;
             renewTexture(u.getKey());
         }
     }
@@ -334,8 +359,7 @@ public abstract class CanvasViewer implements AutoCloseable {
      * A texture unit as above, made from {@code reads} (null: from both maps); {@code refill} (or null) writes the
      * current normals into the unit's texture in place and returns whether it could.
      */
-    protected final TextureUnitState textureUnit(Supplier<Texture2D> make, TextureAttributes attributes, Reads reads,
-            java.util.function.Predicate<Texture2D> refill) {
+    protected final TextureUnitState textureUnit(Supplier<Texture2D> make, TextureAttributes attributes, Reads reads, Refill refill) {
         if (reads != null) sources.put(make, new Source(reads, refill));
         TextureUnitState unit = new TextureUnitState(make.get(), attributes, null);
         unit.setCapability(TextureUnitState.ALLOW_STATE_READ);

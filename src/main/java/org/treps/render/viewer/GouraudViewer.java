@@ -38,7 +38,7 @@ final class GouraudViewer extends CanvasViewer {
 
         Appearance appearance = new Appearance();
         appearance.setTextureUnitState(new TextureUnitState[] {
-                textureUnit(() -> CanvasTextures3D.normals(normals, bump), lightMap, Reads.NORMALS, t -> CanvasTextures3D.refillNormals(t, normals, bump)),
+                textureUnit(() -> CanvasTextures3D.normals(normals, bump), lightMap, Reads.NORMALS, (t, step) -> CanvasTextures3D.refillNormals(t, normals, bump, step)),
                 textureUnit(() -> CanvasTextures3D.colour(colour), modulate, Reads.COLOUR, null),
                 textureUnit(() -> CanvasTextures3D.colour(colour), lightColour, Reads.FIXED, null),   // any texture enables the unit; only its constant is read
         });

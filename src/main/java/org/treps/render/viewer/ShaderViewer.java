@@ -61,7 +61,7 @@ final class ShaderViewer extends CanvasViewer {
             first.appearance().setTextureUnitState(new TextureUnitState[] {colourUnit});
         } else if (!relieved()) {
             first.appearance().setTextureUnitState(new TextureUnitState[] {colourUnit, textureUnit(() -> CanvasTextures3D.normals(normals, 1.0), null,
-                    Reads.NORMALS, t -> CanvasTextures3D.refillNormals(t, normals, 1.0))});
+                    Reads.NORMALS, (t, step) -> CanvasTextures3D.refillNormals(t, normals, 1.0, step))});
         } else {
             // the relief's units stay bound whatever the variant: a texture no program samples costs nothing
             int w = colour.width(), h = colour.height();

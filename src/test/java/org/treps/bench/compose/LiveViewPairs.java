@@ -61,6 +61,7 @@ public final class LiveViewPairs {
         LivePreview preview = new LivePreview(p.colour(), 320);
         try (LiveNormals lit = new LiveNormals(chain, f -> preview.light(f.normals()))) {
             SurfaceBuilder.build(p, chain, BuildOptions.defaults().withLiveView(lit, 300));
+            lit.close();   // the frames taken are lit before the build hands back its maps, as in the GUI
             frames[0] = lit.frames(); frameMs[0] = lit.meanFrameMillis();
         }
         return (System.nanoTime() - t0) / 1e6;

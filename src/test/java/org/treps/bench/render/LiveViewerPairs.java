@@ -19,7 +19,7 @@ import org.treps.render.viewer.Viewers;
 
 /**
  * What an open viewer costs a GUI build (issue 14: the live view may slow it by at most 20 %): builds of the sample
- * with no live view and with LiveNormals frames handed to a Java 3D viewer's {@code setMaps}, as the GUI does for a
+ * with no live view and with LiveNormals frames handed to a Java 3D viewer's {@code showGrowing}, as the GUI does for a
  * viewer opened from the tab, in interleaved pairs (off, viewer, viewer, off, ...). The viewer is off-screen, so its
  * own drawing (which an on-screen viewer does whether or not a build runs) is left out. Needs an X display. Run:
  * {@code xvfb-run -a java -cp target/classes:target/test-classes:$(deps) org.treps.bench.render.LiveViewerPairs [PAIRS]}.
@@ -56,10 +56,12 @@ public final class LiveViewerPairs {
 
     private static double withViewer(Painting p, FilterChain chain, CanvasViewer viewer, int[] frames) {
         long t0 = System.nanoTime();
-        try (LiveNormals live = new LiveNormals(chain, f -> viewer.setMaps(p.colour(), f.normals()))) {
+        try (LiveNormals live = new LiveNormals(chain, f -> viewer.showGrowing(p.colour(), f.normals()))) {
             SurfaceBuilder.build(p, chain, BuildOptions.defaults().withLiveView(live, 300));
+            live.close();   // the frames taken are shown before the build hands back its maps, as in the GUI
             frames[0] = live.frames();
         }
+        // the finished maps then go to an open viewer whether or not it grew on the way: not the live view's cost
         return (System.nanoTime() - t0) / 1e6;
     }
 }
