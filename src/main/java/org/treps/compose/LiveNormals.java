@@ -63,16 +63,28 @@ public final class LiveNormals implements LiveView, AutoCloseable {
     @Override public void update(HeightMap partial, long done, long total) {
         long now = System.nanoTime();
         synchronized (lock) {
-            if (closed) return;
+            if (!takes(done, total, now)) return;
             boolean half = 2 * done >= total;
-            boolean milestone = !firstTaken || half && !halfTaken;
-            if (!milestone && (busy || !pending.isEmpty() || now - lastStart < minGapNanos || now < nextAllowed)) return;
             firstTaken = true;
             if (half) halfTaken = true;
             lastStart = now;
             pending.add(new Frame(partial, null, done, total));
             lock.notifyAll();
         }
+    }
+
+    /** So that the compositor copies only the canvases a frame will be made of. */
+    @Override public boolean wants(long done, long total) {
+        synchronized (lock) {
+            return takes(done, total, System.nanoTime());
+        }
+    }
+
+    /** Under the lock: whether the canvas after {@code done} strokes becomes a frame (see the class comment). */
+    private boolean takes(long done, long total, long now) {
+        if (closed) return false;
+        boolean milestone = !firstTaken || 2 * done >= total && !halfTaken;
+        return milestone || !busy && pending.isEmpty() && now - lastStart >= minGapNanos && now >= nextAllowed;
     }
 
     /** How many frames reached the sink. */

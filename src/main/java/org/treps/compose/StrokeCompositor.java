@@ -101,7 +101,8 @@ final class StrokeCompositor {
     private long report(long done, long total, float[] canvas, int w, int h) {
         if (done % PROGRESS_EVERY == 0) options.progress().update(done, total);
         int every = options.liveViewEvery();
-        if (every > 0 && done % every == 0) options.liveView().update(new HeightMap(w, h, canvas.clone()), done, total);
+        if (every > 0 && done % every == 0 && options.liveView().wants(done, total))
+            options.liveView().update(new HeightMap(w, h, canvas.clone()), done, total);
         return done;
     }
 

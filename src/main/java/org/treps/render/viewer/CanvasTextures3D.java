@@ -51,6 +51,23 @@ final class CanvasTextures3D {
         return true;
     }
 
+    /**
+     * The encoding of {@link NormalTexture#packed} in float arithmetic with one reciprocal square root: several times
+     * faster, and off by a level where a component lies within float rounding of a half-level. Used only for the
+     * growing surface's reduced frames; the finished maps go in exactly.
+     */
+    private static int glimpse(float[] n, int i, float bump) {
+        float x = n[i] * bump, y = n[i + 1] * bump, z = n[i + 2];
+        float len2 = x * x + y * y + z * z;
+        if (len2 == 0) { x = 0; y = 0; z = 1; len2 = 1; }
+        float inv = (float) (1 / Math.sqrt(len2));
+        return level(x * inv) << 16 | level(y * inv) << 8 | level(z * inv);
+    }
+
+    private static int level(float c) {
+        return (int) ((Math.max(-1f, Math.min(1f, c)) + 1) * 127.5f + 0.5f);
+    }
+
     /** The 8-bit normal encoding straight into {@code b}'s pixels (TYPE_INT_RGB, the normals' size), one in step x step. */
     private static void pack(NormalMap normals, double bump, BufferedImage b, int step) {
         float[] n = normals.data();
@@ -61,11 +78,12 @@ final class CanvasTextures3D {
             return;
         }
         for (int y = 0; y < h; y += step) {
-            int rows = Math.min(step, h - y);
+            int row = y * w;
             for (int x = 0; x < w; x += step) {
-                int p = NormalTexture.packed(n, 3 * (y * w + x), bump), cols = Math.min(step, w - x);
-                for (int dy = 0; dy < rows; dy++) java.util.Arrays.fill(px, (y + dy) * w + x, (y + dy) * w + x + cols, p);
+                int p = glimpse(n, 3 * (row + x), (float) bump);
+                for (int xx = x, end = Math.min(x + step, w); xx < end; xx++) px[row + xx] = p;
             }
+            for (int dy = 1, rows = Math.min(step, h - y); dy < rows; dy++) System.arraycopy(px, row, px, row + dy * w, w);
         }
     }
 
