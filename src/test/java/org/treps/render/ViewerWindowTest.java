@@ -73,6 +73,37 @@ class ViewerWindowTest {
         return new double[] {mean, Math.sqrt(Math.max(0, sq / n - mean * mean))};
     }
 
+    /**
+     * Issue 14: a live build's normals are written into the on-screen viewer's normal texture in place
+     * (CanvasViewer#showGrowing); the window must show them, and the finished maps (here the first ones again)
+     * must bring back exactly the picture the viewer opened with.
+     */
+    @Test void newNormalsWrittenInPlaceReachTheScreenAndTheFinishedMapsRestoreTheFirstPicture() throws Exception {
+        BufferedImage first = litScreenshot();
+        RgbaImage colour = TestSurfaces.painting(160, 100, 31);
+        window.viewer().showGrowing(colour, org.treps.model.NormalMap.flat(160, 100));
+        BufferedImage grown = screenshot();
+        for (int i = 0; i < 150 && differing(grown, first) == 0; i++) {
+            Thread.sleep(100);   // polls the screen, as litScreenshot does: Java 3D draws on its own thread
+            grown = screenshot();
+        }
+        assertThat(differing(grown, first)).as("pixels changed by the new normals").isPositive();
+        window.viewer().setMaps(colour, TestSurfaces.bumpy(160, 100, 32));
+        BufferedImage back = screenshot();
+        for (int i = 0; i < 150 && differing(back, first) != 0; i++) {
+            Thread.sleep(100);
+            back = screenshot();
+        }
+        assertThat(differing(back, first)).as("pixels that differ from the first picture after the finished maps").isZero();
+    }
+
+    private static int differing(BufferedImage a, BufferedImage b) {
+        int n = 0;
+        for (int y = 0; y < a.getHeight(); y++)
+            for (int x = 0; x < a.getWidth(); x++) if (a.getRGB(x, y) != b.getRGB(x, y)) n++;
+        return n;
+    }
+
     @Test void showsALitCanvasNeitherBlackNorFlat() throws Exception {
         BufferedImage shot = litScreenshot();
         double[] s = stats(shot);
