@@ -20,6 +20,11 @@ import org.treps.model.HeightMap;
  *
  * <p>Triangles are stored counter-clockwise seen from +z, as half-edges: edge e of triangle e / 3 runs from vertex {@code tri[e]} to the next, and
  * {@code twin[e]} is the same edge in the neighbouring triangle (-1 on the canvas edge).
+ *
+ * <p>Without a cap the canvas is cut into tiles run side by side ({@link TiledTriangulation}); one instance then
+ * triangulates one tile, a node rectangle whose sides already carry their seam vertices and whose scan leaves
+ * the sides' nodes to the seams' own bound. With a cap the whole canvas is one run, as the cap needs the
+ * global greedy order.
  */
 public final class GreedyTriangulator {
     private final HeightNodes nodes;
@@ -37,31 +42,68 @@ public final class GreedyTriangulator {
     private int[] pending = new int[64];
     private int pendingCount;
     private boolean[] isPending = new boolean[256];
+    /** For each vertex on the hull, the hull edge leaving it (kept up to date only while seam vertices go in). */
+    private int[] hullFrom = new int[256];
+    /** A twin argument of {@link #addTriangle} that a later call of the same step links; -1 means a hull edge. */
+    private static final int LINKED_LATER = -2;
 
-    private GreedyTriangulator(HeightMap map, double threshold) {
-        this.nodes = new HeightNodes(map);
+    /** The whole canvas, every node measured: the global greedy run. */
+    private GreedyTriangulator(HeightNodes nodes, double threshold) {
+        this(nodes, threshold, 0, 0, nodes.columns() - 1, nodes.rows() - 1, null);
+    }
+
+    /**
+     * The node rectangle (i0, j0)..(i1, j1). With {@code sides} (the seam vertices strictly between the
+     * corners, counter-clockwise: bottom by rising i, right by rising j, top by falling i, left by falling j)
+     * those go in first, and only the nodes strictly inside are measured; without, every node is.
+     */
+    GreedyTriangulator(HeightNodes nodes, double threshold, int i0, int j0, int i1, int j1, int[][] sides) {
+        this.nodes = nodes;
         this.threshold = threshold;
-        this.scan = new PlaneScan(nodes);
-        int w = nodes.columns() - 1, h = nodes.rows() - 1;
-        int a = addVertex(0, 0), b = addVertex(w, 0), c = addVertex(w, h), d = addVertex(0, h);
-        int t0 = addTriangle(a, b, c, -1, -1, -1, -1);
+        this.scan = sides == null ? new PlaneScan(nodes, 0, 0, nodes.columns() - 1, nodes.rows() - 1)
+                : new PlaneScan(nodes, i0 + 1, j0 + 1, i1 - 1, j1 - 1);
+        int a = addVertex(i0, j0), b = addVertex(i1, j0), c = addVertex(i1, j1), d = addVertex(i0, j1);
+        int t0 = addTriangle(a, b, c, -1, -1, LINKED_LATER, -1);
         addTriangle(a, c, d, t0 + 2, -1, -1, -1);
+        if (sides != null) {
+            insertAlongHull(a, sides[0], j0, false);
+            insertAlongHull(b, sides[1], i1, true);
+            insertAlongHull(c, sides[2], j1, false);
+            insertAlongHull(d, sides[3], i0, true);
+        }
         flush();
+    }
+
+    /** Inserts the nodes {@code along} of one side, in the hull's direction from corner {@code from}: each lies on the hull edge leaving the last. */
+    private void insertAlongHull(int from, int[] along, int fixed, boolean vertical) {
+        int prev = from;
+        for (int k : along) {
+            int pn = vertical ? addVertex(fixed, k) : addVertex(k, fixed);
+            splitEdge(pn, hullFrom[prev]);
+            prev = pn;
+        }
+    }
+
+    /** Runs until every measured node is within the threshold, or before the count would pass {@code maxTriangles}. */
+    GreedyTriangulator run(int maxTriangles) {
+        while (queue.size() > 0 && edges / 3 + 2 <= maxTriangles) step();
+        return this;
     }
 
     /**
      * The top surface of {@code map}: every pixel centre within {@code maxError} (in height units, 0..1)
-     * of the mesh, unless the {@code maxTriangles} cap (at least 2) stopped it first.
+     * of the mesh, unless the {@code maxTriangles} cap (at least 2) stopped it first. Without a cap
+     * ({@code Integer.MAX_VALUE}) the canvas is triangulated in tiles on all cores ({@link TiledTriangulation});
+     * with one, as a single global run, since only the global greedy order says which triangles the cap keeps.
      */
     public static TopSurface triangulate(HeightMap map, double maxError, int maxTriangles) {
         if (!(maxError >= 0)) throw new IllegalArgumentException("maxError must be 0 or more, was " + maxError);
         if (maxTriangles < 2) throw new IllegalArgumentException("maxTriangles must be at least 2, was " + maxTriangles);
-        GreedyTriangulator g = new GreedyTriangulator(map, maxError);
-        while (g.queue.size() > 0 && g.edges / 3 + 2 <= maxTriangles) g.step();
-        return g.result();
+        if (maxTriangles == Integer.MAX_VALUE) return TiledTriangulation.triangulate(map, maxError);
+        return new GreedyTriangulator(new HeightNodes(map), maxError).run(maxTriangles).result();
     }
 
-    private TopSurface result() {
+    TopSurface result() {
         double worst = 0;
         for (int t = 0, n = edges / 3; t < n; t++) worst = Math.max(worst, error[t]);
         return new TopSurface(nodes.w, nodes.h, Arrays.copyOf(vx, vertices), Arrays.copyOf(vy, vertices), Arrays.copyOf(vz, vertices),
@@ -81,8 +123,8 @@ public final class GreedyTriangulator {
         else if (orient(p2, p0, px, py) == 0) splitEdge(pn, e2);
         else {
             int h0 = twin[e0], h1 = twin[e1], h2 = twin[e2];
-            int t0 = addTriangle(p0, p1, pn, h0, -1, -1, e0);
-            int t1 = addTriangle(p1, p2, pn, h1, -1, t0 + 1, -1);
+            int t0 = addTriangle(p0, p1, pn, h0, LINKED_LATER, LINKED_LATER, e0);
+            int t1 = addTriangle(p1, p2, pn, h1, LINKED_LATER, t0 + 1, -1);
             int t2 = addTriangle(p2, p0, pn, h2, t0 + 2, t1 + 1, -1);
             legalize(t0);
             legalize(t1);
@@ -98,7 +140,7 @@ public final class GreedyTriangulator {
         int hal = twin[al], har = twin[ar];
         int b = twin[a];
         if (b < 0) {
-            int t0 = addTriangle(pn, p0, pr, -1, har, -1, a0);
+            int t0 = addTriangle(pn, p0, pr, LINKED_LATER, har, -1, a0);
             int t1 = addTriangle(p0, pn, pl, t0, -1, hal, -1);
             legalize(t0 + 1);
             legalize(t1 + 2);
@@ -107,9 +149,9 @@ public final class GreedyTriangulator {
         int b0 = b - b % 3, bl = b0 + (b + 2) % 3, br = b0 + (b + 1) % 3;
         int p1 = tri[bl];
         int hbl = twin[bl], hbr = twin[br];
-        int t0 = addTriangle(p0, pr, pn, har, -1, -1, a0);
-        int t1 = addTriangle(pr, p1, pn, hbr, -1, t0 + 1, b0);
-        int t2 = addTriangle(p1, pl, pn, hbl, -1, t1 + 1, -1);
+        int t0 = addTriangle(p0, pr, pn, har, LINKED_LATER, LINKED_LATER, a0);
+        int t1 = addTriangle(pr, p1, pn, hbr, LINKED_LATER, t0 + 1, b0);
+        int t2 = addTriangle(p1, pl, pn, hbl, LINKED_LATER, t1 + 1, -1);
         int t3 = addTriangle(pl, p0, pn, hal, t0 + 2, t2 + 1, -1);
         legalize(t0);
         legalize(t1);
@@ -128,7 +170,7 @@ public final class GreedyTriangulator {
         // a flip must leave both triangles counter-clockwise; rounding in inCircle must not fold the mesh
         if (orient(p0, p1, vx[pl], vy[pl]) <= 0 || orient(p1, p0, vx[pr], vy[pr]) <= 0) return;
         int hal = twin[al], har = twin[ar], hbl = twin[bl], hbr = twin[br];
-        int t0 = addTriangle(p0, p1, pl, -1, hbl, hal, a0);
+        int t0 = addTriangle(p0, p1, pl, LINKED_LATER, hbl, hal, a0);
         int t1 = addTriangle(p1, p0, pr, t0, har, hbr, b0);
         legalize(t0 + 1);
         legalize(t1 + 2);
@@ -154,6 +196,7 @@ public final class GreedyTriangulator {
             vx = Arrays.copyOf(vx, n);
             vy = Arrays.copyOf(vy, n);
             vz = Arrays.copyOf(vz, n);
+            hullFrom = Arrays.copyOf(hullFrom, n);
         }
         vx[vertices] = nodes.x(i);
         vy[vertices] = nodes.y(j);
@@ -184,8 +227,11 @@ public final class GreedyTriangulator {
         twin[e + 1] = bc;
         twin[e + 2] = ca;
         if (ab >= 0) twin[ab] = e;
+        else if (ab == -1) hullFrom[a] = e;
         if (bc >= 0) twin[bc] = e + 1;
+        else if (bc == -1) hullFrom[b] = e + 1;
         if (ca >= 0) twin[ca] = e + 2;
+        else if (ca == -1) hullFrom[c] = e + 2;
         int t = e / 3;
         if (!isPending[t]) {
             isPending[t] = true;

@@ -9,6 +9,9 @@ package org.treps.mesh;
  * products exact), so the walk along a row tests nothing but the error. One branchy walk beat a vectorised
  * row maximum followed by a second walk (measured: the best changes rarely, so its branch is cheap, while a
  * running maximum's dependency chain stalls on every node).
+ *
+ * <p>Only the nodes of a given rectangle count: a tile leaves its sides to the seams' bound, so a rounding
+ * of the plane there can never choose a seam node (which the neighbouring tile would not get).
  */
 final class PlaneScan {
     private final HeightNodes nodes;
@@ -18,13 +21,24 @@ final class PlaneScan {
     private double az, gx, gy;
     private double x0, y0, y1, y2, x1, x2, longSlope, lowSlope, highSlope;
     private int spanFirst, spanLast;
+    private final int iMin, jMin, iMax, jMax;
     /** The node found by {@link #measure}, -1 when the triangle holds none but its corners. */
     int node;
     /** Its distance from the plane (0 when there is none). */
     double error;
 
+    /** Measures every node. */
     PlaneScan(HeightNodes nodes) {
+        this(nodes, 0, 0, nodes.columns() - 1, nodes.rows() - 1);
+    }
+
+    /** Measures the nodes (i, j) with iMin &le; i &le; iMax, jMin &le; j &le; jMax only. */
+    PlaneScan(HeightNodes nodes, int iMin, int jMin, int iMax, int jMax) {
         this.nodes = nodes;
+        this.iMin = iMin;
+        this.jMin = jMin;
+        this.iMax = iMax;
+        this.jMax = jMax;
         this.heights = nodes.heights();
         this.w = nodes.w;
     }
@@ -34,7 +48,7 @@ final class PlaneScan {
         setTriangle(ax, ay, az, bx, by, bz, cx, cy, cz);
         double best = -1;
         int found = -1, cols = nodes.columns();
-        for (int j = nodes.firstRowAtOrAfter(y0), jEnd = nodes.lastRowAtOrBefore(y2); j <= jEnd; j++) {
+        for (int j = Math.max(jMin, nodes.firstRowAtOrAfter(y0)), jEnd = Math.min(jMax, nodes.lastRowAtOrBefore(y2)); j <= jEnd; j++) {
             if (!span(j)) continue;
             int rowBase = nodes.rowOffset(j) - 1;
             double p = planeAtX0(j), g = gx, y = nodes.y(j);
@@ -104,9 +118,9 @@ final class PlaneScan {
         // the rounded span may reach a node past an edge; a row meets a triangle in one interval, so trim its ends
         while (i0 <= i1 && !inside(nodes.x(i0), y)) i0++;
         while (i1 > i0 && !inside(nodes.x(i1), y)) i1--;
-        spanFirst = i0;
-        spanLast = i1;
-        return i0 <= i1;
+        spanFirst = Math.max(i0, iMin);
+        spanLast = Math.min(i1, iMax);
+        return spanFirst <= spanLast;
     }
 
     /** The plane at (0, y) of row j; + gx x along the row. */

@@ -28,7 +28,8 @@ import org.treps.model.HeightMap;
  * outward, of the size asked for, and within E * D of the 16-bit height export at every pixel centre.
  */
 class MeshExportTest {
-    static final int W = 120, H = 90;
+    /** Past TiledTriangulation's CUT_FROM on both axes, so the default run is cut into tiles (11 x 8) and the seams are checked too. */
+    static final int W = 720, H = 540;
     static final double WIDTH = 120, DEPTH = 3, BASE = 1.5, ERROR = 0.01;
     @TempDir Path dir;
     Path dome;
@@ -40,7 +41,7 @@ class MeshExportTest {
         WritableRaster r = cm.createCompatibleWritableRaster(W, H);
         for (int y = 0; y < H; y++)
             for (int x = 0; x < W; x++) {
-                double dx = (x + 0.5 - 50) / 40, dy = (y + 0.5 - 40) / 35, d2 = dx * dx + dy * dy;
+                double dx = (x + 0.5 - 50 * W / 120.0) / (40 * W / 120.0), dy = (y + 0.5 - 40 * W / 120.0) / (35 * W / 120.0), d2 = dx * dx + dy * dy;
                 double h = 0.1 + 0.2 * x / W + (d2 < 1 ? 0.6 * Math.sqrt(1 - d2) : 0);
                 r.setSample(x, y, 0, (int) Math.round(h * 65535));
             }
