@@ -100,6 +100,17 @@ public final class GreedyTriangulator {
         if (!(maxError >= 0)) throw new IllegalArgumentException("maxError must be 0 or more, was " + maxError);
         if (maxTriangles < 2) throw new IllegalArgumentException("maxTriangles must be at least 2, was " + maxTriangles);
         if (maxTriangles == Integer.MAX_VALUE) return TiledTriangulation.triangulate(map, maxError);
+        return triangulateInOneRun(map, maxError, maxTriangles);
+    }
+
+    /**
+     * The same bound as {@link #triangulate} but always one greedy run over the whole canvas, on one core:
+     * what a cap needs, and the run a Delaunay library would have to replace (MeshLibraryBenchmark).
+     * Vertices are numbered in insertion order, the four canvas corners first.
+     */
+    public static TopSurface triangulateInOneRun(HeightMap map, double maxError, int maxTriangles) {
+        if (!(maxError >= 0)) throw new IllegalArgumentException("maxError must be 0 or more, was " + maxError);
+        if (maxTriangles < 2) throw new IllegalArgumentException("maxTriangles must be at least 2, was " + maxTriangles);
         return new GreedyTriangulator(new HeightNodes(map), maxError).run(maxTriangles).result();
     }
 

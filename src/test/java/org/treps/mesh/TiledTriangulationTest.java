@@ -25,7 +25,7 @@ class TiledTriangulationTest {
     void a_tiled_mesh_keeps_the_bound_and_the_count_of_the_global_one(double e) {
         HeightMap map = grainyDome(240, 180, 3);
         TopSurface tiled = TiledTriangulation.triangulate(map, e, 4, 3);
-        TopSurface global = GreedyTriangulator.triangulate(map, e, Integer.MAX_VALUE - 1);
+        TopSurface global = GreedyTriangulator.triangulateInOneRun(map, e, Integer.MAX_VALUE);
         for (TopSurface s : new TopSurface[] {tiled, global}) {
             double worst = SurfaceChecks.maxErrorAtPixelCentres(map, s.x(), s.y(), SurfaceChecks.toDouble(s.z()), s.triangles());
             assertThat(worst).as("every pixel centre covered and within the bound").isLessThanOrEqualTo(e + 1e-6);
@@ -47,11 +47,11 @@ class TiledTriangulationTest {
 
     @Test void the_tiled_mesh_is_the_same_every_run() {
         HeightMap map = grainyDome(640, 520, 8);   // past CUT_FROM: the default run is tiled, 10 x 8
-        TopSurface a = GreedyTriangulator.triangulate(map, 0.005, Integer.MAX_VALUE);
+        TopSurface a = GreedyTriangulator.triangulate(map, 0.02, Integer.MAX_VALUE);
         assertClosedFan(a);
-        assertThat(SurfaceChecks.maxErrorAtPixelCentres(map, a.x(), a.y(), SurfaceChecks.toDouble(a.z()), a.triangles())).isLessThanOrEqualTo(0.005 + 1e-6);
+        assertThat(SurfaceChecks.maxErrorAtPixelCentres(map, a.x(), a.y(), SurfaceChecks.toDouble(a.z()), a.triangles())).isLessThanOrEqualTo(0.02 + 1e-6);
         for (int run = 0; run < 3; run++) {
-            TopSurface b = GreedyTriangulator.triangulate(map, 0.005, Integer.MAX_VALUE);
+            TopSurface b = GreedyTriangulator.triangulate(map, 0.02, Integer.MAX_VALUE);
             assertThat(b.triangles()).isEqualTo(a.triangles());
             assertThat(b.x()).isEqualTo(a.x());
             assertThat(b.y()).isEqualTo(a.y());

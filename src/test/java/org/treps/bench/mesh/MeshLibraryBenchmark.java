@@ -30,7 +30,7 @@ import org.treps.model.HeightMap;
 
 /**
  * Our greedy insertion against the Delaunay triangulation of JTS (org.locationtech.jts 1.20, test scope only), on
- * the very points the greedy run keeps (the maps of {@link MeshBenchmark} at the default error, 0.005). JTS is
+ * the very points one global greedy run keeps (the maps of {@link MeshBenchmark} at the default error, 0.005). JTS is
  * timed doing only part of the job: it triangulates a known point set, while {@code greedy} also chooses the
  * points and measures every triangle over every pixel. {@code jtsBatch} is the builder (sorted sites, the fastest
  * JTS offers); {@code jtsIncremental} inserts the points one by one in the greedy order, which is what a greedy
@@ -57,14 +57,20 @@ public class MeshLibraryBenchmark {
         height = map.equals("sample")
                 ? SurfaceBuilder.build(PaintingFiles.open(Path.of("samples/astronaut-strokes")), ChainPresets.load("standard")).heightMap()
                 : MeshBenchmark.relief(4096, 4096, 7);
-        TopSurface s = GreedyTriangulator.triangulate(height, ERROR, Integer.MAX_VALUE);
+        TopSurface s = GreedyTriangulator.triangulateInOneRun(height, ERROR, Integer.MAX_VALUE);
         sites = new ArrayList<>(s.vertexCount());
         // vertices are numbered in insertion order: the four canvas corners, then the greedy picks
         for (int i = 0; i < s.vertexCount(); i++) sites.add(new Coordinate(s.x()[i], s.y()[i], s.z()[i]));
         canvas = new Envelope(0, height.width(), 0, height.height());
     }
 
+    /** One greedy run over the whole canvas: the run JTS would replace. */
     @Benchmark public TopSurface greedy() {
+        return GreedyTriangulator.triangulateInOneRun(height, ERROR, Integer.MAX_VALUE);
+    }
+
+    /** What {@code treps mesh} does without a cap: tiles on all cores ({@link MeshBenchmark} times it at every error). */
+    @Benchmark public TopSurface greedyTiled() {
         return GreedyTriangulator.triangulate(height, ERROR, Integer.MAX_VALUE);
     }
 
