@@ -39,12 +39,8 @@
   </dependencyManagement>
 
   <dependencies>
-    <!-- command line -->
-    <dependency>
-      <groupId>info.picocli</groupId>
-      <artifactId>picocli</artifactId>
-      <version>4.7.7</version>
-    </dependency>
+    <!-- command line: picocli 4.7.7 is compiled from its single source file, src/vendor/java/picocli/CommandLine.java
+         (execution compile-picocli below; docs/decisions/picocli-from-source.md), not taken as the jar -->
     <!-- chain files; its StAX/xpp3 jars would replace the JDK's hardened parser, so they stay out -->
     <dependency>
       <groupId>org.simpleframework</groupId>
@@ -182,6 +178,12 @@
       <!-- the shader and cascade folders live at the top level and ship on the classpath under the same names -->
       <resource><directory>shaders</directory><targetPath>shaders</targetPath></resource>
       <resource><directory>cascades</directory><targetPath>cascades</targetPath></resource>
+      <!-- picocli's licence travels with its classes (compiled from src/vendor) in the jar -->
+      <resource>
+        <directory>src/vendor</directory>
+        <includes><include>LICENSE-picocli.txt</include></includes>
+        <targetPath>META-INF</targetPath>
+      </resource>
     </resources>
     <pluginManagement>
       <plugins>
@@ -208,6 +210,25 @@
             <arg>-Xlint:all,-processing,-serial,-options</arg>
           </compilerArgs>
         </configuration>
+        <executions>
+          <!-- picocli's own source (Apache-2.0, unchanged from the 4.7.7 sources jar) as Java 17 class files, which the
+               launcher's AOT cache can hold (the jar's are Java 5: loaded and verified again at every start). Compiled
+               before the project's code, into the same classes folder; its warnings are picocli's, not ours. -->
+          <execution>
+            <id>compile-picocli</id>
+            <phase>process-sources</phase>
+            <goals><goal>compile</goal></goals>
+            <configuration>
+              <compileSourceRoots>
+                <compileSourceRoot>${project.basedir}/src/vendor/java</compileSourceRoot>
+              </compileSourceRoots>
+              <compilerArgs combine.self="override">
+                <arg>-nowarn</arg>
+                <arg>-Xlint:none</arg>
+              </compilerArgs>
+            </configuration>
+          </execution>
+        </executions>
       </plugin>
       <plugin>
         <artifactId>maven-surefire-plugin</artifactId>
