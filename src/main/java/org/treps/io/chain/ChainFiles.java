@@ -114,6 +114,11 @@ public final class ChainFiles {
         } catch (Exception e) {
             throw new BadInputException(source, clip(describe(e)), e);
         }
+        return toChain(x, source);
+    }
+
+    /** The chain a parsed file describes, after the checks every chain file gets (Simple XML's or {@link PresetXml}'s). */
+    static FilterChain toChain(ChainXml x, Path source) {
         if (x.version == null) throw new BadInputException(source, "<chain>: the version attribute is missing (this TRePS writes version=\"" + VERSION + "\")");
         if (x.version < 1 || x.version > VERSION)
             throw new BadInputException(source, "<chain>: version " + x.version + " is not one this TRePS reads (1.." + VERSION + ")");

@@ -10,8 +10,9 @@ import org.treps.filters.FilterChain;
 import org.treps.model.BadInputException;
 
 /**
- * The four chains of the seed's performance table, shipped as XML resources and read through
- * {@link ChainFiles} like any user file: Standard, Simple, Fast, Complex.
+ * The four chains of the seed's performance table, shipped as XML resources in the chain file format:
+ * Standard, Simple, Fast, Complex. They are parsed by {@link PresetXml} (the JDK's StAX, no Simple XML
+ * at start-up) and checked by {@link ChainFiles} like any user file.
  */
 public final class ChainPresets {
     private static final List<String> NAMES = List.of("standard", "simple", "fast", "complex");
@@ -27,7 +28,7 @@ public final class ChainPresets {
         String resource = "presets/" + key + ".xml";
         try (InputStream in = ChainPresets.class.getResourceAsStream(resource)) {
             if (in == null) throw new IllegalStateException("preset resource " + resource + " is missing from the build");
-            return ChainFiles.read(in, Path.of(resource));
+            return ChainFiles.toChain(PresetXml.read(in.readAllBytes(), resource), Path.of(resource));
         } catch (IOException e) {
             throw new UncheckedIOException(e);
         }
