@@ -13,7 +13,23 @@ public final class Canvases {
     /** Java 3D's default pixel pitch, 90 dpi. */
     private static final double METRES_PER_PIXEL = 0.0254 / 90;
 
+    /** The configuration every canvas gets, chosen once per screen device (see {@link #preferredConfiguration()}). */
+    private static GraphicsConfiguration preferred;
+
     private Canvases() {}
+
+    /**
+     * Java 3D's preferred configuration for the default screen, chosen once and shared by every canvas. Choosing
+     * one (SimpleUniverse.getPreferredConfiguration) costs a full second each time on JOGL 2.6 under X: the JOGL
+     * pipeline opens a dialog to query the pixel formats and then waits out its fixed 1000 ms timeout
+     * (JoglPipeline.WAIT_TIME), because the capabilities chooser never reports back here; it also files every new
+     * configuration in Canvas3D's static table, which only grows. One choice per device gives the same canvases.
+     */
+    static synchronized GraphicsConfiguration preferredConfiguration() {
+        java.awt.GraphicsDevice screen = java.awt.GraphicsEnvironment.getLocalGraphicsEnvironment().getDefaultScreenDevice();
+        if (preferred == null || preferred.getDevice() != screen) preferred = SimpleUniverse.getPreferredConfiguration();
+        return preferred;
+    }
 
     /**
      * Whether a Canvas3D can be made here: AWT is not headless and, on X11 systems, DISPLAY is set (with
@@ -28,7 +44,7 @@ public final class Canvases {
 
     /** A canvas to put in a window. */
     public static Canvas3D onScreen() {
-        return new Canvas3D(SimpleUniverse.getPreferredConfiguration());
+        return new Canvas3D(preferredConfiguration());
     }
 
     /**
@@ -37,7 +53,7 @@ public final class Canvases {
      * would clip the whole scene away.
      */
     public static Canvas3D offScreen(int width, int height) {
-        GraphicsConfiguration gc = SimpleUniverse.getPreferredConfiguration();
+        GraphicsConfiguration gc = preferredConfiguration();
         Canvas3D canvas = new Canvas3D(gc, true);
         Screen3D screen = canvas.getScreen3D();
         java.awt.Rectangle bounds = gc.getBounds();
