@@ -74,7 +74,6 @@ public abstract class CanvasViewer implements AutoCloseable {
     private final List<Map.Entry<TextureUnitState, Supplier<Texture2D>>> units = new ArrayList<>();
     private Appearance appearance;
     private Shape3D shape;
-    private int offScreenFrames;
 
     protected CanvasViewer(Canvas3D canvas, RgbaImage colour, NormalMap normals, Lighting lighting) {
         this(canvas, colour, normals, null, Relief.NONE, lighting);
@@ -302,8 +301,8 @@ public abstract class CanvasViewer implements AutoCloseable {
     protected final TextureUnitState unitAt(int slot) { return appearance.getTextureUnitState(slot); }
 
     /**
-     * A texture unit whose texture {@code make} builds; subclasses get their units here so that off-screen
-     * frames can re-create the textures (see {@link #renderOffScreen()}).
+     * A texture unit whose texture {@code make} builds; subclasses get their units here so that {@link #setMaps}
+     * can re-create the textures from new maps.
      */
     protected final TextureUnitState textureUnit(Supplier<Texture2D> make, TextureAttributes attributes) {
         TextureUnitState unit = new TextureUnitState(make.get(), attributes, null);
@@ -329,14 +328,12 @@ public abstract class CanvasViewer implements AutoCloseable {
     }
 
     /**
-     * For an off-screen canvas: renders one frame and returns it. Java 3D 1.7.2 on Mesa draws every frame after an
-     * off-screen canvas's first with black textures ; giving the appearance fresh TextureUnitStates with fresh
-     * Texture2D objects before each later frame works around it (setting a new texture on the old unit does not).
+     * For an off-screen canvas: renders one frame and returns it. The canvas re-sends its whole GL state each frame
+     * (Canvases.offScreen: Java 3D 1.7.2 would otherwise draw every off-screen frame after the first with black
+     * textures), so nothing in the scene graph has to change between frames.
      */
     public synchronized BufferedImage renderOffScreen() {
         frame();   // frame-driven behaviours do not wake for off-screen canvases; do their work here
-        if (offScreenFrames++ > 0)
-            for (TextureUnitState u : units.stream().map(Map.Entry::getKey).toList()) renewTexture(u);
         canvas.renderOffScreenBuffer();
         canvas.waitForOffScreenRendering();
         return canvas.getOffScreenBuffer().getImage();

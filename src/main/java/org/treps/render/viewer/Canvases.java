@@ -54,7 +54,7 @@ public final class Canvases {
      */
     public static Canvas3D offScreen(int width, int height) {
         GraphicsConfiguration gc = preferredConfiguration();
-        Canvas3D canvas = new Canvas3D(gc, true);
+        Canvas3D canvas = new OffScreenCanvas(gc);
         Screen3D screen = canvas.getScreen3D();
         java.awt.Rectangle bounds = gc.getBounds();
         int sw = Math.max(bounds.width, width), sh = Math.max(bounds.height, height);
@@ -66,5 +66,40 @@ public final class Canvases {
         buffer.setCapability(ImageComponent2D.ALLOW_IMAGE_READ);
         canvas.setOffScreenBuffer(buffer);
         return canvas;
+    }
+
+    /**
+     * An off-screen canvas whose every frame re-sends the whole GL state. Java 3D 1.7.2 keeps a per-canvas record of
+     * the state it last sent (bound textures, shader bin, attributes) and skips what the record says is current. After
+     * an on-screen frame it marks that record stale (the Renderer does it after postSwap); after an off-screen frame it
+     * does not, while the JOGL pipeline's read-back of the off-screen buffer has meanwhile rebound the frame buffer and
+     * textures. So every off-screen frame after the first drew with black textures. {@link #preRender} runs on the
+     * renderer thread at the start of each frame, before any geometry: marking the record stale there is what the
+     * on-screen path does, with no scene-graph change and so nothing that depends on when Java 3D's update threads
+     * run (docs/decisions/render-java3d-offscreen-textures.md).
+     */
+    private static final class OffScreenCanvas extends Canvas3D {
+        private static final java.lang.reflect.Field DIRTY = canvasField("canvasDirty"), TEXTURE_BIN = canvasField("textureBin");
+
+        OffScreenCanvas(GraphicsConfiguration gc) { super(gc, true); }
+
+        @Override public void preRender() {
+            try {
+                DIRTY.setInt(this, 0xffff);
+                TEXTURE_BIN.set(this, null);
+            } catch (IllegalAccessException e) {
+                throw new IllegalStateException("cannot mark Java 3D's cached canvas state stale: " + e.getMessage(), e);
+            }
+        }
+
+        private static java.lang.reflect.Field canvasField(String name) {
+            try {
+                java.lang.reflect.Field f = Canvas3D.class.getDeclaredField(name);
+                f.setAccessible(true);
+                return f;
+            } catch (NoSuchFieldException e) {
+                throw new IllegalStateException("Java 3D's Canvas3D has no field " + name + " (the off-screen state fix is for 1.7.2)", e);
+            }
+        }
     }
 }
