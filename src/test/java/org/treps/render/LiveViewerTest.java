@@ -43,8 +43,8 @@ class LiveViewerTest {
     /**
      * A live build refills the normal texture in place (and leaves the colour texture alone), at reduced resolution
      * while it grows (a 1200x64 canvas: one normal in 3 x 3 texels); its last maps must show
-     * exactly as a viewer opened on them does. The first off-screen frame draws the refilled texture itself (later
-     * ones are made afresh, see CanvasViewer#renderOffScreen), so this compares the in-place path pixel for pixel.
+     * exactly as a viewer opened on them does. Each viewer here draws one frame, of the texture as refilled in
+     * place, so this compares the in-place path pixel for pixel.
      */
     @ParameterizedTest @EnumSource(value = Shading.class, names = {"PHONG", "GOURAUD"})
     void theLastMapsOfALiveBuildShowExactlyAsAViewerOpenedOnThem(Shading shading) {
