@@ -1,9 +1,7 @@
 package org.treps.render.viewer;
 
 import java.awt.image.BufferedImage;
-import java.util.ArrayList;
 import java.util.List;
-import java.util.Map;
 import java.util.Objects;
 import java.util.function.Supplier;
 import java.util.function.DoubleFunction;
@@ -71,25 +69,9 @@ public abstract class CanvasViewer implements AutoCloseable {
     private ViewerOffset appliedOffset = ViewerOffset.CENTRE;
     private Lighting userLighting;
     private final long started = System.nanoTime();
-    private final List<Map.Entry<TextureUnitState, Supplier<Texture2D>>> units = new ArrayList<>();
-    /** What each unit's texture (keyed by its maker, which outlives renewals) is made from, and how to refill it. */
-    private final Map<Supplier<Texture2D>, Source> sources = new java.util.IdentityHashMap<>();
+    private final TextureUnits units = new TextureUnits();
     /** The step the normal textures were last refilled at: 1 is full resolution ({@link #showGrowing}). */
     private int normalsStep = 1;
-
-    /** What a texture unit's texture is made from: {@link #setMaps} remakes only those whose maps changed. */
-    protected enum Reads { COLOUR, NORMALS, FIXED }
-
-    /**
-     * {@code refill} writes the current maps into the unit's texture in place and says whether it could (a live build
-     * hands new normals several times a second: a new 1024x768 Texture2D each time cost more than the frame); null: none.
-     */
-    private record Source(Reads reads, Refill refill) {}
-
-    /** Writes the viewer's current normals into {@code t} in place, one normal in {@code step} x {@code step}; false when it cannot. */
-    @FunctionalInterface protected interface Refill {
-        boolean refill(Texture2D t, int step);
-    }
 
     /** A growing surface's normals are shown at most this many texels along the longer side ({@link #showGrowing}). */
     public static final int GROWING_SIDE = 512;
@@ -315,13 +297,7 @@ public abstract class CanvasViewer implements AutoCloseable {
         normalsStep = step;
         colour = newColour;
         normals = newNormals;
-        for (Map.Entry<TextureUnitState, Supplier<Texture2D>> u : List.copyOf(units)) {
-            Source s = sources.get(u.getValue());
-            Reads reads = s == null ? null : s.reads();
-            if (reads == Reads.FIXED || reads == Reads.COLOUR && !colourChanged || reads == Reads.NORMALS && !normalsChanged) continue;
-            if (reads == Reads.NORMALS && s.refill() != null && s.refill().refill((Texture2D) u.getKey().getTexture(), step)) continue;
-            renewTexture(u.getKey());
-        }
+        units.mapsChanged(appearance, colourChanged, normalsChanged, step);
     }
 
     private static void allowUnitSwaps(Appearance a) {
@@ -347,39 +323,17 @@ public abstract class CanvasViewer implements AutoCloseable {
     protected final TextureUnitState unitAt(int slot) { return appearance.getTextureUnitState(slot); }
 
     /**
-     * A texture unit whose texture {@code make} builds; subclasses get their units here so that {@link #setMaps}
-     * can re-create the textures from new maps.
+     * A texture unit whose texture {@code make} builds from {@code reads}, so that {@link #setMaps} can remake it from
+     * new maps; {@code refill} (or null) writes the current normals into the unit's texture in place instead.
      */
-    protected final TextureUnitState textureUnit(Supplier<Texture2D> make, TextureAttributes attributes) {
-        return textureUnit(make, attributes, null, null);
-    }
-
-    /**
-     * A texture unit as above, made from {@code reads} (null: from both maps); {@code refill} (or null) writes the
-     * current normals into the unit's texture in place and returns whether it could.
-     */
-    protected final TextureUnitState textureUnit(Supplier<Texture2D> make, TextureAttributes attributes, Reads reads, Refill refill) {
-        if (reads != null) sources.put(make, new Source(reads, refill));
-        TextureUnitState unit = new TextureUnitState(make.get(), attributes, null);
-        unit.setCapability(TextureUnitState.ALLOW_STATE_READ);
-        units.add(Map.entry(unit, make));
-        return unit;
+    protected final TextureUnitState textureUnit(Supplier<Texture2D> make, TextureAttributes attributes, TextureUnits.Reads reads,
+            TextureUnits.Refill refill) {
+        return units.add(make, attributes, reads, refill);
     }
 
     /** Swaps {@code unit} (from {@link #textureUnit}) for one with a freshly made texture; returns the new unit. */
     protected final synchronized TextureUnitState renewTexture(TextureUnitState unit) {
-        for (int i = 0; i < units.size(); i++) {
-            Map.Entry<TextureUnitState, Supplier<Texture2D>> u = units.get(i);
-            if (u.getKey() != unit) continue;
-            TextureUnitState fresh = new TextureUnitState(u.getValue().get(), unit.getTextureAttributes(), null);
-            fresh.setCapability(TextureUnitState.ALLOW_STATE_READ);
-            TextureUnitState[] all = appearance.getTextureUnitState();
-            for (int slot = 0; slot < all.length; slot++)
-                if (all[slot] == unit) appearance.setTextureUnitState(slot, fresh);
-            units.set(i, Map.entry(fresh, u.getValue()));
-            return fresh;
-        }
-        throw new IllegalArgumentException("not a unit of this viewer");
+        return units.renew(unit, appearance);
     }
 
     /**
