@@ -120,9 +120,7 @@ final class TiledTriangulation {
             stack[top++] = found;
             stack[top++] = b;
         }
-        synchronized (this) {
-            seamError = Math.max(seamError, worst);
-        }
+        seamError = Math.max(seamError, worst);   // the seams are simplified in the constructor, on one thread
         int count = 0;
         for (boolean x : keep) if (x) count++;
         int[] out = new int[count];

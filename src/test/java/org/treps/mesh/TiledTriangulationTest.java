@@ -31,6 +31,7 @@ class TiledTriangulationTest {
             assertThat(worst).as("every pixel centre covered and within the bound").isLessThanOrEqualTo(e + 1e-6);
             assertThat(s.maxError()).isLessThanOrEqualTo(e);
         }
+        // measured: -12 % at 0.02 (greedy is not optimal, and the seams' 1-D pass is cheaper than greedy there), -1 % at 0.005 and 0.001
         assertThat((double) tiled.triangleCount()).as("tiles cost few extra triangles")
                 .isBetween(0.85 * global.triangleCount(), 1.08 * global.triangleCount());
         System.out.printf("E %s: tiled %d, global %d triangles%n", e, tiled.triangleCount(), global.triangleCount());

@@ -80,15 +80,23 @@ public class MeshBenchmark {
     public static class Counts {
         public long triangles;
         public long gridTriangles;
+        /** CPU time of the whole process during the call (all threads: the tiles run on every core), ms: steadier than wall time on a busy machine. */
+        public long cpuMillis;
 
         @Setup(Level.Iteration) public void clear() {
             triangles = 0;
             gridTriangles = 0;
+            cpuMillis = 0;
         }
     }
 
+    private static final com.sun.management.OperatingSystemMXBean OS =
+            (com.sun.management.OperatingSystemMXBean) java.lang.management.ManagementFactory.getOperatingSystemMXBean();
+
     @Benchmark public TopSurface triangulate(Counts counts) {
+        long cpu = OS.getProcessCpuTime();
         TopSurface s = GreedyTriangulator.triangulate(height, error, Integer.MAX_VALUE);
+        counts.cpuMillis = (OS.getProcessCpuTime() - cpu) / 1_000_000;
         counts.triangles = s.triangleCount();
         counts.gridTriangles = 2L * height.width() * height.height();
         return s;
