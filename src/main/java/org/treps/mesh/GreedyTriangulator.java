@@ -42,7 +42,7 @@ public final class GreedyTriangulator {
     private int[] pending = new int[64];
     private int pendingCount;
     private boolean[] isPending = new boolean[256];
-    /** For each vertex on the hull, the hull edge leaving it (kept up to date only while seam vertices go in). */
+    /** For each vertex on the hull, the hull edge leaving it (read only while a tile's seam vertices go in). */
     private int[] hullFrom = new int[256];
     /** A twin argument of {@link #addTriangle} that a later call of the same step links; -1 means a hull edge. */
     private static final int LINKED_LATER = -2;
