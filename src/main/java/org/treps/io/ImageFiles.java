@@ -51,6 +51,8 @@ public final class ImageFiles {
 
     /** Width and height from the header alone. */
     public static int[] size(Path file) {
+        int[] png = pngHeaderSize(file);
+        if (png != null) return png;
         try (ImageInputStream in = open(file)) {
             ImageReader reader = readerFor(file, in);
             try {
@@ -62,6 +64,15 @@ public final class ImageFiles {
         } catch (IOException | RuntimeException e) {
             if (e instanceof BadInputException b) throw b;
             throw new BadInputException(file, "not a readable image (" + describe(e) + ")", e);
+        }
+    }
+
+    /** A well-formed PNG header's size, read without ImageIO; null for anything else (ImageIO then reads it). */
+    private static int[] pngHeaderSize(Path file) {
+        try (InputStream in = Files.newInputStream(file)) {
+            return PngDecoder.headerSize(in.readNBytes(PngDecoder.HEADER_BYTES));
+        } catch (IOException | RuntimeException e) {
+            return null;  // the ImageIO path names the problem
         }
     }
 

@@ -25,6 +25,30 @@ final class PngDecoder {
         return true;
     }
 
+    /** Bytes {@link #headerSize} needs: the signature and the IHDR chunk up to its data's end. */
+    static final int HEADER_BYTES = 8 + 8 + 13;
+
+    /**
+     * Width and height from the first {@link #HEADER_BYTES} of a PNG whose IHDR passes every check ImageIO's
+     * PNG reader makes of it (length, type, sizes, depth and colour type, methods); null otherwise, and
+     * ImageIO reads the header and names the problem. A `build` then initialises no ImageIO (its plugin
+     * registry and AWT's toolkit, ~20 ms) just to learn the colour image's size.
+     */
+    static int[] headerSize(byte[] head) {
+        if (head.length < HEADER_BYTES || !isPng(head) || readInt(head, 8) != 13) return null;
+        if (!new String(head, 12, 4, StandardCharsets.ISO_8859_1).equals("IHDR")) return null;
+        int w = readInt(head, 16), h = readInt(head, 20);
+        int depth = head[24], colour = head[25], compression = head[26], filter = head[27], interlace = head[28];
+        if (w <= 0 || h <= 0 || compression != 0 || filter != 0 || (interlace != 0 && interlace != 1)) return null;
+        boolean depthOk = switch (colour) {
+            case 0 -> depth == 1 || depth == 2 || depth == 4 || depth == 8 || depth == 16;
+            case 3 -> depth == 1 || depth == 2 || depth == 4 || depth == 8;
+            case 2, 4, 6 -> depth == 8 || depth == 16;
+            default -> false;
+        };
+        return depthOk ? new int[] {w, h} : null;
+    }
+
     /** The image, or null when this decoder does not take the file (ImageIO then does). */
     static RgbaImage decode(byte[] data) {
         if (!isPng(data)) return null;
