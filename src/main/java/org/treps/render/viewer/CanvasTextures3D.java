@@ -23,20 +23,68 @@ final class CanvasTextures3D {
     }
 
     static Texture2D normals(NormalMap normals, double bump) {
-        Texture2D t = texture(normalImage(normals, bump), Texture.RGB);
+        int w = normals.width(), h = normals.height();
+        BufferedImage b = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
+        pack(normals, bump, b, 1);
+        // by reference, so that a live build's next normals are written into this image in place (refillNormals)
+        ImageComponent2D image = new ImageComponent2D(ImageComponent.FORMAT_RGB, b, true, true);
+        image.setCapability(ImageComponent.ALLOW_IMAGE_READ);
+        image.setCapability(ImageComponent.ALLOW_IMAGE_WRITE);
+        Texture2D t = texture(image, Texture.RGB);
         t.setCapability(Texture.ALLOW_IMAGE_WRITE);
+        t.setCapability(Texture.ALLOW_IMAGE_READ);
         return t;
     }
 
-    static ImageComponent2D normalImage(NormalMap normals, double bump) {
-        byte[] rgb = NormalTexture.encode(normals, bump);
+    /**
+     * Writes {@code normals} into {@code t} (made by {@link #normals}, of the same size) in place: Java 3D uploads the
+     * new pixels into the texture it has, where a new Texture2D is a new texture object, an image copy and a
+     * scene-graph change. With {@code step} > 1 only every step-th normal of every step-th row is encoded and fills
+     * its step x step block (a growing surface's glimpse; step 1 is exactly {@link #normals}'s texture). False when
+     * {@code t} is not such a texture.
+     */
+    static boolean refillNormals(Texture2D t, NormalMap normals, double bump, int step) {
+        if (t == null || !(t.getImage(0) instanceof ImageComponent2D image) || !image.isByReference()
+                || !(image.getRenderedImage() instanceof BufferedImage b) || b.getType() != BufferedImage.TYPE_INT_RGB
+                || b.getWidth() != normals.width() || b.getHeight() != normals.height()) return false;
+        image.updateData((ic, x, y, w, h) -> pack(normals, bump, b, step), 0, 0, b.getWidth(), b.getHeight());
+        return true;
+    }
+
+    /**
+     * The encoding of {@link NormalTexture#packed} in float arithmetic with one reciprocal square root: several times
+     * faster, and off by a level where a component lies within float rounding of a half-level. Used only for the
+     * growing surface's reduced frames; the finished maps go in exactly.
+     */
+    private static int glimpse(float[] n, int i, float bump) {
+        float x = n[i] * bump, y = n[i + 1] * bump, z = n[i + 2];
+        float len2 = x * x + y * y + z * z;
+        if (len2 == 0) { x = 0; y = 0; z = 1; len2 = 1; }
+        float inv = (float) (1 / Math.sqrt(len2));
+        return level(x * inv) << 16 | level(y * inv) << 8 | level(z * inv);
+    }
+
+    private static int level(float c) {
+        return (int) ((Math.max(-1f, Math.min(1f, c)) + 1) * 127.5f + 0.5f);
+    }
+
+    /** The 8-bit normal encoding straight into {@code b}'s pixels (TYPE_INT_RGB, the normals' size), one in step x step. */
+    private static void pack(NormalMap normals, double bump, BufferedImage b, int step) {
+        float[] n = normals.data();
         int w = normals.width(), h = normals.height();
-        int[] px = new int[w * h];
-        for (int i = 0; i < px.length; i++) px[i] = (rgb[3 * i] & 0xff) << 16 | (rgb[3 * i + 1] & 0xff) << 8 | rgb[3 * i + 2] & 0xff;
-        BufferedImage b = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
-        b.setRGB(0, 0, w, h, px, 0, w);
-        ImageComponent2D image = new ImageComponent2D(ImageComponent.FORMAT_RGB, b, false, true);
-        return image;
+        int[] px = ((java.awt.image.DataBufferInt) b.getRaster().getDataBuffer()).getData();
+        if (step == 1) {
+            for (int i = 0; i < px.length; i++) px[i] = NormalTexture.packed(n, 3 * i, bump);
+            return;
+        }
+        for (int y = 0; y < h; y += step) {
+            int row = y * w;
+            for (int x = 0; x < w; x += step) {
+                int p = glimpse(n, 3 * (row + x), (float) bump);
+                for (int xx = x, end = Math.min(x + step, w); xx < end; xx++) px[row + xx] = p;
+            }
+            for (int dy = 1, rows = Math.min(step, h - y); dy < rows; dy++) System.arraycopy(px, row, px, row + dy * w, w);
+        }
     }
 
     /** The normal texture with the height in alpha, as the relief shaders read it (ReliefMaps#normalsWithHeight). */
