@@ -43,8 +43,8 @@ class LiveViewerTest {
     /**
      * A live build refills the normal texture in place (and leaves the colour texture alone), at reduced resolution
      * while it grows (a 1200x64 canvas: one normal in 3 x 3 texels); its last maps must show
-     * exactly as a viewer opened on them does. The first off-screen frame draws the refilled texture itself (later
-     * ones are made afresh, see CanvasViewer#renderOffScreen), so this compares the in-place path pixel for pixel.
+     * exactly as a viewer opened on them does, pixel for pixel, whether the refills come before the viewer's first
+     * frame or between frames (off-screen frames after the first re-send the GL state, Canvases.OffScreenCanvas).
      */
     @ParameterizedTest @EnumSource(value = Shading.class, names = {"PHONG", "GOURAUD"})
     void theLastMapsOfALiveBuildShowExactlyAsAViewerOpenedOnThem(Shading shading) {
@@ -66,6 +66,15 @@ class LiveViewerTest {
             live.setMaps(colour, finished);
             actual = Java3DViewerTest.toRgba(live.renderOffScreen());
         }
+        RgbaImage between;
+        try (CanvasViewer live = Viewers.create(shading, Canvases.offScreen(w, h), colour, NormalMap.flat(w, h), l)) {
+            live.renderOffScreen();
+            live.showGrowing(colour, TestSurfaces.bumpy(w, h, 42));
+            live.renderOffScreen();
+            live.setMaps(colour, finished);
+            between = Java3DViewerTest.toRgba(live.renderOffScreen());
+        }
+        assertThat(differing(between, expected)).as("pixels where the third frame of a live viewer differs from a fresh viewer's").isZero();
         assertThat(differing(growing, expected)).as("pixels where a growing frame (reduced resolution) differs from the full one").isPositive();
         assertThat(differing(actual, expected)).as("pixels where the live viewer's frame of the finished maps differs from a fresh viewer's").isZero();
     }
