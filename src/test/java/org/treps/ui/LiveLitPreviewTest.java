@@ -23,6 +23,10 @@ class LiveLitPreviewTest extends GuiTestBase {
         onEdt(() -> { main.openPainting(sample); return null; });
         waitFor("the sample is open", () -> main.currentTab().painting() != null, 30);
         PaintingTab tab = onEdt(main::currentTab);
+        // shadows off: the finished surface's shadowed CPU render (~15 s of CPU for the sample) is not what this test is about
+        javax.swing.JToggleButton shadows = window.toggleButton("previewShadows").target();
+        onEdt(() -> { shadows.doClick(0); return null; });
+        assertThat(onEdt(tab::previewShadows)).isFalse();
         press(window.toggleButton("previewLit"));
         int shownBefore = onEdt(tab::litPicturesShown), liveBefore = onEdt(tab::liveLitUpdates);
         int rendersBefore = onEdt(() -> tab.litPreview().renders());
