@@ -143,8 +143,15 @@ public final class BuildCommand implements Callable<Integer> {
             height = written.get(0);
             normal = written.get(1);
         } else {
-            if (height != null) HeightMapFiles.write(surface.heightMap(), height, bits, inputs);
-            if (normal != null) NormalMapFiles.write(surface.normalMap(), normal, convention, bits, inputs);
+            // as SurfaceFiles.write: the normal map encoded beside the height map, written after it
+            NormalMapFiles.Pending normalMap = normal == null ? null : NormalMapFiles.encodeAhead(surface.normalMap(), normal, convention, bits, inputs);
+            try {
+                if (height != null) HeightMapFiles.write(surface.heightMap(), height, bits, inputs);
+            } catch (RuntimeException | Error e) {
+                if (normalMap != null) normalMap.discard();
+                throw e;
+            }
+            if (normalMap != null) normalMap.write();
         }
 
         if (colourOut != null) ImageFiles.writePng(surface.colour(), colourOut, inputs);

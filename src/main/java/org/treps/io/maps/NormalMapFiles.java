@@ -51,6 +51,82 @@ public final class NormalMapFiles {
         return base.resolveSibling(name + (y == YAxis.UP ? "_normal_gl" : "_normal_dx") + ".png");
     }
 
+    /** Maps larger than this are not encoded ahead: their PNG would sit in memory until written. */
+    static final long ENCODE_AHEAD_MAX_PIXELS = 4096L * 4096;
+
+    /**
+     * A normal map whose PNG is being encoded on a thread of its own, into memory, while the caller writes
+     * something else (the height map): {@link #write()} then puts it in place. Nothing reaches the disk
+     * before {@code write()}, so a failure of the caller's write in between leaves no normal map behind,
+     * as when the two are written one after the other.
+     */
+    public static final class Pending {
+        private final NormalMap map;
+        private final Path target;
+        private final YAxis y;
+        private final int bits;
+        private final Path[] inputs;
+        /** Null when the map is written the plain way (not a PNG, a bad depth, too large). */
+        private final java.util.concurrent.FutureTask<byte[]> png;
+
+        private Pending(NormalMap map, Path target, YAxis y, int bits, Path[] inputs) {
+            this.map = map;
+            this.target = target;
+            this.y = y;
+            this.bits = bits;
+            this.inputs = inputs.clone();
+            boolean ahead = (bits == 8 || bits == 16) && MapFormat.of(target) == MapFormat.PNG
+                    && (long) map.width() * map.height() <= ENCODE_AHEAD_MAX_PIXELS;
+            if (!ahead) {
+                png = null;
+                return;
+            }
+            png = new java.util.concurrent.FutureTask<>(() -> {
+                java.io.ByteArrayOutputStream out = new java.io.ByteArrayOutputStream(1 << 20);
+                PngEncoder.write(bits == 16 ? pngPixels16(map, y) : pngPixels(map, y), conventionText(y), out);
+                return out.toByteArray();
+            });
+            Thread t = new Thread(png, "treps-normal-map-encoder");
+            t.setDaemon(true);
+            t.start();
+        }
+
+        /** Writes the map to its target, atomically, with the same checks and errors as {@link NormalMapFiles#write}. */
+        public void write() {
+            if (png == null) {
+                NormalMapFiles.write(map, target, y, bits, inputs);
+                return;
+            }
+            byte[] bytes = join(png);
+            InputFiles.of(inputs).refuse(target);
+            AtomicFiles.write(target, temp -> Files.write(temp, bytes), inputs);
+        }
+
+        /** Stops waiting for the encoder; the map is not written. */
+        public void discard() {
+            if (png != null) png.cancel(true);
+        }
+
+        private static byte[] join(java.util.concurrent.FutureTask<byte[]> task) {
+            try {
+                return task.get();
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                throw new IllegalStateException("interrupted while encoding a normal map", e);
+            } catch (java.util.concurrent.ExecutionException e) {
+                Throwable c = e.getCause();
+                if (c instanceof RuntimeException r) throw r;
+                if (c instanceof Error err) throw err;
+                throw new java.io.UncheckedIOException(c instanceof IOException io ? io : new IOException(c));
+            }
+        }
+    }
+
+    /** Starts encoding {@code map} for {@link #write(NormalMap, Path, YAxis, int, Path...)}; see {@link Pending}. */
+    public static Pending encodeAhead(NormalMap map, Path target, YAxis y, int bits, Path... inputs) {
+        return new Pending(map, target, y, bits, inputs);
+    }
+
     /** Writes {@code map} (+y up) in convention {@code y} as an 8-bit image, atomically; never over one of {@code inputs}. */
     public static void write(NormalMap map, Path target, YAxis y, Path... inputs) {
         write(map, target, y, 8, inputs);

@@ -20,8 +20,16 @@ public final class SurfaceFiles {
         YAxis convention = y != null ? y : surface.yAxis();
         Path height = folder.resolve(name + "_height.png");
         Path normal = NormalMapFiles.suggestName(folder.resolve(name), convention);
-        HeightMapFiles.write(surface.heightMap(), height, bits, inputs);
-        NormalMapFiles.write(surface.normalMap(), normal, convention, bits, inputs);
+        // the normal map's PNG is encoded beside the height map's write and put in place after it: the same
+        // files and the same first error as one after the other, with both encoders' serial parts overlapped
+        NormalMapFiles.Pending normalMap = NormalMapFiles.encodeAhead(surface.normalMap(), normal, convention, bits, inputs);
+        try {
+            HeightMapFiles.write(surface.heightMap(), height, bits, inputs);
+        } catch (RuntimeException | Error e) {
+            normalMap.discard();
+            throw e;
+        }
+        normalMap.write();
         return List.of(height, normal);
     }
 }
