@@ -44,7 +44,7 @@ final class KioskSession implements SelfHealingTracker.Listener, AutoCloseable {
     });
     private final long started = System.nanoTime();
     private volatile String firstNotice;
-    private long lastFrames = -1, lastFramesAt;
+    private long lastFrames = -1, lastFramesAt, lastAsked;
     private boolean slow;
     private int fastSeconds;
 
@@ -119,12 +119,16 @@ final class KioskSession implements SelfHealingTracker.Listener, AutoCloseable {
 
     /** Once a second: the frame rate over that second; a drop below {@link #LOW_FPS} is logged, and the recovery. */
     private void sampleFrameRate() {
-        long now = System.nanoTime(), frames = FrameCounter.framesDrawn(viewer);
+        long now = System.nanoTime(), frames = FrameCounter.framesDrawn(viewer), asked = viewer.offsetChanges();
+        boolean freeRuns = viewer.freeRuns();
         if (lastFrames >= 0 && now > lastFramesAt) {
-            double fps = (frames - lastFrames) / ((now - lastFramesAt) / 1e9);
-            status.frameRates(fps, head.tracker().fps(), frames);
+            double seconds = (now - lastFramesAt) / 1e9, fps = (frames - lastFrames) / seconds;
+            // drawing on change, a viewer is slow only when asked for more frames than it drew: a visitor standing
+            // still, or nobody there, asks for none
+            double wanted = freeRuns ? Double.POSITIVE_INFINITY : (asked - lastAsked) / seconds;
+            status.frameRates(fps, freeRuns ? fps : wanted, head.tracker().fps(), frames);
             if (now - started > FPS_GRACE_NANOS) {
-                if (!slow && fps < LOW_FPS) {
+                if (!slow && fps < LOW_FPS && wanted >= LOW_FPS) {
                     slow = true;
                     fastSeconds = 0;
                     log.infoAtMostEvery("slow", 600, String.format(Locale.ROOT, "frame rate dropped below %.0f fps: %.1f fps", LOW_FPS, fps));
@@ -135,6 +139,7 @@ final class KioskSession implements SelfHealingTracker.Listener, AutoCloseable {
             }
         }
         lastFrames = frames;
+        lastAsked = asked;
         lastFramesAt = now;
     }
 

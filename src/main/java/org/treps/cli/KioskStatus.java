@@ -27,7 +27,7 @@ final class KioskStatus {
     private final Deque<Long> visitors = new ArrayDeque<>();
     private boolean tracking;
     private boolean present;
-    private double renderFps, trackingFps;
+    private double renderFps, askedFps, trackingFps;
     private long framesDrawn;
     private long visitorsTotal;
     private int restarts;
@@ -44,8 +44,10 @@ final class KioskStatus {
 
     synchronized boolean tracking() { return tracking; }
 
-    synchronized void frameRates(double render, double tracker, long frames) {
+    /** @param asked frames asked for a second: {@code render} while free-running, the head's new positions while drawing on change */
+    synchronized void frameRates(double render, double asked, double tracker, long frames) {
         renderFps = render;
+        askedFps = asked;
         trackingFps = tracker;
         framesDrawn = frames;
     }
@@ -80,6 +82,7 @@ final class KioskStatus {
                   "started": "%s",
                   "uptime_s": %d,
                   "fps": %.1f,
+                  "fps_asked": %.1f,
                   "frames": %d,
                   "tracking": %s,
                   "motion": "%s",
@@ -90,7 +93,7 @@ final class KioskStatus {
                   "visitors_total": %d,
                   "locked": %s
                 }
-                """, state, Instant.now(), started, (System.nanoTime() - startedNanos) / 1_000_000_000L, renderFps, framesDrawn, tracking,
+                """, state, Instant.now(), started, (System.nanoTime() - startedNanos) / 1_000_000_000L, renderFps, askedFps, framesDrawn, tracking,
                 tracking ? "head" : "sweep",
                 tracking ? trackingFps : 0.0, source == null ? "null" : quoted(source), restarts, lastHour, visitorsTotal, locked);
     }

@@ -13,15 +13,19 @@ import org.treps.track.TrackingEvent;
 /**
  * Hands a {@link HeadTracker}'s latest event to a viewer as a {@link ViewerOffset}. It lives in cli because render
  * and track must not know each other. {@link #current()} only reads a volatile field, so the viewer's per-frame
- * poll never waits on the tracker thread. Closing it stops the tracker.
+ * poll never waits on the tracker thread; it tells the viewer of each new offset (the viewer draws on change). Closing
+ * it stops the tracker.
  */
-final class TrackedViewerOffset implements ViewerOffset.Source, AutoCloseable {
+final class TrackedViewerOffset implements ViewerOffset.Notifying, AutoCloseable {
     private final HeadTracker tracker;
     private volatile TrackingEvent handedOut = TrackingEvent.idle();
     private volatile Function<TrackingEvent, ViewerOffset> mapping = TrackedViewerOffset::offsetOf;
+    /** Tells the viewer of each new offset, so it draws on tracker events rather than free-running. */
+    private final ViewerOffset.Notifying follower;
 
     TrackedViewerOffset(HeadTracker tracker) {
         this.tracker = tracker;
+        this.follower = TrackedView.follow(tracker, e -> mapping.apply(e));
     }
 
     /** The viewer's y runs downwards (like image rows), the tracker's upwards; x is the same way round in both. */
@@ -52,6 +56,8 @@ final class TrackedViewerOffset implements ViewerOffset.Source, AutoCloseable {
         handedOut = e;
         return mapping.apply(e);
     }
+
+    @Override public void whenChanged(Runnable changed) { follower.whenChanged(changed); }
 
     /** The event behind the offset {@link #current()} last returned (tests compare the viewer's pose with it). */
     TrackingEvent lastHandedOut() { return handedOut; }

@@ -79,6 +79,8 @@ public final class ImageSequenceSource implements FrameSource, FrameRate {
     @Override public Frame next() {
         if (next >= files.size()) return null;
         int i = next++;
+        // paced, a late reader gets the newest frame that is due, not a queue of stale ones (Pacer)
+        while (paced && i + 1 < stamps.length && pacer.isDue(stamps[i + 1])) i = next++;
         long stamp = stamps[i];
         if (paced) pacer.waitUntil(stamp);
         Path file = files.get(i);

@@ -41,6 +41,9 @@ public final class VideoFileSource implements FrameSource, FrameRate {
     }
 
     @Override public Frame next() {
+        // paced, a late reader gets the newest frame that is due, not a queue of stale ones (Pacer); grab skips
+        // a frame without decoding it
+        while (paced && pacer.isDue(Math.round((frames + 1) * 1e9 / fps)) && capture.grab()) frames++;
         Mat image = new Mat();
         if (!capture.read(image) || image.empty()) {
             image.release();

@@ -1,8 +1,11 @@
 package org.treps.ui;
 
+import java.util.Objects;
+import java.util.function.Function;
 import org.treps.model.CameraSettings;
 import org.treps.render.viewer.HeadCoupling;
 import org.treps.render.viewer.ViewerOffset;
+import org.treps.track.HeadTracker;
 import org.treps.track.TrackingEvent;
 import org.treps.track.WindowEye;
 
@@ -37,6 +40,37 @@ public final class TrackedView {
     /** The tilt coupling the settings' rotation asks for. */
     public static HeadCoupling tiltCoupling(CameraSettings s) {
         return new HeadCoupling(Math.max(s.rotationX(), s.rotationY()), false);
+    }
+
+    /**
+     * The viewer's offset source on {@code tracker} through {@code mapping} ({@link #window} or {@link #tilt}) that
+     * tells the viewer of each event whose offset differs from the last one told, on the tracker's thread, so the
+     * viewer draws each head movement as it is detected instead of free-running and polling (the kiosk's path).
+     */
+    public static ViewerOffset.Notifying follow(HeadTracker tracker, Function<TrackingEvent, ViewerOffset> mapping) {
+        return new Following(tracker, mapping);
+    }
+
+    private static final class Following implements ViewerOffset.Notifying {
+        private final HeadTracker tracker;
+        private final Function<TrackingEvent, ViewerOffset> mapping;
+        private volatile Runnable changed = () -> {};
+        private ViewerOffset told;   // only the tracker thread touches it
+
+        Following(HeadTracker tracker, Function<TrackingEvent, ViewerOffset> mapping) {
+            this.tracker = tracker;
+            this.mapping = Objects.requireNonNull(mapping);
+            tracker.addListener(e -> {
+                ViewerOffset o = mapping.apply(e);
+                if (o.equals(told)) return;   // a visitor standing still, or nobody there: nothing new to draw
+                told = o;
+                changed.run();
+            });
+        }
+
+        @Override public ViewerOffset current() { return mapping.apply(tracker.latest()); }
+
+        @Override public void whenChanged(Runnable r) { changed = Objects.requireNonNull(r); }
     }
 
     /** The window coupling (the largest tilt is unused off-axis). */

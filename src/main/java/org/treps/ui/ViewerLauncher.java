@@ -93,9 +93,9 @@ final class ViewerLauncher {
         java.awt.Component canvas = viewer.canvas();
         HeadCoupling how = window ? TrackedView.WINDOW : TrackedView.tiltCoupling(settings);
         boolean asWindow = window;
-        viewer.setViewerOffsetSource(() -> asWindow
-                ? TrackedView.window(head.latest(), head.settings(), canvas.getHeight() / (double) Math.max(1, canvas.getWidth()))
-                : TrackedView.tilt(head.latest(), head.settings()), how);
+        viewer.setViewerOffsetSource(TrackedView.follow(head, e -> asWindow
+                ? TrackedView.window(e, head.settings(), canvas.getHeight() / (double) Math.max(1, canvas.getWidth()))
+                : TrackedView.tilt(e, head.settings())), how);
         head.addStopListener(reason -> java.awt.EventQueue.invokeLater(() -> {
             if (reason == null) return;
             UiLog.get().info("kiosk: " + reason + "; sweeping the light instead");

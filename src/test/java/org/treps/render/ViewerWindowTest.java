@@ -18,6 +18,7 @@ import org.junit.jupiter.api.Test;
 import org.treps.model.RgbaImage;
 import org.treps.render.viewer.CanvasViewer;
 import org.treps.render.viewer.Canvases;
+import org.treps.render.viewer.FrameCounter;
 import org.treps.render.viewer.HeadCoupling;
 import org.treps.render.viewer.ViewerOffset;
 import org.treps.render.viewer.ViewerWindow;
@@ -168,6 +169,42 @@ class ViewerWindowTest {
         assertThat(meanDifference(centred, tilted)).as("the tilted view differs").isGreaterThan(2);
         viewer.setViewerOffsetSource(null, HeadCoupling.DEFAULT);
         assertThat(viewer.lighting().viewerX()).isEqualTo(0.5);
+    }
+
+    /**
+     * A source that says when it has a new offset (the kiosk's tracker) is drawn on each change instead of being polled
+     * by a free-running view: each offset it announces reaches the view and a frame is drawn after it. A light sweep
+     * makes the view free-run again, and a polled source does too.
+     */
+    @Test void aNotifyingSourceIsDrawnOnEachChangeAndTheViewFreeRunsOnlyWhenItMust() throws Exception {
+        litScreenshot();
+        CanvasViewer viewer = window.viewer();
+        AtomicReference<ViewerOffset> head = new AtomicReference<>(ViewerOffset.CENTRE);
+        AtomicReference<Runnable> tell = new AtomicReference<>();
+        viewer.setViewerOffsetSource(new ViewerOffset.Notifying() {
+            @Override public ViewerOffset current() { return head.get(); }
+            @Override public void whenChanged(Runnable changed) { tell.set(changed); }
+        }, new HeadCoupling(30, false));
+        assertThat(viewer.freeRuns()).isFalse();
+        assertThat(tell.get()).as("the viewer listens to the source").isNotNull();
+        for (int i = 1; i <= 5; i++) {
+            ViewerOffset o = new ViewerOffset(i / 5.0, -i / 10.0);
+            long before = FrameCounter.framesDrawn(viewer);
+            head.set(o);
+            tell.get().run();
+            long deadline = System.nanoTime() + 20_000_000_000L;   // a loaded machine may take a while to draw
+            while ((!viewer.appliedOffset().equals(o) || FrameCounter.framesDrawn(viewer) <= before) && System.nanoTime() < deadline)
+                Thread.sleep(5);
+            assertThat(viewer.appliedOffset()).isEqualTo(o);
+            assertThat(FrameCounter.framesDrawn(viewer)).as("a frame drawn after change %d", i).isGreaterThan(before);
+        }
+        assertThat(viewer.offsetChanges()).isEqualTo(5);
+        viewer.setLightSweep(t -> viewer.lighting().light());
+        assertThat(viewer.freeRuns()).as("a sweep moves every frame").isTrue();
+        viewer.setLightSweep(null);
+        assertThat(viewer.freeRuns()).isFalse();
+        viewer.setViewerOffsetSource(head::get, new HeadCoupling(30, false));
+        assertThat(viewer.freeRuns()).as("a polled source").isTrue();
     }
 
     /** The Varnish menu of the window and of the kiosk's pop-up menu (F10) put a coat on and take it off. */

@@ -81,6 +81,31 @@ class FrameSourceTest {
         }
     }
 
+    /**
+     * A reader that falls behind gets the newest frame that is due, as from a camera that overwrites its buffer, not
+     * the frames it missed one by one (each staler than the last: the replay once ran seconds behind under load).
+     */
+    @Test
+    void aLateReaderOfAPacedReplaySkipsToTheNewestDueFrame() {
+        Path still = new Replay("still").folder;
+        try (ImageSequenceSource s = new ImageSequenceSource(still, 50, true)) {
+            long start = System.nanoTime();
+            s.next().close();   // frame 0 starts the clock
+            // the reader is busy for 110 ms (five intervals and a half): frames 1-5 are due by then
+            while (System.nanoTime() - start < 110_000_000L) Thread.onSpinWait();
+            long asked = System.nanoTime();
+            try (Frame late = s.next()) {
+                long elapsed = asked - start, index = late.index();
+                assertThat(index).as("the newest frame due after %d ms", elapsed / 1_000_000).isGreaterThanOrEqualTo(5);
+                // never a frame from the future: handed out at once, or waited for at its own time
+                assertThat((System.nanoTime() - start) / 1e6).isGreaterThanOrEqualTo(index * 20.0 - 1);
+            }
+            try (Frame following = s.next()) {
+                assertThat(following.index()).isGreaterThan(5);
+            }
+        }
+    }
+
     @Test
     void aBrokenTimestampFileIsNamedWithItsLine() throws Exception {
         Path dir = Files.createDirectory(tmp.resolve("broken"));

@@ -8,7 +8,6 @@ import java.util.Objects;
 import java.util.function.Supplier;
 import java.util.function.DoubleFunction;
 import org.jogamp.java3d.Appearance;
-import org.jogamp.java3d.Behavior;
 import org.jogamp.java3d.BoundingSphere;
 import org.jogamp.java3d.BranchGroup;
 import org.jogamp.java3d.Canvas3D;
@@ -21,7 +20,6 @@ import org.jogamp.java3d.TextureUnitState;
 import org.jogamp.java3d.Transform3D;
 import org.jogamp.java3d.TransformGroup;
 import org.jogamp.java3d.View;
-import org.jogamp.java3d.WakeupOnElapsedFrames;
 import org.jogamp.java3d.utils.behaviors.vp.OrbitBehavior;
 import org.jogamp.java3d.utils.universe.SimpleUniverse;
 import org.jogamp.vecmath.Point3d;
@@ -75,6 +73,8 @@ public abstract class CanvasViewer implements AutoCloseable {
     private Appearance appearance;
     private Shape3D shape;
     private int offScreenFrames;
+    private volatile FrameTick tick;
+    private final java.util.concurrent.atomic.AtomicLong offsetChanges = new java.util.concurrent.atomic.AtomicLong();
 
     protected CanvasViewer(Canvas3D canvas, RgbaImage colour, NormalMap normals, Lighting lighting) {
         this(canvas, colour, normals, null, Relief.NONE, lighting);
@@ -129,7 +129,7 @@ public abstract class CanvasViewer implements AutoCloseable {
         shape.setCapability(Shape3D.ALLOW_APPEARANCE_WRITE);
         tilt.addChild(shape);
         content.addChild(tilt);
-        FrameTick tick = new FrameTick();
+        tick = new FrameTick(this::frame, this::freeRuns);
         tick.setSchedulingBounds(everywhere);
         content.addChild(tick);
         content.compile();
@@ -214,7 +214,10 @@ public abstract class CanvasViewer implements AutoCloseable {
      * Moves the first light along {@code path} (seconds since start -> light) every frame, for a gallery screen
      * with no camera; null stops it.
      */
-    public synchronized void setLightSweep(DoubleFunction<Light> path) { drivers = new Drivers(drivers.offsets(), path); }
+    public synchronized void setLightSweep(DoubleFunction<Light> path) {
+        drivers = new Drivers(drivers.offsets(), path);
+        repace();   // a sweep needs frames continuously; none, and the viewer may rest
+    }
 
     /** Sets the light sweep to {@code next} only while {@code expected} is the one running; says whether it did. */
     public synchronized boolean replaceLightSweep(DoubleFunction<Light> expected, DoubleFunction<Light> next) {
@@ -232,7 +235,37 @@ public abstract class CanvasViewer implements AutoCloseable {
     public synchronized void handOver(ViewerOffset.Source source, HeadCoupling how, DoubleFunction<Light> sweep) {
         coupling = Objects.requireNonNull(how);
         drivers = new Drivers(source, sweep);
+        if (source instanceof ViewerOffset.Notifying n) n.whenChanged(this::offsetChanged);
         if (source == null) applyOffset(ViewerOffset.CENTRE);
+        repace();
+    }
+
+    /**
+     * The offset source has a new offset: the viewer takes it and draws it in its next behaviour pass, at once when it
+     * is resting. A {@link ViewerOffset.Notifying} source calls this itself. Any thread, never blocks.
+     */
+    public void offsetChanged() {
+        offsetChanges.incrementAndGet();
+        repace();
+    }
+
+    /** How many times {@link #offsetChanged} was called: frames asked for while the viewer draws on change. */
+    public long offsetChanges() { return offsetChanges.get(); }
+
+    private void repace() {
+        FrameTick t = tick;
+        // an off-screen canvas runs its frame work in renderOffScreen, which holds this viewer's lock while the
+        // renderer draws; a behaviour pass woken now would wait for that lock and the renderer for the pass
+        if (t != null && !canvas.isOffScreen()) t.nudge();
+    }
+
+    /**
+     * Whether Java 3D draws frame after frame now: while a light sweep moves, or an offset source must be polled
+     * (one that is not {@link ViewerOffset.Notifying}); otherwise it draws only when something changes.
+     */
+    public boolean freeRuns() {
+        Drivers d = drivers;
+        return d.sweep() != null || d.offsets() != null && !(d.offsets() instanceof ViewerOffset.Notifying);
     }
 
     /** Back to the initial view: orbit home, no tilt. */
@@ -398,18 +431,6 @@ public abstract class CanvasViewer implements AutoCloseable {
         double dx = coupling.offAxis() ? o.x() * 0.5 : z * Math.tan(o.x() * max);
         double dy = coupling.offAxis() ? o.y() * 0.5 : z * Math.tan(o.y() * max) / space.aspect();
         return l.withViewer(0.5 + dx, 0.5 + dy, z);
-    }
-
-    /** Calls {@link #frame()} before every frame Java 3D draws. */
-    private final class FrameTick extends Behavior {
-        private final WakeupOnElapsedFrames everyFrame = new WakeupOnElapsedFrames(0);
-
-        @Override public void initialize() { wakeupOn(everyFrame); }
-
-        @Override public void processStimulus(java.util.Iterator<org.jogamp.java3d.WakeupCriterion> criteria) {
-            frame();
-            wakeupOn(everyFrame);
-        }
     }
 
     @Override public void close() {

@@ -26,4 +26,13 @@ public record ViewerOffset(double x, double y, double z) {
     public interface Source {
         ViewerOffset current();
     }
+
+    /**
+     * A source that says when it has a new offset, so that the viewer draws on change instead of polling it every
+     * frame of a free-running view (an event waits less, and the renderer leaves the cores to the tracker).
+     */
+    public interface Notifying extends Source {
+        /** {@code changed} is to be called (any thread, it never blocks) on each new offset; replaces an earlier one. */
+        void whenChanged(Runnable changed);
+    }
 }

@@ -40,20 +40,22 @@ import org.treps.ui.TrackedView;
  * Head-tracking latency end to end, as the kiosk runs it: a recorded visitor replayed in real time at 30 fps (each
  * frame released at its timestamp, as a camera delivers it), the head tracker with default settings, and a real Java 3D
  * viewer (Phong with shadows and occlusion, true-window off-axis coupling, so the tracked eye drives the projection and
- * the parallax) in an on-screen window, free-running as in the kiosk. Three times per frame, on one clock
+ * the parallax) in an on-screen window, drawing on tracker events through the kiosk's source ({@link TrackedView#follow};
+ * {@code free-run} as the fifth argument polls from a free-running view instead, the kiosk before
+ * docs/decisions/viewer-draws-on-tracker-events.md). Three times per frame, on one clock
  * (System.nanoTime):
  * <ul>
  * <li>capture: when the paced replay hands the frame out (a camera's exposure and driver delay come before this and
- *     are not measured here);</li>
+ *     are not measured here); how late that is after the frame's timestamp is printed too;</li>
  * <li>event: when the tracker's listeners hear its {@link TrackingEvent};</li>
- * <li>rendered: the end of the buffer swap (Canvas3D.postSwap) of the first frame that can show it. The viewer reads
- *     the tracker's latest event in a behaviour before each frame; a Java 3D frame shows changes made before its
+ * <li>rendered: the end of the buffer swap (Canvas3D.postSwap) of the first frame that can show it. The viewer takes
+ *     the tracker's latest event in a behaviour pass (each new position asks for one); a Java 3D frame shows changes made before its
  *     preRender, so "rendered" is the first postSwap whose preRender began after the viewer took the event — the
  *     upper bound, "next frame", one frame later, is reported too.</li>
  * </ul>
  * Events superseded before any frame took them are counted, not timed. Run under Xvfb (or a desktop):
  * <pre>xvfb-run -a -s "-screen 0 1920x1080x24" java -cp target/test-classes:target/classes:$(cat cp.txt) \
- *     org.treps.bench.track.EndToEndLatency [seconds [width height [replay]]]</pre>
+ *     org.treps.bench.track.EndToEndLatency [seconds [width height [replay [free-run]]]]</pre>
  */
 public final class EndToEndLatency {
     /** A Canvas3D that notes when each frame's rendering begins and when its swap ends. */
@@ -72,15 +74,23 @@ public final class EndToEndLatency {
         double seconds = args.length > 0 ? Double.parseDouble(args[0]) : 20;
         int width = args.length > 2 ? Integer.parseInt(args[1]) : 1280, height = args.length > 2 ? Integer.parseInt(args[2]) : 720;
         String replay = args.length > 3 ? args[3] : "walk_across";
+        boolean freeRun = args.length > 4 && args[4].equals("free-run");   // the kiosk before event-driven frames
         OpenCv.load();
         Path folder = Path.of(EndToEndLatency.class.getResource("/track/" + replay + "/truth.csv").toURI()).getParent();
 
-        Map<Integer, Long> captured = new ConcurrentHashMap<>(), heard = new ConcurrentHashMap<>(), taken = new ConcurrentHashMap<>();
+        Map<Integer, Long> captured = new ConcurrentHashMap<>(), heard = new ConcurrentHashMap<>(), taken = new ConcurrentHashMap<>(),
+                due = new ConcurrentHashMap<>();
+        long[] origin = {Long.MIN_VALUE};
         FrameSource paced = new LoopingSource(() -> FrameSources.replay(folder, 30, true));
         FrameSource stamped = new FrameSource() {
             @Override public Frame next() {
                 Frame f = paced.next();
-                if (f != null) captured.put(f.index(), System.nanoTime());
+                if (f == null) return null;
+                long now = System.nanoTime();
+                captured.put(f.index(), now);
+                // the replay's clock: the first frame is on time, each later one is due at its timestamp after it
+                if (origin[0] == Long.MIN_VALUE) origin[0] = now - f.timestampNanos();
+                due.put(f.index(), origin[0] + f.timestampNanos());
                 return f;
             }
             @Override public String description() { return paced.description(); }
@@ -88,7 +98,11 @@ public final class EndToEndLatency {
         };
         CameraSettings settings = CameraSettings.defaults();
         HeadTracker tracker = new HeadTracker(() -> stamped, settings);
-        tracker.addListener(e -> heard.put(e.frameIndex(), System.nanoTime()));
+        Map<Integer, Double> detection = new ConcurrentHashMap<>();
+        tracker.addListener(e -> {
+            heard.put(e.frameIndex(), System.nanoTime());
+            detection.put(e.frameIndex(), e.detectionMillis());
+        });
 
         int cw = 1024, ch = 768;
         HeightMap heights = ridges(cw, ch);
@@ -100,11 +114,15 @@ public final class EndToEndLatency {
         EventQueue.invokeAndWait(() -> window.set(ViewerWindow.open(Viewers.create(Shading.PHONG, canvas, colour, normals, relief,
                 Relief.DEFAULT, Lighting.defaults().withLight(Light.white(0.2, 0.3, 0.4)), n -> {}), "latency", width, height)));
         CanvasViewer viewer = window.get().viewer();
-        viewer.setViewerOffsetSource(() -> {
-            TrackingEvent e = tracker.latest();
-            if (e.frameIndex() >= 0) taken.putIfAbsent(e.frameIndex(), System.nanoTime());
-            return TrackedView.window(e, settings, canvas.getHeight() / (double) Math.max(1, canvas.getWidth()));
-        }, TrackedView.WINDOW);
+        // the kiosk's source (TrackedView.follow), noting when the viewer first takes each event
+        java.util.function.Function<TrackingEvent, ViewerOffset> map =
+                e -> TrackedView.window(e, settings, canvas.getHeight() / (double) Math.max(1, canvas.getWidth()));
+        ViewerOffset.Notifying kiosk = TrackedView.follow(tracker, map);
+        ViewerOffset.Source source = freeRun ? () -> taking(tracker, taken, map) : new ViewerOffset.Notifying() {
+            @Override public ViewerOffset current() { return taking(tracker, taken, map); }
+            @Override public void whenChanged(Runnable changed) { kiosk.whenChanged(changed); }
+        };
+        viewer.setViewerOffsetSource(source, TrackedView.WINDOW);
         Thread.sleep(3000);   // first frames, shader compiles
         canvas.swaps.clear();
         long start = System.nanoTime();
@@ -115,6 +133,7 @@ public final class EndToEndLatency {
         synchronized (canvas.swaps) { swaps = new ArrayList<>(canvas.swaps); }
         EventQueue.invokeAndWait(() -> window.get().close());
 
+        List<Double> detect = new ArrayList<>(), late = new ArrayList<>(), toTaken = new ArrayList<>(), toSwap = new ArrayList<>();
         List<Double> toEvent = new ArrayList<>(), toRender = new ArrayList<>(), total = new ArrayList<>(), totalNext = new ArrayList<>();
         int events = 0, superseded = 0;
         for (Map.Entry<Integer, Long> h : heard.entrySet()) {
@@ -122,10 +141,14 @@ public final class EndToEndLatency {
             if (c == null) continue;
             events++;
             toEvent.add((h.getValue() - c) / 1e6);
+            detect.add(detection.getOrDefault(h.getKey(), Double.NaN));
+            late.add((c - due.get(h.getKey())) / 1e6);
             if (t == null) { superseded++; continue; }
             int i = 0;
             while (i < swaps.size() && swaps.get(i)[0] <= t) i++;
             if (i + 1 >= swaps.size()) continue;   // taken after the last frame we saw
+            toTaken.add((t - h.getValue()) / 1e6);
+            toSwap.add((swaps.get(i)[1] - t) / 1e6);
             toRender.add((swaps.get(i)[1] - h.getValue()) / 1e6);
             total.add((swaps.get(i)[1] - c) / 1e6);
             totalNext.add((swaps.get(i + 1)[1] - c) / 1e6);
@@ -133,17 +156,39 @@ public final class EndToEndLatency {
         double run = (System.nanoTime() - start) / 1e9;
         double[] frameMs = new double[Math.max(0, swaps.size() - 1)];
         for (int i = 1; i < swaps.size(); i++) frameMs[i - 1] = (swaps.get(i)[1] - swaps.get(i - 1)[1]) / 1e6;
-        System.out.printf(Locale.ROOT, "# %s replay '%s' at 30 fps, %.0f s; viewer %dx%d window, canvas %dx%d, Phong + shadows + AO, true window%n",
-                java.time.Instant.now(), replay, seconds, width, height, cw, ch);
+        System.out.printf(Locale.ROOT, "# %s replay '%s' at 30 fps, %.0f s; viewer %dx%d window, canvas %dx%d, Phong + shadows + AO, true window, %s%n",
+                java.time.Instant.now(), replay, seconds, width, height, cw, ch, freeRun ? "free-running (polled)" : "event-driven frames");
         System.out.printf(Locale.ROOT, "tracker events %d (%.1f /s), superseded before any frame took them %d; rendered frames %d (%.1f /s), frame interval median %.1f ms%n",
                 events, events / seconds, superseded, swaps.size(), swaps.size() / run, median(frameMs));
         System.out.println("| stage | median ms | 95th percentile ms | max ms |");
         System.out.println("|---|---|---|---|");
+        row("(frame due at its timestamp → handed to the tracker: the tracker is late)", late);
         row("capture → tracker event", toEvent);
+        row("(the detector's own time in it)", detect);
+        slowest(toEvent, detect);
         row("tracker event → rendered frame", toRender);
+        row("(event → the viewer takes it)", toTaken);
+        row("(taken → its frame's swap ends)", toSwap);
         row("capture → rendered frame", total);
         row("capture → rendered frame (upper bound: one frame later)", totalNext);
         System.exit(0);   // Java 3D's threads linger
+    }
+
+    private static ViewerOffset taking(HeadTracker tracker, Map<Integer, Long> taken, java.util.function.Function<TrackingEvent, ViewerOffset> map) {
+        TrackingEvent e = tracker.latest();
+        if (e.frameIndex() >= 0) taken.putIfAbsent(e.frameIndex(), System.nanoTime());
+        return map.apply(e);
+    }
+
+    /** Whether the slowest twentieth of capture → event is the detector's doing (acquire searches) or waiting for a core. */
+    private static void slowest(List<Double> toEvent, List<Double> detect) {
+        Integer[] order = new Integer[toEvent.size()];
+        for (int i = 0; i < order.length; i++) order[i] = i;
+        Arrays.sort(order, (a, b) -> Double.compare(toEvent.get(b), toEvent.get(a)));
+        int n = Math.max(1, order.length / 20);
+        double[] d = new double[n], t = new double[n];
+        for (int i = 0; i < n && i < order.length; i++) { d[i] = detect.get(order[i]); t[i] = toEvent.get(order[i]); }
+        System.out.printf(Locale.ROOT, "slowest %d captures → events: median %.1f ms, of which the detector %.1f ms%n", n, median(t), median(d));
     }
 
     private static void row(String what, List<Double> ms) {
