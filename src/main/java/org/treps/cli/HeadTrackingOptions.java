@@ -7,7 +7,6 @@ import org.treps.render.viewer.HeadCoupling;
 import org.treps.track.CameraSettingsFile;
 import org.treps.track.FrameSources;
 import org.treps.track.HeadTracker;
-import org.treps.track.LoopingSource;
 import picocli.CommandLine.ArgGroup;
 import picocli.CommandLine.Option;
 
@@ -95,7 +94,7 @@ final class HeadTrackingOptions {
         CameraSettings s = settings();
         HeadTracker tracker;
         if (!replaying()) tracker = HeadTracker.forCamera(s);
-        else if (loop) tracker = new HeadTracker(() -> new LoopingSource(() -> FrameSources.replay(input.replay, replayFps, true)), s);
+        else if (loop) tracker = new HeadTracker(() -> FrameSources.loopedReplay(input.replay, replayFps), s);
         else tracker = HeadTracker.forReplay(input.replay, replayFps, s);
         return new TrackedViewerOffset(tracker);
     }

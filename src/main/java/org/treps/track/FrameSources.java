@@ -17,4 +17,15 @@ public final class FrameSources {
     public static FrameSource replay(Path path, double fps, boolean paced) {
         return Files.isDirectory(path) ? new ImageSequenceSource(path, fps, paced) : new VideoFileSource(path, fps, paced);
     }
+
+    /**
+     * A replay played again and again in real time ({@code --replay PATH --loop}) on one clock: each pass's frames are
+     * due where the last pass's ended, so a reader that fell behind skips to the newest due frame across passes too
+     * (a pacer restarted at each pass would let the backlog grow by a pass's lateness each time round).
+     */
+    public static LoopingSource loopedReplay(Path path, double fps) {
+        Pacer clock = new Pacer();
+        return new LoopingSource(offset -> Files.isDirectory(path) ? new ImageSequenceSource(path, fps, clock, offset)
+                : new VideoFileSource(path, fps, clock, offset));
+    }
 }

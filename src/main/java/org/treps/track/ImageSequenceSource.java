@@ -22,11 +22,21 @@ public final class ImageSequenceSource implements FrameSource, FrameRate {
     private final double fps;
     private final long[] stamps;
     private final boolean paced;
-    private final Pacer pacer = new Pacer();
+    private final Pacer pacer;
+    /** Where this pass's timestamps stand on the pacer's clock (a looped replay's later passes share one clock). */
+    private final long clockOffset;
     private int next;
 
     /** @throws BadInputException when the folder is missing or holds no PNG frames */
     public ImageSequenceSource(Path folder, double fps, boolean paced) {
+        this(folder, fps, paced ? new Pacer() : null, 0);
+    }
+
+    /** Paced by {@code pacer} (null: unpaced), frame timestamps counted from {@code clockOffset} on its clock. */
+    ImageSequenceSource(Path folder, double fps, Pacer pacer, long clockOffset) {
+        this.paced = pacer != null;
+        this.pacer = pacer;
+        this.clockOffset = clockOffset;
         OpenCv.load();
         if (!(fps > 0 && fps <= 1000)) throw new BadInputException("replay frame rate " + fps + " is out of range (more than 0, at most 1000)");
         if (!Files.isDirectory(folder)) throw new BadInputException(folder, "no such frame folder");
@@ -37,7 +47,6 @@ public final class ImageSequenceSource implements FrameSource, FrameRate {
         }
         if (files.isEmpty()) throw new BadInputException(folder, "frame folder holds no .png frames");
         this.folder = folder;
-        this.paced = paced;
         long[] recorded = readTimestamps(folder.resolve("timestamps.csv"), files.size());
         if (recorded != null) {
             stamps = recorded;
@@ -80,9 +89,9 @@ public final class ImageSequenceSource implements FrameSource, FrameRate {
         if (next >= files.size()) return null;
         int i = next++;
         // paced, a late reader gets the newest frame that is due, not a queue of stale ones (Pacer)
-        while (paced && i + 1 < stamps.length && pacer.isDue(stamps[i + 1])) i = next++;
+        while (paced && i + 1 < stamps.length && pacer.isDue(clockOffset + stamps[i + 1])) i = next++;
         long stamp = stamps[i];
-        if (paced) pacer.waitUntil(stamp);
+        if (paced) pacer.waitUntil(clockOffset + stamp);
         Path file = files.get(i);
         Mat image = Imgcodecs.imread(file.toString(), Imgcodecs.IMREAD_UNCHANGED);
         if (image.empty()) throw new BadInputException(file, "not a PNG image OpenCV can read");

@@ -1,5 +1,6 @@
 package org.treps.track;
 
+import java.util.function.LongFunction;
 import java.util.function.Supplier;
 
 /**
@@ -8,7 +9,7 @@ import java.util.function.Supplier;
  * one frame interval apart, because the smoother would take a timestamp that jumps back as a frozen clock.
  */
 public final class LoopingSource implements FrameSource, FrameRate {
-    private final Supplier<FrameSource> open;
+    private final LongFunction<FrameSource> open;
     private FrameSource current;
     private int passes;
     private long offsetNanos, lastStamp = -1;
@@ -17,6 +18,11 @@ public final class LoopingSource implements FrameSource, FrameRate {
 
     /** @param open opens one pass of the recording; called on the reading thread */
     public LoopingSource(Supplier<FrameSource> open) {
+        this.open = offset -> open.get();
+    }
+
+    /** @param open opens one pass of the recording whose first frame is due at the given offset of the whole run */
+    LoopingSource(LongFunction<FrameSource> open) {
         this.open = open;
     }
 
@@ -41,7 +47,7 @@ public final class LoopingSource implements FrameSource, FrameRate {
     }
 
     private void openPass() {
-        current = open.get();
+        current = open.apply(offsetNanos);
         passes++;
         if (current instanceof FrameRate r && r.fps() > 0) fps = r.fps();
     }

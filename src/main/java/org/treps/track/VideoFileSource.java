@@ -18,12 +18,21 @@ public final class VideoFileSource implements FrameSource, FrameRate {
     private final VideoCapture capture;
     private final double fps;
     private final boolean paced;
-    private final Pacer pacer = new Pacer();
+    private final Pacer pacer;
+    /** Where this pass's timestamps stand on the pacer's clock (a looped replay's later passes share one clock). */
+    private final long clockOffset;
     private int frames;
 
     /** @throws BadInputException for a missing file, a non-avi container or a file the MJPEG reader cannot open */
     public VideoFileSource(Path file, double fallbackFps, boolean paced) {
-        this.paced = paced;
+        this(file, fallbackFps, paced ? new Pacer() : null, 0);
+    }
+
+    /** Paced by {@code pacer} (null: unpaced), frame timestamps counted from {@code clockOffset} on its clock. */
+    VideoFileSource(Path file, double fallbackFps, Pacer pacer, long clockOffset) {
+        this.paced = pacer != null;
+        this.pacer = pacer;
+        this.clockOffset = clockOffset;
         OpenCv.load();
         this.file = file;
         String name = file.getFileName().toString().toLowerCase(Locale.ROOT);
@@ -43,7 +52,7 @@ public final class VideoFileSource implements FrameSource, FrameRate {
     @Override public Frame next() {
         // paced, a late reader gets the newest frame that is due, not a queue of stale ones (Pacer); grab skips
         // a frame without decoding it
-        while (paced && pacer.isDue(Math.round((frames + 1) * 1e9 / fps)) && capture.grab()) frames++;
+        while (paced && pacer.isDue(clockOffset + Math.round((frames + 1) * 1e9 / fps)) && capture.grab()) frames++;
         Mat image = new Mat();
         if (!capture.read(image) || image.empty()) {
             image.release();
@@ -51,7 +60,7 @@ public final class VideoFileSource implements FrameSource, FrameRate {
         }
         int i = frames++;
         long stamp = Math.round(i * 1e9 / fps);
-        if (paced) pacer.waitUntil(stamp);
+        if (paced) pacer.waitUntil(clockOffset + stamp);
         return new Frame(image, i, stamp);
     }
 

@@ -106,6 +106,27 @@ class FrameSourceTest {
         }
     }
 
+    /**
+     * A looped replay keeps one clock across passes: a reader late at the loop's seam gets the pass's last frame, then
+     * skips into the next pass as far as is due (a clock restarted each pass would add the lateness up, pass by pass).
+     */
+    @Test
+    void aLoopedReplayIsPacedOnOneClockAcrossItsPasses() {
+        Path still = new Replay("still").folder;   // 45 frames at 50 fps: a pass lasts 0.9 s
+        try (LoopingSource s = FrameSources.loopedReplay(still, 50)) {
+            long start = System.nanoTime();
+            s.next().close();
+            while (System.nanoTime() - start < 1_100_000_000L) Thread.onSpinWait();   // frame 55 (the next pass's 11th) is due
+            try (Frame last = s.next()) {
+                assertThat(last.index()).as("the first pass's last frame").isEqualTo(44);
+            }
+            try (Frame late = s.next()) {
+                assertThat(late.index()).as("a frame of the second pass that is due by now").isGreaterThanOrEqualTo(55);
+                assertThat(s.passes()).isEqualTo(2);
+            }
+        }
+    }
+
     @Test
     void aBrokenTimestampFileIsNamedWithItsLine() throws Exception {
         Path dir = Files.createDirectory(tmp.resolve("broken"));

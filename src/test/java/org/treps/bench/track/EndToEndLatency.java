@@ -31,7 +31,6 @@ import org.treps.track.Frame;
 import org.treps.track.FrameSource;
 import org.treps.track.FrameSources;
 import org.treps.track.HeadTracker;
-import org.treps.track.LoopingSource;
 import org.treps.track.OpenCv;
 import org.treps.track.TrackingEvent;
 import org.treps.ui.TrackedView;
@@ -81,7 +80,7 @@ public final class EndToEndLatency {
         Map<Integer, Long> captured = new ConcurrentHashMap<>(), heard = new ConcurrentHashMap<>(), taken = new ConcurrentHashMap<>(),
                 due = new ConcurrentHashMap<>();
         long[] origin = {Long.MIN_VALUE};
-        FrameSource paced = new LoopingSource(() -> FrameSources.replay(folder, 30, true));
+        FrameSource paced = FrameSources.loopedReplay(folder, 30);   // as the kiosk's --replay --loop
         FrameSource stamped = new FrameSource() {
             @Override public Frame next() {
                 Frame f = paced.next();
