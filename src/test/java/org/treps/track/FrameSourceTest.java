@@ -81,6 +81,52 @@ class FrameSourceTest {
         }
     }
 
+    /**
+     * A reader that falls behind gets the newest frame that is due, as from a camera that overwrites its buffer, not
+     * the frames it missed one by one (each staler than the last: the replay once ran seconds behind under load).
+     */
+    @Test
+    void aLateReaderOfAPacedReplaySkipsToTheNewestDueFrame() {
+        Path still = new Replay("still").folder;
+        try (ImageSequenceSource s = new ImageSequenceSource(still, 50, true)) {
+            long start = System.nanoTime();
+            s.next().close();   // frame 0 starts the clock
+            // the reader is busy for 110 ms (five intervals and a half): frames 1-5 are due by then
+            while (System.nanoTime() - start < 110_000_000L) Thread.onSpinWait();
+            long asked = System.nanoTime();
+            try (Frame late = s.next()) {
+                long elapsed = asked - start, index = late.index();
+                assertThat(index).as("the newest frame due after %d ms", elapsed / 1_000_000).isGreaterThanOrEqualTo(5);
+                // never a frame from the future: handed out at once, or waited for at its own time
+                assertThat((System.nanoTime() - start) / 1e6).isGreaterThanOrEqualTo(index * 20.0 - 1);
+            }
+            try (Frame following = s.next()) {
+                assertThat(following.index()).isGreaterThan(5);
+            }
+        }
+    }
+
+    /**
+     * A looped replay keeps one clock across passes: a reader late at the loop's seam gets the pass's last frame, then
+     * skips into the next pass as far as is due (a clock restarted each pass would add the lateness up, pass by pass).
+     */
+    @Test
+    void aLoopedReplayIsPacedOnOneClockAcrossItsPasses() {
+        Path still = new Replay("still").folder;   // 45 frames at 50 fps: a pass lasts 0.9 s
+        try (LoopingSource s = FrameSources.loopedReplay(still, 50)) {
+            long start = System.nanoTime();
+            s.next().close();
+            while (System.nanoTime() - start < 1_100_000_000L) Thread.onSpinWait();   // frame 55 (the next pass's 11th) is due
+            try (Frame last = s.next()) {
+                assertThat(last.index()).as("the first pass's last frame").isEqualTo(44);
+            }
+            try (Frame late = s.next()) {
+                assertThat(late.index()).as("a frame of the second pass that is due by now").isGreaterThanOrEqualTo(55);
+                assertThat(s.passes()).isEqualTo(2);
+            }
+        }
+    }
+
     @Test
     void aBrokenTimestampFileIsNamedWithItsLine() throws Exception {
         Path dir = Files.createDirectory(tmp.resolve("broken"));
