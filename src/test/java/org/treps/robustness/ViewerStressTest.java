@@ -9,6 +9,9 @@ import java.util.List;
 import java.util.Set;
 import java.util.TreeMap;
 import java.util.concurrent.atomic.AtomicReference;
+import org.jogamp.java3d.Transform3D;
+import org.jogamp.vecmath.Matrix3d;
+import org.jogamp.vecmath.Vector3d;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.treps.compose.Surface;
@@ -46,13 +49,21 @@ class ViewerStressTest {
 
         List<ViewerWindow> windows = new ArrayList<>();
         for (int i = 0; i < SHADINGS.length; i++) windows.add(open(paintings.get(i), surfaces.get(i), SHADINGS[i], i));
-        // every universe draws a few frames (Java 3D's own count), however long a loaded machine takes: a fixed
-        // 1.5 s sleep said nothing about whether they had
+        // every universe draws a few frames (Java 3D's own count), however long a loaded machine takes. A viewer draws
+        // when something changes (it rests between tracker events), so each frame is asked for by moving the view a
+        // little, as an orbit drag would (a lighting change would not do: the flat viewer is unlit)
         long deadline = System.nanoTime() + 60_000_000_000L;
-        for (ViewerWindow w : windows)
-            while (FrameCounter.framesDrawn(w.viewer()) < 3) {
-                assertThat(System.nanoTime()).as("%s drew 3 frames within 60 s", w.frame().getTitle()).isLessThan(deadline);
-                Thread.sleep(20);
+        for (int k = 1; k <= 3; k++)
+            for (ViewerWindow w : windows) {
+                long before = FrameCounter.framesDrawn(w.viewer());
+                Transform3D moved = w.viewer().homeTransform();
+                moved.mul(new Transform3D(new Matrix3d(1, 0, 0, 0, 1, 0, 0, 0, 1),
+                        new Vector3d(0.01 * k, 0, 0), 1));
+                w.viewer().setViewTransform(moved);
+                while (FrameCounter.framesDrawn(w.viewer()) <= before) {
+                    assertThat(System.nanoTime()).as("%s drew frame %d within 60 s", w.frame().getTitle(), k).isLessThan(deadline);
+                    Thread.sleep(20);
+                }
             }
         for (ViewerWindow w : windows) assertThat(w.frame().isShowing()).isTrue();
         closeAll(windows);
