@@ -141,7 +141,8 @@ public final class HeadTracker implements AutoCloseable {
         boolean keep = false;
         try (FrameSource source = sources.get()) {
             processor = takeSpare();
-            long last = -1;
+            long first = -1, last = -1;
+            int intervals = 0;
             double interval = 0;
             while (active == Thread.currentThread()) {
                 if (processor.settings() != settings) processor.settings(settings);
@@ -153,10 +154,15 @@ public final class HeadTracker implements AutoCloseable {
                 if (active != Thread.currentThread()) break; // stopped while this frame was read
                 long now = System.nanoTime();
                 if (last >= 0) {
-                    double dt = (now - last) / 1e9;
-                    // exponential average with a time constant of about one second
-                    interval = interval == 0 ? dt : interval + Math.min(1, dt) * (dt - interval);
+                    double dt = (now - last) / 1e9, sinceFirst = (now - first) / 1e9;
+                    intervals++;
+                    // the mean interval over the first second, then an exponential average with a time constant of
+                    // about one second: seeding the average with the first interval alone let one short gap (a late
+                    // first frame, then the next one due at once) read as 60 fps from a 30 fps camera for a second
+                    interval = sinceFirst < 1 ? sinceFirst / intervals : interval + Math.min(1, dt) * (dt - interval);
                     fps = interval > 0 ? 1 / interval : 0;
+                } else {
+                    first = now;
                 }
                 last = now;
                 latest = event;

@@ -55,19 +55,25 @@ class HeadTrackerTest {
         CountDownLatch some = new CountDownLatch(5);
         tracker.addListener(e -> some.countDown());
         tracker.start();
-        assertThat(some.await(20, TimeUnit.SECONDS)).isTrue();
-        TrackedFrame frame = tracker.lastFrame();
-        assertThat(tracker.fps()).isBetween(5.0, 60.0); // a replay paced at 30 fps, on a busy machine
-        assertThat(frame).isNotNull();
-        assertThat(frame.image().width()).isEqualTo(320);
-        assertThat(frame.event().face()).isNotNull();
-        assertThat(frame.eyeWindow()).isEqualTo(frame.event().face()); // scale factor 1: the window is the box
-        // a grey frame comes back grey: r = g = b
-        int argb = frame.image().argb(10, 10);
-        assertThat((argb >> 16) & 0xFF).isEqualTo(argb & 0xFF);
-        long start = System.nanoTime();
-        tracker.stop();
-        assertThat((System.nanoTime() - start) / 1e6).isLessThan(1000);
+        long stopMillis;
+        try {
+            assertThat(some.await(20, TimeUnit.SECONDS)).isTrue();
+            TrackedFrame frame = tracker.lastFrame();
+            assertThat(tracker.fps()).isBetween(5.0, 60.0); // a replay paced at 30 fps, on a busy machine
+            assertThat(frame).isNotNull();
+            assertThat(frame.image().width()).isEqualTo(320);
+            assertThat(frame.event().face()).isNotNull();
+            assertThat(frame.eyeWindow()).isEqualTo(frame.event().face()); // scale factor 1: the window is the box
+            // a grey frame comes back grey: r = g = b
+            int argb = frame.image().argb(10, 10);
+            assertThat((argb >> 16) & 0xFF).isEqualTo(argb & 0xFF);
+        } finally {
+            // stopped whatever failed above: a tracker left running would fail the thread checks of the next tests
+            long start = System.nanoTime();
+            tracker.stop();
+            stopMillis = (System.nanoTime() - start) / 1_000_000;
+        }
+        assertThat(stopMillis).isLessThan(1000);
         assertThat(tracker.isRunning()).isFalse();
         assertThat(Thread.getAllStackTraces().keySet()).noneMatch(t -> t.getName().equals(HeadTracker.THREAD_NAME) && t.isAlive());
         tracker.stop(); // twice is fine
