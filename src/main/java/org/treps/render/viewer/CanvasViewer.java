@@ -1,8 +1,10 @@
 package org.treps.render.viewer;
 
 import java.awt.image.BufferedImage;
+import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
+import java.util.concurrent.atomic.AtomicLong;
 import java.util.function.Supplier;
 import java.util.function.DoubleFunction;
 import org.jogamp.java3d.Appearance;
@@ -76,7 +78,7 @@ public abstract class CanvasViewer implements AutoCloseable {
     private Appearance appearance;
     private Shape3D shape;
     private volatile FrameTick tick;
-    private final java.util.concurrent.atomic.AtomicLong offsetChanges = new java.util.concurrent.atomic.AtomicLong();
+    private final AtomicLong offsetChanges = new AtomicLong();
 
     protected CanvasViewer(Canvas3D canvas, RgbaImage colour, NormalMap normals, Lighting lighting) {
         this(canvas, colour, normals, null, Relief.NONE, lighting);
@@ -325,7 +327,7 @@ public abstract class CanvasViewer implements AutoCloseable {
         if (newColour.width() != colour.width() || newColour.height() != colour.height() || !newNormals.sameSize(colour.width(), colour.height()))
             throw new IllegalArgumentException("the viewer shows " + colour.width() + "x" + colour.height() + "; got a colour image "
                     + newColour.width() + "x" + newColour.height() + " and normals " + newNormals.width() + "x" + newNormals.height());
-        boolean colourChanged = newColour.pixels() != colour.pixels() && !java.util.Arrays.equals(newColour.pixels(), colour.pixels());
+        boolean colourChanged = newColour.pixels() != colour.pixels() && !Arrays.equals(newColour.pixels(), colour.pixels());
         boolean normalsChanged = newNormals != normals || step != normalsStep;
         normalsStep = step;
         colour = newColour;

@@ -42,8 +42,11 @@ public class MeshBenchmark {
 
     private HeightMap height;
 
-    @Setup public void setUp() {
-        height = map.equals("sample")
+    @Setup public void setUp() { height = heightMap(map); }
+
+    /** The map a {@code map} parameter names: "sample" (the bundled sample, Standard chain) or "relief4096". */
+    static HeightMap heightMap(String map) {
+        return map.equals("sample")
                 ? SurfaceBuilder.build(PaintingFiles.open(Path.of("samples/astronaut-strokes")), ChainPresets.load("standard")).heightMap()
                 : relief(4096, 4096, 7);
     }

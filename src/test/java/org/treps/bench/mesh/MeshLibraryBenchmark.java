@@ -1,6 +1,5 @@
 package org.treps.bench.mesh;
 
-import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
@@ -21,9 +20,6 @@ import org.openjdk.jmh.annotations.Scope;
 import org.openjdk.jmh.annotations.Setup;
 import org.openjdk.jmh.annotations.State;
 import org.openjdk.jmh.annotations.Warmup;
-import org.treps.compose.SurfaceBuilder;
-import org.treps.io.PaintingFiles;
-import org.treps.io.chain.ChainPresets;
 import org.treps.mesh.GreedyTriangulator;
 import org.treps.mesh.TopSurface;
 import org.treps.model.HeightMap;
@@ -54,9 +50,7 @@ public class MeshLibraryBenchmark {
     private Envelope canvas;
 
     @Setup public void setUp() {
-        height = map.equals("sample")
-                ? SurfaceBuilder.build(PaintingFiles.open(Path.of("samples/astronaut-strokes")), ChainPresets.load("standard")).heightMap()
-                : MeshBenchmark.relief(4096, 4096, 7);
+        height = MeshBenchmark.heightMap(map);
         TopSurface s = GreedyTriangulator.triangulateInOneRun(height, ERROR, Integer.MAX_VALUE);
         sites = new ArrayList<>(s.vertexCount());
         // vertices are numbered in insertion order: the four canvas corners, then the greedy picks
