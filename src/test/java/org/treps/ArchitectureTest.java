@@ -1,5 +1,6 @@
 package org.treps;
 
+import static com.tngtech.archunit.lang.syntax.ArchRuleDefinition.classes;
 import static com.tngtech.archunit.lang.syntax.ArchRuleDefinition.noClasses;
 import static com.tngtech.archunit.library.Architectures.layeredArchitecture;
 
@@ -31,19 +32,29 @@ class ArchitectureTest {
             .layer("rti").definedBy("org.treps.rti..")
             .layer("track").definedBy("org.treps.track..")
             .layer("ui").definedBy("org.treps.ui..")
+            // the gallery kiosk is an application on the viewers, the tracker and the GUI's tracked view: session,
+            // lock, log, status, ordered shutdown; cli only parses its options
+            .layer("kiosk").definedBy("org.treps.kiosk..")
             .layer("cli").definedBy("org.treps.cli..")
             .whereLayer("cli").mayNotBeAccessedByAnyLayer()
-            .whereLayer("ui").mayOnlyBeAccessedByLayers("cli")
-            .whereLayer("track").mayOnlyBeAccessedByLayers("ui", "cli")
+            .whereLayer("kiosk").mayOnlyBeAccessedByLayers("cli")
+            .whereLayer("ui").mayOnlyBeAccessedByLayers("kiosk", "cli")
+            .whereLayer("track").mayOnlyBeAccessedByLayers("ui", "kiosk", "cli")
             // rti renders its images with the CPU reference and writes files, so it sits on render and io
             .whereLayer("rti").mayOnlyBeAccessedByLayers("ui", "cli")
-            .whereLayer("render").mayOnlyBeAccessedByLayers("rti", "ui", "cli")
+            .whereLayer("render").mayOnlyBeAccessedByLayers("rti", "ui", "kiosk", "cli")
             .whereLayer("painterly").mayOnlyBeAccessedByLayers("ui", "cli")
-            .whereLayer("io").mayOnlyBeAccessedByLayers("painterly", "render", "rti", "track", "ui", "cli")
-            .whereLayer("mesh").mayOnlyBeAccessedByLayers("io", "painterly", "render", "rti", "track", "ui", "cli")
-            .whereLayer("compose").mayOnlyBeAccessedByLayers("mesh", "io", "painterly", "render", "rti", "track", "ui", "cli")
-            .whereLayer("filters").mayOnlyBeAccessedByLayers("compose", "mesh", "io", "painterly", "render", "rti", "track", "ui", "cli")
+            .whereLayer("io").mayOnlyBeAccessedByLayers("painterly", "render", "rti", "track", "ui", "kiosk", "cli")
+            .whereLayer("mesh").mayOnlyBeAccessedByLayers("io", "painterly", "render", "rti", "track", "ui", "kiosk", "cli")
+            .whereLayer("compose").mayOnlyBeAccessedByLayers("mesh", "io", "painterly", "render", "rti", "track", "ui", "kiosk", "cli")
+            .whereLayer("filters").mayOnlyBeAccessedByLayers("compose", "mesh", "io", "painterly", "render", "rti", "track", "ui", "kiosk", "cli")
             .because("lower layers must stay usable without the ones above (a batch server has no GUI, a filter has no file)");
+
+    @ArchTest
+    static final ArchRule cli_holds_no_kiosk_logic = classes()
+            .that().resideInAPackage("org.treps.cli..").and().haveSimpleNameStartingWith("Kiosk")
+            .should().haveSimpleNameStartingWith("KioskCommand")
+            .because("the kiosk application lives in org.treps.kiosk; the command only parses its options");
 
     @ArchTest
     static final ArchRule only_ui_touches_swing = noClasses()

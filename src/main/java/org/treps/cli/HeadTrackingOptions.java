@@ -1,5 +1,6 @@
 package org.treps.cli;
 
+import org.treps.kiosk.TrackedViewerOffset;
 import java.nio.file.Path;
 import org.treps.model.BadInputException;
 import org.treps.model.CameraSettings;
@@ -22,7 +23,8 @@ final class HeadTrackingOptions {
 
     @ArgGroup(exclusive = true, multiplicity = "0..1") Input input;
 
-    @Option(names = "--detector", paramLabel = "NAME", description = "haar, haar-alt2, profile, lbp, blazeface or blazeface-full (default: from the settings file, else blazeface-full).")
+    @Option(names = "--detector", paramLabel = "NAME", completionCandidates = DetectorNames.class,
+            description = "${COMPLETION-CANDIDATES} (default: from the settings file, else " + DetectorNames.DEFAULT + ").")
     String detector;
 
     @Option(names = "--settings", paramLabel = "FILE", description = "Camera settings file (default ~/.config/treps/camera.properties).")

@@ -1,6 +1,5 @@
 package org.treps.cli;
 
-import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import org.treps.io.InputFiles;
@@ -8,7 +7,14 @@ import org.treps.render.viewer.CanvasViewer;
 import org.treps.render.viewer.Canvases;
 import org.treps.render.viewer.GlTempFiles;
 import org.treps.render.viewer.HeadCoupling;
-import org.treps.render.viewer.ViewerWindow;
+import org.treps.kiosk.KioskCrashLog;
+import org.treps.kiosk.KioskLock;
+import org.treps.kiosk.KioskLog;
+import org.treps.kiosk.KioskRun;
+import org.treps.kiosk.KioskSettings;
+import org.treps.kiosk.KioskShutdown;
+import org.treps.kiosk.KioskStatus;
+import org.treps.kiosk.TrackedViewerOffset;
 import org.treps.render.viewer.Viewers;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -63,9 +69,22 @@ final class KioskCommand implements Callable<Integer> {
     @CommandLine.Spec CommandLine.Model.CommandSpec spec;
 
     @Override public Integer call() throws Exception {
+        // first of all: a SIGTERM during the surface build or the camera wait exits 0 too, not 143
+        try (KioskShutdown shutdown = KioskShutdown.onTerm()) {
+            try {
+                return kiosk(shutdown);
+            } finally {
+                // a run that failed half-way still stops what it started, the renderer above all, before the JVM exits
+                shutdown.stop("the kiosk could not go on");
+            }
+        }
+    }
+
+    private int kiosk(KioskShutdown shutdown) throws InterruptedException {
         ViewCommand.requireDisplay("kiosk");
         GlTempFiles.deleteOnExit();   // a kiosk restarted daily must leave the temp folder as it found it
-        KioskSettings file = KioskSettings.load(settingsFile != null ? settingsFile : KioskSettings.defaultPath());
+        Path settings = settingsFile != null ? settingsFile : KioskSettings.defaultPath();
+        KioskSettings file = KioskSettings.load(settings);
         boolean lockedMode = locked != null ? locked : file.locked();
         KioskLock.Chord chord = KioskLock.Chord.parse(exitChord != null ? exitChord : file.exitChord());
         if (!(statusEvery > 0)) throw new CommandLine.ParameterException(spec.commandLine(), "--status-every must be positive");
@@ -73,49 +92,25 @@ final class KioskCommand implements Callable<Integer> {
         PaintingSurfaces.Surface surface = maps.surface();
         Path log = logFile != null ? logFile : file.logFile(), status = statusFile != null ? statusFile : file.statusFile();
         // the log is appended to and the status rewritten: neither may be the painting, a map or a settings file
-        InputFiles inputs = surface.inputs().and(settingsFile != null ? settingsFile : KioskSettings.defaultPath(), tracking.settingsFileOrDefault(),
+        InputFiles inputs = surface.inputs().and(settings, tracking.settingsFileOrDefault(),
                 tracking.input != null ? tracking.input.replay : null);
         inputs.refuse(log);
         if (status != null) inputs.refuse(status);   // no status file unless asked for
-        PrintWriter err = spec.commandLine().getErr();
         String source = tracking.sourceDescription();
-        try (KioskLog kioskLog = KioskLog.open(log, err)) {
-            kioskLog.info("kiosk started: " + maps.title() + ", " + light.shading() + " shading, " + source + (lockedMode ? ", locked (exit: "
-                    + chord.text() + " or SIGTERM)" : "") + ", pid " + ProcessHandle.current().pid());
-            String why = run(kioskLog, new KioskStatus(status, source, lockedMode),
-                    lockedMode, chord, coupling, surface, source, file.retrySeconds(), err);
-            kioskLog.info("kiosk stopped: " + why);
-        }
-        return Main.OK;
-    }
-
-    private String run(KioskLog log, KioskStatus status, boolean lockedMode, KioskLock.Chord chord, HeadCoupling coupling,
-                       PaintingSurfaces.Surface surface, String source, double retrySeconds, PrintWriter err) throws InterruptedException {
+        KioskLog kioskLog = KioskLog.open(log, spec.commandLine().getErr());
+        shutdown.add(KioskShutdown.Stage.LOG, () -> {
+            kioskLog.info("kiosk stopped: " + shutdown.reason());
+            kioskLog.close();
+        });
+        kioskLog.info("kiosk started: " + maps.title() + ", " + light.shading() + " shading, " + source + (lockedMode ? ", locked (exit: "
+                + chord.text() + " or SIGTERM)" : "") + ", pid " + ProcessHandle.current().pid());
+        KioskCrashLog.report(kioskLog);
         CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(),
-                relief.maps(surface.heights(), surface.chainDepth()), relief.relief(null), light.lighting(),
-                notice -> log.info(notice));
-        String[] why = {"window closed"};
-        try (TrackedViewerOffset head = tracking.couple(tracking.open(), coupling, viewer.canvas());
-             KioskSession session = new KioskSession(viewer, coupling, head, source, retrySeconds, sweepSeconds, log, status,
-                     Math.round(statusEvery * 1000))) {
-            String notice = session.start(ViewCommand.CAMERA_WAIT_SECONDS);
-            ViewerWindow w = ViewerWindow.kiosk(viewer, "TRePS kiosk", notice == null ? null : notice + (lockedMode ? "" : " Esc exits."));
-            KioskLock lock = !lockedMode ? null : KioskLock.install(chord, () -> {
-                why[0] = "exit chord " + chord.text();
-                w.close();
-            }, what -> log.infoAtMostEvery("ignored " + what, 60, "locked: ignored " + what));
-            try (TermSignal term = TermSignal.onTerm(() -> {
-                session.close();
-                log.info("kiosk stopped: SIGTERM");
-                log.close();
-            })) {
-                ViewCommand.closeAfter(w, exitAfter);
-                log.info("window open: " + w.frame().getWidth() + "x" + w.frame().getHeight() + (lockedMode ? ", locked" : ", Esc exits"));
-                w.awaitClose();
-            } finally {
-                if (lock != null) lock.unlock();
-            }
-        }
-        return why[0];
+                relief.maps(surface.heights(), surface.chainDepth()), relief.relief(null), light.lighting(), kioskLog::info);
+        shutdown.add(KioskShutdown.Stage.SCREEN, viewer);
+        TrackedViewerOffset head = tracking.couple(tracking.open(), coupling, viewer.canvas());
+        new KioskRun(lockedMode, chord, sweepSeconds, file.retrySeconds(), Math.round(statusEvery * 1000), exitAfter)
+                .run(viewer, coupling, head, source, kioskLog, new KioskStatus(status, source, lockedMode), shutdown);
+        return Main.OK;
     }
 }

@@ -36,7 +36,8 @@ final class TrackCommand implements Callable<Integer> {
 
     @ArgGroup(exclusive = true, multiplicity = "1") Input input;
 
-    @Option(names = "--detector", paramLabel = "NAME", description = "haar, haar-alt2, profile, lbp, blazeface or blazeface-full (default: from the settings file, else blazeface-full)")
+    @Option(names = "--detector", paramLabel = "NAME", completionCandidates = DetectorNames.class,
+            description = "${COMPLETION-CANDIDATES} (default: from the settings file, else " + DetectorNames.DEFAULT + ").")
     String detector;
 
     @Option(names = "--csv", paramLabel = "OUT.csv", description = "write the rows here (default: standard output)") Path csv;

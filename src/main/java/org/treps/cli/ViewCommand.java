@@ -1,5 +1,6 @@
 package org.treps.cli;
 
+import org.treps.kiosk.TrackedViewerOffset;
 import java.io.PrintWriter;
 import java.util.function.Consumer;
 import java.util.concurrent.Callable;

@@ -44,7 +44,9 @@ public final class FacePicker {
         FaceCandidate rival = candidates.stream().filter(c -> c != mine && c.box().width() >= CLEARLY_LARGER * ownerWidth)
                 .max(bySize).orElse(null);
         if (rival == null) {
-            challenger = null;
+            // a frame without the rival is a dropout until the gap runs out: clearing it here let a single missed
+            // detection restart the challenger's second, so at 30 fps a real nearer visitor almost never got through
+            if (challenger != null && seconds - challengerSeen > CHALLENGER_GAP_SECONDS) challenger = null;
         } else if (challenger != null && seconds - challengerSeen <= CHALLENGER_GAP_SECONDS && plausible(challenger, rival.box())) {
             challenger = rival.box();
             challengerSeen = seconds;

@@ -20,6 +20,18 @@ class MainCommandsTest {
         }
     }
 
+    @Test void the_detector_help_of_view_kiosk_and_track_names_every_detector_and_the_real_default() {
+        String truth = org.treps.model.CameraSettings.DETECTOR.defaultValue().cliName();
+        assertThat(DetectorNames.DEFAULT).as("the constant the help shows").isEqualTo(truth);
+        for (String command : new String[] {"view", "kiosk", "track"}) {
+            Cli r = Cli.run(command, "--help");
+            String help = r.out().replaceAll("\\s+", " ");
+            assertThat(help).as(command).contains("else " + truth + ")");
+            for (org.treps.model.CameraSettings.Detector d : org.treps.model.CameraSettings.Detector.values())
+                assertThat(help).as(command + " lists " + d).contains(d.cliName());
+        }
+    }
+
     @Test void help_names_any_command() {
         Cli r = Cli.run("help", "build");
         assertThat(r.code()).as(r.toString()).isEqualTo(Main.OK);

@@ -41,6 +41,34 @@ class FacePickerTest {
     }
 
     @Test
+    void aChallengerWhoseDetectionsDropOutBrieflyStillTakesOverAfterASecond() {
+        FacePicker p = new FacePicker();
+        FaceCandidate owner = face(50, 60, 40);
+        p.pick(List.of(owner), 0);
+        FaceCandidate nearer = face(200, 40, 60);
+        // at 30 fps the detector misses the nearer face in every third frame: gaps of 1/30 s, far below the allowance
+        int took = -1;
+        for (int i = 1; i < 60 && took < 0; i++) {
+            List<FaceCandidate> seen = i % 3 == 0 ? List.of(owner) : List.of(owner, nearer);
+            if (p.pick(seen, i / 30.0) == nearer) took = i;
+        }
+        assertThat(took).as("frame the nearer face took over").isBetween(31, 33);
+    }
+
+    @Test
+    void aChallengerGoneLongerThanTheAllowanceStartsItsSecondAgain() {
+        FacePicker p = new FacePicker();
+        FaceCandidate owner = face(50, 60, 40);
+        p.pick(List.of(owner), 0);
+        FaceCandidate nearer = face(200, 40, 60);
+        for (int i = 1; i <= 20; i++) p.pick(List.of(owner, nearer), i / 30.0);
+        for (int i = 21; i <= 30; i++) p.pick(List.of(owner), i / 30.0);   // a third of a second away
+        // back at frame 31: its second counts from there, so at frame 45 (where an unbroken run would have won) the owner holds
+        for (int i = 31; i <= 60; i++) assertThat(p.pick(List.of(owner, nearer), i / 30.0)).as("frame %d", i).isSameAs(owner);
+        assertThat(p.pick(List.of(owner, nearer), 61 / 30.0)).isSameAs(nearer);
+    }
+
+    @Test
     void aPasserByLargerForLessThanASecondNeverTakesOver() {
         FacePicker p = new FacePicker();
         FaceCandidate owner = face(50, 60, 40);

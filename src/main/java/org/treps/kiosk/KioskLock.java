@@ -1,4 +1,4 @@
-package org.treps.cli;
+package org.treps.kiosk;
 
 import java.awt.AWTEvent;
 import java.awt.EventQueue;
@@ -19,15 +19,15 @@ import org.treps.model.BadInputException;
  * {@code onChord}. Filtering at the queue, rather than in the viewer's listeners, also covers the orbit behaviour's
  * own mouse listeners and whatever component has the focus. Mouse motion still passes: it only moves the light.
  */
-final class KioskLock extends EventQueue {
+public final class KioskLock extends EventQueue {
     /** A key with modifiers, as AWT reports them in {@link InputEvent#getModifiersEx()}. */
-    record Chord(int keyCode, int modifiers, String text) {
-        static final String DEFAULT = "ctrl+alt+Q";
+    public record Chord(int keyCode, int modifiers, String text) {
+        public static final String DEFAULT = "ctrl+alt+Q";
         private static final int MODIFIER_MASK = InputEvent.CTRL_DOWN_MASK | InputEvent.ALT_DOWN_MASK
                 | InputEvent.SHIFT_DOWN_MASK | InputEvent.META_DOWN_MASK | InputEvent.ALT_GRAPH_DOWN_MASK;
 
         /** "ctrl+alt+Q", "ctrl+shift+F12": modifiers (ctrl, alt, shift, meta, altgr) then one key, joined by '+'. */
-        static Chord parse(String text) {
+        public static Chord parse(String text) {
             String[] parts = text.trim().split("\\s*\\+\\s*");
             int mods = 0;
             for (int i = 0; i < parts.length - 1; i++) {

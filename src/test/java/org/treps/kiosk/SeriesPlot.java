@@ -1,4 +1,4 @@
-package org.treps.cli;
+package org.treps.kiosk;
 
 import java.awt.BasicStroke;
 import java.awt.Color;

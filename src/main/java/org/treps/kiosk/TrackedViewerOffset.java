@@ -1,4 +1,4 @@
-package org.treps.cli;
+package org.treps.kiosk;
 
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
@@ -16,14 +16,14 @@ import org.treps.track.TrackingEvent;
  * poll never waits on the tracker thread; it tells the viewer of each new offset (the viewer draws on change). Closing
  * it stops the tracker.
  */
-final class TrackedViewerOffset implements ViewerOffset.Notifying, AutoCloseable {
+public final class TrackedViewerOffset implements ViewerOffset.Notifying, AutoCloseable {
     private final HeadTracker tracker;
     private volatile TrackingEvent handedOut = TrackingEvent.idle();
     private volatile Function<TrackingEvent, ViewerOffset> mapping = TrackedViewerOffset::offsetOf;
     /** Tells the viewer of each new offset, so it draws on tracker events rather than free-running. */
     private final ViewerOffset.Notifying follower;
 
-    TrackedViewerOffset(HeadTracker tracker) {
+    public TrackedViewerOffset(HeadTracker tracker) {
         this.tracker = tracker;
         this.follower = TrackedView.follow(tracker, e -> mapping.apply(e));
     }
@@ -38,7 +38,7 @@ final class TrackedViewerOffset implements ViewerOffset.Notifying, AutoCloseable
      * settings' screen geometry ({@link WindowEye}), in the window {@code aspect} (height / width) gives now.
      * Used with an off-axis {@code HeadCoupling}.
      */
-    TrackedViewerOffset asWindow(DoubleSupplier aspect) {
+    public TrackedViewerOffset asWindow(DoubleSupplier aspect) {
         mapping = e -> TrackedView.window(e, tracker.settings(), aspect.getAsDouble());
         return this;
     }
@@ -46,7 +46,7 @@ final class TrackedViewerOffset implements ViewerOffset.Notifying, AutoCloseable
     /**
      * The seed's tilt with the settings' painting rotation (under {@link TrackedView#tiltCoupling}).
      */
-    TrackedViewerOffset asTilt() {
+    public TrackedViewerOffset asTilt() {
         mapping = e -> TrackedView.tilt(e, tracker.settings());
         return this;
     }
@@ -62,14 +62,14 @@ final class TrackedViewerOffset implements ViewerOffset.Notifying, AutoCloseable
     /** The event behind the offset {@link #current()} last returned (tests compare the viewer's pose with it). */
     TrackingEvent lastHandedOut() { return handedOut; }
 
-    HeadTracker tracker() { return tracker; }
+    public HeadTracker tracker() { return tracker; }
 
     /**
      * Starts the tracker and waits until it has delivered its first frame or failed (a missing camera fails at
      * once), at most {@code seconds}. Returns the one-line failure, or null while it runs; {@code laterFailure}
      * hears of a failure after that (a camera unplugged mid-session), on the tracker thread.
      */
-    String start(double seconds, Consumer<String> laterFailure) throws InterruptedException {
+    public String start(double seconds, Consumer<String> laterFailure) throws InterruptedException {
         CountDownLatch settled = new CountDownLatch(1);
         Object lock = new Object();
         boolean[] answered = {false};

@@ -1,4 +1,4 @@
-package org.treps.cli;
+package org.treps.kiosk;
 
 import java.io.IOException;
 import java.io.PrintWriter;
@@ -23,7 +23,7 @@ import org.treps.model.BadInputException;
  * for months holds at most 5 MB of log and the newest lines are always in the plain name. Every line also goes
  * to standard error, which systemd keeps in its journal; stack traces go to the file only.
  */
-final class KioskLog implements AutoCloseable {
+public final class KioskLog implements AutoCloseable {
     static final long LIMIT_BYTES = 1 << 20;
     static final int OLD_FILES = 4;
     private static final DateTimeFormatter TIME = DateTimeFormatter.ISO_INSTANT.withZone(ZoneOffset.UTC);
@@ -34,6 +34,8 @@ final class KioskLog implements AutoCloseable {
     private final Map<String, Long> lastSaid = new ConcurrentHashMap<>();
     private Writer out;
     private long size;
+    private long nextRotationTry = Long.MIN_VALUE;
+    private static final long ROTATION_RETRY_NANOS = 60_000_000_000L;
 
     private KioskLog(Path path, PrintWriter err, long limit) {
         this.path = path;
@@ -42,7 +44,7 @@ final class KioskLog implements AutoCloseable {
     }
 
     /** Opens (appends to) the log at {@code path}. */
-    static KioskLog open(Path path, PrintWriter err) {
+    public static KioskLog open(Path path, PrintWriter err) {
         return open(path, err, LIMIT_BYTES);
     }
 
@@ -60,7 +62,7 @@ final class KioskLog implements AutoCloseable {
     /** The file that holds the newest lines. */
     Path path() { return path; }
 
-    void info(String line) { write("INFO", line, null); }
+    public void info(String line) { write("INFO", line, null); }
 
     void warn(String line) { write("WARNING", line, null); }
 
@@ -90,27 +92,48 @@ final class KioskLog implements AutoCloseable {
             b.append(trace);
         }
         byte[] bytes = b.toString().getBytes(StandardCharsets.UTF_8);
+        if (size > 0 && size + bytes.length > limit && System.nanoTime() >= nextRotationTry) {
+            try {
+                rotate();
+            } catch (IOException e) {
+                // the line still goes to the file, which grows past its limit until a rotation succeeds (tried again a
+                // minute later, not on every line)
+                nextRotationTry = System.nanoTime() + ROTATION_RETRY_NANOS;
+                complain("cannot rotate the kiosk log " + path + " (" + e + ")");
+            }
+        }
         try {
-            if (size > 0 && size + bytes.length > limit) rotate();
             out.write(b.toString());
             out.flush();
             size += bytes.length;
         } catch (IOException e) {
             // a full disk must not take the kiosk down; standard error still has the line
-            synchronized (err) {
-                err.println("treps: cannot write the kiosk log " + path + " (" + e.getMessage() + ")");
-                err.flush();
-            }
+            complain("cannot write the kiosk log " + path + " (" + e.getMessage() + ")");
         }
     }
 
+    private void complain(String line) {
+        synchronized (err) {
+            err.println("treps: " + line);
+            err.flush();
+        }
+    }
+
+    /**
+     * Shifts the generations and starts a fresh file. Whatever fails on the way (a full disk, a read-only old file),
+     * the log is open again afterwards, appending to the plain name: a rotation that failed once used to leave the
+     * writer closed, and every later line of the run was lost.
+     */
     private void rotate() throws IOException {
         out.close();
-        Files.deleteIfExists(generation(OLD_FILES));
-        for (int g = OLD_FILES - 1; g >= 1; g--)
-            if (Files.exists(generation(g))) Files.move(generation(g), generation(g + 1), StandardCopyOption.REPLACE_EXISTING);
-        Files.move(path, generation(1), StandardCopyOption.REPLACE_EXISTING);
-        reopen();
+        try {
+            Files.deleteIfExists(generation(OLD_FILES));
+            for (int g = OLD_FILES - 1; g >= 1; g--)
+                if (Files.exists(generation(g))) Files.move(generation(g), generation(g + 1), StandardCopyOption.REPLACE_EXISTING);
+            Files.move(path, generation(1), StandardCopyOption.REPLACE_EXISTING);
+        } finally {
+            reopen();
+        }
     }
 
     private void reopen() throws IOException {

@@ -1,4 +1,4 @@
-package org.treps.cli;
+package org.treps.kiosk;
 
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
@@ -17,7 +17,7 @@ import org.treps.track.TrackingEvent;
  * A visitor is counted when a face is tracked after the view had come to rest at the centre, i.e. after the
  * previous visitor had gone for longer than the hold and ease times.
  */
-final class KioskStatus {
+public final class KioskStatus {
     private static final long HOUR_NANOS = 3_600_000_000_000L;
     private final Path file;
     private final long startedNanos = System.nanoTime();
@@ -34,7 +34,7 @@ final class KioskStatus {
     private String state = "starting";
 
     /** @param source what the tracker reads ("camera 0", "replay frames/"), or null without tracking */
-    KioskStatus(Path file, String source, boolean locked) {
+    public KioskStatus(Path file, String source, boolean locked) {
         this.file = file;
         this.source = source;
         this.locked = locked;

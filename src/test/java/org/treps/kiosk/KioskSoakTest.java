@@ -1,4 +1,4 @@
-package org.treps.cli;
+package org.treps.kiosk;
 
 import static org.assertj.core.api.Assertions.assertThat;
 

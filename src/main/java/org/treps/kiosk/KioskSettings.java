@@ -1,4 +1,4 @@
-package org.treps.cli;
+package org.treps.kiosk;
 
 import java.io.IOException;
 import java.io.Reader;
@@ -18,15 +18,15 @@ import org.treps.model.BadInputException;
  * @param statusFile   null for none
  * @param retrySeconds how often a lost camera is re-opened
  */
-record KioskSettings(boolean locked, String exitChord, Path logFile, Path statusFile, double retrySeconds) {
+public record KioskSettings(boolean locked, String exitChord, Path logFile, Path statusFile, double retrySeconds) {
     private static final Set<String> KEYS = Set.of("locked", "exit-chord", "log-file", "status-file", "retry-seconds");
 
-    static KioskSettings defaults() {
+    public static KioskSettings defaults() {
         return new KioskSettings(false, KioskLock.Chord.DEFAULT, stateDir().resolve("kiosk.log"), null, 3);
     }
 
     /** ~/.config/treps/kiosk.properties ($XDG_CONFIG_HOME respected; {@code treps.config.dir} overrides, for tests). */
-    static Path defaultPath() {
+    public static Path defaultPath() {
         String dir = System.getProperty("treps.config.dir");
         if (dir != null && !dir.isBlank()) return Path.of(dir, "kiosk.properties");
         String xdg = System.getenv("XDG_CONFIG_HOME");
@@ -35,7 +35,7 @@ record KioskSettings(boolean locked, String exitChord, Path logFile, Path status
     }
 
     /** ~/.local/state/treps ($XDG_STATE_HOME respected; {@code treps.state.dir} overrides, for tests). */
-    static Path stateDir() {
+    public static Path stateDir() {
         String dir = System.getProperty("treps.state.dir");
         if (dir != null && !dir.isBlank()) return Path.of(dir);
         String xdg = System.getenv("XDG_STATE_HOME");
@@ -44,7 +44,7 @@ record KioskSettings(boolean locked, String exitChord, Path logFile, Path status
     }
 
     /** The settings in {@code file}, or the defaults when it does not exist. */
-    static KioskSettings load(Path file) {
+    public static KioskSettings load(Path file) {
         KioskSettings d = defaults();
         if (!Files.exists(file)) return d;
         Properties p = new Properties();

@@ -1,9 +1,9 @@
-package org.treps.cli;
+package org.treps.kiosk;
 
 import static org.assertj.core.api.Assertions.assertThat;
-import static org.treps.cli.KioskProcess.PYTHON;
-import static org.treps.cli.KioskProcess.field;
-import static org.treps.cli.KioskProcess.run;
+import static org.treps.kiosk.KioskProcess.PYTHON;
+import static org.treps.kiosk.KioskProcess.field;
+import static org.treps.kiosk.KioskProcess.run;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -18,7 +18,7 @@ import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.treps.cli.KioskProcess.LogLine;
+import org.treps.kiosk.KioskProcess.LogLine;
 import org.treps.render.viewer.Canvases;
 
 /**

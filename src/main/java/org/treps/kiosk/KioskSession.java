@@ -1,4 +1,4 @@
-package org.treps.cli;
+package org.treps.kiosk;
 
 import java.util.Locale;
 import java.util.concurrent.Executors;
@@ -103,7 +103,7 @@ final class KioskSession implements SelfHealingTracker.Listener, AutoCloseable {
     @Override public void trackingOff(String why) {
         sweep();
         status.tracking(false);
-        String line = ViewCommand.trackingOff(why, SWEEP);
+        String line = KioskRun.trackingOff(why, SWEEP);
         if (firstNotice == null) firstNotice = line;
         log.warn(line);
         writeStatus();

@@ -1,4 +1,4 @@
-package org.treps.cli;
+package org.treps.kiosk;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
@@ -68,6 +68,20 @@ class KioskPartsTest {
         assertThat(Files.readString(file.resolveSibling("kiosk.log.1")) + Files.readString(file)).contains("line 0499");
         assertThat(String.join("\n", Files.readAllLines(file.resolveSibling("kiosk.log.4")))).doesNotContain("line 0000 ");
         assertThat(err.toString()).contains("treps: line 0000 of a long run").contains("treps: tracker error").doesNotContain("deep down");
+    }
+
+    @Test void aRotationThatFailsLeavesTheLogWritingToItsPlainName() throws IOException {
+        Path file = dir.resolve("kiosk.log");
+        // the oldest generation is a folder with a file in it: deleting it fails, as on a disk gone read-only there
+        Files.createDirectories(file.resolveSibling("kiosk.log.4"));
+        Files.writeString(file.resolveSibling("kiosk.log.4").resolve("held"), "x");
+        StringWriter err = new StringWriter();
+        try (KioskLog log = KioskLog.open(file, new PrintWriter(err), 500)) {
+            for (int i = 0; i < 40; i++) log.info(String.format("line %04d before and after a failed rotation", i));
+        }
+        assertThat(err.toString()).contains("cannot rotate the kiosk log");
+        String kept = Files.readString(file);
+        for (int i = 0; i < 40; i++) assertThat(kept).as("every line, the failed rotation's own included").contains(String.format("line %04d ", i));
     }
 
     @Test void aRepeatedKindOfLineIsLoggedOncePerPeriod() throws IOException {

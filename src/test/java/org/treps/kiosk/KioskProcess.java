@@ -1,8 +1,9 @@
-package org.treps.cli;
+package org.treps.kiosk;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
+import org.treps.cli.Main;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -36,19 +37,28 @@ final class KioskProcess implements AutoCloseable {
     }
 
     static KioskProcess start(Path dir, String... jvmOptions) throws IOException {
+        return start(dir, SAMPLE, jvmOptions);
+    }
+
+    /**
+     * A kiosk on {@code sample}, started in {@code dir} as its working folder, with HotSpot's crash report pointed at
+     * the state folder as ./treps does (a crash anywhere leaves an hs_err file under {@code dir}).
+     */
+    static KioskProcess start(Path dir, Path sample, String... jvmOptions) throws IOException {
         Path frames = Files.createDirectories(dir.resolve("frames"));
         try (Stream<Path> files = Files.list(Path.of("src/test/resources/track/moving"))) {
             for (Path f : files.toList()) Files.copy(f, frames.resolve(f.getFileName()));
         }
         Path tmp = Files.createDirectories(dir.resolve("tmp"));
         List<String> cmd = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(), "-Xmx512m"));
+        cmd.add("-XX:ErrorFile=" + dir.resolve("state").resolve("hs_err_pid%p.log"));
         cmd.addAll(List.of(jvmOptions));
         cmd.addAll(List.of("-Djava.io.tmpdir=" + tmp, "-Dtreps.state.dir=" + dir.resolve("state"),
                 "-Dtreps.config.dir=" + dir.resolve("config"), "-cp", System.getProperty("java.class.path"), Main.class.getName(),
-                "kiosk", SAMPLE.toString(), "--replay", frames.toString(), "--loop", "--locked",
+                "kiosk", sample.toString(), "--replay", frames.toString(), "--loop", "--locked",
                 "--settings", dir.resolve("no-camera.properties").toString(), "--status-file", dir.resolve("status/kiosk.json").toString(),
                 "--status-every", "1"));
-        ProcessBuilder pb = new ProcessBuilder(cmd).redirectErrorStream(true).redirectOutput(dir.resolve("kiosk-output.txt").toFile());
+        ProcessBuilder pb = new ProcessBuilder(cmd).directory(dir.toFile()).redirectErrorStream(true).redirectOutput(dir.resolve("kiosk-output.txt").toFile());
         // what ./treps sets for a kiosk
         pb.environment().put("OPENCV_LOG_LEVEL", "ERROR");
         pb.environment().put("MALLOC_ARENA_MAX", "2");

@@ -1,0 +1,95 @@
+package org.treps.kiosk;
+
+import org.treps.render.viewer.CanvasViewer;
+import org.treps.render.viewer.HeadCoupling;
+import org.treps.render.viewer.ViewerWindow;
+
+/**
+ * One kiosk on screen, from the tracker's start to the window's close: the session (tracker, light sweep, monitor),
+ * the full-screen window and, locked, the event-queue lock. Every part is handed to the {@link KioskShutdown}, which
+ * stops them in order whatever ends the run.
+ *
+ * @param locked     only the exit chord (or SIGTERM) ends it
+ * @param exitAfter  seconds until it closes by itself, or null (tests, demos)
+ */
+public record KioskRun(boolean locked, KioskLock.Chord chord, double sweepSeconds, double retrySeconds, long statusEveryMillis,
+                       Double exitAfter) {
+    /** How long {@link #run} waits for the camera's first frame before the window opens with the light sweeping. */
+    public static final double CAMERA_WAIT_SECONDS = 3;
+
+    /**
+     * Shows {@code viewer} full screen driven by {@code head} until the run ends; returns why it ended ("window
+     * closed", "exit chord ctrl+alt+Q"). The viewer, the tracker and the window are all stopped when it returns.
+     */
+    public String run(CanvasViewer viewer, HeadCoupling coupling, TrackedViewerOffset head, String source, KioskLog log, KioskStatus status,
+                      KioskShutdown shutdown) throws InterruptedException {
+        String[] why = {"window closed"};
+        KioskSession session = new KioskSession(viewer, coupling, head, source, retrySeconds, sweepSeconds, log, status, statusEveryMillis);
+        shutdown.add(KioskShutdown.Stage.DRIVERS, head);
+        shutdown.add(KioskShutdown.Stage.DRIVERS, session);
+        // the viewer alone until the window has it: SIGTERM during the camera wait must still close the universe first
+        shutdown.add(KioskShutdown.Stage.SCREEN, viewer);
+        String notice = session.start(CAMERA_WAIT_SECONDS);
+        // Esc or a close request (unlocked) closes the window and viewer on the event thread; the rest stops below
+        ViewerWindow w = ViewerWindow.kiosk(viewer, "TRePS kiosk", notice == null ? null : notice + (locked ? "" : " Esc exits."));
+        shutdown.add(KioskShutdown.Stage.SCREEN, onEventThread(w::close));
+        KioskLock lock = !locked ? null : KioskLock.install(chord, () -> {
+            why[0] = "exit chord " + chord.text();
+            stopOnEventThread(shutdown, why[0]);
+        }, what -> log.infoAtMostEvery("ignored " + what, 60, "locked: ignored " + what));
+        if (lock != null) shutdown.add(KioskShutdown.Stage.LOG, lock::unlock);
+        closeAfter(shutdown, exitAfter);
+        log.info("window open: " + w.frame().getWidth() + "x" + w.frame().getHeight() + (locked ? ", locked" : ", Esc exits"));
+        w.awaitClose();
+        // the window closed: make sure every part has stopped before the caller logs the end and the JVM exits
+        shutdown.stop(why[0]);
+        return shutdown.reason() != null ? shutdown.reason() : why[0];
+    }
+
+    /**
+     * The shutdown run from the event thread (a key, the chord): it closes the window on this very thread, so it must
+     * not wait for the event thread; the drivers stop on a thread of their own first, then the window.
+     */
+    private static void stopOnEventThread(KioskShutdown shutdown, String why) {
+        Thread t = new Thread(() -> stopQuietly(shutdown, why), "treps-kiosk-stop");
+        t.setDaemon(false);
+        t.start();
+    }
+
+    private static void stopQuietly(KioskShutdown shutdown, String why) {
+        try {
+            shutdown.stop(why);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    /** {@code action} run on the event thread, waited for, as a part: Java 3D's canvas and AWT's window belong to it. */
+    private static AutoCloseable onEventThread(Runnable action) {
+        return () -> {
+            if (java.awt.EventQueue.isDispatchThread()) action.run();
+            else java.awt.EventQueue.invokeAndWait(action);   // an exception in it reaches the shutdown, which goes on
+        };
+    }
+
+    private static void closeAfter(KioskShutdown shutdown, Double seconds) {
+        if (seconds == null) return;
+        Thread t = new Thread(() -> {
+            try {
+                Thread.sleep((long) (seconds * 1000));
+            } catch (InterruptedException e) {
+                return;
+            }
+            stopQuietly(shutdown, "window closed");
+        }, "treps-exit-after");
+        t.setDaemon(true);
+        t.start();
+    }
+
+    /** The kiosk's line when tracking fails: what failed, then what the picture does instead. */
+    static String trackingOff(String failure, String instead) {
+        int cut = failure.indexOf("; head tracking is off");
+        return (cut >= 0 ? failure.substring(0, cut) : failure) + "; head tracking is off, " + instead;
+    }
+
+}
