@@ -38,6 +38,8 @@ class KioskSoakTest {
     static final double RSS_MB_PER_HOUR = 20;
     /** Threads and file descriptors must come back: at most this many above the first sample after the warm-up, ever. */
     static final int THREADS_ABOVE = 2, FILES_ABOVE = 4;
+    /** The late frame rate may be this fraction of the early one: below it, the kiosk is slowing down. */
+    static final double SLOWDOWN_ALLOWED = 0.8;
     @TempDir Path dir;
 
     record Sample(double minutes, double heapMb, double rssMb, int threads, int javaThreads, int files, double fps, long frames) {}
@@ -158,8 +160,15 @@ class KioskSoakTest {
             assertThat(s.threads()).as("OS threads at minute %.1f", s.minutes()).isLessThanOrEqualTo(threads0 + THREADS_ABOVE);
             assertThat(s.files()).as("open files at minute %.1f", s.minutes()).isLessThanOrEqualTo(files0 + FILES_ABOVE);
         });
-        // the screen kept being drawn all along
+        // the screen kept being drawn all along...
         for (int i = 1; i < samples.size(); i++) assertThat(samples.get(i).frames()).isGreaterThan(samples.get(i - 1).frames());
+        // ...and no slower at the end than at the start: the frame rate's median over the last third of the settled
+        // run is at least SLOWDOWN_ALLOWED of the first third's (the name promises it; the camera's one-minute gaps
+        // lower single samples, which the medians ignore)
+        int third = Math.max(1, settled.size() / 3);
+        double early = median(settled.subList(0, third).stream().map(Sample::fps).toList());
+        double late = median(settled.subList(settled.size() - third, settled.size()).stream().map(Sample::fps).toList());
+        assertThat(late).as("median fps of the last third against the first third's %.1f", early).isGreaterThanOrEqualTo(SLOWDOWN_ALLOWED * early);
     }
 
     /** Plots one series and adds its line to the summary; returns its slope per minute after the warm-up. */
