@@ -1,17 +1,12 @@
 package org.treps.cli;
 
 import java.io.IOException;
-import java.io.UncheckedIOException;
-import java.nio.file.DirectoryStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
-import java.util.ArrayList;
-import java.util.Comparator;
-import java.util.List;
 import java.util.concurrent.Callable;
 import java.util.regex.Pattern;
 import java.util.stream.Stream;
+import org.treps.io.AtomicFolders;
 import org.treps.io.ImageFiles;
 import org.treps.io.StrokeFileWriter;
 import org.treps.painterly.PainterlyRenderer;
@@ -31,6 +26,7 @@ import picocli.CommandLine.Parameters;
 final class PaintCommand implements Callable<Integer> {
     /** Files a stroke painting folder holds; anything matching is ours to replace. */
     private static final Pattern PAINTING_FILE = Pattern.compile("painting\\.(xml|png)|strokes-\\d+\\.png");
+    private static final AtomicFolders.Kind PAINTING = new AtomicFolders.Kind("stroke painting", n -> PAINTING_FILE.matcher(n).matches());
 
     @Spec CommandSpec spec;
 
@@ -60,93 +56,43 @@ final class PaintCommand implements Callable<Integer> {
         if (chosen == null) throw new BadInputException("--style: unknown style '" + style + "'; choose one of " + PainterlyStyle.names());
         if (strokes != null && strokes < 1) throw new BadInputException("--strokes: need at least 1, was " + strokes);
         if (width != null && (width < 8 || width > 8192)) throw new BadInputException("--width: need 8..8192 pixels, was " + width);
-        boolean replacing = checkOutputFolder();
+        checkOutputFolder();
         RgbaImage image = ImageFiles.read(photo);
         if (width != null) image = PainterlyRenderer.resize(image, width);
         PainterlyRenderer.Settings settings = new PainterlyRenderer.Settings(chosen, strokes == null ? 0 : strokes, seed);
-        // an earlier painting is replaced only once the new one is complete: paint next to it, then move in
-        Path work = replacing ? scratchFolder() : out;
-        PainterlyRenderer.Summary summary;
-        try {
+        // painted beside the folder and swapped in whole: an earlier painting stays complete until the new one is,
+        // and none of its atlas pages outlives it
+        PainterlyRenderer.Summary[] summary = new PainterlyRenderer.Summary[1];
+        RgbaImage toPaint = image;
+        AtomicFolders.write(out, PAINTING, work -> {
             try (ConsoleProgress progress = new ConsoleProgress("painting")) {
-                summary = PainterlyRenderer.paint(image, settings, work, progress);
+                summary[0] = PainterlyRenderer.paint(toPaint, settings, work, progress);
             }
-            if (replacing) moveInto(work, summary.atlasPages());
-        } finally {
-            if (replacing) deleteFolder(work);
-        }
-        removeStalePages(summary.atlasPages());
-        spec.commandLine().getOut().printf("%s: %dx%d, %d strokes in %d layers, %d atlas page%s%n", out, summary.width(), summary.height(),
-                summary.strokes(), summary.radii().size(), summary.atlasPages(), summary.atlasPages() == 1 ? "" : "s");
+        }, photo);
+        PainterlyRenderer.Summary done = summary[0];
+        spec.commandLine().getOut().printf("%s: %dx%d, %d strokes in %d layers, %d atlas page%s%n", out, done.width(), done.height(),
+                done.strokes(), done.radii().size(), done.atlasPages(), done.atlasPages() == 1 ? "" : "s");
         spec.commandLine().getOut().flush();
         return Main.OK;
     }
 
-    private Path scratchFolder() {
-        Path parent = out.toAbsolutePath().normalize().getParent();
-        try {
-            return Files.createTempDirectory(parent, "." + out.getFileName() + ".painting-");
-        } catch (IOException e) {
-            throw new BadInputException(parent, "cannot make a scratch folder to paint in (" + e.getMessage() + ")", e);
-        }
-    }
-
-    /** Moves the new painting's files over the old ones; painting.xml last, so it never names a page not yet there. */
-    private void moveInto(Path work, int pages) {
-        List<String> names = new ArrayList<>();
-        for (int p = 0; p < pages; p++) names.add("strokes-" + p + ".png");
-        names.add(StrokeFileWriter.IMAGE_NAME);
-        names.add(StrokeFileWriter.XML_NAME);
-        for (String name : names) {
-            try {
-                Files.move(work.resolve(name), out.resolve(name), StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-            } catch (IOException e) {
-                throw new BadInputException(out.resolve(name), "cannot move the new painting into place (" + e.getMessage() + ")", e);
-            }
-        }
-    }
-
-    private static void deleteFolder(Path folder) {
-        try (Stream<Path> files = Files.walk(folder)) {
-            for (Path f : files.sorted(Comparator.reverseOrder()).toList()) Files.deleteIfExists(f);
-        } catch (IOException | UncheckedIOException e) {
-            // a leftover dot-folder of scratch files is harmless; the painting itself is complete
-        }
-    }
-
-    /**
-     * Refuses a folder that holds anything but an earlier stroke painting, and never writes over the photo.
-     * @return whether the folder holds an earlier painting, which the new one replaces
-     */
-    private boolean checkOutputFolder() {
+    /** Refuses a file in place of the folder, a folder holding something other than a painting, and a photo the painting would replace. */
+    private void checkOutputFolder() {
         if (Files.exists(out) && !Files.isDirectory(out)) throw new BadInputException(out, "is a file, not a folder");
-        if (!Files.isDirectory(out)) return false;
+        if (!Files.isDirectory(out)) return;
         Path folder = out.toAbsolutePath().normalize();
         Path source = photo.toAbsolutePath().normalize();
         if (folder.equals(source.getParent()) && PAINTING_FILE.matcher(source.getFileName().toString()).matches())
             throw new BadInputException(photo, "the photo would be overwritten by the painting in " + out + "; choose another folder");
         boolean empty;
-        try (DirectoryStream<Path> entries = Files.newDirectoryStream(out)) {
-            empty = !entries.iterator().hasNext();
+        try (Stream<Path> entries = Files.list(out)) {
+            empty = entries.findAny().isEmpty();
         } catch (IOException e) {
             throw new BadInputException(out, "cannot list the folder (" + e.getMessage() + ")", e);
         }
-        if (empty) return false;
-        if (!Files.isRegularFile(out.resolve(StrokeFileWriter.XML_NAME)))
+        // a painting goes into a new or empty folder, or replaces an earlier one (whose other files it keeps)
+        if (!empty && !Files.isRegularFile(out.resolve(StrokeFileWriter.XML_NAME)))
             throw new BadInputException(out, "folder is not empty and holds no stroke painting (no "
                     + StrokeFileWriter.XML_NAME + "); choose a new or empty folder");
-        return true;
-    }
-
-    /** An earlier, larger painting left atlas pages the new painting.xml no longer names. */
-    private void removeStalePages(int pages) {
-        for (int p = pages; ; p++) {
-            Path stale = out.resolve("strokes-" + p + ".png");
-            try {
-                if (!Files.deleteIfExists(stale)) return;
-            } catch (IOException e) {
-                throw new BadInputException(stale, "cannot remove this atlas page of the earlier painting (" + e.getMessage() + ")", e);
-            }
-        }
     }
 }

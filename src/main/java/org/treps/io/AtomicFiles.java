@@ -1,18 +1,22 @@
 package org.treps.io;
 
 import java.io.IOException;
+import java.nio.channels.FileChannel;
 import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
+import java.nio.file.StandardOpenOption;
 import java.security.SecureRandom;
 import org.treps.model.BadInputException;
 
 /**
  * Writes a file so that the target path only ever holds a complete file: the content goes to a temp
  * file in the same folder, which is then moved over the target in one step. A crash mid-write leaves
- * the previous file intact and no partial file under the final name.
+ * the previous file intact and no partial file under the final name; the content is forced to disk before the move
+ * and the folder after it, so a power cut cannot either. A set of files that belongs together goes through
+ * {@link AtomicFolders} instead.
  */
 public final class AtomicFiles {
     @FunctionalInterface
@@ -38,11 +42,7 @@ public final class AtomicFiles {
         try {
             temp = newTempFile(dir, abs.getFileName().toString());
             writer.writeTo(temp);
-            try {
-                Files.move(temp, abs, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
-            } catch (AtomicMoveNotSupportedException e) {
-                Files.move(temp, abs, StandardCopyOption.REPLACE_EXISTING);
-            }
+            moveInPlace(temp, abs);
             temp = null;
         } catch (IOException e) {
             throw new BadInputException(target, "cannot write (" + e.getMessage() + ")", e);
@@ -54,6 +54,41 @@ public final class AtomicFiles {
                     // the temp file has a dot name and a .part suffix; leaving it is harmless
                 }
             }
+        }
+    }
+
+    /**
+     * Moves a complete temp file over {@code target} in one step, durably: the file's content is forced to disk
+     * before the rename (else a power cut just after it can leave an empty file under the name, the old one gone),
+     * and the folder after it (so the rename itself survives).
+     */
+    public static void moveInPlace(Path temp, Path target) throws IOException {
+        force(temp);
+        try {
+            Files.move(temp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
+        } catch (AtomicMoveNotSupportedException e) {
+            Files.move(temp, target, StandardCopyOption.REPLACE_EXISTING);
+        }
+        forceFolder(target.toAbsolutePath().getParent());
+    }
+
+    /** fsync of one regular file's content and size. */
+    public static void force(Path file) throws IOException {
+        // opened for writing: some systems (Windows) flush only a handle that may write
+        try (FileChannel ch = FileChannel.open(file, StandardOpenOption.WRITE)) {
+            ch.force(true);
+        }
+    }
+
+    /**
+     * fsync of a folder, which makes the names created, renamed or removed in it durable. Where folders cannot be
+     * opened (Windows) the system keeps its own metadata journal, so that failure is not one.
+     */
+    public static void forceFolder(Path dir) {
+        try (FileChannel ch = FileChannel.open(dir, StandardOpenOption.READ)) {
+            ch.force(true);
+        } catch (IOException | UnsupportedOperationException e) {
+            // see above: nothing more can be done from Java on such a system
         }
     }
 

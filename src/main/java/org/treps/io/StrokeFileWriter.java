@@ -5,7 +5,6 @@ import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import javax.xml.stream.XMLOutputFactory;
 import javax.xml.stream.XMLStreamException;
 import javax.xml.stream.XMLStreamWriter;
@@ -137,7 +136,7 @@ public final class StrokeFileWriter implements AutoCloseable {
             if (failed) {
                 Files.deleteIfExists(temp);
             } else {
-                Files.move(temp, folder.resolve(XML_NAME), StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
+                AtomicFiles.moveInPlace(temp, folder.resolve(XML_NAME));
             }
         } catch (IOException | XMLStreamException e) {
             throw new BadInputException(folder.resolve(XML_NAME), "cannot finish writing (" + e.getMessage() + ")", e);

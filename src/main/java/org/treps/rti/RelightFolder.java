@@ -9,7 +9,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.stream.IntStream;
 import javax.imageio.ImageIO;
-import org.treps.io.AtomicFiles;
+import org.treps.io.AtomicFolders;
 import org.treps.model.BadInputException;
 import org.treps.model.RgbaImage;
 import org.treps.render.Light;
@@ -54,14 +54,19 @@ public final class RelightFolder {
 
     public String colorspace() { return fit.colour() == RtiFit.Colour.LRGB ? "lrgb" : "rgb"; }
 
-    /** Writes the planes, then info.json (last, so a viewer never finds an info.json without its planes). */
+    /** What a Relight folder holds: the files an earlier export of any size wrote, and nothing else. */
+    public static final AtomicFolders.Kind KIND = new AtomicFolders.Kind("Relight export",
+            n -> n.equals(INFO) || n.matches("plane_\\d+\\.jpg"));
+
+    /**
+     * Writes info.json and the planes as one folder swapped in whole ({@link AtomicFolders}): a viewer never finds
+     * the new info.json over old planes, and no plane of an earlier export with more planes is left behind.
+     */
     public void write(Path dir, Path... inputs) {
-        for (int j = 0; j < jpegs(); j++) {
-            BufferedImage image = planeImage(j);
-            AtomicFiles.write(dir.resolve(planeName(j)), temp -> JpegPlanes.write(image, temp, QUALITY), inputs);
-        }
-        String json = infoJson();
-        AtomicFiles.write(dir.resolve(INFO), temp -> Files.writeString(temp, json, StandardCharsets.UTF_8), inputs);
+        AtomicFolders.write(dir, KIND, folder -> {
+            for (int j = 0; j < jpegs(); j++) JpegPlanes.write(planeImage(j), folder.resolve(planeName(j)), QUALITY);
+            Files.writeString(folder.resolve(INFO), infoJson(), StandardCharsets.UTF_8);
+        }, inputs);
     }
 
     private BufferedImage planeImage(int j) {

@@ -6,7 +6,6 @@ import java.io.InputStream;
 import java.io.OutputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.Properties;
 import java.util.logging.Level;
 
@@ -101,13 +100,12 @@ final class UiSettings {
     /** Writes through a temp file so a crash never leaves half a settings file. */
     void save() {
         try {
-            Files.createDirectories(file.getParent());
-            Path temp = Files.createTempFile(file.getParent(), ".gui.properties.", ".part");
-            try (OutputStream out = Files.newOutputStream(temp)) {
-                values.store(out, "TRePS designer settings");
-            }
-            Files.move(temp, file, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-        } catch (IOException e) {
+            org.treps.io.AtomicFiles.write(file, temp -> {
+                try (OutputStream out = Files.newOutputStream(temp)) {
+                    values.store(out, "TRePS designer settings");
+                }
+            });
+        } catch (RuntimeException e) {
             UiLog.get().log(Level.WARNING, "cannot save settings to " + file, e);
         }
     }

@@ -114,4 +114,34 @@ class RtiExportTest {
                 .isInstanceOf(org.treps.model.BadInputException.class).hasMessageContaining("folder");
         assertThat(Files.readString(file)).isEqualTo("x");
     }
+
+    /** An HSH export writes 9 planes, a PTM one 3: over the larger one, the folder must hold the 3 and info.json only. */
+    @Test void aRelightExportOverALargerEarlierOneLeavesNoStalePlanes() throws IOException {
+        RtiSurfaces.Surface s = RtiSurfaces.random(16, 12, 3);
+        Path out = dir.resolve("relight");
+        RtiExport.run(s.colour(), s.normals(), RtiExport.Format.RELIGHT, RtiBasis.HSH, 12, out, "x");
+        assertThat(Files.exists(out.resolve("plane_8.jpg"))).isTrue();
+        RtiExport.Report second = RtiExport.run(s.colour(), s.normals(), RtiExport.Format.RELIGHT, RtiBasis.PTM, 12, out, "x");
+        try (var files = Files.list(out)) {
+            assertThat(files.map(f -> f.getFileName().toString())).containsExactlyInAnyOrder("info.json", "plane_0.jpg", "plane_1.jpg", "plane_2.jpg");
+        }
+        assertThat(new RelightReader(out).nplanes).isEqualTo(9);
+        assertThat(second.files()).allMatch(Files::exists);
+        try (var siblings = Files.list(dir)) {
+            assertThat(siblings.map(f -> f.getFileName().toString())).containsExactly("relight");
+        }
+    }
+
+    /** The swap replaces the whole folder; a PTM or a user's file beside the planes must come through it. */
+    @Test void aRelightExportKeepsTheOtherFilesOfItsFolder() throws IOException {
+        RtiSurfaces.Surface s = RtiSurfaces.random(8, 8, 2);
+        Path out = dir.resolve("both");
+        RtiExport.run(s.colour(), s.normals(), RtiExport.Format.PTM, RtiBasis.PTM, 6, out, "x");
+        byte[] ptm = Files.readAllBytes(out.resolve("x.ptm"));
+        Files.writeString(out.resolve("notes.txt"), "mine");
+        RtiExport.run(s.colour(), s.normals(), RtiExport.Format.RELIGHT, RtiBasis.PTM, 6, out, "x");
+        assertThat(Files.readAllBytes(out.resolve("x.ptm"))).isEqualTo(ptm);
+        assertThat(Files.readString(out.resolve("notes.txt"))).isEqualTo("mine");
+        assertThat(new RelightReader(out).nplanes).isEqualTo(9);
+    }
 }
