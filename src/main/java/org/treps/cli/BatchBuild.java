@@ -19,10 +19,15 @@ import org.treps.compose.BuildOptions;
 import org.treps.compose.Surface;
 import org.treps.compose.SurfaceBuilder;
 import org.treps.filters.FilterChain;
+import org.treps.compose.relief.HorizonBaker;
+import org.treps.compose.relief.ReliefDepth;
+import org.treps.io.BatchInputs;
 import org.treps.io.InputFiles;
 import org.treps.io.PaintingFiles;
 import org.treps.io.StrokeFileWriter;
 import org.treps.io.chain.ChainPresets;
+import org.treps.io.maps.HeightMapFiles;
+import org.treps.io.maps.NormalMapFiles;
 import org.treps.io.maps.SurfaceFiles;
 import org.treps.model.BadInputException;
 import org.treps.model.Painting;
@@ -30,7 +35,8 @@ import org.treps.model.YAxis;
 
 /**
  * {@code treps build P1 P2 ... --out-dir DIR}: several paintings in one JVM, a few in flight at once,
- * each written as DIR/NAME_height.png and DIR/NAME_normal_gl.png (or _dx). A bad painting costs one
+ * each written as DIR/NAME_height.png and DIR/NAME_normal_gl.png (or _dx), and DIR/NAME_ao.png with --ao. No output
+ * may be an input of any painting of the batch (checked before the first write). A bad painting costs one
  * line on stderr and the others go on; the exit code says whether any failed.
  */
 final class BatchBuild {
@@ -46,8 +52,10 @@ final class BatchBuild {
     private final YAxis y;
     private final int jobs;
     private final int threadsEach;
+    private final boolean ao;
 
-    BatchBuild(String chain, Path outDir, int bits, YAxis y, int jobs, int threadsEach) {
+    /** @param ao also write each painting's ambient occlusion map, DIR/NAME_ao.png (as {@code build --ao}) */
+    BatchBuild(String chain, Path outDir, int bits, YAxis y, int jobs, int threadsEach, boolean ao) {
         this.chain = chain;
         this.filterChain = ChainPresets.presetOrFile(chain);
         this.outDir = outDir;
@@ -55,7 +63,18 @@ final class BatchBuild {
         this.y = y;
         this.jobs = jobs;
         this.threadsEach = threadsEach;
+        this.ao = ao;
     }
+
+    /** The files painting {@code name} writes, height map first: the names before any painting is built. */
+    private List<Path> outputsOf(String name) {
+        List<Path> files = new ArrayList<>(List.of(outDir.resolve(name + "_height.png"),
+                NormalMapFiles.suggestName(outDir.resolve(name), y != null ? y : SurfaceBuilder.yAxisOf(filterChain))));
+        if (ao) files.add(aoFile(name));
+        return files;
+    }
+
+    private Path aoFile(String name) { return outDir.resolve(name + "_ao.png"); }
 
     /**
      * The paintings the arguments name, in order: a painting as it is, and a folder that is not itself a
@@ -108,8 +127,12 @@ final class BatchBuild {
      * Builds every painting and prints one line for each, in the order given, once the progress bar is
      * gone (lines between its redraws would tear it). Returns the exit code: 3 when any painting was
      * bad (1 when the only failures were internal errors).
+     *
+     * @param wholeBatch every painting of the batch, the other shards' too (they are read while this shard writes)
+     * @throws BadInputException when an output of {@code paintings} is an input of {@code wholeBatch}, before any write
      */
-    int run(List<Path> paintings, PrintWriter out, PrintWriter err) {
+    int run(List<Path> paintings, List<Path> wholeBatch, PrintWriter out, PrintWriter err) {
+        refuseOutputsOntoInputs(paintings, wholeBatch);
         Map<String, Path> claimed = new HashMap<>();
         List<Future<Outcome>> outcomes = new ArrayList<>();
         AtomicInteger done = new AtomicInteger();
@@ -171,14 +194,35 @@ final class BatchBuild {
         return worst;
     }
 
+    /**
+     * Every output of the batch against every input of the batch, before the first write: painting x writes
+     * x_height.png, which may be another painting of this batch (a folder built into itself a second time), read by
+     * another job at that very moment.
+     *
+     * @throws BadInputException for the first output that is an input, with nothing written
+     */
+    private void refuseOutputsOntoInputs(List<Path> paintings, List<Path> wholeBatch) {
+        BatchInputs inputs = BatchInputs.of(wholeBatch, ChainPresets.fileOf(chain));
+        Set<String> names = new java.util.HashSet<>();
+        for (Path p : paintings) {
+            String name = PaintingFiles.nameOf(p);
+            if (names.add(name)) for (Path o : outputsOf(name)) inputs.refuse(o);
+        }
+    }
+
     private Outcome buildOne(Path path) {
         try {
             Painting p = PaintingFiles.openToBuild(path);
             InputFiles inputs = InputFiles.of(p).and(ChainPresets.fileOf(chain));
             Surface surface = SurfaceBuilder.build(p, filterChain, BuildOptions.defaults().withThreads(threadsEach));
-            List<Path> written = SurfaceFiles.write(surface, outDir, p.name(), bits, y, inputs.toArray());
-            return new Outcome(String.format(Locale.ROOT, "%s: %dx%d, %d strokes -> %s, %s", p.name(), p.width(), p.height(), p.strokeCount(),
-                    written.get(0), written.get(1)), Main.OK);
+            List<Path> written = new ArrayList<>(SurfaceFiles.write(surface, outDir, p.name(), bits, y, inputs.toArray()));
+            if (ao) {
+                Path file = aoFile(p.name());
+                HeightMapFiles.write(HorizonBaker.bake(surface.heightMap(), ReliefDepth.of(filterChain)).ambientOcclusion(), file, bits, inputs.toArray());
+                written.add(file);
+            }
+            return new Outcome(String.format(Locale.ROOT, "%s: %dx%d, %d strokes -> %s", p.name(), p.width(), p.height(), p.strokeCount(),
+                    String.join(", ", written.stream().map(Path::toString).toList())), Main.OK);
         } catch (BadInputException e) {
             return new Outcome("treps: " + e.getMessage(), Main.BAD_INPUT);
         } catch (RuntimeException | OutOfMemoryError e) {

@@ -73,8 +73,12 @@ public final class BuildCommand implements Callable<Integer> {
     @Option(names = "--ground", paramLabel = "#RRGGBB", description = "The canvas colour under the strokes for --colour (default: #FFFFFF, white gesso).")
     String ground;
 
-    @Option(names = "--ao", paramLabel = "OUT.png",
-            description = "Ambient occlusion map to write: gray, white = open, black = walled in; as deep as --bits, at the chain's NormalMap depth.")
+    /** What --ao alone stands for: NAME is the painting's name, as in the batch's other outputs. */
+    static final String AO_BY_NAME = "NAME_ao.png";
+
+    @Option(names = "--ao", paramLabel = "OUT.png", arity = "0..1", fallbackValue = AO_BY_NAME,
+            description = {"Ambient occlusion map to write: gray, white = open, black = walled in; as deep as --bits, at the chain's NormalMap depth.",
+                    "Alone (or as " + AO_BY_NAME + "): NAME_ao.png, in --out-dir for a batch."})
     Path aoOut;
 
     @Option(names = "--bits", paramLabel = "8|16", defaultValue = "8", description = "Bits a channel of both maps; 16 needs PNG (default: ${DEFAULT-VALUE}).")
@@ -107,6 +111,10 @@ public final class BuildCommand implements Callable<Integer> {
         boolean batch = all.size() > 1 || outDir != null || shard != null || !all.equals(paintings);
         if (batch && colourOut != null)
             throw new CommandLine.ParameterException(spec.commandLine(), "--colour writes one painting's colour image; a batch build does not take it");
+        boolean aoByName = aoOut != null && aoOut.equals(Path.of(AO_BY_NAME));
+        if (batch && aoOut != null && !aoByName)
+            throw new CommandLine.ParameterException(spec.commandLine(), "--ao " + aoOut + " names one painting's map; in a batch give --ao alone, "
+                    + "which writes each painting's DIR/NAME_ao.png");
         if (batch) return batch(all, y);
         Path painting = paintings.get(0);
 
@@ -124,6 +132,7 @@ public final class BuildCommand implements Callable<Integer> {
             throw e;
         }
         FilterChain filterChain = awaitChain(chainLoad);
+        if (aoByName) aoOut = Path.of(p.name() + "_ao.png");
         InputFiles inputFiles = InputFiles.of(p).and(ChainPresets.fileOf(chain));
         // refused before the build, so a mistyped output costs no time
         if (heightOut != null) inputFiles.refuse(heightOut);
@@ -195,7 +204,7 @@ public final class BuildCommand implements Callable<Integer> {
             out.flush();
             return Main.OK;
         }
-        return new BatchBuild(chain, outDir == null ? Path.of("") : outDir, bits, y, k, each).run(mine, out, err);
+        return new BatchBuild(chain, outDir == null ? Path.of("") : outDir, bits, y, k, each, aoOut != null).run(mine, all, out, err);
     }
 
     private static FilterChain awaitChain(java.util.concurrent.FutureTask<FilterChain> load) {

@@ -5,6 +5,7 @@ import java.util.List;
 import org.treps.filters.FilterChain;
 import org.treps.filters.Grayscale;
 import org.treps.filters.NormalMapFilter;
+import org.treps.model.YAxis;
 import org.treps.filters.NormalsFilter;
 import org.treps.filters.StrokeField;
 import org.treps.filters.StrokeFilter;
@@ -35,6 +36,12 @@ public final class SurfaceBuilder {
 
     public static Surface build(Painting painting, FilterChain chain) {
         return build(painting, chain, BuildOptions.defaults());
+    }
+
+    /** The convention of the normal map a build through {@code chain} gives ({@link Surface#yAxis()}), known before building. */
+    public static YAxis yAxisOf(FilterChain chain) {
+        NormalMapFilter nm = chain.enabledOnly().normalMapFilter();
+        return (nm != null ? nm : new NormalMapFilter()).yAxis();
     }
 
     /** @throws BuildCancelledException when {@code options.cancelled()} turns true mid-build */

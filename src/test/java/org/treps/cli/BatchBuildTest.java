@@ -135,4 +135,96 @@ class BatchBuildTest {
         assertThat(Cli.run("build", a.toString(), "--out-dir", dir.toString(), "--shard", "3/2").code()).isEqualTo(Main.USAGE);
         assertThat(Cli.run("build", a.toString(), "--out-dir", dir.toString(), "--shard", "x").code()).isEqualTo(Main.USAGE);
     }
+
+    /**
+     * {@code treps build DIR/* --out-dir DIR} run twice: the second time painting a writes a_height.png, which is the
+     * painting a_height.png of the same batch, read by the other job meanwhile. Refused before the first write.
+     */
+    @Test void a_batch_built_into_its_own_folder_twice_with_two_jobs_writes_nothing_the_second_time() throws Exception {
+        Path folder = dir.resolve("art");
+        Files.createDirectories(folder);
+        image(folder.resolve("a.png"), 21);
+        image(folder.resolve("b.png"), 22);
+        strokeFolder("art/s", 23);
+        Cli first = Cli.run(withOutDir(folder));
+        assertThat(first.code()).as(first.toString()).isEqualTo(Main.OK);
+        java.util.Map<String, byte[]> before = tree(folder);
+
+        Cli second = Cli.run(withOutDir(folder));
+        assertThat(second.code()).as(second.toString()).isEqualTo(Main.BAD_INPUT);
+        assertThat(second.errLines()).singleElement().asString().startsWith("treps: ").contains("an input of this batch").contains("a_height.png");
+        assertThat(second.out()).isEmpty();
+        java.util.Map<String, byte[]> after = tree(folder);
+        assertThat(after.keySet()).as("no file added").isEqualTo(before.keySet());
+        for (String name : before.keySet()) assertThat(after.get(name)).as(name).isEqualTo(before.get(name));
+    }
+
+    /** The shell's DIR/* with --out-dir DIR and --jobs 2. */
+    private static String[] withOutDir(Path folder) throws Exception {
+        List<String> args = new ArrayList<>(List.of("build"));
+        for (String n : names(folder)) args.add(folder.resolve(n).toString());
+        args.addAll(List.of("--out-dir", folder.toString(), "--jobs", "2"));
+        return args.toArray(new String[0]);
+    }
+
+    private static java.util.Map<String, byte[]> tree(Path folder) throws Exception {
+        java.util.Map<String, byte[]> m = new java.util.TreeMap<>();
+        try (Stream<Path> files = Files.walk(folder)) {
+            for (Path p : files.filter(Files::isRegularFile).toList()) m.put(folder.relativize(p).toString(), Files.readAllBytes(p));
+        }
+        return m;
+    }
+
+    /** An output that is a link to another painting of the batch is that painting: compared by file identity. */
+    @Test void an_output_linked_to_another_painting_of_the_batch_is_refused() throws Exception {
+        Path a = image(dir.resolve("a.png"), 24), b = image(dir.resolve("b.png"), 25);
+        Path out = Files.createDirectories(dir.resolve("out"));
+        Files.createSymbolicLink(out.resolve("a_height.png"), b);
+        byte[] painting = Files.readAllBytes(b);
+        Cli run = Cli.run("build", a.toString(), b.toString(), "--out-dir", out.toString());
+        assertThat(run.code()).isEqualTo(Main.BAD_INPUT);
+        assertThat(run.errLines()).singleElement().asString().contains("b.png").contains("an input of this batch");
+        assertThat(Files.readAllBytes(b)).isEqualTo(painting);
+        assertThat(names(out)).containsExactly("a_height.png");
+    }
+
+    /** Another shard builds the painting this shard's output would replace: the check covers the whole list. */
+    @Test void a_shard_never_writes_over_a_painting_of_another_shard() throws Exception {
+        Path c = dir.resolve("c");
+        Files.createDirectories(c);
+        image(c.resolve("p.png"), 26);
+        image(c.resolve("p_height.png"), 27);
+        byte[] other = Files.readAllBytes(c.resolve("p_height.png"));
+        Cli run = Cli.run("build", c.toString(), "--out-dir", c.toString(), "--shard", "1/2");   // p alone; p_height is shard 2's
+        assertThat(run.code()).isEqualTo(Main.BAD_INPUT);
+        assertThat(Files.readAllBytes(c.resolve("p_height.png"))).isEqualTo(other);
+    }
+
+    @Test void maps_may_go_into_a_stroke_painting_folder_beside_its_own_files() throws Exception {
+        Path s = strokeFolder("s", 28);
+        Path img = image(dir.resolve("i.png"), 29);
+        Cli run = Cli.run("build", s.toString(), img.toString(), "--out-dir", s.toString());
+        assertThat(run.code()).as(run.toString()).isEqualTo(Main.OK);
+        assertThat(names(s)).contains("s_height.png", "i_height.png", "strokes-0.png", "painting.xml");
+    }
+
+    @Test void ao_in_a_batch_writes_name_ao_and_the_same_bits_as_a_single_build() throws Exception {
+        Path a = strokeFolder("alpha", 30), c = image(dir.resolve("gamma.png"), 31);
+        Path out = dir.resolve("out");
+        Cli batch = Cli.run("build", a.toString(), c.toString(), "--out-dir", out.toString(), "--ao", "--bits", "16");
+        assertThat(batch.code()).as(batch.toString()).isEqualTo(Main.OK);
+        assertThat(names(out)).containsExactly("alpha_ao.png", "alpha_height.png", "alpha_normal_gl.png", "gamma_ao.png", "gamma_height.png", "gamma_normal_gl.png");
+        Path single = dir.resolve("single_ao.png");
+        assertThat(Cli.run("build", a.toString(), "--ao", single.toString(), "--bits", "16").code()).isEqualTo(Main.OK);
+        assertThat(Files.readAllBytes(out.resolve("alpha_ao.png"))).isEqualTo(Files.readAllBytes(single));
+        assertThat(batch.out()).contains("alpha_ao.png");
+    }
+
+    @Test void ao_with_a_file_name_in_a_batch_is_a_one_line_usage_error() {
+        Path a = image(dir.resolve("a.png"), 32), b = image(dir.resolve("b.png"), 33);
+        Cli run = Cli.run("build", a.toString(), b.toString(), "--out-dir", dir.resolve("out").toString(), "--ao", dir.resolve("x.png").toString());
+        assertThat(run.code()).isEqualTo(Main.USAGE);
+        assertThat(run.err()).contains("--ao alone").doesNotContain("\tat ");
+        assertThat(Files.exists(dir.resolve("out"))).isFalse();
+    }
 }
