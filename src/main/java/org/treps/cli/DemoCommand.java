@@ -97,8 +97,9 @@ final class DemoCommand implements Callable<Integer> {
             out.flush();
             CanvasViewer viewer = Viewers.create(Shading.PHONG, Canvases.onScreen(), colour, surface.normalMap(), Lighting.defaults());
             double scale = Math.min(1.0, Math.min(1280.0 / colour.width(), 800.0 / colour.height()));
+            InputFiles shown = InputFiles.of(p).and(height, normal, render);   // F5 must not replace the painting or the files just written
             ViewerWindow window = ViewerWindow.open(viewer, "TRePS demo - " + p.name(),
-                    (int) (colour.width() * scale), (int) (colour.height() * scale));
+                    (int) (colour.width() * scale), (int) (colour.height() * scale), controls -> controls.setInputs(shown));
             ViewCommand.closeAfter(window, exitAfter);
             window.awaitClose();
         }

@@ -82,14 +82,15 @@ final class KioskCommand implements Callable<Integer> {
         try (KioskLog kioskLog = KioskLog.open(log, err)) {
             kioskLog.info("kiosk started: " + maps.title() + ", " + light.shading() + " shading, " + source + (lockedMode ? ", locked (exit: "
                     + chord.text() + " or SIGTERM)" : "") + ", pid " + ProcessHandle.current().pid());
-            String why = run(kioskLog, new KioskStatus(status, source, lockedMode),
+            String why = run(kioskLog, new KioskStatus(status, source, lockedMode), inputs.and(log, status),
                     lockedMode, chord, coupling, surface, source, file.retrySeconds(), err);
             kioskLog.info("kiosk stopped: " + why);
         }
         return Main.OK;
     }
 
-    private String run(KioskLog log, KioskStatus status, boolean lockedMode, KioskLock.Chord chord, HeadCoupling coupling,
+    /** @param inputs what the kiosk reads and keeps writing (log, status): what F5 must not replace */
+    private String run(KioskLog log, KioskStatus status, InputFiles inputs, boolean lockedMode, KioskLock.Chord chord, HeadCoupling coupling,
                        PaintingSurfaces.Surface surface, String source, double retrySeconds, PrintWriter err) throws InterruptedException {
         CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(),
                 relief.maps(surface.heights(), surface.chainDepth()), relief.relief(null), light.lighting(),
@@ -99,7 +100,11 @@ final class KioskCommand implements Callable<Integer> {
              KioskSession session = new KioskSession(viewer, coupling, head, source, retrySeconds, sweepSeconds, log, status,
                      Math.round(statusEvery * 1000))) {
             String notice = session.start(ViewCommand.CAMERA_WAIT_SECONDS);
-            ViewerWindow w = ViewerWindow.kiosk(viewer, "TRePS kiosk", notice == null ? null : notice + (lockedMode ? "" : " Esc exits."));
+            // F5 saves a view state and snapshot even here (staff with a keyboard): never over an input, the log or the status
+            ViewerWindow w = ViewerWindow.kiosk(viewer, "TRePS kiosk", notice == null ? null : notice + (lockedMode ? "" : " Esc exits."), controls -> {
+                controls.setInputs(inputs);
+                controls.setMessages(log::info);
+            });
             KioskLock lock = !lockedMode ? null : KioskLock.install(chord, () -> {
                 why[0] = "exit chord " + chord.text();
                 w.close();

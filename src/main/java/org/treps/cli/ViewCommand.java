@@ -70,9 +70,14 @@ final class ViewCommand implements Callable<Integer> {
                 String failure = head.start(CAMERA_WAIT_SECONDS, off);
                 if (failure != null) off.accept(failure);
             }
-            ViewerWindow w = ViewerWindow.open(viewer, "TRePS - " + maps.title(), (int) (surface.colour().width() * scale), (int) (surface.colour().height() * scale));
-            if (viewState != null) w.controls().setStateFile(viewState);
-            w.controls().setMessages(line -> say(err, line.replaceFirst("^treps: ", "")));
+            // F5 writes the state and a PNG beside it: never over what this viewer shows or reads
+            org.treps.io.InputFiles inputs = surface.inputs().and(tracking.settingsFileOrDefault(), tracking.input != null ? tracking.input.replay : null);
+            ViewerWindow w = ViewerWindow.open(viewer, "TRePS - " + maps.title(), (int) (surface.colour().width() * scale), (int) (surface.colour().height() * scale),
+                    controls -> {
+                        if (viewState != null) controls.setStateFile(viewState);
+                        controls.setMessages(line -> say(err, line.replaceFirst("^treps: ", "")));
+                        controls.setInputs(inputs);
+                    });
             if (saved != null) saved.applyTo(viewer);
             if (built != null && exitAfter != null) built.whenComplete((v, e) -> closeAfter(w, exitAfter));
             else closeAfter(w, exitAfter);

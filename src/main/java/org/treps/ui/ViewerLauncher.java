@@ -3,6 +3,7 @@ package org.treps.ui;
 import java.awt.Component;
 import java.util.ArrayList;
 import java.util.List;
+import org.treps.io.InputFiles;
 import org.treps.model.CameraSettings;
 import org.treps.model.NormalMap;
 import org.treps.model.RgbaImage;
@@ -11,6 +12,7 @@ import org.treps.render.Shading;
 import org.treps.render.viewer.CanvasViewer;
 import org.treps.render.viewer.HeadCoupling;
 import org.treps.render.viewer.Canvases;
+import org.treps.render.viewer.LightControls;
 import org.treps.render.viewer.LightSweep;
 import org.treps.render.viewer.ViewerWindow;
 import org.treps.render.viewer.Viewers;
@@ -55,17 +57,24 @@ final class ViewerLauncher {
             NormalMap normals = tab.normal();
             CanvasViewer viewer = Viewers.create(shading, Canvases.onScreen(), colour, normals, tab.litLighting());
             String title = "TRePS - " + tab.painting().name() + " (" + label(shading) + ")";
+            // F5 in the viewer writes a view state and a snapshot: never over the tab's painting, maps or chain; a refusal is a dialog
+            InputFiles inputs = tab.inputs();
+            java.util.function.Consumer<LightControls> setUp = controls -> {
+                controls.setInputs(inputs);
+                controls.setMessages(line -> UiLog.get().info(line));
+                controls.setProblems(line -> java.awt.EventQueue.invokeLater(() -> ErrorDialogs.refuse(parent, line.replaceFirst("^treps: ", ""))));
+            };
             ViewerWindow w;
             if (kiosk) {
                 HeadTracker head = followHead(viewer);
                 w = ViewerWindow.kiosk(viewer, title, "Following the visitor with camera " + head.settings().cameraIndex()
-                        + "; without a camera the light sweeps by itself. Esc exits.");
+                        + "; without a camera the light sweeps by itself. Esc exits.", setUp);
                 w.frame().addWindowListener(new java.awt.event.WindowAdapter() {
                     @Override public void windowClosed(java.awt.event.WindowEvent e) { head.close(); }
                 });
             } else {
                 double scale = Math.min(1280.0 / colour.width(), 800.0 / colour.height());
-                w = ViewerWindow.open(viewer, title, Math.max(320, (int) (colour.width() * scale)), Math.max(240, (int) (colour.height() * scale)));
+                w = ViewerWindow.open(viewer, title, Math.max(320, (int) (colour.width() * scale)), Math.max(240, (int) (colour.height() * scale)), setUp);
             }
             open.add(w);
             // a later build of the tab grows in this window too, until it closes

@@ -94,7 +94,7 @@ class ViewerModesTest {
         new Transform3D().get(m);
         ViewState s = new ViewState(Shading.COOK_TORRANCE, l, Relief.DEFAULT.withLightSize(0.05), m);
         Path f = dir.resolve("s.json");
-        s.save(f, null);
+        s.save(f, null, org.treps.io.InputFiles.NONE);
         ViewState back = ViewState.read(f);
         assertThat(back.lighting()).isEqualTo(l);
         assertThat(back.shading()).isEqualTo(Shading.COOK_TORRANCE);

@@ -69,6 +69,27 @@ class ViewerGuiTest extends GuiTestBase {
         waitFor("the closed viewer is forgotten", () -> !tab.hasLiveViewers(), 10);
     }
 
+    /** Issue 26: the viewer's F5 from the designer, with the snapshot named like the tab's image: a dialog, and the image unchanged. */
+    @Test void f5_in_a_viewer_onto_the_tabs_image_is_refused_with_a_dialog() throws Exception {
+        Path art = work.resolve("art.png");
+        org.treps.io.ImageFiles.writePng(org.treps.compose.SyntheticPaintings.generate(64, 48, 20, 12, 3).colour(), art);
+        byte[] before = java.nio.file.Files.readAllBytes(art);
+        onEdt(() -> { main.openPainting(art); return null; });
+        waitFor("the image is open", () -> main.currentTab().painting() != null, 20);
+        press(window.button("tool.buildView"));
+        waitFor("a viewer window is showing", () -> main.actions().viewers().openWindows().stream().anyMatch(w -> w.frame().isShowing()), 60);
+        ViewerWindow viewer = onEdt(() -> main.actions().viewers().openWindows().get(0));
+        viewer.controls().setStateFile(work.resolve("art.json"));
+        later(viewer.controls()::saveState);
+        org.assertj.swing.fixture.JOptionPaneFixture dialog = window.optionPane(org.assertj.swing.timing.Timeout.timeout(10_000));
+        dialog.requireErrorMessage();
+        assertThat(dialog.target().getMessage().toString()).contains("art.png").contains("refusing to overwrite an input");
+        ok(dialog);
+        assertThat(java.nio.file.Files.readAllBytes(art)).isEqualTo(before);
+        assertThat(work.resolve("art.json")).doesNotExist();
+        onEdt(() -> { viewer.close(); return null; });
+    }
+
     static BufferedImage capture(java.awt.Rectangle r) {
         try {
             return new java.awt.Robot().createScreenCapture(r);

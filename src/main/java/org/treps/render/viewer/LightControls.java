@@ -7,6 +7,7 @@ import java.awt.event.MouseMotionAdapter;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.function.Consumer;
+import org.treps.io.InputFiles;
 import org.treps.render.Light;
 import org.treps.render.Lighting;
 import org.treps.render.RenderMode;
@@ -29,6 +30,10 @@ public final class LightControls {
     private int colourIndex;
     private volatile Path stateFile = DEFAULT_STATE_FILE;
     private volatile Consumer<String> messages = System.err::println;
+    /** Where a save or restore that failed is reported; the message sink unless set. */
+    private volatile Consumer<String> problems;
+    /** What the viewer shows, which F5 must never replace (io.InputFiles, as every command's outputs). */
+    private volatile InputFiles inputs = InputFiles.NONE;
 
     private LightControls(CanvasViewer viewer, Runnable onEscape) {
         this.viewer = viewer;
@@ -55,6 +60,17 @@ public final class LightControls {
     /** Where the keys report what they did (saved files, a state that would not load). */
     public void setMessages(Consumer<String> sink) { messages = sink; }
 
+    /** Where a refused or failed save or restore is reported, one line each (the GUI shows a dialog); else the message sink. */
+    public void setProblems(Consumer<String> sink) { problems = sink; }
+
+    /** The files the viewer was opened on (colour image, maps, painting, settings): F5 refuses to write over any of them. */
+    public void setInputs(InputFiles files) { inputs = files; }
+
+    private void problem(String line) {
+        Consumer<String> p = problems;
+        (p != null ? p : messages).accept(line);
+    }
+
     void moveTo(int x, int y) {
         int w = Math.max(1, viewer.canvas().getWidth()), h = Math.max(1, viewer.canvas().getHeight());
         Lighting current = viewer.userLighting();
@@ -72,14 +88,14 @@ public final class LightControls {
     /** The light ball stops short of the horizon (about 3 degrees up). */
     static final double MAX_BALL_RADIUS = 0.9986;
 
-    /** Saves the view state to {@link #stateFile()} and a snapshot PNG beside it. */
+    /** Saves the view state to {@link #stateFile()} and a snapshot PNG beside it; refused (one line, nothing written) onto an input. */
     public void saveState() {
         Path file = stateFile;
         try {
-            ViewState.of(viewer, viewer.shading()).save(file, viewer.snapshot());
+            ViewState.of(viewer, viewer.shading()).save(file, viewer.snapshot(), inputs);
             messages.accept("treps: saved the view to " + file + " and " + ViewState.snapshotOf(file));
         } catch (RuntimeException e) {
-            messages.accept("treps: could not save the view: " + e.getMessage());
+            problem("treps: could not save the view: " + oneLine(e.getMessage()));
         }
     }
 
@@ -99,9 +115,12 @@ public final class LightControls {
             state.applyTo(viewer);
             messages.accept("treps: restored the view from " + file + " (" + state.lighting().mode().describe() + ")");
         } catch (RuntimeException e) {
-            messages.accept("treps: " + e.getMessage());
+            problem("treps: " + oneLine(e.getMessage()));
         }
     }
+
+    /** A notice line stays one line whatever a message holds. */
+    private static String oneLine(String message) { return String.valueOf(message).replaceAll("\\s*\\R\\s*", " "); }
 
     /** Switches to the next inspection mode. */
     public void nextMode() { setMode(viewer.userLighting().mode().kind().next()); }

@@ -10,6 +10,7 @@ import java.util.Locale;
 import java.util.Map;
 import org.jogamp.java3d.Transform3D;
 import org.treps.io.AtomicFiles;
+import org.treps.io.InputFiles;
 import org.treps.model.BadInputException;
 import org.treps.render.Light;
 import org.treps.render.Lighting;
@@ -79,11 +80,24 @@ public record ViewState(Shading shading, Lighting lighting, Relief relief, doubl
 
     private static String n(double v) { return Double.toString(v); }
 
-    /** Writes {@code json} and, beside it (same name, .png), {@code snapshot}; both atomically. */
-    public void save(Path json, java.awt.image.BufferedImage snapshot) {
+    /**
+     * Writes {@code json} and, beside it (same name, .png), {@code snapshot} (may be null); both atomically, and
+     * neither when either would replace one of {@code inputs} (the colour image, maps and settings the viewer shows:
+     * {@code --view-state art.json} beside {@code --colour art.png} names the colour image as the snapshot).
+     *
+     * @throws BadInputException naming the file that would replace an input, before anything is written
+     */
+    public void save(Path json, java.awt.image.BufferedImage snapshot, InputFiles inputs) {
+        Path png = snapshotOf(json);
+        inputs.refuse(json);
+        if (snapshot != null) {
+            inputs.refuse(png);
+            if (InputFiles.same(png, json))
+                throw new BadInputException(json, "is also the name of its snapshot; name the view state FILE.json");
+        }
         String text = toJson();
-        AtomicFiles.write(json, temp -> Files.writeString(temp, text, StandardCharsets.UTF_8));
-        if (snapshot != null) org.treps.io.ImageFiles.writePng(snapshot, snapshotOf(json));
+        AtomicFiles.write(json, temp -> Files.writeString(temp, text, StandardCharsets.UTF_8), inputs.toArray());
+        if (snapshot != null) org.treps.io.ImageFiles.writePng(snapshot, png, inputs.toArray());
     }
 
     /** The snapshot's path for a state file: the same name with .png. */

@@ -19,6 +19,7 @@ import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
 import java.awt.image.BufferedImage;
 import java.util.concurrent.CountDownLatch;
+import java.util.function.Consumer;
 
 /**
  * A plain AWT window around a viewer's Canvas3D (the render layer keeps out of Swing): a View menu with
@@ -30,6 +31,7 @@ public final class ViewerWindow {
     private final CanvasViewer viewer;
     private final CountDownLatch closed = new CountDownLatch(1);
     private LightControls controls;
+    private Consumer<LightControls> setUp = controls -> {};
     private CheckboxMenuItem[] reliefItems = new CheckboxMenuItem[0];
     /** The kiosk's menu (it has no menu bar): F10 or the context-menu key opens it over the canvas. */
     private java.awt.PopupMenu kioskMenu;
@@ -41,8 +43,17 @@ public final class ViewerWindow {
 
     /** Opens {@code viewer} (built on {@link Canvases#onScreen()}) in a window of about {@code width x height}. */
     public static ViewerWindow open(CanvasViewer viewer, String title, int width, int height) {
+        return open(viewer, title, width, height, controls -> {});
+    }
+
+    /**
+     * As {@link #open(CanvasViewer, String, int, int)}; {@code setUp} configures the keys' controls (state file, inputs
+     * F5 must not replace, where messages go) before the window shows, so that no key press finds them unset.
+     */
+    public static ViewerWindow open(CanvasViewer viewer, String title, int width, int height, Consumer<LightControls> setUp) {
         Frame frame = new Frame(title);
         ViewerWindow window = new ViewerWindow(frame, viewer);
+        window.setUp = setUp;
         frame.setMenuBar(window.menus());
         frame.add(viewer.canvas(), BorderLayout.CENTER);
         frame.setSize(width, height);
@@ -52,9 +63,15 @@ public final class ViewerWindow {
 
     /** Full screen, cursor hidden, Esc exits; {@code notice} (may be null) shows along the bottom for a few seconds. */
     public static ViewerWindow kiosk(CanvasViewer viewer, String title, String notice) {
+        return kiosk(viewer, title, notice, controls -> {});
+    }
+
+    /** As {@link #kiosk(CanvasViewer, String, String)}, with the controls set up before the window shows (see {@link #open}). */
+    public static ViewerWindow kiosk(CanvasViewer viewer, String title, String notice, Consumer<LightControls> setUp) {
         Frame frame = new Frame(title);
         frame.setUndecorated(true);
         ViewerWindow window = new ViewerWindow(frame, viewer);
+        window.setUp = setUp;
         frame.add(viewer.canvas(), BorderLayout.CENTER);
         if (notice != null) {
             Label label = new Label(notice, Label.CENTER);
@@ -78,6 +95,7 @@ public final class ViewerWindow {
         if (screen.isFullScreenSupported()) {
             frame.addWindowListener(window.closer());
             window.controls = LightControls.attach(viewer, window::close);
+            setUp.accept(window.controls);
             screen.setFullScreenWindow(frame);
         } else {
             frame.setBounds(screen.getDefaultConfiguration().getBounds());
@@ -104,6 +122,7 @@ public final class ViewerWindow {
     private void show() {
         frame.addWindowListener(closer());
         controls = LightControls.attach(viewer, this::close);
+        setUp.accept(controls);
         frame.setVisible(true);
         viewer.canvas().requestFocus();
     }
