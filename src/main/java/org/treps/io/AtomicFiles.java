@@ -74,9 +74,14 @@ public final class AtomicFiles {
 
     /** fsync of one regular file's content and size. */
     public static void force(Path file) throws IOException {
-        // opened for writing: some systems (Windows) flush only a handle that may write
+        // opened for writing: some systems (Windows) flush only a handle that may write; a read-only file (one a
+        // folder swap carries over) is flushed through a read handle, which is enough where it may not be written
         try (FileChannel ch = FileChannel.open(file, StandardOpenOption.WRITE)) {
             ch.force(true);
+        } catch (java.nio.file.AccessDeniedException readOnly) {
+            try (FileChannel ch = FileChannel.open(file, StandardOpenOption.READ)) {
+                ch.force(true);
+            }
         }
     }
 

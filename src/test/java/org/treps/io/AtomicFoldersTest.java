@@ -52,6 +52,15 @@ class AtomicFoldersTest {
                 .as("carried over as the same file (a hard link), not a copy").isEqualTo(identity);
     }
 
+    /** A read-only file beside the set (an archived export) is carried over; forcing it to disk must not fail (run as root, the write handle opens anyway). */
+    @Test void a_read_only_file_beside_the_set_is_kept() throws IOException {
+        Path out = Files.createDirectories(dir.resolve("set"));
+        Path kept = Files.writeString(out.resolve("archive.ptm"), "old export");
+        Files.setPosixFilePermissions(kept, java.nio.file.attribute.PosixFilePermissions.fromString("r--r--r--"));
+        AtomicFolders.write(out, PLANES, set(1, "new"));
+        assertThat(contents(out)).containsEntry("archive.ptm", "old export").containsEntry("p0.txt", "new");
+    }
+
     @Test void a_folder_holding_a_subfolder_is_refused_before_the_writer_runs() throws IOException {
         Path out = Files.createDirectories(dir.resolve("set"));
         Files.writeString(out.resolve("p0.txt"), "old");
