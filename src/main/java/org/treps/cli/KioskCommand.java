@@ -110,7 +110,7 @@ final class KioskCommand implements Callable<Integer> {
         shutdown.add(KioskShutdown.Stage.SCREEN, viewer);
         TrackedViewerOffset head = tracking.couple(tracking.open(), coupling, viewer.canvas());
         new KioskRun(lockedMode, chord, sweepSeconds, file.retrySeconds(), Math.round(statusEvery * 1000), exitAfter)
-                .run(viewer, coupling, head, source, kioskLog, new KioskStatus(status, source, lockedMode), shutdown);
+                .run(viewer, coupling, head, source, kioskLog, new KioskStatus(status, source, lockedMode), inputs.and(log, status), shutdown);
         return Main.OK;
     }
 }

@@ -1,5 +1,6 @@
 package org.treps.kiosk;
 
+import org.treps.io.InputFiles;
 import org.treps.render.viewer.CanvasViewer;
 import org.treps.render.viewer.HeadCoupling;
 import org.treps.render.viewer.ViewerWindow;
@@ -20,9 +21,10 @@ public record KioskRun(boolean locked, KioskLock.Chord chord, double sweepSecond
     /**
      * Shows {@code viewer} full screen driven by {@code head} until the run ends; returns why it ended ("window
      * closed", "exit chord ctrl+alt+Q"). The viewer, the tracker and the window are all stopped when it returns.
+     * {@code inputs} are the files F5 must not replace (the painting, its maps, settings, the log and the status).
      */
     public String run(CanvasViewer viewer, HeadCoupling coupling, TrackedViewerOffset head, String source, KioskLog log, KioskStatus status,
-                      KioskShutdown shutdown) throws InterruptedException {
+                      InputFiles inputs, KioskShutdown shutdown) throws InterruptedException {
         String[] why = {"window closed"};
         KioskSession session = new KioskSession(viewer, coupling, head, source, retrySeconds, sweepSeconds, log, status, statusEveryMillis);
         shutdown.add(KioskShutdown.Stage.DRIVERS, head);
@@ -31,7 +33,11 @@ public record KioskRun(boolean locked, KioskLock.Chord chord, double sweepSecond
         shutdown.add(KioskShutdown.Stage.SCREEN, viewer);
         String notice = session.start(CAMERA_WAIT_SECONDS);
         // Esc or a close request (unlocked) closes the window and viewer on the event thread; the rest stops below
-        ViewerWindow w = ViewerWindow.kiosk(viewer, "TRePS kiosk", notice == null ? null : notice + (locked ? "" : " Esc exits."));
+        // F5 saves a view state and snapshot even here (staff with a keyboard): never over an input, the log or the status
+        ViewerWindow w = ViewerWindow.kiosk(viewer, "TRePS kiosk", notice == null ? null : notice + (locked ? "" : " Esc exits."), controls -> {
+            controls.setInputs(inputs);
+            controls.setMessages(log::info);
+        });
         shutdown.add(KioskShutdown.Stage.SCREEN, onEventThread(w::close));
         KioskLock lock = !locked ? null : KioskLock.install(chord, () -> {
             why[0] = "exit chord " + chord.text();
