@@ -8,8 +8,10 @@ import org.treps.model.Sizes;
 
 /**
  * Decodes the PNGs TRePS meets most, 8-bit gray, gray + alpha, RGB and RGBA without interlacing, into
- * straight ARGB in one pass: the whole image is inflated at once and unfiltered in place. ImageIO gave
- * the same pixels 2-3 times slower (a 4096² gray PNG: 1.1 s against 0.4 s for OpenCV's libpng).
+ * straight ARGB in one pass: the whole image is inflated at once and unfiltered in place. Against ImageIO
+ * followed by the direct raster conversion ({@link RasterPixels}) it decodes and converts an atlas page in
+ * 60-100 ms instead of 90-210 ms, and a 4096² gray PNG in the same ~240 ms (docs/performance.md, "What each
+ * lever gave").
  * Everything else (palettes, transparency keys, ICC profiles, 16-bit, interlaced, and any file that
  * looks damaged) returns null, and the caller decodes it with ImageIO as before, errors included, so
  * the pixels of every file are those ImageIO would give (tests compare the two).

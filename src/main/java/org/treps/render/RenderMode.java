@@ -9,7 +9,8 @@ import org.treps.model.BadInputException;
 
 /**
  * RTIViewer's inspection modes (docs/rendering.md, "Inspection modes"), with their parameters. Every host
- * implements them from the same equations: lit.glsl's {@code mode} switch, the CPU reference's PixelShader.
+ * implements them from the same equations: lit.glsl's {@code MODE_*} defines (chosen by {@link ShaderVariant}), the CPU
+ * reference's PixelShader.
  * Immutable; the "with" methods return copies.
  *
  * @param kind              which mode
@@ -29,21 +30,17 @@ public record RenderMode(Kind kind, double seDiffuse, double seSpecular, double 
     public static final int MAX_UNSHARP_RADIUS = 8;
 
     public enum Kind {
-        DEFAULT("default", 0), NORMALS("normals", 1), SPECULAR_ENHANCEMENT("specular-enhancement", 2),
-        DIFFUSE_GAIN("diffuse-gain", 3), RAKING("raking", 0), UNSHARP("unsharp", 4);
+        DEFAULT("default"), NORMALS("normals"), SPECULAR_ENHANCEMENT("specular-enhancement"),
+        DIFFUSE_GAIN("diffuse-gain"), RAKING("raking"), UNSHARP("unsharp");
 
         private final String cliName;
-        private final int shaderCode;
 
-        Kind(String cliName, int shaderCode) {
-            this.cliName = cliName;
-            this.shaderCode = shaderCode;
-        }
+        Kind(String cliName) { this.cliName = cliName; }
 
         public String cliName() { return cliName; }
 
-        /** lit.glsl's {@code mode} value; raking is default shading under a preset light. */
-        public int shaderCode() { return shaderCode; }
+        /** Lit by the default equations: default shading, and raking (the same equations under a preset light). */
+        public boolean defaultShading() { return this == DEFAULT || this == RAKING; }
 
         /** The next mode in menu order, for the viewer's key. */
         public Kind next() { return values()[(ordinal() + 1) % values().length]; }

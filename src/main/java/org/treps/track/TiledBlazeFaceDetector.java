@@ -7,19 +7,20 @@ import org.opencv.core.Mat;
 
 /**
  * Short-range BlazeFace made to see across a room. At 320x240 the network, seeing the whole frame at 128x128,
- * finds faces of about 41 px and up; a visitor 2-4 m away is 18-30 px. So the frame is also searched in six
- * overlapping tiles of 0.44 frame widths, each enlarged to the network's input (an 18 px face becomes 16% of
- * the tile, within the model's smallest anchor), and each face already found is followed by a look at a square of
+ * finds faces of about 41 px and up; a visitor 2-4 m away is 18-30 px. So the frame is also searched in
+ * overlapping square tiles of {@link #TILE} frame widths (at 320x240: 12 tiles of 120 px, 4 across and 3 down, at
+ * least {@link #OVERLAP} widths, 40 px, overlapping each neighbour), each enlarged to the network's input (an 18 px
+ * face becomes 15% of the tile, within the model's smallest anchor), and each face already found is followed by a look at a square of
  * {@link #FOLLOW_WIDTHS} face widths around where it was (a 2x-and-more local search: small faces get 40+ px and
  * steady eye keypoints). The tiles are too many to search every frame: following costs the local looks plus one
  * step of the scan (the whole frame or one tile, in turn); with nothing to follow, {@link #ACQUIRE_STEPS} steps a
- * frame cover the frame in two frames. Measured against the full-range model in docs/head-tracking.md.
+ * frame cover the 13 steps (the frame and 12 tiles) in two frames. Measured against the full-range model in docs/head-tracking.md.
  * Not thread-safe (it remembers the last frame's faces).
  */
 public final class TiledBlazeFaceDetector implements FaceDetector {
     /** A followed face is looked for in a square this many of its widths across. */
     static final double FOLLOW_WIDTHS = 3.0;
-    /** Tile side as a fraction of the frame width: 140 px at 320x240. */
+    /** Tile side as a fraction of the frame width: 120 px at 320x240. */
     static final double TILE = 0.375;
     /** Tiles overlap by at least this fraction of the frame width, so every face the whole-frame look misses fits one. */
     static final double OVERLAP = 0.125;

@@ -51,7 +51,7 @@ final class PixelShader {
         double[] view = normalize(viewer[0] - p[0], viewer[1] - p[1], viewer[2] - p[2]);
         double ka = lighting.ambient() * open;
         Varnish coat = lighting.varnish();
-        boolean varnished = coat.gloss() > 0 && mode.kind().shaderCode() == 0;
+        boolean varnished = coat.gloss() > 0 && mode.kind().defaultShading();
         double[] nCoat = null;
         if (varnished) {
             double[] c = Modes.varnishTexel(normals, at, space.width(), space.height(), coat.blurTexels());
