@@ -154,7 +154,9 @@ final class BatchBuild {
             try {
                 o = f.get();
             } catch (java.util.concurrent.ExecutionException | InterruptedException e) {
-                o = new Outcome("treps: internal error: " + e.getCause(), Main.INTERNAL_ERROR);
+                OutOfMemoryError oom = OutOfMemory.find(e);
+                o = oom != null ? new Outcome(OutOfMemory.line("build", oom), Main.OUT_OF_MEMORY)
+                        : new Outcome("treps: internal error: " + e.getCause(), Main.INTERNAL_ERROR);
             }
             if (o.code() == Main.OK) {
                 out.println(o.line());
@@ -181,7 +183,12 @@ final class BatchBuild {
                     written.get(0), written.get(1)), Main.OK);
         } catch (BadInputException e) {
             return new Outcome("treps: " + e.getMessage(), Main.BAD_INPUT);
-        } catch (RuntimeException | OutOfMemoryError e) {
+        } catch (OutOfMemoryError e) {
+            // the other paintings go on: this one's heap is given back as the error unwinds
+            return new Outcome(OutOfMemory.line("build " + path, e), Main.OUT_OF_MEMORY);
+        } catch (RuntimeException e) {
+            OutOfMemoryError oom = OutOfMemory.find(e);
+            if (oom != null) return new Outcome(OutOfMemory.line("build " + path, oom), Main.OUT_OF_MEMORY);
             return new Outcome("treps: internal error building " + path + ": " + e, Main.INTERNAL_ERROR);
         }
     }

@@ -15,7 +15,7 @@ import picocli.CommandLine.Option;
 // the subcommands are added in run(): the one named alone when the line starts with its name
 public final class Main implements Runnable {
     /** Exit codes of the CLI conventions (docs/cli.md). */
-    public static final int OK = 0, INTERNAL_ERROR = 1, USAGE = 2, BAD_INPUT = 3;
+    public static final int OK = 0, INTERNAL_ERROR = 1, USAGE = 2, BAD_INPUT = 3, OUT_OF_MEMORY = 4;
 
     @Option(names = "--debug", scope = CommandLine.ScopeType.INHERIT,
             description = "Print stack traces of errors (otherwise one line on stderr).")
@@ -62,7 +62,27 @@ public final class Main implements Runnable {
     }
 
     public static void main(String[] args) {
+        // an OutOfMemoryError on a thread of its own (a viewer's, a writer's) would print the JVM's stack trace and
+        // leave the command running without it: one line and the command's exit code instead. The GUI installs its
+        // own handler (a dialog and the log). Only here, not in run(): a test's JVM must not exit.
+        String command = commandOf(args);
+        Thread.setDefaultUncaughtExceptionHandler((thread, e) -> {
+            OutOfMemoryError oom = OutOfMemory.find(e);
+            if (oom == null) {
+                System.err.print("Exception in thread \"" + thread.getName() + "\" ");
+                e.printStackTrace();
+                return;
+            }
+            System.err.println(OutOfMemory.line(command, oom));
+            System.err.flush();
+            System.exit(OUT_OF_MEMORY);
+        });
         System.exit(run(args));
+    }
+
+    /** The command a line runs, for messages: its first word when that names one, else "treps". */
+    static String commandOf(String... args) {
+        return args.length > 0 && COMMANDS.contains(args[0]) ? args[0] : "treps";
     }
 
     /** Runs the CLI without exiting the JVM; tests call this. */
@@ -83,11 +103,18 @@ public final class Main implements Runnable {
             // `treps build --version` printed an empty line: a subcommand has no version string of its own
             if (sub.getCommandSpec().version().length == 0) sub.getCommandSpec().version(cl.getCommandSpec().version());
         });
-        cl.setExecutionExceptionHandler((ex, commandLine, parseResult) -> report(ex, main.debug, commandLine.getErr()));
-        return cl.execute(args);
+        cl.setExecutionExceptionHandler((ex, commandLine, parseResult) -> report(ex, main.debug, commandLine.getErr(), commandOf(args)));
+        try {
+            return cl.execute(args);
+        } catch (OutOfMemoryError e) {
+            // picocli hands its handler Exceptions only; an Error thrown by the command comes out of execute
+            return outOfMemory(e, main.debug, cl.getErr(), commandOf(args));
+        }
     }
 
-    static int report(Exception ex, boolean debug, PrintWriter err) {
+    static int report(Exception ex, boolean debug, PrintWriter err, String command) {
+        OutOfMemoryError oom = OutOfMemory.find(ex);
+        if (oom != null) return outOfMemory(ex, debug, err, command);
         if (debug) ex.printStackTrace(err);
         BadInputException bad = findBadInput(ex);
         if (bad != null) {
@@ -98,6 +125,14 @@ public final class Main implements Runnable {
         err.println("treps: internal error: " + ex + (debug ? "" : " (run again with --debug for details)"));
         err.flush();
         return INTERNAL_ERROR;
+    }
+
+    /** One line naming the command, the heap it had and how to give it more; exit code {@link #OUT_OF_MEMORY}. */
+    static int outOfMemory(Throwable t, boolean debug, PrintWriter err, String command) {
+        if (debug) t.printStackTrace(err);
+        err.println(OutOfMemory.line(command, OutOfMemory.find(t)));
+        err.flush();
+        return OUT_OF_MEMORY;
     }
 
     private static BadInputException findBadInput(Throwable t) {
