@@ -52,6 +52,13 @@
         <exclusion><groupId>xpp3</groupId><artifactId>xpp3</artifactId></exclusion>
       </exclusions>
     </dependency>
+    <!-- JSON (view states, kiosk status, Relight info.json, the GLB's JSON chunk): read and written only through
+         org.treps.io.Json, with Gson's streaming reader and writer (no reflection); one jar, no dependencies -->
+    <dependency>
+      <groupId>com.google.code.gson</groupId>
+      <artifactId>gson</artifactId>
+      <version>2.15.0</version>
+    </dependency>
     <!-- interactive 3D -->
     <dependency>
       <groupId>org.jogamp.java3d</groupId>

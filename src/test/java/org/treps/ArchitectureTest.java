@@ -67,6 +67,12 @@ class ArchitectureTest {
             .because("OpenCV's native library is loaded only by the head tracker");
 
     @ArchTest
+    static final ArchRule only_io_json_touches_gson = noClasses()
+            .that().haveNameNotMatching("org\\.treps\\.io\\.Json(\\$.*)?")   // Json and its nested classes (a switch's map)
+            .should().dependOnClassesThat().resideInAnyPackage("com.google.gson..")
+            .because("one JSON reader and writer: every file's escapes and numbers come out the same way");
+
+    @ArchTest
     static final ArchRule core_has_no_awt = noClasses()
             .that().resideInAnyPackage("org.treps.model..", "org.treps.filters..", "org.treps.compose..", "org.treps.mesh..")
             .should().dependOnClassesThat().resideInAnyPackage("java.awt..", "javax.imageio..")

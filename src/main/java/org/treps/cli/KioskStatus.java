@@ -6,8 +6,8 @@ import java.nio.file.Path;
 import java.time.Instant;
 import java.util.ArrayDeque;
 import java.util.Deque;
-import java.util.Locale;
 import org.treps.io.AtomicFiles;
+import org.treps.io.Json;
 import org.treps.track.TrackState;
 import org.treps.track.TrackingEvent;
 
@@ -75,43 +75,31 @@ final class KioskStatus {
 
     synchronized String json() {
         int lastHour = visitorsLastHour();
-        return String.format(Locale.ROOT, """
-                {
-                  "state": "%s",
-                  "updated": "%s",
-                  "started": "%s",
-                  "uptime_s": %d,
-                  "fps": %.1f,
-                  "fps_asked": %.1f,
-                  "frames": %d,
-                  "tracking": %s,
-                  "motion": "%s",
-                  "tracking_fps": %.1f,
-                  "source": %s,
-                  "tracking_restarts": %d,
-                  "visitors_last_hour": %d,
-                  "visitors_total": %d,
-                  "locked": %s
-                }
-                """, state, Instant.now(), started, (System.nanoTime() - startedNanos) / 1_000_000_000L, renderFps, askedFps, framesDrawn, tracking,
-                tracking ? "head" : "sweep",
-                tracking ? trackingFps : 0.0, source == null ? "null" : quoted(source), restarts, lastHour, visitorsTotal, locked);
+        return Json.write(Json.object(
+                "state", state,
+                "updated", Instant.now().toString(),
+                "started", started,
+                "uptime_s", (System.nanoTime() - startedNanos) / 1_000_000_000L,
+                "fps", tenths(renderFps),
+                "fps_asked", tenths(askedFps),
+                "frames", framesDrawn,
+                "tracking", tracking,
+                "motion", tracking ? "head" : "sweep",
+                "tracking_fps", tracking ? tenths(trackingFps) : 0.0,
+                "source", source,
+                "tracking_restarts", restarts,
+                "visitors_last_hour", lastHour,
+                "visitors_total", visitorsTotal,
+                "locked", locked));
     }
+
+    /** A rate to one decimal, as the file has always given it (29.8). */
+    private static double tenths(double v) { return Math.round(v * 10) / 10.0; }
 
     /** Rewrites the file; does nothing without one. */
     void write() {
         if (file == null) return;
         String text = json();
         AtomicFiles.write(file, temp -> Files.writeString(temp, text, StandardCharsets.UTF_8));
-    }
-
-    private static String quoted(String s) {
-        StringBuilder b = new StringBuilder("\"");
-        for (char c : s.toCharArray()) {
-            if (c == '"' || c == '\\') b.append('\\').append(c);
-            else if (c < 0x20) b.append(String.format(Locale.ROOT, "\\u%04x", (int) c));
-            else b.append(c);
-        }
-        return b.append('"').toString();
     }
 }

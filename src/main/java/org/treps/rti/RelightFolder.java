@@ -5,11 +5,13 @@ import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.stream.IntStream;
 import javax.imageio.ImageIO;
 import org.treps.io.AtomicFiles;
+import org.treps.io.Json;
 import org.treps.model.BadInputException;
 import org.treps.model.RgbaImage;
 import org.treps.render.Light;
@@ -83,31 +85,34 @@ public final class RelightFolder {
         return image;
     }
 
+    /** OpenLIME's info.json: the size, the basis, the planes' count and quality, the lights (x, y, z each) and each plane's scale and bias. */
     String infoJson() {
-        StringBuilder s = new StringBuilder("{\n");
-        s.append("  \"width\": ").append(fit.width()).append(",\n");
-        s.append("  \"height\": ").append(fit.height()).append(",\n");
-        s.append("  \"format\": \"jpg\",\n");
-        s.append("  \"type\": \"").append(fit.basis().cliName()).append("\",\n");
-        s.append("  \"colorspace\": \"").append(colorspace()).append("\",\n");
-        s.append("  \"nplanes\": ").append(nplanes()).append(",\n");
-        s.append("  \"quality\": ").append(QUALITY).append(",\n");
-        s.append("  \"lights\": [");
-        for (int i = 0; i < lights.size(); i++) {
-            Light l = lights.get(i);
-            s.append(i == 0 ? "" : ", ").append(number(l.x())).append(", ").append(number(l.y())).append(", ").append(number(l.z()));
+        List<Double> flatLights = new ArrayList<>();
+        for (Light l : lights) {
+            flatLights.add(sevenDigits(l.x()));
+            flatLights.add(sevenDigits(l.y()));
+            flatLights.add(sevenDigits(l.z()));
         }
-        s.append("],\n  \"materials\": [{\n    \"scale\": ").append(array(scale)).append(",\n    \"bias\": ").append(array(bias));
-        return s.append("\n  }]\n}\n").toString();
+        return Json.write(Json.object(
+                "width", fit.width(),
+                "height", fit.height(),
+                "format", "jpg",
+                "type", fit.basis().cliName(),
+                "colorspace", colorspace(),
+                "nplanes", nplanes(),
+                "quality", QUALITY,
+                "lights", flatLights,
+                "materials", List.of(Json.object("scale", sevenDigits(scale), "bias", sevenDigits(bias)))));
     }
 
-    private static String array(double[] v) {
-        StringBuilder s = new StringBuilder("[");
-        for (int i = 0; i < v.length; i++) s.append(i == 0 ? "" : ", ").append(number(v[i]));
-        return s.append(']').toString();
+    private static double[] sevenDigits(double[] v) {
+        double[] out = new double[v.length];
+        for (int i = 0; i < v.length; i++) out[i] = sevenDigits(v[i]);
+        return out;
     }
 
-    private static String number(double v) { return String.format(Locale.ROOT, "%.7g", v); }
+    /** Seven significant digits, as the file has always held them: the 8-bit planes need no more. */
+    private static double sevenDigits(double v) { return Double.parseDouble(String.format(Locale.ROOT, "%.7g", v)); }
 
     /**
      * The folder's planes as written (JPEG losses included) relit by directional light {@code l}, the way

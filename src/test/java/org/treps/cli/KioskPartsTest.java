@@ -111,4 +111,17 @@ class KioskPartsTest {
         assertThat(status.visitorsLastHour()).isEqualTo(2);
         assertThat(status.json()).contains("\"visitors_last_hour\": 2").contains("\"locked\": true").contains("\"source\": \"replay\"");
     }
+
+    @Test void theStatusFileIsJsonWhateverTheSourceIsCalledAndKeepsItsFields() {
+        String source = "replay \"visitors\"\\2024\n/caf\u00e9 \u0001";
+        KioskStatus status = new KioskStatus(null, source, false);
+        status.frameRates(29.84, Double.NaN, 15.0, 7);
+        @SuppressWarnings("unchecked")
+        java.util.Map<String, Object> back = (java.util.Map<String, Object>) org.treps.io.Json.read(status.json());
+        assertThat(back).containsEntry("source", source).containsEntry("fps", 29.8).containsEntry("fps_asked", 0.0)
+                .containsEntry("frames", 7.0).containsEntry("tracking", false).containsEntry("tracking_fps", 0.0);
+        assertThat(back.keySet()).containsExactly("state", "updated", "started", "uptime_s", "fps", "fps_asked", "frames", "tracking",
+                "motion", "tracking_fps", "source", "tracking_restarts", "visitors_last_hour", "visitors_total", "locked");
+        assertThat(new KioskStatus(null, null, false).json()).contains("\"source\": null");
+    }
 }

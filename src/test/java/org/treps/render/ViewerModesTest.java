@@ -101,7 +101,10 @@ class ViewerModesTest {
         assertThat(back.relief()).isEqualTo(Relief.DEFAULT.withLightSize(0.05));
         assertThat(back.view()).containsExactly(m);
         // a state saved before the varnish existed reads as no coat
-        String old = s.toJson().replaceAll("(?m)^  \"varnish\".*\n", "");
+        @SuppressWarnings("unchecked")
+        java.util.Map<String, Object> tree = (java.util.Map<String, Object>) org.treps.io.Json.read(s.toJson());
+        tree.remove("varnish");
+        String old = org.treps.io.Json.write(tree);
         assertThat(old).doesNotContain("varnish");
         Path oldFile = dir.resolve("old.json");
         Files.writeString(oldFile, old);

@@ -24,17 +24,17 @@ final class RelightReader {
     final float[][] planes;
 
     RelightReader(Path dir) throws IOException {
-        info = MiniJson.object(MiniJson.parse(Files.readString(dir.resolve("info.json"), StandardCharsets.UTF_8)));
+        info = JsonTrees.object(JsonTrees.parse(Files.readString(dir.resolve("info.json"), StandardCharsets.UTF_8)));
         width = (int) number("width");
         height = (int) number("height");
         nplanes = (int) number("nplanes");
         type = (String) info.get("type");
         colorspace = (String) info.get("colorspace");
         if (!"jpg".equals(info.get("format"))) throw new IOException("format " + info.get("format"));
-        lights = MiniJson.numbers(info.get("lights"));
-        Map<String, Object> material = MiniJson.object(((java.util.List<?>) info.get("materials")).get(0));
-        scale = MiniJson.numbers(material.get("scale"));
-        bias = MiniJson.numbers(material.get("bias"));
+        lights = JsonTrees.numbers(info.get("lights"));
+        Map<String, Object> material = JsonTrees.object(((java.util.List<?>) info.get("materials")).get(0));
+        scale = JsonTrees.numbers(material.get("scale"));
+        bias = JsonTrees.numbers(material.get("bias"));
         if (scale.length != nplanes || bias.length != nplanes) throw new IOException("materials need " + nplanes + " scales and biases");
         planes = new float[nplanes][width * height];
         for (int j = 0; 3 * j < nplanes; j++) {

@@ -73,9 +73,9 @@ class RtiFormatsTest {
         var lights = LightDome.lights(10);
         RtiFit.Result fit = RtiFit.fit(RtiBasis.HSH, RtiFit.Colour.RGB, lights, new DiffuseImages(s.colour(), s.normals())::image);
         new RelightFolder(fit, lights).write(dir);
-        var info = MiniJson.object(MiniJson.parse(Files.readString(dir.resolve("info.json"))));
+        var info = JsonTrees.object(JsonTrees.parse(Files.readString(dir.resolve("info.json"))));
         assertThat(info).containsKeys("width", "height", "format", "type", "colorspace", "nplanes", "quality", "lights", "materials");
-        assertThat(MiniJson.numbers(info.get("lights"))[0]).isEqualTo(lights.get(0).x(), org.assertj.core.api.Assertions.within(1e-6));
+        assertThat(JsonTrees.numbers(info.get("lights"))[0]).isEqualTo(lights.get(0).x(), org.assertj.core.api.Assertions.within(1e-6));
         try (var files = Files.list(dir)) {
             assertThat(files.map(p -> p.getFileName().toString()).sorted().toList())
                     .containsExactly("info.json", "plane_0.jpg", "plane_1.jpg", "plane_2.jpg", "plane_3.jpg", "plane_4.jpg",

@@ -10,6 +10,8 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Map;
+import org.treps.io.Json;
 import org.treps.mesh.CanvasMesh;
 
 /**
@@ -51,24 +53,27 @@ final class GlbFile {
         int vPos = bin.add(pos.array(), ARRAY_BUFFER), vNrm = bin.add(nrm.array(), ARRAY_BUFFER), vUv = bin.add(uv.array(), ARRAY_BUFFER);
         int vIdx = bin.add(idx.array(), ELEMENT_ARRAY_BUFFER), vColour = bin.add(colourPng, 0), vNormal = bin.add(normalPng, 0);
 
-        String json = "{\"asset\":{\"version\":\"2.0\",\"generator\":\"TRePS\"},"
-                + "\"scene\":0,\"scenes\":[{\"nodes\":[0]}],"
-                + "\"nodes\":[{\"name\":" + quote(name) + ",\"mesh\":0}],"
-                + "\"meshes\":[{\"name\":" + quote(name) + ",\"primitives\":[{\"attributes\":{\"POSITION\":0,\"NORMAL\":1,\"TEXCOORD_0\":2},"
-                + "\"indices\":3,\"material\":0,\"mode\":4}]}],"
-                + "\"materials\":[{\"name\":\"canvas\",\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0},"
-                + "\"metallicFactor\":0.0,\"roughnessFactor\":0.8},\"normalTexture\":{\"index\":1}}],"
-                + "\"samplers\":[{\"magFilter\":9729,\"minFilter\":9987,\"wrapS\":33071,\"wrapT\":33071}],"
-                + "\"textures\":[{\"sampler\":0,\"source\":0},{\"sampler\":0,\"source\":1}],"
-                + "\"images\":[{\"name\":\"colour\",\"bufferView\":" + vColour + ",\"mimeType\":\"image/png\"},"
-                + "{\"name\":\"normal\",\"bufferView\":" + vNormal + ",\"mimeType\":\"image/png\"}],"
-                + "\"accessors\":["
-                + accessor(vPos, FLOAT, vertices, "VEC3", ",\"min\":" + array(min) + ",\"max\":" + array(max)) + ","
-                + accessor(vNrm, FLOAT, vertices, "VEC3", "") + ","
-                + accessor(vUv, FLOAT, vertices, "VEC2", "") + ","
-                + accessor(vIdx, UNSIGNED_INT, indices, "SCALAR", "") + "],"
-                + "\"bufferViews\":[" + bin.views() + "],"
-                + "\"buffers\":[{\"byteLength\":" + bin.length() + "}]}";
+        String json = Json.writeCompact(Json.object(
+                "asset", Json.object("version", "2.0", "generator", "TRePS"),
+                "scene", 0,
+                "scenes", List.of(Json.object("nodes", List.of(0))),
+                "nodes", List.of(Json.object("name", name, "mesh", 0)),
+                "meshes", List.of(Json.object("name", name, "primitives", List.of(Json.object(
+                        "attributes", Json.object("POSITION", 0, "NORMAL", 1, "TEXCOORD_0", 2),
+                        "indices", 3, "material", 0, "mode", 4)))),
+                "materials", List.of(Json.object("name", "canvas",
+                        "pbrMetallicRoughness", Json.object("baseColorTexture", Json.object("index", 0), "metallicFactor", 0.0, "roughnessFactor", 0.8),
+                        "normalTexture", Json.object("index", 1))),
+                "samplers", List.of(Json.object("magFilter", 9729, "minFilter", 9987, "wrapS", 33071, "wrapT", 33071)),
+                "textures", List.of(Json.object("sampler", 0, "source", 0), Json.object("sampler", 0, "source", 1)),
+                "images", List.of(Json.object("name", "colour", "bufferView", vColour, "mimeType", "image/png"),
+                        Json.object("name", "normal", "bufferView", vNormal, "mimeType", "image/png")),
+                // min and max are the floats' exact values (Json writes a float as its double), so the validator's
+                // check against the data matches bit for bit
+                "accessors", List.of(accessor(vPos, FLOAT, vertices, "VEC3", min, max), accessor(vNrm, FLOAT, vertices, "VEC3", null, null),
+                        accessor(vUv, FLOAT, vertices, "VEC2", null, null), accessor(vIdx, UNSIGNED_INT, indices, "SCALAR", null, null)),
+                "bufferViews", bin.views,
+                "buffers", List.of(Json.object("byteLength", bin.length()))));
 
         byte[] jsonBytes = pad(json.getBytes(StandardCharsets.UTF_8), (byte) ' ');
         byte[] binBytes = pad(bin.bytes(), (byte) 0);
@@ -87,25 +92,13 @@ final class GlbFile {
         return ByteBuffer.allocate(4 * n).order(ByteOrder.LITTLE_ENDIAN);
     }
 
-    private static String accessor(int view, int type, int count, String kind, String extra) {
-        return "{\"bufferView\":" + view + ",\"componentType\":" + type + ",\"count\":" + count + ",\"type\":\"" + kind + "\"" + extra + "}";
-    }
-
-    /** Exactly the float values (as doubles), so the validator's min/max check matches the data bit for bit. */
-    private static String array(float[] v) {
-        StringBuilder b = new StringBuilder("[");
-        for (int i = 0; i < v.length; i++) b.append(i == 0 ? "" : ",").append((double) v[i]);
-        return b.append(']').toString();
-    }
-
-    private static String quote(String s) {
-        StringBuilder b = new StringBuilder("\"");
-        for (char c : s.toCharArray()) {
-            if (c == '"' || c == '\\') b.append('\\').append(c);
-            else if (c < 0x20) b.append(String.format("\\u%04x", (int) c));
-            else b.append(c);
+    private static Map<String, Object> accessor(int view, int type, int count, String kind, float[] min, float[] max) {
+        Map<String, Object> a = Json.object("bufferView", view, "componentType", type, "count", count, "type", kind);
+        if (min != null) {
+            a.put("min", min);
+            a.put("max", max);
         }
-        return b.append('"').toString();
+        return a;
     }
 
     private static byte[] chunkHeader(int length, int type) {
@@ -123,16 +116,16 @@ final class GlbFile {
     /** The binary chunk: buffer views laid end to end, each starting on a 4-byte boundary. */
     private static final class Bin {
         private final ByteArrayOutputStream data = new ByteArrayOutputStream();
-        private final List<String> views = new ArrayList<>();
+        private final List<Object> views = new ArrayList<>();
 
         int add(byte[] bytes, int target) {
             while (data.size() % 4 != 0) data.write(0);
-            views.add("{\"buffer\":0,\"byteOffset\":" + data.size() + ",\"byteLength\":" + bytes.length + (target != 0 ? ",\"target\":" + target : "") + "}");
+            Map<String, Object> view = Json.object("buffer", 0, "byteOffset", data.size(), "byteLength", bytes.length);
+            if (target != 0) view.put("target", target);
+            views.add(view);
             data.writeBytes(bytes);
             return views.size() - 1;
         }
-
-        String views() { return String.join(",", views); }
 
         int length() { return data.size(); }
 

@@ -10,6 +10,7 @@ import java.util.Locale;
 import java.util.Map;
 import org.jogamp.java3d.Transform3D;
 import org.treps.io.AtomicFiles;
+import org.treps.io.Json;
 import org.treps.model.BadInputException;
 import org.treps.render.Light;
 import org.treps.render.Lighting;
@@ -40,44 +41,34 @@ public record ViewState(Shading shading, Lighting lighting, Relief relief, doubl
         viewer.setViewTransform(new Transform3D(view));
     }
 
+    /** The state as the JSON of docs/rendering.md, "View state" (names and layout as version 1 has always had them). */
     public String toJson() {
-        StringBuilder s = new StringBuilder("{\n  \"version\": ").append(VERSION).append(",\n");
-        s.append("  \"shader\": ").append(JsonText.quote(shading.cliName())).append(",\n  \"lights\": [");
-        for (int i = 0; i < lighting.lights().size(); i++) {
-            Light l = lighting.lights().get(i);
-            s.append(i == 0 ? "\n" : ",\n").append("    {\"x\": ").append(n(l.x())).append(", \"y\": ").append(n(l.y())).append(", \"z\": ").append(n(l.z()))
-                    .append(", \"colour\": [").append(n(l.red())).append(", ").append(n(l.green())).append(", ").append(n(l.blue()))
-                    .append("], \"directional\": ").append(l.directional()).append('}');
-        }
-        s.append("\n  ],\n");
-        field(s, "ambient", lighting.ambient());
-        field(s, "diffuse", lighting.diffuse());
-        field(s, "specular", lighting.specular());
-        field(s, "shininess", lighting.shininess());
-        field(s, "attenuationRadius", lighting.attenuationRadius());
-        s.append("  \"viewer\": [").append(n(lighting.viewerX())).append(", ").append(n(lighting.viewerY())).append(", ").append(n(lighting.viewerZ())).append("],\n");
-        field(s, "roughness", lighting.roughness());
-        field(s, "f0", lighting.f0());
-        field(s, "bump", lighting.bumpStrength());
+        List<Object> lights = new ArrayList<>();
+        for (Light l : lighting.lights())
+            lights.add(Json.object("x", l.x(), "y", l.y(), "z", l.z(), "colour", new double[] {l.red(), l.green(), l.blue()},
+                    "directional", l.directional()));
         RenderMode m = lighting.mode();
-        s.append("  \"mode\": {\"name\": ").append(JsonText.quote(m.kind().cliName()))
-                .append(", \"seDiffuse\": ").append(n(m.seDiffuse())).append(", \"seSpecular\": ").append(n(m.seSpecular()))
-                .append(", \"seExponent\": ").append(n(m.seExponent())).append(", \"gain\": ").append(n(m.gain()))
-                .append(", \"rakingElevation\": ").append(n(m.rakingElevation())).append(", \"rakingAzimuth\": ").append(n(m.rakingAzimuth()))
-                .append(", \"unsharpGain\": ").append(n(m.unsharpGain())).append(", \"unsharpRadius\": ").append(m.unsharpRadius()).append("},\n");
         Varnish coat = lighting.varnish();
-        s.append("  \"varnish\": {\"gloss\": ").append(n(coat.gloss())).append(", \"roughness\": ").append(n(coat.roughness()))
-                .append(", \"blurTexels\": ").append(coat.blurTexels()).append("},\n");
-        s.append("  \"relief\": {\"shadows\": ").append(relief.shadows()).append(", \"occlusion\": ").append(relief.occlusion())
-                .append(", \"lightSize\": ").append(n(relief.lightSize())).append("},\n");
-        s.append("  \"view\": [");
-        for (int i = 0; i < 16; i++) s.append(i == 0 ? "" : ", ").append(n(view[i]));
-        return s.append("]\n}\n").toString();
+        return Json.write(Json.object(
+                "version", VERSION,
+                "shader", shading.cliName(),
+                "lights", lights,
+                "ambient", lighting.ambient(),
+                "diffuse", lighting.diffuse(),
+                "specular", lighting.specular(),
+                "shininess", lighting.shininess(),
+                "attenuationRadius", lighting.attenuationRadius(),
+                "viewer", new double[] {lighting.viewerX(), lighting.viewerY(), lighting.viewerZ()},
+                "roughness", lighting.roughness(),
+                "f0", lighting.f0(),
+                "bump", lighting.bumpStrength(),
+                "mode", Json.object("name", m.kind().cliName(), "seDiffuse", m.seDiffuse(), "seSpecular", m.seSpecular(),
+                        "seExponent", m.seExponent(), "gain", m.gain(), "rakingElevation", m.rakingElevation(),
+                        "rakingAzimuth", m.rakingAzimuth(), "unsharpGain", m.unsharpGain(), "unsharpRadius", m.unsharpRadius()),
+                "varnish", Json.object("gloss", coat.gloss(), "roughness", coat.roughness(), "blurTexels", coat.blurTexels()),
+                "relief", Json.object("shadows", relief.shadows(), "occlusion", relief.occlusion(), "lightSize", relief.lightSize()),
+                "view", view));
     }
-
-    private static void field(StringBuilder s, String name, double v) { s.append("  ").append(JsonText.quote(name)).append(": ").append(n(v)).append(",\n"); }
-
-    private static String n(double v) { return Double.toString(v); }
 
     /** Writes {@code json} and, beside it (same name, .png), {@code snapshot}; both atomically. */
     public void save(Path json, java.awt.image.BufferedImage snapshot) {
@@ -110,7 +101,7 @@ public record ViewState(Shading shading, Lighting lighting, Relief relief, doubl
 
     @SuppressWarnings("unchecked")
     static ViewState parse(String text) {
-        Map<String, Object> o = (Map<String, Object>) JsonText.parse(text);
+        Map<String, Object> o = (Map<String, Object>) Json.read(text);
         if (num(o, "version") != VERSION) throw new IllegalArgumentException("version " + o.get("version") + ", this TRePS reads " + VERSION);
         List<Light> lights = new ArrayList<>();
         for (Object lo : (List<Object>) o.get("lights")) {
