@@ -15,7 +15,6 @@ import org.treps.filters.FilterChain;
 import org.treps.compose.colour.ColourMix;
 import org.treps.io.ImageFiles;
 import org.treps.model.YAxis;
-import org.treps.io.PaintingFiles;
 import org.treps.io.InputFiles;
 import org.treps.io.chain.ChainPresets;
 import org.treps.io.maps.HeightMapFiles;
@@ -118,7 +117,7 @@ public final class BuildCommand implements Callable<Integer> {
         loader.start();
         Painting p;
         try {
-            p = PaintingFiles.openToBuild(painting);
+            p = PaintingSurfaces.openToBuild(painting);
         } catch (RuntimeException e) {
             awaitChain(chainLoad);
             throw e;

@@ -10,7 +10,6 @@ import org.treps.compose.Surface;
 import org.treps.compose.SurfaceBuilder;
 import org.treps.filters.FilterChain;
 import org.treps.io.InputFiles;
-import org.treps.io.PaintingFiles;
 import org.treps.io.chain.ChainPresets;
 import org.treps.io.mesh.MeshFiles;
 import org.treps.mesh.CanvasMesh;
@@ -81,7 +80,7 @@ public final class MeshCommand implements Callable<Integer> {
         YAxis y = BuildCommand.parseY(normalY, cl);
 
         FilterChain filterChain = ChainPresets.presetOrFile(chain);
-        Painting p = PaintingFiles.openToBuild(painting);
+        Painting p = PaintingSurfaces.openToBuild(painting);
         InputFiles inputs = InputFiles.of(p).and(ChainPresets.fileOf(chain));
         for (Path o : MeshFiles.outputs(out)) inputs.refuse(o);   // before the build, not after it
         Surface surface;
@@ -89,7 +88,10 @@ public final class MeshCommand implements Callable<Integer> {
             surface = SurfaceBuilder.build(p, filterChain, BuildOptions.defaults().withProgress(progress));
         }
         long t0 = System.nanoTime();
-        TopSurface top = GreedyTriangulator.triangulate(surface.heightMap(), error, maxTriangles == null ? Integer.MAX_VALUE : maxTriangles);
+        TopSurface top;
+        try (ConsoleProgress progress = new ConsoleProgress("mesh " + p.name() + " (tiles)")) {
+            top = GreedyTriangulator.triangulate(surface.heightMap(), error, maxTriangles == null ? Integer.MAX_VALUE : maxTriangles, progress);
+        }
         CanvasMesh mesh = CanvasMesh.of(top, size);
         double meshSeconds = (System.nanoTime() - t0) / 1e9;
         List<Path> written = MeshFiles.write(mesh, p.colour(), surface.normalMap(), y != null ? y : surface.yAxis(), out, inputs.toArray());

@@ -25,10 +25,17 @@ public final class PaintingSurfaces {
      * @param colour how to composite the strokes' colours, or null for the painting's own colour image
      */
     static Surface build(Path painting, FilterChain chain, BuildOptions.Colour colour) {
-        Painting p = PaintingFiles.openToBuild(painting);
+        Painting p = openToBuild(painting);
         try (ConsoleProgress progress = new ConsoleProgress("build " + p.name())) {
             org.treps.compose.Surface built = SurfaceBuilder.build(p, chain, BuildOptions.defaults().withProgress(progress).withColour(colour));
             return new Surface(colour != null ? built.colour() : p.colour(), built.normalMap(), built.heightMap(), ReliefDepth.of(chain), InputFiles.of(p));
+        }
+    }
+
+    /** Opens {@code painting} to build, with a bar over the stroke file's check pass (some 6 s at a million strokes). */
+    static Painting openToBuild(Path painting) {
+        try (ConsoleProgress progress = new ConsoleProgress("checking " + PaintingFiles.nameOf(painting) + " (bytes)")) {
+            return PaintingFiles.openToBuild(painting, progress);
         }
     }
 

@@ -46,7 +46,10 @@ final class RtiCommand implements Callable<Integer> {
         if (f == RtiExport.Format.PTM && basis != RtiBasis.PTM)
             throw new CommandLine.ParameterException(spec.commandLine(), "a .ptm file holds --type ptm only; use --format relight for hsh");
         PaintingSurfaces.Surface surface = maps.surface();
-        RtiExport.Report report = RtiExport.run(surface.colour(), surface.normals(), f, basis, lights, out, name(), surface.inputs().toArray());
+        RtiExport.Report report;
+        try (ConsoleProgress progress = new ConsoleProgress("rti fit " + name() + " (rows)")) {
+            report = RtiExport.run(surface.colour(), surface.normals(), f, basis, lights, out, name(), progress, surface.inputs().toArray());
+        }
         PrintWriter o = spec.commandLine().getOut();
         for (Path p : report.files()) o.println("wrote " + p);
         for (int i = 0; i < report.psnr().length; i++) {

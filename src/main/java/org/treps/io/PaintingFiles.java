@@ -33,7 +33,12 @@ public final class PaintingFiles {
      * start decoding on a background thread while painting.xml is still being checked.
      */
     public static Painting openToBuild(Path path) {
-        return open(path, Progress.NONE, true);
+        return openToBuild(path, Progress.NONE);
+    }
+
+    /** As {@link #openToBuild(Path)}; {@code progress} hears how much of a stroke file has been checked (bytes). */
+    public static Painting openToBuild(Path path, Progress progress) {
+        return open(path, progress, true);
     }
 
     private static Painting open(Path path, Progress progress, boolean toBuild) {
@@ -41,11 +46,11 @@ public final class PaintingFiles {
             Path xml = path.resolve(StrokeFileWriter.XML_NAME);
             if (!Files.isRegularFile(xml))
                 throw new BadInputException(path, "is a folder without " + StrokeFileWriter.XML_NAME + ", so not a stroke painting");
-            return toBuild ? StrokeFileReader.readToBuild(xml) : StrokeFileReader.read(xml, progress);
+            return toBuild ? StrokeFileReader.readToBuild(xml, progress) : StrokeFileReader.read(xml, progress);
         }
         if (!Files.exists(path)) throw new BadInputException(path, "file not found");
         if (!Files.isRegularFile(path)) throw new BadInputException(path, "is not a regular file");
-        if (looksLikeXml(path)) return toBuild ? StrokeFileReader.readToBuild(path) : StrokeFileReader.read(path, progress);
+        if (looksLikeXml(path)) return toBuild ? StrokeFileReader.readToBuild(path, progress) : StrokeFileReader.read(path, progress);
         // 8-bit PNGs (the common case) skip ImageIO; they have no deeper samples to keep
         org.treps.model.RgbaImage png = ImageFiles.readCommonPng(path);
         if (png != null) return Painting.ofImage(nameOf(path), path, png, null);

@@ -40,8 +40,8 @@ public final class StrokeFileReader {
     }
 
     /** As {@link #read(Path, Progress)}, for a build: the first atlas pages start decoding as the scan meets them. */
-    static Painting readToBuild(Path paintingXml) {
-        return read(paintingXml, Progress.NONE, StrokeFileScan.KEEP_BYTES, true);
+    static Painting readToBuild(Path paintingXml, Progress progress) {
+        return read(paintingXml, progress, StrokeFileScan.KEEP_BYTES, true);
     }
 
     private static Painting read(Path paintingXml, Progress progress, long keepBytes, boolean decodeAhead) {

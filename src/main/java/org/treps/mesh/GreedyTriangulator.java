@@ -2,6 +2,7 @@ package org.treps.mesh;
 
 import java.util.Arrays;
 import org.treps.model.HeightMap;
+import org.treps.model.Progress;
 
 /**
  * Greedy insertion (Garland and Heckbert 1995, "Fast polygonal approximation of terrains and height
@@ -97,9 +98,14 @@ public final class GreedyTriangulator {
      * with one, as a single global run, since only the global greedy order says which triangles the cap keeps.
      */
     public static TopSurface triangulate(HeightMap map, double maxError, int maxTriangles) {
+        return triangulate(map, maxError, maxTriangles, Progress.NONE);
+    }
+
+    /** As {@link #triangulate(HeightMap, double, int)}; {@code progress} hears tiles done of all (the capped single run says nothing). */
+    public static TopSurface triangulate(HeightMap map, double maxError, int maxTriangles, Progress progress) {
         if (!(maxError >= 0)) throw new IllegalArgumentException("maxError must be 0 or more, was " + maxError);
         if (maxTriangles < 2) throw new IllegalArgumentException("maxTriangles must be at least 2, was " + maxTriangles);
-        if (maxTriangles == Integer.MAX_VALUE) return TiledTriangulation.triangulate(map, maxError);
+        if (maxTriangles == Integer.MAX_VALUE) return TiledTriangulation.triangulate(map, maxError, progress);
         return triangulateInOneRun(map, maxError, maxTriangles);
     }
 

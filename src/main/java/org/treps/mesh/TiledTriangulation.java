@@ -1,8 +1,10 @@
 package org.treps.mesh;
 
 import java.util.Arrays;
+import java.util.concurrent.atomic.AtomicLong;
 import java.util.stream.IntStream;
 import org.treps.model.HeightMap;
+import org.treps.model.Progress;
 
 /**
  * Greedy insertion on both cores: the canvas is cut along lines of nodes into a grid of tiles, the seams
@@ -55,7 +57,12 @@ final class TiledTriangulation {
 
     /** The default grid for the map's size. */
     static TopSurface triangulate(HeightMap map, double maxError) {
-        return triangulate(map, maxError, tiles(map.width()), tiles(map.height()));
+        return triangulate(map, maxError, Progress.NONE);
+    }
+
+    /** As {@link #triangulate(HeightMap, double)}; {@code progress} hears tiles done of all. */
+    static TopSurface triangulate(HeightMap map, double maxError, Progress progress) {
+        return triangulate(map, maxError, tiles(map.width()), tiles(map.height()), progress);
     }
 
     static int tiles(int pixels) {
@@ -64,9 +71,18 @@ final class TiledTriangulation {
 
     /** {@code tilesX} by {@code tilesY} tiles (fewer where the map is too small to cut that often). */
     static TopSurface triangulate(HeightMap map, double maxError, int tilesX, int tilesY) {
+        return triangulate(map, maxError, tilesX, tilesY, Progress.NONE);
+    }
+
+    private static TopSurface triangulate(HeightMap map, double maxError, int tilesX, int tilesY, Progress progress) {
         TiledTriangulation t = new TiledTriangulation(new HeightNodes(map), maxError, tilesX, tilesY);
         int nx = t.xs.length - 1, n = nx * (t.ys.length - 1);
-        TopSurface[] parts = IntStream.range(0, n).parallel().mapToObj(k -> t.tile(k % nx, k / nx)).toArray(TopSurface[]::new);
+        AtomicLong done = new AtomicLong();
+        TopSurface[] parts = IntStream.range(0, n).parallel().mapToObj(k -> {
+            TopSurface part = t.tile(k % nx, k / nx);
+            progress.update(done.incrementAndGet(), n);
+            return part;
+        }).toArray(TopSurface[]::new);
         return t.join(parts);
     }
 

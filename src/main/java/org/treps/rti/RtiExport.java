@@ -6,6 +6,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.treps.model.BadInputException;
 import org.treps.model.NormalMap;
+import org.treps.model.Progress;
 import org.treps.model.RgbaImage;
 import org.treps.render.Light;
 import org.treps.render.Lighting;
@@ -65,6 +66,12 @@ public final class RtiExport {
      */
     public static Report run(RgbaImage colour, NormalMap normals, Format format, RtiBasis basis, int lightCount,
                              Path dir, String name, Path... inputs) {
+        return run(colour, normals, format, basis, lightCount, dir, name, Progress.NONE, inputs);
+    }
+
+    /** As {@link #run(RgbaImage, NormalMap, Format, RtiBasis, int, Path, String, Path...)}; {@code fitProgress} hears the fit's rows. */
+    public static Report run(RgbaImage colour, NormalMap normals, Format format, RtiBasis basis, int lightCount,
+                             Path dir, String name, Progress fitProgress, Path... inputs) {
         if (lightCount < LightDome.MIN_LIGHTS)
             throw new BadInputException("--lights " + lightCount + ": need at least " + LightDome.MIN_LIGHTS);
         if (format == Format.PTM && basis != RtiBasis.PTM)
@@ -77,7 +84,7 @@ public final class RtiExport {
             @Override public int width() { return images.width(); }
             @Override public int height() { return images.height(); }
             @Override public void row(int light, int y, int[] out) { images.row(lights.get(light), y, out); }
-        });
+        }, fitProgress);
         List<Light> heldOut = LightDome.heldOut(HELD_OUT);
         double[] psnr = new double[heldOut.size()];
         List<Path> files = new ArrayList<>();

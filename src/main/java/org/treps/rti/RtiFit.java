@@ -1,8 +1,10 @@
 package org.treps.rti;
 
 import java.util.List;
+import java.util.concurrent.atomic.AtomicLong;
 import java.util.function.Function;
 import java.util.stream.IntStream;
+import org.treps.model.Progress;
 import org.treps.model.RgbaImage;
 import org.treps.render.Light;
 
@@ -94,12 +96,18 @@ public final class RtiFit {
      * row, all lights for one row before the next, so the row's coefficient planes stay in cache.
      */
     public static Result fit(RtiBasis basis, Colour colour, List<Light> lights, Rows rows) {
+        return fit(basis, colour, lights, rows, Progress.NONE);
+    }
+
+    /** As {@link #fit(RtiBasis, Colour, List, Rows)}; {@code progress} hears rows done of all (the images are lit as it goes). */
+    public static Result fit(RtiBasis basis, Colour colour, List<Light> lights, Rows rows, Progress progress) {
         double[][] p = pseudoInverse(basis, lights);
         int terms = basis.terms(), w = rows.width(), h = rows.height();
         Result result = new Result(basis, colour, w, h, new float[colour == Colour.LRGB ? 3 + terms : 3 * terms][w * h]);
         float[][] pj = new float[lights.size()][terms];
         for (int j = 0; j < lights.size(); j++)
             for (int k = 0; k < terms; k++) pj[j][k] = (float) p[k][j];
+        AtomicLong done = new AtomicLong();
         IntStream.range(0, h).parallel().forEach(y -> {
             int[] argb = new int[w];
             float[] red = new float[w], green = new float[w], blue = new float[w], lum = new float[w], sumLL = new float[w];
@@ -116,6 +124,7 @@ public final class RtiFit {
                 accumulate(result, y * w, pj[j], red, green, blue, lum, sumLL);
             }
             if (colour == Colour.LRGB) finishColour(result, y * w, sumLL);
+            progress.update(done.incrementAndGet(), h);
         });
         return result;
     }
