@@ -4,7 +4,6 @@ import java.awt.image.BufferedImage;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
-import java.util.concurrent.atomic.AtomicLong;
 import java.util.function.Supplier;
 import java.util.function.DoubleFunction;
 import org.jogamp.java3d.Appearance;
@@ -59,16 +58,10 @@ public abstract class CanvasViewer implements AutoCloseable {
     private TransformGroup tilt;
     private OrbitBehavior orbit;
     private final Transform3D home = new Transform3D();
-    /**
-     * What moves the view and the light each frame, replaced as one: a frame reads both at once, so a hand-over
-     * from the light sweep to the head (or back) never shows the old sweep's light with the new head's view.
-     */
-    private record Drivers(ViewerOffset.Source offsets, DoubleFunction<Light> sweep) {}
-    private volatile Drivers drivers = new Drivers(null, null);
-    private volatile HeadCoupling coupling = HeadCoupling.DEFAULT;
+    /** The head tracker's offsets and the light sweep, handed over as one (HeadDrive). */
+    private final HeadDrive drive = new HeadDrive(this::repace);
     private ViewerOffset appliedOffset = ViewerOffset.CENTRE;
     private Lighting userLighting;
-    private final long started = System.nanoTime();
     private final TextureUnits units = new TextureUnits();
     /** The step the normal textures were last refilled at: 1 is full resolution ({@link #showGrowing}). */
     private int normalsStep = 1;
@@ -78,7 +71,6 @@ public abstract class CanvasViewer implements AutoCloseable {
     private Appearance appearance;
     private Shape3D shape;
     private volatile FrameTick tick;
-    private final AtomicLong offsetChanges = new AtomicLong();
 
     protected CanvasViewer(Canvas3D canvas, RgbaImage colour, NormalMap normals, Lighting lighting) {
         this(canvas, colour, normals, null, Relief.NONE, lighting);
@@ -211,23 +203,18 @@ public abstract class CanvasViewer implements AutoCloseable {
 
     /** Feeds head-tracker offsets in; null stops it and recentres the view. */
     public synchronized void setViewerOffsetSource(ViewerOffset.Source source, HeadCoupling how) {
-        handOver(source, how, drivers.sweep());
+        handOver(source, how, drive.drivers().sweep());
     }
 
     /**
      * Moves the first light along {@code path} (seconds since start -> light) every frame, for a gallery screen
      * with no camera; null stops it.
      */
-    public synchronized void setLightSweep(DoubleFunction<Light> path) {
-        drivers = new Drivers(drivers.offsets(), path);
-        repace();   // a sweep needs frames continuously; none, and the viewer may rest
-    }
+    public synchronized void setLightSweep(DoubleFunction<Light> path) { drive.setSweep(path); }
 
     /** Sets the light sweep to {@code next} only while {@code expected} is the one running; says whether it did. */
     public synchronized boolean replaceLightSweep(DoubleFunction<Light> expected, DoubleFunction<Light> next) {
-        if (drivers.sweep() != expected) return false;
-        setLightSweep(next);
-        return true;
+        return drive.replaceSweep(expected, next);
     }
 
     /**
@@ -237,24 +224,18 @@ public abstract class CanvasViewer implements AutoCloseable {
      * head's view (KioskSessionTest read the swept light after tracking came back).
      */
     public synchronized void handOver(ViewerOffset.Source source, HeadCoupling how, DoubleFunction<Light> sweep) {
-        coupling = Objects.requireNonNull(how);
-        drivers = new Drivers(source, sweep);
-        if (source instanceof ViewerOffset.Notifying n) n.whenChanged(this::offsetChanged);
+        drive.handOver(source, how, sweep, this::offsetChanged);
         if (source == null) applyOffset(ViewerOffset.CENTRE);
-        repace();
     }
 
     /**
      * The offset source has a new offset: the viewer takes it and draws it in its next behaviour pass, at once when it
      * is resting. A {@link ViewerOffset.Notifying} source calls this itself. Any thread, never blocks.
      */
-    public void offsetChanged() {
-        offsetChanges.incrementAndGet();
-        repace();
-    }
+    public void offsetChanged() { drive.offsetChanged(); }
 
     /** How many times {@link #offsetChanged} was called: frames asked for while the viewer draws on change. */
-    public long offsetChanges() { return offsetChanges.get(); }
+    public long offsetChanges() { return drive.offsetChanges(); }
 
     private void repace() {
         FrameTick t = tick;
@@ -267,10 +248,7 @@ public abstract class CanvasViewer implements AutoCloseable {
      * Whether Java 3D draws frame after frame now: while a light sweep moves, or an offset source must be polled
      * (one that is not {@link ViewerOffset.Notifying}); otherwise it draws only when something changes.
      */
-    public boolean freeRuns() {
-        Drivers d = drivers;
-        return d.sweep() != null || d.offsets() != null && !(d.offsets() instanceof ViewerOffset.Notifying);
-    }
+    public boolean freeRuns() { return drive.freeRuns(); }
 
     /** Back to the initial view: orbit home, no tilt. */
     public void resetView() {
@@ -384,10 +362,10 @@ public abstract class CanvasViewer implements AutoCloseable {
     }
 
     private void frame() {
-        Drivers d = drivers;
-        DoubleFunction<Light> path = d.sweep();
-        if (path != null) {
-            Lighting base = userLighting.withFirstLight(path.apply((System.nanoTime() - started) / 1e9));
+        HeadDrive.Drivers d = drive.drivers();
+        Light swept = drive.sweptLight(d);
+        if (swept != null) {
+            Lighting base = userLighting.withFirstLight(swept);
             userLighting = base;
             lighting = withViewerOffset(base, appliedOffset);
             applyLighting(lighting);
@@ -400,13 +378,13 @@ public abstract class CanvasViewer implements AutoCloseable {
     }
 
     /** Applies {@code o} read from {@code d}'s source, unless a hand-over came since (its centre or source wins). */
-    private synchronized void applyOffsetOf(Drivers d, ViewerOffset o) {
-        if (drivers == d && !o.equals(appliedOffset)) applyOffset(o);
+    private synchronized void applyOffsetOf(HeadDrive.Drivers d, ViewerOffset o) {
+        if (drive.drivers() == d && !o.equals(appliedOffset)) applyOffset(o);
     }
 
     private synchronized void applyOffset(ViewerOffset o) {
         appliedOffset = o;
-        HeadCoupling how = coupling;
+        HeadCoupling how = drive.coupling();
         View view = universe.getViewer().getView();
         double nominal = HALF_WIDTH / Math.tan(view.getFieldOfView() / 2);
         // a tracker that knows the eye's distance (a true window) moves the eye in depth too
@@ -435,6 +413,7 @@ public abstract class CanvasViewer implements AutoCloseable {
     private Lighting withViewerOffset(Lighting l, ViewerOffset o) {
         if (o.equals(ViewerOffset.CENTRE)) return l;
         double z = l.viewerZ();
+        HeadCoupling coupling = drive.coupling();
         double max = Math.toRadians(coupling.maxAngleDegrees());
         double dx = coupling.offAxis() ? o.x() * 0.5 : z * Math.tan(o.x() * max);
         double dy = coupling.offAxis() ? o.y() * 0.5 : z * Math.tan(o.y() * max) / space.aspect();
