@@ -103,4 +103,34 @@ class KioskProcessTest {
         assertThat(leftovers(k.status.getParent())).as("next to the status file").contains("kiosk.json");
         assertThat(leftovers(k.state)).as("next to the log").contains("kiosk.log");
     }
+
+    @Test void sigtermDuringTheSurfaceBuildStillExitsZero() throws Exception {
+        k = KioskProcess.start(dir, Path.of("samples/astronaut-strokes").toAbsolutePath());
+        // the stroke filters' threads exist only while the surface is being built, after the handler went in
+        long end = System.nanoTime() + 120_000_000_000L;
+        while (!threadNamed(k.process.pid(), "treps-stroke-fi")) {
+            assertThat(k.process.isAlive()).as("kiosk alive while it builds").isTrue();
+            assertThat(System.nanoTime()).as("the build's threads appeared").isLessThan(end);
+            Thread.sleep(5);
+        }
+        k.process.destroy();   // SIGTERM
+        assertThat(k.process.waitFor(10, TimeUnit.SECONDS)).isTrue();
+        assertThat(k.process.exitValue()).as("exit code of a SIGTERM during the build").isZero();
+    }
+
+    /** Whether the process has a thread whose (15-character) OS name is {@code name}. */
+    private static boolean threadNamed(long pid, String name) throws IOException {
+        try (Stream<Path> tasks = Files.list(Path.of("/proc", Long.toString(pid), "task"))) {
+            for (Path t : tasks.toList()) {
+                try {
+                    if (Files.readString(t.resolve("comm")).trim().equals(name)) return true;
+                } catch (IOException gone) {
+                    // the thread ended while we looked
+                }
+            }
+        } catch (java.nio.file.NoSuchFileException exited) {
+            return false;
+        }
+        return false;
+    }
 }
