@@ -80,16 +80,9 @@ public record KioskRun(boolean locked, KioskLock.Chord chord, double sweepSecond
 
     private static void closeAfter(KioskShutdown shutdown, Double seconds) {
         if (seconds == null) return;
-        Thread t = new Thread(() -> {
-            try {
-                Thread.sleep((long) (seconds * 1000));
-            } catch (InterruptedException e) {
-                return;
-            }
-            stopQuietly(shutdown, "window closed");
-        }, "treps-exit-after");
-        t.setDaemon(true);
-        t.start();
+        // the common pool's threads are daemons: a kiosk that ends before then is not held up by the wait
+        java.util.concurrent.CompletableFuture.delayedExecutor((long) (seconds * 1000), java.util.concurrent.TimeUnit.MILLISECONDS)
+                .execute(() -> stopQuietly(shutdown, "window closed"));
     }
 
     /** The kiosk's line when tracking fails: what failed, then what the picture does instead. */
