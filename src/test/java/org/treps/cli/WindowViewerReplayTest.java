@@ -71,8 +71,9 @@ class WindowViewerReplayTest {
             for (TrackingEvent e : new TrackingEvent[] {left, right}) {
                 ViewerOffset o = TrackedView.window(e, s, aspect);
                 viewer.setViewerOffsetSource(() -> o, TrackedView.WINDOW);
-                viewer.renderOffScreen();   // the first frame takes the offset, the second shows it
-                seen[i++] = rgba(viewer.renderOffScreen());
+                // the frame drawn with this offset's eye, however many frames the change takes to reach GL (on a
+                // fresh machine the second frame after the change once still showed something else)
+                seen[i++] = rgba(viewer.renderCurrentView());
                 assertThat(viewer.relief().eye()).as("the parallax eye is the tracked one").isNotNull();
                 assertThat(viewer.relief().eye().z()).isCloseTo(WindowEye.of(e, s, aspect).z(), within(1e-9));
             }

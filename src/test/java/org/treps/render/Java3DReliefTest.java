@@ -57,10 +57,10 @@ class Java3DReliefTest {
         Lighting above = Lighting.defaults().withLight(Light.white(0.5, 0.5, 3)).withMaterial(0.4, 0.6, 0, 32);
         try (CanvasViewer viewer = Viewers.create(Shading.PHONG, Canvases.offScreen(w, h), noise, n,
                 ReliefMaps.bake(plateau, depth), Relief.NONE, above, x -> {})) {
-            RgbaImage headOn = Java3DViewerTest.toRgba(viewer.renderOffScreen());
+            RgbaImage headOn = Java3DViewerTest.toRgba(viewer.renderCurrentView());
             HeadCoupling offAxis = new HeadCoupling(15, true);
             viewer.setViewerOffsetSource(() -> new ViewerOffset(-1, 0), offAxis);   // the head at the window's left edge
-            RgbaImage seen = Java3DViewerTest.toRgba(viewer.renderOffScreen());
+            RgbaImage seen = Java3DViewerTest.toRgba(viewer.renderCurrentView());   // the frame drawn with the tracked eye
             Relief.Eye eye = viewer.relief().eye();
             assertThat(eye).isNotNull();
             assertThat(eye.x()).isCloseTo(0, org.assertj.core.data.Offset.offset(1e-9));

@@ -78,10 +78,11 @@ class Java3DViewerTest {
         Lighting l = Lighting.defaults().withMaterial(0.1, 0.5, 1.0, 80).withLight(Light.white(0.5, 0.5, 0.6));
         try (CanvasViewer viewer = Viewers.create(Shading.PHONG, Canvases.offScreen(W, H), TestSurfaces.uniform(W, H, 0x505050),
                 NormalMap.flat(W, H), l)) {
-            RgbaImage centred = toRgba(viewer.renderOffScreen());
+            RgbaImage centred = toRgba(viewer.renderCurrentView());
             viewer.setViewerOffsetSource(() -> new ViewerOffset(0.8, 0), new HeadCoupling(20, true));
-            RgbaImage moved = toRgba(viewer.renderOffScreen());
+            RgbaImage moved = toRgba(viewer.renderCurrentView());   // the frame drawn with the moved viewer
             assertThat(viewer.lighting().viewerX()).isCloseTo(0.9, org.assertj.core.data.Offset.offset(1e-9));
+            assertThat(viewer.lastDrawnFrame().uniforms().get("viewerPos")[0]).as("the highlight's viewer GL drew with").isCloseTo(0.9f, org.assertj.core.data.Offset.offset(1e-6f));
             // the mirror highlight of a light over the centre sits halfway to the eye: it moves right with the head
             assertThat(OffscreenRendererTest.brightest(moved)[0]).isGreaterThan(OffscreenRendererTest.brightest(centred)[0] + 3);
         }

@@ -68,6 +68,11 @@ public final class Canvases {
         return canvas;
     }
 
+    /** What the last frame of an off-screen canvas from {@link #offScreen} was drawn with; null before one, or on screen. */
+    static DrawnFrame lastDrawn(Canvas3D canvas) {
+        return canvas instanceof OffScreenCanvas c ? c.drawn : null;
+    }
+
     /**
      * An off-screen canvas whose every frame re-sends the whole GL state. Java 3D 1.7.2 keeps a per-canvas record of
      * the state it last sent (bound textures, shader bin, attributes) and skips what the record says is current. After
@@ -81,6 +86,9 @@ public final class Canvases {
     private static final class OffScreenCanvas extends Canvas3D {
         private static final java.lang.reflect.Field DIRTY = canvasField("canvasDirty"), TEXTURE_BIN = canvasField("textureBin");
 
+        private volatile DrawnFrame drawn;
+        private long frames;
+
         OffScreenCanvas(GraphicsConfiguration gc) { super(gc, true); }
 
         @Override public void preRender() {
@@ -90,6 +98,15 @@ public final class Canvases {
             } catch (IllegalAccessException e) {
                 throw new IllegalStateException("cannot mark Java 3D's cached canvas state stale: " + e.getMessage(), e);
             }
+        }
+
+        /**
+         * Records the uniforms the frame was drawn with, on the renderer thread after the frame's geometry, while its GL
+         * context is current and Java 3D's program still bound: what GL really used, whichever frame Java 3D's update
+         * threads delivered a change in (a scene-graph change from another thread may land a frame late).
+         */
+        @Override public void postRender() {
+            drawn = DrawnFrame.readCurrentProgram(com.jogamp.opengl.GLContext.getCurrentGL().getGL2ES2(), ++frames);
         }
 
         private static java.lang.reflect.Field canvasField(String name) {

@@ -118,6 +118,11 @@ final class ShaderViewer extends CanvasViewer {
         return Uniforms.of(v, l, space, relieved() ? relief() : Relief.NONE, reliefMaps);
     }
 
+    @Override protected List<Uniforms.Value> uniformsNow() {
+        Lighting l = lighting();
+        return uniforms(variant(l), l);
+    }
+
     @Override protected synchronized void applyLighting(Lighting l) {
         if (shading != Shading.FLAT && l.lights().size() != lightSlots)
             throw new IllegalArgumentException("this viewer was built for " + lightSlots + " light(s); got " + l.lights().size()
