@@ -62,7 +62,7 @@ public final class Uniforms {
         RenderMode m = lighting.mode();
         switch (variant.mode()) {
             case SPECULAR_ENHANCEMENT -> {
-                viewer(lighting, space, out);
+                viewer(variant, lighting, relief, space, out);
                 out.add(scalar("seDiffuse", m.seDiffuse()));
                 out.add(scalar("seSpecular", m.seSpecular()));
                 out.add(scalar("seExponent", m.seExponent()));
@@ -80,7 +80,7 @@ public final class Uniforms {
             }
             default -> { }
         }
-        viewer(lighting, space, out);
+        viewer(variant, lighting, relief, space, out);
         material(variant.shading(), lighting, out);
         if (variant.varnish()) {
             Varnish coat = lighting.varnish();
@@ -113,9 +113,14 @@ public final class Uniforms {
         out.add(new Value("lightAtInfinity", Kind.VEC3_ARRAY, infinity));
     }
 
-    /** The viewer, for the highlights (diffuse gain has none, so its program drops the viewer). */
-    private static void viewer(Lighting lighting, CanvasSpace space, List<Value> out) {
-        double[] v = space.viewer(lighting);
+    /**
+     * The viewer, for the highlights (diffuse gain has none, so its program drops the viewer). With a parallax eye the
+     * highlights are seen from that eye too: the eye that sees the relief shifted is the one the light reflects into,
+     * as in the CPU reference, so a head-coupled view moves both together. Head-on, the lighting's own viewer.
+     */
+    private static void viewer(ShaderVariant variant, Lighting lighting, Relief relief, CanvasSpace space, List<Value> out) {
+        Relief.Eye eye = variant.parallax() ? relief.eye() : null;
+        double[] v = eye != null ? space.point(eye.x(), eye.y(), eye.z()) : space.viewer(lighting);
         out.add(new Value("viewerPos", Kind.VEC3, new float[] {(float) v[0], (float) v[1], (float) v[2]}));
     }
 

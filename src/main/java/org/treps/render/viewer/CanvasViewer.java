@@ -464,8 +464,14 @@ public abstract class CanvasViewer implements AutoCloseable {
         applyLighting(lighting);
     }
 
-    /** The shading's viewer follows the head: the eye's position relative to the (possibly tilted) canvas. */
+    /**
+     * The shading's viewer follows the head: the eye's position relative to the (possibly tilted) canvas. Off-axis it
+     * is the tracked eye itself, the one the parallax and the window's frustum use, so that the highlights are seen
+     * from where the relief is (the CPU reference and OSMesa take the parallax eye as the viewer too).
+     */
     private Lighting withViewerOffset(Lighting l, ViewerOffset o) {
+        Relief.Eye eye = trackedEye;
+        if (coupling.offAxis() && eye != null) return l.withViewer(eye.x(), eye.y(), eye.z());
         if (o.equals(ViewerOffset.CENTRE)) return l;
         double z = l.viewerZ();
         double max = Math.toRadians(coupling.maxAngleDegrees());
