@@ -25,11 +25,16 @@ import org.treps.render.reference.ReferenceRenderer;
 class ReliefRenderingTest {
     /**
      * GPU versus reference: the mean channel difference at most {@value #MEAN_TOLERANCE} levels and at most
-     * {@value #OUTLIER_FRACTION} of the pixels more than {@value #OUTLIER_LEVELS} apart. The outliers are where the two
-     * methods differ by design: penumbra edges a pixel apart, and occluders narrower than the 45 degree gap between
-     * two baked azimuths, which the horizon map sees only in part from far away (docs/decisions/relief-horizon-map.md).
+     * {@value #OUTLIER_FRACTION} of the pixels more than {@value #OUTLIER_LEVELS} apart: tight enough that a host
+     * drawing the highlights from another eye than the parallax's fails (checked by putting the old viewer back: the
+     * parallax scenes then measured 1.09 levels with 2.9 % outliers and 1.72 levels with 3.9 %), and one without a
+     * relief term. The scenes keep away from what differs by design, occluders narrower than the 45 degree gap
+     * between two baked azimuths, which the horizon map sees only in part (docs/decisions/relief-horizon-map.md):
+     * their lights stand far off or along a baked azimuth, and the wall's shadow length measures that limit instead.
+     * The outliers left are penumbra edges a pixel apart and parallax silhouettes on 8-bit heights. Figures per scene:
+     * docs/rendering.md, "How closely the relief agrees".
      */
-    static final double MEAN_TOLERANCE = 4, OUTLIER_FRACTION = 0.16;
+    static final double MEAN_TOLERANCE = 1.5, OUTLIER_FRACTION = 0.02;
     static final int OUTLIER_LEVELS = 8;
 
     enum Host { REFERENCE, OSMESA }
@@ -128,13 +133,15 @@ class ReliefRenderingTest {
         assertThat(inCorner).isLessThan(centre - 10);
     }
 
+    /** Lights far off the canvas (each pixel sees it within a few degrees of a baked azimuth), or along one. */
     static Stream<Arguments> scenes() {
-        Lighting raking = Lighting.defaults().withLight(Light.white(-0.2, 0.3, 0.15));
-        Lighting two = Lighting.defaults().withLights(List.of(Light.white(1.2, 0.2, 0.2), Light.warm(0.3, 1.1, 0.25)));
+        Lighting far = Lighting.defaults().withLight(Light.white(-3, 0.5, 1.2));
+        Lighting two = Lighting.defaults().withLights(List.of(Light.white(4, 0.5, 1.5), Light.warm(0.5, -3, 1.5)));
         return Stream.of(
-                Arguments.of("blobs-shadows", Shading.PHONG, raking, Relief.DEFAULT),
+                Arguments.of("blobs-shadows", Shading.PHONG, far, Relief.DEFAULT),
                 Arguments.of("blobs-two-lights", Shading.BLINN_PHONG, two, Relief.DEFAULT.withLightSize(0.05)),
-                Arguments.of("blobs-parallax", Shading.PHONG, raking, Relief.DEFAULT.withEye(new Relief.Eye(-0.2, 0.1, 1.2))),
+                Arguments.of("blobs-parallax", Shading.PHONG, far, Relief.DEFAULT.withEye(new Relief.Eye(0.3, 0.4, 1.5))),
+                Arguments.of("blobs-parallax-occlusion", Shading.PHONG, far, Relief.NONE.withOcclusion(true).withEye(new Relief.Eye(-0.2, 0.1, 1.2))),
                 Arguments.of("blobs-cook-torrance", Shading.COOK_TORRANCE, two, Relief.NONE.withOcclusion(true)));
     }
 

@@ -35,10 +35,13 @@ final class ReliefScenes {
     }
 
     /** Smooth random blobs: a painting-like field for GPU-versus-CPU comparisons. */
-    static HeightMap blobs(int w, int h, long seed) {
+    static HeightMap blobs(int w, int h, long seed) { return blobs(w, h, seed, 12); }
+
+    /** {@code count} smooth random blobs (seeded): more of them, more of the canvas in shadow. */
+    static HeightMap blobs(int w, int h, long seed, int count) {
         Random r = new Random(seed);
         HeightMap m = new HeightMap(w, h);
-        for (int b = 0; b < 12; b++) {
+        for (int b = 0; b < count; b++) {
             double cx = r.nextDouble() * w, cy = r.nextDouble() * h, rad = 4 + r.nextDouble() * 10, peak = 0.3 + 0.7 * r.nextDouble();
             for (int y = 0; y < h; y++)
                 for (int x = 0; x < w; x++) {
