@@ -449,10 +449,10 @@ public abstract class CanvasViewer implements AutoCloseable {
      */
     private Lighting withViewerOffset(Lighting l, ViewerOffset o) {
         Relief.Eye eye = trackedEye;
+        HeadCoupling coupling = drive.coupling();
         if (coupling.offAxis() && eye != null) return l.withViewer(eye.x(), eye.y(), eye.z());
         if (o.equals(ViewerOffset.CENTRE)) return l;
         double z = l.viewerZ();
-        HeadCoupling coupling = drive.coupling();
         double max = Math.toRadians(coupling.maxAngleDegrees());
         double dx = coupling.offAxis() ? o.x() * 0.5 : z * Math.tan(o.x() * max);
         double dy = coupling.offAxis() ? o.y() * 0.5 : z * Math.tan(o.y() * max) / space.aspect();
