@@ -1,27 +1,29 @@
 package org.treps.mesh;
 
 import java.util.Arrays;
+import java.util.List;
 import java.util.concurrent.atomic.AtomicLong;
-import java.util.stream.IntStream;
 import org.treps.model.HeightMap;
 import org.treps.model.Progress;
 
 /**
- * Greedy insertion on both cores: the canvas is cut along lines of nodes into a grid of tiles, the seams
- * (every tile side, the canvas edge included) are simplified first in one dimension, and each tile then
- * runs its own greedy insertion with its sides' seam vertices fixed. The tiles run in parallel; each is
- * deterministic and they are joined in tile order, so the mesh does not depend on thread timing (nor on
- * the number of cores: the grid depends on the map's size alone).
+ * Greedy insertion on both cores: the canvas is cut along lines of nodes into a grid of tiles, tiles that are
+ * expected to need few triangles together merge into larger cells ({@link CellLayout}, a quadtree over the
+ * tiles), the cell sides (the canvas edge included) are simplified first in one dimension ({@link Seams}),
+ * and each cell then runs its own greedy insertion with its sides' vertices fixed. The cells run in
+ * parallel; each is deterministic and they are joined in cell order, so the mesh does not depend on thread
+ * timing (nor on the number of cores: the tiles depend on the map's size alone, the cells on its heights).
  *
- * <p>Why the bound still holds at every node: a node strictly inside a tile is measured by that tile's run,
- * which stops only when all of them are within the error. A node on a seam lies on the segment between two
- * consecutive seam vertices, and that segment is an edge of the mesh (a tile's hull edges are exactly its
+ * <p>Why the bound still holds at every node: a node strictly inside a cell is measured by that cell's run,
+ * which stops only when all of them are within the error. A node on a side lies on the segment between two
+ * consecutive side vertices, and that segment is an edge of the mesh (a cell's hull edges are exactly its
  * sides' segments: collinear hull vertices are kept, and hull edges are never flipped), so the mesh there is
- * the segment's linear interpolation, which the 1-D pass keeps within the error. Neighbouring tiles share
- * each seam's vertices, so their hull edges coincide: no T-junctions.
+ * the segment's linear interpolation, which the 1-D pass keeps within the error. Neighbouring cells share
+ * each side piece's vertices, so their hull edges coincide: no T-junctions.
  *
  * <p>Smaller tiles also keep each run's arrays in cache, which is worth as much as the second core on the
- * memory-bound sample (docs/performance.md, "Tiled greedy insertion").
+ * memory-bound sample (docs/performance.md, "Tiled greedy insertion"); rough paint therefore keeps them,
+ * while smooth relief merges them (docs/performance.md, "Cells sized by content").
  */
 final class TiledTriangulation {
     /**
@@ -33,26 +35,33 @@ final class TiledTriangulation {
     static final int TILE = 64;
     /** Maps narrower than this are not cut along that axis: they are fast anyway, and a flat one stays two triangles. */
     static final int CUT_FROM = 512;
+    /**
+     * Tiles merge into one cell while the cell is expected to need at most this many triangles
+     * ({@link CellLayout}, an estimate that runs high on smooth relief): measured on the 4096² smooth maps at
+     * E = 0.02, 0.005 and 0.001, 128 keeps every count within 1 % of the global run's or below it, where 64
+     * left +4 % at 0.02, and 256 or more costs CPU time for no fewer triangles (a merged cell's first scans
+     * are cell-sized); docs/performance.md, "Cells sized by content".
+     */
+    static final double CELL_TRIANGLES = 128;
 
     private final HeightNodes nodes;
     private final double maxError;
     /** Node columns and rows of the tile boundaries, first 0, last w + 1 (h + 1). */
     private final int[] xs, ys;
-    /** Seam vertices strictly between two grid corners: vertical[k][l] on column xs[k] between rows ys[l], ys[l + 1]. */
-    private final int[][][] vertical, horizontal;
-    private double seamError;
+    private final List<CellLayout.Cell> cells;
+    private final int[][][] sides;
+    private final double seamError;
 
-    private TiledTriangulation(HeightNodes nodes, double maxError, int tilesX, int tilesY) {
+    private TiledTriangulation(HeightNodes nodes, double maxError, int tilesX, int tilesY, double cellTriangles) {
         this.nodes = nodes;
         this.maxError = maxError;
         this.xs = cuts(nodes.w, tilesX);
         this.ys = cuts(nodes.h, tilesY);
-        vertical = new int[xs.length][ys.length - 1][];
-        horizontal = new int[ys.length][xs.length - 1][];
-        for (int k = 0; k < xs.length; k++)
-            for (int l = 0; l + 1 < ys.length; l++) vertical[k][l] = seam(true, xs[k], ys[l], ys[l + 1]);
-        for (int l = 0; l < ys.length; l++)
-            for (int k = 0; k + 1 < xs.length; k++) horizontal[l][k] = seam(false, ys[l], xs[k], xs[k + 1]);
+        this.cells = CellLayout.of(nodes, xs, ys, maxError, cellTriangles);
+        Seams seams = new Seams(nodes, maxError, xs, ys, cells);
+        sides = new int[cells.size()][][];
+        for (int c = 0; c < sides.length; c++) sides[c] = seams.sides(cells.get(c));
+        seamError = seams.maxError();
     }
 
     /** The default grid for the map's size. */
@@ -60,29 +69,38 @@ final class TiledTriangulation {
         return triangulate(map, maxError, Progress.NONE);
     }
 
-    /** As {@link #triangulate(HeightMap, double)}; {@code progress} hears tiles done of all. */
+    /** As {@link #triangulate(HeightMap, double)}; {@code progress} hears cells done of all. */
     static TopSurface triangulate(HeightMap map, double maxError, Progress progress) {
-        return triangulate(map, maxError, tiles(map.width()), tiles(map.height()), progress);
+        return triangulate(map, maxError, tiles(map.width()), tiles(map.height()), CELL_TRIANGLES, progress);
     }
 
     static int tiles(int pixels) {
         return pixels < CUT_FROM ? 1 : pixels / TILE;
     }
 
-    /** {@code tilesX} by {@code tilesY} tiles (fewer where the map is too small to cut that often). */
+    /** {@code tilesX} by {@code tilesY} tiles (fewer where the map is too small to cut that often), merged into cells as by default. */
     static TopSurface triangulate(HeightMap map, double maxError, int tilesX, int tilesY) {
-        return triangulate(map, maxError, tilesX, tilesY, Progress.NONE);
+        return triangulate(map, maxError, tilesX, tilesY, CELL_TRIANGLES, Progress.NONE);
     }
 
-    private static TopSurface triangulate(HeightMap map, double maxError, int tilesX, int tilesY, Progress progress) {
-        TiledTriangulation t = new TiledTriangulation(new HeightNodes(map), maxError, tilesX, tilesY);
-        int nx = t.xs.length - 1, n = nx * (t.ys.length - 1);
+    /** As {@link #triangulate(HeightMap, double, int, int)}, tiles merging while a cell is expected to need at most {@code cellTriangles} (below 0: never, each tile its own cell). */
+    static TopSurface triangulate(HeightMap map, double maxError, int tilesX, int tilesY, double cellTriangles) {
+        return triangulate(map, maxError, tilesX, tilesY, cellTriangles, Progress.NONE);
+    }
+
+    private static TopSurface triangulate(HeightMap map, double maxError, int tilesX, int tilesY, double cellTriangles, Progress progress) {
+        TiledTriangulation t = new TiledTriangulation(new HeightNodes(map), maxError, tilesX, tilesY, cellTriangles);
+        int n = t.cells.size();
+        // the largest cells first, so a big one does not start last on an idle core; joined in cell order all the same
+        Integer[] order = new Integer[n];
+        for (int c = 0; c < n; c++) order[c] = c;
+        Arrays.sort(order, (a, b) -> Long.compare(t.area(b), t.area(a)));
         AtomicLong done = new AtomicLong();
-        TopSurface[] parts = IntStream.range(0, n).parallel().mapToObj(k -> {
-            TopSurface part = t.tile(k % nx, k / nx);
+        TopSurface[] parts = new TopSurface[n];
+        Arrays.stream(order).parallel().forEach(c -> {
+            parts[c] = t.cell(c);
             progress.update(done.incrementAndGet(), n);
-            return part;
-        }).toArray(TopSurface[]::new);
+        });
         return t.join(parts);
     }
 
@@ -95,67 +113,15 @@ final class TiledTriangulation {
         return c;
     }
 
-    private TopSurface tile(int k, int l) {
-        int[][] sides = {horizontal[l][k], vertical[k + 1][l], reversed(horizontal[l + 1][k]), reversed(vertical[k][l])};
-        return new GreedyTriangulator(nodes, maxError, xs[k], ys[l], xs[k + 1], ys[l + 1], sides).run(Integer.MAX_VALUE).result();
+    private long area(int c) {
+        CellLayout.Cell cell = cells.get(c);
+        return (long) (xs[cell.k1()] - xs[cell.k0()]) * (ys[cell.l1()] - ys[cell.l0()]);
     }
 
-    /**
-     * The nodes strictly between {@code from} and {@code to} along one line (column {@code fixed} when
-     * vertical, else row {@code fixed}) that the segments' linear interpolation needs to stay within the
-     * error: Douglas-Peucker, splitting at the farthest node (the first on a tie) until none is farther.
-     */
-    private int[] seam(boolean vertical, int fixed, int from, int to) {
-        boolean[] keep = new boolean[to - from + 1];
-        int[] stack = new int[2 * keep.length];
-        int top = 0;
-        stack[top++] = from;
-        stack[top++] = to;
-        double worst = 0;
-        while (top > 0) {
-            int b = stack[--top], a = stack[--top];
-            double ta = coordinate(vertical, a), tb = coordinate(vertical, b);
-            double za = height(vertical, fixed, a), zb = height(vertical, fixed, b);
-            double best = -1;
-            int found = -1;
-            for (int p = a + 1; p < b; p++) {
-                double e = Math.abs(height(vertical, fixed, p) - (za + (zb - za) * (coordinate(vertical, p) - ta) / (tb - ta)));
-                if (e > best) {
-                    best = e;
-                    found = p;
-                }
-            }
-            if (found < 0) continue;
-            if (best <= maxError) {
-                worst = Math.max(worst, best);
-                continue;
-            }
-            keep[found - from] = true;
-            stack[top++] = a;
-            stack[top++] = found;
-            stack[top++] = found;
-            stack[top++] = b;
-        }
-        seamError = Math.max(seamError, worst);   // the seams are simplified in the constructor, on one thread
-        int count = 0;
-        for (boolean x : keep) if (x) count++;
-        int[] out = new int[count];
-        for (int p = from + 1, m = 0; p < to; p++) if (keep[p - from]) out[m++] = p;
-        return out;
-    }
-
-    private double coordinate(boolean vertical, int p) {
-        return vertical ? nodes.y(p) : nodes.x(p);
-    }
-
-    private double height(boolean vertical, int fixed, int p) {
-        return vertical ? nodes.z(fixed, p) : nodes.z(p, fixed);
-    }
-
-    private static int[] reversed(int[] a) {
-        int[] r = new int[a.length];
-        for (int i = 0; i < a.length; i++) r[i] = a[a.length - 1 - i];
-        return r;
+    private TopSurface cell(int c) {
+        CellLayout.Cell cell = cells.get(c);
+        return new GreedyTriangulator(nodes, maxError, xs[cell.k0()], ys[cell.l0()], xs[cell.k1()], ys[cell.l1()], sides[c])
+                .run(Integer.MAX_VALUE).result();
     }
 
     /** One surface from the tiles' in tile order; a seam vertex (on a tile boundary) becomes one vertex shared by its tiles. */

@@ -34,7 +34,6 @@ class TiledTriangulationTest {
         // measured: -12 % at 0.02 (greedy is not optimal, and the seams' 1-D pass is cheaper than greedy there), -1 % at 0.005 and 0.001
         assertThat((double) tiled.triangleCount()).as("tiles cost few extra triangles")
                 .isBetween(0.85 * global.triangleCount(), 1.08 * global.triangleCount());
-        System.out.printf("E %s: tiled %d, global %d triangles%n", e, tiled.triangleCount(), global.triangleCount());
         assertClosedFan(tiled);
     }
 
@@ -59,10 +58,49 @@ class TiledTriangulationTest {
         }
     }
 
-    @Test void a_flat_map_in_tiles_is_two_triangles_a_tile() {
-        TopSurface s = TiledTriangulation.triangulate(new HeightMap(300, 200), 0.005, 3, 2);
-        assertThat(s.triangleCount()).isEqualTo(12);
+    @Test void a_flat_map_is_one_cell_of_two_triangles_at_any_size_and_two_a_tile_when_tiles_may_not_merge() {
+        HeightMap flat = new HeightMap(1100, 700);   // past CUT_FROM: 17 x 10 tiles, which all merge
+        TopSurface s = GreedyTriangulator.triangulate(flat, 0.005, Integer.MAX_VALUE);
+        assertThat(s.triangleCount()).isEqualTo(2);
         assertClosedFan(s);
+        TopSurface tiles = TiledTriangulation.triangulate(new HeightMap(300, 200), 0.005, 3, 2, -1);
+        assertThat(tiles.triangleCount()).isEqualTo(12);
+        assertClosedFan(tiles);
+    }
+
+    /**
+     * Broad bumps: every 64 px tile is nearly a plane, so fixed tiles cost their minimum of two triangles
+     * each plus the seams' points (1.25x the global run here, 2.2x at 4096²); cells sized by content must stay
+     * within 1.1x of the global run, keep the bound at every pixel centre, and close.
+     */
+    @ParameterizedTest
+    @ValueSource(doubles = {0.02, 0.005})
+    void smooth_relief_stays_within_a_tenth_of_the_global_runs_triangles(double e) {
+        HeightMap map = org.treps.bench.mesh.SmoothBumps.of(1024, 1024, 7);
+        TopSurface cells = GreedyTriangulator.triangulate(map, e, Integer.MAX_VALUE);
+        TopSurface global = GreedyTriangulator.triangulateInOneRun(map, e, Integer.MAX_VALUE);
+        assertThat((double) cells.triangleCount()).as("cells %d against the global run's %d", cells.triangleCount(), global.triangleCount())
+                .isLessThanOrEqualTo(1.1 * global.triangleCount());
+        assertThat(SurfaceChecks.maxErrorAtPixelCentres(map, cells.x(), cells.y(), SurfaceChecks.toDouble(cells.z()), cells.triangles()))
+                .as("every pixel centre covered and within the bound").isLessThanOrEqualTo(e + 1e-6);
+        assertThat(cells.maxError()).isLessThanOrEqualTo(e);
+        assertClosedFan(cells);
+        if (e == 0.02) {
+            TopSurface tiles = TiledTriangulation.triangulate(map, e, 16, 16, -1);
+            assertThat((double) tiles.triangleCount()).as("the map is one that fixed tiles fail").isGreaterThan(1.1 * global.triangleCount());
+        }
+    }
+
+    /** Flat paint on the left, noise on the right: large cells meet single tiles, whose corners cut the large cells' sides. */
+    @Test void cells_of_different_sizes_share_their_sides_edge_for_edge() {
+        HeightMap map = GreedyTriangulatorTest.noise(600, 520, 11);
+        for (int y = 0; y < 520; y++)
+            for (int x = 0; x < 600; x++) if (x < 330 || y > 400) map.set(x, y, 0.25f + 0.0002f * x);
+        TopSurface s = TiledTriangulation.triangulate(map, 0.05, 9, 8);
+        assertClosedFan(s);
+        assertThat(SurfaceChecks.maxErrorAtPixelCentres(map, s.x(), s.y(), SurfaceChecks.toDouble(s.z()), s.triangles())).isLessThanOrEqualTo(0.05 + 1e-6);
+        TopSurface tiles = TiledTriangulation.triangulate(map, 0.05, 9, 8, -1);
+        assertThat(s.triangleCount()).as("the flat part merged").isLessThan(tiles.triangleCount());
     }
 
     /**
