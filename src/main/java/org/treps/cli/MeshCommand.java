@@ -16,6 +16,7 @@ import org.treps.mesh.CanvasMesh;
 import org.treps.mesh.GreedyTriangulator;
 import org.treps.mesh.MeshSize;
 import org.treps.mesh.TopSurface;
+import org.treps.model.HeightMap;
 import org.treps.model.Painting;
 import org.treps.model.YAxis;
 import picocli.CommandLine;
@@ -83,18 +84,29 @@ public final class MeshCommand implements Callable<Integer> {
         Painting p = PaintingSurfaces.openToBuild(painting);
         InputFiles inputs = InputFiles.of(p).and(ChainPresets.fileOf(chain));
         for (Path o : MeshFiles.outputs(out)) inputs.refuse(o);   // before the build, not after it
-        Surface surface;
+        // an STL holds the geometry alone: no normal map to compute, no colour image to decode
+        boolean texturesWanted = format != MeshFiles.Format.STL;
+        Surface surface = null;
+        HeightMap heights;
         try (ConsoleProgress progress = new ConsoleProgress("build " + p.name())) {
-            surface = SurfaceBuilder.build(p, filterChain, BuildOptions.defaults().withProgress(progress));
+            BuildOptions options = BuildOptions.defaults().withProgress(progress);
+            if (texturesWanted) {
+                surface = SurfaceBuilder.build(p, filterChain, options);
+                heights = surface.heightMap();
+            } else {
+                heights = SurfaceBuilder.heightMap(p, filterChain, options);
+            }
         }
         long t0 = System.nanoTime();
         TopSurface top;
         try (ConsoleProgress progress = new ConsoleProgress("mesh " + p.name() + " (tiles)")) {
-            top = GreedyTriangulator.triangulate(surface.heightMap(), error, maxTriangles == null ? Integer.MAX_VALUE : maxTriangles, progress);
+            top = GreedyTriangulator.triangulate(heights, error, maxTriangles == null ? Integer.MAX_VALUE : maxTriangles, progress);
         }
         CanvasMesh mesh = CanvasMesh.of(top, size);
         double meshSeconds = (System.nanoTime() - t0) / 1e9;
-        List<Path> written = MeshFiles.write(mesh, p.colour(), surface.normalMap(), y != null ? y : surface.yAxis(), out, inputs.toArray());
+        List<Path> written = texturesWanted
+                ? MeshFiles.write(mesh, p.colour(), surface.normalMap(), y != null ? y : surface.yAxis(), out, inputs.toArray())
+                : MeshFiles.writeGeometry(mesh, out, inputs.toArray());
 
         PrintWriter o = cl.getOut();
         o.printf(Locale.ROOT, "%s: %dx%d, chain %s%n", p.name(), p.width(), p.height(), chain);

@@ -49,6 +49,34 @@ public final class SurfaceBuilder {
         FilterChain chain = given.enabledOnly();
         long start = System.nanoTime();
         List<FilterTiming> timings = new ArrayList<>();
+        Start s = start(painting, chain, options, timings);
+        Textured t = texture(s.height(), chain, options, painting.strokeCount(), timings);
+        NormalMapFilter nm = t.filter();
+        return new Surface(t.height(), t.normals(), nm.yAxis(), new Timings(timings, System.nanoTime() - start), s.colour());
+    }
+
+    /**
+     * The height map {@link #build} gives, without the normal map or any colour: the filters from the chain's
+     * NormalMap on act on normals only, so they are skipped (an STL export needs nothing else; at 4096² the
+     * normals were some 0.6 s of CPU).
+     *
+     * @throws BuildCancelledException when {@code options.cancelled()} turns true mid-build
+     */
+    public static HeightMap heightMap(Painting painting, FilterChain given, BuildOptions options) {
+        FilterChain chain = given.enabledOnly();
+        HeightMap height = start(painting, chain, options.withColour(null), new ArrayList<>()).height();
+        for (TextureFilter f : chain.textureFilters()) {
+            if (options.cancelled().getAsBoolean()) throw new BuildCancelledException(painting.strokeCount());
+            if (f instanceof NormalMapFilter) break;
+            height = f.apply(height);
+        }
+        return height;
+    }
+
+    private record Start(HeightMap height, RgbaImage colour) {}
+
+    /** Step 1: the starting height (and the colour when the options ask for it). */
+    private static Start start(Painting painting, FilterChain chain, BuildOptions options, List<FilterTiming> timings) {
         HeightMap height;
         RgbaImage colour = null;
         // a stroke file without strokes is an unpainted canvas, not a photo: its colour image must not become relief
@@ -79,11 +107,7 @@ public final class SurfaceBuilder {
                 timings.add(new FilterTiming("strokes", "colour " + options.colour().mix().label, System.nanoTime() - t1, painting.strokeCount()));
             }
         }
-        Textured t = texture(height, chain, options, painting.strokeCount(), timings);
-        height = t.height();
-        NormalMap normals = t.normals();
-        NormalMapFilter nm = t.filter();
-        return new Surface(height, normals, nm.yAxis(), new Timings(timings, System.nanoTime() - start), colour);
+        return new Start(height, colour);
     }
 
     /**

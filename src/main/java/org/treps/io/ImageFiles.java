@@ -35,6 +35,18 @@ public final class ImageFiles {
 
     /** The common PNG layouts, decoded without ImageIO; null for any other file (or an unreadable one). */
     static RgbaImage readCommonPng(Path file) {
+        byte[] all = pngBytes(file);
+        return all == null ? null : PngDecoder.decode(all);
+    }
+
+    /** A 16-bit gray PNG's samples, decoded without ImageIO; null for any other file (or an unreadable one). */
+    static DeepImage readGray16Png(Path file) {
+        byte[] all = pngBytes(file);
+        return all == null ? null : PngDecoder.decodeGray16(all);
+    }
+
+    /** The whole file when it starts as a PNG does, else (or when it cannot be read) null. */
+    private static byte[] pngBytes(Path file) {
         try (InputStream in = Files.newInputStream(file)) {
             byte[] head = in.readNBytes(8);
             if (!PngDecoder.isPng(head)) return null;
@@ -43,10 +55,22 @@ public final class ImageFiles {
             byte[] all = new byte[(int) size];
             System.arraycopy(head, 0, all, 0, head.length);
             int n = head.length + in.readNBytes(all, head.length, all.length - head.length);
-            return n == all.length ? PngDecoder.decode(all) : null;
+            return n == all.length ? all : null;
         } catch (IOException | RuntimeException e) {
             return null;  // the ImageIO path names the problem
         }
+    }
+
+    /** The 8-bit colour of a 16-bit gray image, as {@link #toRgba} makes it of ImageIO's image of the same file. */
+    static RgbaImage toRgba(DeepImage gray) {
+        if (gray.bands() != 1) throw new IllegalArgumentException("not a gray image without alpha: " + gray);
+        int n = gray.width() * gray.height();
+        int[] argb = new int[n];
+        for (int i = 0; i < n; i++) {
+            int g = (int) ((gray.sample(i, 0) * 255L + 65535 / 2) / 65535);
+            argb[i] = 0xFF000000 | g << 16 | g << 8 | g;
+        }
+        return new RgbaImage(gray.width(), gray.height(), argb);
     }
 
     /** Width and height from the header alone. */

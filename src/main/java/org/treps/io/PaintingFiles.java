@@ -54,6 +54,9 @@ public final class PaintingFiles {
         // 8-bit PNGs (the common case) skip ImageIO; they have no deeper samples to keep
         org.treps.model.RgbaImage png = ImageFiles.readCommonPng(path);
         if (png != null) return Painting.ofImage(nameOf(path), path, png, null);
+        // a 16-bit gray height map likewise, its 8-bit colour made only if something asks for it
+        org.treps.model.DeepImage gray16 = ImageFiles.readGray16Png(path);
+        if (gray16 != null) return Painting.ofDeepImage(nameOf(path), path, gray16, () -> ImageFiles.toRgba(gray16));
         java.awt.image.BufferedImage image = ImageFiles.readBuffered(path);
         return Painting.ofImage(nameOf(path), path, ImageFiles.toRgba(image), ImageFiles.deep(image));
     }

@@ -3,6 +3,7 @@ package org.treps.io;
 import java.nio.charset.StandardCharsets;
 import java.util.zip.DataFormatException;
 import java.util.zip.Inflater;
+import org.treps.model.DeepImage;
 import org.treps.model.RgbaImage;
 import org.treps.model.Sizes;
 
@@ -12,8 +13,10 @@ import org.treps.model.Sizes;
  * followed by the direct raster conversion ({@link RasterPixels}) it decodes and converts an atlas page in
  * 60-100 ms instead of 90-210 ms, and a 4096² gray PNG in the same ~240 ms (docs/performance.md, "What each
  * lever gave").
- * Everything else (palettes, transparency keys, ICC profiles, 16-bit, interlaced, and any file that
- * looks damaged) returns null, and the caller decodes it with ImageIO as before, errors included, so
+ * A 16-bit gray PNG (what `treps build --bits 16` writes, and the usual height map) is decoded to its
+ * samples ({@link #decodeGray16}): ImageIO took 1.3 s of CPU for a 4096² one, most of a `treps mesh` of it.
+ * Everything else (palettes, transparency keys, ICC profiles, other 16-bit layouts, interlaced, and any file
+ * that looks damaged) returns null, and the caller decodes it with ImageIO as before, errors included, so
  * the pixels of every file are those ImageIO would give (tests compare the two).
  */
 final class PngDecoder {
@@ -53,15 +56,40 @@ final class PngDecoder {
 
     /** The image, or null when this decoder does not take the file (ImageIO then does). */
     static RgbaImage decode(byte[] data) {
+        Inflated in = inflate(data, 8, false);
+        if (in == null) return null;
+        return toArgb(unfilter(in.raw, in.w, in.h, in.channels), in.w, in.h, in.channels);
+    }
+
+    /**
+     * The samples of a 16-bit gray PNG without alpha (0..65535, rows top to bottom, as ImageIO's raster holds
+     * them), or null for any other file (ImageIO then reads it).
+     */
+    static DeepImage decodeGray16(byte[] data) {
+        Inflated in = inflate(data, 16, true);
+        if (in == null) return null;
+        byte[] raw = unfilter(in.raw, in.w, in.h, 2);
+        char[] samples = new char[in.w * in.h];
+        int stride = 1 + 2 * in.w;
+        for (int y = 0; y < in.h; y++)
+            for (int x = 0, i = y * stride + 1, o = y * in.w; x < in.w; x++, i += 2, o++) samples[o] = (char) ((raw[i] & 0xFF) << 8 | (raw[i + 1] & 0xFF));
+        return new DeepImage(in.w, in.h, 1, samples);
+    }
+
+    /** A PNG's rows, still filtered: {@code channels} samples of {@code depth} bits a pixel, each row led by its filter byte. */
+    private record Inflated(int w, int h, int depth, int channels, byte[] raw) {}
+
+    /** The rows of a PNG of {@code depth} bits a sample (and gray without alpha when {@code grayOnly}); null for any other, before inflating it. */
+    private static Inflated inflate(byte[] data, int depth, boolean grayOnly) {
         if (!isPng(data)) return null;
         try {
-            return decodeChunks(data);
+            return inflateChunks(data, depth, grayOnly);
         } catch (RuntimeException | DataFormatException e) {
             return null;  // damaged: ImageIO names the problem
         }
     }
 
-    private static RgbaImage decodeChunks(byte[] data) throws DataFormatException {
+    private static Inflated inflateChunks(byte[] data, int depth, boolean grayOnly) throws DataFormatException {
         int pos = SIGNATURE.length;
         int w = -1, h = -1, channels = 0;
         byte[] raw = null;
@@ -78,8 +106,9 @@ final class PngDecoder {
                         if (length != 13) return null;
                         w = readInt(data, body);
                         h = readInt(data, body + 4);
-                        int depth = data[body + 8], colour = data[body + 9], interlace = data[body + 12];
-                        if (depth != 8 || interlace != 0 || data[body + 10] != 0 || data[body + 11] != 0) return null;
+                        int colour = data[body + 9], interlace = data[body + 12];
+                        if (data[body + 8] != depth || (grayOnly && colour != 0) || interlace != 0 || data[body + 10] != 0 || data[body + 11] != 0)
+                            return null;
                         channels = switch (colour) {
                             case 0 -> 1;
                             case 4 -> 2;
@@ -88,7 +117,7 @@ final class PngDecoder {
                             default -> 0;
                         };
                         if (channels == 0 || Sizes.problem(w, h) != null) return null;
-                        raw = new byte[Math.multiplyExact(h, 1 + w * channels)];
+                        raw = new byte[Math.multiplyExact(h, 1 + w * channels * (depth / 8))];
                     }
                     // these change what ImageIO makes of the pixels: leave the file to it
                     case "PLTE", "tRNS", "iCCP" -> { return null; }
@@ -103,7 +132,7 @@ final class PngDecoder {
                     }
                     case "IEND" -> {
                         if (raw == null || filled != raw.length) return null;
-                        return toArgb(unfilter(raw, w, h, channels), w, h, channels);
+                        return new Inflated(w, h, depth, channels, raw);
                     }
                     default -> { }
                 }
@@ -115,7 +144,7 @@ final class PngDecoder {
         }
     }
 
-    /** Undoes the per-row filters in place; returns the buffer (each row still led by its filter byte). */
+    /** Undoes the per-row filters in place, {@code bpp} bytes a pixel; returns the buffer (each row still led by its filter byte). */
     private static byte[] unfilter(byte[] raw, int w, int h, int bpp) {
         int stride = 1 + w * bpp, n = w * bpp;
         for (int y = 0; y < h; y++) {

@@ -96,14 +96,21 @@ final class CellLayout {
     static double fitError(HeightNodes nodes, int i0, int j0, int i1, int j1, double stopAt) {
         double x0 = nodes.x(i0), y0 = nodes.y(j0), dx = nodes.x(i1) - x0, dy = nodes.y(j1) - y0;
         double za = nodes.z(i0, j0), zb = nodes.z(i1, j0), zc = nodes.z(i1, j1), zd = nodes.z(i0, j1);
+        float[] heights = nodes.heights();
+        int w = nodes.w;
         double worst = 0;
         for (int j = j0; j <= j1; j++) {
             double v = (nodes.y(j) - y0) / dy;
+            // along the row the fit is linear on each side of the diagonal (u = v): below it triangle a, b, c, above it a, c, d
+            double lowAt0 = za + (zc - zb) * v, lowSlope = (zb - za) / dx, highAt0 = za + (zd - za) * v, highSlope = (zc - zd) / dx;
+            double split = x0 + v * dx;
+            int row = nodes.rowOffset(j);
             for (int i = i0; i <= i1; i++) {
-                double u = (nodes.x(i) - x0) / dx;
-                // below the diagonal (u >= v): triangle a, b, c; above: a, c, d
-                double fit = u >= v ? za + (zb - za) * u + (zc - zb) * v : za + (zc - zd) * u + (zd - za) * v;
-                worst = Math.max(worst, Math.abs(nodes.z(i, j) - fit));
+                double x = nodes.x(i), t = x - x0;
+                double fit = x >= split ? lowAt0 + lowSlope * t : highAt0 + highSlope * t;
+                // edge nodes (i = 0 or w + 1) take the nearest pixel's height, as HeightNodes.z does
+                float z = heights[row + Math.min(Math.max(i - 1, 0), w - 1)];
+                worst = Math.max(worst, Math.abs(z - fit));
             }
             if (worst > stopAt) return worst;
         }

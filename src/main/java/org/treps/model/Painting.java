@@ -65,6 +65,15 @@ public final class Painting {
                 StrokeSource.EMPTY, deep);
     }
 
+    /**
+     * A plain image read at full depth, whose 8-bit colour is made from {@code deep} only when first asked for:
+     * a `treps mesh` to STL of a 16-bit height map never needs it.
+     */
+    public static Painting ofDeepImage(String name, Path source, DeepImage deep, Supplier<RgbaImage> colour) {
+        return new Painting(name, source, source == null ? List.of() : List.of(source), deep.width(), deep.height(), colour,
+                StrokeSource.EMPTY, deep);
+    }
+
     /** The colour at full depth when the plain image had more than 8 bits a channel, else null. */
     public DeepImage deepColour() { return deepColour; }
 

@@ -105,6 +105,19 @@ class SurfaceBuilderTest {
         assertThat(SurfaceBuilder.build(image, luminance).heightMap().data()).containsExactly(Grayscale.Mode.LUMINANCE.gray(strokes.colour()));
     }
 
+    /** The heights alone (an STL export) are the full build's, height filters before the NormalMap included and normal filters after it skipped. */
+    @Test
+    void the_height_map_alone_is_the_full_builds_height_map() {
+        Painting strokes = SyntheticPaintings.generate(120, 90, 200, 24, 4);
+        FilterChain heightThenNormals = new FilterChain(STANDARD.strokeFilters(), List.of(new Invert(), new NormalMapFilter(), new Blur()), 0.4);
+        for (FilterChain chain : List.of(STANDARD, COMPLEX, heightThenNormals)) {
+            for (Painting p : List.of(strokes, Painting.ofImage("img", null, strokes.colour())))
+                assertThat(SurfaceBuilder.heightMap(p, chain, BuildOptions.defaults())).isEqualTo(SurfaceBuilder.build(p, chain).heightMap());
+        }
+        assertThat(SurfaceBuilder.heightMap(strokes, heightThenNormals, BuildOptions.defaults()))
+                .as("the Invert before the NormalMap ran").isNotEqualTo(SurfaceBuilder.heightMap(strokes, STANDARD, BuildOptions.defaults()));
+    }
+
     @Test
     void a_chain_without_normal_map_filter_gets_the_default_normals() {
         Painting p = SyntheticPaintings.small();

@@ -72,9 +72,36 @@ class PngCodecTest {
             byte[] samples = new byte[w * h * channels];
             r.nextBytes(samples);
             Path f = dir.resolve("filters" + colourType + ".png");
-            Files.write(f, pngWithEveryFilter(w, h, colourType, channels, samples));
+            Files.write(f, pngWithEveryFilter(w, h, colourType, channels, 8, samples));
             assertThat(viaDecoder(f).pixels()).as("colour type %d", colourType).isEqualTo(viaImageIo(f).pixels());
         }
+    }
+
+    /** A 16-bit gray PNG (a height map) decodes to ImageIO's samples, and its 8-bit colour to ImageIO's colour, every row filter used. */
+    @Test void decodes_16_bit_gray_to_imageio_samples_and_colour() throws Exception {
+        Random r = new Random(12);
+        int w = 29, h = 17;
+        byte[] samples = new byte[w * h * 2];
+        for (int i = 0; i < samples.length; i += 2) {
+            int v = i % 6 == 0 ? r.nextInt(65536) : (i * 97) & 0xFFFF;   // noise and ramps, so every filter matters
+            samples[i] = (byte) (v >>> 8);
+            samples[i + 1] = (byte) v;
+        }
+        Path f = dir.resolve("gray16.png");
+        Files.write(f, pngWithEveryFilter(w, h, 0, 2, 16, samples));
+        BufferedImage viaImageIo = ImageIO.read(f.toFile());
+        org.treps.model.DeepImage want = ImageFiles.deep(viaImageIo), got = PngDecoder.decodeGray16(Files.readAllBytes(f));
+        assertThat(got).isNotNull();
+        for (int i = 0; i < w * h; i++) assertThat(got.sample(i, 0)).as("sample %d", i).isEqualTo(want.sample(i, 0));
+        assertThat(ImageFiles.toRgba(got).pixels()).isEqualTo(ImageFiles.toRgba(viaImageIo).pixels());
+        org.treps.model.Painting p = PaintingFiles.open(f);
+        assertThat(p.deepColour()).isNotNull();
+        assertThat(p.colour().pixels()).isEqualTo(ImageFiles.toRgba(viaImageIo).pixels());
+        // other 16-bit layouts stay with ImageIO
+        Path rgb16 = dir.resolve("rgb16.png");
+        Files.write(rgb16, pngWithEveryFilter(3, 2, 2, 6, 16, new byte[3 * 2 * 6]));
+        assertThat(PngDecoder.decodeGray16(Files.readAllBytes(rgb16))).isNull();
+        assertThat(PngDecoder.decodeGray16(java.util.Arrays.copyOf(Files.readAllBytes(f), 60))).as("truncated").isNull();
     }
 
     @Test void leaves_palettes_16_bit_and_damaged_files_to_imageio() throws Exception {
@@ -147,8 +174,8 @@ class PngCodecTest {
         }
     }
 
-    /** A PNG whose row y uses filter y mod 5, written by hand (no encoder here picks its own filters). */
-    private static byte[] pngWithEveryFilter(int w, int h, int colourType, int bpp, byte[] s) throws IOException {
+    /** A PNG whose row y uses filter y mod 5, written by hand (no encoder here picks its own filters); {@code bpp} bytes a pixel. */
+    private static byte[] pngWithEveryFilter(int w, int h, int colourType, int bpp, int depth, byte[] s) throws IOException {
         ByteArrayOutputStream raw = new ByteArrayOutputStream();
         int stride = w * bpp;
         for (int y = 0; y < h; y++) {
@@ -167,7 +194,7 @@ class PngCodecTest {
         try (DeflaterOutputStream d = new DeflaterOutputStream(z)) { d.write(raw.toByteArray()); }
         ByteArrayOutputStream png = new ByteArrayOutputStream();
         png.write(new byte[] {(byte) 0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'});
-        byte[] ihdr = {0, 0, 0, (byte) w, 0, 0, 0, (byte) h, 8, (byte) colourType, 0, 0, 0};
+        byte[] ihdr = {0, 0, 0, (byte) w, 0, 0, 0, (byte) h, (byte) depth, (byte) colourType, 0, 0, 0};
         chunk(png, "IHDR", ihdr);
         chunk(png, "IDAT", z.toByteArray());
         chunk(png, "IEND", new byte[0]);

@@ -44,6 +44,7 @@ public final class MeshFiles {
      * before writing anything when any of them would replace one of {@code inputs}, and STL without a base
      * (a printer needs a closed solid).
      *
+     * @param colour the colour image, unused (and may be null) for STL; likewise {@code normals}
      * @param objNormalY the OBJ's normal map convention; GLB's is always green up, as glTF requires
      * @return the files written
      */
@@ -73,6 +74,15 @@ public final class MeshFiles {
             }
         }
         return outputs;
+    }
+
+    /**
+     * Writes {@code mesh} to {@code target} in a format without textures (STL), as {@link #write} would, with
+     * no colour or normal map computed for it; refuses a format that carries textures.
+     */
+    public static List<Path> writeGeometry(CanvasMesh mesh, Path target, Path... inputs) {
+        if (Format.of(target) != Format.STL) throw new IllegalArgumentException(target + ": OBJ and GLB carry textures; use write");
+        return write(mesh, null, null, YAxis.UP, target, inputs);
     }
 
     private static byte[] png(java.awt.image.BufferedImage image, Path target) {

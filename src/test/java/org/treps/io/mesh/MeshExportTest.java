@@ -28,7 +28,7 @@ import org.treps.model.HeightMap;
  * outward, of the size asked for, and within E * D of the 16-bit height export at every pixel centre.
  */
 class MeshExportTest {
-    /** Past TiledTriangulation's CUT_FROM on both axes, so the default run is cut into tiles (11 x 8) and the seams are checked too. */
+    /** Past TiledTriangulation's CUT_FROM on both axes, so the default run is cut into tiles (11 x 8, merged into cells where smooth) and the seams are checked too. */
     static final int W = 720, H = 540;
     static final double WIDTH = 120, DEPTH = 3, BASE = 1.5, ERROR = 0.01;
     @TempDir Path dir;
