@@ -43,6 +43,11 @@ public record Grayscale(Mode mode) implements StrokeFilter, TextureFilter {
             boolean gray = image.isGray(), alpha = image.hasAlpha();
             int alphaBand = gray ? 1 : 3;
             double scale = 1.0 / 65535;
+            if (gray && !alpha) {
+                // a 16-bit height map, the common case: the same expression as below without its per-pixel branches
+                for (int i = 0; i < n; i++) out[i] = (float) Math.min(1, image.sample(i, 0) * scale);
+                return out;
+            }
             for (int i = 0; i < n; i++) {
                 double v = gray ? image.sample(i, 0) : r * image.sample(i, 0) + g * image.sample(i, 1) + b * image.sample(i, 2);
                 v *= scale;

@@ -104,13 +104,24 @@ final class CellLayout {
             // along the row the fit is linear on each side of the diagonal (u = v): below it triangle a, b, c, above it a, c, d
             double lowAt0 = za + (zc - zb) * v, lowSlope = (zb - za) / dx, highAt0 = za + (zd - za) * v, highSlope = (zc - zd) / dx;
             double split = x0 + v * dx;
-            int row = nodes.rowOffset(j);
-            for (int i = i0; i <= i1; i++) {
-                double x = nodes.x(i), t = x - x0;
-                double fit = x >= split ? lowAt0 + lowSlope * t : highAt0 + highSlope * t;
-                // edge nodes (i = 0 or w + 1) take the nearest pixel's height, as HeightNodes.z does
-                float z = heights[row + Math.min(Math.max(i - 1, 0), w - 1)];
-                worst = Math.max(worst, Math.abs(z - fit));
+            int row = nodes.rowOffset(j) - 1;
+            int first = Math.max(i0, 1), last = Math.min(i1, w);
+            // the canvas-edge nodes (i = 0 or w + 1) take the nearest pixel's height, as HeightNodes.z does
+            if (i0 == 0) worst = Math.max(worst, Math.abs(heights[row + 1] - (highAt0 + highSlope * -x0)));
+            if (i1 == w + 1) worst = Math.max(worst, Math.abs(heights[row + w] - (lowAt0 + lowSlope * (w - x0))));
+            // pixel-centre nodes: column i at x = i - 0.5, left of the diagonal on the upper triangle, from it on the lower
+            // (comparisons, not Math.max, and a cast for the ceiling: C1, which runs `treps mesh`, calls both of those)
+            double c = split + 0.5;
+            int cut = (int) c;
+            if (cut < c) cut++;
+            cut = Math.min(last + 1, Math.max(first, cut));
+            for (int i = first; i < cut; i++) {
+                double e = Math.abs(heights[row + i] - (highAt0 + highSlope * (i - 0.5 - x0)));
+                if (e > worst) worst = e;
+            }
+            for (int i = cut; i <= last; i++) {
+                double e = Math.abs(heights[row + i] - (lowAt0 + lowSlope * (i - 0.5 - x0)));
+                if (e > worst) worst = e;
             }
             if (worst > stopAt) return worst;
         }

@@ -113,7 +113,8 @@ final class PlaneScan {
         double y = nodes.y(j);
         double xLong = x0 + longSlope * (y - y0);
         double xShort = y < y1 ? x0 + lowSlope * (y - y0) : y2 == y1 ? x1 : x1 + highSlope * (y - y1);
-        double lo = Math.min(xLong, xShort), hi = Math.max(xLong, xShort);
+        // a comparison, not Math.min/max(double): C1, which runs `treps mesh`, calls those (both ends are finite)
+        double lo = xLong < xShort ? xLong : xShort, hi = xLong < xShort ? xShort : xLong;
         int i0 = nodes.firstColumnAtOrAfter(lo - 1e-7), i1 = nodes.lastColumnAtOrBefore(hi + 1e-7);
         // the rounded span may reach a node past an edge; a row meets a triangle in one interval, so trim its ends
         while (i0 <= i1 && !inside(nodes.x(i0), y)) i0++;

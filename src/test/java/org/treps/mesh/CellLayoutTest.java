@@ -28,6 +28,32 @@ class CellLayoutTest {
         assertThat(CellLayout.fitError(new HeightNodes(m), 0, 0, 65, 65, 1)).isEqualTo(0.4, org.assertj.core.data.Offset.offset(1e-6));
     }
 
+    /** The row-wise scan against visiting every node with HeightNodes.z, canvas edges included. */
+    @Test void the_fit_error_is_that_of_a_plain_walk_over_every_node() {
+        HeightMap m = GreedyTriangulatorTest.noise(90, 70, 13);
+        HeightNodes nodes = new HeightNodes(m);
+        java.util.Random r = new java.util.Random(21);
+        for (int k = 0; k < 300; k++) {
+            int i0 = r.nextInt(nodes.columns() - 1), j0 = r.nextInt(nodes.rows() - 1);
+            int i1 = i0 + 1 + r.nextInt(nodes.columns() - 1 - i0), j1 = j0 + 1 + r.nextInt(nodes.rows() - 1 - j0);
+            if (k % 10 == 0) { i0 = 0; i1 = nodes.columns() - 1; }
+            assertThat(CellLayout.fitError(nodes, i0, j0, i1, j1, 2)).as("%d,%d to %d,%d", i0, j0, i1, j1)
+                    .isCloseTo(plainFitError(nodes, i0, j0, i1, j1), org.assertj.core.data.Offset.offset(1e-9));
+        }
+    }
+
+    private static double plainFitError(HeightNodes nodes, int i0, int j0, int i1, int j1) {
+        double x0 = nodes.x(i0), y0 = nodes.y(j0), dx = nodes.x(i1) - x0, dy = nodes.y(j1) - y0;
+        double za = nodes.z(i0, j0), zb = nodes.z(i1, j0), zc = nodes.z(i1, j1), zd = nodes.z(i0, j1), worst = 0;
+        for (int j = j0; j <= j1; j++)
+            for (int i = i0; i <= i1; i++) {
+                double u = (nodes.x(i) - x0) / dx, v = (nodes.y(j) - y0) / dy;
+                double fit = u >= v ? za + (zb - za) * u + (zc - zb) * v : za + (zc - zd) * u + (zd - za) * v;
+                worst = Math.max(worst, Math.abs(nodes.z(i, j) - fit));
+            }
+        return worst;
+    }
+
     @Test void the_cells_cover_every_tile_once_and_flat_ones_merge_while_rough_ones_stay() {
         HeightMap m = GreedyTriangulatorTest.noise(384, 256, 2);
         for (int y = 0; y < 256; y++)
