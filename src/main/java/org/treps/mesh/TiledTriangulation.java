@@ -37,12 +37,13 @@ final class TiledTriangulation {
     static final int CUT_FROM = 512;
     /**
      * Tiles merge into one cell while the cell is expected to need at most this many triangles
-     * ({@link CellLayout}, an estimate that runs high on smooth relief): measured on the 4096² smooth maps at
-     * E = 0.02, 0.005 and 0.001, 128 keeps every count within 1 % of the global run's or below it, where 64
-     * left +4 % at 0.02, and 256 or more costs CPU time for no fewer triangles (a merged cell's first scans
-     * are cell-sized); docs/performance.md, "Cells sized by content".
+     * ({@link CellLayout}, an estimate that runs high on smooth relief). Measured on the 4096² smooth maps at
+     * E = 0.02, 0.005 and 0.001 (docs/performance.md, "Cells sized by content"): 64 keeps every count within
+     * 4 % of the global run's, most below it; 128 gains 1-3 % more but costs a fifth more CPU time on broad
+     * bumps (a merged cell's first scans are cell-sized), and the whole `treps mesh` is held to the native
+     * peer's time; 16 cost the bumps 17 % more triangles.
      */
-    static final double CELL_TRIANGLES = 128;
+    static final double CELL_TRIANGLES = 64;
 
     private final HeightNodes nodes;
     private final double maxError;
@@ -105,7 +106,7 @@ final class TiledTriangulation {
     }
 
     /** Boundaries along one axis of n pixels: nodes 0 and n + 1 (the canvas edge) and pixel-centre columns between. */
-    private static int[] cuts(int n, int tiles) {
+    static int[] cuts(int n, int tiles) {
         tiles = Math.max(1, Math.min(tiles, n / 2));
         int[] c = new int[tiles + 1];
         for (int k = 1; k < tiles; k++) c[k] = (int) Math.round((double) k * (n + 1) / tiles);

@@ -25,8 +25,9 @@ import org.treps.model.HeightMap;
 
 /**
  * Greedy-insertion triangulation of the top surface ({@code treps mesh}): the bundled 1024x768 sample's
- * standard-chain height map, and a 4096x4096 map of seeded smooth relief (waves under a dome), at
- * several errors (fractions of the relief depth). The triangle count is reported beside the time, to set
+ * standard-chain height map, a 4096x4096 map of seeded smooth relief (waves under a dome), and a 4096x4096
+ * map of a few broad bumps ({@link SmoothBumps}, where fixed tiles cost the most), at several errors
+ * (fractions of the relief depth). The triangle count is reported beside the time, to set
  * against a full grid's 2 w h. Run from the project folder:
  * {@code mvn -Pbench test-compile exec:exec -Dbench.args="MeshBenchmark -prof gc"}.
  */
@@ -37,18 +38,20 @@ import org.treps.model.HeightMap;
 @Warmup(iterations = 2)
 @Measurement(iterations = 3)
 public class MeshBenchmark {
-    @Param({"sample", "relief4096"}) public String map;
+    @Param({"sample", "relief4096", "bumps4096"}) public String map;
     @Param({"0.02", "0.005", "0.001"}) public double error;
 
     private HeightMap height;
 
     @Setup public void setUp() { height = heightMap(map); }
 
-    /** The map a {@code map} parameter names: "sample" (the bundled sample, Standard chain) or "relief4096". */
-    static HeightMap heightMap(String map) {
-        return map.equals("sample")
-                ? SurfaceBuilder.build(PaintingFiles.open(Path.of("samples/astronaut-strokes")), ChainPresets.load("standard")).heightMap()
-                : relief(4096, 4096, 7);
+    /** The map a {@code map} parameter names: "sample" (the bundled sample, Standard chain), "relief4096" or "bumps4096". */
+    public static HeightMap heightMap(String map) {
+        return switch (map) {
+            case "sample" -> SurfaceBuilder.build(PaintingFiles.open(Path.of("samples/astronaut-strokes")), ChainPresets.load("standard")).heightMap();
+            case "bumps4096" -> SmoothBumps.of(4096, 4096, 7);
+            default -> relief(4096, 4096, 7);
+        };
     }
 
     /** Twelve seeded waves of 40 to 800 px wavelength under a broad dome, scaled to 0..1: hills and valleys at several sizes. */
