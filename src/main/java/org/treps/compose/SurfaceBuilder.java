@@ -57,8 +57,8 @@ public final class SurfaceBuilder {
 
     /**
      * The height map {@link #build} gives, without the normal map or any colour: the filters from the chain's
-     * NormalMap on act on normals only, so they are skipped (an STL export needs nothing else; at 4096² the
-     * normals were some 0.6 s of CPU).
+     * NormalMap on act on normals only, so they are skipped (an STL export needs nothing else; docs/performance.md,
+     * "Meshes against a native peer").
      *
      * @throws BuildCancelledException when {@code options.cancelled()} turns true mid-build
      */

@@ -39,9 +39,9 @@ final class TiledTriangulation {
      * Tiles merge into one cell while the cell is expected to need at most this many triangles
      * ({@link CellLayout}, an estimate that runs high on smooth relief). Measured on the 4096² smooth maps at
      * E = 0.02, 0.005 and 0.001 (docs/performance.md, "Cells sized by content"): 64 keeps every count within
-     * 4 % of the global run's, most below it; 128 gains 1-3 % more but costs a fifth more CPU time on broad
-     * bumps (a merged cell's first scans are cell-sized), and the whole `treps mesh` is held to the native
-     * peer's time; 16 cost the bumps 17 % more triangles.
+     * 4 % of the global run's, most below it; 128 saves 1-4 % more but costs 14-24 % more CPU time (a merged
+     * cell's first scans are cell-sized), and the whole `treps mesh` is held to a native peer's time; 16 cost
+     * the bumps 17 % more triangles.
      */
     static final double CELL_TRIANGLES = 64;
 

@@ -10,7 +10,9 @@ import org.treps.model.HeightMap;
  * and each error, one global greedy run, the 64 px tiles each on their own (as before cells), and the cells
  * {@code treps mesh} uses now, with the process's CPU time of each (one warm-up call first). Not a test: run
  * {@code mvn -o -q test-compile} and then
- * {@code java -cp "target/classes:target/test-classes:target/lib/*" org.treps.mesh.CellCounts [MAP...]}.
+ * {@code java -cp "target/classes:target/test-classes:target/lib/*" org.treps.mesh.CellCounts [--budgets=16,64,128] [MAP...]};
+ * with {@code --budgets} it also prints the cells' count and CPU time for each of those budgets (the choice of
+ * {@link TiledTriangulation#CELL_TRIANGLES}).
  */
 public final class CellCounts {
     private static final com.sun.management.OperatingSystemMXBean OS =
@@ -19,6 +21,11 @@ public final class CellCounts {
     private CellCounts() {}
 
     public static void main(String[] args) {
+        double[] budgets = {};
+        if (args.length > 0 && args[0].startsWith("--budgets=")) {
+            budgets = java.util.Arrays.stream(args[0].substring("--budgets=".length()).split(",")).mapToDouble(Double::parseDouble).toArray();
+            args = java.util.Arrays.copyOfRange(args, 1, args.length);
+        }
         String[] maps = args.length > 0 ? args : new String[] {"sample", "relief4096", "bumps4096"};
         System.out.println("load " + load());
         for (String name : maps) {
@@ -36,6 +43,12 @@ public final class CellCounts {
                 System.out.printf(Locale.ROOT, "%-10s E %-5s global %,9d (%4d ms CPU) | tiles %,9d %.3fx (%4d ms) | cells %,9d %.3fx (%4d ms)%n",
                         name, e, global, (c1 - c0) / 1_000_000, tiles, (double) tiles / global, (c2 - c1) / 1_000_000,
                         cells, (double) cells / global, (c3 - c2) / 1_000_000);
+                for (double b : budgets) {
+                    long c4 = OS.getProcessCpuTime();
+                    int n = TiledTriangulation.triangulate(map, e, tx, ty, b).triangleCount();
+                    System.out.printf(Locale.ROOT, "%-10s E %-5s budget %6.0f: cells %,9d %.3fx (%4d ms)%n", name, e, b, n, (double) n / global,
+                            (OS.getProcessCpuTime() - c4) / 1_000_000);
+                }
             }
             planeFits(name, map, 0.005);
         }
