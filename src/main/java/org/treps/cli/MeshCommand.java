@@ -99,7 +99,7 @@ public final class MeshCommand implements Callable<Integer> {
         }
         long t0 = System.nanoTime();
         TopSurface top;
-        try (ConsoleProgress progress = new ConsoleProgress("mesh " + p.name() + " (tiles)")) {
+        try (ConsoleProgress progress = new ConsoleProgress("mesh " + p.name() + " (cells)")) {
             top = GreedyTriangulator.triangulate(heights, error, maxTriangles == null ? Integer.MAX_VALUE : maxTriangles, progress);
         }
         CanvasMesh mesh = CanvasMesh.of(top, size);

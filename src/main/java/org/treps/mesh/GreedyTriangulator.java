@@ -22,8 +22,8 @@ import org.treps.model.Progress;
  * <p>Triangles are stored counter-clockwise seen from +z, as half-edges: edge e of triangle e / 3 runs from vertex {@code tri[e]} to the next, and
  * {@code twin[e]} is the same edge in the neighbouring triangle (-1 on the canvas edge).
  *
- * <p>Without a cap the canvas is cut into tiles run side by side ({@link TiledTriangulation}); one instance then
- * triangulates one tile, a node rectangle whose sides already carry their seam vertices and whose scan leaves
+ * <p>Without a cap the canvas is cut into tiles, merged into cells where smooth, run side by side ({@link TiledTriangulation}); one instance then
+ * triangulates one cell, a node rectangle whose sides already carry their seam vertices and whose scan leaves
  * the sides' nodes to the seams' own bound. With a cap the whole canvas is one run, as the cap needs the
  * global greedy order.
  */
@@ -43,7 +43,7 @@ public final class GreedyTriangulator {
     private int[] pending = new int[64];
     private int pendingCount;
     private boolean[] isPending = new boolean[256];
-    /** For each vertex on the hull, the hull edge leaving it (read only while a tile's seam vertices go in). */
+    /** For each vertex on the hull, the hull edge leaving it (read only while a cell's seam vertices go in). */
     private int[] hullFrom = new int[256];
     /** A twin argument of {@link #addTriangle} that a later call of the same step links; -1 means a hull edge. */
     private static final int LINKED_LATER = -2;
@@ -94,14 +94,14 @@ public final class GreedyTriangulator {
     /**
      * The top surface of {@code map}: every pixel centre within {@code maxError} (in height units, 0..1)
      * of the mesh, unless the {@code maxTriangles} cap (at least 2) stopped it first. Without a cap
-     * ({@code Integer.MAX_VALUE}) the canvas is triangulated in tiles on all cores ({@link TiledTriangulation});
+     * ({@code Integer.MAX_VALUE}) the canvas is triangulated in cells on all cores ({@link TiledTriangulation});
      * with one, as a single global run, since only the global greedy order says which triangles the cap keeps.
      */
     public static TopSurface triangulate(HeightMap map, double maxError, int maxTriangles) {
         return triangulate(map, maxError, maxTriangles, Progress.NONE);
     }
 
-    /** As {@link #triangulate(HeightMap, double, int)}; {@code progress} hears tiles done of all (the capped single run says nothing). */
+    /** As {@link #triangulate(HeightMap, double, int)}; {@code progress} hears cells done of all (the capped single run says nothing). */
     public static TopSurface triangulate(HeightMap map, double maxError, int maxTriangles, Progress progress) {
         if (!(maxError >= 0)) throw new IllegalArgumentException("maxError must be 0 or more, was " + maxError);
         if (maxTriangles < 2) throw new IllegalArgumentException("maxTriangles must be at least 2, was " + maxTriangles);

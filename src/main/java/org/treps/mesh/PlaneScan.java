@@ -10,8 +10,8 @@ package org.treps.mesh;
  * row maximum followed by a second walk (measured: the best changes rarely, so its branch is cheap, while a
  * running maximum's dependency chain stalls on every node).
  *
- * <p>Only the nodes of a given rectangle count: a tile leaves its sides to the seams' bound, so a rounding
- * of the plane there can never choose a seam node (which the neighbouring tile would not get).
+ * <p>Only the nodes of a given rectangle count: a cell leaves its sides to the seams' bound, so a rounding
+ * of the plane there can never choose a seam node (which the neighbouring cell would not get).
  */
 final class PlaneScan {
     private final HeightNodes nodes;
