@@ -362,31 +362,10 @@ public abstract class CanvasViewer implements AutoCloseable {
     }
 
     /**
-     * How many off-screen frames {@link #renderCurrentView} draws at most before it calls the canvas stuck. A change a
-     * frame's work makes from the caller's thread reaches GL through Java 3D's update threads, normally in the next
-     * frame and, on a loaded or cold machine, a frame or two later; never dozens.
+     * For an off-screen canvas: renders frames until one was drawn with the state this viewer sets now, and returns it
+     * ({@link FramesShowingState}: what a caller wants who has just changed the view and needs the frame that shows it).
      */
-    static final int FRAMES_TO_SHOW_A_CHANGE = 20;
-
-    /**
-     * For an off-screen canvas: renders frames until one was drawn with the state this viewer sets now (the offset's
-     * eye and highlight viewer, the lights, the relief's program: every uniform, read back from GL by
-     * {@link #lastDrawnFrame}) and returns that frame. What a caller wants who has just changed the view and needs
-     * the frame that shows it, without assuming how many frames the change takes.
-     *
-     * @throws IllegalStateException when {@value #FRAMES_TO_SHOW_A_CHANGE} frames in a row showed something else
-     */
-    public synchronized BufferedImage renderCurrentView() {
-        String mismatch = null;
-        for (int i = 0; i < FRAMES_TO_SHOW_A_CHANGE; i++) {
-            BufferedImage image = renderOffScreen();
-            DrawnFrame drawn = lastDrawnFrame();
-            if (drawn == null) throw new IllegalStateException("the canvas records no drawn frames (not one from Canvases.offScreen)");
-            mismatch = drawn.mismatch(uniformsNow());
-            if (mismatch == null) return image;
-        }
-        throw new IllegalStateException(FRAMES_TO_SHOW_A_CHANGE + " frames in a row were drawn with an earlier state: " + mismatch);
-    }
+    public synchronized BufferedImage renderCurrentView() { return FramesShowingState.render(this); }
 
     /** What the last frame of an off-screen canvas was drawn with (read back from GL); null before the first or on screen. */
     public DrawnFrame lastDrawnFrame() { return Canvases.lastDrawn(canvas); }
