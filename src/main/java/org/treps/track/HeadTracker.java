@@ -21,6 +21,7 @@ public final class HeadTracker implements AutoCloseable {
     private final Supplier<FrameSource> sources;
     private final List<Consumer<TrackingEvent>> listeners = new CopyOnWriteArrayList<>();
     private final List<Consumer<String>> stopListeners = new CopyOnWriteArrayList<>();
+    private final List<Consumer<Frame>> frameListeners = new CopyOnWriteArrayList<>();
     private volatile CameraSettings settings;
     private volatile TrackingEvent latest = TrackingEvent.idle();
     private volatile String failure;
@@ -57,6 +58,12 @@ public final class HeadTracker implements AutoCloseable {
     public void addListener(Consumer<TrackingEvent> l) { listeners.add(l); }
 
     public void removeListener(Consumer<TrackingEvent> l) { listeners.remove(l); }
+
+    /**
+     * Called on the tracker thread with every frame as the source gave it (camera orientation, not mirrored), after
+     * it is tracked and before it is released: a listener must neither keep nor change its Mat (the room light reads it).
+     */
+    public void addFrameListener(Consumer<Frame> l) { frameListeners.add(l); }
 
     /** Called on the tracker thread when it ends: null after a normal end, else the one-line failure. */
     public void addStopListener(Consumer<String> l) { stopListeners.add(l); }
@@ -150,6 +157,7 @@ public final class HeadTracker implements AutoCloseable {
                 try (Frame frame = source.next()) {
                     if (frame == null) break;
                     event = processor.process(frame);
+                    for (Consumer<Frame> l : frameListeners) l.accept(frame);
                 }
                 if (active != Thread.currentThread()) break; // stopped while this frame was read
                 long now = System.nanoTime();

@@ -21,6 +21,15 @@ public final class TrackingRun {
      * @return the number of frames processed
      */
     public static int track(FrameSource source, CameraSettings settings, WindowSize fit, double maxSeconds, Consumer<TrackingEvent> out) {
+        return track(source, settings, fit, maxSeconds, out, frame -> {});
+    }
+
+    /**
+     * As above; {@code frames} also sees every frame (after fitting, in camera orientation) once it is tracked, and
+     * must neither keep nor change it.
+     */
+    public static int track(FrameSource source, CameraSettings settings, WindowSize fit, double maxSeconds, Consumer<TrackingEvent> out,
+                            Consumer<Frame> frames) {
         int n = 0;
         try (FrameProcessor processor = new FrameProcessor(settings)) {
             double start = Double.NaN;
@@ -30,6 +39,7 @@ public final class TrackingRun {
                     if (Double.isNaN(start)) start = frame.seconds();
                     if (frame.seconds() - start > maxSeconds) break;
                     out.accept(processor.process(frame));
+                    frames.accept(frame);
                     n++;
                 } finally {
                     raw.close();
