@@ -3,6 +3,9 @@ package org.treps.cli;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import org.treps.io.InputFiles;
+import org.treps.model.BadInputException;
+import org.treps.model.RoomLight;
+import org.treps.render.RoomLighting;
 import org.treps.render.viewer.CanvasViewer;
 import org.treps.render.viewer.Canvases;
 import org.treps.render.viewer.GlTempFiles;
@@ -10,6 +13,7 @@ import org.treps.render.viewer.HeadCoupling;
 import org.treps.kiosk.KioskCrashLog;
 import org.treps.kiosk.KioskLock;
 import org.treps.kiosk.KioskLog;
+import org.treps.kiosk.KioskRoomLight;
 import org.treps.kiosk.KioskRun;
 import org.treps.kiosk.KioskSettings;
 import org.treps.kiosk.KioskShutdown;
@@ -54,6 +58,10 @@ final class KioskCommand implements Callable<Integer> {
     @Option(names = "--kiosk-settings", paramLabel = "FILE", description = "Kiosk settings file (default ~/.config/treps/kiosk.properties).")
     Path settingsFile;
 
+    @Option(names = "--room-light", paramLabel = "on|off", defaultValue = "off", description = "Light the painting with the room's"
+            + " lamps, estimated from the camera's frames (docs/room-light.md); L or the F10 menu turns it on and off (default ${DEFAULT-VALUE}).")
+    String roomLight;
+
     @Option(names = "--exit-after", hidden = true, paramLabel = "SECONDS")
     Double exitAfter;
 
@@ -81,6 +89,7 @@ final class KioskCommand implements Callable<Integer> {
     }
 
     private int kiosk(KioskShutdown shutdown) throws InterruptedException {
+        boolean roomLightOn = onOff("--room-light", roomLight);   // a bad value is the user's first thing to hear
         ViewCommand.requireDisplay("kiosk");
         GlTempFiles.deleteOnExit();   // a kiosk restarted daily must leave the temp folder as it found it
         Path settings = settingsFile != null ? settingsFile : KioskSettings.defaultPath();
@@ -106,11 +115,22 @@ final class KioskCommand implements Callable<Integer> {
                 + chord.text() + " or SIGTERM)" : "") + ", pid " + ProcessHandle.current().pid());
         KioskCrashLog.report(kioskLog);
         CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(),
-                relief.maps(surface.heights(), surface.chainDepth()), relief.relief(null), light.lighting(), kioskLog::info);
+                relief.maps(surface.heights(), surface.chainDepth()), relief.relief(null),
+                // the room may have up to four lamps, and a viewer's light count is fixed when it is built
+                roomLightOn ? RoomLighting.withSlots(light.lighting(), RoomLight.MAX_LAMPS) : light.lighting(), kioskLog::info);
         shutdown.add(KioskShutdown.Stage.SCREEN, viewer);
         TrackedViewerOffset head = tracking.couple(tracking.open(), coupling, viewer.canvas());
+        KioskRoomLight.attach(viewer, head.tracker(), roomLightOn);   // off, the L key can still turn it on
         new KioskRun(lockedMode, chord, sweepSeconds, file.retrySeconds(), Math.round(statusEvery * 1000), exitAfter)
                 .run(viewer, coupling, head, source, kioskLog, new KioskStatus(status, source, lockedMode), shutdown);
         return Main.OK;
+    }
+
+    static boolean onOff(String option, String value) {
+        return switch (value.trim().toLowerCase(java.util.Locale.ROOT)) {
+            case "on" -> true;
+            case "off" -> false;
+            default -> throw new BadInputException(option + " " + value + " is not on or off");
+        };
     }
 }

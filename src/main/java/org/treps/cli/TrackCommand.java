@@ -20,6 +20,8 @@ import org.treps.track.FrameSource;
 import org.treps.track.FrameSources;
 import org.treps.track.TrackingCsv;
 import org.treps.track.TrackingRun;
+import org.treps.track.roomlight.RoomLightCsv;
+import org.treps.track.roomlight.RoomLightMeter;
 import picocli.CommandLine.ArgGroup;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -41,6 +43,9 @@ final class TrackCommand implements Callable<Integer> {
     String detector;
 
     @Option(names = "--csv", paramLabel = "OUT.csv", description = "write the rows here (default: standard output)") Path csv;
+
+    @Option(names = "--room-light-csv", paramLabel = "FILE", description = "also write the room's light estimated from the frames,"
+            + " one row per frame (docs/room-light.md)") Path roomLightCsv;
 
     @Option(names = "--size", paramLabel = "WxH", description = "camera window 640x480, 320x240 or 160x120; larger replay frames are scaled down to it")
     String size;
@@ -69,40 +74,70 @@ final class TrackCommand implements Callable<Integer> {
         if (input.camera != null) s = s.withCameraIndex(input.camera);
         s = s.withMirror(mirror).withRefineEyes(refineEyes || s.refineEyes());
         double limit = seconds != null ? seconds : input.camera != null ? 10 : Double.POSITIVE_INFINITY;
-        if (csv != null && Files.exists(csv) && !Files.isRegularFile(csv)) throw new BadInputException(csv, "is not a file");
+        for (Path out : new Path[] {csv, roomLightCsv})
+            if (out != null && Files.exists(out) && !Files.isRegularFile(out)) throw new BadInputException(out, "is not a file");
+        if (csv != null && roomLightCsv != null && InputFiles.same(csv, roomLightCsv))
+            throw new BadInputException(roomLightCsv, "is also the --csv file: give the two outputs different names");
+        Path[] inputs = inputs();
+        WindowSize fit = input.replay != null ? window : null;
+        CameraSettings settings = s;
         try (FrameSource source = input.camera != null ? FrameSources.camera(s) : FrameSources.replay(input.replay, fps, false)) {
-            if (csv == null) {
-                PrintWriter out = new PrintWriter(System.out, false, StandardCharsets.UTF_8);
-                write(source, s, input.replay != null ? window : null, limit, out);
-                out.flush();
-            } else {
-                writeAtomically(source, s, input.replay != null ? window : null, limit);
-            }
+            // each output is written beside its target and moved into place at the end; standard output without --csv
+            withOutput(csv, inputs, rows -> withOutput(roomLightCsv, inputs, light -> write(source, settings, fit, limit, rows, light)));
         }
         return Main.OK;
     }
 
-    private void writeAtomically(FrameSource source, CameraSettings s, WindowSize fit, double limit) {
-        Path[] inputs = InputFiles.of(input.replay, settingsFile != null ? settingsFile : CameraSettingsFile.defaultPath()).toArray();
-        AtomicFiles.write(csv, temp -> {
+    /** The replay (and, a folder, every file in it: frames, timestamps.csv) and the settings file: no output may replace one. */
+    private Path[] inputs() {
+        InputFiles in = InputFiles.of(input.replay, settingsFile != null ? settingsFile : CameraSettingsFile.defaultPath());
+        if (input.replay != null && Files.isDirectory(input.replay)) {
+            try (java.util.stream.Stream<Path> files = Files.list(input.replay)) {
+                in = in.and(files.filter(Files::isRegularFile).toArray(Path[]::new));
+            } catch (IOException e) {
+                throw new BadInputException(input.replay, "cannot list the replay's frames (" + e.getMessage() + ")", e);
+            }
+        }
+        return in.toArray();
+    }
+
+    /** Runs {@code body} with a writer onto {@code target} written atomically, onto standard output when null, or nothing. */
+    private static void withOutput(Path target, Path[] inputs, java.util.function.Consumer<Writer> body) {
+        if (target == null) {
+            body.accept(null);
+            return;
+        }
+        AtomicFiles.write(target, temp -> {
             try (Writer out = Files.newBufferedWriter(temp, StandardCharsets.UTF_8)) {
-                write(source, s, fit, limit, out);
+                body.accept(out);
             }
         }, inputs);
     }
 
-    private static void write(FrameSource source, CameraSettings s, WindowSize fit, double limit, Writer out) {
+    /** The tracking rows onto {@code rows} (standard output when null) and, when {@code light} is not null, the room light's. */
+    private static void write(FrameSource source, CameraSettings s, WindowSize fit, double limit, Writer rows, Writer light) {
+        PrintWriter stdout = rows == null ? new PrintWriter(System.out, false, StandardCharsets.UTF_8) : null;
+        Writer out = rows != null ? rows : stdout;
+        RoomLightMeter meter = light == null ? null : new RoomLightMeter(() -> s);
         try {
             out.write(TrackingCsv.HEADER + "\n");
-            TrackingRun.track(source, s, fit, limit, e -> {
-                try {
-                    out.write(TrackingCsv.row(e) + "\n");
-                } catch (IOException x) {
-                    throw new UncheckedIOException(x);
-                }
+            if (light != null) light.write(RoomLightCsv.HEADER + "\n");
+            TrackingRun.track(source, s, fit, limit, e -> line(out, TrackingCsv.row(e)), frame -> {
+                if (meter == null) return;
+                meter.accept(frame);
+                line(light, RoomLightCsv.row(frame.index(), meter.latest()));
             });
+            out.flush();
         } catch (IOException e) {
             throw new UncheckedIOException(e);
+        }
+    }
+
+    private static void line(Writer out, String row) {
+        try {
+            out.write(row + "\n");
+        } catch (IOException x) {
+            throw new UncheckedIOException(x);
         }
     }
 

@@ -101,6 +101,7 @@ final class KioskSession implements SelfHealingTracker.Listener, AutoCloseable {
     }
 
     @Override public void trackingOff(String why) {
+        viewer.roomLight().show(null);   // no frames, no room: the sweep shows instead
         sweep();
         status.tracking(false);
         String line = KioskRun.trackingOff(why, SWEEP);

@@ -79,6 +79,8 @@ public abstract class CanvasViewer implements AutoCloseable {
     private Shape3D shape;
     private volatile FrameTick tick;
     private final AtomicLong offsetChanges = new AtomicLong();
+    /** The room's light, when on, replaces the user's lights in what is shown (userLighting stays the user's). */
+    private final RoomLightSwitch roomLight = new RoomLightSwitch(this::relight);
 
     protected CanvasViewer(Canvas3D canvas, RgbaImage colour, NormalMap normals, Lighting lighting) {
         this(canvas, colour, normals, null, Relief.NONE, lighting);
@@ -205,8 +207,19 @@ public abstract class CanvasViewer implements AutoCloseable {
     /** Replaces the lighting (light positions, colours, material); takes effect on the next frame. */
     public void setLighting(Lighting l) {
         userLighting = Objects.requireNonNull(l);
-        lighting = withViewerOffset(l, appliedOffset);
+        lighting = withViewerOffset(roomLight.lit(l), appliedOffset);
         applyLighting(lighting);
+    }
+
+    /** The room's light: on or off, and the estimate that drives the lights while on (docs/room-light.md). */
+    public RoomLightSwitch roomLight() { return roomLight; }
+
+    /** The room light changed: show it, unless it looks the same as what shows (a smoothed estimate creeps every frame). */
+    private synchronized void relight() {
+        Lighting next = withViewerOffset(roomLight.lit(userLighting), appliedOffset);
+        if (org.treps.render.RoomLighting.same(next, lighting)) return;
+        lighting = next;
+        applyLighting(next);
     }
 
     /** Feeds head-tracker offsets in; null stops it and recentres the view. */
@@ -389,7 +402,7 @@ public abstract class CanvasViewer implements AutoCloseable {
         if (path != null) {
             Lighting base = userLighting.withFirstLight(path.apply((System.nanoTime() - started) / 1e9));
             userLighting = base;
-            lighting = withViewerOffset(base, appliedOffset);
+            lighting = withViewerOffset(roomLight.lit(base), appliedOffset);
             applyLighting(lighting);
         }
         ViewerOffset.Source source = d.offsets();
@@ -427,7 +440,7 @@ public abstract class CanvasViewer implements AutoCloseable {
             ry.mul(rx);
             tilt.setTransform(ry);
         }
-        lighting = withViewerOffset(userLighting, o);
+        lighting = withViewerOffset(roomLight.lit(userLighting), o);
         applyLighting(lighting);
     }
 

@@ -146,6 +146,7 @@ public final class LightControls {
             case KeyEvent.VK_F9 -> { restoreState(); return; }
             case KeyEvent.VK_H -> { toggleShadows(viewer); return; }
             case KeyEvent.VK_O -> { toggleOcclusion(viewer); return; }
+            case KeyEvent.VK_L -> { toggleRoomLight(); return; }
             case KeyEvent.VK_PAGE_UP, KeyEvent.VK_ADD, KeyEvent.VK_PLUS, KeyEvent.VK_EQUALS -> l = l.withFirstLight(light.at(light.x(), light.y(), light.z() + Z_STEP));
             case KeyEvent.VK_PAGE_DOWN, KeyEvent.VK_SUBTRACT, KeyEvent.VK_MINUS ->
                     l = l.withFirstLight(light.at(light.x(), light.y(), Math.max(MIN_Z, light.z() - Z_STEP)));
@@ -196,6 +197,17 @@ public final class LightControls {
 
     /** Tenths stay tenths: 0.1 + 0.2 must not drift away from 0.3 after a few presses. */
     private static double round(double v) { return Math.round(v * 10) / 10.0; }
+
+    /** The room's light on or off (the L key, View ▸ Room light); says why when nothing measures the room. */
+    public void toggleRoomLight() {
+        RoomLightSwitch room = viewer.roomLight();
+        if (!room.attached() && !room.on()) {
+            messages.accept("treps: no room light here: it is measured by the camera (treps kiosk, or view with --camera or --replay)");
+            return;
+        }
+        room.setOn(!room.on());
+        messages.accept("treps: room light " + (room.on() ? "on" : "off"));
+    }
 
     /** Shadows on or off (the H key; the View menu sets them); nothing shows without a height map. */
     static void toggleShadows(CanvasViewer viewer) {

@@ -92,6 +92,7 @@ public final class ViewerWindow {
         kioskMenu = new java.awt.PopupMenu("TRePS");
         kioskMenu.add(modeMenu());
         kioskMenu.add(varnishMenu());
+        kioskMenu.add(roomLightItem());
         viewer.canvas().add(kioskMenu);
         viewer.canvas().addKeyListener(new java.awt.event.KeyAdapter() {
             @Override public void keyPressed(KeyEvent e) {
@@ -140,6 +141,7 @@ public final class ViewerWindow {
                 occlusion.setState(r.occlusion());
             }));
         }
+        view.add(roomLightItem());
         view.add(save);
         view.add(restore);
         view.addSeparator();
@@ -162,6 +164,17 @@ public final class ViewerWindow {
         next.addActionListener(e -> controls.nextMode());
         mode.add(next);
         return mode;
+    }
+
+    /** Room light on or off; its check mark follows the L key and the kiosk's option. */
+    private CheckboxMenuItem roomLightItem() {
+        CheckboxMenuItem item = new CheckboxMenuItem("Room light (L)", viewer.roomLight().on());
+        item.addItemListener(e -> {
+            if (item.getState() != viewer.roomLight().on()) controls.toggleRoomLight();
+            item.setState(viewer.roomLight().on());   // refused (nothing measures the room): the mark stays off
+        });
+        viewer.roomLight().addListener(on -> java.awt.EventQueue.invokeLater(() -> item.setState(on)));
+        return item;
     }
 
     /** The clear coat's live controls (the lit shaders draw it; flat and Gouraud ignore it). */

@@ -2,6 +2,7 @@ package org.treps.track.roomlight;
 
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.function.BooleanSupplier;
 import java.util.function.Consumer;
 import java.util.function.Supplier;
 import org.treps.model.CameraSettings;
@@ -15,17 +16,35 @@ import org.treps.track.Frame;
  * each estimate on the feeding thread.
  */
 public final class RoomLightMeter implements Consumer<Frame> {
+    /** A longer gap between frames (a camera re-opened, the room light switched back on) starts afresh. */
+    static final double GAP_SECONDS = 1.0;
     private final Supplier<CameraSettings> settings;
-    private final RoomLightSmoother smoother = new RoomLightSmoother();
+    private final BooleanSupplier wanted;
     private final List<Consumer<RoomLight>> listeners = new CopyOnWriteArrayList<>();
+    private RoomLightSmoother smoother = new RoomLightSmoother();
+    private double last = Double.NaN;
     private volatile RoomLight latest;
 
-    /** @param settings the camera's field of view and position, read at each frame (the dialog may change them) */
-    public RoomLightMeter(Supplier<CameraSettings> settings) { this.settings = settings; }
+    /** Measures every frame. */
+    public RoomLightMeter(Supplier<CameraSettings> settings) { this(settings, () -> true); }
+
+    /**
+     * @param settings the camera's field of view and position, read at each frame (the dialog may change them)
+     * @param wanted   frames are measured only while this says so (a kiosk whose room light is off spends nothing on it)
+     */
+    public RoomLightMeter(Supplier<CameraSettings> settings, BooleanSupplier wanted) {
+        this.settings = settings;
+        this.wanted = wanted;
+    }
 
     /** Measures {@code frame} (not kept, not modified) and publishes the smoothed estimate. */
     @Override public void accept(Frame frame) {
-        RoomLight now = smoother.update(RoomLightEstimator.measure(frame.image(), settings.get()), frame.seconds());
+        if (!wanted.getAsBoolean()) return;
+        double t = frame.seconds();
+        // after a gap the old lamps say nothing about the room now: take it as it is rather than fading from the past
+        if (!(t - last <= GAP_SECONDS && t >= last)) smoother = new RoomLightSmoother();
+        last = t;
+        RoomLight now = smoother.update(RoomLightEstimator.measure(frame.image(), settings.get()), t);
         latest = now;
         for (Consumer<RoomLight> l : listeners) l.accept(now);
     }
