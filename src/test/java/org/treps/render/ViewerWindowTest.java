@@ -271,6 +271,41 @@ class ViewerWindowTest {
         }
     }
 
+    /** The L key and View ▸ Room light switch the room's light on and off, and the check mark follows the key. */
+    @Test void theRoomLightKeyAndMenuItemSwitchTheRoomsLight() throws Exception {
+        CanvasViewer viewer = window.viewer();
+        java.util.List<String> said = new java.util.concurrent.CopyOnWriteArrayList<>();
+        window.controls().setMessages(said::add);
+        var canvas = viewer.canvas();
+        java.awt.CheckboxMenuItem item = (java.awt.CheckboxMenuItem) item(menu(window.frame().getMenuBar(), "View"), "Room light (L)");
+        key(canvas, KeyEvent.VK_L, 'l');
+        assertThat(viewer.roomLight().on()).as("nothing measures the room: L refuses").isFalse();
+        assertThat(said).singleElement().asString().contains("no room light here");
+
+        // a lamp at the painting's left, warm; what the kiosk's meter would hand in
+        viewer.roomLight().attach();
+        viewer.roomLight().show(new org.treps.model.RoomLight(java.util.List.of(
+                new org.treps.model.RoomLight.Lamp(-0.6, 0.0, 0.8, 1.0, 0.7, 0.4, 0.01)), 0.02, 0.02, 0.02));
+        assertThat(viewer.lighting()).as("off: the estimate changes nothing").isEqualTo(viewer.userLighting());
+        key(canvas, KeyEvent.VK_L, 'l');
+        EventQueue.invokeAndWait(() -> { });   // the check mark follows on the event queue
+        assertThat(viewer.roomLight().on()).isTrue();
+        assertThat(item.getState()).as("the menu's mark after L").isTrue();
+        var light = viewer.lighting().light();
+        assertThat(light.directional()).isTrue();
+        assertThat(new double[] {light.x(), light.y(), light.z(), light.red(), light.green(), light.blue()})
+                .containsExactly(new double[] {-0.6, 0, 0.8, 1.0, 0.7, 0.4}, org.assertj.core.data.Offset.offset(1e-9));
+        assertThat(viewer.userLighting()).as("the user's own lighting is kept underneath").isEqualTo(Lighting.defaults().withBumpStrength(3));
+
+        EventQueue.invokeAndWait(() -> {   // the user unticks the item
+            item.setState(false);
+            for (var l : item.getItemListeners())
+                l.itemStateChanged(new java.awt.event.ItemEvent(item, java.awt.event.ItemEvent.ITEM_STATE_CHANGED, item, java.awt.event.ItemEvent.DESELECTED));
+        });
+        assertThat(viewer.roomLight().on()).isFalse();
+        assertThat(viewer.lighting().lights()).as("off: the user's light again").isEqualTo(viewer.userLighting().lights());
+    }
+
     private static java.awt.Menu menu(java.awt.MenuBar bar, String label) {
         for (int i = 0; i < bar.getMenuCount(); i++) if (bar.getMenu(i).getLabel().equals(label)) return bar.getMenu(i);
         throw new AssertionError("no menu " + label);
