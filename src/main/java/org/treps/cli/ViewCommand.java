@@ -61,6 +61,8 @@ final class ViewCommand implements Callable<Integer> {
                 notice -> err.println("treps: " + notice));
         java.util.concurrent.CompletableFuture<Void> built = live ? LiveBuild.start(start, viewer, err) : null;
         TrackedViewerOffset head = tracking.requested() ? tracking.couple(tracking.open(), coupling, viewer.canvas()) : null;
+        // the camera's frames can light the canvas too: the L key turns the room light on (docs/room-light.md)
+        if (head != null) org.treps.kiosk.KioskRoomLight.attach(viewer, head.tracker(), false);
         try {
             if (head != null) {
                 viewer.setViewerOffsetSource(head, coupling);

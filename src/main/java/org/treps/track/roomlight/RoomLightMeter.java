@@ -16,13 +16,19 @@ import org.treps.track.Frame;
  * each estimate on the feeding thread.
  */
 public final class RoomLightMeter implements Consumer<Frame> {
+    /**
+     * Frames closer than this to the last one measured are not measured (the estimate stands): the smoothing is over
+     * seconds and a lamp leaves within {@link RoomLightSmoother#GONE_WITHIN}, so ten measurements a second say all
+     * there is, and a 30 Hz camera costs the tracker's thread a third as much (a 320x240 frame takes a few ms).
+     */
+    static final double MIN_INTERVAL_SECONDS = 0.09;
     /** A longer gap between frames (a camera re-opened, the room light switched back on) starts afresh. */
     static final double GAP_SECONDS = 1.0;
     private final Supplier<CameraSettings> settings;
     private final BooleanSupplier wanted;
     private final List<Consumer<RoomLight>> listeners = new CopyOnWriteArrayList<>();
     private RoomLightSmoother smoother = new RoomLightSmoother();
-    private double last = Double.NaN;
+    private double last = Double.NaN, lastMeasured = Double.NaN;
     private volatile RoomLight latest;
 
     /** Measures every frame. */
@@ -37,13 +43,18 @@ public final class RoomLightMeter implements Consumer<Frame> {
         this.wanted = wanted;
     }
 
-    /** Measures {@code frame} (not kept, not modified) and publishes the smoothed estimate. */
+    /** Measures {@code frame} (not kept, not modified; at most ten frames a second) and publishes the smoothed estimate. */
     @Override public void accept(Frame frame) {
         if (!wanted.getAsBoolean()) return;
         double t = frame.seconds();
         // after a gap the old lamps say nothing about the room now: take it as it is rather than fading from the past
-        if (!(t - last <= GAP_SECONDS && t >= last)) smoother = new RoomLightSmoother();
+        if (!(t - last <= GAP_SECONDS && t >= last)) {
+            smoother = new RoomLightSmoother();
+            lastMeasured = Double.NaN;
+        }
         last = t;
+        if (t - lastMeasured < MIN_INTERVAL_SECONDS && latest != null) return;
+        lastMeasured = t;
         RoomLight now = smoother.update(RoomLightEstimator.measure(frame.image(), settings.get()), t);
         latest = now;
         for (Consumer<RoomLight> l : listeners) l.accept(now);

@@ -39,6 +39,14 @@ class RoomLightEstimatorTest {
                     .map(l -> nearest(e, l)).toList();
             assertThat(byTruth).as(name + ": ranked as the lamps' luminance times solid angle").isEqualTo(e.lamps());
         }
+        // what a frame costs the tracker's thread (a kiosk measures every frame while its room light is on)
+        Mat frame = RoomScene.frame("all_on_0");
+        for (int i = 0; i < 10; i++) RoomLightEstimator.measure(frame, RoomScene.camera());
+        long start = System.nanoTime();
+        for (int i = 0; i < 40; i++) RoomLightEstimator.measure(frame, RoomScene.camera());
+        double ms = (System.nanoTime() - start) / 40 / 1e6;
+        frame.release();
+        rows.add(String.format(Locale.ROOT, "%nmeasuring one 320x240 frame: %.2f ms", ms));
         Files.createDirectories(Path.of("target"));
         Files.writeString(Path.of("target/room-light-accuracy.md"), "| frame | lamp | direction error ° | xy error | rank |\n|---|---|---|---|---|\n"
                 + String.join("\n", rows) + "\n");
