@@ -10,6 +10,7 @@ import java.awt.Graphics2D;
 import java.awt.Window;
 import java.awt.image.BufferedImage;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Locale;
 import javax.swing.JButton;
 import javax.swing.JComponent;
@@ -20,9 +21,11 @@ import javax.swing.JPanel;
 import javax.swing.JScrollPane;
 import javax.swing.Timer;
 import org.treps.model.CameraSettings;
+import org.treps.model.RoomLight;
 import org.treps.track.Box;
 import org.treps.track.CameraSettingsFile;
 import org.treps.track.HeadTracker;
+import org.treps.track.roomlight.RoomLightMeter;
 import org.treps.track.TrackedFrame;
 import org.treps.track.TrackingEvent;
 
@@ -38,6 +41,8 @@ final class CameraCalibrationDialog extends JDialog {
     private final CameraSettingsForm form;
     private final Timer refresh;
     private HeadTracker tracker;
+    /** The room's light in the tracker's frames, drawn over them (docs/room-light.md). */
+    private RoomLightMeter roomLight;
     private int lastFrameIndex = -1;
     private final javax.swing.JSpinner knownDistance = new javax.swing.JSpinner(new javax.swing.SpinnerNumberModel(2.0, 0.3, 10.0, 0.1));
     private long fpsStart;
@@ -115,6 +120,8 @@ final class CameraCalibrationDialog extends JDialog {
         stopTracker();
         tracker = t;
         tracker.keepFrames(true);
+        roomLight = new RoomLightMeter(t::settings);
+        tracker.addFrameListener(roomLight);
         tracker.addStopListener(reason -> javax.swing.SwingUtilities.invokeLater(() -> {
             if (reason != null) stats.setText(reason);
         }));
@@ -138,7 +145,7 @@ final class CameraCalibrationDialog extends JDialog {
             fpsFrames = 0;
             fpsStart = System.nanoTime();
         }
-        frame.show(f);
+        frame.show(f, roomLight.latest(), tracker.settings());
         TrackingEvent ev = f.event();
         String where = Double.isNaN(ev.distanceM()) ? "" : String.format(Locale.ROOT, " at %.2f m", ev.distanceM());
         stats.setText(String.format(Locale.ROOT, "%s%s, detection %.1f ms, %.1f fps", ev.detected() ? "face found" : "no face",
@@ -207,19 +214,26 @@ final class CameraCalibrationDialog extends JDialog {
     static final class FramePane extends JComponent {
         private TrackedFrame current;
         private BufferedImage image;
+        private List<RoomLightMarks.Mark> lamps = List.of();
+        private RoomLight ambient;
 
         FramePane() {
             setName("cameraFrame");
             setPreferredSize(new Dimension(640, 480));
         }
 
-        void show(TrackedFrame f) {
+        void show(TrackedFrame f, RoomLight light, CameraSettings settings) {
             current = f;
             image = PreviewImages.colour(f.image());
+            lamps = light == null ? List.of() : RoomLightMarks.of(light, settings, f.image().width(), f.image().height(), f.event().mirrored());
+            ambient = light;
             repaint();
         }
 
         TrackedFrame current() { return current; }
+
+        /** The room's lamps as drawn on the frame shown. */
+        List<RoomLightMarks.Mark> lamps() { return lamps; }
 
         /** What the pane draws, at the frame's own size (tests read the box colours from it). */
         BufferedImage rendered() {
@@ -259,6 +273,7 @@ final class CameraCalibrationDialog extends JDialog {
                 int r = 4;
                 g.fillOval((int) ev.eye().x() - r, (int) ev.eye().y() - r, 2 * r, 2 * r);
             }
+            RoomLightMarks.draw(g, lamps, ambient, scale, image.getHeight());
         }
 
         private static void box(Graphics2D g, Box b, Color c) {

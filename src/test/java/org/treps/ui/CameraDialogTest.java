@@ -47,6 +47,38 @@ class CameraDialogTest extends GuiTestBase {
         assertThat(CameraSettingsFile.load(UiSettings.configDir().resolve("camera.properties"))).isEqualTo(s);
     }
 
+    /** The Blender room of src/test/resources/roomlight: the estimate drawn where the lamps are, strongest first. */
+    @Test void the_room_light_estimate_is_drawn_on_the_live_frame() throws Exception {
+        chooseMenu("menu.camera");
+        CameraCalibrationDialog d = onEdt(() -> main.actions().cameraDialog());
+        Path room = java.nio.file.Files.createTempDirectory("treps-room");
+        try {
+            for (int i = 0; i < 6; i++)
+                java.nio.file.Files.copy(Path.of("src/test/resources/roomlight/all_on_" + i % 3 + ".png"), room.resolve("000" + i + ".png"));
+            onEdt(() -> { d.startReplay(room); return null; });
+            waitFor("three lamps drawn", () -> d.framePane().lamps().size() == 3, 60);
+            var s = onEdt(d::settings);
+            // the warm lamp (make_room.py: 1.2, 0.8, 4 m, seen from the painting's centre through 60 degrees): its
+            // pixel in the frame the camera gives, mirrored as the dialog shows it by default
+            double f = 160 / Math.tan(Math.toRadians(30)), u = 160 - f * 1.2 / 3.99, v = 120 - f * 0.8 / 3.99;
+            if (s.mirror()) u = 320 - u;
+            var warm = d.framePane().lamps().get(0);
+            assertThat(Math.hypot(warm.x() - u, warm.y() - v)).as("the first ring on the warm lamp").isLessThan(3);
+            assertThat(warm.rgb() >> 16 & 0xff).as("a warm ring: red above blue").isGreaterThan((warm.rgb() & 0xff) + 60);
+            BufferedImage shown = onEdt(() -> d.framePane().rendered());
+            java.nio.file.Files.createDirectories(Path.of("target"));
+            javax.imageio.ImageIO.write(shown, "png", Path.of("target/room-light-dialog.png").toFile());   // to look at
+            int ringX = (int) Math.round(warm.x() + warm.radius()), ringY = (int) Math.round(warm.y());
+            boolean ring = false;
+            for (int dx = -1; dx <= 1; dx++) ring |= (shown.getRGB(ringX + dx, ringY) & 0xffffff) == warm.rgb();
+            assertThat(ring).as("the ring drawn in the lamp's colour").isTrue();
+        } finally {
+            press(window.dialog("cameraDialog").button("closeCamera"));
+            try (var files = java.nio.file.Files.list(room)) { for (Path p : files.toList()) java.nio.file.Files.delete(p); }
+            java.nio.file.Files.delete(room);
+        }
+    }
+
     @Test void the_dialog_shows_the_distance_live_and_one_known_distance_calibrates_it() throws Exception {
         chooseMenu("menu.camera");
         DialogFixture dialog = window.dialog("cameraDialog");

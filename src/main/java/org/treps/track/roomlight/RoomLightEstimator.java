@@ -144,6 +144,22 @@ public final class RoomLightEstimator {
         return new RoomLight(lamps, ar / m, ag / m, ab / m);
     }
 
+    /**
+     * Where the camera sees {@code lamp}: the inverse of {@link #measure}'s direction (the lamp {@link #LAMP_DISTANCE_M}
+     * from the camera), as x, y in pixels of a {@code width}-wide frame in camera orientation (not mirrored); null for a
+     * lamp behind the camera. For drawing the estimate on the frame.
+     */
+    public static double[] pixelOf(RoomLight.Lamp lamp, CameraSettings s, int width, int height) {
+        double cx = s.cameraXM(), cy = s.cameraYM(), cz = s.cameraZM();
+        // the point along the lamp's direction from the canvas centre that lies LAMP_DISTANCE_M from the camera
+        double dc = lamp.x() * cx + lamp.y() * cy + lamp.z() * cz, c2 = cx * cx + cy * cy + cz * cz;
+        double t = dc + Math.sqrt(Math.max(0, dc * dc - c2 + LAMP_DISTANCE_M * LAMP_DISTANCE_M));
+        double rx = t * lamp.x() - cx, ry = t * lamp.y() - cy, rz = t * lamp.z() - cz;
+        if (!(rz > 1e-9)) return null;
+        double f = (width / 2.0) / Math.tan(Math.toRadians(s.fovDegrees()) / 2);
+        return new double[] {width / 2.0 - f * rx / rz, height / 2.0 - f * ry / rz};
+    }
+
     private static double[] unit(double x, double y, double z) {
         double len = Math.sqrt(x * x + y * y + z * z);
         return new double[] {x / len, y / len, z / len};
