@@ -55,8 +55,9 @@ public final class RoomLighting {
 
     /** Whether {@code a} and {@code b} would look the same: a smoothed estimate creeps, and each change costs a frame. */
     public static boolean same(Lighting a, Lighting b) {
-        if (a.lights().size() != b.lights().size() || Math.abs(a.ambient() - b.ambient()) > SAME || !a.withLights(b.lights())
-                .withMaterial(b.ambient(), b.diffuse(), b.specular(), b.shininess()).equals(b)) return false;
+        if (a.lights().size() != b.lights().size() || Math.abs(a.ambient() - b.ambient()) > SAME) return false;
+        // all else (material, mode, coat, eye) must be equal: a with b's lights and k_a is then b
+        if (!a.withLights(b.lights()).withMaterial(b.ambient(), a.diffuse(), a.specular(), a.shininess()).equals(b)) return false;
         for (int i = 0; i < a.lights().size(); i++) {
             Light p = a.lights().get(i), q = b.lights().get(i);
             if (p.directional() != q.directional()) return false;
