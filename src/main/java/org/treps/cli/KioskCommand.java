@@ -120,7 +120,7 @@ final class KioskCommand implements Callable<Integer> {
                 roomLightOn ? RoomLighting.withSlots(light.lighting(), RoomLight.MAX_LAMPS) : light.lighting(), kioskLog::info);
         shutdown.add(KioskShutdown.Stage.SCREEN, viewer);
         TrackedViewerOffset head = tracking.couple(tracking.open(), coupling, viewer.canvas());
-        KioskRoomLight.attach(viewer, head.tracker(), roomLightOn);   // off, the L key can still turn it on
+        KioskRoomLight.attach(viewer, head.tracker(), roomLightOn, kioskLog);   // off, the L key can still turn it on
         new KioskRun(lockedMode, chord, sweepSeconds, file.retrySeconds(), Math.round(statusEvery * 1000), exitAfter)
                 .run(viewer, coupling, head, source, kioskLog, new KioskStatus(status, source, lockedMode), shutdown);
         return Main.OK;

@@ -45,9 +45,15 @@ final class KioskProcess implements AutoCloseable {
      * the state folder as ./treps does (a crash anywhere leaves an hs_err file under {@code dir}).
      */
     static KioskProcess start(Path dir, Path sample, String... jvmOptions) throws IOException {
+        return start(dir, sample, Path.of("src/test/resources/track/moving"), List.of(), jvmOptions);
+    }
+
+    /** As above, replaying a copy of {@code replay}'s PNG frames, with {@code kioskOptions} after the usual ones. */
+    static KioskProcess start(Path dir, Path sample, Path replay, List<String> kioskOptions, String... jvmOptions) throws IOException {
         Path frames = Files.createDirectories(dir.resolve("frames"));
-        try (Stream<Path> files = Files.list(Path.of("src/test/resources/track/moving"))) {
-            for (Path f : files.toList()) Files.copy(f, frames.resolve(f.getFileName()));
+        try (Stream<Path> files = Files.list(replay)) {
+            for (Path f : files.filter(p -> p.toString().endsWith(".png") || p.getFileName().toString().equals("timestamps.csv")).toList())
+                Files.copy(f, frames.resolve(f.getFileName()));
         }
         Path tmp = Files.createDirectories(dir.resolve("tmp"));
         List<String> cmd = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(), "-Xmx512m"));
@@ -58,6 +64,7 @@ final class KioskProcess implements AutoCloseable {
                 "kiosk", sample.toString(), "--replay", frames.toString(), "--loop", "--locked",
                 "--settings", dir.resolve("no-camera.properties").toString(), "--status-file", dir.resolve("status/kiosk.json").toString(),
                 "--status-every", "1"));
+        cmd.addAll(kioskOptions);
         ProcessBuilder pb = new ProcessBuilder(cmd).directory(dir.toFile()).redirectErrorStream(true).redirectOutput(dir.resolve("kiosk-output.txt").toFile());
         // what ./treps sets for a kiosk
         pb.environment().put("OPENCV_LOG_LEVEL", "ERROR");
