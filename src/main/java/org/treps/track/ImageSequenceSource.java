@@ -11,7 +11,8 @@ import org.opencv.imgcodecs.Imgcodecs;
 import org.treps.model.BadInputException;
 
 /**
- * A folder of frames (0000.png, 0001.png, ... in name order), as written by {@code treps record}.
+ * A folder of frames (0000.png, 0001.png, ... in name order), as written by {@code treps record}, or of JPEG frames
+ * (0000.jpg, ...: what an MJPEG webcam delivers, a quarter of the size of the same frames as PNG).
  * Timestamps come from the folder's timestamps.csv when it has one (a recorded session replays with its real,
  * uneven timing), else index / fps. When paced, next() waits so frames arrive at their times in real time, as
  * from a camera; unpaced, frames come as fast as they decode (tests, CSV runs).
@@ -27,7 +28,7 @@ public final class ImageSequenceSource implements FrameSource, FrameRate {
     private final long clockOffset;
     private int next;
 
-    /** @throws BadInputException when the folder is missing or holds no PNG frames */
+    /** @throws BadInputException when the folder is missing or holds no PNG or JPEG frames */
     public ImageSequenceSource(Path folder, double fps, boolean paced) {
         this(folder, fps, paced ? new Pacer() : null, 0);
     }
@@ -41,11 +42,11 @@ public final class ImageSequenceSource implements FrameSource, FrameRate {
         if (!(fps > 0 && fps <= 1000)) throw new BadInputException("replay frame rate " + fps + " is out of range (more than 0, at most 1000)");
         if (!Files.isDirectory(folder)) throw new BadInputException(folder, "no such frame folder");
         try (Stream<Path> list = Files.list(folder)) {
-            files = list.filter(p -> p.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".png")).sorted().toList();
+            files = list.filter(ImageSequenceSource::isFrame).sorted().toList();
         } catch (IOException e) {
             throw new BadInputException(folder, "cannot list frame folder: " + e.getMessage(), e);
         }
-        if (files.isEmpty()) throw new BadInputException(folder, "frame folder holds no .png frames");
+        if (files.isEmpty()) throw new BadInputException(folder, "frame folder holds no .png frames (nor .jpg)");
         this.folder = folder;
         long[] recorded = readTimestamps(folder.resolve("timestamps.csv"), files.size());
         if (recorded != null) {
@@ -59,6 +60,11 @@ public final class ImageSequenceSource implements FrameSource, FrameRate {
         }
     }
 
+    private static boolean isFrame(Path p) {
+        String name = p.getFileName().toString().toLowerCase(Locale.ROOT);
+        return name.endsWith(".png") || name.endsWith(".jpg") || name.endsWith(".jpeg");
+    }
+
     /** The times of {@code treps record}'s timestamps.csv in nanoseconds, or null when the folder has none. */
     private static long[] readTimestamps(Path csv, int frames) {
         if (!Files.isRegularFile(csv)) return null;
@@ -69,7 +75,7 @@ public final class ImageSequenceSource implements FrameSource, FrameRate {
             throw new BadInputException(csv, "cannot read: " + e.getMessage(), e);
         }
         if (lines.size() - 1 != frames)
-            throw new BadInputException(csv, "lists " + (lines.size() - 1) + " frames but the folder holds " + frames + " .png frames");
+            throw new BadInputException(csv, "lists " + (lines.size() - 1) + " frames but the folder holds " + frames + " frames");
         long[] t = new long[frames];
         for (int i = 0; i < frames; i++) {
             String[] f = lines.get(i + 1).split(",");
@@ -94,7 +100,7 @@ public final class ImageSequenceSource implements FrameSource, FrameRate {
         if (paced) pacer.waitUntil(clockOffset + stamp);
         Path file = files.get(i);
         Mat image = Imgcodecs.imread(file.toString(), Imgcodecs.IMREAD_UNCHANGED);
-        if (image.empty()) throw new BadInputException(file, "not a PNG image OpenCV can read");
+        if (image.empty()) throw new BadInputException(file, "not a PNG or JPEG image OpenCV can read");
         return new Frame(image, i, stamp);
     }
 

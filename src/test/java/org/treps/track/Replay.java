@@ -60,15 +60,27 @@ final class Replay {
         return steps;
     }
 
-    /** Detection rate and raw eye-point error of one detector on one replay; errors in pixels. */
+    /**
+     * Detection rate and raw eye-point error of one detector on one replay; errors in pixels. longestFalseSeconds is the
+     * longest run of frames whose eye point belongs to no one who should own the view (the truth's face is absent, or
+     * the point lies more than half its width away): how long a false face, a portrait or another visitor held the view.
+     */
     record Accuracy(String replay, CameraSettings.Detector detector, String eyePoint, double detectionRate, double meanError,
-                    double maxError, double meanErrorPerFaceWidth, double meanMillis) {}
+                    double maxError, double meanErrorPerFaceWidth, double meanMillis, double longestFalseSeconds) {}
+
+    /** Whether the frame's eye point is someone's who should not own the view. */
+    static boolean onSomeoneElse(Step s) {
+        if (s.event().rawEye() == null) return false;
+        return !s.truth().present() || s.event().rawEye().distance(s.truth().eye()) > 0.5 * s.truth().faceWidth();
+    }
 
     static Accuracy accuracy(Replay r, List<Step> steps, CameraSettings settings) {
-        int present = 0, detected = 0;
+        int present = 0, detected = 0, falseRun = 0, longestFalse = 0;
         double sum = 0, max = 0, rel = 0, millis = 0;
         for (Step s : steps) {
             millis += s.event().detectionMillis();
+            falseRun = onSomeoneElse(s) ? falseRun + 1 : 0;
+            longestFalse = Math.max(longestFalse, falseRun);
             if (!s.truth().present()) continue;
             present++;
             if (s.event().rawEye() == null) continue;
@@ -81,6 +93,6 @@ final class Replay {
         String eyePoint = !settings.refineEyes() ? String.format(java.util.Locale.ROOT, "box %.2f,%.3f", settings.eyeX(), settings.eyeY())
                 : settings.detector().isBlazeFace() ? "keypoints" : "eye cascade";
         return new Accuracy(r.name, settings.detector(), eyePoint, detected / (double) present, detected == 0 ? Double.NaN : sum / detected,
-                max, detected == 0 ? Double.NaN : rel / detected, millis / steps.size());
+                max, detected == 0 ? Double.NaN : rel / detected, millis / steps.size(), longestFalse / r.fps);
     }
 }

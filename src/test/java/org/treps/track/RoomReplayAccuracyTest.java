@@ -33,6 +33,9 @@ class RoomReplayAccuracyTest {
             "BLAZEFACE_TILED, approach,     0.95, 3.0",
             "BLAZEFACE_TILED, crowd,        0.95, 3.0",
             "BLAZEFACE_TILED, leave_return, 0.95, 3.0",
+            // the busy rooms (make_busy_replays.py): real photographs behind, a lamp's uneven light, noise, JPEG
+            "BLAZEFACE_TILED, busy_walk,         0.95, 3.0",
+            "BLAZEFACE_TILED, busy_still,        0.95, 3.0",
     })
     void theDetectorFindsFarVisitors(Detector detector, String name, double minRate, double maxMean) {
         Replay replay = new Replay(name);
@@ -74,10 +77,10 @@ class RoomReplayAccuracyTest {
 
     @AfterAll
     static void writeTable() throws IOException {
-        StringBuilder sb = new StringBuilder("| detector | replay | detected | mean error px | max error px | mean ms |\n|---|---|---|---|---|---|\n");
+        StringBuilder sb = new StringBuilder("| detector | replay | detected | mean error px | max error px | mean ms | longest false owner s |\n|---|---|---|---|---|---|---|\n");
         TABLE.stream().sorted(java.util.Comparator.comparing((Replay.Accuracy a) -> a.detector().cliName()).thenComparing(Replay.Accuracy::replay))
-                .forEach(a -> sb.append(String.format(Locale.ROOT, "| %s | %s | %.0f%% | %.1f | %.1f | %.1f |%n", a.detector().cliName(), a.replay(),
-                        100 * a.detectionRate(), a.meanError(), a.maxError(), a.meanMillis())));
+                .forEach(a -> sb.append(String.format(Locale.ROOT, "| %s | %s | %.0f%% | %.1f | %.1f | %.1f | %.2f |%n", a.detector().cliName(), a.replay(),
+                        100 * a.detectionRate(), a.meanError(), a.maxError(), a.meanMillis(), a.longestFalseSeconds())));
         Files.createDirectories(Path.of("target"));
         Files.writeString(Path.of("target/room-accuracy.md"), sb.toString());
     }
