@@ -165,19 +165,19 @@ def main():
         return ex, ey, fw
     run("busy_leave_return", 120, site, lamp(280, 60, 150, 0.45), busy_leave_return, rng)
 
-    # a printed portrait (face 64 px) hangs on the photo wall; a visitor (36 px) walks in and then stands very still
+    # a printed portrait (face 64 px) hangs on the photo wall of an empty room for 3.3 s (once it is known not to move it
+    # must stop owning the room); then a visitor (36 px) walks in and stands very still beside it
     framed = wall.copy()
     hang_portrait(framed, 196, 40, 64)
 
     def busy_portrait(i, c):
-        ex = 60 + 1.2 * min(i, 40) + sway[i % 120, 0]
-        ey = 130 + sway[i % 120, 1]
+        if i < 100:
+            return None
+        ex = 30 + 1.5 * min(i - 100, 50) + sway[i - 60, 0]
+        ey = 130 + sway[i - 60, 1]
         room.face(c, ex, ey, 36)
         return ex, ey, 36
-    run("busy_portrait", 150, framed, lamp(120, 0, 170, 0.5), busy_portrait, rng)
-
-    # the same portrait in an empty room: nobody should own the view once it is known not to move
-    run("busy_portrait_alone", 120, framed, lamp(120, 0, 170, 0.5), lambda i, c: None, rng)
+    run("busy_portrait", 180, framed, lamp(120, 0, 170, 0.5), busy_portrait, rng)
 
     # a small far owner (20 px) is first; five visitors, slightly larger (22-24 px: not clearly larger, so no takeover),
     # stand or drift around them: the tiled detector must keep following the owner among the larger faces

@@ -125,12 +125,13 @@ def main():
         return ex, ey, 30
     run("crowd", 45, crowd, rng)
 
-    # the owner stands at 30 px; at frame 10 a second visitor stops nearer (48 px) and stays: after 1 s of being
-    # clearly larger they take the view (the truth switches to them at frame 40)
+    # the owner stands at 30 px; at frame 10 a second visitor steps in nearer (48 px, from the right over 0.2 s: a face
+    # that never moved is not known to be a visitor and cannot take the view) and stays: after 1 s of being clearly
+    # larger they take the view (the truth switches to them at frame 40)
     def handover(i, c):
         face(c, 90, 90, 30)
         if i >= 10:
-            face(c, 225, 120, 48, flip=True)
+            face(c, 225 + 4 * max(0, 16 - i), 120, 48, flip=True)
         return (225, 120, 48) if i >= 40 else (90, 90, 30)
     run("handover", 55, handover, rng)
 

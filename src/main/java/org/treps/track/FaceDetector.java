@@ -12,5 +12,11 @@ public interface FaceDetector extends AutoCloseable {
      */
     List<FaceCandidate> detect(Mat colour, Mat prepared);
 
+    /**
+     * Told after each frame which face owns the view (its last box; null when nobody does), so a detector that follows
+     * a few faces keeps following the owner however small they are among larger faces. The default ignores it.
+     */
+    default void owner(Box owner) {}
+
     @Override default void close() {}
 }

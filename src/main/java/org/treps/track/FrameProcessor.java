@@ -77,6 +77,7 @@ public final class FrameProcessor implements AutoCloseable {
         List<FaceCandidate> faces = detector.detect(colour, gray);
         double seconds = frame.seconds();
         FaceCandidate face = picker.pick(inRegion(faces, s, colour.cols(), colour.rows()), seconds);
+        detector.owner(picker.owner());   // so it keeps following the owner, however small among larger faces
         PixelPoint raw = face == null ? null : eyes.locate(face, gray, s.mirror(), s);
         double metres = distance.update(face == null ? Double.NaN : DistanceEstimator.measure(face, colour.cols(), s), seconds);
         double millis = (System.nanoTime() - start) / 1e6;

@@ -7,19 +7,24 @@ import org.opencv.core.Mat;
 
 /**
  * Short-range BlazeFace made to see across a room. At 320x240 the network, seeing the whole frame at 128x128,
- * finds faces of about 41 px and up; a visitor 2-4 m away is 18-30 px. So the frame is also searched in six
- * overlapping tiles of 0.44 frame widths, each enlarged to the network's input (an 18 px face becomes 16% of
- * the tile, within the model's smallest anchor), and each face already found is followed by a look at a square of
+ * finds faces of about 41 px and up; a visitor 2-4 m away is 18-30 px. So the frame is also searched in
+ * overlapping tiles of {@value #TILE} frame widths, each enlarged to the network's input (an 18 px face becomes 16%
+ * of the tile, within the model's smallest anchor), and each face already found is followed by a look at a square of
  * {@link #FOLLOW_WIDTHS} face widths around where it was (a 2x-and-more local search: small faces get 40+ px and
  * steady eye keypoints). The tiles are too many to search every frame: following costs the local looks plus one
  * step of the scan (the whole frame or one tile, in turn); with nothing to follow, {@link #ACQUIRE_STEPS} steps a
- * frame cover the frame in two frames. Measured against the full-range model in docs/head-tracking.md.
- * Not thread-safe (it remembers the last frame's faces).
+ * frame cover the frame in two frames.
+ * <p>
+ * In a busy room BlazeFace scores patches of the background (a lit tower, a framed photograph) as high as a far
+ * visitor, and the same patch comes back for several frames. So a new face is asked about by the face mesh
+ * ({@link FacePresence}) in {@value #CONFIRMATIONS} consecutive frames before it is reported (in one when the mesh is
+ * sure), and a reported one again every {@value #RECHECK_FRAMES} frames. The owner of the view (told through {@link #owner}) is always followed,
+ * then the largest others. Measured in docs/head-tracking.md. Not thread-safe (it remembers the last frame's faces).
  */
 public final class TiledBlazeFaceDetector implements FaceDetector {
     /** A followed face is looked for in a square this many of its widths across. */
     static final double FOLLOW_WIDTHS = 3.0;
-    /** Tile side as a fraction of the frame width: 140 px at 320x240. */
+    /** Tile side as a fraction of the frame width: 120 px at 320x240. */
     static final double TILE = 0.375;
     /** Tiles overlap by at least this fraction of the frame width, so every face the whole-frame look misses fits one. */
     static final double OVERLAP = 0.125;
@@ -32,39 +37,86 @@ public final class TiledBlazeFaceDetector implements FaceDetector {
     static final double SCAN_SCORE = 0.15;
     /** The smallest local look, in frame pixels. */
     static final double MIN_LOOK = 48;
+    /** A new face is reported once the face mesh has agreed in this many consecutive frames. */
+    static final int CONFIRMATIONS = 2;
+    /** A reported face is asked about again after this many frames (a false face that got through is dropped within 1 s). */
+    static final int RECHECK_FRAMES = 30;
+    /** The face mesh's presence score a face needs. */
+    static final double MIN_PRESENCE = 0.5;
+    /**
+     * A presence this sure confirms a new face at once (logit 10; 70% of real faces' looks in the replays reach it, no
+     * false face's did: the highest of 336 was logit 5.4), so most visitors are not held back a frame.
+     */
+    static final double SURE_PRESENCE = 1 / (1 + Math.exp(-10));
+
+    /** A face being followed: its box, the frames in a row the face mesh agreed (up to CONFIRMATIONS), frames since it last asked. */
+    private record Followed(FaceCandidate face, int confirmations, int sinceCheck) {
+        Box box() { return face.box(); }
+    }
 
     private final BlazeFaceDetector net = new BlazeFaceDetector(BlazeFaceDetector.Model.SHORT_RANGE);
-    private List<Box> followed = List.of();
+    private final FacePresence presence = new FacePresence();
+    private List<Followed> lastFound = List.of();
+    private Box owner;
     private int scanStep;
     private int lastWidth, lastHeight;
+
+    @Override public void owner(Box owner) { this.owner = owner; }
 
     @Override public List<FaceCandidate> detect(Mat colour, Mat prepared) {
         int w = colour.cols(), h = colour.rows();
         if (w != lastWidth || h != lastHeight) {
-            followed = List.of();
+            lastFound = List.of();
+            owner = null;
             scanStep = 0;
             lastWidth = w;
             lastHeight = h;
         }
-        List<FaceCandidate> found = new ArrayList<>();
-        for (Box b : followed) {
-            FaceCandidate f = closer(colour, b);
-            if (f != null) addNew(found, f);
+        List<Followed> toFollow = followed(lastFound, owner);
+        List<Followed> found = new ArrayList<>();
+        for (Followed f : toFollow) {
+            FaceCandidate c = closer(colour, f.box());
+            if (c == null || seen(found, c)) continue;
+            boolean ask = f.confirmations() < CONFIRMATIONS || f.sinceCheck() + 1 >= RECHECK_FRAMES;
+            if (!ask) found.add(new Followed(c, f.confirmations(), f.sinceCheck() + 1));
+            else {
+                int agreed = agreement(colour, c);
+                if (agreed > 0) found.add(new Followed(c, Math.min(CONFIRMATIONS, f.confirmations() + agreed), 0));
+            }
         }
         List<int[]> scan = scan(w, h);
-        int steps = followed.isEmpty() ? ACQUIRE_STEPS : 1;
+        boolean anyReported = toFollow.stream().anyMatch(f -> f.confirmations() >= CONFIRMATIONS);
+        int steps = anyReported ? 1 : ACQUIRE_STEPS;
         for (int i = 0; i < steps; i++) {
             int[] r = scan.get(scanStep);
             scanStep = (scanStep + 1) % scan.size();
             for (FaceCandidate f : net.run(colour, r[0], r[1], r[2], r[3], SCAN_SCORE)) {
                 if (seen(found, f)) continue;
                 FaceCandidate confirmed = closer(colour, f.box());
-                if (confirmed != null) addNew(found, confirmed);
+                if (confirmed == null || seen(found, confirmed)) continue;
+                int agreed = agreement(colour, confirmed);
+                if (agreed > 0) found.add(new Followed(confirmed, Math.min(CONFIRMATIONS, agreed), 0));
             }
         }
-        followed = found.stream().sorted(Comparator.comparingDouble((FaceCandidate f) -> f.box().area()).reversed())
-                .limit(MAX_FOLLOWED).map(FaceCandidate::box).toList();
-        return found;
+        lastFound = found;
+        return found.stream().filter(f -> f.confirmations() >= CONFIRMATIONS).map(Followed::face).toList();
+    }
+
+    /** The owner's face first (whatever its size), then the largest others, at most MAX_FOLLOWED. */
+    private static List<Followed> followed(List<Followed> last, Box owner) {
+        Followed mine = owner == null ? null
+                : last.stream().filter(f -> f.box().iou(owner) > SAME_FACE_IOU).max(Comparator.comparingDouble(f -> f.box().iou(owner))).orElse(null);
+        List<Followed> out = new ArrayList<>();
+        if (mine != null) out.add(mine);
+        last.stream().filter(f -> f != mine).sorted(Comparator.comparingDouble((Followed f) -> f.box().area()).reversed())
+                .limit(MAX_FOLLOWED - out.size()).forEach(out::add);
+        return out;
+    }
+
+    /** How many confirmations the face mesh's look at {@code c} is worth: 0 (not a face), 1, or all of them when it is sure. */
+    private int agreement(Mat colour, FaceCandidate c) {
+        double p = presence.of(colour, c);
+        return p >= SURE_PRESENCE ? CONFIRMATIONS : p >= MIN_PRESENCE ? 1 : 0;
     }
 
     /** The face near {@code b} in a look at {@value #FOLLOW_WIDTHS} of its widths, scored as usual; null when none. */
@@ -94,13 +146,12 @@ public final class TiledBlazeFaceDetector implements FaceDetector {
         return out;
     }
 
-    private static boolean seen(List<FaceCandidate> found, FaceCandidate f) {
+    private static boolean seen(List<Followed> found, FaceCandidate f) {
         return found.stream().anyMatch(g -> g.box().iou(f.box()) > SAME_FACE_IOU);
     }
 
-    private static void addNew(List<FaceCandidate> found, FaceCandidate f) {
-        if (!seen(found, f)) found.add(f);
+    @Override public void close() {
+        net.close();
+        presence.close();
     }
-
-    @Override public void close() { net.close(); }
 }

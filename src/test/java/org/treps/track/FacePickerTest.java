@@ -10,6 +10,11 @@ class FacePickerTest {
         return new FaceCandidate(new Box(x, y, size, size), 0.9, null, null);
     }
 
+    /** A nearer visitor (60 px) stepping in from the right over the first frames, then standing at x = 200. */
+    private static FaceCandidate steppingIn(int frame) {
+        return face(200 + 3 * Math.max(0, 6 - frame), 40, 60);
+    }
+
     @Test
     void withoutATrackTheLargestFaceWins() {
         FacePicker p = new FacePicker();
@@ -31,9 +36,9 @@ class FacePickerTest {
         FacePicker p = new FacePicker();
         FaceCandidate owner = face(50, 60, 40);
         p.pick(List.of(owner), 0);
-        FaceCandidate nearer = face(200, 40, 60);   // 1.5 times as wide: clearly larger
-        // first seen at frame 1, so a second later is frame 31
-        for (int i = 1; i < 31; i++) assertThat(p.pick(List.of(owner, nearer), i / 30.0)).as("frame %d", i).isSameAs(owner);
+        // 1.5 times as wide: clearly larger; first seen at frame 1, so a second later is frame 31
+        for (int i = 1; i < 31; i++) assertThat(p.pick(List.of(owner, steppingIn(i)), i / 30.0)).as("frame %d", i).isSameAs(owner);
+        FaceCandidate nearer = steppingIn(31);
         assertThat(p.pick(List.of(owner, nearer), 31 / 30.0)).isSameAs(nearer);
         // and from then on it owns the view
         FaceCandidate near = face(202, 41, 59);
@@ -45,10 +50,10 @@ class FacePickerTest {
         FacePicker p = new FacePicker();
         FaceCandidate owner = face(50, 60, 40);
         p.pick(List.of(owner), 0);
-        FaceCandidate nearer = face(200, 40, 60);
         // at 30 fps the detector misses the nearer face in every third frame: gaps of 1/30 s, far below the allowance
         int took = -1;
         for (int i = 1; i < 60 && took < 0; i++) {
+            FaceCandidate nearer = steppingIn(i);
             List<FaceCandidate> seen = i % 3 == 0 ? List.of(owner) : List.of(owner, nearer);
             if (p.pick(seen, i / 30.0) == nearer) took = i;
         }
@@ -60,10 +65,10 @@ class FacePickerTest {
         FacePicker p = new FacePicker();
         FaceCandidate owner = face(50, 60, 40);
         p.pick(List.of(owner), 0);
-        FaceCandidate nearer = face(200, 40, 60);
-        for (int i = 1; i <= 20; i++) p.pick(List.of(owner, nearer), i / 30.0);
+        for (int i = 1; i <= 20; i++) p.pick(List.of(owner, steppingIn(i)), i / 30.0);
         for (int i = 21; i <= 30; i++) p.pick(List.of(owner), i / 30.0);   // a third of a second away
         // back at frame 31: its second counts from there, so at frame 45 (where an unbroken run would have won) the owner holds
+        FaceCandidate nearer = steppingIn(31);
         for (int i = 31; i <= 60; i++) assertThat(p.pick(List.of(owner, nearer), i / 30.0)).as("frame %d", i).isSameAs(owner);
         assertThat(p.pick(List.of(owner, nearer), 61 / 30.0)).isSameAs(nearer);
     }
@@ -88,6 +93,75 @@ class FacePickerTest {
         assertThat(p.pick(List.of(other), 0.3)).as("owner only briefly gone").isNull();
         assertThat(p.pick(List.of(other), 0.5)).isSameAs(other);
         assertThat(p.pick(List.of(face(50, 60, 50), face(201, 40, 30)), 0.55).box().x()).isEqualTo(201);
+    }
+
+    /** A visitor walking about: a small circle of 0.3 face widths, always moving. */
+    private static FaceCandidate walking(double x, double y, double size, int frame) {
+        return face(x + 0.3 * size * Math.cos(frame / 10.0), y + 0.3 * size * Math.sin(frame / 10.0), size);
+    }
+
+    /** A portrait on the wall: the detector's box jitters by a pixel or two, nothing more. */
+    private static FaceCandidate portrait(int frame) {
+        return face(180 + (frame % 3) - 1, 30 + (frame % 2), 90 + (frame % 4) - 2);
+    }
+
+    @Test
+    void aPortraitLargerThanTheVisitorNeverTakesTheView() {
+        FacePicker p = new FacePicker();
+        for (int i = 0; i < 300; i++) {
+            FaceCandidate visitor = walking(40, 100, 40, i);
+            // the portrait is 2.25 times as wide, for ten seconds: a visitor that large would have taken over in one
+            List<FaceCandidate> seen = i == 0 ? List.of(visitor) : List.of(portrait(i), visitor);
+            assertThat(p.pick(seen, i / 30.0)).as("frame %d", i).isSameAs(visitor);
+        }
+    }
+
+    @Test
+    void aPortraitAloneOwnsTheEmptyRoomOnlyUntilItIsKnownNotToMove() {
+        FacePicker p = new FacePicker();
+        for (int i = 0; i < 200; i++) {
+            FaceCandidate still = portrait(i);
+            FaceCandidate picked = p.pick(List.of(still), i / 30.0);
+            // until then it might be a visitor standing in front of the kiosk when it started
+            if (i < 90) assertThat(picked).as("frame %d", i).isSameAs(still);
+            else assertThat(picked).as("frame %d: scenery owns nothing", i).isNull();
+        }
+        assertThat(p.owner()).isNull();
+    }
+
+    @Test
+    void aPortraitThatHadTheViewHandsItToAVisitorOnceKnownStill() {
+        FacePicker p = new FacePicker();
+        int visitorFrom = -1;
+        for (int i = 0; i < 150; i++) {
+            FaceCandidate visitor = walking(40, 100, 40, i);
+            // the portrait was there first, so it got the view; the smaller visitor cannot challenge it
+            FaceCandidate picked = p.pick(i < 5 ? List.of(portrait(i)) : List.of(portrait(i), visitor), i / 30.0);
+            if (picked == visitor && visitorFrom < 0) visitorFrom = i;
+            if (visitorFrom >= 0) assertThat(picked).as("frame %d", i).isSameAs(visitor);
+        }
+        assertThat(visitorFrom).as("the frame the visitor got the view: 3 s after the portrait was first seen").isEqualTo(90);
+    }
+
+    @Test
+    void aVisitorWhoWalkedInAndStandsVeryStillKeepsTheView() {
+        FacePicker p = new FacePicker();
+        for (int i = 0; i < 400; i++) {
+            // walks in for half a second, then stands still with sub-pixel sway; a portrait hangs beside them
+            FaceCandidate visitor = face(100 + 2 * Math.max(0, 15 - i) + 0.2 * Math.sin(i), 100, 50);
+            FaceCandidate picked = p.pick(i == 0 ? List.of(visitor) : List.of(visitor, portrait(i)), i / 30.0);
+            assertThat(picked).as("frame %d", i).isSameAs(visitor);
+        }
+    }
+
+    @Test
+    void aStillFaceClearlyLargerNeverChallenges() {
+        FacePicker p = new FacePicker();
+        FaceCandidate owner = face(50, 60, 40);
+        p.pick(List.of(owner), 0);
+        // a still, larger face appears (a poster uncovered): never a challenger, at 2 s it still has not taken over
+        for (int i = 1; i <= 60; i++) assertThat(p.pick(List.of(owner, face(200, 40, 60)), i / 30.0)).as("frame %d", i).isSameAs(owner);
+        assertThat(p.owner()).isEqualTo(owner.box());
     }
 
     @Test

@@ -15,9 +15,11 @@ import org.treps.model.CameraSettings;
 import org.treps.model.CameraSettings.Detector;
 
 /**
- * The gallery-room replays (make_room_replays.py): far faces of 18-45 px over a busy wall, with default settings
- * (mirroring off only because the truth is in camera pixels). The default detector must find the owner in 95% of
- * the frames within 3 px; the others are measured for docs/head-tracking.md (table in target/room-accuracy.md).
+ * The gallery-room replays (make_room_replays.py: far faces of 18-45 px over a textured wall) and the busy rooms
+ * (make_busy_replays.py: 18-90 px over real photographs, uneven light, noise, JPEG), with default settings (mirroring
+ * off only because the truth is in camera pixels). The default detector must find the owner in 95% of the frames
+ * within 3 px, and no wrong face may hold the view for more than 0.2 s; the others are measured for
+ * docs/head-tracking.md (table in target/room-accuracy.md).
  */
 class RoomReplayAccuracyTest {
     private static final List<Replay.Accuracy> TABLE = new ArrayList<>();
@@ -28,16 +30,21 @@ class RoomReplayAccuracyTest {
 
     @ParameterizedTest(name = "{0} on {1}")
     @CsvSource({
-            // detector, replay, min detection rate, max mean error px
-            "BLAZEFACE_TILED, walk_across,  0.95, 3.0",
-            "BLAZEFACE_TILED, approach,     0.95, 3.0",
-            "BLAZEFACE_TILED, crowd,        0.95, 3.0",
-            "BLAZEFACE_TILED, leave_return, 0.95, 3.0",
+            // detector, replay, min detection rate, max mean error px, longest a wrong face may hold the view s
+            "BLAZEFACE_TILED, walk_across,  0.95, 3.0, 0.2",
+            "BLAZEFACE_TILED, approach,     0.95, 3.0, 0.2",
+            "BLAZEFACE_TILED, crowd,        0.95, 3.0, 0.2",
+            "BLAZEFACE_TILED, leave_return, 0.95, 3.0, 0.2",
             // the busy rooms (make_busy_replays.py): real photographs behind, a lamp's uneven light, noise, JPEG
-            "BLAZEFACE_TILED, busy_walk,         0.95, 3.0",
-            "BLAZEFACE_TILED, busy_still,        0.95, 3.0",
+            "BLAZEFACE_TILED, busy_walk,         0.95, 3.0, 0.2",
+            "BLAZEFACE_TILED, busy_still,        0.95, 3.0, 0.2",
+            "BLAZEFACE_TILED, busy_leave_return, 0.95, 3.0, 0.2",
+            // the portrait owns the empty room until it has been still for 3 s (it might be a visitor standing there
+            // when the kiosk started); RoomReplayBehaviourTest checks that it then never owns it again
+            "BLAZEFACE_TILED, busy_portrait,     0.95, 3.0, 3.2",
+            "BLAZEFACE_TILED, busy_small_owner,  0.95, 3.0, 0.2",
     })
-    void theDetectorFindsFarVisitors(Detector detector, String name, double minRate, double maxMean) {
+    void theDetectorFindsFarVisitors(Detector detector, String name, double minRate, double maxMean, double maxFalseSeconds) {
         Replay replay = new Replay(name);
         CameraSettings settings = defaults(detector);
         Replay.Accuracy a = Replay.accuracy(replay, replay.run(settings), settings);
@@ -46,6 +53,7 @@ class RoomReplayAccuracyTest {
         }
         assertThat(a.detectionRate()).as("detection rate").isGreaterThanOrEqualTo(minRate);
         if (minRate > 0) assertThat(a.meanError()).as("mean eye error px").isLessThanOrEqualTo(maxMean);
+        assertThat(a.longestFalseSeconds()).as("longest a wrong face held the view, s").isLessThanOrEqualTo(maxFalseSeconds);
     }
 
     /** The short-range model alone, over the whole frame, never sees a visitor this far away: why the tiles exist. */
@@ -65,7 +73,8 @@ class RoomReplayAccuracyTest {
     @org.junit.jupiter.params.provider.EnumSource(Detector.class)
     @org.junit.jupiter.api.condition.EnabledIfSystemProperty(named = "treps.test.heavy", matches = "true")
     void everyDetectorIsMeasured(Detector detector) {
-        for (String name : new String[] {"walk_across", "approach", "crowd", "leave_return"}) {
+        for (String name : new String[] {"walk_across", "approach", "crowd", "leave_return", "busy_walk", "busy_still", "busy_leave_return",
+                "busy_portrait", "busy_small_owner"}) {
             Replay replay = new Replay(name);
             CameraSettings settings = defaults(detector);
             Replay.Accuracy a = Replay.accuracy(replay, replay.run(settings), settings);
