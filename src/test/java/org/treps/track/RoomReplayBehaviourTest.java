@@ -68,4 +68,37 @@ class RoomReplayBehaviourTest {
         // while gone, the view holds and then eases back; once back it follows the new place
         assertThat(steps.get(59).event().eye().distance(steps.get(59).truth().eye())).isLessThan(3);
     }
+
+    @Test
+    void aPortraitOnTheWallOwnsTheEmptyRoomOnlyUntilKnownStillAndNeverTakesTheViewFromTheVisitor() {
+        List<Replay.Step> steps = new Replay("busy_portrait").run(DEFAULTS);
+        int arrives = steps.stream().filter(s -> s.truth().present()).findFirst().orElseThrow().truth().frame();
+        for (Replay.Step s : steps) {
+            double t = s.truth().seconds();
+            // still for 3 s since first seen (it is found in the first frame or two): scenery
+            if (!s.truth().present() && t > FacePicker.SCENERY_SECONDS + 0.1)
+                assertThat(s.event().detected()).as("frame %d: the portrait owns the empty room", s.truth().frame()).isFalse();
+            // the portrait is 1.8 times the visitor's width, and never takes the view from them
+            if (s.truth().present() && s.event().detected()) assertThat(onOwner(s)).as("frame %d: %s", s.truth().frame(), s.event().rawEye()).isTrue();
+        }
+        assertThat(steps.stream().filter(s -> s.truth().frame() >= arrives && onOwner(s)).count())
+                .as("frames on the visitor of " + (steps.size() - arrives)).isGreaterThanOrEqualTo(Math.round(0.95 * (steps.size() - arrives)));
+    }
+
+    @Test
+    void aVisitorWhoWalkedInAndStandsVeryStillKeepsTheViewPastTheSceneryTime() {
+        List<Replay.Step> steps = new Replay("busy_still").run(DEFAULTS);
+        // they step in over 0.4 s, then stand still with sub-pixel sway for 3.6 s: they moved once, so they are a visitor
+        for (Replay.Step s : steps)
+            if (s.truth().seconds() > 0.2) assertThat(onOwner(s)).as("frame %d: %s", s.truth().frame(), s.event().rawEye()).isTrue();
+    }
+
+    @Test
+    void aSmallFarOwnerAmongFiveLargerFacesIsFollowedThroughout() {
+        List<Replay.Step> steps = new Replay("busy_small_owner").run(DEFAULTS);
+        // the tiled detector follows four faces: the owner (20 px) and the largest of the five others (22-24 px)
+        for (Replay.Step s : steps)
+            if (s.event().detected()) assertThat(onOwner(s)).as("frame %d: %s", s.truth().frame(), s.event().rawEye()).isTrue();
+        assertThat(steps.stream().filter(RoomReplayBehaviourTest::onOwner).count()).isGreaterThanOrEqualTo(Math.round(0.95 * steps.size()));
+    }
 }
