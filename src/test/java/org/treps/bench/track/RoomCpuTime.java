@@ -20,7 +20,7 @@ import org.treps.track.OpenCv;
  * each replay processed in order by a fresh processor (the tiled detector's cost depends on whether it follows a
  * face or searches for one). Reports the mean and the slowest frame. Prints a Markdown table.
  *
- * <pre>java -cp target/test-classes:target/classes:$(cat cp.txt) org.treps.bench.track.RoomCpuTime [rounds]</pre>
+ * <pre>java -cp target/test-classes:target/classes:$(cat cp.txt) org.treps.bench.track.RoomCpuTime [rounds [detector,... [replay,...]]]</pre>
  */
 public final class RoomCpuTime {
     public static void main(String[] args) throws Exception {
@@ -30,8 +30,12 @@ public final class RoomCpuTime {
         ThreadMXBean mx = ManagementFactory.getThreadMXBean();
         System.out.println("| detector | replay | frame to event ms/frame (CPU, mean) | slowest frame ms | max rate on one core |");
         System.out.println("|---|---|---|---|---|");
-        for (Detector d : new Detector[] {Detector.BLAZEFACE_TILED, Detector.BLAZEFACE_FULL, Detector.BLAZEFACE, Detector.HAAR}) {
-            for (String replay : new String[] {"walk_across", "crowd", "leave_return"}) {
+        String[] detectors = args.length > 1 ? args[1].split(",") : new String[] {"blazeface-tiled", "blazeface-full", "blazeface", "haar"};
+        String[] replays = args.length > 2 ? args[2].split(",") : new String[] {"walk_across", "crowd", "leave_return", "busy_walk",
+                "busy_still", "busy_leave_return", "busy_portrait", "busy_small_owner"};
+        for (String name : detectors) {
+            Detector d = Detector.valueOf(name.toUpperCase(Locale.ROOT).replace('-', '_'));
+            for (String replay : replays) {
                 Path folder = Path.of(RoomCpuTime.class.getResource("/track/" + replay + "/truth.csv").toURI()).getParent();
                 List<Mat> frames = new ArrayList<>();
                 try (ImageSequenceSource source = new ImageSequenceSource(folder, 30, false)) {
