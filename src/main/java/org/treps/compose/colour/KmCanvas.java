@@ -20,20 +20,18 @@ final class KmCanvas implements ColourCanvas {
     private static final int STRIDE = BANDS + 1;
     private final int width, height;
     private final short[][] rows;
-    private final Map<Integer, Paint> paints = new HashMap<>();
+    /** Each paint's 17 codes: mixing works on what the canvas can hold, so paint over itself stays put. */
+    private final Map<Integer, short[]> paints = new HashMap<>();
     /**
      * The dither's SplitMix64 state. Seeded, and drawn in paint order on one thread, so a painting's colours are the
      * same on every run and for any thread count.
      */
     private long randomState = 26;
 
-    /** A paint's 17 codes, and the same decoded: mixing works on what the canvas can hold, so paint over itself stays put. */
-    private record Paint(short[] codes, float[] values) {}
-
     KmCanvas(int width, int height, int groundRgb) {
         this.width = width;
         this.height = height;
-        short[] ground = paint(groundRgb).codes;
+        short[] ground = paint(groundRgb);
         rows = new short[height][];
         for (int y = 0; y < height; y++) {
             short[] row = new short[Math.multiplyExact(width, STRIDE)];
@@ -49,7 +47,8 @@ final class KmCanvas implements ColourCanvas {
         int y0 = Math.max(0, -y), y1 = Math.min(stroke.height(), height - y);
         int lastRgb = -1;
         short[] code = null;
-        float[] paint = null;
+        // the current paint decoded; strokes are runs of few colours, so this is seldom redone
+        float[] paint = new float[STRIDE];
         for (int row = y0; row < y1; row++) {
             int src = row * sw;
             short[] dst = rows[y + row];
@@ -59,9 +58,8 @@ final class KmCanvas implements ColourCanvas {
                 if (alpha == 0) continue;
                 int rgb = p & 0xFFFFFF;
                 if (rgb != lastRgb) {
-                    Paint found = paint(rgb);
-                    code = found.codes;
-                    paint = found.values;
+                    code = paint(rgb);
+                    for (int i = 0; i < STRIDE; i++) paint[i] = UnsignedHalf.decode(code[i]);
                     lastRgb = rgb;
                 }
                 int k = (x + col) * STRIDE;
@@ -110,19 +108,15 @@ final class KmCanvas implements ColourCanvas {
         return z ^ (z >>> 31);
     }
 
-    private Paint paint(int rgb) {
+    private short[] paint(int rgb) {
         return paints.computeIfAbsent(rgb, KmCanvas::fit);
     }
 
-    private static Paint fit(int rgb) {
+    private static short[] fit(int rgb) {
         KubelkaMunk.Paint paint = KubelkaMunk.paint(
                 Srgb.linear((rgb >>> 16) & 0xFF), Srgb.linear((rgb >>> 8) & 0xFF), Srgb.linear(rgb & 0xFF));
         short[] codes = new short[STRIDE];
-        float[] values = new float[STRIDE];
-        for (int i = 0; i < STRIDE; i++) {
-            codes[i] = UnsignedHalf.encode(i < BANDS ? paint.ks()[i] : paint.scattering());
-            values[i] = UnsignedHalf.decode(codes[i]);
-        }
-        return new Paint(codes, values);
+        for (int i = 0; i < STRIDE; i++) codes[i] = UnsignedHalf.encode(i < BANDS ? paint.ks()[i] : paint.scattering());
+        return codes;
     }
 }
