@@ -56,7 +56,7 @@ public class SampleBenchmark {
     }
 
     /** Each stroke's pixels become their own in-memory page. */
-    static Painting inMemory(Painting p) {
+    public static Painting inMemory(Painting p) {
         List<RgbaImage> pages = new ArrayList<>();
         List<Stroke.Placement> placements = new ArrayList<>();
         try (StrokeCursor c = p.strokes()) {
