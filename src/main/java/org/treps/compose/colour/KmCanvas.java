@@ -11,8 +11,9 @@ import org.treps.model.RgbaImage;
  * Paints are fitted once per colour and kept: a painting has a few thousand colours, not millions.
  *
  * <p>The 17 values are stored as {@link UnsignedHalf} codes, 34 bytes a pixel (544 MiB at 4096x4096, where 17 floats
- * took 1.1 GB), and mixed in float; one array per row, so no single allocation needs half the heap. Against 17 floats
- * the colours differ by at most a few hundredths of a CIEDE2000 unit (docs/colour.md, {@code KmCanvasTest}).
+ * took 1.1 GB), mixed in float and rounded back with a dither so that many faint coats add up as they would in float;
+ * one array per row, so no single allocation needs half the heap. Against 17 floats the samples' colours move by at
+ * most 0.02 CIEDE2000, which changes some pixels by one level (docs/colour.md, docs/decisions/km-canvas-16-bit.md).
  */
 final class KmCanvas implements ColourCanvas {
     private static final int BANDS = Spectra.BANDS;
