@@ -8,7 +8,8 @@ import org.treps.model.RgbaImage;
  * {@link ColourMix#KM}: the canvas holds, per pixel, the paint's K/S spectrum ({@link Spectra#BANDS} values) and its
  * scattering. A stroke pixel of coverage a is new paint at concentration a: by Duncan's rule the K/S spectrum moves
  * towards the stroke's by {@link KubelkaMunk#weight} and the scattering becomes {@code a s_new + (1 - a) s_old}.
- * Paints are fitted once per colour and kept: a painting has a few thousand colours, not millions.
+ * Paints are fitted once per colour and kept, up to {@link #MAX_PAINTS} of them: the main sample has 48,453 colours,
+ * a large painting may have millions, and each kept paint costs about 110 bytes.
  *
  * <p>The 17 values are stored as {@link UnsignedHalf} codes, 34 bytes a pixel (544 MiB at 4096x4096, where 17 floats
  * took 1.1 GB), mixed in float and rounded back with a dither so that many faint coats add up as they would in float;
@@ -20,9 +21,15 @@ final class KmCanvas implements ColourCanvas {
     /** Codes a pixel: the K/S bands, then the scattering. */
     private static final int STRIDE = BANDS + 1;
     private final int width, height;
+    /**
+     * Beyond this many kept paints the cache starts again (about 29 MB at the limit): a fit is a pure function of the
+     * colour, so this costs time, never a different colour, and a 1 GB build stays inside its heap.
+     */
+    static final int MAX_PAINTS = 1 << 18;
     private final short[][] rows;
     /** Each paint's 17 codes: mixing works on what the canvas can hold, so paint over itself stays put. */
     private final Map<Integer, short[]> paints = new HashMap<>();
+    private final int maxPaints;
     /**
      * The dither's SplitMix64 state. Seeded, and drawn in paint order on one thread, so a painting's colours are the
      * same on every run and for any thread count.
@@ -30,8 +37,14 @@ final class KmCanvas implements ColourCanvas {
     private long randomState = 26;
 
     KmCanvas(int width, int height, int groundRgb) {
+        this(width, height, groundRgb, MAX_PAINTS);
+    }
+
+    /** With a cache of at most {@code maxPaints} paints (tests use a small one). */
+    KmCanvas(int width, int height, int groundRgb, int maxPaints) {
         this.width = width;
         this.height = height;
+        this.maxPaints = maxPaints;
         short[] ground = paint(groundRgb);
         rows = new short[height][];
         for (int y = 0; y < height; y++) {
@@ -110,7 +123,12 @@ final class KmCanvas implements ColourCanvas {
     }
 
     private short[] paint(int rgb) {
-        return paints.computeIfAbsent(rgb, KmCanvas::fit);
+        short[] codes = paints.get(rgb);
+        if (codes != null) return codes;
+        if (paints.size() >= maxPaints) paints.clear();
+        codes = fit(rgb);
+        paints.put(rgb, codes);
+        return codes;
     }
 
     private static short[] fit(int rgb) {

@@ -71,6 +71,21 @@ class KmCanvasTest {
         assertThat(a.image()).isEqualTo(b.image());
     }
 
+    @Test void aFullPaintCacheStartsAgainWithoutChangingAColour() {
+        // the cache holds fits, which depend on the colour alone: a canvas that keeps 3 paints paints as one that keeps all
+        ColourCanvas all = ColourMix.KM.canvas(16, 16, ColourCanvas.WHITE), few = new KmCanvas(16, 16, ColourCanvas.WHITE, 3);
+        SplittableRandom r = new SplittableRandom(9);
+        for (int s = 0; s < 200; s++) {
+            int[] px = new int[25];
+            for (int i = 0; i < px.length; i++) px[i] = r.nextInt(1, 256) << 24 | r.nextInt(1 << 24);
+            RgbaImage stroke = new RgbaImage(5, 5, px);
+            int x = r.nextInt(-2, 16), y = r.nextInt(-2, 16);
+            all.paint(stroke, x, y);
+            few.paint(stroke, x, y);
+        }
+        assertThat(few.image()).isEqualTo(all.image());
+    }
+
     private static void assertClose(ColourCanvas got, ColourCanvas want, int w, int h, String what) {
         int[] g = got.image().pixels(), e = want.image().pixels();
         for (int y = 0; y < h; y++)
