@@ -20,8 +20,9 @@ import org.treps.model.StrokeCursor;
  * Issue 26: a 4096x4096 {@code build --colour-mix km} (height, normal and colour image) runs in a child JVM with a
  * 1 GB heap, where the 17-float canvas alone took 1.1 GB; and its colours are the 17-float reference's within one
  * level, checked on a 256x256 window composited by {@link FloatKmCanvas} from the same strokes. 12,000 strokes cover
- * about half the canvas; {@code -Pheavy} paints 150,000 (every pixel several times over). The child's peak heap goes
- * to target/robustness/km-4096-*.txt (docs/performance.md, "Colour compositing").
+ * about half the canvas; {@code -Pheavy} paints 150,000 (every pixel several times over). The child's heap figures go
+ * to target/robustness/km-4096-*.txt (docs/performance.md, "Colour compositing");
+ * {@code org.treps.bench.compose.SyntheticPaintingFolder} writes the same painting for a build through the launcher.
  */
 class KmHeapTest {
     private static final int SIDE = 4096, WINDOW = 256, WX = 1900, WY = 2300;

@@ -3,9 +3,9 @@ package org.treps.compose.colour;
 /**
  * A 16-bit unsigned float for the Kubelka-Munk canvas: 5 exponent bits and 11 mantissa bits (IEEE half has 10 and
  * a sign, which K/S and scattering never need), scaled to hold 2^-17 .. 16,380 as normal numbers and smaller values
- * with gradual underflow in steps of 2^-28. Every 8-bit colour's K/S lies in 5e-9 .. 6,800 (white to saturated
- * primaries), scattering in 0.02 .. 1. Rounding is to nearest, a relative error of at most 2^-12 (2.4e-4) on
- * normal numbers; docs/colour.md gives what that does to the colours.
+ * with gradual underflow in steps of 2^-28. The 8-bit colours' K/S lie in 5e-9 .. 6,910 (white to saturated primaries;
+ * every third level of each channel tried), scattering in 0.02 .. 1. Rounding is to nearest (or dithered, below), a
+ * relative error of at most 2^-12 (2.4e-4) on normal numbers; docs/colour.md gives what that does to the colours.
  *
  * <p>The code is the top 16 of the 28 low bits of the float {@code v * 2^-109}: the scale puts 16,380 at the
  * float's 31st biased exponent, so the float's own exponent, mantissa and subnormals do the work.
