@@ -2,38 +2,56 @@ package org.treps.ui;
 
 import java.awt.image.BufferedImage;
 import java.util.concurrent.ExecutionException;
+import java.util.function.IntConsumer;
+import javax.swing.SwingUtilities;
 import javax.swing.SwingWorker;
 import org.treps.model.HeightMap;
 import org.treps.model.NormalMap;
 import org.treps.model.RgbaImage;
-import org.treps.render.Lighting;
 import org.treps.render.Relief;
 import org.treps.render.Shading;
-import org.treps.render.reference.ReferenceRenderer;
+import org.treps.render.reference.CancelToken;
+import org.treps.render.reference.PreviewRenderer;
 
 /**
  * A tab's Lit preview: the render layer's CPU Phong of the maps in effect, in the tab's colour and under its Lit row's
  * lighting, made off the event thread when first looked at; with the Shadows button down and a height map it casts
- * shadows and ambient occlusion at the chain's NormalMap depth. One render runs at a time: a change while it runs
- * (a slider dragged) makes it stale, and when it ends the preview is made once more for what is asked then, so a
- * drag costs one render after another rather than one per step. On the event thread only.
+ * shadows and ambient occlusion at the chain's NormalMap depth, from the horizon map ({@link PreviewRenderer}).
+ * Each change shows two pictures: a reduced one at once, then the full one (one only for maps of at most
+ * {@link PreviewRenderer#FIRST_SIDE} pixels). A change while they are made cancels them: their rows stop, and
+ * nothing of theirs reaches the pane. On the event thread only.
  */
 final class LitPreview {
     private final PaintingTab tab;
+    private final PreviewRenderer renderer = new PreviewRenderer();
     /** The normals of the preview shown or being made; null when it must be made again. */
     private NormalMap madeFor;
     private RgbaImage colourAsked;
-    /** Counts invalidations: a render begun before the last one is stale when it ends. */
+    /** Counts invalidations: a picture of an earlier generation is stale and never shown. */
     private int generation;
-    private boolean running;
-    private int renders;
+    /** The work under way, null when none. */
+    private Job job;
+    private int firstPictures, fullPictures, stopped;
+    private boolean showsFull;
+    private IntConsumer fullRowListener = y -> {};
+
+    /** One change's two renders, each with its own token; {@code asked} is the generation they were made for. */
+    private record Job(int asked, CancelToken first, CancelToken full) {
+        void cancel() {
+            first.cancel();
+            full.cancel();
+        }
+    }
 
     LitPreview(PaintingTab tab) { this.tab = tab; }
 
-    /** What the preview shows changed: drop it, and make it again if it is showing. */
+    /** What the preview shows changed: stop the work under way, drop the picture, and make it again if it is showing. */
     void invalidate() {
         generation++;
+        if (job != null) job.cancel();
+        job = null;
         madeFor = null;
+        showsFull = false;
         tab.imagePane().setImage(PreviewMode.LIT, null);
         if (tab.imagePane().mode() == PreviewMode.LIT) ensure();
     }
@@ -41,47 +59,74 @@ final class LitPreview {
     /** The colour the preview was last asked to light. */
     RgbaImage colourAsked() { return colourAsked; }
 
-    /** How many renders have finished (tests). */
-    int renders() { return renders; }
+    /** How many full pictures have reached the pane (tests). */
+    int renders() { return fullPictures; }
+
+    /** How many reduced first pictures have reached the pane (tests). */
+    int firstPictures() { return firstPictures; }
+
+    /** How many renders ended without a picture, cancelled by a later change (tests). */
+    int stopped() { return stopped; }
+
+    /** Whether the pane shows the full picture of what is asked now (tests). */
+    boolean showsFull() { return showsFull; }
+
+    /** The token of the full render under way, null when none (tests read its rows after a cancel). */
+    CancelToken fullToken() { return job == null ? null : job.full(); }
+
+    /** Runs {@code listener} on the rendering thread after each row of every later full render (tests hold one there). */
+    void onFullRow(IntConsumer listener) { fullRowListener = listener; }
+
+    private void showFirst(Job mine, BufferedImage first) {
+        if (mine.asked() != generation || showsFull) return;   // stale, or the full picture is already there
+        tab.imagePane().setImage(PreviewMode.LIT, first);
+        firstPictures++;
+        tab.litRendered();
+    }
 
     /** Makes the preview unless it is there, on its way, or has nothing to light yet. */
     void ensure() {
         NormalMap n = tab.normal();
-        if (n == null || tab.painting() == null || tab.imagePane().image(PreviewMode.LIT) != null || madeFor == n || running) return;
+        if (n == null || tab.painting() == null || tab.imagePane().image(PreviewMode.LIT) != null || madeFor == n || job != null) return;
         madeFor = n;
-        running = true;
         RgbaImage colour = tab.colour();
         colourAsked = colour;
-        Lighting lighting = tab.litLighting();
         HeightMap h = tab.height();
         boolean relief = tab.previewShadows() && h != null && h.sameSize(colour.width(), colour.height());
-        double depth = tab.reliefDepth();
-        int asked = generation;
+        PreviewRenderer.Request request = new PreviewRenderer.Request(colour, n, relief ? h : null, tab.reliefDepth(),
+                relief ? Relief.DEFAULT : Relief.NONE, Shading.PHONG, tab.litLighting());
+        Job mine = new Job(generation, new CancelToken(), new CancelToken(fullRowListener));
+        job = mine;
         new SwingWorker<BufferedImage, Void>() {
             @Override protected BufferedImage doInBackground() {
-                return PreviewImages.colour(relief
-                        ? ReferenceRenderer.render(colour, n, h, depth, Relief.DEFAULT, Shading.PHONG, lighting)
-                        : ReferenceRenderer.render(colour, n, Shading.PHONG, lighting));
+                if (PreviewRenderer.hasFirst(request)) {
+                    BufferedImage first = PreviewImages.colour(renderer.first(request, mine.first()));
+                    // straight onto the event queue, so it comes before done(): publish() hands pictures over on a
+                    // timer, and a quick full picture could overtake it
+                    SwingUtilities.invokeLater(() -> showFirst(mine, first));
+                }
+                return PreviewImages.colour(renderer.full(request, mine.full()));
             }
 
             @Override protected void done() {
-                running = false;
-                renders++;
+                if (job == mine) job = null;
                 try {
                     BufferedImage made = get();
-                    if (asked == generation) {
+                    if (mine.asked() == generation) {
                         tab.imagePane().setImage(PreviewMode.LIT, made);
+                        showsFull = true;
+                        fullPictures++;
                         tab.litRendered();
                     }
                 } catch (InterruptedException e) {
                     Thread.currentThread().interrupt();
                 } catch (ExecutionException e) {
+                    if (e.getCause() instanceof java.util.concurrent.CancellationException) {
+                        stopped++;   // a later change asked for other pictures; invalidate() has started them
+                        return;
+                    }
                     tab.error(ErrorDialogs.plainMessage("lighting the preview", e.getCause()));
                     UiLog.get().log(java.util.logging.Level.WARNING, "lit preview", e.getCause());
-                }
-                if (asked != generation) {
-                    madeFor = null;
-                    if (tab.imagePane().mode() == PreviewMode.LIT) ensure();
                 }
             }
         }.execute();

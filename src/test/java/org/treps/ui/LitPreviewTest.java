@@ -9,7 +9,10 @@ import org.treps.compose.relief.ReliefDepth;
 import org.treps.model.RgbaImage;
 import org.treps.render.Lighting;
 import org.treps.render.Relief;
+import org.treps.render.ReliefMaps;
 import org.treps.render.Shading;
+import org.treps.render.reference.CancelToken;
+import org.treps.render.reference.HorizonRenderer;
 import org.treps.render.reference.ReferenceRenderer;
 
 /** The Lit preview casts the relief's shadows and occlusion, and the Shadows button takes them away. */
@@ -26,8 +29,9 @@ class LitPreviewTest extends GuiTestBase {
         waitFor("the lit preview", () -> tab.imagePane().image(PreviewMode.LIT) != null, 60);
         RgbaImage colour = onEdt(() -> tab.painting().colour());
         double depth = onEdt(() -> ReliefDepth.of(tab.history().value().chain().toChain()));
-        RgbaImage withRelief = ReferenceRenderer.render(colour, onEdt(tab::normal), onEdt(tab::height), depth, Relief.DEFAULT,
-                Shading.PHONG, Lighting.defaults());
+        // the preview's fast path (horizon-map shadows; HorizonRendererTest holds it to the ray-marched reference)
+        RgbaImage withRelief = HorizonRenderer.render(colour, onEdt(tab::normal), ReliefMaps.bake(onEdt(tab::height), depth), Relief.DEFAULT,
+                Shading.PHONG, Lighting.defaults(), new CancelToken());
         assertThat(pixels(onEdt(() -> tab.imagePane().image(PreviewMode.LIT)))).isEqualTo(withRelief.pixels());
 
         press(window.toggleButton("previewShadows"));

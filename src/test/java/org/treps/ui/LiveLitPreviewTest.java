@@ -23,7 +23,8 @@ class LiveLitPreviewTest extends GuiTestBase {
         onEdt(() -> { main.openPainting(sample); return null; });
         waitFor("the sample is open", () -> main.currentTab().painting() != null, 30);
         PaintingTab tab = onEdt(main::currentTab);
-        // shadows off: the finished surface's shadowed CPU render (~15 s of CPU for the sample) is not what this test is about
+        // shadows off: this test counts the live frames, and the finished surface's pictures (a reduced one, then the
+        // full one: ProgressiveLitPreviewTest) are the same kind either way
         javax.swing.JToggleButton shadows = window.toggleButton("previewShadows").target();
         onEdt(() -> { shadows.doClick(0); return null; });
         assertThat(onEdt(tab::previewShadows)).isFalse();
