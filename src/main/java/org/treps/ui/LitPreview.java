@@ -43,7 +43,19 @@ final class LitPreview {
         }
     }
 
-    LitPreview(PaintingTab tab) { this.tab = tab; }
+    /** Whether this JVM has started the preview's warm-up (PreviewRenderer.warmUp); once for all tabs; LitPreviewLatency sets it to go without. */
+    static final java.util.concurrent.atomic.AtomicBoolean WARMING = new java.util.concurrent.atomic.AtomicBoolean();
+
+    LitPreview(PaintingTab tab) {
+        this.tab = tab;
+        // the first tab warms the renderer up while the user opens and builds, which takes longer than the warm-up
+        if (WARMING.compareAndSet(false, true)) {
+            Thread warm = new Thread(PreviewRenderer::warmUp, "lit-preview-warm-up");
+            warm.setDaemon(true);
+            warm.setPriority(Thread.MIN_PRIORITY);
+            warm.start();
+        }
+    }
 
     /** What the preview shows changed: stop the work under way, drop the picture, and make it again if it is showing. */
     void invalidate() {

@@ -30,8 +30,8 @@ class HorizonRendererTest {
      * Fast path versus reference on a field of steep seeded blobs (128x96, depth 8 px): the mean channel difference
      * at most {@code mean} levels and at most {@code outliers} of the pixels more than {@value #OUTLIER_LEVELS} levels
      * apart. The preview's own lights (the default light high at the top left, the raking mode's light 10° up from
-     * a baked azimuth) are held tight: measured 0.31 levels / 0.15 % and 0.25 / 0.03 %; on the 1024x768 sample under the
-     * default light 0.28 / 0.31 % (docs/performance.md, "The designer's Lit preview"). Lights between two baked
+     * a baked azimuth) are held tight: measured 0.31 levels / 0.15 % and 0.25 / 0.03 %; on the 1024x768 sample 0.28 / 0.31 %
+     * and 0.36 / 0.82 % (LitPreviewAgreement, docs/performance.md, "The designer's Lit preview"). Lights between two baked
      * azimuths and near point lights differ by design (an occluder narrower than the 45° between azimuths is seen in
      * part; the horizon ignores the light's distance; docs/decisions/relief-horizon-map.md) and get the GPU hosts'
      * kind of tolerance: measured 0.77 / 2.7 % (directional, 11° off an azimuth), 1.57 / 7.0 % (a raking point light

@@ -48,6 +48,25 @@ public final class PreviewRenderer {
     private double bakedDepth;
     private ReliefMaps baked;
 
+    /**
+     * Both pictures of a small made-up surface (640x96, seeded heights), once, on the caller's thread, so that the
+     * first real preview of a session runs more compiled code: the sample's first picture after a build took
+     * 0.29–0.52 s without it and 0.21–0.27 s with it on the loaded 2-core box, against ~0.05–0.1 s for later changes
+     * (LitPreviewLatency, docs/performance.md). About half a second of CPU there.
+     */
+    public static void warmUp() {
+        int w = 640, h = 96;
+        java.util.SplittableRandom random = new java.util.SplittableRandom(26);
+        float[] heights = new float[w * h], normals = new float[3 * w * h];
+        for (int i = 0; i < heights.length; i++) heights[i] = (float) random.nextDouble();
+        for (int i = 2; i < normals.length; i += 3) normals[i] = 1;
+        Request r = new Request(new RgbaImage(w, h), new NormalMap(w, h, normals), new HeightMap(w, h, heights), 8, Relief.DEFAULT,
+                Shading.PHONG, Lighting.defaults());
+        PreviewRenderer renderer = new PreviewRenderer();
+        renderer.first(r, new CancelToken());
+        renderer.full(r, new CancelToken());
+    }
+
     /** Whether {@code r} gets a first picture: its maps are longer than {@link #FIRST_SIDE}, so the full one takes a while. */
     public static boolean hasFirst(Request r) { return r.factor() > 1; }
 
@@ -93,9 +112,12 @@ public final class PreviewRenderer {
             int f = r.factor();
             if (s == null || s.from() != r.colour() || s.normalsFrom() != r.normals() || s.heightsFrom() != r.heights()
                     || s.depthFrom() != r.depthPx() || s.factor() != f) {
+                // the colour and the normals shrink on the pool while this thread shrinks the heights and bakes them:
+                // after a build all of it stands between the change and its first picture
+                java.util.concurrent.CompletableFuture<RgbaImage> colour = java.util.concurrent.CompletableFuture.supplyAsync(() -> TextureFit.shrink(r.colour(), f));
+                java.util.concurrent.CompletableFuture<NormalMap> normals = java.util.concurrent.CompletableFuture.supplyAsync(() -> TextureFit.shrink(r.normals(), f));
                 ReliefMaps relief = r.heights() == null ? null : ReliefMaps.bake(TextureFit.shrink(r.heights(), f), r.depthPx() / f);
-                small = s = new Shrunk(r.colour(), r.normals(), r.heights(), r.depthPx(), f,
-                        TextureFit.shrink(r.colour(), f), TextureFit.shrink(r.normals(), f), relief);
+                small = s = new Shrunk(r.colour(), r.normals(), r.heights(), r.depthPx(), f, colour.join(), normals.join(), relief);
             }
             return s;
         }
