@@ -18,17 +18,20 @@ import org.treps.render.reference.PreviewRenderer;
  * lighting, made off the event thread when first looked at; with the Shadows button down and a height map it casts
  * shadows and ambient occlusion at the chain's NormalMap depth, from the horizon map ({@link PreviewRenderer}).
  * Each change shows two pictures: a reduced one at once, then the full one (one only for maps of at most
- * {@link PreviewRenderer#FIRST_SIDE} pixels). A change while they are made cancels them: their rows stop, and
- * nothing of theirs reaches the pane. On the event thread only.
+ * {@link PreviewRenderer#FIRST_SIDE} pixels). Until the first arrives the pane keeps what it showed, so a slider
+ * dragged does not flash the empty pane. A change while they are made cancels them: their rows stop, and nothing of
+ * theirs reaches the pane. On the event thread only.
  */
 final class LitPreview {
     private final PaintingTab tab;
     private final PreviewRenderer renderer = new PreviewRenderer();
-    /** The normals of the preview shown or being made; null when it must be made again. */
-    private NormalMap madeFor;
     private RgbaImage colourAsked;
     /** Counts invalidations: a picture of an earlier generation is stale and never shown. */
     private int generation;
+    /** The generation the last renders were started for; the preview is made again when it falls behind. */
+    private int startedFor = -1;
+    /** A build's live frame is in the pane (PaintingTab.liveLit): the build shows its surface, not this preview. */
+    private boolean live;
     /** The work under way, null when none. */
     private Job job;
     private int firstPictures, fullPictures, stopped;
@@ -62,11 +65,18 @@ final class LitPreview {
         generation++;
         if (job != null) job.cancel();
         job = null;
-        madeFor = null;
+        live = false;
         showsFull = false;
-        tab.imagePane().setImage(PreviewMode.LIT, null);
+        // the picture shown stays until the change's first picture replaces it, unless nothing of that size will
+        NormalMap n = tab.normal();
+        BufferedImage shown = tab.imagePane().image(PreviewMode.LIT);
+        if (shown != null && (n == null || shown.getWidth() != n.width() || shown.getHeight() != n.height()))
+            tab.imagePane().setImage(PreviewMode.LIT, null);
         if (tab.imagePane().mode() == PreviewMode.LIT) ensure();
     }
+
+    /** A build's live frame went into the pane: it stands for the preview until the next change. */
+    void liveFrameShown() { live = true; }
 
     /** The colour the preview was last asked to light. */
     RgbaImage colourAsked() { return colourAsked; }
@@ -96,11 +106,11 @@ final class LitPreview {
         tab.litRendered();
     }
 
-    /** Makes the preview unless it is there, on its way, or has nothing to light yet. */
+    /** Makes the preview unless it is there, on its way, stands in for by a live frame, or has nothing to light yet. */
     void ensure() {
         NormalMap n = tab.normal();
-        if (n == null || tab.painting() == null || tab.imagePane().image(PreviewMode.LIT) != null || madeFor == n || job != null) return;
-        madeFor = n;
+        if (n == null || tab.painting() == null || startedFor == generation || live) return;
+        startedFor = generation;
         RgbaImage colour = tab.colour();
         colourAsked = colour;
         HeightMap h = tab.height();

@@ -251,6 +251,7 @@ final class PaintingTab extends JPanel {
             litPicturesShown++;
         }
         image.setImage(PreviewMode.LIT, lit);
+        litPreview.liveFrameShown();
     }
 
     /** The Lit preview's own render of the maps in effect reached the pane (LitPreview); on the event thread. */

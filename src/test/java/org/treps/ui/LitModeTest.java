@@ -21,11 +21,11 @@ class LitModeTest extends GuiTestBase {
         waitFor("the build finished", () -> !tab.building() && tab.surface() != null, 60);
         press(window.toggleButton("previewShadows"));   // off: the plain reference, no height field
         press(window.toggleButton("previewLit"));
-        waitFor("the lit preview", () -> tab.imagePane().image(PreviewMode.LIT) != null, 30);
+        waitFor("the lit preview", () -> tab.litPreview().showsFull(), 30);
 
         select(window.comboBox("litMode"), RenderMode.Kind.DIFFUSE_GAIN.toString());
-        waitFor("the diffuse-gain preview", () -> tab.litMode().kind() == RenderMode.Kind.DIFFUSE_GAIN
-                && tab.imagePane().image(PreviewMode.LIT) != null, 30);
+        // the pane keeps the default-mode picture until the new one replaces it: wait for that one
+        waitFor("the diffuse-gain preview", () -> tab.litMode().kind() == RenderMode.Kind.DIFFUSE_GAIN && tab.litPreview().showsFull(), 30);
         RgbaImage colour = onEdt(() -> tab.painting().colour());
         var normal = onEdt(tab::normal);
         RgbaImage expected = ReferenceRenderer.render(colour, normal, Shading.PHONG, Lighting.defaults().withMode(onEdt(tab::litMode)));
@@ -33,6 +33,6 @@ class LitModeTest extends GuiTestBase {
         assertThat(shown.getRGB(0, 0, shown.getWidth(), shown.getHeight(), null, 0, shown.getWidth())).isEqualTo(expected.pixels());
 
         setSpinner(window.spinner("litAmount"), 6.0);
-        waitFor("gain 6", () -> tab.litMode().gain() == 6.0 && tab.imagePane().image(PreviewMode.LIT) != null, 30);
+        waitFor("gain 6", () -> tab.litMode().gain() == 6.0 && tab.litPreview().showsFull(), 30);
     }
 }
