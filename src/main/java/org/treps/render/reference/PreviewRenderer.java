@@ -51,7 +51,7 @@ public final class PreviewRenderer {
     /**
      * Both pictures of a small made-up surface (640x96, seeded heights), once, on the caller's thread, so that the
      * first real preview of a session runs more compiled code: the sample's first picture after a build took
-     * 0.29–0.52 s without it and 0.21–0.27 s with it on the loaded 2-core box, against ~0.05–0.1 s for later changes
+     * 0.29–0.52 s without it and 0.16–0.34 s with it on the loaded 2-core box, against ~0.05–0.1 s for later changes
      * (LitPreviewLatency, docs/performance.md). About half a second of CPU there.
      */
     public static void warmUp() {
