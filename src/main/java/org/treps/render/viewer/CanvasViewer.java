@@ -71,6 +71,8 @@ public abstract class CanvasViewer implements AutoCloseable {
     private Appearance appearance;
     private Shape3D shape;
     private volatile FrameTick tick;
+    /** The room's light, when on, replaces the user's lights in what is shown (userLighting stays the user's). */
+    private final RoomLightSwitch roomLight = new RoomLightSwitch(this::relight);
 
     protected CanvasViewer(Canvas3D canvas, RgbaImage colour, NormalMap normals, Lighting lighting) {
         this(canvas, colour, normals, null, Relief.NONE, lighting);
@@ -197,8 +199,19 @@ public abstract class CanvasViewer implements AutoCloseable {
     /** Replaces the lighting (light positions, colours, material); takes effect on the next frame. */
     public void setLighting(Lighting l) {
         userLighting = Objects.requireNonNull(l);
-        lighting = withViewerOffset(l, appliedOffset);
+        lighting = withViewerOffset(roomLight.lit(l), appliedOffset);
         applyLighting(lighting);
+    }
+
+    /** The room's light: on or off, and the estimate that drives the lights while on (docs/room-light.md). */
+    public RoomLightSwitch roomLight() { return roomLight; }
+
+    /** The room light changed: show it, unless it looks the same as what shows (a smoothed estimate creeps every frame). */
+    private synchronized void relight() {
+        Lighting next = withViewerOffset(roomLight.lit(userLighting), appliedOffset);
+        if (org.treps.render.RoomLighting.same(next, lighting)) return;
+        lighting = next;
+        applyLighting(next);
     }
 
     /** Feeds head-tracker offsets in; null stops it and recentres the view. */
@@ -362,31 +375,10 @@ public abstract class CanvasViewer implements AutoCloseable {
     }
 
     /**
-     * How many off-screen frames {@link #renderCurrentView} draws at most before it calls the canvas stuck. A change a
-     * frame's work makes from the caller's thread reaches GL through Java 3D's update threads, normally in the next
-     * frame and, on a loaded or cold machine, a frame or two later; never dozens.
+     * For an off-screen canvas: renders frames until one was drawn with the state this viewer sets now, and returns it
+     * ({@link FramesShowingState}: what a caller wants who has just changed the view and needs the frame that shows it).
      */
-    static final int FRAMES_TO_SHOW_A_CHANGE = 20;
-
-    /**
-     * For an off-screen canvas: renders frames until one was drawn with the state this viewer sets now (the offset's
-     * eye and highlight viewer, the lights, the relief's program: every uniform, read back from GL by
-     * {@link #lastDrawnFrame}) and returns that frame. What a caller wants who has just changed the view and needs
-     * the frame that shows it, without assuming how many frames the change takes.
-     *
-     * @throws IllegalStateException when {@value #FRAMES_TO_SHOW_A_CHANGE} frames in a row showed something else
-     */
-    public synchronized BufferedImage renderCurrentView() {
-        String mismatch = null;
-        for (int i = 0; i < FRAMES_TO_SHOW_A_CHANGE; i++) {
-            BufferedImage image = renderOffScreen();
-            DrawnFrame drawn = lastDrawnFrame();
-            if (drawn == null) throw new IllegalStateException("the canvas records no drawn frames (not one from Canvases.offScreen)");
-            mismatch = drawn.mismatch(uniformsNow());
-            if (mismatch == null) return image;
-        }
-        throw new IllegalStateException(FRAMES_TO_SHOW_A_CHANGE + " frames in a row were drawn with an earlier state: " + mismatch);
-    }
+    public synchronized BufferedImage renderCurrentView() { return FramesShowingState.render(this); }
 
     /** What the last frame of an off-screen canvas was drawn with (read back from GL); null before the first or on screen. */
     public DrawnFrame lastDrawnFrame() { return Canvases.lastDrawn(canvas); }
@@ -400,7 +392,7 @@ public abstract class CanvasViewer implements AutoCloseable {
         if (swept != null) {
             Lighting base = userLighting.withFirstLight(swept);
             userLighting = base;
-            lighting = withViewerOffset(base, appliedOffset);
+            lighting = withViewerOffset(roomLight.lit(base), appliedOffset);
             applyLighting(lighting);
         }
         ViewerOffset.Source source = d.offsets();
@@ -438,7 +430,7 @@ public abstract class CanvasViewer implements AutoCloseable {
             ry.mul(rx);
             tilt.setTransform(ry);
         }
-        lighting = withViewerOffset(userLighting, o);
+        lighting = withViewerOffset(roomLight.lit(userLighting), o);
         applyLighting(lighting);
     }
 
