@@ -114,8 +114,10 @@ class FrameSourceTest {
     void aLoopedReplayIsPacedOnOneClockAcrossItsPasses() {
         Path still = new Replay("still").folder;   // 45 frames at 50 fps: a pass lasts 0.9 s
         try (LoopingSource s = FrameSources.loopedReplay(still, 50)) {
-            long start = System.nanoTime();
             s.next().close();
+            // the replay's clock starts inside that first call, after the frame's decode (tens of ms cold or loaded);
+            // counted from before the call, 1.1 s could still be frame 54 by the replay's own clock (a suite run failed so)
+            long start = System.nanoTime();
             while (System.nanoTime() - start < 1_100_000_000L) Thread.onSpinWait();   // frame 55 (the next pass's 11th) is due
             try (Frame last = s.next()) {
                 assertThat(last.index()).as("the first pass's last frame").isEqualTo(44);
