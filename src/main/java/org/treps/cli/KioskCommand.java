@@ -7,6 +7,7 @@ import org.treps.render.viewer.CanvasViewer;
 import org.treps.render.viewer.Canvases;
 import org.treps.render.viewer.GlTempFiles;
 import org.treps.render.viewer.HeadCoupling;
+import org.treps.render.viewer.ScaledScreen;
 import org.treps.kiosk.KioskCrashLog;
 import org.treps.kiosk.KioskLock;
 import org.treps.kiosk.KioskLog;
@@ -57,6 +58,15 @@ final class KioskCommand implements Callable<Integer> {
     @Option(names = "--exit-after", hidden = true, paramLabel = "SECONDS")
     Double exitAfter;
 
+    @Option(names = "--render-scale", paramLabel = "screen|auto|F", defaultValue = "screen",
+            description = "screen: Java 3D draws on screen at full size (default); auto: frames are drawn smaller when they run late"
+                    + " for 30 fps and scaled to the screen, full size when the view rests; F (0.25..1): always at that scale.")
+    String renderScale;
+
+    @Option(names = "--quality-after", hidden = true, paramLabel = "SECONDS",
+            description = "With a render scale: log the scale and its SSIM against a full-size frame after so many seconds (benchmarks).")
+    Double qualityAfter;
+
     @Option(names = "--status-every", hidden = true, paramLabel = "SECONDS", defaultValue = "10", description = "How often the status file is rewritten (tests).")
     double statusEvery;
 
@@ -105,12 +115,30 @@ final class KioskCommand implements Callable<Integer> {
         kioskLog.info("kiosk started: " + maps.title() + ", " + light.shading() + " shading, " + source + (lockedMode ? ", locked (exit: "
                 + chord.text() + " or SIGTERM)" : "") + ", pid " + ProcessHandle.current().pid());
         KioskCrashLog.report(kioskLog);
-        CanvasViewer viewer = Viewers.create(light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(),
-                relief.maps(surface.heights(), surface.chainDepth()), relief.relief(null), light.lighting(), kioskLog::info);
+        Double scale = parseRenderScale();
+        java.awt.Rectangle screen = java.awt.GraphicsEnvironment.getLocalGraphicsEnvironment().getDefaultScreenDevice().getDefaultConfiguration().getBounds();
+        CanvasViewer viewer = Viewers.create(light.shading(), scale == null ? Canvases.onScreen() : Canvases.offScreen(screen.width, screen.height),
+                surface.colour(), surface.normals(), relief.maps(surface.heights(), surface.chainDepth()), relief.relief(null), light.lighting(), kioskLog::info);
         shutdown.add(KioskShutdown.Stage.SCREEN, viewer);
-        TrackedViewerOffset head = tracking.couple(tracking.open(), coupling, viewer.canvas());
+        ScaledScreen scaled = scale == null ? null : scale.isNaN() ? ScaledScreen.auto(viewer) : ScaledScreen.fixed(viewer, scale);
+        TrackedViewerOffset head = tracking.couple(tracking.open(), coupling, scaled != null ? scaled.component() : viewer.canvas());
         new KioskRun(lockedMode, chord, sweepSeconds, file.retrySeconds(), Math.round(statusEvery * 1000), exitAfter)
-                .run(viewer, coupling, head, source, kioskLog, new KioskStatus(status, source, lockedMode), inputs.and(log, status), shutdown);
+                .run(viewer, scaled, qualityAfter, coupling, head, source, kioskLog, new KioskStatus(status, source, lockedMode),
+                        inputs.and(log, status), shutdown);
         return Main.OK;
+    }
+
+    /** --render-scale: null for the on-screen canvas, NaN for auto, else the fixed scale. */
+    private Double parseRenderScale() {
+        String v = renderScale.trim().toLowerCase(java.util.Locale.ROOT);
+        if (v.equals("screen")) return null;
+        if (v.equals("auto")) return Double.NaN;
+        try {
+            double f = Double.parseDouble(v);
+            if (f >= 0.25 && f <= 1) return f;
+        } catch (NumberFormatException e) {
+            // the message below says what is accepted
+        }
+        throw new CommandLine.ParameterException(spec.commandLine(), "--render-scale '" + renderScale + "': need screen, auto or a scale from 0.25 to 1");
     }
 }

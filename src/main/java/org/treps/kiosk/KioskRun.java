@@ -3,6 +3,7 @@ package org.treps.kiosk;
 import org.treps.io.InputFiles;
 import org.treps.render.viewer.CanvasViewer;
 import org.treps.render.viewer.HeadCoupling;
+import org.treps.render.viewer.ScaledScreen;
 import org.treps.render.viewer.ViewerWindow;
 
 /**
@@ -25,16 +26,27 @@ public record KioskRun(boolean locked, KioskLock.Chord chord, double sweepSecond
      */
     public String run(CanvasViewer viewer, HeadCoupling coupling, TrackedViewerOffset head, String source, KioskLog log, KioskStatus status,
                       InputFiles inputs, KioskShutdown shutdown) throws InterruptedException {
+        return run(viewer, null, null, coupling, head, source, log, status, inputs, shutdown);
+    }
+
+    /**
+     * As above, the frames shown by {@code scaled} when it is not null (an off-screen viewer's frames drawn smaller when
+     * late, ScaledScreen); {@code qualityAfter} (or null) seconds in, the scale and its SSIM are logged (ScaleReport).
+     */
+    public String run(CanvasViewer viewer, ScaledScreen scaled, Double qualityAfter, HeadCoupling coupling, TrackedViewerOffset head,
+                      String source, KioskLog log, KioskStatus status, InputFiles inputs, KioskShutdown shutdown) throws InterruptedException {
         String[] why = {"window closed"};
         KioskSession session = new KioskSession(viewer, coupling, head, source, retrySeconds, sweepSeconds, log, status, statusEveryMillis);
         shutdown.add(KioskShutdown.Stage.DRIVERS, head);
         shutdown.add(KioskShutdown.Stage.DRIVERS, session);
         // the viewer alone until the window has it: SIGTERM during the camera wait must still close the universe first
         shutdown.add(KioskShutdown.Stage.SCREEN, viewer);
+        // the render thread stops with the drivers, before the window and the universe: no frame under the teardown
+        if (scaled != null) shutdown.add(KioskShutdown.Stage.DRIVERS, scaled);
         String notice = session.start(CAMERA_WAIT_SECONDS);
         // Esc or a close request (unlocked) closes the window and viewer on the event thread; the rest stops below
         // F5 saves a view state and snapshot even here (staff with a keyboard): never over an input, the log or the status
-        ViewerWindow w = ViewerWindow.kiosk(viewer, "TRePS kiosk", notice == null ? null : notice + (locked ? "" : " Esc exits."), controls -> {
+        ViewerWindow w = ViewerWindow.kiosk(viewer, scaled, "TRePS kiosk", notice == null ? null : notice + (locked ? "" : " Esc exits."), controls -> {
             controls.setInputs(inputs);
             controls.setMessages(log::info);
         });
@@ -45,7 +57,9 @@ public record KioskRun(boolean locked, KioskLock.Chord chord, double sweepSecond
         }, what -> log.infoAtMostEvery("ignored " + what, 60, "locked: ignored " + what));
         if (lock != null) shutdown.add(KioskShutdown.Stage.LOG, lock::unlock);
         closeAfter(shutdown, exitAfter);
-        log.info("window open: " + w.frame().getWidth() + "x" + w.frame().getHeight() + (locked ? ", locked" : ", Esc exits"));
+        log.info("window open: " + w.frame().getWidth() + "x" + w.frame().getHeight() + (locked ? ", locked" : ", Esc exits")
+                + (scaled == null ? "" : scaled.automatic() ? ", render scale auto" : ", render scale " + scaled.scale()));
+        if (scaled != null && qualityAfter != null) ScaleReport.after(scaled, qualityAfter, log);
         w.awaitClose();
         // the window closed: make sure every part has stopped before the caller logs the end and the JVM exits
         shutdown.stop(why[0]);

@@ -71,6 +71,12 @@ public abstract class CanvasViewer implements AutoCloseable {
     private Appearance appearance;
     private Shape3D shape;
     private volatile FrameTick tick;
+    /** Told whenever a new frame would show something new; an off-screen canvas has no Java 3D loop to wake (ScaledScreen). */
+    private volatile Runnable frameWanted = () -> {};
+    /** The shown window's height over width when it is not this canvas's (a scaled screen); NaN: the canvas's own. */
+    private volatile double windowAspect = Double.NaN;
+    /** Frames shown on screen, when something other than Java 3D's own view shows them (ScaledScreen); null: Java 3D's count. */
+    private volatile java.util.function.LongSupplier framesShown;
 
     protected CanvasViewer(Canvas3D canvas, RgbaImage colour, NormalMap normals, Lighting lighting) {
         this(canvas, colour, normals, null, Relief.NONE, lighting);
@@ -163,6 +169,7 @@ public abstract class CanvasViewer implements AutoCloseable {
     public void setRelief(Relief r) {
         relief = Objects.requireNonNull(r);
         applyLighting(lighting);
+        frameWanted.run();
         for (var l : reliefListeners) l.accept(r);
     }
 
@@ -199,6 +206,7 @@ public abstract class CanvasViewer implements AutoCloseable {
         userLighting = Objects.requireNonNull(l);
         lighting = withViewerOffset(l, appliedOffset);
         applyLighting(lighting);
+        frameWanted.run();
     }
 
     /** Feeds head-tracker offsets in; null stops it and recentres the view. */
@@ -242,7 +250,26 @@ public abstract class CanvasViewer implements AutoCloseable {
         // an off-screen canvas runs its frame work in renderOffScreen, which holds this viewer's lock while the
         // renderer draws; a behaviour pass woken now would wait for that lock and the renderer for the pass
         if (t != null && !canvas.isOffScreen()) t.nudge();
+        frameWanted.run();
     }
+
+    /** {@code wanted} is told (any thread, it must not block) whenever a frame would show something new; replaces an earlier one. */
+    void whenFrameWanted(Runnable wanted) { frameWanted = Objects.requireNonNull(wanted); }
+
+    /**
+     * The window this viewer's frames fill has {@code heightOverWidth}, whatever the canvas's size: a scaled screen's
+     * buffer changes size with the scale, while the true window's frustum must stay the window's. Re-applies the offset.
+     */
+    synchronized void setWindowAspect(double heightOverWidth) {
+        windowAspect = heightOverWidth;
+        if (universe != null) applyOffset(appliedOffset);
+        frameWanted.run();
+    }
+
+    /** Frames are counted by {@code shown} (frames put on the screen) from now on, for {@link FrameCounter}. */
+    void countFramesBy(java.util.function.LongSupplier shown) { framesShown = shown; }
+
+    java.util.function.LongSupplier framesShownCounter() { return framesShown; }
 
     /**
      * Whether Java 3D draws frame after frame now: while a light sweep moves, or an offset source must be polled
@@ -255,6 +282,7 @@ public abstract class CanvasViewer implements AutoCloseable {
         orbit.goHome();
         universe.getViewingPlatform().getViewPlatformTransform().setTransform(home);
         applyOffset(ViewerOffset.CENTRE);
+        frameWanted.run();
     }
 
     /** The view platform's current transform (orbit and reset move it). */
@@ -311,6 +339,7 @@ public abstract class CanvasViewer implements AutoCloseable {
         colour = newColour;
         normals = newNormals;
         units.mapsChanged(appearance, colourChanged, normalsChanged, step);
+        frameWanted.run();
     }
 
     private static void allowUnitSwaps(Appearance a) {
@@ -356,6 +385,11 @@ public abstract class CanvasViewer implements AutoCloseable {
      */
     public synchronized BufferedImage renderOffScreen() {
         frame();   // frame-driven behaviours do not wake for off-screen canvases; do their work here
+        return renderAgain();
+    }
+
+    /** For an off-screen canvas: renders one frame of the state as it is, without the frame work (sweep, offsets). */
+    synchronized BufferedImage renderAgain() {
         canvas.renderOffScreenBuffer();
         canvas.waitForOffScreenRendering();
         return canvas.getOffScreenBuffer().getImage();
@@ -404,7 +438,8 @@ public abstract class CanvasViewer implements AutoCloseable {
         if (how.offAxis()) {
             tilt.setTransform(new Transform3D());
             // before the window is laid out the canvas has no size: the painting's own aspect until it has
-            double windowAspect = canvas.getWidth() > 0 && canvas.getHeight() > 0 ? (double) canvas.getHeight() / canvas.getWidth() : space.aspect();
+            double windowAspect = !Double.isNaN(this.windowAspect) ? this.windowAspect
+                    : canvas.getWidth() > 0 && canvas.getHeight() > 0 ? (double) canvas.getHeight() / canvas.getWidth() : space.aspect();
             WindowProjection.apply(view, o, windowAspect, eyeDistance, nominal);
             trackedEye = WindowProjection.eyeOnCanvas(o, windowAspect, space.aspect(), eyeDistance);
         } else {

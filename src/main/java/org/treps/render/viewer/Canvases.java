@@ -61,11 +61,19 @@ public final class Canvases {
         screen.setSize(sw, sh);
         screen.setPhysicalScreenWidth(METRES_PER_PIXEL * sw);
         screen.setPhysicalScreenHeight(METRES_PER_PIXEL * sh);
+        resizeOffScreen(canvas, width, height);
+        return canvas;
+    }
+
+    /**
+     * Gives an off-screen canvas from {@link #offScreen} a new {@code width x height} buffer, between frames (no frame
+     * may be under way). Within the screen size it was made for, so that its clip distances stay those of that screen.
+     */
+    static void resizeOffScreen(Canvas3D canvas, int width, int height) {
         BufferedImage image = new BufferedImage(width, height, BufferedImage.TYPE_INT_ARGB);
         ImageComponent2D buffer = new ImageComponent2D(ImageComponent.FORMAT_RGBA, image, false, false);
         buffer.setCapability(ImageComponent2D.ALLOW_IMAGE_READ);
         canvas.setOffScreenBuffer(buffer);
-        return canvas;
     }
 
     /** What the last frame of an off-screen canvas from {@link #offScreen} was drawn with; null before one, or on screen. */

@@ -26,6 +26,8 @@ public final class LightControls {
     public static final Path DEFAULT_STATE_FILE = Path.of("treps-view.json");
 
     private final CanvasViewer viewer;
+    /** Where the keys and the mouse come from, and whose size the mouse is read against: the viewer's canvas or a scaled screen's. */
+    private final java.awt.Component surface;
     private final Runnable onEscape;
     private int colourIndex;
     private volatile Path stateFile = DEFAULT_STATE_FILE;
@@ -35,18 +37,24 @@ public final class LightControls {
     /** What the viewer shows, which F5 must never replace (io.InputFiles, as every command's outputs). */
     private volatile InputFiles inputs = InputFiles.NONE;
 
-    private LightControls(CanvasViewer viewer, Runnable onEscape) {
+    private LightControls(CanvasViewer viewer, java.awt.Component surface, Runnable onEscape) {
         this.viewer = viewer;
+        this.surface = surface;
         this.onEscape = onEscape;
     }
 
     /** Listens on the viewer's canvas; {@code onEscape} runs when Esc is pressed. */
     public static LightControls attach(CanvasViewer viewer, Runnable onEscape) {
-        LightControls controls = new LightControls(viewer, onEscape);
-        viewer.canvas().addMouseMotionListener(new MouseMotionAdapter() {
+        return attach(viewer, viewer.canvas(), onEscape);
+    }
+
+    /** Listens on {@code surface}, the component that shows the viewer's frames (a {@link ScaledScreen}'s). */
+    public static LightControls attach(CanvasViewer viewer, java.awt.Component surface, Runnable onEscape) {
+        LightControls controls = new LightControls(viewer, surface, onEscape);
+        surface.addMouseMotionListener(new MouseMotionAdapter() {
             @Override public void mouseMoved(MouseEvent e) { controls.moveTo(e.getX(), e.getY()); }
         });
-        viewer.canvas().addKeyListener(new KeyAdapter() {
+        surface.addKeyListener(new KeyAdapter() {
             @Override public void keyPressed(KeyEvent e) { controls.key(e.getKeyCode(), e.getKeyChar()); }
         });
         return controls;
@@ -72,7 +80,7 @@ public final class LightControls {
     }
 
     void moveTo(int x, int y) {
-        int w = Math.max(1, viewer.canvas().getWidth()), h = Math.max(1, viewer.canvas().getHeight());
+        int w = Math.max(1, surface.getWidth()), h = Math.max(1, surface.getHeight());
         Lighting current = viewer.userLighting();
         Light l = current.light();
         if (l.directional()) {

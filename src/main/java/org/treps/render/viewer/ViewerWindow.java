@@ -29,6 +29,8 @@ import java.util.function.Consumer;
 public final class ViewerWindow {
     private final Frame frame;
     private final CanvasViewer viewer;
+    /** Shows the viewer's frames scaled, or null: the viewer's own on-screen canvas shows them. */
+    private final ScaledScreen scaled;
     private final CountDownLatch closed = new CountDownLatch(1);
     private LightControls controls;
     private Consumer<LightControls> setUp = controls -> {};
@@ -36,10 +38,14 @@ public final class ViewerWindow {
     /** The kiosk's menu (it has no menu bar): F10 or the context-menu key opens it over the canvas. */
     private java.awt.PopupMenu kioskMenu;
 
-    private ViewerWindow(Frame frame, CanvasViewer viewer) {
+    private ViewerWindow(Frame frame, CanvasViewer viewer, ScaledScreen scaled) {
         this.frame = frame;
         this.viewer = viewer;
+        this.scaled = scaled;
     }
+
+    /** The component the frames appear in and the keys and mouse go to. */
+    private java.awt.Component surface() { return scaled != null ? scaled.component() : viewer.canvas(); }
 
     /** Opens {@code viewer} (built on {@link Canvases#onScreen()}) in a window of about {@code width x height}. */
     public static ViewerWindow open(CanvasViewer viewer, String title, int width, int height) {
@@ -52,7 +58,7 @@ public final class ViewerWindow {
      */
     public static ViewerWindow open(CanvasViewer viewer, String title, int width, int height, Consumer<LightControls> setUp) {
         Frame frame = new Frame(title);
-        ViewerWindow window = new ViewerWindow(frame, viewer);
+        ViewerWindow window = new ViewerWindow(frame, viewer, null);
         window.setUp = setUp;
         frame.setMenuBar(window.menus());
         frame.add(viewer.canvas(), BorderLayout.CENTER);
@@ -68,11 +74,21 @@ public final class ViewerWindow {
 
     /** As {@link #kiosk(CanvasViewer, String, String)}, with the controls set up before the window shows (see {@link #open}). */
     public static ViewerWindow kiosk(CanvasViewer viewer, String title, String notice, Consumer<LightControls> setUp) {
+        return kiosk(viewer, null, title, notice, setUp);
+    }
+
+    /**
+     * As {@link #kiosk(CanvasViewer, String, String, Consumer)}, the frames shown by {@code scaled} (an off-screen
+     * viewer's, drawn smaller when late; null: the viewer's on-screen canvas). Closing the window stops {@code scaled}'s
+     * drawing before the viewer closes.
+     */
+    public static ViewerWindow kiosk(CanvasViewer viewer, ScaledScreen scaled, String title, String notice, Consumer<LightControls> setUp) {
         Frame frame = new Frame(title);
         frame.setUndecorated(true);
-        ViewerWindow window = new ViewerWindow(frame, viewer);
+        ViewerWindow window = new ViewerWindow(frame, viewer, scaled);
         window.setUp = setUp;
-        frame.add(viewer.canvas(), BorderLayout.CENTER);
+        java.awt.Component surface = window.surface();
+        frame.add(surface, BorderLayout.CENTER);
         if (notice != null) {
             Label label = new Label(notice, Label.CENTER);
             frame.add(label, BorderLayout.SOUTH);
@@ -89,19 +105,19 @@ public final class ViewerWindow {
         }
         Cursor blank = Toolkit.getDefaultToolkit().createCustomCursor(new BufferedImage(16, 16, BufferedImage.TYPE_INT_ARGB), new Point(), "none");
         frame.setCursor(blank);
-        viewer.canvas().setCursor(blank);
+        surface.setCursor(blank);
         GraphicsDevice screen = GraphicsEnvironment.getLocalGraphicsEnvironment().getDefaultScreenDevice();
         window.addKioskMenu();
         if (screen.isFullScreenSupported()) {
             frame.addWindowListener(window.closer());
-            window.controls = LightControls.attach(viewer, window::close);
+            window.controls = LightControls.attach(viewer, surface, window::close);
             setUp.accept(window.controls);
             screen.setFullScreenWindow(frame);
         } else {
             frame.setBounds(screen.getDefaultConfiguration().getBounds());
             window.show();
         }
-        viewer.canvas().requestFocus();
+        surface.requestFocus();
         return window;
     }
 
@@ -110,21 +126,22 @@ public final class ViewerWindow {
         kioskMenu = new java.awt.PopupMenu("TRePS");
         kioskMenu.add(modeMenu());
         kioskMenu.add(varnishMenu());
-        viewer.canvas().add(kioskMenu);
-        viewer.canvas().addKeyListener(new java.awt.event.KeyAdapter() {
+        java.awt.Component surface = surface();
+        surface.add(kioskMenu);
+        surface.addKeyListener(new java.awt.event.KeyAdapter() {
             @Override public void keyPressed(KeyEvent e) {
                 if (e.getKeyCode() == KeyEvent.VK_F10 || e.getKeyCode() == KeyEvent.VK_CONTEXT_MENU)
-                    kioskMenu.show(viewer.canvas(), viewer.canvas().getWidth() / 2, viewer.canvas().getHeight() / 2);
+                    kioskMenu.show(surface, surface.getWidth() / 2, surface.getHeight() / 2);
             }
         });
     }
 
     private void show() {
         frame.addWindowListener(closer());
-        controls = LightControls.attach(viewer, this::close);
+        controls = LightControls.attach(viewer, surface(), this::close);
         setUp.accept(controls);
         frame.setVisible(true);
-        viewer.canvas().requestFocus();
+        surface().requestFocus();
     }
 
     private WindowAdapter closer() {
@@ -216,6 +233,13 @@ public final class ViewerWindow {
         if (closed.getCount() == 0) return;
         GraphicsDevice screen = GraphicsEnvironment.getLocalGraphicsEnvironment().getDefaultScreenDevice();
         if (screen.getFullScreenWindow() == frame) screen.setFullScreenWindow(null);
+        if (scaled != null) {
+            try {
+                scaled.close();   // no frame may be under way while the universe goes
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
+        }
         viewer.close();
         frame.dispose();
         closed.countDown();

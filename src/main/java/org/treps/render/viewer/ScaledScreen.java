@@ -1,0 +1,232 @@
+package org.treps.render.viewer;
+
+import java.awt.Canvas;
+import java.awt.Color;
+import java.awt.Graphics;
+import java.awt.Graphics2D;
+import java.awt.RenderingHints;
+import java.awt.Toolkit;
+import java.awt.image.BufferedImage;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.atomic.AtomicLong;
+import org.treps.render.Ssim;
+
+/**
+ * Shows an off-screen viewer's frames in a plain AWT canvas, drawn smaller than the canvas when frames run late and
+ * scaled up (bilinear) to fill it. Java 3D cannot draw an on-screen Canvas3D below its component's size and X11 has no
+ * drawable scaling, so a smaller frame has to be an off-screen one. One thread, "treps-scaled-render", draws: a frame
+ * whenever the viewer wants one (a light sweep or a polled source: frame after frame; a new head position, a key: one),
+ * at the scale a {@link RenderScale} picks from the frame times, or at a fixed scale; a view that rests for
+ * {@link #REST_NANOS} at a reduced scale gets one full-size frame. {@link #framesShown()} counts frames put on the
+ * screen, which is what {@link FrameCounter} reports for the viewer from then on.
+ * <p>
+ * {@link #close()} stops the thread and waits for its frame to finish: it must come before the viewer closes, since a
+ * frame drawn while Java 3D tears the context down is what crashed llvmpipe (docs/decisions/kiosk-stops-the-renderer-first.md).
+ */
+public final class ScaledScreen implements AutoCloseable {
+    /** How long the view must stay unchanged before a reduced frame is drawn again at full size. */
+    static final long REST_NANOS = 300_000_000L;
+    /** The frame rate the automatic scale aims at. */
+    public static final double TARGET_FPS = 30;
+
+    private final CanvasViewer viewer;
+    private final RenderScale auto;
+    private final double fixed;
+    private final Surface surface = new Surface();
+    private final Thread thread;
+    private final Object signal = new Object();
+    private final AtomicLong shown = new AtomicLong();
+    private boolean wanted = true, stopping;
+    private CompletableFuture<Quality> qualityAsked;
+    private volatile double scaleShown = 1;
+    private volatile BufferedImage last;
+    private int bufferW, bufferH;
+    private double windowAspect = Double.NaN;
+    private long lastFrameAt;
+
+    /** What a frame at a reduced scale loses: SSIM of its luminance, scaled up, against a full-size frame of the same view. */
+    public record Quality(double scale, double ssim) {}
+
+    private ScaledScreen(CanvasViewer viewer, RenderScale auto, double fixed) {
+        if (!viewer.canvas().isOffScreen()) throw new IllegalArgumentException("a scaled screen shows an off-screen viewer (Canvases.offScreen)");
+        this.viewer = viewer;
+        this.auto = auto;
+        this.fixed = fixed;
+        surface.setBackground(Color.BLACK);
+        viewer.whenFrameWanted(this::want);
+        viewer.countFramesBy(shown::get);
+        surface.addComponentListener(new java.awt.event.ComponentAdapter() {
+            @Override public void componentResized(java.awt.event.ComponentEvent e) { want(); }
+        });
+        thread = new Thread(this::run, "treps-scaled-render");
+        thread.setDaemon(true);
+        thread.start();
+    }
+
+    /** Frames at the scale that holds {@link #TARGET_FPS}, full size when the view rests. */
+    public static ScaledScreen auto(CanvasViewer viewer) { return auto(viewer, new RenderScale(TARGET_FPS)); }
+
+    /** Frames at the scale {@code scale} decides (tests give it a frame rate no frame can keep). */
+    static ScaledScreen auto(CanvasViewer viewer, RenderScale scale) { return new ScaledScreen(viewer, scale, 1); }
+
+    /** Every frame at {@code scale} (0 < scale <= 1) of the screen's size. */
+    public static ScaledScreen fixed(CanvasViewer viewer, double scale) {
+        if (!(scale > 0 && scale <= 1)) throw new IllegalArgumentException("a render scale must be in (0, 1], was " + scale);
+        return new ScaledScreen(viewer, null, scale);
+    }
+
+    /** The component to put in a window: the frames fill it, and the keys and the mouse go to it. */
+    public Canvas component() { return surface; }
+
+    /** Frames put on the screen so far. */
+    public long framesShown() { return shown.get(); }
+
+    /** The scale of the frame shown last. */
+    public double scale() { return scaleShown; }
+
+    /** Whether the render thread still runs (until {@link #close()}). */
+    public boolean drawing() { return thread.isAlive(); }
+
+    /** Whether the scale follows the frame times ({@link #auto}). */
+    public boolean automatic() { return auto != null; }
+
+    /**
+     * The frame as it is shown now, at the scale of the moment, against a full-size frame of the same view (the render
+     * thread draws both between two frames, with the view's work held for them). Completes once drawn.
+     */
+    public CompletableFuture<Quality> quality() {
+        synchronized (signal) {
+            if (qualityAsked == null) qualityAsked = new CompletableFuture<>();
+            signal.notifyAll();
+            return qualityAsked;
+        }
+    }
+
+    private void want() {
+        synchronized (signal) {
+            wanted = true;
+            signal.notifyAll();
+        }
+    }
+
+    private void run() {
+        try {
+            while (true) {
+                boolean rest;
+                CompletableFuture<Quality> q;
+                synchronized (signal) {
+                    while (true) {
+                        if (stopping) return;
+                        if (wanted || qualityAsked != null || viewer.freeRuns() && surface.isShowing()) { rest = false; break; }
+                        long restIn = lastFrameAt + REST_NANOS - System.nanoTime();
+                        if (scaleShown < 1 && restIn <= 0) { rest = true; break; }
+                        // a free-running view before the window shows, or a rest to come: look again soon
+                        signal.wait(scaleShown < 1 ? Math.max(1, restIn / 1_000_000) : 100);
+                    }
+                    wanted = false;
+                    q = qualityAsked;
+                    qualityAsked = null;
+                }
+                if (q != null) { measure(q); continue; }
+                if (rest && auto != null) auto.rest();
+                draw(rest ? 1 : auto != null ? auto.scale() : fixed, !rest);
+            }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+
+    /** One frame at {@code scale}, shown; its time goes to the automatic scale when {@code timed}. */
+    private void draw(double scale, boolean timed) {
+        int w = surface.getWidth(), h = surface.getHeight();
+        if (w <= 0 || h <= 0) return;   // not laid out yet: the resize asks again
+        long start = System.nanoTime();
+        BufferedImage image = render(w, h, scale, true);
+        show(image, w, h);
+        lastFrameAt = System.nanoTime();
+        shown.incrementAndGet();
+        scaleShown = scale;
+        if (timed && auto != null) auto.frameTook(lastFrameAt - start);
+    }
+
+    private BufferedImage render(int w, int h, double scale, boolean frameWork) {
+        // the true window's frustum is the screen's, whatever the buffer of the moment
+        double aspect = (double) h / w;
+        if (aspect != windowAspect) {
+            windowAspect = aspect;
+            viewer.setWindowAspect(aspect);
+        }
+        int bw = Math.max(1, (int) Math.round(w * scale)), bh = Math.max(1, (int) Math.round(h * scale));
+        if (bw != bufferW || bh != bufferH) {
+            Canvases.resizeOffScreen(viewer.canvas(), bw, bh);
+            bufferW = bw;
+            bufferH = bh;
+        }
+        BufferedImage image = frameWork ? viewer.renderOffScreen() : viewer.renderAgain();
+        last = image;
+        return image;
+    }
+
+    private void show(BufferedImage image, int w, int h) {
+        Graphics g = surface.getGraphics();
+        if (g == null) return;
+        try {
+            paintScaled((Graphics2D) g, image, w, h);
+        } finally {
+            g.dispose();
+        }
+        Toolkit.getDefaultToolkit().sync();   // the frame is on the X server, not queued: a frame counted is a frame shown
+    }
+
+    private static void paintScaled(Graphics2D g, BufferedImage image, int w, int h) {
+        if (image.getWidth() != w || image.getHeight() != h)
+            g.setRenderingHint(RenderingHints.KEY_INTERPOLATION, RenderingHints.VALUE_INTERPOLATION_BILINEAR);
+        g.drawImage(image, 0, 0, w, h, null);
+    }
+
+    /** Draws the view as it stands at the scale of the moment and at full size (two frames each: the first may show the state before) and compares. */
+    private void measure(CompletableFuture<Quality> q) {
+        try {
+            int w = surface.getWidth(), h = surface.getHeight();
+            double scale = scaleShown;
+            render(w, h, scale, false);
+            BufferedImage small = copy(render(w, h, scale, false));
+            render(w, h, 1, false);
+            BufferedImage full = render(w, h, 1, false);
+            BufferedImage up = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
+            Graphics2D g = up.createGraphics();
+            paintScaled(g, small, w, h);
+            g.dispose();
+            q.complete(new Quality(scale, Ssim.of(up, full)));
+        } catch (RuntimeException e) {
+            q.completeExceptionally(e);
+        }
+    }
+
+    private static BufferedImage copy(BufferedImage image) {
+        BufferedImage c = new BufferedImage(image.getWidth(), image.getHeight(), BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = c.createGraphics();
+        g.drawImage(image, 0, 0, null);
+        g.dispose();
+        return c;
+    }
+
+    /** Stops drawing; returns once the frame under way (if any) has finished. Safe to call twice. */
+    @Override public void close() throws InterruptedException {
+        synchronized (signal) {
+            stopping = true;
+            signal.notifyAll();
+        }
+        if (Thread.currentThread() != thread) thread.join(5000);
+    }
+
+    /** The canvas the frames are shown in; it repaints the last frame when X asks (an expose) and never clears first. */
+    private final class Surface extends Canvas {
+        @Override public void update(Graphics g) { paint(g); }
+
+        @Override public void paint(Graphics g) {
+            BufferedImage image = last;
+            if (image != null) paintScaled((Graphics2D) g, image, getWidth(), getHeight());
+        }
+    }
+}
