@@ -44,6 +44,17 @@ public final class ScaledScreen implements AutoCloseable {
     private double windowAspect = Double.NaN;
     private long lastFrameAt;
 
+    /** Hears each frame shown, on the render thread: when its frame work began (offsets taken) and when it was on screen. */
+    @FunctionalInterface
+    public interface FrameShown {
+        void shown(long startedNanos, long shownNanos, double scale);
+    }
+
+    private volatile FrameShown frameShown = (a, b, c) -> {};
+
+    /** {@code listener} hears every frame shown from now on (a latency benchmark); it must be quick. */
+    public void onFrameShown(FrameShown listener) { frameShown = java.util.Objects.requireNonNull(listener); }
+
     /** What a frame at a reduced scale loses: SSIM of its luminance, scaled up, against a full-size frame of the same view. */
     public record Quality(double scale, double ssim) {}
 
@@ -146,6 +157,7 @@ public final class ScaledScreen implements AutoCloseable {
         lastFrameAt = System.nanoTime();
         shown.incrementAndGet();
         scaleShown = scale;
+        frameShown.shown(start, lastFrameAt, scale);
         if (timed && auto != null) auto.frameTook(lastFrameAt - start);
     }
 

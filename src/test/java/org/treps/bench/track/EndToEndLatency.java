@@ -24,6 +24,7 @@ import org.treps.render.Relief;
 import org.treps.render.ReliefMaps;
 import org.treps.render.Shading;
 import org.treps.render.viewer.CanvasViewer;
+import org.treps.render.viewer.ScaledScreen;
 import org.treps.render.viewer.ViewerOffset;
 import org.treps.render.viewer.ViewerWindow;
 import org.treps.render.viewer.Viewers;
@@ -54,7 +55,9 @@ import org.treps.ui.TrackedView;
  * </ul>
  * Events superseded before any frame took them are counted, not timed. Run under Xvfb (or a desktop):
  * <pre>xvfb-run -a -s "-screen 0 1920x1080x24" java -cp target/test-classes:target/classes:$(cat cp.txt) \
- *     org.treps.bench.track.EndToEndLatency [seconds [width height [replay [free-run]]]]</pre>
+ *     org.treps.bench.track.EndToEndLatency [seconds [width height [replay [free-run|scaled]]]]</pre>
+ * {@code scaled} shows an off-screen viewer's frames through the kiosk's {@link ScaledScreen} (--render-scale auto) in a
+ * full-screen kiosk window (the size given is then the screen's); "rendered" is then when the frame was on screen.
  */
 public final class EndToEndLatency {
     /** A Canvas3D that notes when each frame's rendering begins and when its swap ends. */
@@ -74,6 +77,7 @@ public final class EndToEndLatency {
         int width = args.length > 2 ? Integer.parseInt(args[1]) : 1280, height = args.length > 2 ? Integer.parseInt(args[2]) : 720;
         String replay = args.length > 3 ? args[3] : "walk_across";
         boolean freeRun = args.length > 4 && args[4].equals("free-run");   // the kiosk before event-driven frames
+        boolean scaled = args.length > 4 && args[4].equals("scaled");   // the kiosk's --render-scale auto
         OpenCv.load();
         Path folder = Path.of(EndToEndLatency.class.getResource("/track/" + replay + "/truth.csv").toURI()).getParent();
 
@@ -108,11 +112,17 @@ public final class EndToEndLatency {
         NormalMap normals = new NormalMapFilter(NormalMapFilter.Method.FOUR_CROSS, 8, Edges.CLAMP, YAxis.UP).normals(heights);
         RgbaImage colour = gradient(cw, ch);
         ReliefMaps relief = ReliefMaps.bake(heights, 8);
-        TimedCanvas canvas = new TimedCanvas();
         AtomicReference<ViewerWindow> window = new AtomicReference<>();
-        EventQueue.invokeAndWait(() -> window.set(ViewerWindow.open(Viewers.create(Shading.PHONG, canvas, colour, normals, relief,
-                Relief.DEFAULT, Lighting.defaults().withLight(Light.white(0.2, 0.3, 0.4)), n -> {}), "latency", width, height)));
-        CanvasViewer viewer = window.get().viewer();
+        TimedCanvas timed = scaled ? null : new TimedCanvas();
+        Canvas3D drawn = scaled ? org.treps.render.viewer.Canvases.offScreen(width, height) : timed;
+        CanvasViewer viewer = Viewers.create(Shading.PHONG, drawn, colour, normals, relief, Relief.DEFAULT,
+                Lighting.defaults().withLight(Light.white(0.2, 0.3, 0.4)), n -> {});
+        ScaledScreen screen = scaled ? ScaledScreen.auto(viewer) : null;
+        List<long[]> frames = timed != null ? timed.swaps : java.util.Collections.synchronizedList(new ArrayList<>());   // {frame begins, on screen}
+        if (screen != null) screen.onFrameShown((begun, shown, scale) -> frames.add(new long[] {begun, shown}));
+        EventQueue.invokeAndWait(() -> window.set(screen == null ? ViewerWindow.open(viewer, "latency", width, height)
+                : ViewerWindow.kiosk(viewer, screen, "latency", null, c -> {})));
+        java.awt.Component canvas = screen != null ? screen.component() : timed;
         // the kiosk's source (TrackedView.follow), noting when the viewer first takes each event
         java.util.function.Function<TrackingEvent, ViewerOffset> map =
                 e -> TrackedView.window(e, settings, canvas.getHeight() / (double) Math.max(1, canvas.getWidth()));
@@ -123,13 +133,14 @@ public final class EndToEndLatency {
         };
         viewer.setViewerOffsetSource(source, TrackedView.WINDOW);
         Thread.sleep(3000);   // first frames, shader compiles
-        canvas.swaps.clear();
+        frames.clear();
         long start = System.nanoTime();
         tracker.start();
         Thread.sleep((long) (seconds * 1000));
         tracker.stop();
         List<long[]> swaps;
-        synchronized (canvas.swaps) { swaps = new ArrayList<>(canvas.swaps); }
+        synchronized (frames) { swaps = new ArrayList<>(frames); }
+        double lastScale = screen != null ? screen.scale() : 1;
         EventQueue.invokeAndWait(() -> window.get().close());
 
         List<Double> detect = new ArrayList<>(), late = new ArrayList<>(), toTaken = new ArrayList<>(), toSwap = new ArrayList<>();
@@ -156,7 +167,8 @@ public final class EndToEndLatency {
         double[] frameMs = new double[Math.max(0, swaps.size() - 1)];
         for (int i = 1; i < swaps.size(); i++) frameMs[i - 1] = (swaps.get(i)[1] - swaps.get(i - 1)[1]) / 1e6;
         System.out.printf(Locale.ROOT, "# %s replay '%s' at 30 fps, %.0f s; viewer %dx%d window, canvas %dx%d, Phong + shadows + AO, true window, %s%n",
-                java.time.Instant.now(), replay, seconds, width, height, cw, ch, freeRun ? "free-running (polled)" : "event-driven frames");
+                java.time.Instant.now(), replay, seconds, width, height, cw, ch, freeRun ? "free-running (polled)"
+                : scaled ? "event-driven frames, render scale auto (last " + lastScale + ")" : "event-driven frames");
         System.out.printf(Locale.ROOT, "tracker events %d (%.1f /s), superseded before any frame took them %d; rendered frames %d (%.1f /s), frame interval median %.1f ms%n",
                 events, events / seconds, superseded, swaps.size(), swaps.size() / run, median(frameMs));
         System.out.println("| stage | median ms | 95th percentile ms | max ms |");
