@@ -3,8 +3,9 @@ package org.treps.render.viewer;
 import java.util.Arrays;
 
 /**
- * Decides the scale a frame is drawn at, from the times the last frames took: smaller when they run late for the frame
- * budget, larger again when they come well within it, full size when the view rests. Pure arithmetic, no clock and no
+ * Decides the scale a moving view's frames are drawn at, from the times the last frames took: smaller when they run
+ * late for the frame budget, larger again when they come well within it (a resting view's one full-size frame is the
+ * screen's business, {@link ScaledScreen}, and is not timed here). Pure arithmetic, no clock and no
  * GL of its own, so that its decisions can be tested on made-up times. Not thread-safe: one render thread owns it.
  * <p>
  * A frame's cost on a CPU rasteriser goes with its pixel count, the square of the scale, so a late run is corrected in
@@ -57,11 +58,5 @@ public final class RenderScale {
         }
         scale = Math.max(min, Math.round(scale / STEP) * STEP);   // on the grid: 0.4 + 0.05 x 3 is 0.55, not 0.5499999
         return scale;
-    }
-
-    /** The view rests: the next frame is drawn at full size, and the measuring starts afresh. */
-    public void rest() {
-        scale = MAX;
-        count = 0;
     }
 }

@@ -17,7 +17,7 @@ import org.treps.render.Ssim;
  * drawable scaling, so a smaller frame has to be an off-screen one. One thread, "treps-scaled-render", draws: a frame
  * whenever the viewer wants one (a light sweep or a polled source: frame after frame; a new head position, a key: one),
  * at the scale a {@link RenderScale} picks from the frame times, or at a fixed scale; a view that rests for
- * {@link #REST_NANOS} at a reduced scale gets one full-size frame. {@link #framesShown()} counts frames put on the
+ * {@link #REST_NANOS} at a reduced scale gets one full-size frame, after which moving frames go on at the reduced scale. {@link #framesShown()} counts frames put on the
  * screen, which is what {@link FrameCounter} reports for the viewer from then on.
  * <p>
  * {@link #close()} stops the thread and waits for its frame to finish: it must come before the viewer closes, since a
@@ -139,7 +139,8 @@ public final class ScaledScreen implements AutoCloseable {
                     qualityAsked = null;
                 }
                 if (q != null) { measure(q); continue; }
-                if (rest && auto != null) auto.rest();
+                // the resting frame is drawn at full size but leaves the automatic scale where it was: when the view moves
+                // again its frames come at once at the scale that kept time, not after re-learning it from full size
                 draw(rest ? 1 : auto != null ? auto.scale() : fixed, !rest);
             }
         } catch (InterruptedException e) {

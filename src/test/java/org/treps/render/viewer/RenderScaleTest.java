@@ -80,14 +80,6 @@ class RenderScaleTest {
         assertThat(r.scale()).isEqualTo(1.0);
     }
 
-    @Test void restingGoesBackToFullSize() {
-        RenderScale r = new RenderScale(30);
-        run(r, cost(5, 90), 60);
-        assertThat(r.scale()).isLessThan(1.0);
-        r.rest();
-        assertThat(r.scale()).isEqualTo(1.0);
-    }
-
     @Test void scalesStayOnTheGrid() {
         RenderScale r = new RenderScale(30);
         for (double s : run(r, cost(3, 70), 200)) {

@@ -127,6 +127,11 @@ class ScaledScreenTest {
         viewer.setLightSweep(null);
         await(() -> screen.scale() == 1.0, "a full-size frame once the view rests");
         assertThat(viewer.canvas().getOffScreenBuffer().getWidth()).isEqualTo(W);
+        // moving again: at once at the scale that kept time, not from full size
+        long rested = screen.framesShown();
+        viewer.setLightSweep(LightSweep.ellipse(Light.white(0.3, 0.3, 0.6), 4));
+        await(() -> screen.framesShown() > rested, "a frame of the new sweep");
+        assertThat(screen.scale()).isEqualTo(RenderScale.MIN);
     }
 
     @Test void theTrueWindowsEyeUsesTheWindowsAspectWhateverTheBuffer() throws Exception {
