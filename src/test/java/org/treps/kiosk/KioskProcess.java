@@ -45,6 +45,11 @@ final class KioskProcess implements AutoCloseable {
      * the state folder as ./treps does (a crash anywhere leaves an hs_err file under {@code dir}).
      */
     static KioskProcess start(Path dir, Path sample, String... jvmOptions) throws IOException {
+        return start(dir, sample, List.of(), jvmOptions);
+    }
+
+    /** As above, with {@code kioskOptions} after the kiosk's usual ones (e.g. --render-scale auto). */
+    static KioskProcess start(Path dir, Path sample, List<String> kioskOptions, String... jvmOptions) throws IOException {
         Path frames = Files.createDirectories(dir.resolve("frames"));
         try (Stream<Path> files = Files.list(Path.of("src/test/resources/track/moving"))) {
             for (Path f : files.toList()) Files.copy(f, frames.resolve(f.getFileName()));
@@ -58,6 +63,7 @@ final class KioskProcess implements AutoCloseable {
                 "kiosk", sample.toString(), "--replay", frames.toString(), "--loop", "--locked",
                 "--settings", dir.resolve("no-camera.properties").toString(), "--status-file", dir.resolve("status/kiosk.json").toString(),
                 "--status-every", "1"));
+        cmd.addAll(kioskOptions);
         ProcessBuilder pb = new ProcessBuilder(cmd).directory(dir.toFile()).redirectErrorStream(true).redirectOutput(dir.resolve("kiosk-output.txt").toFile());
         // what ./treps sets for a kiosk
         pb.environment().put("OPENCV_LOG_LEVEL", "ERROR");
