@@ -9,16 +9,16 @@ import java.util.Arrays;
  * GL of its own, so that its decisions can be tested on made-up times. Not thread-safe: one render thread owns it.
  * <p>
  * A frame's cost on a CPU rasteriser goes with its pixel count, the square of the scale, so a late run is corrected in
- * one step to the scale that should just fit ({@link #AIM} of the budget); a quick run climbs one {@link #STEP} at a
- * time. Between {@link #CLIMB_BELOW} and 1 of the budget nothing changes (the hysteresis: one step up from a scale that
- * fits costs at most about 1.3x, which stays under the budget from below 0.6). Each decision waits for
+ * one step to the scale that should just fit ({@link #AIM} of the budget); a run that would still fit the aim one
+ * {@link #STEP} larger climbs that step. Between the aim and the budget nothing changes (the hysteresis), so the scale
+ * settles on the largest one that keeps time: the best picture the budget allows. Each decision waits for
  * {@link #WINDOW} frames at the scale of the moment, and reads their median, so one stall (a GC, another process)
  * moves nothing.
  */
 public final class RenderScale {
     public static final double MIN = 0.4, MAX = 1.0, STEP = 0.05;
     static final int WINDOW = 6;
-    static final double AIM = 0.85, CLIMB_BELOW = 0.6;
+    static final double AIM = 0.85;
 
     private final double budgetNanos, min;
     private final long[] times = new long[WINDOW];
@@ -38,6 +38,8 @@ public final class RenderScale {
         this.min = min;
     }
 
+    private static double sq(double v) { return v * v; }
+
     /** The scale to draw the next frame at, {@code min}..1. */
     public double scale() { return scale; }
 
@@ -53,8 +55,8 @@ public final class RenderScale {
             double fits = scale * Math.sqrt(AIM * budgetNanos / median);
             // at least one step down: a run just over the budget must not sit there for good
             scale = Math.max(min, Math.min(scale - STEP, Math.floor(fits / STEP + 1e-9) * STEP));
-        } else if (median < CLIMB_BELOW * budgetNanos) {
-            scale = Math.min(MAX, scale + STEP);
+        } else if (scale < MAX && median * sq((scale + STEP) / scale) < AIM * budgetNanos) {
+            scale = Math.min(MAX, scale + STEP);   // one step up should still fit the aim: no step that would run late
         }
         scale = Math.max(min, Math.round(scale / STEP) * STEP);   // on the grid: 0.4 + 0.05 x 3 is 0.55, not 0.5499999
         return scale;

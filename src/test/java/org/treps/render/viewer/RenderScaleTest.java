@@ -35,8 +35,19 @@ class RenderScaleTest {
         double settled = scales.get(scales.size() - 1);
         assertThat(settled).isLessThan(1.0);
         assertThat(cost.applyAsLong(settled)).isLessThanOrEqualTo(1_000_000_000L / 30);
-        // and no tighter than it must be: one step up would be late or nearly so
-        assertThat(cost.applyAsLong(settled + RenderScale.STEP)).isGreaterThan((long) (RenderScale.CLIMB_BELOW * 1e9 / 30));
+        // and no smaller than it must be: one step up would not fit the aim
+        assertThat(cost.applyAsLong(settled + RenderScale.STEP)).isGreaterThan((long) (RenderScale.AIM * 1e9 / 30));
+    }
+
+    @Test void quickFramesClimbToTheLargestScaleThatKeepsTime() {
+        RenderScale r = new RenderScale(30, 0.4);
+        DoubleToLongFunction cost = cost(0, 60);   // all per pixel: 60 ms at full size
+        run(r, cost(0, 400), 30);
+        assertThat(r.scale()).isEqualTo(0.4);
+        List<Double> scales = run(r, cost, 200);
+        double settled = scales.get(scales.size() - 1);
+        assertThat(settled).isEqualTo(0.65);   // 25.4 ms; 0.7 would be 29.4 ms, over 85 % of 33.3
+        assertThat(scales.subList(100, 200)).containsOnly(settled);
     }
 
     @Test void aSettledScaleStaysPut() {
