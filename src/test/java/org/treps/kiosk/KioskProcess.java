@@ -48,6 +48,11 @@ final class KioskProcess implements AutoCloseable {
         return start(dir, sample, Path.of("src/test/resources/track/moving"), List.of(), jvmOptions);
     }
 
+    /** As above, with {@code kioskOptions} after the kiosk's usual ones (e.g. --render-scale auto). */
+    static KioskProcess start(Path dir, Path sample, List<String> kioskOptions, String... jvmOptions) throws IOException {
+        return start(dir, sample, Path.of("src/test/resources/track/moving"), kioskOptions, jvmOptions);
+    }
+
     /** As above, replaying a copy of {@code replay}'s PNG frames, with {@code kioskOptions} after the usual ones. */
     static KioskProcess start(Path dir, Path sample, Path replay, List<String> kioskOptions, String... jvmOptions) throws IOException {
         Path frames = Files.createDirectories(dir.resolve("frames"));
