@@ -17,7 +17,7 @@ import java.util.Map;
 /**
  * The one way TRePS reads and writes JSON (view states, the kiosk's status, Relight's info.json, a GLB's JSON chunk):
  * plain trees of {@link Map} (keys in insertion order), {@link List}, String, Number, Boolean and null, through Gson's
- * streaming reader and writer, so escapes (quotes, control characters, \\uXXXX) are the library's, not ours.
+ * streaming reader and writer, so escapes (quotes, control characters, \\u escapes) are the library's, not ours.
  */
 public final class Json {
     private Json() {}

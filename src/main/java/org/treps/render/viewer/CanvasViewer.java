@@ -444,47 +444,16 @@ public abstract class CanvasViewer implements AutoCloseable {
 
     private synchronized void applyOffset(ViewerOffset o) {
         appliedOffset = o;
-        HeadCoupling how = drive.coupling();
-        View view = universe.getViewer().getView();
-        double nominal = HALF_WIDTH / Math.tan(view.getFieldOfView() / 2);
-        // a tracker that knows the eye's distance (a true window) moves the eye in depth too
-        double eyeDistance = Double.isNaN(o.z()) ? nominal : o.z() * 2 * HALF_WIDTH;
-        if (how.offAxis()) {
-            tilt.setTransform(new Transform3D());
-            // before the window is laid out the canvas has no size: the painting's own aspect until it has
-            double windowAspect = !Double.isNaN(this.windowAspect) ? this.windowAspect
-                    : canvas.getWidth() > 0 && canvas.getHeight() > 0 ? (double) canvas.getHeight() / canvas.getWidth() : space.aspect();
-            WindowProjection.apply(view, o, windowAspect, eyeDistance, nominal);
-            trackedEye = WindowProjection.eyeOnCanvas(o, windowAspect, space.aspect(), eyeDistance);
-        } else {
-            trackedEye = null;
-            view.setCompatibilityModeEnable(false);
-            double max = Math.toRadians(how.maxAngleDegrees());
-            Transform3D ry = new Transform3D(), rx = new Transform3D();
-            ry.rotY(-o.x() * max);   // viewer to the right: the canvas turns its face to the left of the line of sight
-            rx.rotX(-o.y() * max);   // viewer lower: the canvas faces upward
-            ry.mul(rx);
-            tilt.setTransform(ry);
-        }
+        // before the window is laid out the canvas has no size: the painting's own aspect until it has
+        double aspect = !Double.isNaN(windowAspect) ? windowAspect
+                : canvas.getWidth() > 0 && canvas.getHeight() > 0 ? (double) canvas.getHeight() / canvas.getWidth() : space.aspect();
+        trackedEye = HeadPose.apply(o, drive.coupling(), universe.getViewer().getView(), tilt, aspect, space.aspect());
         lighting = withViewerOffset(roomLight.lit(userLighting), o);
         applyLighting(lighting);
     }
 
-    /**
-     * The shading's viewer follows the head: the eye's position relative to the (possibly tilted) canvas. Off-axis it
-     * is the tracked eye itself, the one the parallax and the window's frustum use, so that the highlights are seen
-     * from where the relief is (the CPU reference and OSMesa take the parallax eye as the viewer too).
-     */
     private Lighting withViewerOffset(Lighting l, ViewerOffset o) {
-        Relief.Eye eye = trackedEye;
-        HeadCoupling coupling = drive.coupling();
-        if (coupling.offAxis() && eye != null) return l.withViewer(eye.x(), eye.y(), eye.z());
-        if (o.equals(ViewerOffset.CENTRE)) return l;
-        double z = l.viewerZ();
-        double max = Math.toRadians(coupling.maxAngleDegrees());
-        double dx = coupling.offAxis() ? o.x() * 0.5 : z * Math.tan(o.x() * max);
-        double dy = coupling.offAxis() ? o.y() * 0.5 : z * Math.tan(o.y() * max) / space.aspect();
-        return l.withViewer(0.5 + dx, 0.5 + dy, z);
+        return HeadPose.lighting(l, o, drive.coupling(), trackedEye, space.aspect());
     }
 
     @Override public void close() {
