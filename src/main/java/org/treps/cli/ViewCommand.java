@@ -68,9 +68,9 @@ final class ViewCommand implements Callable<Integer> {
                 viewer.setViewerOffsetSource(head, coupling);
                 Consumer<String> off = failure -> {
                     viewer.setViewerOffsetSource(null, coupling);
-                    say(err, trackingOff(failure, MOUSE));
+                    say(err, TrackedViewerOffset.trackingOff(failure, MOUSE));
                 };
-                String failure = head.start(CAMERA_WAIT_SECONDS, off);
+                String failure = head.start(TrackedViewerOffset.CAMERA_WAIT_SECONDS, off);
                 if (failure != null) off.accept(failure);
             }
             // F5 writes the state and a PNG beside it: never over what this viewer shows or reads
@@ -91,19 +91,7 @@ final class ViewCommand implements Callable<Integer> {
         return Main.OK;
     }
 
-    /** How long a command waits for the camera's first frame before it opens the window anyway. */
-    static final double CAMERA_WAIT_SECONDS = 3;
-
     private static final String MOUSE = "the mouse moves the light";
-
-    /**
-     * The tracker's one-line failure ending in what happens instead: "No camera found at index 0; head tracking is
-     * off, the mouse moves the light".
-     */
-    static String trackingOff(String failure, String instead) {
-        int cut = failure.indexOf("; head tracking is off");
-        return (cut >= 0 ? failure.substring(0, cut) : failure) + "; head tracking is off, " + instead;
-    }
 
     static void say(PrintWriter err, String line) {
         err.println("treps: " + line);

@@ -16,9 +16,6 @@ import org.treps.render.viewer.ViewerWindow;
  */
 public record KioskRun(boolean locked, KioskLock.Chord chord, double sweepSeconds, double retrySeconds, long statusEveryMillis,
                        Double exitAfter) {
-    /** How long {@link #run} waits for the camera's first frame before the window opens with the light sweeping. */
-    public static final double CAMERA_WAIT_SECONDS = 3;
-
     /**
      * Shows {@code viewer} full screen driven by {@code head} until the run ends; returns why it ended ("window
      * closed", "exit chord ctrl+alt+Q"). The viewer, the tracker and the window are all stopped when it returns.
@@ -43,7 +40,7 @@ public record KioskRun(boolean locked, KioskLock.Chord chord, double sweepSecond
         shutdown.add(KioskShutdown.Stage.SCREEN, viewer);
         // the render thread stops with the drivers, before the window and the universe: no frame under the teardown
         if (scaled != null) shutdown.add(KioskShutdown.Stage.DRIVERS, scaled);
-        String notice = session.start(CAMERA_WAIT_SECONDS);
+        String notice = session.start(TrackedViewerOffset.CAMERA_WAIT_SECONDS);
         // Esc or a close request (unlocked) closes the window and viewer on the event thread; the rest stops below
         // F5 saves a view state and snapshot even here (staff with a keyboard): never over an input, the log or the status
         ViewerWindow w = ViewerWindow.kiosk(viewer, scaled, "TRePS kiosk", notice == null ? null : notice + (locked ? "" : " Esc exits."), controls -> {
@@ -98,11 +95,4 @@ public record KioskRun(boolean locked, KioskLock.Chord chord, double sweepSecond
         java.util.concurrent.CompletableFuture.delayedExecutor((long) (seconds * 1000), java.util.concurrent.TimeUnit.MILLISECONDS)
                 .execute(() -> stopQuietly(shutdown, "window closed"));
     }
-
-    /** The kiosk's line when tracking fails: what failed, then what the picture does instead. */
-    static String trackingOff(String failure, String instead) {
-        int cut = failure.indexOf("; head tracking is off");
-        return (cut >= 0 ? failure.substring(0, cut) : failure) + "; head tracking is off, " + instead;
-    }
-
 }

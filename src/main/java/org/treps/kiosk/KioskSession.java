@@ -104,7 +104,7 @@ final class KioskSession implements SelfHealingTracker.Listener, AutoCloseable {
         viewer.roomLight().show(null);   // no frames, no room: the sweep shows instead
         sweep();
         status.tracking(false);
-        String line = KioskRun.trackingOff(why, SWEEP);
+        String line = TrackedViewerOffset.trackingOff(why, SWEEP);
         if (firstNotice == null) firstNotice = line;
         log.warn(line);
         writeStatus();

@@ -92,5 +92,17 @@ public final class TrackedViewerOffset implements ViewerOffset.Notifying, AutoCl
         }
     }
 
+    /** How long `view` and `kiosk` wait for the camera's first frame before the window opens anyway. */
+    public static final double CAMERA_WAIT_SECONDS = 3;
+
+    /**
+     * The tracker's one-line failure ending in what happens instead: "No camera found at index 0; head tracking is
+     * off, the mouse moves the light".
+     */
+    public static String trackingOff(String failure, String instead) {
+        int cut = failure.indexOf("; head tracking is off");
+        return (cut >= 0 ? failure.substring(0, cut) : failure) + "; head tracking is off, " + instead;
+    }
+
     @Override public void close() { tracker.close(); }
 }
