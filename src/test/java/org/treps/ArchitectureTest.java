@@ -23,6 +23,8 @@ class ArchitectureTest {
             // compose.relief (horizon-map bake, ambient occlusion, relief depth) is pure math on a HeightMap, shared by
             // render and `build --ao`; it belongs to compose, below io, so the renderers and the CLI both reach it
             .layer("compose").definedBy("org.treps.compose..")
+            // photometric stereo (photos + lights -> normals, albedo, heights) is maths on model types beside compose; io feeds it files
+            .layer("capture").definedBy("org.treps.capture..")
             // height field -> error-bounded triangle mesh: pure geometry on model types, written out by io.mesh
             .layer("mesh").definedBy("org.treps.mesh..")
             .layer("io").definedBy("org.treps.io..")
@@ -46,6 +48,7 @@ class ArchitectureTest {
             .whereLayer("painterly").mayOnlyBeAccessedByLayers("ui", "cli")
             .whereLayer("io").mayOnlyBeAccessedByLayers("painterly", "render", "rti", "track", "ui", "kiosk", "cli")
             .whereLayer("mesh").mayOnlyBeAccessedByLayers("io", "painterly", "render", "rti", "track", "ui", "kiosk", "cli")
+            .whereLayer("capture").mayOnlyBeAccessedByLayers("io", "painterly", "render", "rti", "track", "ui", "kiosk", "cli")
             .whereLayer("compose").mayOnlyBeAccessedByLayers("mesh", "io", "painterly", "render", "rti", "track", "ui", "kiosk", "cli")
             .whereLayer("filters").mayOnlyBeAccessedByLayers("compose", "mesh", "io", "painterly", "render", "rti", "track", "ui", "kiosk", "cli")
             .because("lower layers must stay usable without the ones above (a batch server has no GUI, a filter has no file)");
@@ -85,7 +88,7 @@ class ArchitectureTest {
 
     @ArchTest
     static final ArchRule core_has_no_awt = noClasses()
-            .that().resideInAnyPackage("org.treps.model..", "org.treps.filters..", "org.treps.compose..", "org.treps.mesh..")
+            .that().resideInAnyPackage("org.treps.model..", "org.treps.filters..", "org.treps.compose..", "org.treps.mesh..", "org.treps.capture..")
             .should().dependOnClassesThat().resideInAnyPackage("java.awt..", "javax.imageio..")
             .because("the surface model is plain arrays, so it runs headless and is easy to test");
 }

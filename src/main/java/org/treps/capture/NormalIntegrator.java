@@ -1,0 +1,100 @@
+package org.treps.capture;
+
+import java.util.stream.IntStream;
+import org.treps.model.NormalMap;
+
+/**
+ * Heights from a normal field: the least-squares surface whose pixel-to-pixel differences best match the
+ * normals' slopes, with a free (Neumann) boundary, solved exactly by a 2-D DCT (Simchony, Chellappa and
+ * Shao, 1990). This is Frankot–Chellappa's Fourier solve over mirrored borders without building the 4x larger
+ * mirrored image: the DCT is the Fourier transform of the mirrored field. Every scale is kept; the mean height
+ * is zero. Heights are in pixels (a slope of 1 rises one pixel a pixel).
+ */
+public final class NormalIntegrator {
+    /** Slopes are capped here (76°): a near-horizontal normal, a fit's failure, would otherwise throw a spike. */
+    static final double MAX_SLOPE = 4;
+
+    private NormalIntegrator() {}
+
+    /**
+     * @param normals camera frame, +y up the image; not modified
+     * @param weight  per pixel, 0 where the normal is unknown (its slopes are taken as flat), or null for all known
+     * @return heights in pixels, row-major, zero mean
+     */
+    public static double[] integrate(NormalMap normals, float[] weight) {
+        int w = normals.width(), h = normals.height();
+        float[] n = normals.data();
+        // slopes along the image's x (right) and its rows (down): dz/dx = -nx/nz, dz/drow = +ny/nz (y is up)
+        double[] p = new double[w * h], q = new double[w * h];
+        IntStream.range(0, h).parallel().forEach(y -> {
+            for (int x = 0; x < w; x++) {
+                int i = y * w + x;
+                if (weight != null && !(weight[i] > 0)) continue;
+                double nz = Math.max(n[3 * i + 2], 1e-6);
+                p[i] = clamp(-n[3 * i] / nz);
+                q[i] = clamp(n[3 * i + 1] / nz);
+            }
+        });
+        return integrate(p, q, w, h);
+    }
+
+    /**
+     * The least-squares heights for slopes {@code p} (along x) and {@code q} (along rows) at the pixel centres;
+     * each difference z[x+1]-z[x] is matched to the mean of its two pixels' slopes. The arrays are not modified.
+     */
+    static double[] integrate(double[] p, double[] q, int w, int h) {
+        // the normal equations: the grid's Laplacian (Neumann) of z equals the divergence of the edge slopes
+        double[] f = new double[w * h];
+        IntStream.range(0, h).parallel().forEach(y -> {
+            for (int x = 0; x < w; x++) {
+                int i = y * w + x;
+                double v = 0;
+                if (x + 1 < w) v -= 0.5 * (p[i] + p[i + 1]);
+                if (x > 0) v += 0.5 * (p[i] + p[i - 1]);
+                if (y + 1 < h) v -= 0.5 * (q[i] + q[i + w]);
+                if (y > 0) v += 0.5 * (q[i] + q[i - w]);
+                f[i] = v;
+            }
+        });
+        dct2(f, w, h, false);
+        double[] cx = new double[w], cy = new double[h];
+        for (int k = 0; k < w; k++) cx[k] = 2 - 2 * Math.cos(Math.PI * k / w);
+        for (int k = 0; k < h; k++) cy[k] = 2 - 2 * Math.cos(Math.PI * k / h);
+        IntStream.range(0, h).parallel().forEach(ky -> {
+            for (int kx = 0; kx < w; kx++) {
+                double d = cx[kx] + cy[ky];
+                int i = ky * w + kx;
+                f[i] = d == 0 ? 0 : f[i] / d;   // the mean is free: zero
+            }
+        });
+        dct2(f, w, h, true);
+        return f;
+    }
+
+    private static double clamp(double s) {
+        return Math.max(-MAX_SLOPE, Math.min(MAX_SLOPE, s));
+    }
+
+    /** A separable 2-D DCT-II (or its inverse) in place: rows, then columns, each thread with its own tables. */
+    static void dct2(double[] a, int w, int h, boolean inverse) {
+        int threads = Math.max(1, Math.min(Runtime.getRuntime().availableProcessors(), 16));
+        IntStream.range(0, threads).parallel().forEach(t -> {
+            Dct d = new Dct(w);
+            double[] row = new double[w];
+            for (int y = t; y < h; y += threads) {
+                System.arraycopy(a, y * w, row, 0, w);
+                if (inverse) d.inverse(row); else d.forward(row);
+                System.arraycopy(row, 0, a, y * w, w);
+            }
+        });
+        IntStream.range(0, threads).parallel().forEach(t -> {
+            Dct d = new Dct(h);
+            double[] col = new double[h];
+            for (int x = t; x < w; x += threads) {
+                for (int y = 0; y < h; y++) col[y] = a[y * w + x];
+                if (inverse) d.inverse(col); else d.forward(col);
+                for (int y = 0; y < h; y++) a[y * w + x] = col[y];
+            }
+        });
+    }
+}

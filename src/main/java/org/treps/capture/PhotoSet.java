@@ -1,0 +1,24 @@
+package org.treps.capture;
+
+/**
+ * The photos of a capture, all one size, read one at a time: the fit streams over them pass by pass, so a set
+ * never has to be held in memory at once (48 photos of 4096² are 9.7 GB as float RGB). Implementations may
+ * decode a photo anew on every call or keep the set cached when it fits.
+ */
+public interface PhotoSet {
+    int count();
+    int width();
+    int height();
+
+    /** Photo {@code k}, ready for its rows to be read from several threads at once. */
+    Photo photo(int k);
+
+    /** One decoded photo. */
+    interface Photo {
+        /**
+         * Fills {@code rgb} (at least 3 x width) with row {@code y} in linear light, 0..1 (1 is the sensor's white);
+         * a sample at or above {@link PhotometricFit#SATURATED} is taken as clipped.
+         */
+        void row(int y, float[] rgb);
+    }
+}
