@@ -35,7 +35,7 @@ public final class Main implements Runnable {
 
     /** Every subcommand's name, in the order the usage lists them. */
     static final List<String> COMMANDS = List.of("demo", "info", "paint", "build", "mesh", "render", "rti", "view", "kiosk",
-            "track", "record", "gui", "help");
+            "track", "record", "gui", "capture", "help");
 
     /**
      * A new instance of the subcommand {@code name}. A switch, not a map of constructor references: the
@@ -56,6 +56,7 @@ public final class Main implements Runnable {
             case "track" -> new TrackCommand();
             case "record" -> new RecordCommand();
             case "gui" -> new GuiCommand();
+            case "capture" -> new CaptureCommand();
             case "help" -> new CommandLine.HelpCommand();
             default -> throw new IllegalArgumentException("no command " + name);
         };

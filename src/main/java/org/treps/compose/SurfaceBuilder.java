@@ -46,6 +46,7 @@ public final class SurfaceBuilder {
 
     /** @throws BuildCancelledException when {@code options.cancelled()} turns true mid-build */
     public static Surface build(Painting painting, FilterChain given, BuildOptions options) {
+        if (painting.measured() != null) return measured(painting, options);
         FilterChain chain = given.enabledOnly();
         long start = System.nanoTime();
         List<FilterTiming> timings = new ArrayList<>();
@@ -63,6 +64,7 @@ public final class SurfaceBuilder {
      * @throws BuildCancelledException when {@code options.cancelled()} turns true mid-build
      */
     public static HeightMap heightMap(Painting painting, FilterChain given, BuildOptions options) {
+        if (painting.measured() != null) return painting.measured().heights();
         FilterChain chain = given.enabledOnly();
         HeightMap height = start(painting, chain, options.withColour(null), new ArrayList<>()).height();
         for (TextureFilter f : chain.textureFilters()) {
@@ -71,6 +73,19 @@ public final class SurfaceBuilder {
             height = f.apply(height);
         }
         return height;
+    }
+
+    /**
+     * A capture's measured maps, as they are: no chain runs on them (they are the surface, not a guess at it).
+     * The colour asked for is the capture's albedo.
+     */
+    private static Surface measured(Painting painting, BuildOptions options) {
+        long start = System.nanoTime();
+        org.treps.model.MeasuredSurface m = painting.measured();
+        Surface s = new Surface(m.heights(), m.normals(), YAxis.UP, new Timings(List.of(), System.nanoTime() - start),
+                options.colour() != null ? painting.colour() : null);
+        options.progress().update(1, 1);
+        return s;
     }
 
     private record Start(HeightMap height, RgbaImage colour) {}

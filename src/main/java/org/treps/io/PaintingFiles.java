@@ -42,6 +42,8 @@ public final class PaintingFiles {
     }
 
     private static Painting open(Path path, Progress progress, boolean toBuild) {
+        // a capture's folder (treps capture --out-dir) is recognised by its manifest before anything else
+        if (org.treps.io.capture.CaptureFolder.is(path)) return org.treps.io.capture.CaptureFolder.open(path);
         if (Files.isDirectory(path)) {
             Path xml = path.resolve(StrokeFileWriter.XML_NAME);
             if (!Files.isRegularFile(xml))

@@ -19,6 +19,7 @@ public final class Painting {
     private final StrokeSource strokes;
     private volatile RgbaImage colourCache;
     private final DeepImage deepColour;
+    private final MeasuredSurface measured;
 
     /**
      * @param source the folder or file it was read from, or null for a painting made in memory
@@ -38,7 +39,13 @@ public final class Painting {
 
     private Painting(String name, Path source, List<Path> files, int width, int height, Supplier<RgbaImage> colour, StrokeSource strokes,
             DeepImage deepColour) {
+        this(name, source, files, width, height, colour, strokes, deepColour, null);
+    }
+
+    private Painting(String name, Path source, List<Path> files, int width, int height, Supplier<RgbaImage> colour, StrokeSource strokes,
+            DeepImage deepColour, MeasuredSurface measured) {
         Sizes.check(width, height);
+        this.measured = measured;
         if (deepColour != null && (deepColour.width() != width || deepColour.height() != height))
             throw new IllegalArgumentException("deep colour is " + deepColour.width() + "x" + deepColour.height() + ", painting " + width + "x" + height);
         this.deepColour = deepColour;
@@ -73,6 +80,20 @@ public final class Painting {
         return new Painting(name, source, source == null ? List.of() : List.of(source), deep.width(), deep.height(), colour,
                 StrokeSource.EMPTY, deep);
     }
+
+    /**
+     * A capture: its albedo as the colour, no strokes, and the measured normal and height maps (the same size)
+     * that builds use instead of the colour image's grayscale.
+     *
+     * @param files every file it is read from, the folder first
+     */
+    public static Painting ofMeasured(String name, Path folder, List<Path> files, int width, int height, Supplier<RgbaImage> albedo,
+            MeasuredSurface measured) {
+        return new Painting(name, folder, files, width, height, albedo, StrokeSource.EMPTY, null, Objects.requireNonNull(measured, "measured"));
+    }
+
+    /** The measured surface of a capture, or null for a painting whose surface is built. */
+    public MeasuredSurface measured() { return measured; }
 
     /** The colour at full depth when the plain image had more than 8 bits a channel, else null. */
     public DeepImage deepColour() { return deepColour; }

@@ -1,0 +1,141 @@
+package org.treps.io.capture;
+
+import java.awt.image.BufferedImage;
+import java.awt.image.ComponentColorModel;
+import java.awt.image.DirectColorModel;
+import java.awt.image.Raster;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Locale;
+import org.treps.capture.PhotoSet;
+import org.treps.capture.PhotometricFit;
+import org.treps.io.ImageFiles;
+import org.treps.model.BadInputException;
+
+/**
+ * The photos of a capture as linear light: 8-bit and 16-bit PNG, TIFF and JPEG, gray or colour, decoded through
+ * ImageIO and linearised through the sRGB curve (or taken as linear, for a RAW developed without a tone curve).
+ * 16-bit files keep their 16 bits. The set is held decoded (16-bit linear, 6 bytes a pixel) when it fits the
+ * share of the heap given; otherwise every photo is decoded again on each of the fit's passes, so a set far
+ * larger than memory still runs. Sizes are checked from the headers before anything is decoded.
+ */
+public final class LinearPhotos implements PhotoSet {
+    /** How the photos' samples relate to light. */
+    public enum Encoding { SRGB, LINEAR }
+
+    private static final float[] SRGB8 = new float[256];
+    private static final float[] SRGB16 = new float[65536];
+    static {
+        for (int i = 0; i < 256; i++) SRGB8[i] = (float) srgbToLinear(i / 255.0);
+        for (int i = 0; i < 65536; i++) SRGB16[i] = (float) srgbToLinear(i / 65535.0);
+    }
+
+    private final List<Path> files;
+    private final int width, height;
+    private final Encoding encoding;
+    private final char[][] cache;
+
+    /**
+     * @param cacheBytes the most the decoded set may take in memory; 0 streams every time
+     * @throws BadInputException for fewer than 3 photos, a photo missing or unreadable, or photos of different sizes
+     */
+    public LinearPhotos(List<Path> files, Encoding encoding, long cacheBytes) {
+        if (files.size() < 3)
+            throw new BadInputException(files.isEmpty() ? null : files.get(0).toAbsolutePath().getParent(),
+                    "photometric stereo needs at least 3 photos under different lights, got " + files.size());
+        this.files = List.copyOf(files);
+        this.encoding = encoding;
+        int[] first = ImageFiles.size(files.get(0));
+        for (Path f : files) {
+            int[] s = ImageFiles.size(f);
+            if (s[0] != first[0] || s[1] != first[1])
+                throw new BadInputException(f, "photo is " + s[0] + "x" + s[1] + " but " + files.get(0).getFileName() + " is " + first[0] + "x" + first[1]
+                        + "; every photo of a capture must come from the same fixed camera");
+        }
+        width = first[0];
+        height = first[1];
+        long need = 6L * width * height * files.size();
+        cache = need <= cacheBytes ? new char[files.size()][] : null;
+    }
+
+    /** What holding the whole set decoded costs, bytes. */
+    public static long cachedBytes(int photos, int width, int height) { return 6L * width * height * photos; }
+
+    @Override public int count() { return files.size(); }
+    @Override public int width() { return width; }
+    @Override public int height() { return height; }
+    public List<Path> files() { return files; }
+    public boolean cached() { return cache != null; }
+
+    @Override public Photo photo(int k) {
+        char[] linear = cache != null && cache[k] != null ? cache[k] : decode(k);
+        if (cache != null) cache[k] = linear;
+        return (y, rgb) -> {
+            int o = 3 * y * width;
+            for (int i = 0; i < 3 * width; i++) rgb[i] = linear[o + i] * (1f / 65535f);
+        };
+    }
+
+    /** Photo k as 16-bit linear RGB. */
+    private char[] decode(int k) {
+        Path file = files.get(k);
+        BufferedImage img = ImageFiles.readBuffered(file);
+        if (img.getWidth() != width || img.getHeight() != height)
+            throw new BadInputException(file, "decodes to " + img.getWidth() + "x" + img.getHeight() + " but its header said " + width + "x" + height);
+        char[] out = new char[3 * width * height];
+        Raster r = img.getRaster();
+        boolean direct = (img.getColorModel() instanceof ComponentColorModel || img.getColorModel() instanceof DirectColorModel)
+                && (r.getNumBands() == 1 || r.getNumBands() == 2 || r.getNumBands() >= 3);
+        int bits = img.getColorModel().getComponentSize(0);
+        float[] lut = encoding == Encoding.LINEAR ? null : bits > 8 ? SRGB16 : SRGB8;
+        float scale = 1f / ((1 << Math.min(16, bits)) - 1);
+        int bands = r.getNumBands();
+        int[] row = new int[width * bands];
+        long clipped = 0;
+        for (int y = 0; y < height; y++) {
+            int o = 3 * y * width;
+            if (direct) {
+                r.getPixels(0, y, width, 1, row);
+                int colour = bands >= 3 ? 3 : 1;
+                for (int x = 0; x < width; x++) {
+                    boolean clip = false;
+                    for (int c = 0; c < 3; c++) {
+                        int s = row[x * bands + (colour == 3 ? c : 0)];
+                        float v = lut != null && s < lut.length ? lut[s] : s * scale;
+                        clip |= v >= PhotometricFit.SATURATED;
+                        out[o + 3 * x + c] = (char) Math.round(Math.min(1f, v) * 65535f);
+                    }
+                    if (clip) clipped++;
+                }
+            } else {   // palettes and the like: through their 8-bit colour
+                for (int x = 0; x < width; x++) {
+                    int argb = img.getRGB(x, y);
+                    boolean clip = false;
+                    for (int c = 0; c < 3; c++) {
+                        int s = (argb >> (16 - 8 * c)) & 0xFF;
+                        float v = encoding == Encoding.LINEAR ? s / 255f : SRGB8[s];
+                        clip |= v >= PhotometricFit.SATURATED;
+                        out[o + 3 * x + c] = (char) Math.round(v * 65535f);
+                    }
+                    if (clip) clipped++;
+                }
+            }
+        }
+        if (clipped == (long) width * height)
+            throw new BadInputException(file, "is saturated everywhere (every pixel at white); shorten the exposure or dim the lamp");
+        return out;
+    }
+
+    static double srgbToLinear(double v) {
+        return v <= 0.04045 ? v / 12.92 : Math.pow((v + 0.055) / 1.055, 2.4);
+    }
+
+    static double linearToSrgb(double v) {
+        v = Math.max(0, Math.min(1, v));
+        return v <= 0.0031308 ? 12.92 * v : 1.055 * Math.pow(v, 1 / 2.4) - 0.055;
+    }
+
+    @Override public String toString() {
+        return String.format(Locale.ROOT, "%d photos of %dx%d%s", files.size(), width, height, cache != null ? ", held decoded" : ", streamed");
+    }
+}

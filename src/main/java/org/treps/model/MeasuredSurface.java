@@ -1,0 +1,49 @@
+package org.treps.model;
+
+import java.util.Objects;
+import java.util.function.Supplier;
+
+/**
+ * A surface measured rather than built: the normal and height maps of a photometric-stereo capture
+ * (`treps capture --out-dir`), which every command lights, meshes and exports instead of building a height
+ * from the colour image. The maps are read on first use, so `treps info` reads neither.
+ */
+public final class MeasuredSurface {
+    private final Supplier<NormalMap> normals;
+    private final Supplier<HeightMap> heights;
+    private final Double depthMm;
+    private final int photos;
+    private volatile NormalMap normalCache;
+    private volatile HeightMap heightCache;
+
+    /**
+     * @param depthMm the relief's physical depth (height 1 stands this far above height 0), or null when the capture had no scale
+     * @param photos  how many photos it was measured from
+     */
+    public MeasuredSurface(Supplier<NormalMap> normals, Supplier<HeightMap> heights, Double depthMm, int photos) {
+        this.normals = Objects.requireNonNull(normals, "normals");
+        this.heights = Objects.requireNonNull(heights, "heights");
+        if (depthMm != null && !(depthMm >= 0 && Double.isFinite(depthMm))) throw new IllegalArgumentException("depth " + depthMm + " mm");
+        this.depthMm = depthMm;
+        this.photos = photos;
+    }
+
+    /** Unit normals, +y up. */
+    public NormalMap normals() {
+        NormalMap n = normalCache;
+        if (n == null) synchronized (this) { if ((n = normalCache) == null) normalCache = n = normals.get(); }
+        return n;
+    }
+
+    /** Heights 0..1 over the relief depth. */
+    public HeightMap heights() {
+        HeightMap h = heightCache;
+        if (h == null) synchronized (this) { if ((h = heightCache) == null) heightCache = h = heights.get(); }
+        return h;
+    }
+
+    /** Millimetres from height 0 to height 1, or null when unknown. */
+    public Double depthMm() { return depthMm; }
+
+    public int photos() { return photos; }
+}
