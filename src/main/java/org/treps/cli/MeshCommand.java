@@ -50,11 +50,17 @@ public final class MeshCommand implements Callable<Integer> {
     @Option(names = "--max-triangles", paramLabel = "N", description = "At most N triangles on the top surface; insertion stops at whichever of --error or N comes first.")
     Integer maxTriangles;
 
-    @Option(names = "--width-mm", paramLabel = "W", defaultValue = "200", description = "Canvas width in mm; the height follows the image (default: ${DEFAULT-VALUE}).")
-    double widthMm;
+    @Option(names = "--width-mm", paramLabel = "W",
+            description = "Canvas width in mm; the height follows the image (default: a capture's measured width, else " + DEFAULT_WIDTH_MM + ").")
+    Double widthGiven;
 
-    @Option(names = "--depth-mm", paramLabel = "D", defaultValue = "2", description = "Relief depth in mm: a height of 1 stands D above the base (default: ${DEFAULT-VALUE}).")
-    double depthMm;
+    static final double DEFAULT_WIDTH_MM = 200;
+
+    @Option(names = "--depth-mm", paramLabel = "D",
+            description = "Relief depth in mm: a height of 1 stands D above the base (default: a capture's measured depth, else " + DEFAULT_DEPTH_MM + ").")
+    Double depthGiven;
+
+    static final double DEFAULT_DEPTH_MM = 2;
 
     @Option(names = "--base-mm", paramLabel = "B", defaultValue = "2", description = "Solid base under the relief in mm; 0 writes the top surface alone (OBJ, GLB) (default: ${DEFAULT-VALUE}).")
     double baseMm;
@@ -72,6 +78,12 @@ public final class MeshCommand implements Callable<Integer> {
         if (maxTriangles != null && maxTriangles < 2) throw new CommandLine.ParameterException(cl, "--max-triangles must be at least 2, was " + maxTriangles);
         if (format == MeshFiles.Format.STL && baseMm == 0)
             throw new CommandLine.ParameterException(cl, "--base-mm 0 leaves an open surface, which an STL for printing cannot be; give --base-mm above 0 or write .obj/.glb");
+        Painting p = PaintingSurfaces.openToBuild(painting);
+        // a capture knows its relief's real depth (treps capture --pixel-mm); a depth given on the line wins
+        double depthMm = depthGiven != null ? depthGiven
+                : p.measured() != null && p.measured().depthMm() != null && p.measured().depthMm() > 0 ? p.measured().depthMm() : DEFAULT_DEPTH_MM;
+        double widthMm = widthGiven != null ? widthGiven
+                : p.measured() != null && p.measured().pixelMm() != null ? p.measured().pixelMm() * p.width() : DEFAULT_WIDTH_MM;
         MeshSize size;
         try {
             size = new MeshSize(widthMm, depthMm, baseMm);
@@ -81,7 +93,6 @@ public final class MeshCommand implements Callable<Integer> {
         YAxis y = BuildCommand.parseY(normalY, cl);
 
         FilterChain filterChain = ChainPresets.presetOrFile(chain);
-        Painting p = PaintingSurfaces.openToBuild(painting);
         InputFiles inputs = InputFiles.of(p).and(ChainPresets.fileOf(chain));
         for (Path o : MeshFiles.outputs(out)) inputs.refuse(o);   // before the build, not after it
         // an STL holds the geometry alone: no normal map to compute, no colour image to decode

@@ -22,6 +22,11 @@ public final class PaintingSummary {
         out.add(row("smooth", Integer.toString(s.smoothStrokes())));
         out.add(row("atlas pages", Integer.toString(s.atlasPages())));
         out.add(row("layers", s.layers().isEmpty() ? "none" : s.layers().size() + " (" + ranges(s.layers()) + ")"));
+        if (p.measured() != null) {
+            org.treps.model.MeasuredSurface m = p.measured();
+            out.add(row("measured", "normals and height from " + m.photos() + " photos (treps capture)"));
+            out.add(row("depth", m.depthMm() == null ? "unknown (captured without --pixel-mm)" : String.format(java.util.Locale.ROOT, "%.3f mm", m.depthMm())));
+        }
         return out;
     }
 

@@ -28,7 +28,9 @@ public final class PaintingSurfaces {
         Painting p = openToBuild(painting);
         try (ConsoleProgress progress = new ConsoleProgress("build " + p.name())) {
             org.treps.compose.Surface built = SurfaceBuilder.build(p, chain, BuildOptions.defaults().withProgress(progress).withColour(colour));
-            return new Surface(colour != null ? built.colour() : p.colour(), built.normalMap(), built.heightMap(), ReliefDepth.of(chain), InputFiles.of(p));
+            // a capture's relief stands its measured depth, not the chain's NormalMap strength
+            Double depth = p.measured() != null ? p.measured().depthPixels() : ReliefDepth.of(chain);
+            return new Surface(colour != null ? built.colour() : p.colour(), built.normalMap(), built.heightMap(), depth, InputFiles.of(p));
         }
     }
 

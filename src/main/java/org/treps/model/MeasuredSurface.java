@@ -11,21 +11,25 @@ import java.util.function.Supplier;
 public final class MeasuredSurface {
     private final Supplier<NormalMap> normals;
     private final Supplier<HeightMap> heights;
-    private final Double depthMm;
+    private final double depthPixels;
     private final int photos;
+    private final Double pixelMm;
     private volatile NormalMap normalCache;
     private volatile HeightMap heightCache;
 
     /**
-     * @param depthMm the relief's physical depth (height 1 stands this far above height 0), or null when the capture had no scale
-     * @param photos  how many photos it was measured from
+     * @param depthPixels the relief's depth in pixels of the image: height 1 stands this far above height 0
+     * @param pixelMm     the size of a pixel on the canvas, or null when the capture had no scale
+     * @param photos      how many photos it was measured from
      */
-    public MeasuredSurface(Supplier<NormalMap> normals, Supplier<HeightMap> heights, Double depthMm, int photos) {
+    public MeasuredSurface(Supplier<NormalMap> normals, Supplier<HeightMap> heights, double depthPixels, Double pixelMm, int photos) {
         this.normals = Objects.requireNonNull(normals, "normals");
         this.heights = Objects.requireNonNull(heights, "heights");
-        if (depthMm != null && !(depthMm >= 0 && Double.isFinite(depthMm))) throw new IllegalArgumentException("depth " + depthMm + " mm");
-        this.depthMm = depthMm;
+        if (!(depthPixels >= 0 && Double.isFinite(depthPixels))) throw new IllegalArgumentException("depth " + depthPixels + " pixels");
+        this.depthPixels = depthPixels;
         this.photos = photos;
+        if (pixelMm != null && !(pixelMm > 0 && Double.isFinite(pixelMm))) throw new IllegalArgumentException("pixel " + pixelMm + " mm");
+        this.pixelMm = pixelMm;
     }
 
     /** Unit normals, +y up. */
@@ -43,7 +47,13 @@ public final class MeasuredSurface {
     }
 
     /** Millimetres from height 0 to height 1, or null when unknown. */
-    public Double depthMm() { return depthMm; }
+    public Double depthMm() { return pixelMm == null ? null : depthPixels * pixelMm; }
+
+    /** Pixels of the image from height 0 to height 1: what the renderers' shadows and parallax need. */
+    public double depthPixels() { return depthPixels; }
 
     public int photos() { return photos; }
+
+    /** Millimetres a pixel on the canvas, or null when unknown. */
+    public Double pixelMm() { return pixelMm; }
 }

@@ -79,8 +79,8 @@ public final class CaptureFolder {
             if (s[0] != width || s[1] != height)
                 throw new BadInputException(f, "is " + s[0] + "x" + s[1] + " but " + MANIFEST + " says the capture is " + width + "x" + height);
         }
-        Object depth = m.get("depthMm");
-        Double depthMm = depth instanceof Double d ? d : null;
+        double depthPixels = m.get("depthPixels") instanceof Double d && d >= 0 ? d : 0;
+        Double pixelMm = m.get("pixelMm") instanceof Double d && d > 0 ? d : null;
         int photos = m.get("photos") instanceof Double p ? p.intValue() : 0;
         String name = m.get("name") instanceof String s && !s.isBlank() ? s : folder.toAbsolutePath().normalize().getFileName().toString();
         List<Path> files = new ArrayList<>(List.of(folder, manifest, normal, heights, albedo));
@@ -88,7 +88,7 @@ public final class CaptureFolder {
             if (m.get(key) instanceof String s && Files.isRegularFile(folder.resolve(s))) files.add(folder.resolve(s));
         }
         MeasuredSurface surface = new MeasuredSurface(() -> NormalMapFiles.read(normal, width, height, YAxis.UP),
-                () -> HeightMapFiles.read(heights, width, height), depthMm, photos);
+                () -> HeightMapFiles.read(heights, width, height), depthPixels, pixelMm, photos);
         return Painting.ofMeasured(name, folder, files, width, height, () -> ImageFiles.read(albedo), surface);
     }
 

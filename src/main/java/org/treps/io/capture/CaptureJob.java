@@ -151,11 +151,14 @@ public final class CaptureJob {
         LightSet lights;
         boolean[] excluded = null;
         List<LpFile.Entry> used;
-        if (s.sphere() != null) {
-            SphereLights.Circle circle = s.sphere().auto()
-                    ? SphereLights.find(photos).orElseThrow(() -> new BadInputException(plan.input(),
-                            "no glossy sphere found in the photos; give its centre and radius with --sphere X,Y,R"))
-                    : new SphereLights.Circle(s.sphere().cx(), s.sphere().cy(), s.sphere().radius());
+        if (s.sphere() != null && plan.lpLights() != null) {
+            // an LP file and a sphere: the lights stay the file's, the sphere is only kept out of the fit
+            SphereLights.Circle circle = circleOf(s.sphere(), photos, plan);
+            lights = plan.knownLights();
+            used = plan.lpLights();
+            excluded = circle.mask(photos.width(), photos.height(), SPHERE_MARGIN);
+        } else if (s.sphere() != null) {
+            SphereLights.Circle circle = circleOf(s.sphere(), photos, plan);
             List<double[]> dirs = new ArrayList<>();
             for (int k = 0; k < photos.count(); k++) {
                 if (cancelled.getAsBoolean()) throw new java.util.concurrent.CancellationException("capture cancelled");
@@ -168,7 +171,7 @@ public final class CaptureJob {
             } catch (IllegalArgumentException e) {
                 throw new BadInputException(plan.input(), "the lights found on the sphere: " + e.getMessage());
             }
-            excluded = circle.mask(photos.width(), photos.height(), 1.08);
+            excluded = circle.mask(photos.width(), photos.height(), SPHERE_MARGIN);
             used = new ArrayList<>();
             for (int k = 0; k < dirs.size(); k++) used.add(new LpFile.Entry(plan.photos().get(k), dirs.get(k)[0], dirs.get(k)[1], dirs.get(k)[2]));
         } else {
@@ -195,6 +198,19 @@ public final class CaptureJob {
         List<Path> written = write(plan, maps, height, depthPixels, used);
         long t3 = System.nanoTime();
         return new Result(maps, height, depthPixels, depthMm, lights, written, photos.cached(), (t1 - t0) / 1e9, (t2 - t1) / 1e9, (t3 - t2) / 1e9);
+    }
+
+    /** The sphere and a ring round it (its outline is found to a pixel or two) are left out of the fit. */
+    static final double SPHERE_MARGIN = 1.1;
+
+    private static SphereLights.Circle circleOf(Sphere sphere, LinearPhotos photos, Plan plan) {
+        SphereLights.Circle c = sphere.auto()
+                ? SphereLights.find(photos).orElseThrow(() -> new BadInputException(plan.input(),
+                        "no glossy sphere found in the photos; give its centre and radius with --sphere X,Y,R"))
+                : new SphereLights.Circle(sphere.cx(), sphere.cy(), sphere.radius());
+        if (c.cx() - c.radius() < 0 || c.cy() - c.radius() < 0 || c.cx() + c.radius() > photos.width() || c.cy() + c.radius() > photos.height())
+            throw new BadInputException(plan.input(), "the sphere " + c + " does not lie inside the " + photos.width() + "x" + photos.height() + " photos");
+        return c;
     }
 
     private static List<Path> write(Plan plan, CaptureMaps maps, HeightMap height, double depthPixels, List<LpFile.Entry> used) {
