@@ -10,6 +10,12 @@ public interface PhotoSet {
     int width();
     int height();
 
+    /**
+     * Whether every photo is in memory, so the fit may read any photo's row at any time (it then fits row by row,
+     * all passes at once) rather than streaming one photo at a time through each pass.
+     */
+    default boolean held() { return false; }
+
     /** Photo {@code k}, ready for its rows to be read from several threads at once. */
     Photo photo(int k);
 

@@ -42,15 +42,78 @@ public final class PhotometricFit {
     public static CaptureMaps fit(PhotoSet photos, LightSet lights, boolean[] excluded, Progress progress, BooleanSupplier cancelled) {
         int k = photos.count();
         if (k != lights.count()) throw new IllegalArgumentException(k + " photos but " + lights.count() + " lights");
-        int w = photos.width(), h = photos.height(), n = w * h;
-        Accumulators acc = new Accumulators(n);
-        int passes = 2 + ITERATIONS;
-        long[] done = {0};
-        // Tukey's cut-off, in residual scales: wide while the first fit may still carry shadows, then the usual 4.685 tightened
+        return photos.held() ? fitHeld(photos, lights, excluded, progress, cancelled) : fitStreamed(photos, lights, excluded, progress, cancelled);
+    }
+
+    private static final int PASSES = 2 + ITERATIONS;
+
+    /** Tukey's cut-off of a pass, in residual scales: wide while the first fit may still carry shadows, then tighter. */
+    private static double cutoff(int pass) {
         double[] cutoffs = {6, 4, 3};
-        for (int pass = 0; pass < passes; pass++) {
-            boolean first = pass == 0, last = pass == passes - 1;
-            double cutoff = first || last ? cutoffs[cutoffs.length - 1] : cutoffs[Math.min(pass - 1, cutoffs.length - 1)];
+        return pass == 0 || pass == PASSES - 1 ? cutoffs[cutoffs.length - 1] : cutoffs[Math.min(pass - 1, cutoffs.length - 1)];
+    }
+
+    /** One pass of one photo's row over the accumulators, pixel {@code x} of the row at accumulator {@code offset + x}. */
+    private static void pass(Accumulators acc, int pass, float[] rgb, int w, int offset, int imageOffset, boolean[] excluded,
+            double lx, double ly, double lz) {
+        double cutoff = cutoff(pass);
+        boolean first = pass == 0, last = pass == PASSES - 1;
+        for (int x = 0; x < w; x++) {
+            if (excluded != null && excluded[imageOffset + x]) continue;
+            int i = offset + x;
+            float r = rgb[3 * x], g = rgb[3 * x + 1], b = rgb[3 * x + 2];
+            if (first) acc.addFirst(i, r, g, b, lx, ly, lz);
+            else if (last) acc.addFinal(i, r, g, b, lx, ly, lz, cutoff);
+            else acc.addReweighted(i, r, g, b, lx, ly, lz, cutoff);
+        }
+    }
+
+    /**
+     * Every photo is in memory: each row is fitted through all its passes at once, its accumulators small enough to
+     * stay in the CPU's cache. The arithmetic is the streamed fit's, pixel for pixel, in the same order.
+     */
+    private static CaptureMaps fitHeld(PhotoSet photos, LightSet lights, boolean[] excluded, Progress progress, BooleanSupplier cancelled) {
+        int k = photos.count(), w = photos.width(), h = photos.height(), n = w * h;
+        PhotoSet.Photo[] all = new PhotoSet.Photo[k];
+        java.util.concurrent.atomic.AtomicLong read = new java.util.concurrent.atomic.AtomicLong();
+        // decoding is most of the time: two photos at once on two cores
+        IntStream.range(0, k).parallel().forEach(j -> {
+            if (cancelled.getAsBoolean()) return;
+            all[j] = photos.photo(j);
+            progress.update(read.incrementAndGet(), 2L * k);
+        });
+        if (cancelled.getAsBoolean()) throw new CancellationException("capture cancelled");
+        float[] normals = new float[3 * n], albedo = new float[3 * n], confidence = new float[n];
+        double spread = lights.spread();
+        int bands = Math.max(1, Math.min(h, 64));
+        java.util.concurrent.atomic.AtomicInteger bandsDone = new java.util.concurrent.atomic.AtomicInteger();
+        IntStream.range(0, bands).parallel().forEach(band -> {
+            Accumulators acc = new Accumulators(w);
+            float[][] rows = new float[k][3 * w];
+            for (int y = band * h / bands; y < (band + 1) * h / bands; y++) {
+                if (cancelled.getAsBoolean()) return;
+                for (int j = 0; j < k; j++) all[j].row(y, rows[j]);
+                for (int pass = 0; pass < PASSES; pass++) {
+                    acc.clear();
+                    for (int j = 0; j < k; j++) pass(acc, pass, rows[j], w, 0, y * w, excluded, lights.x(j), lights.y(j), lights.z(j));
+                    if (pass < PASSES - 1) acc.solve(pass == PASSES - 2, spread);
+                }
+                acc.result(y * w, normals, albedo, confidence, excluded);
+            }
+            int d = bandsDone.incrementAndGet();
+            progress.update(k + (long) d * k / bands, 2L * k);
+        });
+        if (cancelled.getAsBoolean()) throw new CancellationException("capture cancelled");
+        return new CaptureMaps(new NormalMap(w, h, normals), albedo, confidence);
+    }
+
+    /** The photos are read anew on each pass: per-pixel accumulators for the whole image, one photo at a time. */
+    private static CaptureMaps fitStreamed(PhotoSet photos, LightSet lights, boolean[] excluded, Progress progress, BooleanSupplier cancelled) {
+        int k = photos.count(), w = photos.width(), h = photos.height(), n = w * h;
+        Accumulators acc = new Accumulators(n);
+        long[] done = {0};
+        for (int pass = 0; pass < PASSES; pass++) {
+            int thisPass = pass;
             acc.clear();
             for (int j = 0; j < k; j++) {
                 if (cancelled.getAsBoolean()) throw new CancellationException("capture cancelled");
@@ -60,21 +123,15 @@ public final class PhotometricFit {
                     float[] rgb = ROW.get();
                     if (rgb.length < 3 * w) ROW.set(rgb = new float[3 * w]);
                     photo.row(y, rgb);
-                    for (int x = 0; x < w; x++) {
-                        int i = y * w + x;
-                        if (excluded != null && excluded[i]) continue;
-                        float r = rgb[3 * x], g = rgb[3 * x + 1], b = rgb[3 * x + 2];
-                        if (first) acc.addFirst(i, r, g, b, lx, ly, lz);
-                        else if (last) acc.addFinal(i, r, g, b, lx, ly, lz, cutoff);
-                        else acc.addReweighted(i, r, g, b, lx, ly, lz, cutoff);
-                    }
+                    pass(acc, thisPass, rgb, w, y * w, y * w, excluded, lx, ly, lz);
                 });
-                progress.update(++done[0], (long) passes * k);
+                progress.update(++done[0], (long) PASSES * k);
             }
-            if (last) break;
-            acc.solve(pass == passes - 2, lights.spread());
+            if (pass < PASSES - 1) acc.solve(pass == PASSES - 2, lights.spread());
         }
-        return acc.result(w, h, excluded);
+        float[] normals = new float[3 * n], albedo = new float[3 * n], confidence = new float[n];
+        acc.result(0, normals, albedo, confidence, excluded);
+        return new CaptureMaps(new NormalMap(w, h, normals), albedo, confidence);
     }
 
     private static final ThreadLocal<float[]> ROW = ThreadLocal.withInitial(() -> new float[0]);
@@ -173,7 +230,8 @@ public final class PhotometricFit {
 
         /** g = m⁻¹ b where at least 3 observations carry weight and the lights they came from are spread. */
         void solve(boolean lastFit, double fullSpread) {
-            IntStream.range(0, n).parallel().forEach(i -> {
+            IntStream range = IntStream.range(0, n);
+            (n > 65536 ? range.parallel() : range).forEach(i -> {
                 int o = 6 * i;
                 double a = m[o], bb = m[o + 1], c = m[o + 2], d = m[o + 3], e = m[o + 4], f = m[o + 5];
                 double trace = a + d + f;   // Σw, the lights being unit vectors
@@ -190,22 +248,22 @@ public final class PhotometricFit {
 
         private static final ThreadLocal<double[]> SOLVED = ThreadLocal.withInitial(() -> new double[3]);
 
-        CaptureMaps result(int w, int h, boolean[] excluded) {
-            float[] normals = new float[3 * n];
-            float[] albedo = new float[3 * n];
-            float[] confidence = new float[n];
-            IntStream.range(0, n).parallel().forEach(i -> {
+        /** Writes pixel i of the accumulators to pixel {@code offset + i} of the maps. */
+        void result(int offset, float[] normals, float[] albedo, float[] confidence, boolean[] excluded) {
+            IntStream range = IntStream.range(0, n);
+            (n > 65536 ? range.parallel() : range).forEach(i -> {
+                int p = offset + i;
                 int o = 6 * i;
                 double ss = m[o], sw = m[o + 1], sll = m[o + 2], sls = m[o + 3];
-                boolean fitted = valid[i] && (excluded == null || !excluded[i]);
+                boolean fitted = valid[i] && (excluded == null || !excluded[p]);
                 if (fitted) {
                     double gx = g[3 * i], gy = g[3 * i + 1], gz = g[3 * i + 2];
                     double len = Math.sqrt(gx * gx + gy * gy + gz * gz);
-                    normals[3 * i] = (float) (gx / len); normals[3 * i + 1] = (float) (gy / len); normals[3 * i + 2] = (float) (gz / len);
+                    normals[3 * p] = (float) (gx / len); normals[3 * p + 1] = (float) (gy / len); normals[3 * p + 2] = (float) (gz / len);
                 } else {
-                    normals[3 * i + 2] = 1;
+                    normals[3 * p + 2] = 1;
                 }
-                if (ss > 0) for (int c = 0; c < 3; c++) albedo[3 * i + c] = (float) Math.max(0, b[3 * i + c] / ss);
+                if (ss > 0) for (int c = 0; c < 3; c++) albedo[3 * p + c] = (float) Math.max(0, b[3 * i + c] / ss);
                 if (fitted && sw >= 3 && ss > 0) {
                     double rhoL = sls / ss;
                     double rms = Math.sqrt(Math.max(0, sll - rhoL * sls) / sw);
@@ -213,10 +271,9 @@ public final class PhotometricFit {
                     double coverage = Math.min(1, (sw - 2) / 4);
                     double spread = Math.min(1, 2 * cond[i]);
                     double agreement = 1 / (1 + (rel / 0.1) * (rel / 0.1));
-                    confidence[i] = (float) (coverage * spread * agreement);
+                    confidence[p] = (float) (coverage * spread * agreement);
                 }
             });
-            return new CaptureMaps(new NormalMap(w, h, normals), albedo, confidence);
         }
     }
 }

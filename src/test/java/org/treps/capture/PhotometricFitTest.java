@@ -142,6 +142,36 @@ class PhotometricFitTest {
     }
 
     @Test
+    void the_row_by_row_fit_of_held_photos_equals_the_streamed_one() {
+        LightSet lights = LightSet.of(ring(15, 25, 35, 45, 55, 65));
+        int w = 37, h = 23, n = w * h;
+        Random rnd = new Random(11);
+        float[] normal = new float[3 * n], albedo = new float[3 * n];
+        for (int i = 0; i < n; i++) {
+            double nx = rnd.nextGaussian() * 0.4, ny = rnd.nextGaussian() * 0.4, len = Math.sqrt(nx * nx + ny * ny + 1);
+            normal[3 * i] = (float) (nx / len); normal[3 * i + 1] = (float) (ny / len); normal[3 * i + 2] = (float) (1 / len);
+            for (int c = 0; c < 3; c++) albedo[3 * i + c] = 0.1f + 0.8f * rnd.nextFloat();
+        }
+        int[] glint = new int[n];
+        for (int i = 0; i < n; i++) glint[i] = rnd.nextInt(24);
+        Synthetic streamed = new Synthetic(w, h, normal, albedo, lights, (k, i, v) -> k == glint[i] ? v + 0.4f : (k + i) % 7 == 0 ? 0 : v);
+        PhotoSet held = new PhotoSet() {
+            @Override public int count() { return streamed.count(); }
+            @Override public int width() { return w; }
+            @Override public int height() { return h; }
+            @Override public boolean held() { return true; }
+            @Override public Photo photo(int k) { return streamed.photo(k); }
+        };
+        boolean[] ex = new boolean[n];
+        ex[5] = ex[400] = true;
+        CaptureMaps a = PhotometricFit.fit(streamed, lights, ex, Progress.NONE, () -> false);
+        CaptureMaps b = PhotometricFit.fit(held, lights, ex, Progress.NONE, () -> false);
+        org.junit.jupiter.api.Assertions.assertArrayEquals(a.normals().data(), b.normals().data());
+        org.junit.jupiter.api.Assertions.assertArrayEquals(a.albedo(), b.albedo());
+        org.junit.jupiter.api.Assertions.assertArrayEquals(a.confidence(), b.confidence());
+    }
+
+    @Test
     void a_pixel_with_fewer_than_three_usable_observations_gets_no_confidence() {
         LightSet lights = LightSet.of(ring(20, 45, 60));
         int w = 4, h = 1, n = w * h;

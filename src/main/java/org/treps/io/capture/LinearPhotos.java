@@ -66,6 +66,7 @@ public final class LinearPhotos implements PhotoSet {
     @Override public int height() { return height; }
     public List<Path> files() { return files; }
     public boolean cached() { return cache != null; }
+    @Override public boolean held() { return cache != null; }
 
     @Override public Photo photo(int k) {
         char[] linear = cache != null && cache[k] != null ? cache[k] : decode(k);
@@ -79,6 +80,7 @@ public final class LinearPhotos implements PhotoSet {
     /** Photo k as 16-bit linear RGB. */
     private char[] decode(int k) {
         Path file = files.get(k);
+        if (isEightBitPng(file)) return fromArgb(file, ImageFiles.read(file));
         BufferedImage img = ImageFiles.readBuffered(file);
         if (img.getWidth() != width || img.getHeight() != height)
             throw new BadInputException(file, "decodes to " + img.getWidth() + "x" + img.getHeight() + " but its header said " + width + "x" + height);
@@ -123,6 +125,35 @@ public final class LinearPhotos implements PhotoSet {
         }
         if (clipped == (long) width * height)
             throw new BadInputException(file, "is saturated everywhere (every pixel at white); shorten the exposure or dim the lamp");
+        return out;
+    }
+
+    /** An 8-bit PNG, which the project's own decoder reads at twice ImageIO's speed (bit depth is byte 24 of the file). */
+    private static boolean isEightBitPng(Path file) {
+        try (java.io.InputStream in = java.nio.file.Files.newInputStream(file)) {
+            byte[] head = in.readNBytes(26);
+            return head.length == 26 && (head[0] & 0xFF) == 0x89 && head[1] == 'P' && head[2] == 'N' && head[3] == 'G' && head[24] == 8 && head[25] != 3;
+        } catch (java.io.IOException e) {
+            return false;   // ImageIO names the problem
+        }
+    }
+
+    private char[] fromArgb(Path file, org.treps.model.RgbaImage img) {
+        if (img.width() != width || img.height() != height)
+            throw new BadInputException(file, "decodes to " + img.width() + "x" + img.height() + " but its header said " + width + "x" + height);
+        char[] lut = new char[256];
+        for (int i = 0; i < 256; i++) lut[i] = (char) Math.round((encoding == Encoding.LINEAR ? i / 255f : SRGB8[i]) * 65535f);
+        int[] px = img.pixels();
+        char[] out = new char[3 * px.length];
+        int clippedAt = lut[255];
+        boolean allClipped = true;
+        for (int i = 0; i < px.length; i++) {
+            int p = px[i];
+            char r = lut[(p >> 16) & 0xFF], g = lut[(p >> 8) & 0xFF], b = lut[p & 0xFF];
+            out[3 * i] = r; out[3 * i + 1] = g; out[3 * i + 2] = b;
+            allClipped &= r >= clippedAt * PhotometricFit.SATURATED || g >= clippedAt * PhotometricFit.SATURATED || b >= clippedAt * PhotometricFit.SATURATED;
+        }
+        if (allClipped) throw new BadInputException(file, "is saturated everywhere (every pixel at white); shorten the exposure or dim the lamp");
         return out;
     }
 
