@@ -25,7 +25,7 @@ public final class PhotometricFit {
     public static final float SATURATED = 0.995f;
     /** Linear luminance below this (about sRGB 6/255) is shadow or noise in the first fit. */
     static final float DARK = 0.002f;
-    static final int ITERATIONS = 3;
+    static final int ITERATIONS = 2;
     /** A light this little above the fitted pixel's horizon (cos 87°) adds noise, not direction. */
     static final double MIN_COS = 0.05;
     /** The residual scale: a tenth of the pixel's albedo, plus the noise floor of an 8-bit photo's shadows. */
@@ -45,10 +45,10 @@ public final class PhotometricFit {
         return photos.held() ? fitHeld(photos, lights, excluded, progress, cancelled) : fitStreamed(photos, lights, excluded, progress, cancelled);
     }
 
-    private static final int PASSES = 2 + ITERATIONS;
+    static final int PASSES = 2 + ITERATIONS;
 
     /** Tukey's cut-off of a pass, in residual scales: wide while the first fit may still carry shadows, then tighter. */
-    private static double cutoff(int pass) {
+    static double cutoff(int pass) {
         double[] cutoffs = {6, 4, 3};
         return pass == 0 || pass == PASSES - 1 ? cutoffs[cutoffs.length - 1] : cutoffs[Math.min(pass - 1, cutoffs.length - 1)];
     }
@@ -88,17 +88,19 @@ public final class PhotometricFit {
         int bands = Math.max(1, Math.min(h, 64));
         java.util.concurrent.atomic.AtomicInteger bandsDone = new java.util.concurrent.atomic.AtomicInteger();
         IntStream.range(0, bands).parallel().forEach(band -> {
-            Accumulators acc = new Accumulators(w);
-            float[][] rows = new float[k][3 * w];
+            RowFit fit = new RowFit(lights);
+            float[][] rows = new float[k][3 * w], lum = new float[k][w];
             for (int y = band * h / bands; y < (band + 1) * h / bands; y++) {
                 if (cancelled.getAsBoolean()) return;
-                for (int j = 0; j < k; j++) all[j].row(y, rows[j]);
-                for (int pass = 0; pass < PASSES; pass++) {
-                    acc.clear();
-                    for (int j = 0; j < k; j++) pass(acc, pass, rows[j], w, 0, y * w, excluded, lights.x(j), lights.y(j), lights.z(j));
-                    if (pass < PASSES - 1) acc.solve(pass == PASSES - 2, spread);
+                for (int j = 0; j < k; j++) {
+                    float[] row = rows[j], l = lum[j];
+                    all[j].row(y, row);
+                    for (int x = 0; x < w; x++) {
+                        float r = row[3 * x], g = row[3 * x + 1], b = row[3 * x + 2];
+                        l[x] = r >= SATURATED || g >= SATURATED || b >= SATURATED ? -1 : luminance(r, g, b);
+                    }
                 }
-                acc.result(y * w, normals, albedo, confidence, excluded);
+                fit.fit(rows, lum, w, y * w, excluded, normals, albedo, confidence);
             }
             int d = bandsDone.incrementAndGet();
             progress.update(k + (long) d * k / bands, 2L * k);
@@ -135,6 +137,21 @@ public final class PhotometricFit {
     }
 
     private static final ThreadLocal<float[]> ROW = ThreadLocal.withInitial(() -> new float[0]);
+
+    /**
+     * From the last pass's sums (Σw s², Σw, Σw L², Σw L s) and the weighted lights' spread against the whole set's:
+     * coverage (0 at 2 usable observations, 1 from 6) x spread (1 from half the set's) x agreement (1 for a
+     * Lambertian fit, 0.5 where the luminance residual is a tenth of the albedo).
+     */
+    static double confidence(double ss, double sw, double sll, double sls, double cond) {
+        double rhoL = sls / ss;
+        double rms = Math.sqrt(Math.max(0, sll - rhoL * sls) / sw);
+        double rel = rms / (Math.abs(rhoL) + 1e-4);
+        double coverage = Math.min(1, (sw - 2) / 4);
+        double spread = Math.min(1, 2 * cond);
+        double agreement = 1 / (1 + (rel / 0.1) * (rel / 0.1));
+        return coverage * spread * agreement;
+    }
 
     static float luminance(float r, float g, float b) { return 0.2126f * r + 0.7152f * g + 0.0722f * b; }
 
@@ -264,15 +281,7 @@ public final class PhotometricFit {
                     normals[3 * p + 2] = 1;
                 }
                 if (ss > 0) for (int c = 0; c < 3; c++) albedo[3 * p + c] = (float) Math.max(0, b[3 * i + c] / ss);
-                if (fitted && sw >= 3 && ss > 0) {
-                    double rhoL = sls / ss;
-                    double rms = Math.sqrt(Math.max(0, sll - rhoL * sls) / sw);
-                    double rel = rms / (Math.abs(rhoL) + 1e-4);
-                    double coverage = Math.min(1, (sw - 2) / 4);
-                    double spread = Math.min(1, 2 * cond[i]);
-                    double agreement = 1 / (1 + (rel / 0.1) * (rel / 0.1));
-                    confidence[p] = (float) (coverage * spread * agreement);
-                }
+                if (fitted && sw >= 3 && ss > 0) confidence[p] = (float) confidence(ss, sw, sll, sls, cond[i]);
             });
         }
     }

@@ -130,7 +130,76 @@ public final class SphereLights {
         if (best == 0) return Optional.empty();
         double bw = bx1 - bx0 + 1, bh = by1 - by0 + 1;
         if (Math.min(bw, bh) < 6 || Math.abs(bw - bh) > 0.15 * Math.max(bw, bh) || bestArea < 0.6 * bw * bh) return Optional.empty();
-        // the rim mirrors the room and may read brighter than the cut: the box is the sphere less a thin ring
-        return Optional.of(new Circle(bx0 + bw / 2, by0 + bh / 2, (bw + bh) / 4));
+        // the rim mirrors the room and may read brighter than the cut, so the box is the sphere less a thin ring:
+        // the outline itself is where the mean crosses half the canvas's level just outside, on rays from the centre
+        Circle coarse = new Circle(bx0 + bw / 2, by0 + bh / 2, (bw + bh) / 4);
+        Circle fine = refine(mean, w, h, coarse);
+        return Optional.of(fine != null ? fine : coarse);
+    }
+
+    /** The outline's crossing (halfway between the rim's level and the canvas's) on 360 rays, then the least-squares circle through them (Kasa's fit), null when too few rays cross. */
+    static Circle refine(float[] mean, int w, int h, Circle c) {
+        int rays = 360;
+        double[] px = new double[rays], py = new double[rays];
+        int n = 0;
+        for (int k = 0; k < rays; k++) {
+            double a = 2 * Math.PI * k / rays, dx = Math.cos(a), dy = Math.sin(a);
+            double outside = 0;
+            int m = 0;
+            for (double t = 1.25; t <= 1.45; t += 0.05) {
+                double v = sample(mean, w, h, c.cx() + dx * c.radius() * t, c.cy() + dy * c.radius() * t);
+                if (!Double.isNaN(v)) { outside += v; m++; }
+            }
+            double inside = 0;
+            int mi = 0;
+            for (double t = 0.90; t <= 0.951; t += 0.025) {
+                double v = sample(mean, w, h, c.cx() + dx * c.radius() * t, c.cy() + dy * c.radius() * t);
+                if (!Double.isNaN(v)) { inside += v; mi++; }
+            }
+            if (m == 0 || mi == 0) continue;
+            // a blurred step crosses the mean of its two levels at the step itself
+            double half = 0.5 * (outside / m + inside / mi), prev = Double.NaN, step = 0.05;
+            // inwards from just outside: the first fall below that level is the outline
+            for (double t = c.radius() * 1.2; t > c.radius() * 0.8; t -= step) {
+                double v = sample(mean, w, h, c.cx() + dx * t, c.cy() + dy * t);
+                if (Double.isNaN(v)) break;
+                if (v < half && !Double.isNaN(prev)) {
+                    double at = t + step * (half - v) / (prev - v);
+                    px[n] = c.cx() + dx * at;
+                    py[n] = c.cy() + dy * at;
+                    n++;
+                    break;
+                }
+                prev = v;
+            }
+        }
+        if (n < rays / 4) return null;
+        // Kasa: x² + y² + D x + E y + F = 0 by least squares
+        double[][] a = new double[3][3];
+        double[] b = new double[3];
+        for (int i = 0; i < n; i++) {
+            double[] f = {px[i], py[i], 1};
+            double r = -(px[i] * px[i] + py[i] * py[i]);
+            for (int u = 0; u < 3; u++) {
+                b[u] += f[u] * r;
+                for (int v = 0; v < 3; v++) a[u][v] += f[u] * f[v];
+            }
+        }
+        double[] s = Flatten.solve(a, b);
+        if (s == null) return null;
+        double cx = -s[0] / 2, cy = -s[1] / 2, r2 = cx * cx + cy * cy - s[2];
+        if (!(r2 > 0)) return null;
+        Circle fine = new Circle(cx, cy, Math.sqrt(r2));
+        return Math.hypot(cx - c.cx(), cy - c.cy()) < 0.2 * c.radius() && Math.abs(fine.radius() - c.radius()) < 0.2 * c.radius() ? fine : null;
+    }
+
+    /** Bilinear, with pixel centres at +0.5; NaN outside the image. */
+    private static double sample(float[] img, int w, int h, double x, double y) {
+        double fx = x - 0.5, fy = y - 0.5;
+        int x0 = (int) Math.floor(fx), y0 = (int) Math.floor(fy);
+        if (x0 < 0 || y0 < 0 || x0 + 1 >= w || y0 + 1 >= h) return Double.NaN;
+        double tx = fx - x0, ty = fy - y0;
+        int i = y0 * w + x0;
+        return (img[i] * (1 - tx) + img[i + 1] * tx) * (1 - ty) + (img[i + w] * (1 - tx) + img[i + w + 1] * tx) * ty;
     }
 }

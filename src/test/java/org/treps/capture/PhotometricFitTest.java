@@ -142,7 +142,7 @@ class PhotometricFitTest {
     }
 
     @Test
-    void the_row_by_row_fit_of_held_photos_equals_the_streamed_one() {
+    void the_pixel_by_pixel_fit_of_held_photos_agrees_with_the_streamed_one() {
         LightSet lights = LightSet.of(ring(15, 25, 35, 45, 55, 65));
         int w = 37, h = 23, n = w * h;
         Random rnd = new Random(11);
@@ -166,9 +166,18 @@ class PhotometricFitTest {
         ex[5] = ex[400] = true;
         CaptureMaps a = PhotometricFit.fit(streamed, lights, ex, Progress.NONE, () -> false);
         CaptureMaps b = PhotometricFit.fit(held, lights, ex, Progress.NONE, () -> false);
-        org.junit.jupiter.api.Assertions.assertArrayEquals(a.normals().data(), b.normals().data());
-        org.junit.jupiter.api.Assertions.assertArrayEquals(a.albedo(), b.albedo());
-        org.junit.jupiter.api.Assertions.assertArrayEquals(a.confidence(), b.confidence());
+        // the streamed sums are floats a pixel, the held ones doubles: equal to float rounding
+        int off = 0;
+        for (int i = 0; i < n; i++) {
+            double worst = Math.abs(a.confidence()[i] - b.confidence()[i]);
+            for (int c = 0; c < 3; c++) {
+                worst = Math.max(worst, Math.abs(a.normals().data()[3 * i + c] - b.normals().data()[3 * i + c]));
+                worst = Math.max(worst, Math.abs(a.albedo()[3 * i + c] - b.albedo()[3 * i + c]));
+            }
+            if (worst > 1e-4) off++;
+        }
+        assertEquals(0, off, "pixels where the two fits differ by more than 1e-4");
+        assertEquals(1, b.normals().z(5, 0), 0, "excluded");
     }
 
     @Test
