@@ -6,7 +6,8 @@
 Makes the photos once (target/bench-capture/WxH-N: a synthetic relief under N lights at 15..65 degrees, Lambertian,
 8-bit sRGB PNGs and an LP file), then alternates `./treps capture LP --normal --height --albedo` and the peer
 (`python3 this --peer LP`): read and linearise the photos, one least-squares solve of all pixels' luminance,
-albedo per channel, Frankot-Chellappa by scipy's DCT, the same three PNGs written). Prints the wall time of each
+albedo per channel, Frankot-Chellappa by scipy's DCT, the same three PNGs written: 8 bits a sample with --bits 8,
+the default, as PIL writes RGB in 8 bits only; with --bits 16 treps writes 16-bit maps and the peer a 16-bit height). Prints the wall time of each
 run and the medians. docs/performance.md, "Capture", records what it printed.
 """
 import argparse
@@ -71,7 +72,7 @@ def make(folder, n, w, h):
     return lp
 
 
-def peer(lp, out):
+def peer(lp, out, bits):
     """The plain numpy fit: every photo held, one least-squares solve, no robustness."""
     from scipy.fft import dctn, idctn
     folder = os.path.dirname(lp)
@@ -100,7 +101,10 @@ def peer(lp, out):
     z = idctn(F, type=2)
     z = (z - z.min()) / (z.max() - z.min())
     Image.fromarray(((N + 1) / 2 * 255 + 0.5).astype(np.uint8)).save(os.path.join(out, "n.png"))
-    Image.fromarray((z * 65535 + 0.5).astype(np.uint16)).save(os.path.join(out, "h.png"))
+    if bits == 16:
+        Image.fromarray((z * 65535 + 0.5).astype(np.uint16)).save(os.path.join(out, "h.png"))
+    else:
+        Image.fromarray((z * 255 + 0.5).astype(np.uint8)).save(os.path.join(out, "h.png"))
     Image.fromarray((srgb(alb.reshape(h, w, 3)) * 255 + 0.5).astype(np.uint8)).save(os.path.join(out, "a.png"))
 
 
@@ -120,12 +124,13 @@ def main():
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--heap", default="2g")
     ap.add_argument("--skip-peer", action="store_true")
+    ap.add_argument("--bits", default="8", help="of every map both write (8: the peer writes what PIL writes fast)")
     ap.add_argument("--peer")
     a = ap.parse_args()
     if a.peer:
         out = os.path.join(os.path.dirname(a.peer), "peer-out")
         os.makedirs(out, exist_ok=True)
-        peer(a.peer, out)
+        peer(a.peer, out, int(a.bits))
         return
     w, h = map(int, a.size.split("x"))
     folder = os.path.join(ROOT, "target", "bench-capture", "%dx%d-%d" % (w, h, a.photos))
@@ -133,7 +138,7 @@ def main():
     out = os.path.join(folder, "treps-out")
     env = dict(os.environ, TREPS_HEAP=a.heap)
     treps = [os.path.join(ROOT, "treps"), "capture", lp, "--normal", os.path.join(out, "n.png"), "--height", os.path.join(out, "h.png"),
-             "--albedo", os.path.join(out, "a.png")]
+             "--albedo", os.path.join(out, "a.png"), "--bits", a.bits]
     timed(treps, env)   # the launcher's jar and start-up cache are made once, outside the timing
     tt, pt = [], []
     for _ in range(a.runs):
@@ -141,7 +146,7 @@ def main():
         tt.append(dt)
         print("treps %.2f s | %s" % (dt, " | ".join(l for l in log.splitlines() if l.startswith(("fit", "maxrss", a.size.split("x")[0]) ) or "photos of" in l)))
         if not a.skip_peer:
-            dt, log = timed(["/usr/bin/time", "-f", "maxrss %M KB", sys.executable, os.path.abspath(__file__), "--peer", lp])
+            dt, log = timed(["/usr/bin/time", "-f", "maxrss %M KB", sys.executable, os.path.abspath(__file__), "--peer", lp, "--bits", a.bits])
             pt.append(dt)
             print("numpy %.2f s | %s" % (dt, log.strip().splitlines()[-1]))
     print("median: treps %.2f s%s" % (statistics.median(tt), "" if a.skip_peer else ", numpy peer %.2f s, ratio %.2f" % (

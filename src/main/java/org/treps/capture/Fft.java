@@ -9,12 +9,32 @@ package org.treps.capture;
 final class Fft {
     private final int n;
     private final Radix2 radix2;       // the length itself, when a power of two
-    private final Radix2 conv;         // Bluestein's convolution length otherwise
+    private final Radix2 conv;         // Bluestein's convolution length for lengths with a large odd factor
+    private final int odd;             // n = odd * 2^p with a small odd factor: odd FFTs of 2^p and one combining pass
+    private final Radix2 part;
+    private final double[] twCos, twSin, partRe, partIm;
     private final double[] chirpRe, chirpIm, kernelRe, kernelIm, workRe, workIm;
 
     Fft(int n) {
         if (n < 1) throw new IllegalArgumentException("length must be at least 1, was " + n);
         this.n = n;
+        int o = n >> Integer.numberOfTrailingZeros(n);
+        if (o > 1 && o <= MAX_ODD) {
+            // a canvas side such as 1536 = 3 * 512: three radix-2 transforms and a 3-point combine, not Bluestein's 4096-point pair
+            odd = o;
+            part = new Radix2(n / o);
+            twCos = new double[n];
+            twSin = new double[n];
+            for (int i = 0; i < n; i++) { twCos[i] = Math.cos(2 * Math.PI * i / n); twSin[i] = -Math.sin(2 * Math.PI * i / n); }
+            partRe = new double[n];
+            partIm = new double[n];
+            radix2 = conv = null;
+            chirpRe = chirpIm = kernelRe = kernelIm = workRe = workIm = null;
+            return;
+        }
+        odd = 1;
+        part = null;
+        twCos = twSin = partRe = partIm = null;
         if (Integer.bitCount(n) == 1) {
             radix2 = new Radix2(n);
             conv = null;
@@ -62,9 +82,16 @@ final class Fft {
         }
     }
 
+    /** The largest odd factor split off directly: the combining pass costs odd operations a sample. */
+    static final int MAX_ODD = 15;
+
     private void forward(double[] re, double[] im) {
         if (radix2 != null) {
             radix2.transform(re, im, false);
+            return;
+        }
+        if (part != null) {
+            split(re, im);
             return;
         }
         int m = workRe.length;
@@ -87,6 +114,30 @@ final class Fft {
             double r = workRe[k] * s, i = -workIm[k] * s;
             re[k] = r * chirpRe[k] - i * chirpIm[k];
             im[k] = r * chirpIm[k] + i * chirpRe[k];
+        }
+    }
+
+    /** X[k] = sum over j of W^(j k) Y_j[k mod m], Y_j the m-point transform of x[odd * t + j]. */
+    private void split(double[] re, double[] im) {
+        int m = n / odd;
+        double[] r = new double[m], i = new double[m];
+        for (int j = 0; j < odd; j++) {
+            for (int t = 0; t < m; t++) { r[t] = re[odd * t + j]; i[t] = im[odd * t + j]; }
+            part.transform(r, i, false);
+            System.arraycopy(r, 0, partRe, j * m, m);
+            System.arraycopy(i, 0, partIm, j * m, m);
+        }
+        for (int k = 0; k < n; k++) {
+            int km = k % m;
+            double sr = 0, si = 0;
+            for (int j = 0; j < odd; j++) {
+                int tw = (int) ((long) j * k % n);
+                double yr = partRe[j * m + km], yi = partIm[j * m + km], c = twCos[tw], s = twSin[tw];
+                sr += yr * c - yi * s;
+                si += yr * s + yi * c;
+            }
+            re[k] = sr;
+            im[k] = si;
         }
     }
 

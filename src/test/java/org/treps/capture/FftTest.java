@@ -8,7 +8,7 @@ import org.junit.jupiter.params.provider.ValueSource;
 
 class FftTest {
     @ParameterizedTest
-    @ValueSource(ints = {1, 2, 3, 8, 12, 17, 64, 100, 256})
+    @ValueSource(ints = {1, 2, 3, 8, 12, 17, 64, 96, 100, 256, 1023 * 2, 15 * 4})
     void matches_the_direct_sum_and_inverts(int n) {
         Random rnd = new Random(n);
         double[] re = new double[n], im = new double[n];
@@ -33,7 +33,7 @@ class FftTest {
     }
 
     @ParameterizedTest
-    @ValueSource(ints = {1, 2, 5, 8, 15, 16, 48})
+    @ValueSource(ints = {1, 2, 5, 8, 15, 16, 48, 34})
     void dct_matches_its_definition_and_inverts(int n) {
         Random rnd = new Random(7 * n);
         double[] x = new double[n];
