@@ -44,6 +44,8 @@ final class MainActions {
         add("newTab", "New tab", "Open an empty tab for another painting", "ctrl T", window::newTab);
         add("openStrokes", "Open stroke painting...", "Open a stroke painting: its folder or its painting.xml", "ctrl O", this::chooseStrokePainting);
         add("openImage", "Open image...", "Open a plain image (PNG, JPEG, GIF, BMP); its brightness is the starting height", "ctrl shift O", this::chooseImage);
+        add("captureFromPhotos", "Capture from photos...", "Measure a real painting from photos under a moving light (an LP file, or a folder with a glossy sphere) and open it as a tab",
+                null, this::openCapture);
         add("closeTab", "Close tab", "Close the painting in front (asks when the chain has unsaved changes)", "ctrl W", () -> window.closeTab(window.currentTab()));
         add("exit", "Exit", "Close every tab and quit TRePS", "ctrl Q", window::closeWindow);
 
@@ -135,7 +137,7 @@ final class MainActions {
 
     JMenuBar menuBar() {
         JMenuBar bar = new JMenuBar();
-        bar.add(menu("File", 'F', "newTab", "openStrokes", "openImage", null, "closeTab", null, "exit"));
+        bar.add(menu("File", 'F', "newTab", "openStrokes", "openImage", "captureFromPhotos", null, "closeTab", null, "exit"));
         bar.add(menu("Edit", 'E', "undo", "redo"));
         JMenu chain = menu("Chain", 'C', "loadChain", "saveChain", null);
         JMenu presets = new JMenu("Presets");
@@ -273,6 +275,16 @@ final class MainActions {
     }
 
     CameraCalibrationDialog cameraDialog() { return camera; }
+
+    private CaptureDialog capture;
+
+    void openCapture() {
+        if (capture == null || !capture.isDisplayable()) capture = new CaptureDialog(window, window::openPainting);
+        capture.setVisible(true);
+        capture.toFront();
+    }
+
+    CaptureDialog captureDialog() { return capture; }
 
     static Path pathOf(JFileChooser c) { return c.getSelectedFile().toPath(); }
 }
