@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Takes the user guide's screenshots (docs/images/ui-*.png) of the real designer window under a
 # virtual X server: opens samples/astronaut-strokes, builds it, edits a filter, opens the Phong
-# viewer and the camera dialog on a replay. Needs xvfb-run (apt-get install xvfb xauth).
+# viewer and the camera dialog on a replay, and the capture dialog on the test photos. Needs xvfb-run (apt-get install xvfb xauth).
 # The captures are then re-encoded as 256-colour palette PNGs (about a third of the size, text still
 # sharp): with pngquant and optipng when installed (apt-get install pngquant optipng), else with
 # ImageMagick's convert, else they stay as captured.

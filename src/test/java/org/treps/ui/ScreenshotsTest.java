@@ -73,6 +73,21 @@ class ScreenshotsTest extends GuiTestBase {
         onEdt(() -> { d.dispose(); return null; });
     }
 
+    /** The capture dialog after a capture of the Cycles photos (scripts/screenshots.sh takes it with the others). */
+    @Test void take_the_capture_dialog_screenshot() throws Exception {
+        assumeThat(OUT).as("set -Dtreps.screenshots=FOLDER to take screenshots").isNotEmpty();
+        Path out = Path.of(OUT).toAbsolutePath();
+        Files.createDirectories(out);
+        chooseMenu("menu.captureFromPhotos");
+        CaptureDialog d = onEdt(() -> main.actions().captureDialog());
+        Path set = Path.of("src/test/resources/capture/varnished").toAbsolutePath();
+        onEdt(() -> { d.fill(set.resolve("lights.lp"), CaptureDialog.SPHERE_AT, "207.4,48.6,38.4", "0.25", work.resolve("captured")); return null; });
+        press(window.dialog("captureDialog").button("capture.run"));
+        waitFor("the capture finished", () -> !d.busy() && d.preview().getIcon() != null, 60);
+        settle();
+        save(capture(d), out.resolve("ui-capture.png"));
+    }
+
     private static void settle() {
         Pause.pause(700);
     }
