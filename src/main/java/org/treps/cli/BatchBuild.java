@@ -78,12 +78,12 @@ final class BatchBuild {
 
     /**
      * The paintings the arguments name, in order: a painting as it is, and a folder that is not itself a
-     * stroke painting as the paintings it holds (stroke-painting folders and images, sorted by name).
+     * stroke painting or a capture as the paintings it holds (stroke-painting folders, captures and images, sorted by name).
      */
     static List<Path> expand(List<Path> arguments) {
         List<Path> out = new ArrayList<>();
         for (Path p : arguments) {
-            if (Files.isDirectory(p) && !Files.isRegularFile(p.resolve(StrokeFileWriter.XML_NAME))) {
+            if (Files.isDirectory(p) && !Files.isRegularFile(p.resolve(StrokeFileWriter.XML_NAME)) && !org.treps.io.capture.CaptureFolder.is(p)) {
                 List<Path> held = heldPaintings(p);
                 // an empty collection stays in the list, so that building it reports what is wrong
                 if (held.isEmpty()) out.add(p);
@@ -103,7 +103,8 @@ final class BatchBuild {
                 if (name.startsWith(".")) continue;
                 int dot = name.lastIndexOf('.');
                 String ext = dot < 0 ? "" : name.substring(dot + 1).toLowerCase(Locale.ROOT);
-                if (Files.isRegularFile(e.resolve(StrokeFileWriter.XML_NAME)) || Files.isRegularFile(e) && IMAGE_EXTENSIONS.contains(ext))
+                if (Files.isRegularFile(e.resolve(StrokeFileWriter.XML_NAME)) || org.treps.io.capture.CaptureFolder.is(e)
+                        || Files.isRegularFile(e) && IMAGE_EXTENSIONS.contains(ext))
                     held.add(e);
             }
         } catch (IOException e) {

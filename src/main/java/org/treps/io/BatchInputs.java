@@ -36,6 +36,8 @@ public final class BatchInputs {
         List<StrokePainting> folders = new ArrayList<>();
         for (Path p : paintings) {
             named = named.and(p);
+            // a capture folder: every file in it is an input (its maps are what the build reads)
+            if (org.treps.io.capture.CaptureFolder.is(p)) named = named.and(org.treps.io.capture.CaptureFolder.filesIn(p));
             boolean strokeFile = Files.isRegularFile(p) && p.getFileName().toString().toLowerCase(java.util.Locale.ROOT).endsWith(".xml");
             Path folder = strokeFile ? p.toAbsolutePath().getParent() : Files.isRegularFile(p.resolve(StrokeFileWriter.XML_NAME)) ? p : null;
             if (folder == null) continue;   // an image (named above), or not a painting at all (its build says so)

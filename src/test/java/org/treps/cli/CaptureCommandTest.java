@@ -48,6 +48,30 @@ class CaptureCommandTest {
         assertThat(mesh.out()).as("the measured width and depth").contains(String.format(java.util.Locale.ROOT, "size: 64.0 x 64.0 x %.2f mm", 2 + mm));
     }
 
+    @Test void build_and_rti_of_a_capture_use_its_measured_maps() throws Exception {
+        Path out = dir.resolve("cap");
+        assertThat(Cli.run("capture", TRUTH.resolve("lights.lp").toString(), "--out-dir", out.toString()).code()).isZero();
+        Path n = dir.resolve("built_normal.png"), h = dir.resolve("built_height.png");
+        Cli b = Cli.run("build", out.toString(), "--bits", "16", "--normal", n.toString(), "--height", h.toString());
+        assertThat(b.code()).as(b.toString()).isZero();
+        // the chain does not run on a measured surface: the maps come back, to the one step the normal map's
+        // read (which renormalises each vector) and write may round
+        for (String[] pair : new String[][] {{"built_normal.png", "cap/lights_normal_gl.png"}, {"built_height.png", "cap/lights_height.png"}}) {
+            java.awt.image.Raster got = ImageIO.read(dir.resolve(pair[0]).toFile()).getRaster(), want = ImageIO.read(dir.resolve(pair[1]).toFile()).getRaster();
+            int[] a = got.getPixels(0, 0, got.getWidth(), got.getHeight(), (int[]) null), e = want.getPixels(0, 0, want.getWidth(), want.getHeight(), (int[]) null);
+            int worst = 0;
+            for (int i = 0; i < a.length; i++) worst = Math.max(worst, Math.abs(a[i] - e[i]));
+            assertThat(worst).as(pair[0] + ": largest difference in 16-bit steps").isLessThanOrEqualTo(1);
+        }
+        // a folder of captures builds as a batch of them
+        Path batch = dir.resolve("batch-out");
+        Cli all = Cli.run("build", dir.toString(), "--out-dir", batch.toString());
+        assertThat(all.code()).as(all.toString()).isZero();
+        assertThat(batch.resolve("lights_height.png")).exists();
+        Cli rti = Cli.run("rti", out.toString(), "--out", dir.resolve("rti").toString(), "--lights", "8");
+        assertThat(rti.code()).as(rti.toString()).isZero();
+    }
+
     @Test void each_output_on_its_own_in_8_bits() throws Exception {
         Path n = dir.resolve("n.png"), c = dir.resolve("c.png");
         Cli r = Cli.run("capture", TRUTH.resolve("lights.lp").toString(), "--normal", n.toString(), "--confidence", c.toString(), "--bits", "8");

@@ -33,6 +33,15 @@ public final class CaptureFolder {
         return Files.isDirectory(folder) && Files.isRegularFile(folder.resolve(MANIFEST));
     }
 
+    /** Every plain file in {@code folder}, known without reading the manifest: what a batch may not write over. */
+    public static Path[] filesIn(Path folder) {
+        try (java.util.stream.Stream<Path> s = Files.list(folder)) {
+            return s.filter(Files::isRegularFile).toArray(Path[]::new);
+        } catch (IOException e) {
+            throw new BadInputException(folder, "cannot list the folder (" + e.getMessage() + ")", e);
+        }
+    }
+
     /** The files of a capture called {@code name} in {@code folder}. */
     public record Names(Path normal, Path height, Path albedo, Path confidence, Path lights, Path manifest) {
         public static Names of(Path folder, String name) {
