@@ -18,7 +18,10 @@ import java.util.Map;
  * beyond the detector's noise ({@value #STILL_WIDTHS} of its width, or {@value #STILL_SIZE_RATIO} times its size)
  * is not yet known to be a visitor, so it cannot take the view from anyone, and after {@value #SCENERY_SECONDS} s it
  * is scenery: it owns nothing, not even an empty room, and an owner that turns out to be scenery (a portrait that
- * got the view at start-up) loses it. A visitor who moved once and then stands still keeps the view. Not thread-safe.
+ * got the view at start-up) loses it. A visitor who moved once and then stands still keeps the view. Where scenery
+ * was is remembered (up to {@value #SCENERY_PLACES} places) after its track is forgotten, so a portrait that a visitor
+ * hid for a while is scenery again from the frame it reappears, not after another {@value #SCENERY_SECONDS} s of
+ * owning the empty room. Not thread-safe.
  */
 public final class FacePicker {
     /** A plausible next box of the same face lies within this many face widths of the last one... */
@@ -41,6 +44,8 @@ public final class FacePicker {
     static final double SCENERY_SECONDS = 3.0;
     /** A face unseen for this long is forgotten (a portrait missed for a few frames keeps its history). */
     static final double FORGET_SECONDS = 2.0;
+    /** How many places where scenery was seen are remembered (the oldest goes first). */
+    static final int SCENERY_PLACES = 16;
 
     /** One face followed across frames: where and when it was first seen, where last, and whether it ever moved. */
     private static final class Track {
@@ -51,21 +56,27 @@ public final class FacePicker {
         boolean moved;
 
         Track(Box first, double seconds) {
+            this(first, seconds, seconds);
+        }
+
+        /** A track whose stillness is counted from {@code stillSince} (earlier than now for a remembered portrait). */
+        Track(Box first, double stillSince, double seconds) {
             this.first = last = first;
-            firstSeen = lastSeen = seconds;
+            firstSeen = stillSince;
+            lastSeen = seconds;
         }
 
         void seen(Box b, double seconds) {
             last = b;
             lastSeen = seconds;
-            double ratio = b.width() / first.width();
-            moved |= jump(first, b) > STILL_WIDTHS * first.width() || ratio > STILL_SIZE_RATIO || ratio < 1 / STILL_SIZE_RATIO;
+            moved |= !still(first, b);
         }
 
         boolean scenery() { return !moved && lastSeen - firstSeen >= SCENERY_SECONDS - 1e-9; }
     }
 
     private final List<Track> tracks = new ArrayList<>();
+    private final List<Box> sceneryPlaces = new ArrayList<>();
     private Box owner;
     private double ownerSeen;
     private Box challenger;
@@ -94,6 +105,7 @@ public final class FacePicker {
     public void reset() {
         owner = challenger = null;
         tracks.clear();
+        sceneryPlaces.clear();
     }
 
     /** The owner kept ({@code mine}, or null while unseen), unless a moving, clearly larger visitor has waited long enough. */
@@ -122,12 +134,16 @@ public final class FacePicker {
 
     /** Each candidate's track: the nearest plausible one from earlier frames (largest faces first), or a new one. */
     private Map<FaceCandidate, Track> follow(List<FaceCandidate> candidates, double seconds) {
-        tracks.removeIf(t -> seconds - t.lastSeen > FORGET_SECONDS);
+        tracks.removeIf(t -> {
+            boolean gone = seconds - t.lastSeen > FORGET_SECONDS;
+            if (gone && t.scenery()) remember(t.last);
+            return gone;
+        });
         Map<FaceCandidate, Track> out = new IdentityHashMap<>();
         List<Track> free = new ArrayList<>(tracks);
         candidates.stream().sorted(Comparator.comparingDouble((FaceCandidate c) -> c.box().area()).reversed()).forEach(c -> {
             Track t = free.stream().filter(k -> plausible(k.last, c.box())).min(Comparator.comparingDouble(k -> jump(k.last, c.box()))).orElse(null);
-            if (t == null) tracks.add(t = new Track(c.box(), seconds));
+            if (t == null) tracks.add(t = newTrack(c.box(), seconds));
             else {
                 free.remove(t);
                 t.seen(c.box(), seconds);
@@ -135,6 +151,24 @@ public final class FacePicker {
             out.put(c, t);
         });
         return out;
+    }
+
+    /** A new face: scenery at once if it is where scenery was (it must move to be a visitor), else unknown. */
+    private Track newTrack(Box b, double seconds) {
+        boolean whereSceneryWas = sceneryPlaces.stream().anyMatch(place -> still(place, b));
+        return whereSceneryWas ? new Track(b, seconds - SCENERY_SECONDS, seconds) : new Track(b, seconds);
+    }
+
+    private void remember(Box place) {
+        sceneryPlaces.removeIf(known -> still(known, place));
+        if (sceneryPlaces.size() == SCENERY_PLACES) sceneryPlaces.remove(0);
+        sceneryPlaces.add(place);
+    }
+
+    /** Whether {@code b} lies where {@code from} was, within the detector's noise. */
+    private static boolean still(Box from, Box b) {
+        double ratio = b.width() / from.width();
+        return jump(from, b) <= STILL_WIDTHS * from.width() && ratio <= STILL_SIZE_RATIO && ratio >= 1 / STILL_SIZE_RATIO;
     }
 
     private FaceCandidate own(FaceCandidate c, double seconds) {

@@ -144,6 +144,42 @@ class FacePickerTest {
     }
 
     @Test
+    void aPortraitAVisitorHidForLongerThanItsTrackIsKeptIsSceneryFromTheFrameItReappears() {
+        FacePicker p = new FacePicker();
+        int i = 0;
+        for (; i < 120; i++) p.pick(List.of(portrait(i)), i / 30.0);     // known scenery after 3 s
+        for (; i < 300; i++) p.pick(List.of(), i / 30.0);                // hidden for 6 s: its track is forgotten
+        for (; i < 330; i++) assertThat(p.pick(List.of(portrait(i)), i / 30.0)).as("frame %d", i).isNull();
+    }
+
+    @Test
+    void aVisitorWhoStepsIntoWhereAPortraitWasIsAVisitorOnceTheyMove() {
+        FacePicker p = new FacePicker();
+        int i = 0;
+        for (; i < 120; i++) p.pick(List.of(portrait(i)), i / 30.0);
+        for (; i < 300; i++) p.pick(List.of(), i / 30.0);
+        // a face first found at the portrait's place (it walked in behind something), then moving about: it starts as
+        // scenery and is a visitor once it has moved 0.15 of its width (frame 6 of the walk)
+        int ownedFrom = -1;
+        for (; i < 400; i++) {
+            FaceCandidate visitor = walking(180 - 27, 30, 90, i - 300);
+            if (p.pick(List.of(visitor), i / 30.0) == visitor && ownedFrom < 0) ownedFrom = i - 300;
+        }
+        assertThat(ownedFrom).as("frames until the visitor who moved got the view").isEqualTo(6);
+    }
+
+    @Test
+    void forgettingEverythingForgetsWhereSceneryWas() {
+        FacePicker p = new FacePicker();
+        int i = 0;
+        for (; i < 120; i++) p.pick(List.of(portrait(i)), i / 30.0);
+        for (; i < 300; i++) p.pick(List.of(), i / 30.0);
+        p.reset();
+        FaceCandidate again = portrait(i);
+        assertThat(p.pick(List.of(again), i / 30.0)).isSameAs(again);
+    }
+
+    @Test
     void aVisitorWhoWalkedInAndStandsVeryStillKeepsTheView() {
         FacePicker p = new FacePicker();
         for (int i = 0; i < 400; i++) {
