@@ -124,6 +124,7 @@ def main():
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--heap", default="2g")
     ap.add_argument("--skip-peer", action="store_true")
+    ap.add_argument("--no-warmup", action="store_true", help="skip the untimed first run (the jar is already built)")
     ap.add_argument("--bits", default="8", help="of every map both write (8: the peer writes what PIL writes fast)")
     ap.add_argument("--peer")
     a = ap.parse_args()
@@ -139,7 +140,8 @@ def main():
     env = dict(os.environ, TREPS_HEAP=a.heap)
     treps = [os.path.join(ROOT, "treps"), "capture", lp, "--normal", os.path.join(out, "n.png"), "--height", os.path.join(out, "h.png"),
              "--albedo", os.path.join(out, "a.png"), "--bits", a.bits]
-    timed(treps, env)   # the launcher's jar and start-up cache are made once, outside the timing
+    if not a.no_warmup:
+        timed(treps, env)   # the launcher's jar and start-up cache are made once, outside the timing
     tt, pt = [], []
     for _ in range(a.runs):
         dt, log = timed(["/usr/bin/time", "-f", "maxrss %M KB"] + treps, env)

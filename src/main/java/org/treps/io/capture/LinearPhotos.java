@@ -15,7 +15,8 @@ import org.treps.model.BadInputException;
 /**
  * The photos of a capture as linear light: 8-bit and 16-bit PNG, TIFF and JPEG, gray or colour, decoded through
  * ImageIO and linearised through the sRGB curve (or taken as linear, for a RAW developed without a tone curve).
- * 16-bit files keep their 16 bits. The set is held decoded (16-bit linear, 6 bytes a pixel) when it fits the
+ * 16-bit files keep their 16 bits: the samples are kept as decoded (an 8-bit one scaled to 16) and linearised as
+ * each row is read, through a 65536-entry table. The set is held decoded (6 bytes a pixel) when it fits the
  * share of the heap given; otherwise every photo is decoded again on each of the fit's passes, so a set far
  * larger than memory still runs. Sizes are checked from the headers before anything is decoded.
  */
@@ -23,17 +24,19 @@ public final class LinearPhotos implements PhotoSet {
     /** How the photos' samples relate to light. */
     public enum Encoding { SRGB, LINEAR }
 
-    private static final float[] SRGB8 = new float[256];
-    private static final float[] SRGB16 = new float[65536];
+    private static final float[] SRGB16 = new float[65536], LINEAR16 = new float[65536];
     static {
-        for (int i = 0; i < 256; i++) SRGB8[i] = (float) srgbToLinear(i / 255.0);
-        for (int i = 0; i < 65536; i++) SRGB16[i] = (float) srgbToLinear(i / 65535.0);
+        for (int i = 0; i < 65536; i++) {
+            SRGB16[i] = (float) srgbToLinear(i / 65535.0);
+            LINEAR16[i] = i / 65535f;
+        }
     }
 
     private final List<Path> files;
     private final int width, height;
     private final Encoding encoding;
     private final char[][] cache;
+    private final float[] lut;
 
     /**
      * @param cacheBytes the most the decoded set may take in memory; 0 streams every time
@@ -45,6 +48,7 @@ public final class LinearPhotos implements PhotoSet {
                     "photometric stereo needs at least 3 photos under different lights, got " + files.size());
         this.files = List.copyOf(files);
         this.encoding = encoding;
+        lut = encoding == Encoding.LINEAR ? LINEAR16 : SRGB16;
         int[] first = ImageFiles.size(files.get(0));
         for (Path f : files) {
             int[] s = ImageFiles.size(f);
@@ -69,15 +73,16 @@ public final class LinearPhotos implements PhotoSet {
     @Override public boolean held() { return cache != null; }
 
     @Override public Photo photo(int k) {
-        char[] linear = cache != null && cache[k] != null ? cache[k] : decode(k);
-        if (cache != null) cache[k] = linear;
+        char[] samples = cache != null && cache[k] != null ? cache[k] : decode(k);
+        if (cache != null) cache[k] = samples;
+        float[] table = lut;
         return (y, rgb) -> {
             int o = 3 * y * width;
-            for (int i = 0; i < 3 * width; i++) rgb[i] = linear[o + i] * (1f / 65535f);
+            for (int i = 0; i < 3 * width; i++) rgb[i] = table[samples[o + i]];
         };
     }
 
-    /** Photo k as 16-bit linear RGB. */
+    /** Photo k's RGB samples on a 16-bit scale, as encoded. */
     private char[] decode(int k) {
         Path file = files.get(k);
         if (isEightBitPng(file)) return fromArgb(file, ImageFiles.read(file));
@@ -88,9 +93,8 @@ public final class LinearPhotos implements PhotoSet {
         Raster r = img.getRaster();
         boolean direct = (img.getColorModel() instanceof ComponentColorModel || img.getColorModel() instanceof DirectColorModel)
                 && (r.getNumBands() == 1 || r.getNumBands() == 2 || r.getNumBands() >= 3);
-        int bits = img.getColorModel().getComponentSize(0);
-        float[] lut = encoding == Encoding.LINEAR ? null : bits > 8 ? SRGB16 : SRGB8;
-        float scale = 1f / ((1 << Math.min(16, bits)) - 1);
+        int bits = Math.min(16, img.getColorModel().getComponentSize(0));
+        double scale = 65535.0 / ((1 << bits) - 1);
         int bands = r.getNumBands();
         int[] row = new int[width * bands];
         long clipped = 0;
@@ -102,10 +106,9 @@ public final class LinearPhotos implements PhotoSet {
                 for (int x = 0; x < width; x++) {
                     boolean clip = false;
                     for (int c = 0; c < 3; c++) {
-                        int s = row[x * bands + (colour == 3 ? c : 0)];
-                        float v = lut != null && s < lut.length ? lut[s] : s * scale;
-                        clip |= v >= PhotometricFit.SATURATED;
-                        out[o + 3 * x + c] = (char) Math.round(Math.min(1f, v) * 65535f);
+                        int s = (int) Math.min(65535, Math.round(row[x * bands + (colour == 3 ? c : 0)] * scale));
+                        clip |= lut[s] >= PhotometricFit.SATURATED;
+                        out[o + 3 * x + c] = (char) s;
                     }
                     if (clip) clipped++;
                 }
@@ -114,10 +117,9 @@ public final class LinearPhotos implements PhotoSet {
                     int argb = img.getRGB(x, y);
                     boolean clip = false;
                     for (int c = 0; c < 3; c++) {
-                        int s = (argb >> (16 - 8 * c)) & 0xFF;
-                        float v = encoding == Encoding.LINEAR ? s / 255f : SRGB8[s];
-                        clip |= v >= PhotometricFit.SATURATED;
-                        out[o + 3 * x + c] = (char) Math.round(v * 65535f);
+                        int s = ((argb >> (16 - 8 * c)) & 0xFF) * 257;
+                        clip |= lut[s] >= PhotometricFit.SATURATED;
+                        out[o + 3 * x + c] = (char) s;
                     }
                     if (clip) clipped++;
                 }
@@ -141,17 +143,16 @@ public final class LinearPhotos implements PhotoSet {
     private char[] fromArgb(Path file, org.treps.model.RgbaImage img) {
         if (img.width() != width || img.height() != height)
             throw new BadInputException(file, "decodes to " + img.width() + "x" + img.height() + " but its header said " + width + "x" + height);
-        char[] lut = new char[256];
-        for (int i = 0; i < 256; i++) lut[i] = (char) Math.round((encoding == Encoding.LINEAR ? i / 255f : SRGB8[i]) * 65535f);
         int[] px = img.pixels();
         char[] out = new char[3 * px.length];
-        int clippedAt = lut[255];
+        // the smallest 8-bit sample that reads as clipped once linearised
+        int clippedFrom = 255;
+        while (clippedFrom > 0 && lut[(clippedFrom - 1) * 257] >= PhotometricFit.SATURATED) clippedFrom--;
         boolean allClipped = true;
         for (int i = 0; i < px.length; i++) {
-            int p = px[i];
-            char r = lut[(p >> 16) & 0xFF], g = lut[(p >> 8) & 0xFF], b = lut[p & 0xFF];
-            out[3 * i] = r; out[3 * i + 1] = g; out[3 * i + 2] = b;
-            allClipped &= r >= clippedAt * PhotometricFit.SATURATED || g >= clippedAt * PhotometricFit.SATURATED || b >= clippedAt * PhotometricFit.SATURATED;
+            int p = px[i], r = (p >> 16) & 0xFF, g = (p >> 8) & 0xFF, b = p & 0xFF;
+            out[3 * i] = (char) (r * 257); out[3 * i + 1] = (char) (g * 257); out[3 * i + 2] = (char) (b * 257);
+            allClipped &= r >= clippedFrom || g >= clippedFrom || b >= clippedFrom;
         }
         if (allClipped) throw new BadInputException(file, "is saturated everywhere (every pixel at white); shorten the exposure or dim the lamp");
         return out;
