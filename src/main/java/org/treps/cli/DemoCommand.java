@@ -9,6 +9,7 @@ import org.treps.compose.BuildOptions;
 import org.treps.compose.Surface;
 import org.treps.compose.SurfaceBuilder;
 import org.treps.model.YAxis;
+import org.treps.io.AppFolder;
 import org.treps.io.ImageFiles;
 import org.treps.io.InputFiles;
 import org.treps.io.PaintingFiles;
@@ -111,14 +112,13 @@ final class DemoCommand implements Callable<Integer> {
         return display != null && !display.isBlank() && !GraphicsEnvironment.isHeadless();
     }
 
-    /** The sample next to the launcher (treps.home), else under the working folder. */
+    /** The bundled sample: beside the installed jar, else beside the launcher (treps.home), else under the working folder. */
     static Path findSample() {
-        String home = System.getProperty("treps.home");
-        Path candidate = home != null ? Path.of(home).resolve(SAMPLE) : Path.of(SAMPLE);
-        if (!Files.isDirectory(candidate) && home != null) candidate = Path.of(SAMPLE);
-        if (!Files.isDirectory(candidate))
-            throw new BadInputException(candidate.toAbsolutePath(), "the bundled sample painting is missing; run from the TRePS folder or pass --painting");
-        return candidate;
+        Path found = AppFolder.find(SAMPLE);
+        if (found == null || !Files.isDirectory(found))
+            throw new BadInputException(AppFolder.candidates(SAMPLE).get(0).toAbsolutePath(),
+                    "the bundled sample painting is missing; reinstall TRePS, run from the TRePS folder or pass --painting");
+        return found;
     }
 
 }

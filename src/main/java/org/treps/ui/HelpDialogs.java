@@ -15,6 +15,7 @@ import javax.swing.JScrollPane;
 import javax.swing.JTable;
 import javax.swing.JTextArea;
 import javax.swing.table.DefaultTableModel;
+import org.treps.model.TrepsVersion;
 
 /** The Help menu: the user guide, the list of shortcuts, the About box. */
 final class HelpDialogs {
@@ -37,7 +38,7 @@ final class HelpDialogs {
     }
 
     static void about(Component parent, UiSettings settings) {
-        String text = "TRePS 0.1.0 - Thick Realistic Paint Surfaces\n"
+        String text = TrepsVersion.line() + " - Thick Realistic Paint Surfaces\n"
                 + "Impasto height and normal maps from paintings, lit in 3D.\n\n"
                 + "Settings: " + settings.file() + "\n"
                 + "Log file (error details): " + UiLog.path() + "\n\n"

@@ -52,7 +52,7 @@ class MainCommandsTest {
             if (name.equals("help")) continue;
             Cli r = Cli.run(name, "--version");
             assertThat(r.code()).as(name).isEqualTo(Main.OK);
-            assertThat(r.out().trim()).as(name + " --version").isEqualTo("TRePS 0.1.0");
+            assertThat(r.out().trim()).as(name + " --version").isEqualTo(org.treps.model.TrepsVersion.line()).startsWith("TRePS 0.1.0");
         }
     }
 }
