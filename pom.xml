@@ -252,6 +252,8 @@
             <!-- the kiosk's default log goes under target/, never into the tester's ~/.local/state -->
             <treps.state.dir>${project.build.directory}/test-state</treps.state.dir>
             <treps.soak.minutes>${treps.soak.minutes}</treps.soak.minutes>
+            <!-- classes run from target/classes have no manifest: the same pom version, for TrepsVersion -->
+            <treps.version>${project.version}</treps.version>
           </systemPropertyVariables>
           <!-- OpenCV's native logger writes warnings (no camera at an index) straight to stderr; tests print nothing -->
           <environmentVariables>
@@ -285,6 +287,8 @@
           <archive>
             <manifest>
               <mainClass>org.treps.cli.Main</mainClass>
+              <!-- Implementation-Version: the one version string (org.treps.model.TrepsVersion) -->
+              <addDefaultImplementationEntries>true</addDefaultImplementationEntries>
               <addClasspath>true</addClasspath>
               <classpathPrefix>lib/</classpathPrefix>
             </manifest>
@@ -306,6 +310,24 @@
             <configuration>
               <includeScope>runtime</includeScope>
               <outputDirectory>${project.build.directory}/lib</outputDirectory>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <!-- bash and zsh completion and the man pages, from the command model (org.treps.cli.ShellFiles), into
+           target/shell; the package (scripts/package.sh) installs them -->
+      <plugin>
+        <groupId>org.codehaus.mojo</groupId>
+        <artifactId>exec-maven-plugin</artifactId>
+        <executions>
+          <execution>
+            <id>shell-files</id>
+            <phase>package</phase>
+            <goals><goal>java</goal></goals>
+            <configuration>
+              <mainClass>org.treps.cli.ShellFiles</mainClass>
+              <arguments><argument>${project.build.directory}/shell</argument></arguments>
+              <cleanupDaemonThreads>false</cleanupDaemonThreads>
             </configuration>
           </execution>
         </executions>

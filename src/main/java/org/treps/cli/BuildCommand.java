@@ -51,7 +51,7 @@ public final class BuildCommand implements Callable<Integer> {
     @Option(names = "--jobs", paramLabel = "K", description = "Paintings in flight at once in a batch (default: one per core).")
     Integer jobs;
 
-    @Option(names = "--chain", paramLabel = "standard|simple|fast|complex|FILE.xml", defaultValue = "standard",
+    @Option(names = "--chain", paramLabel = "standard|simple|fast|complex|FILE.xml", completionCandidates = PresetNames.class, defaultValue = "standard",
             description = "A preset or a chain file (default: ${DEFAULT-VALUE}).")
     String chain;
 

@@ -10,10 +10,15 @@ import picocli.CommandLine.Option;
 /** The {@code treps} command: one subcommand per job, shared error handling and exit codes. */
 @Command(name = "treps",
         mixinStandardHelpOptions = true,
-        version = "TRePS 0.1.0",
+        versionProvider = Main.Version.class,
         description = "Thick Realistic Paint Surfaces: impasto height and normal maps from paintings, lit in 3D.")
 // the subcommands are added in run(): the one named alone when the line starts with its name
 public final class Main implements Runnable {
+    /** The one version string (the jar's manifest, filled by Maven from the pom). */
+    static final class Version implements CommandLine.IVersionProvider {
+        @Override public String[] getVersion() { return new String[] {org.treps.model.TrepsVersion.line()}; }
+    }
+
     /** Exit codes of the CLI conventions (docs/cli.md). */
     public static final int OK = 0, INTERNAL_ERROR = 1, USAGE = 2, BAD_INPUT = 3, OUT_OF_MEMORY = 4;
 
@@ -88,21 +93,11 @@ public final class Main implements Runnable {
     /** Runs the CLI without exiting the JVM; tests call this. */
     public static int run(String... args) {
         Main main = new Main();
-        CommandLine cl = new CommandLine(main);
         // picocli reflects over every command it is given (~0.3 s of a 2 s build for all twelve): a line
         // that starts with a command's name gets that command alone; anything else (help, --version,
         // a typo, `help COMMAND`) gets them all, so usage and "did you mean" are as before
-        if (args.length > 0 && COMMANDS.contains(args[0]) && !args[0].equals("help")) {
-            cl.addSubcommand(args[0], command(args[0]));
-        } else {
-            for (String name : COMMANDS) cl.addSubcommand(name, command(name));
-        }
-        // every command answers --help and --version, whether or not its class asks for them
-        cl.getSubcommands().values().forEach(sub -> {
-            sub.getCommandSpec().mixinStandardHelpOptions(true);
-            // `treps build --version` printed an empty line: a subcommand has no version string of its own
-            if (sub.getCommandSpec().version().length == 0) sub.getCommandSpec().version(cl.getCommandSpec().version());
-        });
+        CommandLine cl = args.length > 0 && COMMANDS.contains(args[0]) && !args[0].equals("help")
+                ? commandLine(main, List.of(args[0])) : commandLine(main, COMMANDS);
         cl.setExecutionExceptionHandler((ex, commandLine, parseResult) -> report(ex, main.debug, commandLine.getErr(), commandOf(args)));
         try {
             return cl.execute(args);
@@ -110,6 +105,19 @@ public final class Main implements Runnable {
             // picocli hands its handler Exceptions only; an Error thrown by the command comes out of execute
             return outOfMemory(e, main.debug, cl.getErr(), commandOf(args));
         }
+    }
+
+    /** The command tree with the subcommands named; {@link #COMMANDS} gives the whole tree completion and man pages describe. */
+    static CommandLine commandLine(Main main, List<String> commands) {
+        CommandLine cl = new CommandLine(main);
+        for (String name : commands) cl.addSubcommand(name, command(name));
+        // every command answers --help and --version, whether or not its class asks for them
+        cl.getSubcommands().values().forEach(sub -> {
+            sub.getCommandSpec().mixinStandardHelpOptions(true);
+            // `treps build --version` printed an empty line: a subcommand has no version string of its own
+            if (sub.getCommandSpec().version().length == 0) sub.getCommandSpec().versionProvider(new Version());
+        });
+        return cl;
     }
 
     static int report(Exception ex, boolean debug, PrintWriter err, String command) {

@@ -39,7 +39,7 @@ public final class MeshCommand implements Callable<Integer> {
     @Option(names = "--out", required = true, paramLabel = "OUT.stl|OUT.obj|OUT.glb", description = "The mesh to write; OBJ also writes OUT.mtl, OUT_colour.png and OUT_normal.png beside it.")
     Path out;
 
-    @Option(names = "--chain", paramLabel = "standard|simple|fast|complex|FILE.xml", defaultValue = "standard",
+    @Option(names = "--chain", paramLabel = "standard|simple|fast|complex|FILE.xml", completionCandidates = PresetNames.class, defaultValue = "standard",
             description = "A preset or a chain file (default: ${DEFAULT-VALUE}).")
     String chain;
 

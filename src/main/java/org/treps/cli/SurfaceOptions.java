@@ -35,7 +35,7 @@ final class SurfaceOptions {
             description = "Height map (gray, 8 or 16 bits), same size as the colour image: gives --colour and --normal shadows, occlusion and parallax.")
     Path height;
 
-    @Option(names = "--chain", paramLabel = "standard|simple|fast|complex|FILE.xml",
+    @Option(names = "--chain", paramLabel = "standard|simple|fast|complex|FILE.xml", completionCandidates = PresetNames.class,
             description = "The filter chain that builds PAINTING's surface: a preset or a chain file (default: " + PaintingSurfaces.DEFAULT_CHAIN + ").")
     String chain;
 
