@@ -281,6 +281,23 @@
           </execution>
         </executions>
       </plugin>
+      <!-- *IT tests run after the jar is made: PackageIT packages it (scripts/package.sh), installs and removes it -->
+      <plugin>
+        <artifactId>maven-failsafe-plugin</artifactId>
+        <configuration>
+          <enableAssertions>true</enableAssertions>
+          <redirectTestOutputToFile>true</redirectTestOutputToFile>
+          <trimStackTrace>false</trimStackTrace>
+          <systemPropertyVariables>
+            <treps.version>${project.version}</treps.version>
+          </systemPropertyVariables>
+        </configuration>
+        <executions>
+          <execution>
+            <goals><goal>integration-test</goal><goal>verify</goal></goals>
+          </execution>
+        </executions>
+      </plugin>
       <plugin>
         <artifactId>maven-jar-plugin</artifactId>
         <configuration>
