@@ -20,6 +20,7 @@
     <lwjgl.natives>natives-linux</lwjgl.natives>
     <junit.version>5.14.3</junit.version>
     <jmh.version>1.37</jmh.version>
+    <commonmark.version>0.33.0</commonmark.version>
     <!-- JOGL and Java 3D reach into AWT internals; Java 17 needs them opened. Shared by ./treps and Surefire. -->
     <treps.jvm.opens>--add-exports java.base/java.lang=ALL-UNNAMED --add-exports java.desktop/sun.awt=ALL-UNNAMED --add-exports java.desktop/sun.java2d=ALL-UNNAMED --add-opens java.desktop/sun.awt=ALL-UNNAMED --add-opens java.desktop/sun.java2d=ALL-UNNAMED --add-opens java.desktop/java.awt=ALL-UNNAMED</treps.jvm.opens>
     <treps.test.heavy>false</treps.test.heavy>
@@ -119,6 +120,18 @@
       <version>3.8</version>
     </dependency>
 
+    <!-- Help > User guide: docs/user-guide.md (in the jar) rendered as HTML; tables through the GFM extension -->
+    <dependency>
+      <groupId>org.commonmark</groupId>
+      <artifactId>commonmark</artifactId>
+      <version>${commonmark.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.commonmark</groupId>
+      <artifactId>commonmark-ext-gfm-tables</artifactId>
+      <version>${commonmark.version}</version>
+    </dependency>
+
     <!-- tests -->
     <dependency>
       <groupId>org.junit.jupiter</groupId>
@@ -185,6 +198,12 @@
       <!-- the shader and cascade folders live at the top level and ship on the classpath under the same names -->
       <resource><directory>shaders</directory><targetPath>shaders</targetPath></resource>
       <resource><directory>cascades</directory><targetPath>cascades</targetPath></resource>
+      <!-- the docs and the user guide's screenshots, for Help > User guide (org.treps.io.guide.GuidePages) -->
+      <resource>
+        <directory>docs</directory>
+        <targetPath>docs</targetPath>
+        <includes><include>*.md</include><include>images/ui-*.png</include></includes>
+      </resource>
       <!-- picocli's licence travels with its classes (compiled from src/vendor) in the jar -->
       <resource>
         <directory>src/vendor</directory>

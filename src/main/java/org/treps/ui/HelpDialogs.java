@@ -2,14 +2,6 @@ package org.treps.ui;
 
 import java.awt.Component;
 import java.awt.Dimension;
-import java.awt.Font;
-import java.io.IOException;
-import java.net.URISyntaxException;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
-import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.List;
 import javax.swing.JOptionPane;
 import javax.swing.JScrollPane;
 import javax.swing.JTable;
@@ -17,7 +9,7 @@ import javax.swing.JTextArea;
 import javax.swing.table.DefaultTableModel;
 import org.treps.model.TrepsVersion;
 
-/** The Help menu: the user guide, the list of shortcuts, the About box. */
+/** The Help menu's dialogs: the list of shortcuts, the About box (the user guide is {@link GuideViewer}). */
 final class HelpDialogs {
     private HelpDialogs() {}
 
@@ -48,40 +40,5 @@ final class HelpDialogs {
         area.setEditable(false);
         area.setOpaque(false);
         JOptionPane.showMessageDialog(parent, area, "About TRePS", JOptionPane.INFORMATION_MESSAGE);
-    }
-
-    static void userGuide(Component parent) {
-        Path guide = findGuide();
-        String text;
-        try {
-            text = guide == null ? "The user guide (docs/user-guide.md) is not next to this installation."
-                    : Files.readString(guide, StandardCharsets.UTF_8);
-        } catch (IOException e) {
-            text = "Cannot read " + guide + ": " + e.getMessage();
-        }
-        JTextArea area = new JTextArea(text);
-        area.setName("userGuideText");
-        area.setEditable(false);
-        area.setLineWrap(true);
-        area.setWrapStyleWord(true);
-        area.setFont(new Font(Font.MONOSPACED, Font.PLAIN, 13));
-        area.setCaretPosition(0);
-        JScrollPane pane = new JScrollPane(area);
-        pane.setPreferredSize(new Dimension(820, 600));
-        JOptionPane.showMessageDialog(parent, pane, "TRePS user guide" + (guide == null ? "" : " - " + guide), JOptionPane.PLAIN_MESSAGE);
-    }
-
-    /** docs/user-guide.md in the working folder or beside the jar's folder (target/../docs). */
-    static Path findGuide() {
-        List<Path> candidates = new ArrayList<>();
-        candidates.add(Path.of("docs", "user-guide.md"));
-        try {
-            Path code = Path.of(HelpDialogs.class.getProtectionDomain().getCodeSource().getLocation().toURI());
-            for (Path p = code; p != null; p = p.getParent()) candidates.add(p.resolve("docs").resolve("user-guide.md"));
-        } catch (URISyntaxException | RuntimeException e) {
-            // no code source (unusual class loader): the working folder is the only guess
-        }
-        for (Path c : candidates) if (Files.isRegularFile(c)) return c.toAbsolutePath();
-        return null;
     }
 }

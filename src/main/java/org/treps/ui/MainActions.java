@@ -28,6 +28,7 @@ final class MainActions {
     private final MapFileActions maps;
     private final MeshFileActions meshes;
     private final ViewerLauncher viewers;
+    private final RecentFiles recent;
 
     MainActions(MainWindow window, UiSettings settings) {
         this.window = window;
@@ -36,6 +37,7 @@ final class MainActions {
         this.maps = new MapFileActions(window, settings);
         this.meshes = new MeshFileActions(window, settings, maps);
         this.viewers = new ViewerLauncher(window);
+        this.recent = new RecentFiles(settings, window, window::openPainting);
         define();
         window.onTabChange(this::refresh);
     }
@@ -49,6 +51,7 @@ final class MainActions {
 
         add("undo", "Undo", "Undo the last chain edit or map import", "ctrl Z", () -> tab().history().undo());
         add("redo", "Redo", "Redo what was undone", "ctrl Y", () -> tab().history().redo());
+        add("preferences", "Preferences...", "What TRePS does at start (reopen the last session's tabs)", null, () -> Preferences.show(window, settings));
 
         add("loadChain", "Load filter chain...", "Replace this tab's filters with a chain saved as XML", "ctrl L", () -> chains.chooseAndLoad(tab()));
         add("saveChain", "Save filter chain...", "Save this tab's stroke and texture filters as an XML chain", "ctrl S", () -> saveChain(tab()));
@@ -86,7 +89,7 @@ final class MainActions {
         add("exportMesh", "Export mesh (STL, OBJ, GLB)...", "Save the surface as a mesh in mm: STL to print, OBJ or GLB with colour and normal map",
                 null, () -> meshes.chooseExport(tab()));
 
-        add("userGuide", "User guide", "Read how to go from a painting to exported maps and the kiosk", "F1", () -> HelpDialogs.userGuide(window));
+        add("userGuide", "User guide", "Read how to go from a painting to exported maps and the kiosk", "F1", () -> GuideViewer.open(window));
         add("shortcuts", "Keyboard shortcuts", "List every command's shortcut", "ctrl SLASH", () -> HelpDialogs.shortcuts(window, all.values()));
         add("about", "About TRePS", "Version, settings folder and log file", null, () -> HelpDialogs.about(window, settings));
     }
@@ -135,8 +138,14 @@ final class MainActions {
 
     JMenuBar menuBar() {
         JMenuBar bar = new JMenuBar();
-        bar.add(menu("File", 'F', "newTab", "openStrokes", "openImage", null, "closeTab", null, "exit"));
-        bar.add(menu("Edit", 'E', "undo", "redo"));
+        JMenu file = menu("File", 'F', "newTab", "openStrokes", "openImage");
+        file.add(recent.menu());
+        file.addSeparator();
+        file.add(item("closeTab"));
+        file.addSeparator();
+        file.add(item("exit"));
+        bar.add(file);
+        bar.add(menu("Edit", 'E', "undo", "redo", null, "preferences"));
         JMenu chain = menu("Chain", 'C', "loadChain", "saveChain", null);
         JMenu presets = new JMenu("Presets");
         presets.setName("menuPresets");
@@ -256,6 +265,8 @@ final class MainActions {
     }
 
     ChainFileActions chains() { return chains; }
+
+    RecentFiles recent() { return recent; }
 
     MapFileActions maps() { return maps; }
 

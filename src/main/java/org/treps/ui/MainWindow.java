@@ -27,6 +27,8 @@ final class MainWindow extends JFrame {
     private final JTabbedPane tabs = new JTabbedPane();
     private final MainActions actions;
     private final List<Runnable> tabListeners = new ArrayList<>();
+    /** Tabs a painting is being read into: not empty any more, though they show nothing yet. */
+    private final java.util.Set<PaintingTab> loading = new java.util.HashSet<>();
 
     MainWindow(UiSettings settings) {
         super("TRePS designer");
@@ -40,6 +42,8 @@ final class MainWindow extends JFrame {
         setJMenuBar(actions.menuBar());
         add(actions.toolBar(), BorderLayout.NORTH);
         add(tabs, BorderLayout.CENTER);
+        // a painting, image, chain or LP file dropped anywhere on the window (components with their own drop say no)
+        setTransferHandler(new FileDrop(this));
         setMinimumSize(new Dimension(800, 560));
         Rectangle bounds = settings.windowBounds();
         if (bounds != null) setBounds(bounds);
@@ -103,8 +107,9 @@ final class MainWindow extends JFrame {
      */
     void openPainting(Path file) {
         PaintingTab current = currentTab();
-        PaintingTab target = current != null && current.painting() == null ? current : newTab();
+        PaintingTab target = current != null && current.painting() == null && !loading.contains(current) ? current : newTab();
         if (target == null) return;
+        loading.add(target);
         settings.rememberFolder("painting", file);
         target.statusBar().painting("Opening " + file.getFileName() + "...");
         new SwingWorker<Painting, Void>() {
@@ -119,9 +124,11 @@ final class MainWindow extends JFrame {
             }
 
             @Override protected void done() {
+                loading.remove(target);
                 try {
                     Painting p = get();
                     target.open(p, millis, StarterChains.forPainting(p));
+                    actions.recent().add(file);
                 } catch (InterruptedException e) {
                     Thread.currentThread().interrupt();
                 } catch (ExecutionException e) {
@@ -161,7 +168,10 @@ final class MainWindow extends JFrame {
 
     /** Asks for every dirty tab, then remembers the layout and closes. */
     void closeWindow() {
+        List<Path> session = new ArrayList<>();
+        for (PaintingTab tab : allTabs()) if (tab.painting() != null && tab.painting().source() != null) session.add(tab.painting().source());
         for (PaintingTab tab : allTabs()) if (!closeTab(tab)) return;
+        Preferences.rememberSession(settings, session);
         boolean maximized = (getExtendedState() & MAXIMIZED_BOTH) == MAXIMIZED_BOTH;
         settings.put("window.maximized", Boolean.toString(maximized));
         if (!maximized) settings.windowBounds(getBounds());

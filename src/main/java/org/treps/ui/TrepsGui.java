@@ -51,6 +51,7 @@ public final class TrepsGui {
         w.setVisible(true);
         w.newTab();
         if (painting != null) w.openPainting(painting);
+        else if (Preferences.reopenTabs(settings)) for (Path p : Preferences.lastSession(settings)) w.openPainting(p);
         return w;
     }
 }
