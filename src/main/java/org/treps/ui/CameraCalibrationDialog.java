@@ -79,7 +79,7 @@ final class CameraCalibrationDialog extends JDialog {
         top.add(camera);
         top.add(replay);
         top.add(centre);
-        top.add(new javax.swing.JLabel("at"));
+        top.add(FormLabel.of("at", knownDistance));
         top.add(knownDistance);
         top.add(new javax.swing.JLabel("m"));
         top.add(calibrate);

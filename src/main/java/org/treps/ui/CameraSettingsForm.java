@@ -45,8 +45,8 @@ final class CameraSettingsForm extends JPanel {
             c.gridx = 0;
             c.fill = GridBagConstraints.NONE;
             String label = s.what().substring(0, 1).toUpperCase() + s.what().substring(1) + (s.unit().isEmpty() ? "" : " (" + s.unit() + ")");
-            add(new JLabel(label), c);
             JComponent control = control(s);
+            add(FormLabel.of(label, control), c);
             control.setName("camera." + s.name());
             if (!s.doc().isEmpty()) control.setToolTipText(s.doc());
             controls.add(control);

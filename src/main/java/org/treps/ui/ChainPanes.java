@@ -47,6 +47,7 @@ final class ChainPanes extends JPanel {
 
     private JPanel alphaRow() {
         alpha.setName("strokeAlpha");
+        alphaLabel.setLabelFor(alpha);
         alpha.setToolTipText("How much each stroke adds: low values let many strokes build up, 1 lets the top stroke win");
         alpha.setMajorTickSpacing(25);
         alpha.setPaintTicks(true);

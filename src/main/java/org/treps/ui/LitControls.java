@@ -91,23 +91,24 @@ final class LitControls {
             @Override public void focusLost(java.awt.event.FocusEvent e) { groundTyped(); }
         });
         chooseGround.setName("groundChoose");
+        chooseGround.getAccessibleContext().setAccessibleName("Choose the ground colour");
         chooseGround.setToolTipText("Pick the ground colour");
         chooseGround.addActionListener(e -> {
             Color c = JColorChooser.showDialog(bar, "Ground colour", new Color(groundRgb));
             if (c != null) setGround(c.getRGB() & 0xFFFFFF);
         });
-        bar.add(new JLabel("Lit: "));
+        bar.add(FormLabel.of("Lit: ", modeBox));
         bar.add(modeBox);
         bar.add(amount);
         bar.addSeparator();
-        bar.add(new JLabel("Varnish "));
+        bar.add(FormLabel.of("Varnish ", gloss));
         bar.add(gloss);
-        bar.add(new JLabel(" roughness "));
+        bar.add(FormLabel.of(" roughness ", roughness));
         bar.add(roughness);
         bar.addSeparator();
         bar.add(composited);
         bar.add(mixBox);
-        bar.add(new JLabel(" ground "));
+        bar.add(FormLabel.of(" ground ", ground));
         bar.add(ground);
         bar.add(chooseGround);
     }

@@ -159,6 +159,7 @@ final class MainActions {
         bar.add(view);
         bar.add(menu("Maps", 'M', "importHeight", "importNormal", null, "exportHeight8", "exportHeight16", "exportNormalGl", "exportNormalDx", "exportMesh", "exportColour"));
         bar.add(menu("Help", 'H', "userGuide", "shortcuts", null, "about"));
+        MenuMnemonics.assign(bar);
         return bar;
     }
 

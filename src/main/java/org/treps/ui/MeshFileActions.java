@@ -43,13 +43,13 @@ final class MeshFileActions {
                 base = spinner("base", 2, 0, 1000, 0.5), error = spinner("error", 0.005, 0, 1, 0.001);
         JPanel options = new JPanel(new GridLayout(0, 2, 4, 4));
         options.setBorder(BorderFactory.createTitledBorder("Mesh"));
-        options.add(new JLabel("Width (mm)"));
+        options.add(FormLabel.of("Width (mm)", width));
         options.add(width);
-        options.add(new JLabel("Relief depth (mm)"));
+        options.add(FormLabel.of("Relief depth (mm)", depth));
         options.add(depth);
-        options.add(new JLabel("Base (mm, 0: none)"));
+        options.add(FormLabel.of("Base (mm, 0: none)", base));
         options.add(base);
-        options.add(new JLabel("Error (of depth)"));
+        options.add(FormLabel.of("Error (of depth)", error));
         options.add(error);
         String name = (tab.painting() == null ? "surface" : tab.painting().name()) + ".stl";
         Path file = maps.chooseTarget(tab, "Export mesh (.stl, .obj or .glb)", name, options);

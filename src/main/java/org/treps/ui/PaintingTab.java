@@ -107,6 +107,7 @@ final class PaintingTab extends JPanel {
         fit.addActionListener(e -> image.zoomToFit());
         JButton one = new JButton("1:1");
         one.setName("zoomActual");
+        one.getAccessibleContext().setAccessibleName("Actual size");
         one.setToolTipText("One picture pixel per screen pixel (Ctrl+Shift+0); drag to pan, wheel to zoom");
         one.addActionListener(e -> image.actualSize());
         bar.add(fit);

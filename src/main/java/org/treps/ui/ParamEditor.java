@@ -34,7 +34,7 @@ final class ParamEditor extends AbstractCellEditor implements TreeCellEditor {
         control.setName("paramEditor." + p.param().name());
         JPanel panel = new JPanel(new BorderLayout(6, 0));
         panel.setOpaque(false);
-        panel.add(new JLabel(p.param().name() + ":"), BorderLayout.WEST);
+        panel.add(FormLabel.of(p.param().name() + ":", control), BorderLayout.WEST);
         panel.add(control, BorderLayout.CENTER);
         String range = p.param().rangeText();
         panel.setToolTipText(p.param().description() + " (" + range + ")");

@@ -87,6 +87,7 @@ final class RecentFiles {
         if (list.isEmpty()) {
             JMenuItem none = new JMenuItem("(none yet)");
             none.setName("recent.none");
+            none.setMnemonic('N');
             none.setEnabled(false);
             menu.add(none);
         }
