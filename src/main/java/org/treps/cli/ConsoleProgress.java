@@ -17,7 +17,7 @@ final class ConsoleProgress implements Progress, AutoCloseable {
     private boolean drawn;
 
     ConsoleProgress(String label) {
-        this(label, System.err, STDERR_IS_TERMINAL);
+        this(label, System.err, STDERR_IS_TERMINAL && !Verbosity.quiet);
     }
 
     /** Whether stderr, where the bar is drawn, is a terminal; asked once (an exec of the JVM does not change it). */

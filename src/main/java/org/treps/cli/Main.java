@@ -26,6 +26,14 @@ public final class Main implements Runnable {
             description = "Print stack traces of errors (otherwise one line on stderr).")
     boolean debug;
 
+    @Option(names = "--quiet", scope = CommandLine.ScopeType.INHERIT,
+            description = "Print nothing but errors: no output, no progress bar; the exit code says how it went.")
+    boolean quiet;
+
+    @Option(names = "--verbose", scope = CommandLine.ScopeType.INHERIT,
+            description = "Also print TRePS's log lines on stderr, with the version, Java runtime, heap and folders of the run.")
+    boolean verbose;
+
     @CommandLine.Spec CommandLine.Model.CommandSpec spec;
 
     @Override public void run() {
@@ -99,11 +107,21 @@ public final class Main implements Runnable {
         CommandLine cl = args.length > 0 && COMMANDS.contains(args[0]) && !args[0].equals("help")
                 ? commandLine(main, List.of(args[0])) : commandLine(main, COMMANDS);
         cl.setExecutionExceptionHandler((ex, commandLine, parseResult) -> report(ex, main.debug, commandLine.getErr(), commandOf(args)));
+        cl.setExecutionStrategy(parseResult -> {
+            Verbosity.apply(main.quiet, main.verbose, cl);
+            long t0 = System.nanoTime();
+            int code = new CommandLine.RunLast().execute(parseResult);
+            String ran = parseResult.subcommand() != null ? parseResult.subcommand().commandSpec().name() : "treps";
+            Verbosity.LOG.fine(ran + " took " + (System.nanoTime() - t0) / 1_000_000 + " ms, exit " + code);
+            return code;
+        });
         try {
             return cl.execute(args);
         } catch (OutOfMemoryError e) {
             // picocli hands its handler Exceptions only; an Error thrown by the command comes out of execute
             return outOfMemory(e, main.debug, cl.getErr(), commandOf(args));
+        } finally {
+            Verbosity.reset();
         }
     }
 

@@ -45,7 +45,7 @@ final class RecordCommand implements Callable<Integer> {
                 throw new BadInputException(out, "an MJPEG recording needs a name ending in .avi");
             if (Files.exists(out)) throw new BadInputException(out, "already exists; a recording is never overwritten, choose a new name");
         }
-        boolean console = System.console() != null;
+        boolean console = System.console() != null && !Verbosity.quiet;
         Consumer<Integer> progress = n -> {
             if (console && n % 10 == 0) System.err.printf(Locale.ROOT, "\rrecorded %d frames", n);
         };

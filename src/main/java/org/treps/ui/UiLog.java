@@ -1,11 +1,9 @@
 package org.treps.ui;
 
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.logging.FileHandler;
 import java.util.logging.Logger;
-import java.util.logging.SimpleFormatter;
+import org.treps.io.RotatingLogFile;
 
 /**
  * The GUI's log file: where stack traces go, so dialogs can stay in plain language. The About box
@@ -41,13 +39,11 @@ final class UiLog {
 
     private static void open(Path dir) {
         path = dir.resolve("treps.log");
-        LOG.setUseParentHandlers(false);
+        // --verbose: the lines also reach the "org.treps" logger's stderr handler
+        LOG.setUseParentHandlers(Boolean.getBoolean("treps.verbose"));
         try {
-            Files.createDirectories(dir);
-            // one file, appended, capped at 1 MB so a long kiosk run cannot fill the disk
-            FileHandler handler = new FileHandler(path.toString(), 1 << 20, 1, true);
-            handler.setFormatter(new SimpleFormatter());
-            LOG.addHandler(handler);
+            // the kiosk's scheme (RotatingLogFile): 1 MB files, four older ones kept, so a long session cannot fill the disk
+            LOG.addHandler(RotatingLogFile.open(path, RotatingLogFile.LIMIT_BYTES, System.err::println).handler());
         } catch (IOException | SecurityException e) {
             // no log file: fall back to stderr rather than losing the details
             LOG.setUseParentHandlers(true);

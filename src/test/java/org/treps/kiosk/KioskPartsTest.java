@@ -79,7 +79,7 @@ class KioskPartsTest {
         try (KioskLog log = KioskLog.open(file, new PrintWriter(err), 500)) {
             for (int i = 0; i < 40; i++) log.info(String.format("line %04d before and after a failed rotation", i));
         }
-        assertThat(err.toString()).contains("cannot rotate the kiosk log");
+        assertThat(err.toString()).contains("cannot rotate the log " + file.toAbsolutePath());
         String kept = Files.readString(file);
         for (int i = 0; i < 40; i++) assertThat(kept).as("every line, the failed rotation's own included").contains(String.format("line %04d ", i));
     }
