@@ -18,7 +18,7 @@
     <opencv.version>4.9.0-0</opencv.version>
     <lwjgl.version>3.4.3</lwjgl.version>
     <lwjgl.natives>natives-linux</lwjgl.natives>
-    <junit.version>5.14.3</junit.version>
+    <junit.version>6.1.3</junit.version>
     <jmh.version>1.37</jmh.version>
     <commonmark.version>0.33.0</commonmark.version>
     <!-- JOGL and Java 3D reach into AWT internals; Java 17 needs them opened. Shared by ./treps and Surefire. -->
@@ -29,6 +29,14 @@
 
   <dependencyManagement>
     <dependencies>
+      <!-- every JUnit artifact at one version: Jazzer's own JUnit Platform 1.9 would otherwise shadow Jupiter's -->
+      <dependency>
+        <groupId>org.junit</groupId>
+        <artifactId>junit-bom</artifactId>
+        <version>${junit.version}</version>
+        <type>pom</type>
+        <scope>import</scope>
+      </dependency>
       <dependency>
         <groupId>org.lwjgl</groupId>
         <artifactId>lwjgl-bom</artifactId>
@@ -136,7 +144,6 @@
     <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
-      <version>${junit.version}</version>
       <scope>test</scope>
     </dependency>
     <dependency>
@@ -161,13 +168,8 @@
     <dependency>
       <groupId>com.code-intelligence</groupId>
       <artifactId>jazzer-junit</artifactId>
-      <version>0.24.0</version>
+      <version>0.30.0</version>
       <scope>test</scope>
-      <!-- its JUnit Platform 1.9 jars would shadow the 1.14 that Jupiter 5.14 needs -->
-      <exclusions>
-        <exclusion><groupId>org.junit.platform</groupId><artifactId>junit-platform-commons</artifactId></exclusion>
-        <exclusion><groupId>org.junit.platform</groupId><artifactId>junit-platform-launcher</artifactId></exclusion>
-      </exclusions>
     </dependency>
     <dependency>
       <groupId>org.openjdk.jmh</groupId>
@@ -294,6 +296,9 @@
             <goals><goal>test</goal></goals>
             <configuration>
               <groups>fuzz</groups>
+              <!-- Jazzer's agent appends to the boot class path, where the JVM's class-data sharing cannot follow: off,
+                   so the JVM does not warn about it on the console -->
+              <argLine>-Xmx2g ${treps.jvm.opens} --add-opens java.base/java.util=ALL-UNNAMED -Djava.awt.headless=false -Xshare:off</argLine>
               <excludedGroups combine.self="override"/>
               <failIfNoSpecifiedTests>false</failIfNoSpecifiedTests>
             </configuration>
