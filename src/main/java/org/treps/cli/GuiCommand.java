@@ -11,7 +11,7 @@ import picocli.CommandLine.Parameters;
 @Command(name = "gui", mixinStandardHelpOptions = true,
         description = "Open the designer window (filter trees, build, preview, export), optionally with a painting.")
 final class GuiCommand implements Callable<Integer> {
-    @Parameters(arity = "0..1", paramLabel = "PAINTING", description = "A stroke painting folder, its painting.xml, or an image.")
+    @Parameters(arity = "0..1", paramLabel = "PAINTING", description = "A stroke painting folder, its painting.xml, or an image (the desktop entry passes what was double-clicked).")
     Path painting;
 
     @Override public Integer call() throws InterruptedException {

@@ -58,7 +58,8 @@ final class FileDrop extends TransferHandler {
                 return false;
             }
             default -> {
-                ErrorDialogs.refuse(window, file + ": not a painting, image, chain or LP file that TRePS opens.");
+                ErrorDialogs.refuse(window, file + (java.nio.file.Files.exists(file) ? ": not a painting, image, chain or LP file that TRePS opens."
+                        : ": no such file or folder."));
                 return false;
             }
         }

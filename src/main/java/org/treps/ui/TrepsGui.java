@@ -50,7 +50,8 @@ public final class TrepsGui {
         MainWindow w = new MainWindow(settings);
         w.setVisible(true);
         w.newTab();
-        if (painting != null) w.openPainting(painting);
+        // a file from the command line or the desktop's "Open with" opens as a drop of it would (a chain, an LP file...)
+        if (painting != null) ((FileDrop) w.getTransferHandler()).open(painting);
         else if (Preferences.reopenTabs(settings)) for (Path p : Preferences.lastSession(settings)) w.openPainting(p);
         return w;
     }
