@@ -44,6 +44,20 @@ class ShellFilesTest {
         assertThat(complete(bash, "treps", "build", "--chain", "")).contains("standard", "simple", "fast", "complex");
     }
 
+    /** zsh finds _treps on its fpath as the completion of treps, and the file defines picocli's functions there. */
+    @Test void zsh_registers_the_completion_from_its_fpath() throws Exception {
+        assumeTrue(Files.isExecutable(Path.of("/usr/bin/zsh")), "zsh is not installed (./treps test installs it)");
+        Path home = Files.createDirectories(out.resolve("zsh-home"));
+        String script = "fpath=('" + out.resolve("zsh") + "' $fpath); autoload -U compinit; compinit -u -D; print -r -- \"comps=${_comps[treps]}\"; "
+                + "source '" + out.resolve("zsh/_treps") + "'; whence -w _complete_treps";
+        ProcessBuilder pb = new ProcessBuilder("zsh", "-f", "-c", script).redirectErrorStream(true);
+        pb.environment().put("HOME", home.toString());
+        Process p = pb.start();
+        String text = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
+        assertThat(p.waitFor(30, TimeUnit.SECONDS)).isTrue();
+        assertThat(text).as(text).contains("comps=_treps").contains("_complete_treps: function");
+    }
+
     @Test void every_option_of_every_command_is_in_the_completion_and_its_man_page() throws IOException {
         String bash = Files.readString(out.resolve("bash/treps"));
         String zsh = Files.readString(out.resolve("zsh/_treps"));
