@@ -13,6 +13,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.concurrent.TimeUnit;
 import java.util.stream.Stream;
+import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.MethodOrderer;
 import org.junit.jupiter.api.Order;
@@ -30,6 +31,7 @@ import org.junit.jupiter.api.io.TempDir;
 class PackageIT {
     static final Path REPO = Path.of("").toAbsolutePath();
     static Path deb, tarball;
+    static java.nio.channels.FileLock machineLock;
     @TempDir static Path work;
 
     record Run(int code, String out) {}
@@ -38,6 +40,9 @@ class PackageIT {
         assumeTrue("root".equals(System.getProperty("user.name")),
                 "not root: installing the .deb with dpkg -i needs root (CI runs ./treps test as root)");
         assumeTrue(Files.isExecutable(Path.of("/usr/bin/dpkg-deb")), "no dpkg-deb: not a Debian machine");
+        // one machine, one system package: PackageITs of several checkouts take turns (dpkg -i would fail on dpkg's lock)
+        machineLock = java.nio.channels.FileChannel.open(Path.of("/tmp/treps-package-it.lock"),
+                java.nio.file.StandardOpenOption.CREATE, java.nio.file.StandardOpenOption.WRITE).lock();
         Run made = run(REPO, Map.of(), 600, REPO.resolve("scripts/package.sh").toString());
         assertThat(made.code()).as(made.out()).isZero();
         List<String> lines = made.out().lines().toList();
@@ -46,9 +51,14 @@ class PackageIT {
         assertThat(deb.getFileName().toString()).startsWith("treps_").endsWith("_amd64.deb");
     }
 
+    @AfterAll static void letOthersIn() throws IOException {
+        if (machineLock != null) machineLock.channel().close();
+    }
+
     @Test @Order(1) void the_deb_installs_works_from_anywhere_and_removes_cleanly() throws Exception {
         Run info = run(work, Map.of(), 60, "dpkg-deb", "--field", deb.toString(), "Depends");
         assertThat(info.out()).contains("libosmesa6").contains("libgl1-mesa-dri");
+        installDepends(info.out());
         Run installed = run(work, Map.of(), 300, "dpkg", "-i", deb.toString());
         assertThat(installed.code()).as(installed.out()).isZero();
         List<String> owned = run(work, Map.of(), 60, "dpkg", "-L", "treps").out().lines().toList();
@@ -84,6 +94,20 @@ class PackageIT {
         checkProduct(app.resolve("bin/treps"), app.resolve("lib/app/samples/chelsea-strokes"),
                 app.resolve("share/applications/treps.desktop"), app.resolve("share/man/man1"),
                 app.resolve("share/bash-completion/completions/treps"));
+    }
+
+    /** The package's Depends that this machine lacks, through apt (as `apt install ./treps.deb` would fetch them). */
+    private static void installDepends(String depends) throws Exception {
+        List<String> missing = new ArrayList<>();
+        for (String clause : depends.trim().split(",")) {
+            String name = clause.split("\\|")[0].trim().split("[ (]")[0];
+            if (!name.isEmpty() && run(work, Map.of(), 60, "dpkg", "-s", name).code() != 0) missing.add(name);
+        }
+        if (missing.isEmpty()) return;
+        List<String> apt = new ArrayList<>(List.of("apt-get", "install", "-y", "-qq"));
+        apt.addAll(missing);
+        Run got = run(work, Map.of(), 600, apt.toArray(String[]::new));
+        assertThat(got.code()).as("installing the package's Depends " + missing + ": " + got.out()).isZero();
     }
 
     /** The checks both forms share: version, demo, render, desktop entry, man page and bash completion. */
