@@ -116,7 +116,8 @@ final class KioskCommand implements Callable<Integer> {
         inputs.refuse(log);
         if (status != null) inputs.refuse(status);   // no status file unless asked for
         String source = tracking.sourceDescription();
-        KioskLog kioskLog = KioskLog.open(log, spec.commandLine().getErr());
+        // --quiet: the kiosk's event lines go to its log file only (an error that ends the run still reaches stderr)
+        KioskLog kioskLog = KioskLog.open(log, Verbosity.quiet ? new java.io.PrintWriter(java.io.Writer.nullWriter()) : spec.commandLine().getErr());
         shutdown.add(KioskShutdown.Stage.LOG, () -> {
             kioskLog.info("kiosk stopped: " + shutdown.reason());
             kioskLog.close();
