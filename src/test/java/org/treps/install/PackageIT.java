@@ -67,7 +67,12 @@ class PackageIT {
             checkProduct(Path.of("/usr/bin/treps"), Path.of("/opt/treps/lib/app/samples/chelsea-strokes"),
                     Path.of("/usr/share/applications/treps.desktop"), Path.of("/usr/share/man/man1"),
                     Path.of("/usr/share/bash-completion/completions/treps"));
-            assertThat(Path.of("/usr/share/mime/packages/treps.xml")).exists();
+            assertThat(installed.out()).doesNotContain("Error in type");
+            // the triggers of shared-mime-info and desktop-file-utils took the types in: a double-click opens TRePS
+            assertThat(Files.readString(Path.of("/usr/share/mime/globs2")))
+                    .contains("application/x-treps-painting:painting.xml").contains("application/x-treps-capture:*.lp");
+            assertThat(Files.readString(Path.of("/usr/share/applications/mimeinfo.cache")))
+                    .contains("application/x-treps-painting=treps.desktop;").contains("application/x-treps-capture=treps.desktop;");
             assertThat(Path.of("/usr/share/zsh/vendor-completions/_treps")).exists();
             assertThat(Path.of("/usr/share/icons/hicolor/256x256/apps/treps.png")).exists();
             // man-db's trigger indexed the pages: `man treps-build` finds the installed one by name
