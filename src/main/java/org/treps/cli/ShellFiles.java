@@ -46,6 +46,9 @@ public final class ShellFiles {
     static String zsh(String bash) {
         return "#compdef treps\n"
                 + "# zsh completion for treps: picocli's bash completion through bashcompinit (generated; do not edit)\n"
+                // picocli aliases compopt to complete, but an autoloaded file is parsed whole before that alias exists, so
+                // its functions called a compopt zsh does not have; it only tunes bash's display (-o filenames)
+                + "(( $+functions[compopt] )) || compopt() { return 0; }\n"
                 + bash
                 + "\nif [[ \"${zsh_eval_context[-1]:-}\" == loadautofunc ]]; then\n"
                 + "  _bash_complete -F _complete_treps \"$@\"\n"

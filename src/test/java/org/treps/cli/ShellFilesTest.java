@@ -44,18 +44,27 @@ class ShellFilesTest {
         assertThat(complete(bash, "treps", "build", "--chain", "")).contains("standard", "simple", "fast", "complex");
     }
 
-    /** zsh finds _treps on its fpath as the completion of treps, and the file defines picocli's functions there. */
-    @Test void zsh_registers_the_completion_from_its_fpath() throws Exception {
+    /** zsh finds _treps on its fpath and completes a TAB with it, as in a person's terminal (a pseudo-terminal here). */
+    @Test void zsh_completes_a_tab_from_its_fpath() throws Exception {
         assumeTrue(Files.isExecutable(Path.of("/usr/bin/zsh")), "zsh is not installed (./treps test installs it)");
         Path home = Files.createDirectories(out.resolve("zsh-home"));
-        String script = "fpath=('" + out.resolve("zsh") + "' $fpath); autoload -U compinit; compinit -u -D; print -r -- \"comps=${_comps[treps]}\"; "
-                + "source '" + out.resolve("zsh/_treps") + "'; whence -w _complete_treps";
-        ProcessBuilder pb = new ProcessBuilder("zsh", "-f", "-c", script).redirectErrorStream(true);
+        Path script = Path.of("src/test/resources/shell/zsh-tab.zsh").toAbsolutePath();
+        ProcessBuilder pb = new ProcessBuilder("zsh", "-f", script.toString(), out.resolve("zsh").toString()).redirectErrorStream(true);
         pb.environment().put("HOME", home.toString());
         Process p = pb.start();
-        String text = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
-        assertThat(p.waitFor(30, TimeUnit.SECONDS)).isTrue();
-        assertThat(text).as(text).contains("comps=_treps").contains("_complete_treps: function");
+        p.getOutputStream().close();
+        var text = new java.util.concurrent.CompletableFuture<String>();
+        new Thread(() -> {
+            try {
+                text.complete(new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8));
+            } catch (IOException e) {
+                text.completeExceptionally(e);
+            }
+        }, "zsh-output").start();
+        boolean ended = p.waitFor(60, TimeUnit.SECONDS);
+        if (!ended) p.destroyForcibly();
+        assertThat(ended).as("zsh's TAB completed within a minute").isTrue();
+        assertThat(text.get(10, TimeUnit.SECONDS)).contains("ok-render").contains("ok-chain");
     }
 
     @Test void every_option_of_every_command_is_in_the_completion_and_its_man_page() throws IOException {
