@@ -23,7 +23,11 @@ fi
 [ -n "$jdk" ] || { echo "package: no JDK 17 with jpackage found (set TREPS_PACKAGE_JDK)" >&2; exit 1; }
 for tool in dpkg-deb gzip tar; do command -v "$tool" >/dev/null || { echo "package: $tool is missing" >&2; exit 1; }; done
 
-version="$(unzip -p "$jar" META-INF/MANIFEST.MF | tr -d '\r' | sed -n 's/^Implementation-Version: //p')"
+# the version from the jar's manifest (the one place it is kept), read with the JDK's own jar tool
+manifest_dir="$(mktemp -d)"
+(cd "$manifest_dir" && "$jdk/bin/jar" xf "$jar" META-INF/MANIFEST.MF)
+version="$(tr -d '\r' <"$manifest_dir/META-INF/MANIFEST.MF" | sed -n 's/^Implementation-Version: //p')"
+rm -rf "$manifest_dir"
 [ -n "$version" ] || { echo "package: $jar has no Implementation-Version" >&2; exit 1; }
 deb_version="${version/-SNAPSHOT/~SNAPSHOT}"   # a snapshot sorts before its release
 app_version="${version%%-*}"                    # jpackage takes numbers only
