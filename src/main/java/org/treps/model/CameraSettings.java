@@ -114,6 +114,11 @@ public final class CameraSettings {
     public static final CameraSetting<Double> CAMERA_Z_M = decimal("cameraZM", "screen.cameraZM", "camera z", -2, false, 2, 0.01, 0.02, "m",
             "window mode: the lens in front of the screen plane, towards the viewer");
 
+    public static final CameraSetting<Double> CAMERA_YAW_DEGREES = decimal("cameraYawDegrees", "camera.yawDegrees", "camera yaw", -80, false, 80, 1, 0, "degrees",
+            "window mode and several cameras: how far the camera is turned about the vertical towards the screen's right (+x) from looking straight out");
+    public static final CameraSetting<Double> CAMERA_PITCH_DEGREES = decimal("cameraPitchDegrees", "camera.pitchDegrees", "camera pitch", -80, false, 80, 1, 0, "degrees",
+            "how far it is tipped up (negative: down) from looking straight out");
+
     /** Every setting, in the dialog's order. */
     public static final List<CameraSetting<?>> SETTINGS = Collections.unmodifiableList(ALL);
 
@@ -173,6 +178,8 @@ public final class CameraSettings {
     public double cameraXM() { return get(CAMERA_X_M); }
     public double cameraYM() { return get(CAMERA_Y_M); }
     public double cameraZM() { return get(CAMERA_Z_M); }
+    public double cameraYawDegrees() { return get(CAMERA_YAW_DEGREES); }
+    public double cameraPitchDegrees() { return get(CAMERA_PITCH_DEGREES); }
 
     // conveniences for the settings changed together or most often
     public CameraSettings withCameraIndex(int v) { return with(CAMERA_INDEX, v); }

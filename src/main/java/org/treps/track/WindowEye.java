@@ -21,11 +21,15 @@ public final class WindowEye {
 
     /** A point or direction in the screen frame, metres. */
     public record Vec(double x, double y, double z) {
-        Vec minus(Vec o) { return new Vec(x - o.x, y - o.y, z - o.z); }
-        double dot(Vec o) { return x * o.x + y * o.y + z * o.z; }
-        Vec cross(Vec o) { return new Vec(y * o.z - z * o.y, z * o.x - x * o.z, x * o.y - y * o.x); }
-        double length() { return Math.sqrt(dot(this)); }
-        Vec unit() { double l = length(); return new Vec(x / l, y / l, z / l); }
+        public static final Vec ZERO = new Vec(0, 0, 0);
+        public Vec plus(Vec o) { return new Vec(x + o.x, y + o.y, z + o.z); }
+        public Vec minus(Vec o) { return new Vec(x - o.x, y - o.y, z - o.z); }
+        public Vec times(double k) { return new Vec(x * k, y * k, z * k); }
+        public double dot(Vec o) { return x * o.x + y * o.y + z * o.z; }
+        public Vec cross(Vec o) { return new Vec(y * o.z - z * o.y, z * o.x - x * o.z, x * o.y - y * o.x); }
+        public double length() { return Math.sqrt(dot(this)); }
+        public double distance(Vec o) { return minus(o).length(); }
+        public Vec unit() { double l = length(); return new Vec(x / l, y / l, z / l); }
     }
 
     /** The eye in window coordinates (see the class comment). */
@@ -38,11 +42,9 @@ public final class WindowEye {
      * visitor's left unless the frame is mirrored.
      */
     public static Vec eyeInScreen(PixelPoint eye, double depthM, int frameWidth, int frameHeight, boolean mirrored, CameraSettings s) {
-        double f = DistanceEstimator.focalPixels(frameWidth, s.fovDegrees());
-        double du = eye.x() - frameWidth / 2.0, dv = eye.y() - frameHeight / 2.0;
-        double x = (mirrored ? du : -du) * depthM / f;
-        double y = -dv * depthM / f;
-        return new Vec(s.cameraXM() + x, s.cameraYM() + y, s.cameraZM() + depthM);
+        // a turned camera (yaw, pitch) is the same pinhole; at yaw = pitch = 0 this is (cx - du z/f, cy - dv z/f, cz + z)
+        PinholeCamera camera = new PinholeCamera(org.treps.model.RigCamera.of(s).pose(), s.fovDegrees(), frameWidth, frameHeight);
+        return camera.atDepth(camera.ray(eye, mirrored), depthM);
     }
 
     /** The eye {@code pe} relative to the window with corners {@code pa} (lower-left), {@code pb} (lower-right), {@code pc} (upper-left). */

@@ -1,0 +1,145 @@
+#!/usr/bin/env python3
+"""Writes the several-camera replay (issue 24): one visitor walking a 150-degree arc in front of a 1.2 m screen,
+seen by three virtual pinhole cameras at known poses, plus a second visitor whom only one camera sees.
+
+Folder multicam_arc/: cam0/ (the centre camera on the screen's top edge, looking straight out: today's single
+camera), cam1/ (the left one, turned 40 degrees to the left), cam2/ (the right one, turned 40 degrees to the right),
+each 0000.jpg ... as busy_walk's (a real photograph behind, one lamp, sensor noise, a webcam's JPEG); rig.properties,
+the cameras' poses and fields of view in the settings file's format (docs/head-tracking.md, "Several cameras");
+truth.csv, one row per frame: frame, time_s, the first visitor's eye (the midpoint of the pupils) in metres in the
+screen frame (x right as the visitor sees the screen, y up, z out of the screen towards the visitor), and per camera
+k: seen_k (1 when the face lies wholly inside that camera's frame and is at least 18 px wide), u_k, v_k (its pixel
+eye point, unmirrored), fw_k (its face width in px); then the second visitor's eye in metres and seen by which
+cameras (second_present, second_x_m, ..., second_seen).
+
+The geometry is the tracker's (org.treps.track.CameraPose): yaw turns a camera about the vertical towards +x, pitch
+tips it up; its image right is the screen's -x at yaw 0 (it looks out at the visitor). Faces are pasted frontal at the
+projected eye point and the size a 63 mm pupil spacing has at that depth along the camera's axis (the size the
+tracker's DistanceEstimator assumes); an oblique camera would in truth see the face foreshortened and turned, which
+this replay does not model. Photographs as in make_busy_replays.py (README.md has their licences).
+
+`pip install scikit-image matplotlib`, then from this folder:  python3 make_multicam_replays.py   (seeded)
+"""
+import csv
+import math
+import os
+import shutil
+
+import numpy as np
+
+import make_busy_replays as busy
+import make_room_replays as room
+
+W, H, FPS, N = 320, 240, 30, 210
+IPD_M = 0.063
+# (name, position m, yaw deg, pitch deg, horizontal field of view deg)
+CAMERAS = [("cam0", (0.0, 0.36, 0.02), 0.0, -8.0, 60.0),
+           ("cam1", (-0.45, 0.36, 0.02), -40.0, -8.0, 70.0),
+           ("cam2", (0.45, 0.36, 0.02), 40.0, -8.0, 70.0)]
+MIN_FACE_PX = 18
+
+
+def basis(yaw, pitch):
+    """The camera's forward, image-right and image-down unit vectors in the screen frame."""
+    y, p = math.radians(yaw), math.radians(pitch)
+    fwd = np.array([math.sin(y) * math.cos(p), math.sin(p), math.cos(y) * math.cos(p)])
+    right = np.cross(fwd, [0.0, 1.0, 0.0])
+    right /= np.linalg.norm(right)
+    return fwd, right, np.cross(fwd, right)
+
+
+def project(cam, eye):
+    """(u, v, face width px, depth m) of an eye point seen by cam, or None behind it."""
+    _, pos, yaw, pitch, fov = cam
+    fwd, right, down = basis(yaw, pitch)
+    d = np.asarray(eye) - np.asarray(pos)
+    z = float(d @ fwd)
+    if z <= 0.1:
+        return None
+    f = W / 2 / math.tan(math.radians(fov) / 2)
+    face_w = f * IPD_M / (room.IPD_PER_FACE_W * z)
+    return W / 2 + f * float(d @ right) / z, H / 2 + f * float(d @ down) / z, face_w, z
+
+
+def inside(p):
+    """Whether the whole face (cheek to cheek, brow to chin) lies in the frame and is large enough to be found."""
+    if p is None:
+        return False
+    u, v, fw, _ = p
+    return fw >= MIN_FACE_PX and 0.6 * fw < u < W - 0.6 * fw and 0.6 * fw < v < H - 0.9 * fw
+
+
+def walker(i, rng_bob):
+    """The first visitor: along the arc from 75 degrees left to 75 degrees right of the screen's normal, nearer
+    (1.2 m) at the ends and in the middle, farther (2.0 m) where the cameras' fields overlap, with a step's bob."""
+    t = i / (N - 1)
+    th = math.radians(-75 + 150 * t)
+    r = 1.2 + 0.8 * math.exp(-((abs(math.degrees(th)) - 30) / 18) ** 2)
+    y = 0.08 + 0.015 * math.sin(2 * math.pi * i / 16) + rng_bob[i]
+    return np.array([r * math.sin(th), y, r * math.cos(th)])
+
+
+def bystander(i):
+    """The second visitor: stands to the right from frame 20 to 100, swaying; only the right camera sees them."""
+    if not 20 <= i < 100:
+        return None
+    return np.array([1.3 + 0.08 * math.sin(i / 9.0), 0.1, 1.3 + 0.05 * math.cos(i / 7.0)])
+
+
+def main():
+    rng = np.random.default_rng(20124)
+    room.base.ALPHA = busy.head_cutout()
+    backgrounds = [busy.photo_wall(), busy.launch_site(), room.room()]
+    lamps = [busy.lamp(250, 20, 160, 0.5), busy.lamp(60, 40, 140, 0.45), busy.lamp(160, 30, 170, 0.55)]
+    bob = rng.normal(0, 0.002, size=N)
+    folder = os.path.join(os.path.dirname(os.path.abspath(__file__)), "multicam_arc")
+    shutil.rmtree(folder, ignore_errors=True)
+    for cam in CAMERAS:
+        os.makedirs(os.path.join(folder, cam[0]))
+    rows = []
+    for i in range(N):
+        eye, other = walker(i, bob), bystander(i)
+        row = [i, "%.4f" % (i / FPS), "%.4f" % eye[0], "%.4f" % eye[1], "%.4f" % eye[2]]
+        other_seen = []
+        for k, cam in enumerate(CAMERAS):
+            canvas = backgrounds[k].copy()
+            p = project(cam, eye)
+            q = project(cam, other) if other is not None else None
+            # the farther visitor is pasted first, so the nearer one hides them
+            people = sorted([x for x in (p, q) if inside(x)], key=lambda x: -x[3])
+            for u, v, fw, _ in people:
+                room.face(canvas, u, v, fw)
+            if inside(q):
+                other_seen.append(str(k))
+            jpeg = busy.camera(canvas, lamps[k], rng)
+            with open(os.path.join(folder, cam[0], "%04d.jpg" % i), "wb") as out:
+                out.write(jpeg)
+            row += [1, "%.2f" % p[0], "%.2f" % p[1], "%.2f" % p[2]] if inside(p) else [0, "", "", ""]
+        if other is None:
+            row += [0, "", "", "", ""]
+        else:
+            row += [1, "%.4f" % other[0], "%.4f" % other[1], "%.4f" % other[2], " ".join(other_seen)]
+        rows.append(row)
+    with open(os.path.join(folder, "truth.csv"), "w", newline="") as out:
+        wr = csv.writer(out)
+        head = ["frame", "time_s", "eye_x_m", "eye_y_m", "eye_z_m"]
+        for k in range(len(CAMERAS)):
+            head += ["seen_%d" % k, "u_%d" % k, "v_%d" % k, "fw_%d" % k]
+        wr.writerow(head + ["second_present", "second_x_m", "second_y_m", "second_z_m", "second_seen"])
+        wr.writerows(rows)
+    with open(os.path.join(folder, "rig.properties"), "w") as out:
+        out.write("# the cameras of make_multicam_replays.py, in the settings file's format (docs/head-tracking.md)\n")
+        out.write("camera.mirror=false\ncameras.count=%d\n" % len(CAMERAS))
+        for k, (_, (x, y, z), yaw, pitch, fov) in enumerate(CAMERAS):
+            prefix = "camera" if k == 0 else "cameras.%d" % k
+            if k == 0:
+                out.write("camera.fovDegrees=%g\nscreen.cameraXM=%g\nscreen.cameraYM=%g\nscreen.cameraZM=%g\n"
+                          "camera.yawDegrees=%g\ncamera.pitchDegrees=%g\n" % (fov, x, y, z, yaw, pitch))
+            else:
+                out.write("%s.fovDegrees=%g\n%s.xM=%g\n%s.yM=%g\n%s.zM=%g\n%s.yawDegrees=%g\n%s.pitchDegrees=%g\n"
+                          % (prefix, fov, prefix, x, prefix, y, prefix, z, prefix, yaw, prefix, pitch))
+        out.write("screen.widthM=1.2\n")
+
+
+if __name__ == "__main__":
+    main()
