@@ -32,8 +32,12 @@ import picocli.CommandLine.Option;
                 "Pixel coordinates are in the camera's own (unmirrored) view unless --mirror is given."})
 final class TrackCommand implements Callable<Integer> {
     static final class Input {
-        @Option(names = "--camera", paramLabel = "N", description = "camera index (0 = first camera)") Integer camera;
-        @Option(names = "--replay", paramLabel = "PATH", description = "a folder of PNG frames or an MJPEG .avi") Path replay;
+        @Option(names = "--camera", paramLabel = "N", description = "camera index (0 = first camera); repeat for several cameras, fused"
+                + " (their poses from the settings file)") java.util.List<Integer> cameras;
+        @Option(names = "--replay", paramLabel = "PATH", description = "a folder of PNG frames or an MJPEG .avi; repeat for several"
+                + " cameras' replays, fused") java.util.List<Path> replays;
+        Integer camera;
+        Path replay;
     }
 
     @ArgGroup(exclusive = true, multiplicity = "1") Input input;
@@ -66,6 +70,10 @@ final class TrackCommand implements Callable<Integer> {
     Path settingsFile;
 
     @Override public Integer call() {
+        int several = input.cameras != null ? input.cameras.size() : input.replays.size();
+        if (several > 1) return new FusedTrack(this).call();
+        input.camera = input.cameras == null ? null : input.cameras.get(0);
+        input.replay = input.replays == null ? null : input.replays.get(0);
         CameraSettings s = CameraSettingsFile.load(settingsFile != null ? settingsFile : CameraSettingsFile.defaultPath());
         if (detector != null) s = s.withDetector(parseDetector(detector));
         WindowSize window = size == null ? null : WindowSize.parse(size);

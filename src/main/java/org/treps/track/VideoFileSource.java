@@ -66,6 +66,12 @@ public final class VideoFileSource implements FrameSource, FrameRate {
 
     @Override public double fps() { return fps; }
 
+    /** The frame count the container declares, or null when it declares none. */
+    public Integer frameCount() {
+        double n = capture.get(Videoio.CAP_PROP_FRAME_COUNT);
+        return n > 0 ? (int) Math.round(n) : null;
+    }
+
     @Override public String description() { return "video " + file; }
 
     @Override public void close() { capture.release(); }

@@ -50,8 +50,8 @@ public final class VisitorFusion {
     static final double RESIDUAL_M = 0.04;
     /** ...plus this fraction of the eye's distance from the cameras (a pixel's width grows with distance). */
     static final double RESIDUAL_PER_M = 0.015;
-    /** The step at a change of cameras fades out at this speed (1.5 cm a frame at 30 Hz). */
-    static final double BLEND_MPS = 0.45;
+    /** The step at a change of cameras fades out at this speed (1 cm a frame at 30 Hz). */
+    static final double BLEND_MPS = 0.3;
     /** Seen by one camera, a known visitor's depth moves this fraction of the way to the face-size depth each frame. */
     static final double SINGLE_DEPTH_GAIN = 0.25;
     /** ...and its rate of change this fraction of the miss per frame time (alpha-beta, near critical damping: a^2 / (2 - a)). */

@@ -1,0 +1,106 @@
+package org.treps.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.UncheckedIOException;
+import java.io.Writer;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import org.treps.io.AtomicFiles;
+import org.treps.io.InputFiles;
+import org.treps.model.BadInputException;
+import org.treps.model.CameraRig;
+import org.treps.model.CameraSettings;
+import org.treps.model.CameraSettings.WindowSize;
+import org.treps.model.RigCamera;
+import org.treps.track.CameraSettingsFile;
+import org.treps.track.FrameSource;
+import org.treps.track.FrameSources;
+import org.treps.track.FusedCsv;
+import org.treps.track.MultiTrackingRun;
+import org.treps.track.ReplaySet;
+
+/** {@code treps track} with several --replay or --camera: the cameras of the settings file's rig, fused (docs/head-tracking.md). */
+final class FusedTrack {
+    private final TrackCommand c;
+
+    FusedTrack(TrackCommand c) { this.c = c; }
+
+    int call() {
+        Path file = c.settingsFile != null ? c.settingsFile : CameraSettingsFile.defaultPath();
+        CameraSettings s = CameraSettingsFile.load(file);
+        if (c.detector != null) s = s.withDetector(TrackCommand.parseDetector(c.detector));
+        s = s.withMirror(c.mirror).withRefineEyes(c.refineEyes || s.refineEyes());
+        CameraRig rig = CameraSettingsFile.loadRig(file);
+        boolean live = c.input.cameras != null;
+        int n = live ? c.input.cameras.size() : c.input.replays.size();
+        if (rig.size() != n)
+            throw new BadInputException(file, "describes " + rig.size() + " camera" + (rig.size() == 1 ? "" : "s") + " (cameras.count) but "
+                    + n + (live ? " --camera" : " --replay") + " were given: one per camera, in the file's order");
+        if (live && c.input.cameras.stream().distinct().count() < n)
+            throw new BadInputException("--camera " + c.input.cameras + " names a camera twice: each camera is one pose");
+        if (live) {
+            List<RigCamera> cams = new ArrayList<>();
+            for (int i = 0; i < n; i++) {
+                RigCamera r = rig.get(i);
+                cams.add(new RigCamera(c.input.cameras.get(i), r.fovDegrees(), r.windowSize(), r.pose()));
+            }
+            rig = new CameraRig(cams);
+        }
+        if (c.csv != null && Files.exists(c.csv) && !Files.isRegularFile(c.csv)) throw new BadInputException(c.csv, "is not a file");
+        if (c.roomLightCsv != null) throw new BadInputException("--room-light-csv reads one camera: give one --replay or --camera with it");
+        WindowSize fit = c.size == null ? null : WindowSize.parse(c.size);
+        double limit = c.seconds != null ? c.seconds : live ? 10 : Double.POSITIVE_INFINITY;
+        InputFiles in = InputFiles.of(file);
+        if (!live) for (Path p : c.input.replays) in = in.and(replayFiles(p));
+        Path[] inputs = in.toArray();
+        List<FrameSource> sources = new ArrayList<>();
+        try {
+            if (live) for (RigCamera r : rig.cameras()) sources.add(FrameSources.camera(r.applyTo(s)));
+            else sources.addAll(ReplaySet.open(c.input.replays, c.fps));
+            CameraRig cameras = rig;
+            CameraSettings settings = s;
+            if (c.csv == null) {
+                PrintWriter out = new PrintWriter(System.out, false, StandardCharsets.UTF_8);
+                write(sources, cameras, settings, fit, limit, out);
+                out.flush();
+            } else {
+                AtomicFiles.write(c.csv, temp -> {
+                    try (Writer out = Files.newBufferedWriter(temp, StandardCharsets.UTF_8)) {
+                        write(sources, cameras, settings, fit, limit, out);
+                    }
+                }, inputs);
+            }
+        } finally {
+            for (FrameSource f : sources) f.close();
+        }
+        return Main.OK;
+    }
+
+    private static void write(List<FrameSource> sources, CameraRig rig, CameraSettings s, WindowSize fit, double limit, Writer out) {
+        try {
+            out.write(FusedCsv.HEADER + "\n");
+            MultiTrackingRun.track(sources, rig, s, fit, limit, e -> {
+                try {
+                    out.write(FusedCsv.row(e) + "\n");
+                } catch (IOException x) {
+                    throw new UncheckedIOException(x);
+                }
+            });
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    private static Path[] replayFiles(Path replay) {
+        if (!Files.isDirectory(replay)) return new Path[] {replay};
+        try (java.util.stream.Stream<Path> files = Files.list(replay)) {
+            return java.util.stream.Stream.concat(java.util.stream.Stream.of(replay), files.filter(Files::isRegularFile)).toArray(Path[]::new);
+        } catch (IOException e) {
+            throw new BadInputException(replay, "cannot list the replay's frames (" + e.getMessage() + ")", e);
+        }
+    }
+}
