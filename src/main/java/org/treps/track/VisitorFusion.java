@@ -54,8 +54,10 @@ public final class VisitorFusion {
     static final double BLEND_MPS = 0.3;
     /** Seen by one camera, a known visitor's depth moves this fraction of the way to the face-size depth each frame. */
     static final double SINGLE_DEPTH_GAIN = 0.25;
-    /** ...and its rate of change this fraction of the miss per frame time (alpha-beta, near critical damping: a^2 / (2 - a)). */
+    /** ...and its rate of change this fraction of the miss per frame time (alpha-beta, near critical damping: a^2 / (2 - a))... */
     static final double SINGLE_RATE_GAIN = 0.036;
+    /** ...and a miss counts for at most this fraction of the range. */
+    static final double SINGLE_MISS_LIMIT = 0.08;
     /** How fast the learnt face scale follows triangulation (time constant, s). */
     static final double SCALE_SECONDS = 0.4;
     /** A visitor has moved (is not scenery) once this far from where first seen. */
@@ -331,7 +333,9 @@ public final class VisitorFusion {
             v.rangeCamera = s.camera();
         } else {
             // an alpha-beta filter on the range: follows a steady walk without lag, stills the face size's wobble
-            double predicted = v.range + v.rangeRate * dt, miss = faceRange - predicted;
+            double predicted = v.range + v.rangeRate * dt;
+            // one frame's face size can be far off (a blink, the frame's edge): it pulls by a few per cent at most
+            double miss = Math.max(-SINGLE_MISS_LIMIT * predicted, Math.min(SINGLE_MISS_LIMIT * predicted, faceRange - predicted));
             v.range = predicted + SINGLE_DEPTH_GAIN * miss;
             v.rangeRate += SINGLE_RATE_GAIN * miss / dt;
         }
