@@ -23,7 +23,8 @@ import picocli.CommandLine.Option;
         description = {"Record a camera session for later replay: as DIR/0000.png ... plus DIR/timestamps.csv (--format png),",
                 "or as one MJPEG video OUT.avi (--format avi; a fixed frame rate, so uneven camera timing is not kept)."})
 final class RecordCommand implements Callable<Integer> {
-    @Option(names = "--camera", paramLabel = "N", required = true, description = "camera index (0 = first camera)") int camera;
+    @Option(names = "--camera", paramLabel = "N", required = true, description = "camera index (0 = first camera); repeat to record several"
+            + " cameras in step, into OUT/cam0, OUT/cam1, ... with shared timestamps") java.util.List<Integer> cameras;
 
     @Option(names = "--out", paramLabel = "DIR|OUT.avi", required = true, description = "png: an empty or new folder; avi: a new file") Path out;
 
@@ -38,6 +39,8 @@ final class RecordCommand implements Callable<Integer> {
     @Option(names = "--size", paramLabel = "WxH", description = "640x480, 320x240 or 160x120 (default: from the settings file)") String size;
 
     @Override public Integer call() {
+        if (cameras.size() > 1) return inStep();
+        int camera = cameras.get(0);
         CameraSettings s = CameraSettingsFile.load(CameraSettingsFile.defaultPath()).withCameraIndex(camera);
         if (size != null) s = s.withWindowSize(WindowSize.parse(size));
         if (format == Format.avi) {
@@ -73,6 +76,33 @@ final class RecordCommand implements Callable<Integer> {
         if (format == Format.avi && frames[0] > 1 && Math.abs(rate[0] - fps) > 0.1 * fps)
             System.err.printf(Locale.ROOT, "treps: the camera delivered %.1f fps but the video plays at %.1f; record again with --fps %.0f%n",
                     rate[0], fps, rate[0]);
+        return Main.OK;
+    }
+
+    /** Several cameras: a PNG folder each under OUT, all with the first camera's timestamps. */
+    private int inStep() {
+        if (cameras.stream().distinct().count() < cameras.size())
+            throw new BadInputException("--camera " + cameras + " names a camera twice");
+        if (format != Format.png) throw new BadInputException(out, "several cameras record as PNG folders (--format png), one per camera");
+        CameraSettings s = CameraSettingsFile.load(CameraSettingsFile.defaultPath());
+        if (size != null) s = s.withWindowSize(WindowSize.parse(size));
+        java.util.List<FrameSource> sources = new java.util.ArrayList<>();
+        java.util.List<FrameRecorder> recorders = new java.util.ArrayList<>();
+        double spread;
+        try {
+            // every camera is open before any folder is made, so a missing camera leaves nothing behind
+            for (int c : cameras) sources.add(FrameSources.camera(s.withCameraIndex(c)));
+            for (int i = 0; i < cameras.size(); i++) recorders.add(new FrameRecorder(out.resolve("cam" + i)));
+            spread = TrackingRun.recordInStep(sources, recorders, seconds, n -> {});
+        } finally {
+            for (FrameRecorder r : recorders) r.close();
+            for (FrameSource src : sources) src.close();
+        }
+        int frames = recorders.get(0).frameCount();
+        StringBuilder replay = new StringBuilder();
+        for (int i = 0; i < cameras.size(); i++) replay.append(" --replay ").append(out.resolve("cam" + i));
+        System.out.printf(Locale.ROOT, "recorded %d frames from each of %d cameras to %s (captures at most %.0f ms apart); replay with: treps track%s%n",
+                frames, cameras.size(), out, spread * 1000, replay);
         return Main.OK;
     }
 }

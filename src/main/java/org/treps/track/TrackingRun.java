@@ -1,5 +1,7 @@
 package org.treps.track;
 
+import java.util.ArrayList;
+import java.util.List;
 import java.util.function.Consumer;
 import org.opencv.core.Mat;
 import org.opencv.core.Size;
@@ -67,6 +69,46 @@ public final class TrackingRun {
             }
         }
         return recorder.fps(last);
+    }
+
+    /**
+     * Records several cameras in step until one ends or {@code maxSeconds} have passed: each moment takes the next frame
+     * of every source in turn and gives all of them the first camera's capture time, so the folders replay frame for
+     * frame together (same length, same timestamps.csv) as the several-camera tracker expects.
+     *
+     * @return the largest spread of the cameras' own capture times within one moment, seconds (how far apart "in step" was)
+     */
+    public static double recordInStep(List<FrameSource> sources, List<? extends Recorder> recorders, double maxSeconds, Consumer<Integer> progress) {
+        long first = -1;
+        long[] firstOwn = new long[sources.size()];
+        double spread = 0;
+        while (true) {
+            List<Frame> moment = new ArrayList<>();
+            try {
+                for (FrameSource s : sources) {
+                    Frame f = s.next();
+                    if (f == null) return spread;
+                    moment.add(f);
+                }
+                long shared = moment.get(0).timestampNanos();
+                if (first < 0) {
+                    first = shared;
+                    for (int i = 0; i < moment.size(); i++) firstOwn[i] = moment.get(i).timestampNanos();
+                }
+                if ((shared - first) / 1e9 > maxSeconds) return spread;
+                long lo = Long.MAX_VALUE, hi = Long.MIN_VALUE;
+                for (int i = 0; i < moment.size(); i++) {
+                    long own = moment.get(i).timestampNanos() - firstOwn[i];
+                    lo = Math.min(lo, own);
+                    hi = Math.max(hi, own);
+                    recorders.get(i).write(new Frame(moment.get(i).image(), moment.get(i).index(), shared));
+                }
+                spread = Math.max(spread, (hi - lo) / 1e9);
+                progress.accept(recorders.get(0).frameCount());
+            } finally {
+                for (Frame f : moment) f.close();
+            }
+        }
     }
 
     /** The frame scaled down (aspect kept) to fit {@code window}, or a copy when it already fits. */

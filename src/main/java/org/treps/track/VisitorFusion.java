@@ -50,12 +50,14 @@ public final class VisitorFusion {
     static final double RESIDUAL_M = 0.04;
     /** ...plus this fraction of the eye's distance from the cameras (a pixel's width grows with distance). */
     static final double RESIDUAL_PER_M = 0.015;
+    /** A face box nearer than this many of its widths to the frame's edge counts as cut by it. */
+    static final double EDGE_MARGIN = 0.25;
     /** The step at a change of cameras fades out at this speed (1 cm a frame at 30 Hz). */
     static final double BLEND_MPS = 0.3;
     /** Seen by one camera, a known visitor's depth moves this fraction of the way to the face-size depth each frame. */
-    static final double SINGLE_DEPTH_GAIN = 0.25;
+    static final double SINGLE_DEPTH_GAIN = 0.35;
     /** ...and its rate of change this fraction of the miss per frame time (alpha-beta, near critical damping: a^2 / (2 - a))... */
-    static final double SINGLE_RATE_GAIN = 0.036;
+    static final double SINGLE_RATE_GAIN = 0.075;
     /** ...and a miss counts for at most this fraction of the range. */
     static final double SINGLE_MISS_LIMIT = 0.08;
     /** How fast the learnt face scale follows triangulation (time constant, s). */
@@ -297,6 +299,7 @@ public final class VisitorFusion {
      * camera's view of this face) each frame.
      */
     private static void place(Measurement m, double now) {
+        dropCutFaces(m);
         if (m.sightings.size() >= 2) {
             Triangulation.Result r = Triangulation.nearest(m.rays);
             if (r != null && agrees(m.sightings, r, m.visitor == null ? 1 : m.visitor.meanScale())) {
@@ -340,6 +343,32 @@ public final class VisitorFusion {
             v.rangeRate += SINGLE_RATE_GAIN * miss / dt;
         }
         m.point = ray.at(v.range);
+    }
+
+    /**
+     * A face the frame's edge cuts (walking into or out of a camera's field) has a shifted box and eye keypoints: with
+     * another camera seeing the same visitor whole, its ray is left out of the triangulation.
+     */
+    private static void dropCutFaces(Measurement m) {
+        if (m.sightings.size() < 2) return;
+        List<Integer> whole = new ArrayList<>();
+        for (int i = 0; i < m.sightings.size(); i++) if (!cut(m.sightings.get(i))) whole.add(i);
+        if (whole.isEmpty() || whole.size() == m.sightings.size()) return;
+        List<Sighting> s = new ArrayList<>();
+        List<Ray> r = new ArrayList<>();
+        for (int i : whole) {
+            s.add(m.sightings.get(i));
+            r.add(m.rays.get(i));
+        }
+        m.sightings.clear();
+        m.rays.clear();
+        for (int i = 0; i < s.size(); i++) m.add(s.get(i), r.get(i));
+    }
+
+    static boolean cut(Sighting s) {
+        Box b = s.face();
+        double margin = EDGE_MARGIN * b.width();
+        return b.x() < margin || b.y() < margin || b.x() + b.width() > s.lens().width() - margin || b.y() + b.height() > s.lens().height() - margin;
     }
 
     private void update(Visitor v, Measurement m, double now) {
