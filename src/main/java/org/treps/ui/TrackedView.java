@@ -7,6 +7,7 @@ import org.treps.render.viewer.HeadCoupling;
 import org.treps.render.viewer.ViewerOffset;
 import org.treps.track.HeadTracker;
 import org.treps.track.TrackingEvent;
+import org.treps.track.FusedEvent;
 import org.treps.track.WindowEye;
 
 /**
@@ -25,6 +26,18 @@ public final class TrackedView {
         if (!(aspect > 0)) return ViewerOffset.CENTRE;   // a window not laid out yet
         WindowEye.Point p = WindowEye.of(e, s, aspect);
         if (p == null || !(p.z() > 0)) return ViewerOffset.CENTRE;
+        return new ViewerOffset(2 * p.x() - 1, 2 * p.y() / aspect - 1, p.z());
+    }
+
+    /**
+     * A true window from several cameras' fused eye (already in metres in the screen frame): as {@link #window(TrackingEvent,
+     * CameraSettings, double)}, for a window {@code widthM} wide and {@code aspect} times as high; a
+     * fused eye always has a distance (it rests at {@code VisitorFusion.REST} without a visitor).
+     */
+    public static ViewerOffset window(FusedEvent e, double widthM, double aspect) {
+        if (!(aspect > 0)) return ViewerOffset.CENTRE;
+        WindowEye.Point p = e.inWindow(widthM, aspect);
+        if (!(p.z() > 0)) return ViewerOffset.CENTRE;
         return new ViewerOffset(2 * p.x() - 1, 2 * p.y() / aspect - 1, p.z());
     }
 

@@ -114,7 +114,7 @@ class WindowViewerReplayTest {
     }
 
     /** Seeded grey noise in 4x4 blocks, the square red. */
-    private static RgbaImage colour(int x0, int y0) {
+    static RgbaImage colour(int x0, int y0) {
         Random r = new Random(11);
         int[] px = new int[W * H];
         int[] blocks = new int[(W / 4) * (H / 4)];
@@ -128,13 +128,13 @@ class WindowViewerReplayTest {
         return new RgbaImage(W, H, px);
     }
 
-    private static RgbaImage rgba(BufferedImage img) {
+    static RgbaImage rgba(BufferedImage img) {
         int[] px = img.getRGB(0, 0, img.getWidth(), img.getHeight(), null, 0, img.getWidth());
         return new RgbaImage(img.getWidth(), img.getHeight(), px);
     }
 
     /** The first and one past the last red column of row y (red clearly above green and blue). */
-    private static double[] redRun(RgbaImage img, int y) {
+    static double[] redRun(RgbaImage img, int y) {
         int first = -1, last = -1;
         for (int x = 0; x < img.width(); x++) {
             int c = img.argb(x, y), rr = c >> 16 & 0xff, gg = c >> 8 & 0xff, bb = c & 0xff;
@@ -147,7 +147,7 @@ class WindowViewerReplayTest {
     }
 
     /** The shift within ±reach px that best matches the patch of {@code a} in {@code b} (sum of squared differences). */
-    private static int[] bestShift(RgbaImage a, RgbaImage b, int[] patch, int reach) {
+    static int[] bestShift(RgbaImage a, RgbaImage b, int[] patch, int reach) {
         double best = Double.MAX_VALUE;
         int[] shift = {0, 0};
         for (int dy = -reach; dy <= reach; dy++)
