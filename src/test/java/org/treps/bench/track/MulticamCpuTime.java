@@ -6,7 +6,6 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
-import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import org.opencv.core.Core;
@@ -102,12 +101,12 @@ public final class MulticamCpuTime {
     private static String paced(Path folder, int[] which, CameraRig rig, CameraSettings s) throws InterruptedException {
         List<Path> replays = new ArrayList<>();
         for (int k : which) replays.add(folder.resolve("cam" + k));
-        Map<Integer, Integer> frames = new ConcurrentHashMap<>();
+        Map<String, Integer> frames = new java.util.concurrent.ConcurrentSkipListMap<>();
         CountDownLatch done = new CountDownLatch(1);
         Core.setNumThreads(1);
         long start;
         try (FusedTracker t = FusedTracker.forReplays(replays, 30, rig, s)) {
-            t.addListener(e -> frames.merge(Thread.currentThread().getName().hashCode(), 1, Integer::sum));
+            t.addListener(e -> frames.merge(Thread.currentThread().getName(), 1, Integer::sum));
             t.addStopListener(done::countDown);
             start = System.nanoTime();
             t.start();
@@ -115,7 +114,11 @@ public final class MulticamCpuTime {
         }
         double seconds = (System.nanoTime() - start) / 1e9;
         StringBuilder sb = new StringBuilder();
-        for (int n : frames.values()) sb.append(sb.length() == 0 ? "" : ", ").append(String.format("%.1f", n / seconds));
+        // thread "treps-head-tracker-i" is camera which[i]
+        for (Map.Entry<String, Integer> e : frames.entrySet()) {
+            int i = Integer.parseInt(e.getKey().substring(FusedTracker.THREAD_NAME.length()));
+            sb.append(sb.length() == 0 ? "" : ", ").append(String.format("cam%d %.1f", which[i], e.getValue() / seconds));
+        }
         return sb.toString();
     }
 }
