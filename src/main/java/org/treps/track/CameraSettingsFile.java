@@ -163,9 +163,22 @@ public final class CameraSettingsFile {
         }
     }
 
-    /** Writes {@code s} to a temporary file beside {@code file}, then moves it into place (AtomicFiles). */
+    /**
+     * Writes {@code s} to a temporary file beside {@code file}, then moves it into place (AtomicFiles); the other
+     * cameras an existing file lists ({@code cameras.*}) are kept.
+     */
     public static void save(CameraSettings s, Path file) {
-        store(properties(s), file);
+        Properties p = properties(s);
+        // the other cameras of a rig file are not the single camera's to drop (the calibration dialog saves this way)
+        if (Files.isRegularFile(file)) {
+            try {
+                Properties old = read(file);
+                for (String k : old.stringPropertyNames()) if (k.startsWith("cameras.")) p.setProperty(k, old.getProperty(k));
+            } catch (BadInputException unreadable) {
+                // an unreadable old file has nothing to keep; it is replaced
+            }
+        }
+        store(p, file);
     }
 
     private static Properties properties(CameraSettings s) {

@@ -23,6 +23,7 @@ import javax.swing.Timer;
 import org.treps.model.CameraSettings;
 import org.treps.model.RoomLight;
 import org.treps.track.Box;
+import org.treps.model.CameraRig;
 import org.treps.track.CameraSettingsFile;
 import org.treps.track.HeadTracker;
 import org.treps.track.roomlight.RoomLightMeter;
@@ -36,6 +37,7 @@ import org.treps.track.TrackingEvent;
  */
 final class CameraCalibrationDialog extends JDialog {
     private final Path settingsFile = UiSettings.cameraSettingsFile();
+    private final javax.swing.JLabel rigCameras = new javax.swing.JLabel();
     private final FramePane frame = new FramePane();
     private final JLabel stats = new JLabel("Not started");
     private final CameraSettingsForm form;
@@ -84,8 +86,13 @@ final class CameraCalibrationDialog extends JDialog {
         top.add(new javax.swing.JLabel("m"));
         top.add(calibrate);
         top.add(stats);
-        JPanel bottom = new JPanel(new FlowLayout(FlowLayout.RIGHT));
-        bottom.add(close);
+        JPanel bottom = new JPanel(new BorderLayout());
+        JPanel closing = new JPanel(new FlowLayout(FlowLayout.RIGHT));
+        closing.add(close);
+        rigCameras.setName("rigCameras");
+        rigCameras.setText(rigText(settingsFile));
+        bottom.add(rigCameras, BorderLayout.WEST);
+        bottom.add(closing, BorderLayout.EAST);
         add(top, BorderLayout.NORTH);
         add(frame, BorderLayout.CENTER);
         JScrollPane side = new JScrollPane(form);
@@ -95,6 +102,24 @@ final class CameraCalibrationDialog extends JDialog {
         refresh = new Timer(33, e -> poll());
         pack();
         setLocationRelativeTo(owner);
+    }
+
+    /**
+     * What the settings file says of several cameras: this dialog calibrates camera 0 (the single camera's settings);
+     * the others are listed with their poses and kept as the file has them when it saves.
+     */
+    static String rigText(Path file) {
+        try {
+            CameraRig rig = CameraSettingsFile.loadRig(file);
+            if (rig.size() == 1) return "One camera (add more with cameras.count in " + file.getFileName() + ", docs/head-tracking.md)";
+            StringBuilder sb = new StringBuilder("Camera 0 of " + rig.size() + " is calibrated here; kept as the file has them: ");
+            for (int i = 1; i < rig.size(); i++)
+                sb.append(i == 1 ? "" : "; ").append("camera ").append(i).append(" (index ").append(rig.get(i).index()).append(") at ")
+                        .append(rig.get(i).pose());
+            return sb.toString();
+        } catch (RuntimeException e) {
+            return "The settings file's cameras cannot be read: " + e.getMessage();
+        }
     }
 
     private static JButton button(String name, String text, String tip) {

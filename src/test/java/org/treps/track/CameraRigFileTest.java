@@ -57,6 +57,17 @@ class CameraRigFileTest {
         assertThat(CameraSettingsFile.load(file)).isEqualTo(s);
     }
 
+    @Test void savingTheSingleCameraSettingsKeepsTheOtherCameras() {
+        CameraSettings s = CameraSettings.defaults();
+        CameraRig rig = new CameraRig(List.of(RigCamera.of(s), new RigCamera(2, 70, WindowSize.W320x240, new CameraPose(-0.45, 0.36, 0.02, -40, -8))));
+        Path file = tmp.resolve("rig.properties");
+        CameraSettingsFile.save(s, rig, file);
+        CameraSettings edited = s.withThreshold(12).with(CameraSettings.CAMERA_YAW_DEGREES, 3.0);
+        CameraSettingsFile.save(edited, file);   // as the calibration dialog does
+        assertThat(CameraSettingsFile.load(file)).isEqualTo(edited);
+        assertThat(CameraSettingsFile.loadRig(file)).isEqualTo(new CameraRig(List.of(RigCamera.of(edited), rig.get(1))));
+    }
+
     @Test void theReplaysRigHasThreeCameras() {
         CameraRig rig = new MulticamReplay().rig;
         assertThat(rig.size()).isEqualTo(3);

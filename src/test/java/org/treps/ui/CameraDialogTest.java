@@ -47,6 +47,20 @@ class CameraDialogTest extends GuiTestBase {
         assertThat(CameraSettingsFile.load(UiSettings.configDir().resolve("camera.properties"))).isEqualTo(s);
     }
 
+    @Test void the_dialog_lists_the_other_cameras_and_keeps_them() throws Exception {
+        java.nio.file.Path file = UiSettings.configDir().resolve("camera.properties");
+        java.nio.file.Files.createDirectories(file.getParent());
+        java.nio.file.Files.writeString(file, "cameras.count=2\ncameras.1.index=3\ncameras.1.xM=0.45\ncameras.1.yawDegrees=40\n");
+        chooseMenu("menu.camera");
+        DialogFixture dialog = window.dialog("cameraDialog");
+        dialog.label("rigCameras").requireText(java.util.regex.Pattern.compile("Camera 0 of 2 .*camera 1 \\(index 3\\) at \\(0\\.450, .*yaw 40\\.0.*"));
+        setSpinner(dialog.spinner("camera.threshold"), 30);
+        press(dialog.button("closeCamera"));
+        assertThat(CameraSettingsFile.load(file).threshold()).isEqualTo(30);
+        assertThat(CameraSettingsFile.loadRig(file).size()).isEqualTo(2);
+        assertThat(CameraSettingsFile.loadRig(file).get(1).index()).isEqualTo(3);
+    }
+
     /** The Blender room of src/test/resources/roomlight: the estimate drawn where the lamps are, strongest first. */
     @Test void the_room_light_estimate_is_drawn_on_the_live_frame() throws Exception {
         chooseMenu("menu.camera");
