@@ -92,6 +92,14 @@ class FusedTrackCommandTest {
         assertThat(err.strip()).doesNotContain("\n").contains("same pose");
     }
 
+    @Test void missingCamerasGiveOneLine() throws Exception {
+        Path rig = Files.writeString(tmp.resolve("rig.properties"), "cameras.count=2\ncameras.1.xM=-0.45\ncameras.1.yawDegrees=-40\n");
+        assertThat(treps("track", "--camera", "37", "--camera", "38", "--settings", rig.toString(), "--seconds", "1")).isEqualTo(3);
+        assertThat(err.lines().filter(l -> !l.contains("WARN")).toList()).hasSize(1).allMatch(l -> l.contains("37"));
+        assertThat(treps("track", "--camera", "37", "--camera", "37", "--settings", rig.toString())).isEqualTo(3);
+        assertThat(err.strip()).doesNotContain("\n").contains("twice");
+    }
+
     /** Frames from..to-1 of a replay folder, renumbered from 0. */
     private static Path copy(Path from, Path to, int first, int end) throws Exception {
         Files.createDirectories(to);
