@@ -10,7 +10,7 @@ import org.treps.track.WindowEye.Vec;
 public final class OneEuroFilter3 {
     private static final double DERIVATIVE_CUTOFF_HZ = 1.0;
     private final double minCutoffHz, beta;
-    private Vec value, velocity = Vec.ZERO;
+    private Vec value, velocity = Vec.ZERO, raw, rawVelocity = Vec.ZERO;
     private double lastSeconds;
 
     /**
@@ -33,22 +33,26 @@ public final class OneEuroFilter3 {
         if (!(dt > 0)) return value;
         lastSeconds = seconds;
         double aD = alpha(DERIVATIVE_CUTOFF_HZ, dt);
+        // the paper's derivative (from the last output) drives the cutoff; it runs ahead of the true speed by the
+        // output's lag over dt, so the speed that extrapolates comes from consecutive samples, low-passed alike
         Vec measured = p.minus(value).times(1 / dt);
         velocity = velocity.plus(measured.minus(velocity).times(aD));
+        rawVelocity = rawVelocity.plus(p.minus(raw).times(1 / dt).minus(rawVelocity).times(aD));
+        raw = p;
         double a = alpha(minCutoffHz + beta * velocity.length(), dt);
         value = value.plus(p.minus(value).times(a));
         return value;
     }
 
-    /** The speed estimate, metres per second (zero at rest or before two samples). */
-    public Vec velocity() { return velocity; }
+    /** The speed estimate, metres per second (zero at rest or before two samples): the samples' own, low-passed at 1 Hz. */
+    public Vec velocity() { return rawVelocity; }
 
     /** The last output, or null before the first sample. */
     public Vec value() { return value; }
 
     public void reset(Vec p, double seconds) {
-        value = p;
-        velocity = Vec.ZERO;
+        value = raw = p;
+        velocity = rawVelocity = Vec.ZERO;
         lastSeconds = seconds;
     }
 
