@@ -12,7 +12,7 @@ final class Fft {
     private final Radix2 conv;         // Bluestein's convolution length for lengths with a large odd factor
     private final int odd;             // n = odd * 2^p with a small odd factor: odd FFTs of 2^p and one combining pass
     private final Radix2 part;
-    private final double[] twCos, twSin, partRe, partIm;
+    private final double[] twCos, twSin, partRe, partIm, subRe, subIm;
     private final double[] chirpRe, chirpIm, kernelRe, kernelIm, workRe, workIm;
 
     Fft(int n) {
@@ -28,13 +28,15 @@ final class Fft {
             for (int i = 0; i < n; i++) { twCos[i] = Math.cos(2 * Math.PI * i / n); twSin[i] = -Math.sin(2 * Math.PI * i / n); }
             partRe = new double[n];
             partIm = new double[n];
+            subRe = new double[n / o];
+            subIm = new double[n / o];
             radix2 = conv = null;
             chirpRe = chirpIm = kernelRe = kernelIm = workRe = workIm = null;
             return;
         }
         odd = 1;
         part = null;
-        twCos = twSin = partRe = partIm = null;
+        twCos = twSin = partRe = partIm = subRe = subIm = null;
         if (Integer.bitCount(n) == 1) {
             radix2 = new Radix2(n);
             conv = null;
@@ -120,7 +122,7 @@ final class Fft {
     /** X[k] = sum over j of W^(j k) Y_j[k mod m], Y_j the m-point transform of x[odd * t + j]. */
     private void split(double[] re, double[] im) {
         int m = n / odd;
-        double[] r = new double[m], i = new double[m];
+        double[] r = subRe, i = subIm;
         for (int j = 0; j < odd; j++) {
             for (int t = 0; t < m; t++) { r[t] = re[odd * t + j]; i[t] = im[odd * t + j]; }
             part.transform(r, i, false);

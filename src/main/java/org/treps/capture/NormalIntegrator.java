@@ -14,6 +14,8 @@ public final class NormalIntegrator {
     /** Slopes are capped here (76°): a near-horizontal normal, a fit's failure, would otherwise throw a spike. */
     static final double MAX_SLOPE = 4;
 
+    private static final int STRIP = 16;
+
     private NormalIntegrator() {}
 
     /**
@@ -87,13 +89,24 @@ public final class NormalIntegrator {
                 System.arraycopy(row, 0, a, y * w, w);
             }
         });
+        // columns in strips of STRIP: each row of a strip is one cache line or two, not one line a column
+        int strips = (w + STRIP - 1) / STRIP;
         IntStream.range(0, threads).parallel().forEach(t -> {
             Dct d = new Dct(h);
-            double[] col = new double[h];
-            for (int x = t; x < w; x += threads) {
-                for (int y = 0; y < h; y++) col[y] = a[y * w + x];
-                if (inverse) d.inverse(col); else d.forward(col);
-                for (int y = 0; y < h; y++) a[y * w + x] = col[y];
+            double[][] cols = new double[STRIP][h];
+            for (int s = t; s < strips; s += threads) {
+                int x0 = s * STRIP, n = Math.min(STRIP, w - x0);
+                for (int y = 0; y < h; y++) {
+                    int o = y * w + x0;
+                    for (int j = 0; j < n; j++) cols[j][y] = a[o + j];
+                }
+                for (int j = 0; j < n; j++) {
+                    if (inverse) d.inverse(cols[j]); else d.forward(cols[j]);
+                }
+                for (int y = 0; y < h; y++) {
+                    int o = y * w + x0;
+                    for (int j = 0; j < n; j++) a[o + j] = cols[j][y];
+                }
             }
         });
     }

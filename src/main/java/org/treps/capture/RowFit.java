@@ -9,6 +9,8 @@ final class RowFit {
     private final int k;
     private final double[] lx, ly, lz;
     private final double fullSpread;
+    /** Σ l lᵀ over every light: the first pass's matrix wherever no observation is clipped or black. */
+    private final double fa, fb, fc, fd, fe, ff;
     private final double[] solved = new double[3];
 
     RowFit(LightSet lights) {
@@ -18,6 +20,9 @@ final class RowFit {
         lz = new double[k];
         for (int j = 0; j < k; j++) { lx[j] = lights.x(j); ly[j] = lights.y(j); lz[j] = lights.z(j); }
         fullSpread = lights.spread();
+        double a = 0, b = 0, c = 0, d = 0, e = 0, f = 0;
+        for (int j = 0; j < k; j++) { a += lx[j] * lx[j]; b += lx[j] * ly[j]; c += lx[j] * lz[j]; d += ly[j] * ly[j]; e += ly[j] * lz[j]; f += lz[j] * lz[j]; }
+        fa = a; fb = b; fc = c; fd = d; fe = e; ff = f;
     }
 
     /**
@@ -37,16 +42,26 @@ final class RowFit {
             for (int pass = 0; pass < PhotometricFit.PASSES - 1; pass++) {
                 double a = 0, b = 0, c = 0, d = 0, e = 0, f = 0, r0 = 0, r1 = 0, r2 = 0;
                 boolean first = pass == 0 || !valid;
+                if (first) {
+                    // the first fit's matrix is every light's less those left out: three products an observation, not nine
+                    a = fa; b = fb; c = fc; d = fd; e = fe; f = ff;
+                    for (int j = 0; j < k; j++) {
+                        float L = lum[j][x];
+                        double X = lx[j], Y = ly[j], Z = lz[j];
+                        if (L < 0 || !(L > PhotometricFit.DARK)) {
+                            a -= X * X; b -= X * Y; c -= X * Z; d -= Y * Y; e -= Y * Z; f -= Z * Z;
+                        } else {
+                            r0 += L * X; r1 += L * Y; r2 += L * Z;
+                        }
+                    }
+                }
                 double rho = Math.sqrt(gx * gx + gy * gy + gz * gz);
                 double inv = 1 / (PhotometricFit.SCALE_REL * rho + PhotometricFit.SCALE_ABS), cut = PhotometricFit.cutoff(pass);
-                for (int j = 0; j < k; j++) {
+                for (int j = 0; j < k && !first; j++) {
                     float L = lum[j][x];
                     if (L < 0) continue;
                     double wt;
-                    if (first) {
-                        if (!(L > PhotometricFit.DARK)) continue;
-                        wt = 1;
-                    } else {
+                    {
                         double pr = gx * lx[j] + gy * ly[j] + gz * lz[j];
                         if (!(rho > 0) || pr < PhotometricFit.MIN_COS * rho) continue;
                         wt = PhotometricFit.tukey((L - pr) * inv, cut);
