@@ -30,6 +30,8 @@ class ArchitectureTest {
             .layer("painterly").definedBy("org.treps.painterly..")
             .layer("render").definedBy("org.treps.render..")
             .layer("rti").definedBy("org.treps.rti..")
+            // the web page exporter writes the maps and the shaders made from shaders/ into a static folder: on render and io, beside rti
+            .layer("web").definedBy("org.treps.web..")
             .layer("track").definedBy("org.treps.track..")
             .layer("ui").definedBy("org.treps.ui..")
             // the gallery kiosk is an application on the viewers, the tracker and the GUI's tracked view: session,
@@ -42,12 +44,13 @@ class ArchitectureTest {
             .whereLayer("track").mayOnlyBeAccessedByLayers("ui", "kiosk", "cli")
             // rti renders its images with the CPU reference and writes files, so it sits on render and io
             .whereLayer("rti").mayOnlyBeAccessedByLayers("ui", "cli")
-            .whereLayer("render").mayOnlyBeAccessedByLayers("rti", "ui", "kiosk", "cli")
+            .whereLayer("web").mayOnlyBeAccessedByLayers("ui", "cli")
+            .whereLayer("render").mayOnlyBeAccessedByLayers("rti", "web", "ui", "kiosk", "cli")
             .whereLayer("painterly").mayOnlyBeAccessedByLayers("ui", "cli")
-            .whereLayer("io").mayOnlyBeAccessedByLayers("painterly", "render", "rti", "track", "ui", "kiosk", "cli")
-            .whereLayer("mesh").mayOnlyBeAccessedByLayers("io", "painterly", "render", "rti", "track", "ui", "kiosk", "cli")
-            .whereLayer("compose").mayOnlyBeAccessedByLayers("mesh", "io", "painterly", "render", "rti", "track", "ui", "kiosk", "cli")
-            .whereLayer("filters").mayOnlyBeAccessedByLayers("compose", "mesh", "io", "painterly", "render", "rti", "track", "ui", "kiosk", "cli")
+            .whereLayer("io").mayOnlyBeAccessedByLayers("painterly", "render", "rti", "web", "track", "ui", "kiosk", "cli")
+            .whereLayer("mesh").mayOnlyBeAccessedByLayers("io", "painterly", "render", "rti", "web", "track", "ui", "kiosk", "cli")
+            .whereLayer("compose").mayOnlyBeAccessedByLayers("mesh", "io", "painterly", "render", "rti", "web", "track", "ui", "kiosk", "cli")
+            .whereLayer("filters").mayOnlyBeAccessedByLayers("compose", "mesh", "io", "painterly", "render", "rti", "web", "track", "ui", "kiosk", "cli")
             .because("lower layers must stay usable without the ones above (a batch server has no GUI, a filter has no file)");
 
     @ArchTest

@@ -34,7 +34,7 @@ public final class Main implements Runnable {
     }
 
     /** Every subcommand's name, in the order the usage lists them. */
-    static final List<String> COMMANDS = List.of("demo", "info", "paint", "build", "mesh", "render", "rti", "view", "kiosk",
+    static final List<String> COMMANDS = List.of("demo", "info", "paint", "build", "mesh", "render", "rti", "web", "view", "kiosk",
             "track", "record", "gui", "help");
 
     /**
@@ -51,6 +51,7 @@ public final class Main implements Runnable {
             case "mesh" -> new MeshCommand();
             case "render" -> new RenderCommand();
             case "rti" -> new RtiCommand();
+            case "web" -> new WebCommand();
             case "view" -> new ViewCommand();
             case "kiosk" -> new KioskCommand();
             case "track" -> new TrackCommand();

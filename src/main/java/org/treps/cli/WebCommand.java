@@ -1,0 +1,67 @@
+package org.treps.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import org.treps.model.BadInputException;
+import org.treps.render.Lighting;
+import org.treps.render.Relief;
+import org.treps.render.ReliefMaps;
+import org.treps.render.Shading;
+import org.treps.web.WebExport;
+import org.treps.web.WebScene;
+import org.treps.web.WebShaders;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+
+/** {@code treps web}: a static folder that shows the lit relief in a browser (org.treps.web does the work). */
+@Command(name = "web", mixinStandardHelpOptions = true,
+        description = "Write a self-contained web page (WebGL 2) that shows the lit relief with the desktop's shaders: "
+                + "open DIR/index.html from disk or put DIR on any static web server.")
+final class WebCommand implements Callable<Integer> {
+    @Mixin SurfaceOptions maps;
+
+    @Option(names = "--out", required = true, paramLabel = "DIR",
+            description = "The folder to write: new, empty, or an earlier treps web export (replaced whole).")
+    Path out;
+
+    @Mixin LightingMixin light;
+
+    @Mixin ReliefOptions relief;
+
+    @Option(names = "--eye", paramLabel = "X,Y,Z",
+            description = "Open the page seen from an eye at X,Y,Z through the frame as a window (parallax), as render --eye. Default: head-on.")
+    String eye;
+
+    @Option(names = "--title", paramLabel = "TEXT", description = "The page's title (default: the painting's name).")
+    String title;
+
+    @CommandLine.Spec CommandLine.Model.CommandSpec spec;
+
+    @Override public Integer call() {
+        Shading shading = light.shading();
+        if (!WebShaders.MODELS.contains(shading))
+            throw new CommandLine.ParameterException(spec.commandLine(), "--shader " + light.shader + ": the web page draws phong, blinn-phong or cook-torrance");
+        PaintingSurfaces.Surface surface = maps.surface();
+        surface.inputs().refuse(out);
+        Lighting lighting = light.lighting();
+        Relief.Eye at = null;
+        if (eye != null) {
+            double[] e = LightOptions.point("--eye", eye, "0.2,0.5,1.5");
+            if (!(e[2] > 0)) throw new BadInputException("--eye '" + eye + "': z must be above the canvas (> 0)");
+            at = new Relief.Eye(e[0], e[1], e[2]);
+        }
+        ReliefMaps reliefMaps = relief.maps(surface.heights(), surface.chainDepth());
+        if (reliefMaps == null && at != null) throw new BadInputException("--eye needs a height map: give PAINTING, or --height with --colour and --normal");
+        WebScene scene = new WebScene(title != null ? title : maps.title(), surface.colour(), surface.normals(), reliefMaps, shading, lighting, relief.relief(at));
+        WebExport.Report report = WebExport.write(out, scene, surface.inputs().toArray());
+        PrintWriter o = spec.commandLine().getOut();
+        o.println(String.format(Locale.ROOT, "wrote %s (%d files, %.1f MB): open %s", report.folder(), report.files().size(),
+                report.bytes() / 1e6, report.folder().resolve("index.html")));
+        o.flush();
+        return Main.OK;
+    }
+}

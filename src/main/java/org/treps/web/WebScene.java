@@ -1,0 +1,63 @@
+package org.treps.web;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import org.treps.io.Json;
+import org.treps.model.NormalMap;
+import org.treps.model.RgbaImage;
+import org.treps.render.Light;
+import org.treps.render.Lighting;
+import org.treps.render.Relief;
+import org.treps.render.ReliefMaps;
+import org.treps.render.RenderMode;
+import org.treps.render.Shading;
+import org.treps.render.Varnish;
+
+/**
+ * What a web page shows: the maps, the model, the lighting and the relief it opens with. The page's state starts
+ * here and then follows the pointer, the keys and the URL fragment.
+ *
+ * @param relief the baked height field, or null (the page then draws no shadows, occlusion or parallax)
+ * @param reliefSettings the shadows, occlusion, light size and eye the page opens with (ignored without {@code relief})
+ */
+public record WebScene(String title, RgbaImage colour, NormalMap normals, ReliefMaps relief,
+                       Shading shading, Lighting lighting, Relief reliefSettings) {
+    public WebScene {
+        if (!WebShaders.MODELS.contains(shading))
+            throw new IllegalArgumentException("the web page draws phong, blinn-phong or cook-torrance, not " + shading.cliName());
+        if (normals.width() != colour.width() || normals.height() != colour.height())
+            throw new IllegalArgumentException("normals " + normals.width() + "x" + normals.height() + " and colour "
+                    + colour.width() + "x" + colour.height() + " differ in size");
+        if (relief != null && !relief.heights().sameSize(colour.width(), colour.height()))
+            throw new IllegalArgumentException("the height field and the colour image differ in size");
+        if (relief == null) reliefSettings = Relief.NONE;
+    }
+
+    /** The scene as the page's script reads it (scene.js): everything but the maps. */
+    Map<String, Object> json() {
+        Lighting l = lighting;
+        List<Object> lights = new ArrayList<>();
+        for (Light light : l.lights())
+            lights.add(Json.object("x", light.x(), "y", light.y(), "z", light.z(), "colour", List.of(light.red(), light.green(), light.blue()),
+                    "directional", light.directional()));
+        RenderMode m = l.mode();
+        Varnish v = l.varnish();
+        Relief r = reliefSettings;
+        Object eye = r.eye() == null ? null : List.of(r.eye().x(), r.eye().y(), r.eye().z());
+        return Json.object(
+                "title", title,
+                "width", colour.width(), "height", colour.height(),
+                "shader", shading.cliName(),
+                "lights", lights,
+                "ambient", l.ambient(), "diffuse", l.diffuse(), "specular", l.specular(), "shininess", l.shininess(),
+                "attenuationRadius", l.attenuationRadius(), "viewer", List.of(l.viewerX(), l.viewerY(), l.viewerZ()),
+                "roughness", l.roughness(), "f0", l.f0(), "bump", l.bumpStrength(),
+                "mode", Json.object("kind", m.kind().cliName(), "seDiffuse", m.seDiffuse(), "seSpecular", m.seSpecular(),
+                        "seExponent", m.seExponent(), "gain", m.gain(), "rakingElevation", m.rakingElevation(),
+                        "rakingAzimuth", m.rakingAzimuth(), "unsharpGain", m.unsharpGain(), "unsharpRadius", m.unsharpRadius()),
+                "varnish", Json.object("gloss", v.gloss(), "roughness", v.roughness(), "blurTexels", v.blurTexels()),
+                "relief", relief == null ? null : Json.object("depth", relief.depthInCanvasWidths(), "shadows", r.shadows(),
+                        "occlusion", r.occlusion(), "lightSize", r.lightSize(), "eye", eye));
+    }
+}

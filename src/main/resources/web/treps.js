@@ -1,0 +1,501 @@
+// The TRePS web viewer: the lit relief in WebGL 2 with the desktop's shaders (shaders.js, made by treps web from
+// shaders/), the maps of maps.js and the view of scene.js. A classic script, no modules and no fetch, so the page
+// opens from file:// as from any server. docs/web.md describes the page; docs/rendering.md the equations.
+(function () {
+  'use strict';
+  var SHADERS = window.TREPS_SHADERS, SCENE = window.TREPS_SCENE, MAPS = window.TREPS_MAPS;
+  var canvas = document.getElementById('treps');
+  var statusLine = document.getElementById('status');
+  var MODES = ['default', 'normals', 'specular-enhancement', 'diffuse-gain', 'raking', 'unsharp'];
+  var MODELS = ['phong', 'blinn-phong', 'cook-torrance'];
+  // white, the seed's warm orange, a cool daylight blue (render.viewer.LightControls)
+  var COLOURS = [[1, 1, 1], [1.0, 0.72, 0.42], [0.75, 0.85, 1.0]];
+  var Z_STEP = 0.05, MIN_Z = 0.02, MAX_ZOOM = 64;
+  var W = SCENE.width, H = SCENE.height, ASPECT = H / W;
+  var RELIEF = SCENE.relief;
+
+  function say(text) { if (statusLine) statusLine.textContent = text; }
+
+  function fail(text) {
+    say(text);
+    console.error('treps: ' + text);
+  }
+
+  // ---- the state: what the fragment holds; everything else comes from scene.js ----
+  function initialState() {
+    var l = SCENE.lights[0], m = SCENE.mode;
+    return {
+      light: [l.x, l.y, l.z], colour: l.colour.slice(), shader: SCENE.shader, mode: m.kind, zoom: 1, pan: [0, 0],
+      shadows: !!(RELIEF && RELIEF.shadows), occlusion: !!(RELIEF && RELIEF.occlusion),
+      eye: RELIEF && RELIEF.eye ? RELIEF.eye.slice() : null,
+      specular: SCENE.specular, shininess: SCENE.shininess, bump: SCENE.bump,
+      varnish: SCENE.varnish.gloss, varnishRoughness: SCENE.varnish.roughness,
+      seDiffuse: m.seDiffuse, seSpecular: m.seSpecular, seExponent: m.seExponent, gain: m.gain,
+      rakingElevation: m.rakingElevation, rakingAzimuth: m.rakingAzimuth, unsharpGain: m.unsharpGain, unsharpRadius: m.unsharpRadius
+    };
+  }
+  var initial = initialState();
+  var state = initialState();
+
+  function num(v) { return String(+(+v).toFixed(4)); }
+  function list(a) { return a.map(num).join(','); }
+
+  // The view as text, the URL fragment's and data-view's: the light, model, mode and zoom always, the rest where
+  // they differ from the exported view.
+  var OPTIONAL = [
+    ['pan', 'pan', 'list'], ['shadows', 'shadows', 'onoff'], ['occlusion', 'occlusion', 'onoff'], ['eye', 'eye', 'list'],
+    ['colour', 'colour', 'list'], ['specular', 'specular', 'num'], ['shininess', 'shininess', 'num'], ['bump', 'bump', 'num'],
+    ['varnish', 'varnish', 'num'], ['varnish-roughness', 'varnishRoughness', 'num'], ['se-diffuse', 'seDiffuse', 'num'],
+    ['se-specular', 'seSpecular', 'num'], ['se-exponent', 'seExponent', 'num'], ['gain', 'gain', 'num'],
+    ['raking-elevation', 'rakingElevation', 'num'], ['raking-azimuth', 'rakingAzimuth', 'num'],
+    ['unsharp-gain', 'unsharpGain', 'num'], ['unsharp-radius', 'unsharpRadius', 'num']];
+
+  function format(kind, v) { return kind === 'list' ? list(v) : kind === 'onoff' ? (v ? 'on' : 'off') : num(v); }
+
+  function viewText() {
+    var parts = ['light=' + list(state.light), 'shader=' + state.shader, 'mode=' + state.mode, 'zoom=' + num(state.zoom)];
+    OPTIONAL.forEach(function (o) {
+      var v = state[o[1]], w = initial[o[1]];
+      if (v === null && w === null) return;
+      if (v === null) { parts.push(o[0] + '=none'); return; }
+      if (w !== null && format(o[2], v) === format(o[2], w)) return;
+      parts.push(o[0] + '=' + format(o[2], v));
+    });
+    return parts.join('&');
+  }
+
+  function parseList(text, n) {
+    var a = text.split(',').map(Number);
+    if (a.length !== n || a.some(function (x) { return !isFinite(x); })) throw new Error('need ' + n + ' numbers');
+    return a;
+  }
+
+  // Applies a fragment on top of the exported view; a bad entry is named in the status line and skipped.
+  function applyView(text) {
+    var next = initialState(), problems = [];
+    text.replace(/^#/, '').split('&').forEach(function (pair) {
+      if (!pair) return;
+      var eq = pair.indexOf('='), key = decodeURIComponent(eq < 0 ? pair : pair.slice(0, eq)), value = eq < 0 ? '' : decodeURIComponent(pair.slice(eq + 1));
+      try {
+        if (key === 'light') {
+          next.light = parseList(value, 3);
+          if (!(next.light[2] > 0)) throw new Error('z must be above the canvas');
+        } else if (key === 'shader') {
+          if (MODELS.indexOf(value) < 0) throw new Error('need ' + MODELS.join(', '));
+          next.shader = value;
+        } else if (key === 'mode') {
+          if (MODES.indexOf(value) < 0) throw new Error('need ' + MODES.join(', '));
+          next.mode = value;
+        } else if (key === 'zoom') {
+          var z = Number(value);
+          if (!(z >= 1 && z <= MAX_ZOOM)) throw new Error('need 1 to ' + MAX_ZOOM);
+          next.zoom = z;
+        } else {
+          var o = OPTIONAL.filter(function (e) { return e[0] === key; })[0];
+          if (!o) throw new Error('unknown');
+          if (o[2] === 'onoff') {
+            if (value !== 'on' && value !== 'off') throw new Error('need on or off');
+            next[o[1]] = value === 'on';
+          } else if (o[2] === 'list') {
+            next[o[1]] = key === 'eye' && value === 'none' ? null : parseList(value, key === 'pan' ? 2 : 3);
+            if (key === 'eye' && next.eye && !(next.eye[2] > 0)) throw new Error('z must be above the canvas');
+          } else {
+            var x = Number(value);
+            if (!isFinite(x) || x < 0) throw new Error('need a number of 0 or more');
+            next[o[1]] = x;
+          }
+        }
+      } catch (e) {
+        problems.push(key + '=' + value + ' (' + e.message + ')');
+      }
+    });
+    state = next;
+    if (problems.length) say('ignored in the link: ' + problems.join('; '));
+    return problems.length === 0;
+  }
+
+  // ---- GL ----
+  var gl = canvas.getContext('webgl2', { antialias: false, alpha: false, depth: false, stencil: false, premultipliedAlpha: false });
+  if (!gl) {
+    fail('this browser gives no WebGL 2, which the lit relief needs');
+    return;
+  }
+  var maxTexture = gl.getParameter(gl.MAX_TEXTURE_SIZE);
+  // a canvas longer than the browser's textures is shrunk by a whole factor, as the OSMesa host does
+  var shrink = Math.max(1, Math.ceil(Math.max(W, H) / maxTexture));
+  var TW = Math.floor(W / shrink), TH = Math.floor(H / shrink);
+
+  function compile(type, source, name) {
+    var s = gl.createShader(type);
+    gl.shaderSource(s, source);
+    gl.compileShader(s);
+    if (!gl.getShaderParameter(s, gl.COMPILE_STATUS)) throw new Error(name + ': ' + gl.getShaderInfoLog(s));
+    return s;
+  }
+
+  var vertexShader = compile(gl.VERTEX_SHADER, SHADERS.vertex, 'canvas.vert');
+
+  // The compile-time switches of a frame, as render.ShaderVariant chooses them.
+  function defines(s) {
+    var mode = s.mode === 'raking' ? 'default' : s.mode;
+    var shadows = !!RELIEF && s.shadows, occlusion = !!RELIEF && s.occlusion, parallax = !!RELIEF && s.eye !== null;
+    var varnish = s.varnish > 0;
+    if (mode === 'normals') shadows = occlusion = varnish = false;
+    if (mode !== 'default') varnish = false;
+    var d = ['LIGHT_SLOTS ' + SCENE.lights.length];
+    if (mode !== 'default') d.push('MODE_' + mode.toUpperCase().replace(/-/g, '_'));
+    if (shadows) d.push('SHADOWS');
+    if (occlusion) d.push('OCCLUSION');
+    if (parallax) d.push('PARALLAX');
+    if (varnish) d.push('VARNISH');
+    return d;
+  }
+
+  var programs = {};
+  function program(model, d) {
+    var key = model + ' ' + d.join(' ');
+    if (programs[key]) return programs[key];
+    var src = SHADERS[model], firstLineEnd = src.indexOf('\n') + 1;   // #define may only follow #version
+    var text = src.slice(0, firstLineEnd) + d.map(function (x) { return '#define ' + x + '\n'; }).join('') + src.slice(firstLineEnd);
+    var p = gl.createProgram();
+    gl.attachShader(p, vertexShader);
+    gl.attachShader(p, compile(gl.FRAGMENT_SHADER, text, model + ' [' + d.join(', ') + ']'));
+    gl.bindAttribLocation(p, 0, 'trepsVertex');
+    gl.bindAttribLocation(p, 1, 'trepsTexCoord0');
+    gl.linkProgram(p);
+    if (!gl.getProgramParameter(p, gl.LINK_STATUS)) throw new Error(key + ': ' + gl.getProgramInfoLog(p));
+    var locations = {};
+    var n = gl.getProgramParameter(p, gl.ACTIVE_UNIFORMS);
+    for (var i = 0; i < n; i++) {
+      var info = gl.getActiveUniform(p, i), name = info.name.replace(/\[0\]$/, '');
+      locations[name] = gl.getUniformLocation(p, name);
+    }
+    programs[key] = { program: p, uniforms: locations, key: key };
+    return programs[key];
+  }
+
+  // the quad: corners (u, v) in canvas units, 0..1 from the top-left, as position and texture coordinate alike
+  var quad = gl.createBuffer();
+  gl.bindBuffer(gl.ARRAY_BUFFER, quad);
+  gl.bufferData(gl.ARRAY_BUFFER, new Float32Array([0, 0, 0, 1, 1, 0, 1, 1]), gl.STATIC_DRAW);
+  var vao = gl.createVertexArray();
+  gl.bindVertexArray(vao);
+  [0, 1].forEach(function (loc) {
+    gl.enableVertexAttribArray(loc);
+    gl.vertexAttribPointer(loc, 2, gl.FLOAT, false, 0, 0);
+  });
+
+  var textures = {};
+  function base64Blob(dataUrl) {
+    var b64 = dataUrl.slice(dataUrl.indexOf(',') + 1), bin = atob(b64), bytes = new Uint8Array(bin.length);
+    for (var i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+    return new Blob([bytes], { type: 'image/png' });
+  }
+
+  // decoded with premultiplication and colour conversion off: the heights in alpha and the normals arrive as written
+  function loadTexture(name, unit) {
+    var options = { premultiplyAlpha: 'none', colorSpaceConversion: 'none' };
+    if (shrink > 1) { options.resizeWidth = TW; options.resizeHeight = TH; options.resizeQuality = 'medium'; }
+    return createImageBitmap(base64Blob(MAPS[name]), options).then(function (bitmap) {
+      var t = gl.createTexture();
+      gl.activeTexture(gl.TEXTURE0 + unit);
+      gl.bindTexture(gl.TEXTURE_2D, t);
+      gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);   // row 0 at t = 0, the painting's top (docs/rendering.md)
+      gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
+      gl.pixelStorei(gl.UNPACK_COLORSPACE_CONVERSION_WEBGL, gl.NONE);
+      gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, gl.RGBA, gl.UNSIGNED_BYTE, bitmap);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+      bitmap.close();
+      textures[name] = { texture: t, unit: unit };
+    });
+  }
+
+  // ---- geometry: the painting fitted into the canvas, zoomed about the view centre and panned ----
+  function layout() {
+    var bw = canvas.width, bh = canvas.height;
+    var fit = Math.min(bw / W, bh / H) * state.zoom;
+    return { bw: bw, bh: bh, sx: W * fit / bw, sy: H * fit / bh, pixelsPerTexel: fit * shrink };
+  }
+
+  function modelViewProjection(g) {
+    var cx = 0.5 + state.pan[0], cy = 0.5 + state.pan[1];
+    return new Float32Array([2 * g.sx, 0, 0, 0, 0, -2 * g.sy, 0, 0, 0, 0, 1, 0, -2 * g.sx * cx, 2 * g.sy * cy, 0, 1]);
+  }
+
+  // the canvas point (canvas units, y down) under a client position
+  function canvasPoint(clientX, clientY) {
+    var r = canvas.getBoundingClientRect(), g = layout();
+    var nx = (clientX - r.left) / r.width * 2 - 1, ny = 1 - (clientY - r.top) / r.height * 2;
+    return [(nx + 2 * g.sx * (0.5 + state.pan[0])) / (2 * g.sx), (2 * g.sy * (0.5 + state.pan[1]) - ny) / (2 * g.sy)];
+  }
+
+  // ---- uniforms: the values render.Uniforms gives the desktop hosts ----
+  function space(x, y, z) { return [x, (1 - y) * ASPECT, z]; }
+
+  function shadedLights() {
+    var lights = SCENE.lights.map(function (l) { return { x: l.x, y: l.y, z: l.z, colour: l.colour, directional: l.directional }; });
+    lights[0] = { x: state.light[0], y: state.light[1], z: state.light[2], colour: state.colour, directional: false };
+    if (state.mode !== 'raking') return lights;
+    // raking: the first light becomes a directional one at the preset elevation and azimuth, the others go dark
+    var e = state.rakingElevation * Math.PI / 180, a = state.rakingAzimuth * Math.PI / 180;
+    return lights.map(function (l, i) {
+      return i === 0 ? { x: Math.cos(e) * Math.cos(a), y: Math.cos(e) * Math.sin(a), z: Math.sin(e), colour: l.colour, directional: true }
+                     : { x: l.x, y: l.y, z: l.z, colour: [0, 0, 0], directional: l.directional };
+    });
+  }
+
+  function set(u, name, kind, value) {
+    var loc = u[name];
+    if (loc === undefined) return;   // the variant's program does not use it
+    if (kind === '1i') gl.uniform1i(loc, value);
+    else if (kind === '1f') gl.uniform1f(loc, value);
+    else if (kind === '2f') gl.uniform2f(loc, value[0], value[1]);
+    else if (kind === '3f') gl.uniform3f(loc, value[0], value[1], value[2]);
+    else if (kind === '3fv') gl.uniform3fv(loc, value);
+  }
+
+  function setUniforms(u, g) {
+    gl.uniformMatrix4fv(u.trepsModelViewProjection, false, modelViewProjection(g));
+    set(u, 'colourMap', '1i', 0);
+    set(u, 'normalMap', '1i', 1);
+    set(u, 'horizonLow', '1i', 2);
+    set(u, 'horizonHigh', '1i', 3);
+    set(u, 'bumpStrength', '1f', state.bump);
+    set(u, 'aspect', '1f', ASPECT);
+    var eye = RELIEF && state.eye ? space(state.eye[0], state.eye[1], state.eye[2]) : null;
+    if (RELIEF) {
+      set(u, 'depth', '1f', RELIEF.depth);
+      set(u, 'lightSize', '1f', RELIEF.lightSize);
+      set(u, 'texels', '2f', [TW, TH]);
+      if (eye) set(u, 'eyePos', '3f', eye);
+    }
+    var lights = shadedLights(), pos = [], col = [], inf = [];
+    lights.forEach(function (l) {
+      var p = l.directional ? [l.x, l.y, l.z] : space(l.x, l.y, l.z);
+      if (l.directional) { var n = Math.hypot(p[0], p[1], p[2]); p = [p[0] / n, p[1] / n, p[2] / n]; }
+      pos.push(p[0], p[1], p[2]);
+      col.push(l.colour[0], l.colour[1], l.colour[2]);
+      inf.push(l.directional ? 1 : 0, 0, 0);
+    });
+    set(u, 'lightCount', '1i', lights.length);
+    set(u, 'lightPos', '3fv', pos);
+    set(u, 'lightColour', '3fv', col);
+    set(u, 'lightAtInfinity', '3fv', inf);
+    set(u, 'ambient', '1f', SCENE.ambient);
+    set(u, 'attenuationRadius', '1f', SCENE.attenuationRadius);
+    // with a parallax eye the highlights are seen from that eye too, as on the desktop
+    set(u, 'viewerPos', '3f', eye || space(SCENE.viewer[0], SCENE.viewer[1], SCENE.viewer[2]));
+    set(u, 'seDiffuse', '1f', state.seDiffuse);
+    set(u, 'seSpecular', '1f', state.seSpecular);
+    set(u, 'seExponent', '1f', state.seExponent);
+    set(u, 'gain', '1f', state.gain);
+    set(u, 'unsharpGain', '1f', state.unsharpGain);
+    set(u, 'unsharpStep', '2f', [state.unsharpRadius / TW, state.unsharpRadius / TH]);
+    set(u, 'diffuse', '1f', SCENE.diffuse);
+    set(u, 'specular', '1f', state.specular);
+    set(u, 'shininess', '1f', state.shininess);
+    set(u, 'roughness', '1f', SCENE.roughness);
+    set(u, 'f0', '1f', SCENE.f0);
+    set(u, 'varnish', '1f', state.varnish);
+    set(u, 'varnishRoughness', '1f', state.varnishRoughness);
+    set(u, 'varnishStep', '2f', [SCENE.varnish.blurTexels / TW, SCENE.varnish.blurTexels / TH]);
+  }
+
+  // ---- drawing: on demand, one frame per change ----
+  var frames = 0, pending = false, ready = false;
+
+  function resize() {
+    var dpr = window.devicePixelRatio || 1;
+    var w = Math.max(1, Math.round(canvas.clientWidth * dpr)), h = Math.max(1, Math.round(canvas.clientHeight * dpr));
+    if (canvas.width !== w || canvas.height !== h) { canvas.width = w; canvas.height = h; }
+  }
+
+  function draw() {
+    resize();
+    var g = layout(), p = program(state.shader, defines(state));
+    // one pixel per texel: sample the texel itself (as the OSMesa host does at the texture's size), else bilinear
+    var filter = Math.abs(g.pixelsPerTexel - 1) < 1e-9 ? gl.NEAREST : gl.LINEAR;
+    Object.keys(textures).forEach(function (name) {
+      var t = textures[name];
+      gl.activeTexture(gl.TEXTURE0 + t.unit);
+      gl.bindTexture(gl.TEXTURE_2D, t.texture);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, filter);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, filter);
+    });
+    gl.viewport(0, 0, g.bw, g.bh);
+    gl.clearColor(0.086, 0.086, 0.086, 1);
+    gl.clear(gl.COLOR_BUFFER_BIT);
+    gl.useProgram(p.program);
+    setUniforms(p.uniforms, g);
+    gl.bindVertexArray(vao);
+    gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
+    frames++;
+    canvas.dataset.frames = String(frames);
+  }
+
+  function showView() {
+    var text = viewText();
+    canvas.dataset.view = text;
+    if (location.hash.replace(/^#/, '') !== text) {
+      try { history.replaceState(null, '', '#' + text); } catch (e) { /* a sandboxed frame may refuse; data-view still holds it */ }
+    }
+    say(state.shader + ' · ' + state.mode + ' · light ' + list(state.light) + (RELIEF ? ' · shadows ' + (state.shadows ? 'on' : 'off') : '')
+        + (state.zoom > 1 ? ' · zoom ' + num(state.zoom) : '') + ' — move the pointer to light it; M mode, H shadows, R reset');
+  }
+
+  function changed() {
+    if (!ready) return;
+    showView();
+    if (pending) return;
+    pending = true;
+    requestAnimationFrame(function () {
+      pending = false;
+      try { draw(); } catch (e) { fail(e.message); }
+    });
+  }
+
+  // ---- input: pointer light, drag, wheel zoom, keys as in the desktop viewer ----
+  var drag = null;
+  function lightTo(clientX, clientY) {
+    var p = canvasPoint(clientX, clientY);
+    state.light = [Math.max(-0.5, Math.min(1.5, p[0])), Math.max(-0.5, Math.min(1.5, p[1])), state.light[2]];
+    changed();
+  }
+
+  canvas.addEventListener('pointerdown', function (e) {
+    canvas.focus();
+    var pan = e.shiftKey || e.button === 1 || e.button === 2;
+    drag = { id: e.pointerId, pan: pan, x: e.clientX, y: e.clientY, start: state.pan.slice() };
+    canvas.setPointerCapture(e.pointerId);
+    if (!pan) lightTo(e.clientX, e.clientY);
+  });
+  canvas.addEventListener('pointermove', function (e) {
+    if (drag && drag.id === e.pointerId && drag.pan) {
+      var r = canvas.getBoundingClientRect(), g = layout();
+      state.pan = [drag.start[0] - (e.clientX - drag.x) / r.width / g.sx, drag.start[1] - (e.clientY - drag.y) / r.height / g.sy];
+      changed();
+    } else if (drag || e.pointerType === 'mouse') {
+      lightTo(e.clientX, e.clientY);   // a mouse lights where it hovers; touch and pen while they drag
+    }
+  });
+  function endDrag(e) { if (drag && drag.id === e.pointerId) drag = null; }
+  canvas.addEventListener('pointerup', endDrag);
+  canvas.addEventListener('pointercancel', endDrag);
+  canvas.addEventListener('contextmenu', function (e) { e.preventDefault(); });
+  canvas.addEventListener('wheel', function (e) {
+    e.preventDefault();
+    var r = canvas.getBoundingClientRect(), before = canvasPoint(e.clientX, e.clientY);
+    state.zoom = Math.max(1, Math.min(MAX_ZOOM, state.zoom * Math.pow(1.0015, -e.deltaY)));
+    var g = layout(), nx = (e.clientX - r.left) / r.width * 2 - 1, ny = 1 - (e.clientY - r.top) / r.height * 2;
+    // keep the canvas point under the pointer where it was
+    state.pan = [before[0] - nx / (2 * g.sx) - 0.5, before[1] + ny / (2 * g.sy) - 0.5];
+    if (state.zoom === 1) state.pan = [0, 0];
+    changed();
+  }, { passive: false });
+
+  function colourIndex() {
+    for (var i = 0; i < COLOURS.length; i++) if (COLOURS[i].every(function (c, k) { return Math.abs(c - state.colour[k]) < 1e-6; })) return i;
+    return -1;
+  }
+
+  function adjustMode(step) {
+    var first = Math.abs(step) === 1, sign = step > 0 ? 1 : -1;
+    switch (state.mode) {
+      case 'specular-enhancement':
+        if (first) state.seSpecular = Math.max(0, state.seSpecular + 0.1 * sign); else state.seExponent = Math.max(1, state.seExponent * (sign > 0 ? 1.25 : 0.8));
+        break;
+      case 'diffuse-gain': if (first) state.gain = Math.max(0, state.gain + 0.5 * sign); break;
+      case 'raking':
+        if (first) state.rakingAzimuth += 15 * sign; else state.rakingElevation = Math.max(1, Math.min(89, state.rakingElevation + 5 * sign));
+        break;
+      case 'unsharp':
+        if (first) state.unsharpGain = Math.max(0, state.unsharpGain + 0.5 * sign); else state.unsharpRadius = Math.max(1, Math.min(8, state.unsharpRadius + sign));
+        break;
+      default: break;
+    }
+  }
+
+  canvas.addEventListener('keydown', function (e) {
+    if (e.ctrlKey || e.metaKey || e.altKey) return;
+    var k = e.key, l = state.light;
+    switch (k) {
+      case '+': case '=': case 'PageUp': state.light = [l[0], l[1], l[2] + Z_STEP]; break;
+      case '-': case 'PageDown': state.light = [l[0], l[1], Math.max(MIN_Z, l[2] - Z_STEP)]; break;
+      case 'c': case 'C': state.colour = COLOURS[(colourIndex() + 1) % COLOURS.length].slice(); break;
+      case 'w': case 'W': state.specular += 0.1; break;
+      case 's': case 'S': state.specular = Math.max(0, state.specular - 0.1); break;
+      case 'q': case 'Q': state.shininess = Math.min(1000, state.shininess * 1.25); break;
+      case 'a': case 'A': state.shininess = Math.max(1, state.shininess / 1.25); break;
+      case 'e': case 'E': state.bump += 0.25; break;
+      case 'd': case 'D': state.bump = Math.max(0, state.bump - 0.25); break;
+      case 'h': case 'H': state.shadows = !state.shadows; break;
+      case 'o': case 'O': state.occlusion = !state.occlusion; break;
+      case 'v': case 'V': state.varnish = Math.min(1, state.varnish + 0.1); break;
+      case 'b': case 'B': state.varnish = Math.max(0, state.varnish - 0.1); break;
+      case 'y': case 'Y': state.varnishRoughness = Math.max(0.01, state.varnishRoughness / 1.25); break;
+      case 'u': case 'U': state.varnishRoughness = Math.min(1, state.varnishRoughness * 1.25); break;
+      case 'm': case 'M': state.mode = MODES[(MODES.indexOf(state.mode) + 1) % MODES.length]; break;
+      case 'n': case 'N': state.shader = MODELS[(MODELS.indexOf(state.shader) + 1) % MODELS.length]; break;
+      case '[': adjustMode(-1); break;
+      case ']': adjustMode(1); break;
+      case ',': adjustMode(-2); break;
+      case '.': adjustMode(2); break;
+      case 'r': case 'R': state = initialState(); break;
+      case 'ArrowLeft': state.pan = [state.pan[0] - 0.1 / state.zoom, state.pan[1]]; break;
+      case 'ArrowRight': state.pan = [state.pan[0] + 0.1 / state.zoom, state.pan[1]]; break;
+      case 'ArrowUp': state.pan = [state.pan[0], state.pan[1] - 0.1 / state.zoom]; break;
+      case 'ArrowDown': state.pan = [state.pan[0], state.pan[1] + 0.1 / state.zoom]; break;
+      default: return;
+    }
+    e.preventDefault();
+    changed();
+  });
+
+  window.addEventListener('resize', changed);
+  window.addEventListener('hashchange', function () {
+    if (location.hash.replace(/^#/, '') === canvas.dataset.view) return;
+    applyView(location.hash);
+    changed();
+  });
+
+  // ---- a handle for tests and host pages ----
+  window.treps = {
+    /** The view as the fragment writes it. */
+    view: function () { return viewText(); },
+    /** Draws now and returns the frame, RGBA rows top first, as base64. */
+    pixels: function () {
+      draw();
+      var w = canvas.width, h = canvas.height, px = new Uint8Array(w * h * 4), out = new Uint8Array(w * h * 4);
+      gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+      for (var y = 0; y < h; y++) out.set(px.subarray((h - 1 - y) * w * 4, (h - y) * w * 4), y * w * 4);
+      var s = '';
+      for (var i = 0; i < out.length; i += 0x8000) s += String.fromCharCode.apply(null, out.subarray(i, i + 0x8000));
+      return { width: w, height: h, rgba: btoa(s) };
+    },
+    /** Compiles every model in every mode with every relief switch; returns the failures (none: an empty list). */
+    compileAll: function () {
+      var failures = [], saved = state;
+      MODELS.forEach(function (model) {
+        MODES.forEach(function (mode) {
+          [[false, false, null, 0], [true, true, [0.3, 0.4, 1.5], 0.5], [true, false, null, 0.5], [false, true, [0.5, 0.5, 2], 0]].forEach(function (r) {
+            state = Object.assign(initialState(), { shader: model, mode: mode, shadows: r[0], occlusion: r[1], eye: r[2], varnish: r[3] });
+            try { program(model, defines(state)); } catch (e) { failures.push(e.message); }
+          });
+        });
+      });
+      state = saved;
+      return failures;
+    }
+  };
+
+  var started = performance.now();
+  var loads = [loadTexture('colour', 0), loadTexture('normal', 1)];
+  if (RELIEF) loads.push(loadTexture('horizonLow', 2), loadTexture('horizonHigh', 3));
+  applyView(location.hash);
+  Promise.all(loads).then(function () {
+    ready = true;
+    canvas.dataset.loadMs = String(Math.round(performance.now() - started));
+    changed();
+  }).catch(function (e) { fail('cannot load the maps: ' + e.message); });
+})();
