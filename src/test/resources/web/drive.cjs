@@ -16,6 +16,8 @@ const FLAGS = ['--no-sandbox', '--disable-gpu', '--no-first-run', '--disable-bac
     const page = await browser.newPage({ viewport: { width: plan.width, height: plan.height }, deviceScaleFactor: 1 });
     page.on('console', m => out.console.push({ type: m.type(), text: m.text() }));
     page.on('pageerror', e => out.pageErrors.push(String(e)));
+    page.on('response', r => { if (r.status() >= 400) out.pageErrors.push('HTTP ' + r.status() + ' ' + r.url()); });
+    page.on('requestfailed', r => out.pageErrors.push('request failed: ' + r.url()));
     const frames = () => page.$eval('#treps', c => Number(c.dataset.frames));
     const waitFrames = async (after) => {
       await page.waitForFunction(n => Number(document.getElementById('treps').dataset.frames) > n, after, { timeout: plan.timeoutMs || 60000, polling: 'raf' });
