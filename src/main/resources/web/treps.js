@@ -206,8 +206,8 @@
       gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, gl.RGBA, gl.UNSIGNED_BYTE, bitmap);
       gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
       gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+      textures[name] = { texture: t, unit: unit, width: bitmap.width };
       bitmap.close();
-      textures[name] = { texture: t, unit: unit };
     });
   }
 
@@ -314,10 +314,11 @@
   function draw() {
     resize();
     var g = layout(), p = program(state.shader, defines(state));
-    // one pixel per texel: sample the texel itself (as the OSMesa host does at the texture's size), else bilinear
-    var filter = Math.abs(g.pixelsPerTexel - 1) < 1e-9 ? gl.NEAREST : gl.LINEAR;
     Object.keys(textures).forEach(function (name) {
       var t = textures[name];
+      // one pixel per texel: sample the texel itself (as the OSMesa host does at the texture's size), else bilinear;
+      // the horizon maps may be smaller than the others (WebMaps), and are then always interpolated
+      var filter = Math.abs(g.pixelsPerTexel * TW / t.width - 1) < 1e-9 ? gl.NEAREST : gl.LINEAR;
       gl.activeTexture(gl.TEXTURE0 + t.unit);
       gl.bindTexture(gl.TEXTURE_2D, t.texture);
       gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, filter);
@@ -331,6 +332,8 @@
     gl.bindVertexArray(vao);
     gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
     frames++;
+    // performance.now() counts from the navigation's start: the first lit frame's time, for docs/performance.md
+    if (frames === 1) canvas.dataset.firstFrameMs = String(Math.round(performance.now()));
     canvas.dataset.frames = String(frames);
   }
 
@@ -489,6 +492,7 @@
     }
   };
 
+  canvas.dataset.scriptMs = String(Math.round(performance.now()));
   var started = performance.now();
   var loads = [loadTexture('colour', 0), loadTexture('normal', 1)];
   if (RELIEF) loads.push(loadTexture('horizonLow', 2), loadTexture('horizonHigh', 3));

@@ -26,7 +26,8 @@ const FLAGS = ['--no-sandbox', '--disable-gpu', '--no-first-run', '--disable-bac
     await page.goto(plan.url);
     await waitFrames(0);
     out.firstFrameMs = Date.now() - t0;
-    out.navigationToFrameMs = await page.evaluate(() => performance.now());
+    out.timings = await page.$eval('#treps', c => ({ script: Number(c.dataset.scriptMs), maps: Number(c.dataset.loadMs), firstFrame: Number(c.dataset.firstFrameMs) }));
+    out.navigationToFrameMs = out.timings.firstFrame;
     for (const step of plan.steps || []) {
       const r = { step: step.do };
       if (step.do === 'pixels') {
@@ -78,7 +79,6 @@ const FLAGS = ['--no-sandbox', '--disable-gpu', '--no-first-run', '--disable-bac
           let x = 0;
           function tick() {
             x = (x + 1) % 2;
-            window.dispatchEvent(new KeyboardEvent('keydown'));
             const e = new PointerEvent('pointermove', { clientX: 10 + x * 20, clientY: 10, pointerType: 'mouse', bubbles: true });
             c.dispatchEvent(e);
             if (performance.now() - start < ms) requestAnimationFrame(tick);

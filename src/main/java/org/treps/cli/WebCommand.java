@@ -39,6 +39,11 @@ final class WebCommand implements Callable<Integer> {
     @Option(names = "--title", paramLabel = "TEXT", description = "The page's title (default: the painting's name).")
     String title;
 
+    @Option(names = "--full-horizons",
+            description = "Ship the shadow and occlusion maps at full size even above 512x512 texels (a heavier page; by default "
+                    + "they are shrunk by a whole factor to at most 2^18 texels, which keeps the sample within 8 MB).")
+    boolean fullHorizons;
+
     @CommandLine.Spec CommandLine.Model.CommandSpec spec;
 
     @Override public Integer call() {
@@ -56,9 +61,11 @@ final class WebCommand implements Callable<Integer> {
         }
         ReliefMaps reliefMaps = relief.maps(surface.heights(), surface.chainDepth());
         if (reliefMaps == null && at != null) throw new BadInputException("--eye needs a height map: give PAINTING, or --height with --colour and --normal");
-        WebScene scene = new WebScene(title != null ? title : maps.title(), surface.colour(), surface.normals(), reliefMaps, shading, lighting, relief.relief(at));
+        WebScene scene = new WebScene(title != null ? title : maps.title(), surface.colour(), surface.normals(), reliefMaps, shading, lighting, relief.relief(at), fullHorizons);
         WebExport.Report report = WebExport.write(out, scene, surface.inputs().toArray());
         PrintWriter o = spec.commandLine().getOut();
+        if (report.shrunk() > 1)
+            spec.commandLine().getErr().println("treps: the maps were shrunk by " + report.shrunk() + " to fit WebGL's " + WebScene.MAX_SIDE + " texel textures");
         o.println(String.format(Locale.ROOT, "wrote %s (%d files, %.1f MB): open %s", report.folder(), report.files().size(),
                 report.bytes() / 1e6, report.folder().resolve("index.html")));
         o.flush();

@@ -33,15 +33,16 @@ public final class WebExport {
 
     private WebExport() {}
 
-    /** What was written: the folder and its files, in {@link #FILES} order. */
-    public record Report(Path folder, List<Path> files, long bytes) {}
+    /** What was written: the folder, its files in {@link #FILES} order, their bytes, and the factor the maps shrank by (1: none). */
+    public record Report(Path folder, List<Path> files, long bytes, int shrunk) {}
 
     /**
      * Writes {@code scene}'s page into {@code folder}; refuses when {@code folder} is one of {@code inputs}, holds one,
      * or exists holding anything without the marker.
      */
-    public static Report write(Path folder, WebScene scene, Path... inputs) {
+    public static Report write(Path folder, WebScene whole, Path... inputs) {
         refuseStrangers(folder);
+        WebScene scene = whole.fitted();
         Map<String, String> maps = WebMaps.of(scene);
         AtomicFolders.write(folder, KIND, dir -> {
             write(dir, "index.html", indexHtml(scene.title()));
@@ -64,7 +65,7 @@ public final class WebExport {
                 throw new UncheckedIOException(e);
             }
         }
-        return new Report(folder, files, bytes);
+        return new Report(folder, files, bytes, whole.shrinkFactor());
     }
 
     private static void refuseStrangers(Path folder) {

@@ -10,6 +10,7 @@ import org.treps.io.PngEncoder;
 import org.treps.model.RgbaImage;
 import org.treps.render.NormalTexture;
 import org.treps.render.ReliefMaps;
+import org.treps.render.TextureFit;
 
 /**
  * The textures the page uploads, byte for byte those the desktop hosts upload (render.NormalTexture, the normals
@@ -19,7 +20,21 @@ import org.treps.render.ReliefMaps;
  * byte arrives as written.
  */
 final class WebMaps {
+    /**
+     * The horizon maps (8 bytes a texel that deflate hardly shrinks: 2.5 MB each for the 1024x768 sample) go at full
+     * size up to this many texels, else shrunk by a whole factor to fit it, so the sample's folder stays within 8 MB.
+     * The shaders sample them by texture coordinate, so any size serves; the shadows' edges soften by the factor.
+     */
+    static final int HORIZON_TEXELS = 1 << 18;
+
     private WebMaps() {}
+
+    /** The factor the horizon maps of a {@code w x h} canvas shrink by: 1 up to {@link #HORIZON_TEXELS} texels. */
+    static int horizonFactor(int w, int h) {
+        int f = 1;
+        while ((long) ((w + f - 1) / f) * ((h + f - 1) / f) > HORIZON_TEXELS) f++;
+        return f;
+    }
 
     /** Name to data URL: colour, normal (with the height in alpha when there is a relief), horizonLow, horizonHigh. */
     static Map<String, String> of(WebScene scene) {
@@ -32,8 +47,11 @@ final class WebMaps {
             maps.put("normal", png(w, h, 3, NormalTexture.encode(scene.normals(), 1.0)));
         } else {
             maps.put("normal", png(w, h, 4, relief.normalsWithHeight(scene.normals())));
-            maps.put("horizonLow", png(w, h, 4, rgba(relief.horizons().lowAzimuths())));
-            maps.put("horizonHigh", png(w, h, 4, rgba(relief.horizons().highAzimuths())));
+            int f = scene.fullHorizons() ? 1 : horizonFactor(w, h);
+            RgbaImage low = TextureFit.shrink(new RgbaImage(w, h, relief.horizons().lowAzimuths()), f);
+            RgbaImage high = TextureFit.shrink(new RgbaImage(w, h, relief.horizons().highAzimuths()), f);
+            maps.put("horizonLow", png(low.width(), low.height(), 4, rgba(low.pixels())));
+            maps.put("horizonHigh", png(high.width(), high.height(), 4, rgba(high.pixels())));
         }
         return maps;
     }

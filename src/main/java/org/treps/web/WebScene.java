@@ -12,6 +12,7 @@ import org.treps.render.Relief;
 import org.treps.render.ReliefMaps;
 import org.treps.render.RenderMode;
 import org.treps.render.Shading;
+import org.treps.render.TextureFit;
 import org.treps.render.Varnish;
 
 /**
@@ -20,9 +21,13 @@ import org.treps.render.Varnish;
  *
  * @param relief the baked height field, or null (the page then draws no shadows, occlusion or parallax)
  * @param reliefSettings the shadows, occlusion, light size and eye the page opens with (ignored without {@code relief})
+ * @param fullHorizons whether the horizon maps go at full size whatever their weight (else {@link WebMaps#horizonFactor})
  */
 public record WebScene(String title, RgbaImage colour, NormalMap normals, ReliefMaps relief,
-                       Shading shading, Lighting lighting, Relief reliefSettings) {
+                       Shading shading, Lighting lighting, Relief reliefSettings, boolean fullHorizons) {
+    /** The longest texture side every WebGL 2 browser takes (SwiftShader's limit, the lowest met): longer canvases are shrunk. */
+    public static final int MAX_SIDE = 8192;
+
     public WebScene {
         if (!WebShaders.MODELS.contains(shading))
             throw new IllegalArgumentException("the web page draws phong, blinn-phong or cook-torrance, not " + shading.cliName());
@@ -32,6 +37,22 @@ public record WebScene(String title, RgbaImage colour, NormalMap normals, Relief
         if (relief != null && !relief.heights().sameSize(colour.width(), colour.height()))
             throw new IllegalArgumentException("the height field and the colour image differ in size");
         if (relief == null) reliefSettings = Relief.NONE;
+    }
+
+    /** With the horizons fitted to the page's weight (see {@link WebMaps#horizonFactor}). */
+    public WebScene(String title, RgbaImage colour, NormalMap normals, ReliefMaps relief, Shading shading, Lighting lighting, Relief reliefSettings) {
+        this(title, colour, normals, relief, shading, lighting, reliefSettings, false);
+    }
+
+    /** The whole factor the maps shrink by at export so that no side exceeds {@link #MAX_SIDE}; 1 for most paintings. */
+    public int shrinkFactor() { return TextureFit.factor(colour.width(), colour.height(), MAX_SIDE); }
+
+    /** This scene with every map shrunk by {@link #shrinkFactor()} (box filter; the relief keeps its size in canvas widths). */
+    WebScene fitted() {
+        int f = shrinkFactor();
+        if (f == 1) return this;
+        return new WebScene(title, TextureFit.shrink(colour, f), TextureFit.shrink(normals, f), relief == null ? null : relief.shrink(f),
+                shading, lighting, reliefSettings, fullHorizons);
     }
 
     /** The scene as the page's script reads it (scene.js): everything but the maps. */
