@@ -27,6 +27,7 @@ final class MainActions {
     private final ChainFileActions chains;
     private final MapFileActions maps;
     private final MeshFileActions meshes;
+    private final WebFileActions webPages;
     private final ViewerLauncher viewers;
 
     MainActions(MainWindow window, UiSettings settings) {
@@ -35,6 +36,7 @@ final class MainActions {
         this.chains = new ChainFileActions(window, settings);
         this.maps = new MapFileActions(window, settings);
         this.meshes = new MeshFileActions(window, settings, maps);
+        this.webPages = new WebFileActions(window, settings);
         this.viewers = new ViewerLauncher(window);
         define();
         window.onTabChange(this::refresh);
@@ -85,6 +87,8 @@ final class MainActions {
                 null, () -> maps.chooseExportColour(tab()));
         add("exportMesh", "Export mesh (STL, OBJ, GLB)...", "Save the surface as a mesh in mm: STL to print, OBJ or GLB with colour and normal map",
                 null, () -> meshes.chooseExport(tab()));
+        add("exportWeb", "Export web page...", "Save a web page folder that shows the lit relief in any browser (WebGL 2), as treps web does",
+                null, () -> webPages.chooseExport(tab()));
 
         add("userGuide", "User guide", "Read how to go from a painting to exported maps and the kiosk", "F1", () -> HelpDialogs.userGuide(window));
         add("shortcuts", "Keyboard shortcuts", "List every command's shortcut", "ctrl SLASH", () -> HelpDialogs.shortcuts(window, all.values()));
@@ -119,6 +123,7 @@ final class MainActions {
         boolean maps = open && t.height() != null;
         for (String id : new String[] {"exportHeight8", "exportHeight16"}) get(id).setEnabled(maps);
         get("exportMesh").setEnabled(maps && t.normal() != null);
+        get("exportWeb").setEnabled(open && t.normal() != null && t.colour() != null);
         get("exportColour").setEnabled(open && t.litControls().colour() != null && t.composite().imageFor(t.litControls().colour()) != null);
         boolean normals = open && t.normal() != null;
         for (String id : new String[] {"exportNormalGl", "exportNormalDx"}) get(id).setEnabled(normals);
@@ -135,7 +140,7 @@ final class MainActions {
 
     JMenuBar menuBar() {
         JMenuBar bar = new JMenuBar();
-        bar.add(menu("File", 'F', "newTab", "openStrokes", "openImage", null, "closeTab", null, "exit"));
+        bar.add(menu("File", 'F', "newTab", "openStrokes", "openImage", null, "exportWeb", null, "closeTab", null, "exit"));
         bar.add(menu("Edit", 'E', "undo", "redo"));
         JMenu chain = menu("Chain", 'C', "loadChain", "saveChain", null);
         JMenu presets = new JMenu("Presets");
@@ -260,6 +265,8 @@ final class MainActions {
     MapFileActions maps() { return maps; }
 
     MeshFileActions meshes() { return meshes; }
+
+    WebFileActions webPages() { return webPages; }
 
     ViewerLauncher viewers() { return viewers; }
 
