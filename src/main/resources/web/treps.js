@@ -14,6 +14,9 @@
   var W = SCENE.width, H = SCENE.height, ASPECT = H / W;
   var RELIEF = SCENE.relief;
 
+  // ?embed (an <iframe> in a collection page): the canvas alone, without the status bar
+  if (/(^|[?&])embed(=|&|$)/.test(location.search.slice(1))) document.body.classList.add('embedded');
+
   function say(text) { if (statusLine) statusLine.textContent = text; }
 
   function fail(text) {
