@@ -69,6 +69,8 @@ const FLAGS = ['--no-sandbox', '--disable-gpu', '--no-first-run', '--disable-bac
         await page.focus('#treps');
         await page.keyboard.press(step.key);
         await waitFrames(n);
+      } else if (step.do === 'evaluate') {
+        r.value = await page.evaluate(step.expression);
       } else if (step.do === 'compileAll') {
         r.failures = await page.evaluate(() => window.treps.compileAll());
       } else if (step.do === 'fps') {

@@ -8,10 +8,14 @@ import java.util.concurrent.Callable;
 import org.treps.compose.BuildOptions;
 import org.treps.compose.Surface;
 import org.treps.compose.SurfaceBuilder;
+import org.treps.compose.relief.HorizonBaker;
+import org.treps.compose.relief.PaintRoughness;
+import org.treps.compose.relief.ReliefDepth;
 import org.treps.filters.FilterChain;
 import org.treps.io.InputFiles;
 import org.treps.io.chain.ChainPresets;
 import org.treps.io.mesh.MeshFiles;
+import org.treps.io.mesh.MeshMaterial;
 import org.treps.mesh.CanvasMesh;
 import org.treps.mesh.GreedyTriangulator;
 import org.treps.mesh.MeshSize;
@@ -19,6 +23,7 @@ import org.treps.mesh.TopSurface;
 import org.treps.model.HeightMap;
 import org.treps.model.Painting;
 import org.treps.model.YAxis;
+import org.treps.render.Varnish;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
@@ -63,6 +68,14 @@ public final class MeshCommand implements Callable<Integer> {
             description = "The OBJ's normal map: green up (OpenGL) or down (DirectX); default: the chain's NormalMap setting, else up. GLB is always up.")
     String normalY;
 
+    @Option(names = "--varnish", paramLabel = "GLOSS", defaultValue = "0",
+            description = "GLB: a clear coat over the paint (KHR_materials_clearcoat), 0 none to 1 freshly varnished (default: ${DEFAULT-VALUE}).")
+    double varnish;
+
+    @Option(names = "--varnish-roughness", paramLabel = "R", defaultValue = "" + Varnish.DEFAULT_ROUGHNESS,
+            description = "GLB: the coat's microfacet slope, as render's option; smaller is sharper (default: ${DEFAULT-VALUE}).")
+    double varnishRoughness;
+
     @Spec CommandSpec spec;
 
     @Override public Integer call() {
@@ -79,6 +92,9 @@ public final class MeshCommand implements Callable<Integer> {
             throw new CommandLine.ParameterException(cl, "--width-mm, --depth-mm, --base-mm: " + e.getMessage());
         }
         YAxis y = BuildCommand.parseY(normalY, cl);
+        if (!(varnish >= 0 && varnish <= 1)) throw new CommandLine.ParameterException(cl, "--varnish must lie in 0..1, was " + varnish);
+        if (!(varnishRoughness > 0 && varnishRoughness <= 1))
+            throw new CommandLine.ParameterException(cl, "--varnish-roughness must lie in (0, 1], was " + varnishRoughness);
 
         FilterChain filterChain = ChainPresets.presetOrFile(chain);
         Painting p = PaintingSurfaces.openToBuild(painting);
@@ -104,8 +120,12 @@ public final class MeshCommand implements Callable<Integer> {
         }
         CanvasMesh mesh = CanvasMesh.of(top, size);
         double meshSeconds = (System.nanoTime() - t0) / 1e9;
+        MeshMaterial material = format != MeshFiles.Format.GLB ? null : new MeshMaterial(
+                HorizonBaker.bake(heights, ReliefDepth.of(filterChain)).ambientOcclusion(),
+                PaintRoughness.of(surface.normalMap(), PaintRoughness.DEFAULT_BASE),
+                varnish, varnishRoughness);
         List<Path> written = texturesWanted
-                ? MeshFiles.write(mesh, p.colour(), surface.normalMap(), y != null ? y : surface.yAxis(), out, inputs.toArray())
+                ? MeshFiles.write(mesh, p.colour(), surface.normalMap(), material, y != null ? y : surface.yAxis(), out, inputs.toArray())
                 : MeshFiles.writeGeometry(mesh, out, inputs.toArray());
 
         PrintWriter o = cl.getOut();

@@ -13,7 +13,10 @@ import javax.swing.JPanel;
 import javax.swing.JSpinner;
 import javax.swing.SpinnerNumberModel;
 import javax.swing.SwingWorker;
+import org.treps.compose.relief.HorizonBaker;
+import org.treps.compose.relief.PaintRoughness;
 import org.treps.io.mesh.MeshFiles;
+import org.treps.io.mesh.MeshMaterial;
 import org.treps.mesh.CanvasMesh;
 import org.treps.mesh.GreedyTriangulator;
 import org.treps.mesh.MeshSize;
@@ -74,14 +77,19 @@ final class MeshFileActions {
         RgbaImage colour = tab.colour();
         YAxis objY = tab.surface() != null ? tab.surface().yAxis() : YAxis.UP;
         Path[] inputs = tab.inputs().toArray();
-        MeshFiles.Format.of(file);
+        double depth = tab.reliefDepth();
+        org.treps.render.Varnish coat = tab.litLighting().varnish();
+        boolean glb = MeshFiles.Format.of(file) == MeshFiles.Format.GLB;
         tab.statusBar().timings("Meshing " + file.getFileName() + "...");
         SwingWorker<List<Path>, Void> worker = new SwingWorker<>() {
             private CanvasMesh mesh;
 
             @Override protected List<Path> doInBackground() {
                 mesh = CanvasMesh.of(GreedyTriangulator.triangulate(height, error, Integer.MAX_VALUE), size);
-                return MeshFiles.write(mesh, colour, normals, objY, file, inputs);
+                // the GLB's material as treps mesh makes it: occlusion, the paint's roughness, the Lit preview's varnish as a clear coat
+                MeshMaterial material = !glb ? null : new MeshMaterial(HorizonBaker.bake(height, depth).ambientOcclusion(),
+                        PaintRoughness.of(normals, PaintRoughness.DEFAULT_BASE), coat.gloss(), coat.roughness());
+                return MeshFiles.write(mesh, colour, normals, material, objY, file, inputs);
             }
 
             @Override protected void done() {

@@ -34,15 +34,21 @@ public final class Chromium {
     public static void assumeAvailable() throws IOException, InterruptedException {
         assumeTrue(onPath("node"), "node is not installed: the web page was not opened in a browser (apt-get install nodejs)");
         assumeTrue(onPath("chromium"), "chromium is not installed: the web page was not opened in a browser (apt-get install chromium)");
-        if (!Files.isDirectory(PREFIX.resolve("node_modules/playwright-core"))) {
-            assumeTrue(onPath("npm"), "npm is not installed, so playwright-core cannot be installed");
-            ProcessBuilder npm = new ProcessBuilder("npm", "install", "--prefix", PREFIX.toString(), "--no-audit", "--no-fund",
-                    "--loglevel=error", "playwright-core@" + PLAYWRIGHT_VERSION).redirectErrorStream(true);
-            npm.environment().put("PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD", "1");
-            Process p = npm.start();
-            String out = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
-            assertThat(p.waitFor(300, TimeUnit.SECONDS) && p.exitValue() == 0).as("npm install playwright-core: " + out).isTrue();
-        }
+        npmPackage("playwright-core", PLAYWRIGHT_VERSION);
+    }
+
+    /** The folder of npm package {@code name} under target/node, installed there first if missing (skips without npm). */
+    public static Path npmPackage(String name, String version) throws IOException, InterruptedException {
+        Path folder = PREFIX.resolve("node_modules").resolve(name);
+        if (Files.isDirectory(folder)) return folder;
+        assumeTrue(onPath("npm"), "npm is not installed, so " + name + " cannot be installed");
+        ProcessBuilder npm = new ProcessBuilder("npm", "install", "--prefix", PREFIX.toString(), "--no-audit", "--no-fund",
+                "--loglevel=error", name + "@" + version).redirectErrorStream(true);
+        npm.environment().put("PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD", "1");
+        Process p = npm.start();
+        String out = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
+        assertThat(p.waitFor(300, TimeUnit.SECONDS) && p.exitValue() == 0).as("npm install " + name + ": " + out).isTrue();
+        return folder;
     }
 
     /** What a plan gave back: the console messages, uncaught errors and one result per step. */
@@ -97,30 +103,41 @@ public final class Chromium {
         @SuppressWarnings("unchecked") Map<String, Object> tree = (Map<String, Object>) Json.read(out.isEmpty() ? "{\"fatal\":\"no output\"}" : out);
         if (tree.containsKey("fatal")) throw new AssertionError("the browser run failed: " + tree.get("fatal"));
         @SuppressWarnings("unchecked") Page page = new Page((List<Map<String, Object>>) tree.get("console"), (List<Object>) tree.get("pageErrors"),
-                (List<Map<String, Object>>) tree.get("results"), ((Number) tree.get("firstFrameMs")).doubleValue(),
-                ((Number) tree.get("navigationToFrameMs")).doubleValue());
+                (List<Map<String, Object>>) tree.get("results"), number(tree.get("firstFrameMs")), number(tree.get("navigationToFrameMs")));
         return page;
     }
 
+    /** A number of the results, NaN where the page gave none (a page without the first-frame stamp). */
+    private static double number(Object o) { return o instanceof Number n ? n.doubleValue() : Double.NaN; }
+
     /** A static file server for {@code folder} on the loopback address; close it when done. */
-    public static HttpServer serve(Path folder) throws IOException {
+    public static HttpServer serve(Path folder) throws IOException { return serve(folder, Map.of()); }
+
+    /** As {@link #serve(Path)}, with {@code mounts} (a path prefix such as "/three/" to a folder) served beside it. */
+    public static HttpServer serve(Path folder, Map<String, Path> mounts) throws IOException {
         HttpServer server = HttpServer.create(new InetSocketAddress("127.0.0.1", 0), 0);
-        server.createContext("/", exchange -> {
-            String name = exchange.getRequestURI().getPath().replaceFirst("^/", "");
+        for (Map.Entry<String, Path> m : mounts.entrySet()) server.createContext(m.getKey(), files(m.getValue(), m.getKey()));
+        server.createContext("/", files(folder, "/"));
+        server.start();
+        return server;
+    }
+
+    private static com.sun.net.httpserver.HttpHandler files(Path folder, String prefix) {
+        return exchange -> {
+            String name = exchange.getRequestURI().getPath().substring(prefix.length());
             Path file = folder.resolve(name.isEmpty() ? "index.html" : name).normalize();
             try (OutputStream body = exchange.getResponseBody()) {
                 if (!file.startsWith(folder) || !Files.isRegularFile(file)) {
                     exchange.sendResponseHeaders(404, -1);
                     return;
                 }
-                String type = name.endsWith(".js") ? "text/javascript" : name.endsWith(".html") || name.isEmpty() ? "text/html" : "application/octet-stream";
-                exchange.getResponseHeaders().set("Content-Type", type + "; charset=utf-8");
+                String type = name.endsWith(".js") ? "text/javascript; charset=utf-8" : name.endsWith(".html") || name.isEmpty() ? "text/html; charset=utf-8"
+                        : name.endsWith(".glb") ? "model/gltf-binary" : "application/octet-stream";
+                exchange.getResponseHeaders().set("Content-Type", type);
                 exchange.sendResponseHeaders(200, Files.size(file));
                 Files.copy(file, body);
             }
-        });
-        server.start();
-        return server;
+        };
     }
 
     /** The server's address for {@code path}. */

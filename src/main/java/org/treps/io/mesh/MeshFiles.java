@@ -49,6 +49,15 @@ public final class MeshFiles {
      * @return the files written
      */
     public static List<Path> write(CanvasMesh mesh, RgbaImage colour, NormalMap normals, YAxis objNormalY, Path target, Path... inputs) {
+        return write(mesh, colour, normals, null, objNormalY, target, inputs);
+    }
+
+    /**
+     * As {@link #write(CanvasMesh, RgbaImage, NormalMap, YAxis, Path, Path...)}, the GLB's material with {@code material}'s
+     * occlusion, roughness and coat (null: a fixed roughness, no coat; STL and OBJ do not use it).
+     */
+    public static List<Path> write(CanvasMesh mesh, RgbaImage colour, NormalMap normals, MeshMaterial material, YAxis objNormalY, Path target,
+                                   Path... inputs) {
         Format format = Format.of(target);
         List<Path> outputs = outputs(target);
         InputFiles in = InputFiles.of(inputs);
@@ -70,7 +79,8 @@ public final class MeshFiles {
             case GLB -> {
                 byte[] colourPng = png(ImageFiles.toBuffered(colour), target);
                 byte[] normalPng = png(NormalMapFiles.toImage(normals, YAxis.UP, 8), target);
-                AtomicFiles.write(target, temp -> GlbFile.write(mesh, name, colourPng, normalPng, temp), inputs);
+                byte[] ormPng = material == null ? null : orm(material, target);
+                AtomicFiles.write(target, temp -> GlbFile.write(mesh, name, colourPng, normalPng, material, ormPng, temp), inputs);
             }
         }
         return outputs;
@@ -83,6 +93,17 @@ public final class MeshFiles {
     public static List<Path> writeGeometry(CanvasMesh mesh, Path target, Path... inputs) {
         if (Format.of(target) != Format.STL) throw new IllegalArgumentException(target + ": OBJ and GLB carry textures; use write");
         return write(mesh, null, null, YAxis.UP, target, inputs);
+    }
+
+    private static byte[] orm(MeshMaterial m, Path target) {
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        try {
+            org.treps.io.PngEncoder.write(new org.treps.io.PngEncoder.Pixels(m.occlusion().width(), m.occlusion().height(), 3, 1,
+                    m.occlusionRoughnessMetallic()), java.util.Map.of(), out);
+        } catch (IOException e) {
+            throw new BadInputException(target, "cannot encode a texture (" + e.getMessage() + ")", e);
+        }
+        return out.toByteArray();
     }
 
     private static byte[] png(java.awt.image.BufferedImage image, Path target) {

@@ -45,10 +45,68 @@ class MeshConsumersTest {
             assertThat(npm.code).as("npm install gltf-validator: " + npm.output).isZero();
         }
         Path script = Path.of("src/test/resources/consumers/validate-gltf.js").toAbsolutePath();
-        Run v = run(List.of("node", script.toString(), prefix.toString(), glbOfDome().toString()), 120);
-        assertThat(v.code).as(v.output).isZero();
-        assertThat(v.output).as(v.output).contains("\"errors\":0");
+        for (Path glb : List.of(glbOfDome(), glbOfDome("varnished.glb", "--varnish", "0.8"))) {
+            Run v = run(List.of("node", script.toString(), prefix.toString(), glb.toString()), 120);
+            assertThat(v.code).as(v.output).isZero();
+            // no warning either: the tangents are in the file, so no viewer has to make its own
+            assertThat(v.output).as(v.output).contains("\"errors\":0").contains("\"warnings\":0");
+        }
     }
+
+    private Path glbOfDome(String name, String... more) throws IOException {
+        Path out = dir.resolve(name);
+        List<String> args = new ArrayList<>(List.of("mesh", MeshExportTest.domePng(dir).toString(), "--out", out.toString(), "--error", "0.01", "--width-mm", "120"));
+        args.addAll(List.of(more));
+        Cli r = Cli.run(args.toArray(new String[0]));
+        assertThat(r.code()).as(r.toString()).isZero();
+        return out;
+    }
+
+    /**
+     * three.js's GLTFLoader (npm three) in the same Chromium as the web page's tests reads the material whole (occlusion,
+     * roughness texture, tangents, the clear coat) and the coat visibly brightens the highlight against the same GLB without it.
+     */
+    @Test void three_js_draws_the_glb_and_its_clear_coat_brightens_the_highlight() throws Exception {
+        org.treps.web.Chromium.assumeAvailable();
+        Path three = org.treps.web.Chromium.npmPackage("three", THREE_VERSION);
+        Path site = Files.createDirectories(dir.resolve("site"));
+        Files.copy(Path.of("src/test/resources/web/three-glb.html"), site.resolve("index.html"));
+        Files.copy(glbOfDome("coat.glb", "--varnish", "1", "--base-mm", "0"), site.resolve("coat.glb"));
+        Files.copy(glbOfDome("plain.glb", "--base-mm", "0"), site.resolve("plain.glb"));
+        com.sun.net.httpserver.HttpServer server = org.treps.web.Chromium.serve(site, java.util.Map.of("/three/", three));
+        org.treps.model.RgbaImage[] frames = new org.treps.model.RgbaImage[2];
+        try {
+            String[] names = {"coat", "plain"};
+            for (int i = 0; i < 2; i++) {
+                org.treps.web.Chromium.Page p = org.treps.web.Chromium.open(org.treps.web.Chromium.url(server, "index.html?glb=" + names[i] + ".glb"),
+                        320, 240, List.of(org.treps.web.Chromium.step("evaluate", "expression", "window.glbMaterial"),
+                                org.treps.web.Chromium.step("pixels")), List.of(), dir);
+                assertThat(p.errors()).as(names[i]).isEmpty();
+                @SuppressWarnings("unchecked") java.util.Map<String, Object> m = (java.util.Map<String, Object>) p.result(0).get("value");
+                assertThat(m).as(names[i]).containsEntry("aoMap", true).containsEntry("roughnessMap", true).containsEntry("normalMap", true)
+                        .containsEntry("tangents", true);
+                if (i == 0) assertThat(m).containsEntry("type", "MeshPhysicalMaterial");   // the coat needs three's physical material
+                assertThat(((Number) m.get("clearcoat")).doubleValue()).as(names[i] + " clear coat").isEqualTo(i == 0 ? 1.0 : 0.0);
+                frames[i] = p.image(1);
+            }
+        } finally {
+            server.stop(0);
+        }
+        double coat = 0, plain = 0, brightest = 0;
+        for (int k = 0; k < frames[0].pixels().length; k++) {
+            double a = luma(frames[0].pixels()[k]), b = luma(frames[1].pixels()[k]);
+            coat += a;
+            plain += b;
+            brightest = Math.max(brightest, a - b);
+        }
+        assertThat(plain).as("the uncoated mesh is drawn").isGreaterThan(frames[1].pixels().length * 10.0);
+        assertThat(brightest).as("the coat's highlight over the bare paint, levels").isGreaterThan(40);
+        assertThat(coat).as("the coat only adds light").isGreaterThan(plain);
+    }
+
+    static final String THREE_VERSION = "0.188.0";
+
+    private static double luma(int p) { return 0.2126 * (p >> 16 & 0xff) + 0.7152 * (p >> 8 & 0xff) + 0.0722 * (p & 0xff); }
 
     @ParameterizedTest
     @ValueSource(strings = {"stl", "obj", "glb"})
