@@ -38,6 +38,7 @@
     };
   }
   var initial = initialState();
+  var linkNotice = '';   // what a link held that the page could not use, shown until the next change
   var state = initialState();
 
   function num(v) { return String(+(+v).toFixed(4)); }
@@ -113,7 +114,8 @@
       }
     });
     state = next;
-    if (problems.length) say('ignored in the link: ' + problems.join('; '));
+    linkNotice = problems.length ? 'ignored in the link: ' + problems.join('; ') : '';
+    if (linkNotice) console.warn('treps: ' + linkNotice);
     return problems.length === 0;
   }
 
@@ -346,6 +348,7 @@
     if (location.hash.replace(/^#/, '') !== text) {
       try { history.replaceState(null, '', '#' + text); } catch (e) { /* a sandboxed frame may refuse; data-view still holds it */ }
     }
+    if (linkNotice) { say(linkNotice); linkNotice = ''; return; }
     say(state.shader + ' · ' + state.mode + ' · light ' + list(state.light) + (RELIEF ? ' · shadows ' + (state.shadows ? 'on' : 'off') : '')
         + (state.zoom > 1 ? ' · zoom ' + num(state.zoom) : '') + ' — move the pointer to light it; M mode, H shadows, R reset');
   }

@@ -64,6 +64,11 @@ const FLAGS = ['--no-sandbox', '--disable-gpu', '--no-first-run', '--disable-bac
             at(step.from[0] + (step.to[0] - step.from[0]) * i / steps, step.from[1] + (step.to[1] - step.from[1]) * i / steps) });
         await client.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
         await waitFrames(n);
+      } else if (step.do === 'wheel') {
+        const n = await frames();
+        await page.mouse.move(step.x, step.y);
+        await page.mouse.wheel(0, step.dy);
+        await waitFrames(n);
       } else if (step.do === 'key') {
         const n = await frames();
         await page.focus('#treps');
