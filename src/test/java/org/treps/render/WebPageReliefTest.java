@@ -96,6 +96,17 @@ class WebPageReliefTest {
         ReliefRenderingTest.assertClose("web-two-lights", reference(Shading.BLINN_PHONG, two, wide), p.image(0));
     }
 
+    @Test void mapsWithoutAHeightFieldAreLitWithoutRelief() throws Exception {
+        Path out = dir.resolve("flat-relief");
+        WebExport.write(out, new WebScene("no height", colour, normals, null, Shading.PHONG, FAR, Relief.DEFAULT));
+        // shadows=on in the link: without a height field there is nothing to cast them, as on the desktop
+        Chromium.Page p = open(out, "#light=0.2,0.3,0.5&shadows=on", List.of(Chromium.step("compileAll"), Chromium.step("pixels")));
+        assertThat(p.errors()).isEmpty();
+        assertThat((List<?>) p.result(0).get("failures")).isEmpty();
+        Lighting l = FAR.withLight(Light.white(0.2, 0.3, 0.5));
+        ReliefRenderingTest.assertClose("web-no-height", ReferenceRenderer.render(colour, normals, Shading.PHONG, l), p.image(1));
+    }
+
     @Test void aLinkWithAFragmentOpensThatView() throws Exception {
         Path page = export("link", colour, heights, normals, Shading.PHONG, FAR, Relief.DEFAULT);
         String view = "light=0.7,0.2,0.4&shader=cook-torrance&mode=raking&zoom=1&raking-azimuth=45";
