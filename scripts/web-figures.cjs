@@ -11,8 +11,9 @@ const median = a => a.slice().sort((x, y) => x - y)[Math.floor(a.length / 2)];
 async function firstFrame(browser, url) {
   const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
   await page.goto(url);
-  await page.waitForFunction(() => Number(document.getElementById('treps').dataset.frames) > 0, null, { polling: 'raf', timeout: 60000 });
-  const t = await page.$eval('#treps', c => ({ firstFrame: Number(c.dataset.firstFrameMs), script: Number(c.dataset.scriptMs), maps: Number(c.dataset.loadMs) }));
+  await page.waitForFunction(() => document.getElementById('treps').dataset.fullFrameMs, null, { polling: 'raf', timeout: 60000 });
+  const t = await page.$eval('#treps', c => ({ firstFrame: Number(c.dataset.firstFrameMs), level: c.dataset.firstLevel, full: Number(c.dataset.fullFrameMs),
+    script: Number(c.dataset.scriptMs), maps: Number(c.dataset.loadMs) }));
   await page.close();
   return t;
 }
@@ -20,7 +21,7 @@ async function firstFrame(browser, url) {
 async function fps(browser, url, ms) {
   const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
   await page.goto(url);
-  await page.waitForFunction(() => Number(document.getElementById('treps').dataset.frames) > 0, null, { polling: 'raf', timeout: 60000 });
+  await page.waitForFunction(() => document.getElementById('treps').dataset.fullFrameMs, null, { polling: 'raf', timeout: 60000 });
   const rate = await page.evaluate(ms => new Promise(resolve => {
     const c = document.getElementById('treps'), r = c.getBoundingClientRect();
     let start = 0, first = 0, i = 0;
@@ -48,9 +49,9 @@ async function fps(browser, url, ms) {
       times.push(await firstFrame(browser, url));
       await browser.close();
     }
-    const ff = times.map(t => t.firstFrame);
-    console.log(`first lit frame from ${name}, 1280x720: median ${median(ff)} ms (runs: ${ff.join(', ')} ms; script starts at median `
-      + `${median(times.map(t => t.script))} ms, maps decoded ${median(times.map(t => t.maps))} ms after)`);
+    const ff = times.map(t => t.firstFrame), full = times.map(t => t.full);
+    console.log(`first lit frame from ${name}, 1280x720 (${times[0].level} maps): median ${median(ff)} ms (runs: ${ff.join(', ')} ms; `
+      + `the script starts at median ${median(times.map(t => t.script))} ms); first frame of the full maps: median ${median(full)} ms (runs: ${full.join(', ')} ms)`);
   }
   const browser = await chromium.launch({ executablePath, headless: true, args: FLAGS });
   for (const view of ['shadows=on', 'shadows=off&occlusion=off']) {

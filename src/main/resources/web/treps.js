@@ -3,7 +3,7 @@
 // opens from file:// as from any server. docs/web.md describes the page; docs/rendering.md the equations.
 (function () {
   'use strict';
-  var SHADERS = window.TREPS_SHADERS, SCENE = window.TREPS_SCENE, MAPS = window.TREPS_MAPS;
+  var SHADERS = window.TREPS_SHADERS, SCENE = window.TREPS_SCENE, PREVIEW = window.TREPS_PREVIEW;
   var canvas = document.getElementById('treps');
   var statusLine = document.getElementById('status');
   var MODES = ['default', 'normals', 'specular-enhancement', 'diffuse-gain', 'raking', 'unsharp'];
@@ -128,7 +128,8 @@
   var maxTexture = gl.getParameter(gl.MAX_TEXTURE_SIZE);
   // a canvas longer than the browser's textures is shrunk by a whole factor, as the OSMesa host does
   var shrink = Math.max(1, Math.ceil(Math.max(W, H) / maxTexture));
-  var TW = Math.floor(W / shrink), TH = Math.floor(H / shrink);
+  // the size of the textures drawn now: the preview's first on a large canvas, then the full maps'
+  var TW = W, TH = H;
 
   function compile(type, source, name) {
     var s = gl.createShader(type);
@@ -190,7 +191,7 @@
     gl.vertexAttribPointer(loc, 2, gl.FLOAT, false, 0, 0);
   });
 
-  var textures = {};
+  var textures = {}, level = '';
   function base64Blob(dataUrl) {
     var b64 = dataUrl.slice(dataUrl.indexOf(',') + 1), bin = atob(b64), bytes = new Uint8Array(bin.length);
     for (var i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
@@ -198,10 +199,10 @@
   }
 
   // decoded with premultiplication and colour conversion off: the heights in alpha and the normals arrive as written
-  function loadTexture(name, unit) {
+  function loadTexture(maps, name, unit, into, fit) {
     var options = { premultiplyAlpha: 'none', colorSpaceConversion: 'none' };
-    if (shrink > 1) { options.resizeWidth = TW; options.resizeHeight = TH; options.resizeQuality = 'medium'; }
-    return createImageBitmap(base64Blob(MAPS[name]), options).then(function (bitmap) {
+    if (fit > 1) { options.resizeWidth = Math.floor(W / fit); options.resizeHeight = Math.floor(H / fit); options.resizeQuality = 'medium'; }
+    return createImageBitmap(base64Blob(maps[name]), options).then(function (bitmap) {
       var t = gl.createTexture();
       gl.activeTexture(gl.TEXTURE0 + unit);
       gl.bindTexture(gl.TEXTURE_2D, t);
@@ -211,8 +212,33 @@
       gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, gl.RGBA, gl.UNSIGNED_BYTE, bitmap);
       gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
       gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
-      textures[name] = { texture: t, unit: unit, width: bitmap.width };
+      into[name] = { texture: t, unit: unit, width: bitmap.width, height: bitmap.height };
       bitmap.close();
+    });
+  }
+
+  // One set of maps (the preview's or the full ones), swapped in whole once every texture is on the GPU.
+  function loadLevel(maps, name, fit) {
+    var next = {}, loads = [loadTexture(maps, 'colour', 0, next, fit), loadTexture(maps, 'normal', 1, next, fit)];
+    if (RELIEF) loads.push(loadTexture(maps, 'horizonLow', 2, next, fit), loadTexture(maps, 'horizonHigh', 3, next, fit));
+    return Promise.all(loads).then(function () {
+      Object.keys(textures).forEach(function (k) { gl.deleteTexture(textures[k].texture); });
+      textures = next;
+      TW = next.colour.width;
+      TH = next.colour.height;
+      level = name;
+      canvas.dataset.level = name;
+    });
+  }
+
+  // maps.js is loaded after the first frame is up, by a script element: a page from file:// may run a script, not fetch one
+  function loadScript(src) {
+    return new Promise(function (resolve, reject) {
+      var s = document.createElement('script');
+      s.src = src;
+      s.onload = resolve;
+      s.onerror = function () { reject(new Error(src + ' is missing or broken')); };
+      document.body.appendChild(s);
     });
   }
 
@@ -220,7 +246,7 @@
   function layout() {
     var bw = canvas.width, bh = canvas.height;
     var fit = Math.min(bw / W, bh / H) * state.zoom;
-    return { bw: bw, bh: bh, sx: W * fit / bw, sy: H * fit / bh, pixelsPerTexel: fit * shrink };
+    return { bw: bw, bh: bh, sx: W * fit / bw, sy: H * fit / bh, pixelsPerTexel: fit };
   }
 
   function modelViewProjection(g) {
@@ -323,7 +349,7 @@
       var t = textures[name];
       // one pixel per texel: sample the texel itself (as the OSMesa host does at the texture's size), else bilinear;
       // the horizon maps may be smaller than the others (WebMaps), and are then always interpolated
-      var filter = Math.abs(g.pixelsPerTexel * TW / t.width - 1) < 1e-9 ? gl.NEAREST : gl.LINEAR;
+      var filter = Math.abs(g.pixelsPerTexel * W / t.width - 1) < 1e-9 ? gl.NEAREST : gl.LINEAR;
       gl.activeTexture(gl.TEXTURE0 + t.unit);
       gl.bindTexture(gl.TEXTURE_2D, t.texture);
       gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, filter);
@@ -338,7 +364,11 @@
     gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
     frames++;
     // performance.now() counts from the navigation's start: the first lit frame's time, for docs/performance.md
-    if (frames === 1) canvas.dataset.firstFrameMs = String(Math.round(performance.now()));
+    if (frames === 1) {
+      canvas.dataset.firstFrameMs = String(Math.round(performance.now()));
+      canvas.dataset.firstLevel = level;
+    }
+    if (level === 'full' && !canvas.dataset.fullFrameMs) canvas.dataset.fullFrameMs = String(Math.round(performance.now()));
     canvas.dataset.frames = String(frames);
   }
 
@@ -500,12 +530,19 @@
 
   canvas.dataset.scriptMs = String(Math.round(performance.now()));
   var started = performance.now();
-  var loads = [loadTexture('colour', 0), loadTexture('normal', 1)];
-  if (RELIEF) loads.push(loadTexture('horizonLow', 2), loadTexture('horizonHigh', 3));
   applyView(location.hash);
-  Promise.all(loads).then(function () {
+  // a large canvas shows its preview (a mip level of at most 512 texels a side) first, then the full maps
+  var first = PREVIEW ? loadLevel(PREVIEW.maps, 'preview', 1).then(function () {
     ready = true;
-    canvas.dataset.loadMs = String(Math.round(performance.now() - started));
     changed();
-  }).catch(function (e) { fail('cannot load the maps: ' + e.message); });
+    // let that frame be drawn and shown before maps.js's parse takes the main thread
+    return new Promise(function (resolve) { requestAnimationFrame(function () { setTimeout(resolve, 0); }); });
+  }) : Promise.resolve();
+  first.then(function () { return loadScript('maps.js'); })
+    .then(function () { return loadLevel(window.TREPS_MAPS, 'full', shrink); })
+    .then(function () {
+      ready = true;
+      canvas.dataset.loadMs = String(Math.round(performance.now() - started));
+      changed();
+    }).catch(function (e) { fail('cannot load the maps: ' + e.message); });
 })();

@@ -25,8 +25,11 @@ const FLAGS = ['--no-sandbox', '--disable-gpu', '--no-first-run', '--disable-bac
     const t0 = Date.now();
     await page.goto(plan.url);
     await waitFrames(0);
+    // a large canvas draws its preview first: the steps run on the full maps
+    await page.waitForFunction(() => document.getElementById('treps').dataset.level === 'full', null, { timeout: plan.timeoutMs || 60000, polling: 'raf' });
     out.firstFrameMs = Date.now() - t0;
-    out.timings = await page.$eval('#treps', c => ({ script: Number(c.dataset.scriptMs), maps: Number(c.dataset.loadMs), firstFrame: Number(c.dataset.firstFrameMs) }));
+    out.timings = await page.$eval('#treps', c => ({ script: Number(c.dataset.scriptMs), maps: Number(c.dataset.loadMs),
+      firstFrame: Number(c.dataset.firstFrameMs), firstLevel: c.dataset.firstLevel || '', fullFrame: Number(c.dataset.fullFrameMs) }));
     out.navigationToFrameMs = out.timings.firstFrame;
     for (const step of plan.steps || []) {
       const r = { step: step.do };

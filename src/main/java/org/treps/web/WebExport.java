@@ -27,7 +27,7 @@ public final class WebExport {
     /** The file that marks a folder as a page this command wrote, and so one it may replace. */
     public static final String MARKER = ".treps-web";
     /** The files of an export, the marker included; the page's script ships in the jar under /web. */
-    public static final List<String> FILES = List.of("index.html", "treps.js", "shaders.js", "scene.js", "maps.js", MARKER);
+    public static final List<String> FILES = List.of("index.html", "treps.js", "shaders.js", "scene.js", "preview.js", "maps.js", MARKER);
 
     static final AtomicFolders.Kind KIND = new AtomicFolders.Kind("web page", Set.copyOf(FILES)::contains);
 
@@ -44,12 +44,17 @@ public final class WebExport {
         refuseStrangers(folder);
         WebScene scene = whole.fitted();
         Map<String, String> maps = WebMaps.of(scene);
+        WebScene preview = scene.preview();
+        String previewJs = preview == null ? "null" : Json.write(Json.object("width", preview.colour().width(), "height", preview.colour().height(),
+                "maps", WebMaps.of(preview))).trim();
         AtomicFolders.write(folder, KIND, dir -> {
             write(dir, "index.html", indexHtml(scene.title()));
             write(dir, "treps.js", resource("treps.js"));
             write(dir, "shaders.js", "// made by treps web from shaders/ (WebShaders); regenerate, do not edit\nwindow.TREPS_SHADERS = "
                     + Json.write(WebShaders.all()).trim() + ";\n");
             write(dir, "scene.js", "// the view the page opens with (treps web's options)\nwindow.TREPS_SCENE = " + Json.write(scene.json()).trim() + ";\n");
+            write(dir, "preview.js", "// a small mip level of the maps, drawn while maps.js loads (null: the canvas is small enough without)\n"
+                    + "window.TREPS_PREVIEW = " + previewJs + ";\n");
             write(dir, "maps.js", "// the textures as PNG data URLs (a page from file:// may run a script, but not fetch a file)\nwindow.TREPS_MAPS = "
                     + Json.write(maps).trim() + ";\n");
             write(dir, MARKER, Json.write(Json.object("format", "treps-web", "version", 1)));
