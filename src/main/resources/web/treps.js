@@ -492,6 +492,11 @@
   });
 
   window.addEventListener('resize', changed);
+  canvas.addEventListener('webglcontextlost', function (e) {
+    e.preventDefault();
+    ready = false;
+    say('the browser took the WebGL context back (memory or a GPU reset); reload the page to see the painting again');
+  });
   window.addEventListener('hashchange', function () {
     if (location.hash.replace(/^#/, '') === canvas.dataset.view) return;
     applyView(location.hash);
@@ -543,6 +548,8 @@
     .then(function () {
       ready = true;
       canvas.dataset.loadMs = String(Math.round(performance.now() - started));
+      // the keys work at once on the page itself; inside a host page's frame the host keeps the focus
+      if (window.self === window.top && document.activeElement === document.body) canvas.focus();
       changed();
     }).catch(function (e) { fail('cannot load the maps: ' + e.message); });
 })();
