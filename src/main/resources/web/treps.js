@@ -379,6 +379,7 @@
       try { history.replaceState(null, '', '#' + text); } catch (e) { /* a sandboxed frame may refuse; data-view still holds it */ }
     }
     if (linkNotice) { say(linkNotice); linkNotice = ''; return; }
+    if (camera.running) { say('camera on: the painting is a window for your eyes (frames stay in this browser) · eye ' + (state.eye ? list(state.eye) : 'not found yet')); return; }
     say(state.shader + ' · ' + state.mode + ' · light ' + list(state.light) + (RELIEF ? ' · shadows ' + (state.shadows ? 'on' : 'off') : '')
         + (state.zoom > 1 ? ' · zoom ' + num(state.zoom) : '') + ' — move the pointer to light it; M mode, H shadows, R reset');
   }
@@ -503,10 +504,96 @@
     changed();
   });
 
+
+  // ---- "Use camera": a head-coupled window, as the kiosk's off-axis view (track.WindowEye; docs/web.md) ----
+  // The face is found in the page (camera.js), the eye placed in it and its distance taken from the face's width, as
+  // the desktop tracker does without eyes; the eye then drives the parallax and the highlights, the canvas plane fixed
+  // in the frame. Frames never leave the browser.
+  var CAM = SCENE.camera, cameraButton = document.getElementById('camera');
+  var camera = { running: false, frames: 0, faces: 0, face: null, eyePixel: null, eye: null, stream: null, video: null };
+
+  function eyeInWindow(face, fw, fh) {
+    var f = fw / 2 / Math.tan(CAM.fovDegrees * Math.PI / 360);
+    var box = { x: face.x + face.w / 2 - face.w * CAM.scaleFactor / 2, y: face.y + face.h / 2 - face.h * CAM.scaleFactor / 2,
+                w: face.w * CAM.scaleFactor, h: face.h * CAM.scaleFactor };
+    var ex = box.x + CAM.eyeX * box.w, ey = box.y + CAM.eyeY * box.h;
+    var depth = f * CAM.faceBoxM / Math.max(1e-6, face.w) * CAM.distanceScale;
+    // a camera's own (unmirrored) frame: its right is the visitor's left
+    var pe = [CAM.cameraXM - (ex - fw / 2) * depth / f, CAM.cameraYM - (ey - fh / 2) * depth / f, CAM.cameraZM + depth];
+    // the page stands for the screen: a window of the settings' screen width, centred, the viewport's aspect
+    var r = canvas.getBoundingClientRect(), ww = CAM.screenWidthM, wh = ww * r.height / r.width;
+    var win = [(pe[0] + ww / 2) / ww, (wh / 2 - pe[1]) / ww, pe[2] / ww];
+    // window widths from the viewport's top-left to canvas units of the painting as drawn
+    var g = layout(), pw = g.sx * r.width, ph = g.sy * r.height;
+    var left = r.width / 2 - pw * (0.5 + state.pan[0]), top = r.height / 2 - ph * (0.5 + state.pan[1]);
+    return { pixel: [ex, ey], eye: [(win[0] * r.width - left) / pw, (win[1] * r.width - top) / ph * ASPECT, win[2] * r.width / pw] };
+  }
+
+  var grabber = document.createElement('canvas'), grab = grabber.getContext('2d', { willReadFrequently: true });
+  function track() {
+    if (!camera.running) return;
+    var v = camera.video, fw = v.videoWidth, fh = v.videoHeight;
+    if (fw > 0 && fh > 0) {
+      grabber.width = fw;
+      grabber.height = fh;
+      grab.drawImage(v, 0, 0, fw, fh);
+      var px = grab.getImageData(0, 0, fw, fh).data, gray = new Float32Array(fw * fh);
+      for (var i = 0; i < gray.length; i++) gray[i] = 0.299 * px[4 * i] + 0.587 * px[4 * i + 1] + 0.114 * px[4 * i + 2];
+      var faces = window.TrepsFaces.detect(gray, fw, fh, fw / 8);
+      camera.frames++;
+      if (faces.length) {
+        var at = eyeInWindow(faces[0], fw, fh);
+        camera.faces++;
+        camera.face = [faces[0].x, faces[0].y, faces[0].w, faces[0].h];
+        camera.eyePixel = at.pixel;
+        camera.eye = at.eye;
+        state.eye = at.eye.map(function (c) { return +c.toFixed(4); });
+        changed();
+      }
+    }
+    if (v.requestVideoFrameCallback) v.requestVideoFrameCallback(track); else requestAnimationFrame(track);
+  }
+
+  function stopCamera(line) {
+    camera.running = false;
+    if (camera.stream) camera.stream.getTracks().forEach(function (t) { t.stop(); });
+    camera.stream = null;
+    cameraButton.textContent = 'Use camera';
+    if (line) say(line);
+  }
+
+  function startCamera() {
+    if (!RELIEF) { say('no camera window: this page has no height field, so nothing to see through the window'); return; }
+    if (!navigator.mediaDevices || !navigator.mediaDevices.getUserMedia) {
+      say('no camera: this browser gives the page none (it needs https, localhost or a local file); the pointer still moves the light');
+      return;
+    }
+    navigator.mediaDevices.getUserMedia({ video: { width: 320, height: 240 }, audio: false }).then(function (stream) {
+      var v = camera.video || (camera.video = document.createElement('video'));
+      v.muted = true;
+      v.playsInline = true;
+      v.srcObject = stream;
+      camera.stream = stream;
+      camera.running = true;
+      cameraButton.textContent = 'Stop camera';
+      say('camera on: the painting is a window for your eyes (frames stay in this browser)');
+      return v.play().then(track);
+    }).catch(function (e) {
+      var why = e && e.name === 'NotAllowedError' ? 'permission refused' : e && e.name === 'NotFoundError' ? 'none found' : (e && e.message) || String(e);
+      stopCamera('no camera (' + why + '); the pointer still moves the light');
+    });
+  }
+
+  if (cameraButton) cameraButton.addEventListener('click', function () { if (camera.running) stopCamera('camera off'); else startCamera(); });
+
   // ---- a handle for tests and host pages ----
   window.treps = {
     /** The view as the fragment writes it. */
     view: function () { return viewText(); },
+    /** The head tracking: whether it runs, frames seen, frames with a face, the last face box and eye (frame pixels, canvas units). */
+    camera: function () {
+      return { running: camera.running, frames: camera.frames, faces: camera.faces, face: camera.face, eyePixel: camera.eyePixel, eye: camera.eye };
+    },
     /** Draws now and returns the frame, RGBA rows top first, as base64. */
     pixels: function () {
       draw();

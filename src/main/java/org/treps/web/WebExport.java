@@ -27,7 +27,7 @@ public final class WebExport {
     /** The file that marks a folder as a page this command wrote, and so one it may replace. */
     public static final String MARKER = ".treps-web";
     /** The files of an export, the marker included; the page's script ships in the jar under /web. */
-    public static final List<String> FILES = List.of("index.html", "treps.js", "shaders.js", "scene.js", "preview.js", "maps.js", MARKER);
+    public static final List<String> FILES = List.of("index.html", "treps.js", "camera.js", "cascade.js", "shaders.js", "scene.js", "preview.js", "maps.js", MARKER);
 
     static final AtomicFolders.Kind KIND = new AtomicFolders.Kind("web page", Set.copyOf(FILES)::contains);
 
@@ -50,6 +50,9 @@ public final class WebExport {
         AtomicFolders.write(folder, KIND, dir -> {
             write(dir, "index.html", indexHtml(scene.title()));
             write(dir, "treps.js", resource("treps.js"));
+            write(dir, "camera.js", resource("camera.js"));
+            write(dir, "cascade.js", "/* The face cascade of the desktop tracker (cascades/" + WebCascade.FILE + ") as data, under its licence:\n\n"
+                    + WebCascade.licence().replace("*/", "* /") + "\n*/\nwindow.TREPS_CASCADE = " + Json.writeCompact(WebCascade.json()) + ";\n");
             write(dir, "shaders.js", "// made by treps web from shaders/ (WebShaders); regenerate, do not edit\nwindow.TREPS_SHADERS = "
                     + Json.write(WebShaders.all()).trim() + ";\n");
             write(dir, "scene.js", "// the view the page opens with (treps web's options)\nwindow.TREPS_SCENE = " + Json.write(scene.json()).trim() + ";\n");

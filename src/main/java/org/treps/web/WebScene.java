@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import org.treps.io.Json;
+import org.treps.model.CameraSettings;
 import org.treps.model.NormalMap;
 import org.treps.model.RgbaImage;
 import org.treps.render.Light;
@@ -74,6 +75,20 @@ public record WebScene(String title, RgbaImage colour, NormalMap normals, Relief
                 shading, lighting, reliefSettings, fullHorizons);
     }
 
+    /**
+     * A face box's physical width, metres: the distance from the camera is the focal length times this over the box's
+     * width in pixels, as the desktop tracker measures it without eyes (track.DistanceEstimator.FACE_BOX_M).
+     */
+    static final double FACE_BOX_M = 0.15;
+
+    /** The head-coupled window's numbers, the kiosk's defaults (model.CameraSettings): camera, eye in the face box, screen. */
+    private static Map<String, Object> camera() {
+        CameraSettings c = CameraSettings.defaults();
+        return Json.object("fovDegrees", c.fovDegrees(), "eyeX", c.eyeX(), "eyeY", c.eyeY(), "scaleFactor", c.scaleFactor(),
+                "distanceScale", c.distanceScale(), "cameraXM", c.cameraXM(), "cameraYM", c.cameraYM(), "cameraZM", c.cameraZM(),
+                "screenWidthM", c.screenWidthM(), "faceBoxM", FACE_BOX_M);
+    }
+
     /** The scene as the page's script reads it (scene.js): everything but the maps. */
     Map<String, Object> json() {
         Lighting l = lighting;
@@ -97,6 +112,7 @@ public record WebScene(String title, RgbaImage colour, NormalMap normals, Relief
                         "seExponent", m.seExponent(), "gain", m.gain(), "rakingElevation", m.rakingElevation(),
                         "rakingAzimuth", m.rakingAzimuth(), "unsharpGain", m.unsharpGain(), "unsharpRadius", m.unsharpRadius()),
                 "varnish", Json.object("gloss", v.gloss(), "roughness", v.roughness(), "blurTexels", v.blurTexels()),
+                "camera", camera(),
                 "relief", relief == null ? null : Json.object("depth", relief.depthInCanvasWidths(), "shadows", r.shadows(),
                         "occlusion", r.occlusion(), "lightSize", r.lightSize(), "eye", eye));
     }
