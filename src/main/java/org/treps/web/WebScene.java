@@ -79,7 +79,7 @@ public record WebScene(String title, RgbaImage colour, NormalMap normals, Relief
      * A face box's physical width, metres: the distance from the camera is the focal length times this over the box's
      * width in pixels, as the desktop tracker measures it without eyes (track.DistanceEstimator.FACE_BOX_M).
      */
-    static final double FACE_BOX_M = 0.15;
+    public static final double FACE_BOX_M = 0.15;
 
     /** The head-coupled window's numbers, the kiosk's defaults (model.CameraSettings): camera, eye in the face box, screen. */
     private static Map<String, Object> camera() {
