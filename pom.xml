@@ -18,8 +18,9 @@
     <opencv.version>4.9.0-0</opencv.version>
     <lwjgl.version>3.4.3</lwjgl.version>
     <lwjgl.natives>natives-linux</lwjgl.natives>
-    <junit.version>5.14.3</junit.version>
+    <junit.version>6.1.3</junit.version>
     <jmh.version>1.37</jmh.version>
+    <commonmark.version>0.33.0</commonmark.version>
     <!-- JOGL and Java 3D reach into AWT internals; Java 17 needs them opened. Shared by ./treps and Surefire. -->
     <treps.jvm.opens>--add-exports java.base/java.lang=ALL-UNNAMED --add-exports java.desktop/sun.awt=ALL-UNNAMED --add-exports java.desktop/sun.java2d=ALL-UNNAMED --add-opens java.desktop/sun.awt=ALL-UNNAMED --add-opens java.desktop/sun.java2d=ALL-UNNAMED --add-opens java.desktop/java.awt=ALL-UNNAMED</treps.jvm.opens>
     <treps.test.heavy>false</treps.test.heavy>
@@ -28,6 +29,14 @@
 
   <dependencyManagement>
     <dependencies>
+      <!-- every JUnit artifact at one version: Jazzer's own JUnit Platform 1.9 would otherwise shadow Jupiter's -->
+      <dependency>
+        <groupId>org.junit</groupId>
+        <artifactId>junit-bom</artifactId>
+        <version>${junit.version}</version>
+        <type>pom</type>
+        <scope>import</scope>
+      </dependency>
       <dependency>
         <groupId>org.lwjgl</groupId>
         <artifactId>lwjgl-bom</artifactId>
@@ -119,11 +128,22 @@
       <version>3.8</version>
     </dependency>
 
+    <!-- Help > User guide: docs/user-guide.md (in the jar) rendered as HTML; tables through the GFM extension -->
+    <dependency>
+      <groupId>org.commonmark</groupId>
+      <artifactId>commonmark</artifactId>
+      <version>${commonmark.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.commonmark</groupId>
+      <artifactId>commonmark-ext-gfm-tables</artifactId>
+      <version>${commonmark.version}</version>
+    </dependency>
+
     <!-- tests -->
     <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
-      <version>${junit.version}</version>
       <scope>test</scope>
     </dependency>
     <dependency>
@@ -148,13 +168,8 @@
     <dependency>
       <groupId>com.code-intelligence</groupId>
       <artifactId>jazzer-junit</artifactId>
-      <version>0.24.0</version>
+      <version>0.30.0</version>
       <scope>test</scope>
-      <!-- its JUnit Platform 1.9 jars would shadow the 1.14 that Jupiter 5.14 needs -->
-      <exclusions>
-        <exclusion><groupId>org.junit.platform</groupId><artifactId>junit-platform-commons</artifactId></exclusion>
-        <exclusion><groupId>org.junit.platform</groupId><artifactId>junit-platform-launcher</artifactId></exclusion>
-      </exclusions>
     </dependency>
     <dependency>
       <groupId>org.openjdk.jmh</groupId>
@@ -185,6 +200,12 @@
       <!-- the shader and cascade folders live at the top level and ship on the classpath under the same names -->
       <resource><directory>shaders</directory><targetPath>shaders</targetPath></resource>
       <resource><directory>cascades</directory><targetPath>cascades</targetPath></resource>
+      <!-- the docs and the user guide's screenshots, for Help > User guide (org.treps.io.guide.GuidePages) -->
+      <resource>
+        <directory>docs</directory>
+        <targetPath>docs</targetPath>
+        <includes><include>*.md</include><include>images/ui-*.png</include></includes>
+      </resource>
       <!-- picocli's licence travels with its classes (compiled from src/vendor) in the jar -->
       <resource>
         <directory>src/vendor</directory>
@@ -196,15 +217,15 @@
       <plugins>
         <plugin><artifactId>maven-clean-plugin</artifactId><version>3.5.0</version></plugin>
         <plugin><artifactId>maven-resources-plugin</artifactId><version>3.5.0</version></plugin>
-        <plugin><artifactId>maven-compiler-plugin</artifactId><version>3.14.0</version></plugin>
-        <plugin><artifactId>maven-surefire-plugin</artifactId><version>3.5.4</version></plugin>
-        <plugin><artifactId>maven-failsafe-plugin</artifactId><version>3.5.4</version></plugin>
-        <plugin><artifactId>maven-jar-plugin</artifactId><version>3.5.0</version></plugin>
-        <plugin><artifactId>maven-dependency-plugin</artifactId><version>3.8.1</version></plugin>
-        <plugin><artifactId>maven-install-plugin</artifactId><version>3.1.4</version></plugin>
-        <plugin><artifactId>maven-deploy-plugin</artifactId><version>3.1.4</version></plugin>
-        <plugin><artifactId>maven-site-plugin</artifactId><version>3.21.0</version></plugin>
-        <plugin><groupId>org.codehaus.mojo</groupId><artifactId>exec-maven-plugin</artifactId><version>3.5.1</version></plugin>
+        <plugin><artifactId>maven-compiler-plugin</artifactId><version>3.16.0</version></plugin>
+        <plugin><artifactId>maven-surefire-plugin</artifactId><version>3.6.1</version></plugin>
+        <plugin><artifactId>maven-failsafe-plugin</artifactId><version>3.6.1</version></plugin>
+        <plugin><artifactId>maven-jar-plugin</artifactId><version>3.5.1</version></plugin>
+        <plugin><artifactId>maven-dependency-plugin</artifactId><version>3.11.0</version></plugin>
+        <plugin><artifactId>maven-install-plugin</artifactId><version>3.2.0</version></plugin>
+        <plugin><artifactId>maven-deploy-plugin</artifactId><version>3.2.0</version></plugin>
+        <plugin><artifactId>maven-site-plugin</artifactId><version>3.22.0</version></plugin>
+        <plugin><groupId>org.codehaus.mojo</groupId><artifactId>exec-maven-plugin</artifactId><version>3.6.4</version></plugin>
         <plugin><artifactId>maven-antrun-plugin</artifactId><version>3.2.0</version></plugin>
       </plugins>
     </pluginManagement>
@@ -252,6 +273,8 @@
             <!-- the kiosk's default log goes under target/, never into the tester's ~/.local/state -->
             <treps.state.dir>${project.build.directory}/test-state</treps.state.dir>
             <treps.soak.minutes>${treps.soak.minutes}</treps.soak.minutes>
+            <!-- classes run from target/classes have no manifest: the same pom version, for TrepsVersion -->
+            <treps.version>${project.version}</treps.version>
           </systemPropertyVariables>
           <!-- OpenCV's native logger writes warnings (no camera at an index) straight to stderr; tests print nothing -->
           <environmentVariables>
@@ -273,9 +296,29 @@
             <goals><goal>test</goal></goals>
             <configuration>
               <groups>fuzz</groups>
+              <!-- Jazzer's agent appends to the boot class path, where the JVM's class-data sharing cannot follow: off,
+                   so the JVM does not warn about it on the console -->
+              <argLine>-Xmx2g ${treps.jvm.opens} --add-opens java.base/java.util=ALL-UNNAMED -Djava.awt.headless=false -Xshare:off</argLine>
               <excludedGroups combine.self="override"/>
               <failIfNoSpecifiedTests>false</failIfNoSpecifiedTests>
             </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <!-- *IT tests run after the jar is made: PackageIT packages it (scripts/package.sh), installs and removes it -->
+      <plugin>
+        <artifactId>maven-failsafe-plugin</artifactId>
+        <configuration>
+          <enableAssertions>true</enableAssertions>
+          <redirectTestOutputToFile>true</redirectTestOutputToFile>
+          <trimStackTrace>false</trimStackTrace>
+          <systemPropertyVariables>
+            <treps.version>${project.version}</treps.version>
+          </systemPropertyVariables>
+        </configuration>
+        <executions>
+          <execution>
+            <goals><goal>integration-test</goal><goal>verify</goal></goals>
           </execution>
         </executions>
       </plugin>
@@ -285,6 +328,8 @@
           <archive>
             <manifest>
               <mainClass>org.treps.cli.Main</mainClass>
+              <!-- Implementation-Version: the one version string (org.treps.model.TrepsVersion) -->
+              <addDefaultImplementationEntries>true</addDefaultImplementationEntries>
               <addClasspath>true</addClasspath>
               <classpathPrefix>lib/</classpathPrefix>
             </manifest>
@@ -306,6 +351,24 @@
             <configuration>
               <includeScope>runtime</includeScope>
               <outputDirectory>${project.build.directory}/lib</outputDirectory>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <!-- bash and zsh completion and the man pages, from the command model (org.treps.cli.ShellFiles), into
+           target/shell; the package (scripts/package.sh) installs them -->
+      <plugin>
+        <groupId>org.codehaus.mojo</groupId>
+        <artifactId>exec-maven-plugin</artifactId>
+        <executions>
+          <execution>
+            <id>shell-files</id>
+            <phase>package</phase>
+            <goals><goal>java</goal></goals>
+            <configuration>
+              <mainClass>org.treps.cli.ShellFiles</mainClass>
+              <arguments><argument>${project.build.directory}/shell</argument></arguments>
+              <cleanupDaemonThreads>false</cleanupDaemonThreads>
             </configuration>
           </execution>
         </executions>

@@ -29,6 +29,7 @@ final class MainActions {
     private final MeshFileActions meshes;
     private final WebFileActions webPages;
     private final ViewerLauncher viewers;
+    private final RecentFiles recent;
 
     MainActions(MainWindow window, UiSettings settings) {
         this.window = window;
@@ -38,6 +39,7 @@ final class MainActions {
         this.meshes = new MeshFileActions(window, settings, maps);
         this.webPages = new WebFileActions(window, settings);
         this.viewers = new ViewerLauncher(window);
+        this.recent = new RecentFiles(settings, window, window::openPainting);
         define();
         window.onTabChange(this::refresh);
     }
@@ -51,6 +53,7 @@ final class MainActions {
 
         add("undo", "Undo", "Undo the last chain edit or map import", "ctrl Z", () -> tab().history().undo());
         add("redo", "Redo", "Redo what was undone", "ctrl Y", () -> tab().history().redo());
+        add("preferences", "Preferences...", "What TRePS does at start (reopen the last session's tabs)", null, () -> Preferences.show(window, settings));
 
         add("loadChain", "Load filter chain...", "Replace this tab's filters with a chain saved as XML", "ctrl L", () -> chains.chooseAndLoad(tab()));
         add("saveChain", "Save filter chain...", "Save this tab's stroke and texture filters as an XML chain", "ctrl S", () -> saveChain(tab()));
@@ -90,7 +93,7 @@ final class MainActions {
         add("exportWeb", "Export web page...", "Save a web page folder that shows the lit relief in any browser (WebGL 2), as treps web does",
                 null, () -> webPages.chooseExport(tab()));
 
-        add("userGuide", "User guide", "Read how to go from a painting to exported maps and the kiosk", "F1", () -> HelpDialogs.userGuide(window));
+        add("userGuide", "User guide", "Read how to go from a painting to exported maps and the kiosk", "F1", () -> GuideViewer.open(window));
         add("shortcuts", "Keyboard shortcuts", "List every command's shortcut", "ctrl SLASH", () -> HelpDialogs.shortcuts(window, all.values()));
         add("about", "About TRePS", "Version, settings folder and log file", null, () -> HelpDialogs.about(window, settings));
     }
@@ -140,8 +143,16 @@ final class MainActions {
 
     JMenuBar menuBar() {
         JMenuBar bar = new JMenuBar();
-        bar.add(menu("File", 'F', "newTab", "openStrokes", "openImage", null, "exportWeb", null, "closeTab", null, "exit"));
-        bar.add(menu("Edit", 'E', "undo", "redo"));
+        JMenu file = menu("File", 'F', "newTab", "openStrokes", "openImage");
+        file.add(recent.menu());
+        file.addSeparator();
+        file.add(item("exportWeb"));
+        file.addSeparator();
+        file.add(item("closeTab"));
+        file.addSeparator();
+        file.add(item("exit"));
+        bar.add(file);
+        bar.add(menu("Edit", 'E', "undo", "redo", null, "preferences"));
         JMenu chain = menu("Chain", 'C', "loadChain", "saveChain", null);
         JMenu presets = new JMenu("Presets");
         presets.setName("menuPresets");
@@ -155,6 +166,7 @@ final class MainActions {
         bar.add(view);
         bar.add(menu("Maps", 'M', "importHeight", "importNormal", null, "exportHeight8", "exportHeight16", "exportNormalGl", "exportNormalDx", "exportMesh", "exportColour"));
         bar.add(menu("Help", 'H', "userGuide", "shortcuts", null, "about"));
+        MenuMnemonics.assign(bar);
         return bar;
     }
 
@@ -261,6 +273,8 @@ final class MainActions {
     }
 
     ChainFileActions chains() { return chains; }
+
+    RecentFiles recent() { return recent; }
 
     MapFileActions maps() { return maps; }
 
