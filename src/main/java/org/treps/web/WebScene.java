@@ -1,0 +1,119 @@
+package org.treps.web;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import org.treps.io.Json;
+import org.treps.model.CameraSettings;
+import org.treps.model.NormalMap;
+import org.treps.model.RgbaImage;
+import org.treps.render.Light;
+import org.treps.render.Lighting;
+import org.treps.render.Relief;
+import org.treps.render.ReliefMaps;
+import org.treps.render.RenderMode;
+import org.treps.render.Shading;
+import org.treps.render.TextureFit;
+import org.treps.render.Varnish;
+
+/**
+ * What a web page shows: the maps, the model, the lighting and the relief it opens with. The page's state starts
+ * here and then follows the pointer, the keys and the URL fragment.
+ *
+ * @param relief the baked height field, or null (the page then draws no shadows, occlusion or parallax)
+ * @param reliefSettings the shadows, occlusion, light size and eye the page opens with (ignored without {@code relief})
+ * @param fullHorizons whether the horizon maps go at full size whatever their weight (else {@link WebMaps#horizonFactor})
+ */
+public record WebScene(String title, RgbaImage colour, NormalMap normals, ReliefMaps relief,
+                       Shading shading, Lighting lighting, Relief reliefSettings, boolean fullHorizons) {
+    /** The longest texture side every WebGL 2 browser takes (SwiftShader's limit, the lowest met): longer canvases are shrunk. */
+    public static final int MAX_SIDE = 8192;
+
+    public WebScene {
+        if (!WebShaders.MODELS.contains(shading))
+            throw new IllegalArgumentException("the web page draws phong, blinn-phong or cook-torrance, not " + shading.cliName());
+        if (normals.width() != colour.width() || normals.height() != colour.height())
+            throw new IllegalArgumentException("normals " + normals.width() + "x" + normals.height() + " and colour "
+                    + colour.width() + "x" + colour.height() + " differ in size");
+        if (relief != null && !relief.heights().sameSize(colour.width(), colour.height()))
+            throw new IllegalArgumentException("the height field and the colour image differ in size");
+        if (relief == null) reliefSettings = Relief.NONE;
+    }
+
+    /** With the horizons fitted to the page's weight (see {@link WebMaps#horizonFactor}). */
+    public WebScene(String title, RgbaImage colour, NormalMap normals, ReliefMaps relief, Shading shading, Lighting lighting, Relief reliefSettings) {
+        this(title, colour, normals, relief, shading, lighting, reliefSettings, false);
+    }
+
+    /** The longest side of the preview a large canvas shows first, while its full maps load. */
+    public static final int PREVIEW_SIDE = 512;
+    /**
+     * Canvases longer than this get a preview. Below it the full maps come up about as soon (the sample's, 1024x768:
+     * 0.6-0.8 s), and a preview would add weight: the sample's, at 512x384, 2.9 MB to a 6.1 MB page.
+     */
+    public static final int PREVIEW_ABOVE = 2048;
+
+    /**
+     * The preview: every map shrunk by the whole factor that brings the longest side within {@link #PREVIEW_SIDE}
+     * (the relief keeping its size in canvas widths); null when the canvas is no longer than {@link #PREVIEW_ABOVE}.
+     */
+    WebScene preview() {
+        if (Math.max(colour.width(), colour.height()) <= PREVIEW_ABOVE) return null;
+        int f = TextureFit.factor(colour.width(), colour.height(), PREVIEW_SIDE);
+        return new WebScene(title, TextureFit.shrink(colour, f), TextureFit.shrink(normals, f), relief == null ? null : relief.shrink(f),
+                shading, lighting, reliefSettings, fullHorizons);
+    }
+
+    /** The whole factor the maps shrink by at export so that no side exceeds {@link #MAX_SIDE}; 1 for most paintings. */
+    public int shrinkFactor() { return TextureFit.factor(colour.width(), colour.height(), MAX_SIDE); }
+
+    /** This scene with every map shrunk by {@link #shrinkFactor()} (box filter; the relief keeps its size in canvas widths). */
+    WebScene fitted() {
+        int f = shrinkFactor();
+        if (f == 1) return this;
+        return new WebScene(title, TextureFit.shrink(colour, f), TextureFit.shrink(normals, f), relief == null ? null : relief.shrink(f),
+                shading, lighting, reliefSettings, fullHorizons);
+    }
+
+    /**
+     * A face box's physical width, metres: the distance from the camera is the focal length times this over the box's
+     * width in pixels, as the desktop tracker measures it without eyes (track.DistanceEstimator.FACE_BOX_M).
+     */
+    public static final double FACE_BOX_M = 0.15;
+
+    /** The head-coupled window's numbers, the kiosk's defaults (model.CameraSettings): camera, eye in the face box, screen. */
+    private static Map<String, Object> camera() {
+        CameraSettings c = CameraSettings.defaults();
+        return Json.object("fovDegrees", c.fovDegrees(), "eyeX", c.eyeX(), "eyeY", c.eyeY(), "scaleFactor", c.scaleFactor(),
+                "distanceScale", c.distanceScale(), "cameraXM", c.cameraXM(), "cameraYM", c.cameraYM(), "cameraZM", c.cameraZM(),
+                "screenWidthM", c.screenWidthM(), "faceBoxM", FACE_BOX_M);
+    }
+
+    /** The scene as the page's script reads it (scene.js): everything but the maps. */
+    Map<String, Object> json() {
+        Lighting l = lighting;
+        List<Object> lights = new ArrayList<>();
+        for (Light light : l.lights())
+            lights.add(Json.object("x", light.x(), "y", light.y(), "z", light.z(), "colour", List.of(light.red(), light.green(), light.blue()),
+                    "directional", light.directional()));
+        RenderMode m = l.mode();
+        Varnish v = l.varnish();
+        Relief r = reliefSettings;
+        Object eye = r.eye() == null ? null : List.of(r.eye().x(), r.eye().y(), r.eye().z());
+        return Json.object(
+                "title", title,
+                "width", colour.width(), "height", colour.height(),
+                "shader", shading.cliName(),
+                "lights", lights,
+                "ambient", l.ambient(), "diffuse", l.diffuse(), "specular", l.specular(), "shininess", l.shininess(),
+                "attenuationRadius", l.attenuationRadius(), "viewer", List.of(l.viewerX(), l.viewerY(), l.viewerZ()),
+                "roughness", l.roughness(), "f0", l.f0(), "bump", l.bumpStrength(),
+                "mode", Json.object("kind", m.kind().cliName(), "seDiffuse", m.seDiffuse(), "seSpecular", m.seSpecular(),
+                        "seExponent", m.seExponent(), "gain", m.gain(), "rakingElevation", m.rakingElevation(),
+                        "rakingAzimuth", m.rakingAzimuth(), "unsharpGain", m.unsharpGain(), "unsharpRadius", m.unsharpRadius()),
+                "varnish", Json.object("gloss", v.gloss(), "roughness", v.roughness(), "blurTexels", v.blurTexels()),
+                "camera", camera(),
+                "relief", relief == null ? null : Json.object("depth", relief.depthInCanvasWidths(), "shadows", r.shadows(),
+                        "occlusion", r.occlusion(), "lightSize", r.lightSize(), "eye", eye));
+    }
+}
