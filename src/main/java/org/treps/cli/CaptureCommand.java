@@ -22,7 +22,7 @@ import picocli.CommandLine.Spec;
 @Command(name = "capture", mixinStandardHelpOptions = true,
         description = {"Measure a painted surface from photos under a moving light (photometric stereo): normals, height, albedo, confidence.",
                 "The lights come from an LP file (RTIBuilder/Relight) or, with --sphere, from the highlight on a glossy sphere in every photo.",
-                "A folder written with --out-dir is a painting: info, build, mesh, render, rti, view and kiosk open it."})
+                "A folder written with --out-dir is a painting: info, build, mesh, render, rti, web, view and kiosk open it."})
 public final class CaptureCommand implements Callable<Integer> {
     @Parameters(paramLabel = "LIGHTS.lp|FOLDER", description = "An LP file (count, then FILE lx ly lz a line), or a folder of photos with --sphere.")
     Path input;

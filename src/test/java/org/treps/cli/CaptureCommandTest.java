@@ -48,7 +48,7 @@ class CaptureCommandTest {
         assertThat(mesh.out()).as("the measured width and depth").contains(String.format(java.util.Locale.ROOT, "size: 64.0 x 64.0 x %.2f mm", 2 + mm));
     }
 
-    @Test void build_and_rti_of_a_capture_use_its_measured_maps() throws Exception {
+    @Test void build_rti_and_web_open_a_capture_and_use_its_measured_maps() throws Exception {
         Path out = dir.resolve("cap");
         assertThat(Cli.run("capture", TRUTH.resolve("lights.lp").toString(), "--out-dir", out.toString()).code()).isZero();
         Path n = dir.resolve("built_normal.png"), h = dir.resolve("built_height.png");
@@ -70,6 +70,9 @@ class CaptureCommandTest {
         assertThat(batch.resolve("lights_height.png")).exists();
         Cli rti = Cli.run("rti", out.toString(), "--out", dir.resolve("rti").toString(), "--lights", "8");
         assertThat(rti.code()).as(rti.toString()).isZero();
+        Cli web = Cli.run("web", out.toString(), "--out", dir.resolve("web").toString());
+        assertThat(web.code()).as(web.toString()).isZero();
+        assertThat(dir.resolve("web").resolve("index.html")).exists();
     }
 
     @Test void each_output_on_its_own_in_8_bits() throws Exception {
