@@ -141,6 +141,24 @@ final class CaptureDialog extends JDialog {
         showLights();
     }
 
+    /**
+     * Starts from an LP file opened outside the dialog (dropped on the window, or double-clicked on the desktop): its
+     * lights, on the plot at once, and an output folder beside it unless one was already chosen.
+     */
+    void startFrom(Path lp) {
+        input.setText(lp.toString());
+        lights.setSelectedItem(FROM_LP);
+        if (outDir.getText().isBlank()) outDir.setText(defaultOutput(lp).toString());
+        showLights();
+    }
+
+    /** {@code NAME-capture} beside {@code NAME.lp}: never the photo folder itself, whose files are the inputs. */
+    static Path defaultOutput(Path lp) {
+        String name = lp.getFileName().toString();
+        String stem = name.toLowerCase(java.util.Locale.ROOT).endsWith(".lp") ? name.substring(0, name.length() - 3) : name;
+        return lp.toAbsolutePath().resolveSibling(stem + "-capture");
+    }
+
     /** The LP file's lights on the plot, as soon as it is chosen; a bad file says so in the status line. */
     private void showLights() {
         plot.show(null);

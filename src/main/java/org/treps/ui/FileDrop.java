@@ -11,8 +11,8 @@ import org.treps.io.FileKind;
 
 /**
  * Files dropped on the main window: a painting (image, stroke folder, painting.xml) opens in a tab; a chain file
- * replaces the filters of the tab in front (undoable); an LP capture file is refused in one line, as TRePS has no
- * reader for it yet; anything else is refused naming the file.
+ * replaces the filters of the tab in front (undoable); an LP capture file opens the capture dialog with its lights;
+ * anything else is refused naming the file.
  */
 final class FileDrop extends TransferHandler {
     private final MainWindow window;
@@ -53,10 +53,7 @@ final class FileDrop extends TransferHandler {
                 }
                 window.actions().chains().load(tab, file);
             }
-            case CAPTURE -> {
-                ErrorDialogs.refuse(window, file.getFileName() + ": LP capture files are not supported yet.");
-                return false;
-            }
+            case CAPTURE -> window.actions().openCapture(file);
             default -> {
                 ErrorDialogs.refuse(window, file + (java.nio.file.Files.exists(file) ? ": not a painting, image, chain or LP file that TRePS opens."
                         : ": no such file or folder."));

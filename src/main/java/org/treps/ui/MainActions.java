@@ -305,6 +305,12 @@ final class MainActions {
         capture.toFront();
     }
 
+    /** The capture dialog, started from {@code lp} (a dropped or double-clicked LP file). */
+    void openCapture(Path lp) {
+        openCapture();
+        capture.startFrom(lp);
+    }
+
     CaptureDialog captureDialog() { return capture; }
 
     static Path pathOf(JFileChooser c) { return c.getSelectedFile().toPath(); }

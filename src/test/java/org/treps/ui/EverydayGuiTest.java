@@ -124,9 +124,17 @@ class EverydayGuiTest extends GuiTestBase {
         assertThat(onEdt(() -> front.history().value().chain())).isEqualTo(ChainDraft.of(ChainPresets.load("fast")));
         assertThat(onEdt(() -> main.tabs().getTabCount())).isEqualTo(3);
 
-        Path lp = work.resolve("dome.lp");
-        Files.writeString(lp, "2\nimg1.jpg 0.1 0.2 0.97\nimg2.jpg -0.1 0.2 0.97\n");
-        dropRefused(lp, "dome.lp: LP capture files are not supported yet.");
+        // an LP capture file opens the capture dialog with its lights on the plot and an output folder beside it
+        Path lp = CaptureDialogTest.SET.resolve("lights.lp");
+        assertThat(drop(lp)).isTrue();
+        window.dialog("captureDialog").requireVisible();
+        CaptureDialog capture = onEdt(() -> main.actions().captureDialog());
+        waitFor("the LP file's lights are on the plot", () -> capture.plot().lights() != null, 20);
+        assertThat(onEdt(() -> capture.plot().lights().count())).isEqualTo(24);
+        assertThat(window.dialog("captureDialog").textBox("capture.outDir").text())
+                .isEqualTo(CaptureDialogTest.SET.resolve("lights-capture").toString());
+        assertThat(CaptureDialogTest.SET.resolve("lights-capture")).as("nothing is written before Capture is pressed").doesNotExist();
+        onEdt(() -> { capture.dispose(); return null; });
         Path text = work.resolve("notes.txt");
         Files.writeString(text, "hello");
         dropRefused(text, text + ": not a painting, image, chain or LP file that TRePS opens.");
