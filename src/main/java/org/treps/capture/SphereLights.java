@@ -131,47 +131,52 @@ public final class SphereLights {
         double bw = bx1 - bx0 + 1, bh = by1 - by0 + 1;
         if (Math.min(bw, bh) < 6 || Math.abs(bw - bh) > 0.15 * Math.max(bw, bh) || bestArea < 0.6 * bw * bh) return Optional.empty();
         // the rim mirrors the room and may read brighter than the cut, so the box is the sphere less a thin ring:
-        // the outline itself is where the mean crosses half the canvas's level just outside, on rays from the centre
+        // the outline itself is where the mean rises steepest, on rays from the centre
         Circle coarse = new Circle(bx0 + bw / 2, by0 + bh / 2, (bw + bh) / 4);
         Circle fine = refine(mean, w, h, coarse);
-        return Optional.of(fine != null ? fine : coarse);
+        // once more from the refined outline: the rays then cross the edge square on, wherever the box put the centre
+        Circle finer = fine != null ? refine(mean, w, h, fine) : null;
+        return Optional.of(finer != null ? finer : fine != null ? fine : coarse);
     }
 
-    /** The outline's crossing (halfway between the rim's level and the canvas's) on 360 rays, then the least-squares circle through them (Kasa's fit), null when too few rays cross. */
+    /**
+     * The outline on 360 rays from the centre: where the mean rises steepest from the sphere to the canvas, to a
+     * twentieth of a pixel by a parabola through the gradient's peak; then the least-squares circle through those
+     * points (Kasa's fit), null when too few rays find one. Not the halfway level between the sphere's inside and
+     * the canvas: a glossy sphere's rim mirrors the lit canvas at grazing angles (Fresnel), so its level climbs
+     * towards the edge and the halfway level is crossed inside the true outline (a 1.5% small radius, a degree
+     * at the highlights near the rim). The step itself stays the steepest point whatever the rim does.
+     */
     static Circle refine(float[] mean, int w, int h, Circle c) {
         int rays = 360;
         double[] px = new double[rays], py = new double[rays];
         int n = 0;
+        double step = 0.05;
+        int steps = (int) Math.round(0.4 * c.radius() / step);
+        double[] profile = new double[steps + 1];
         for (int k = 0; k < rays; k++) {
             double a = 2 * Math.PI * k / rays, dx = Math.cos(a), dy = Math.sin(a);
-            double outside = 0;
-            int m = 0;
-            for (double t = 1.25; t <= 1.45; t += 0.05) {
-                double v = sample(mean, w, h, c.cx() + dx * c.radius() * t, c.cy() + dy * c.radius() * t);
-                if (!Double.isNaN(v)) { outside += v; m++; }
+            double t0 = 0.8 * c.radius();
+            boolean inside = true;
+            for (int j = 0; j <= steps && inside; j++) {
+                profile[j] = sample(mean, w, h, c.cx() + dx * (t0 + j * step), c.cy() + dy * (t0 + j * step));
+                inside = !Double.isNaN(profile[j]);
             }
-            double inside = 0;
-            int mi = 0;
-            for (double t = 0.90; t <= 0.951; t += 0.025) {
-                double v = sample(mean, w, h, c.cx() + dx * c.radius() * t, c.cy() + dy * c.radius() * t);
-                if (!Double.isNaN(v)) { inside += v; mi++; }
+            if (!inside) continue;
+            // the central difference's peak, one sample in from either end so that the parabola has both sides
+            int best = -1;
+            double bestG = 0;
+            for (int j = 2; j <= steps - 2; j++) {
+                double g = profile[j + 1] - profile[j - 1];
+                if (g > bestG) { bestG = g; best = j; }
             }
-            if (m == 0 || mi == 0) continue;
-            // a blurred step crosses the mean of its two levels at the step itself
-            double half = 0.5 * (outside / m + inside / mi), prev = Double.NaN, step = 0.05;
-            // inwards from just outside: the first fall below that level is the outline
-            for (double t = c.radius() * 1.2; t > c.radius() * 0.8; t -= step) {
-                double v = sample(mean, w, h, c.cx() + dx * t, c.cy() + dy * t);
-                if (Double.isNaN(v)) break;
-                if (v < half && !Double.isNaN(prev)) {
-                    double at = t + step * (half - v) / (prev - v);
-                    px[n] = c.cx() + dx * at;
-                    py[n] = c.cy() + dy * at;
-                    n++;
-                    break;
-                }
-                prev = v;
-            }
+            if (best < 0) continue;
+            double gm = profile[best] - profile[best - 2], gp = profile[best + 2] - profile[best], den = gm - 2 * bestG + gp;
+            double off = den < 0 ? 0.5 * (gm - gp) / den : 0;
+            double at = t0 + (best + off) * step;
+            px[n] = c.cx() + dx * at;
+            py[n] = c.cy() + dy * at;
+            n++;
         }
         if (n < rays / 4) return null;
         // Kasa: x² + y² + D x + E y + F = 0 by least squares

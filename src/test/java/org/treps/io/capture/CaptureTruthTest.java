@@ -98,8 +98,8 @@ class CaptureTruthTest {
         SphereLights.Circle found = SphereLights.find(CycleTruth.photos("diffuse")).orElseThrow();
         double off = Math.hypot(found.cx() - t.sphere.cx(), found.cy() - t.sphere.cy());
         assertTrue(off < 1, "centre " + off + " px off: found " + found + ", truth " + t.sphere);
-        assertTrue(Math.abs(found.radius() - t.sphere.radius()) < 1, "found " + found + ", truth " + t.sphere);
-        // half a pixel on a 38-pixel sphere is about a degree at the rim: the found outline's lights are within 3°
+        assertTrue(Math.abs(found.radius() - t.sphere.radius()) < 0.5, "found " + found + ", truth " + t.sphere);
+        // the bar holds with the found outline as with the true one
         List<LpFile.Entry> truth = CycleTruth.entries("diffuse");
         LinearPhotos photos = CycleTruth.photos("diffuse");
         for (int k = 0; k < truth.size(); k++) {
@@ -107,7 +107,7 @@ class CaptureTruthTest {
             LpFile.Entry e = truth.get(k);
             double len = Math.sqrt(e.x() * e.x() + e.y() * e.y() + e.z() * e.z());
             double angle = Math.toDegrees(Math.acos(Math.min(1, (d[0] * e.x() + d[1] * e.y() + d[2] * e.z()) / len)));
-            assertTrue(angle <= 3, "light " + k + " " + angle + "° off with the found outline");
+            assertTrue(angle <= 2, "light " + k + " " + angle + "° off with the found outline");
         }
     }
 }
