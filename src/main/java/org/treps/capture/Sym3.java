@@ -14,8 +14,26 @@ final class Sym3 {
         double ba = (a - q) / p, bb = b / p, bc = c / p, bd = (d - q) / p, be = e / p, bf = (f - q) / p;
         double det = ba * (bd * bf - be * be) - bb * (bb * bf - be * bc) + bc * (bb * be - bd * bc);
         double r = Math.max(-1, Math.min(1, det / 2));
-        double phi = Math.acos(r) / 3;
+        double phi = acos(r) / 3;
         return q + 2 * p * Math.cos(phi + 2 * Math.PI / 3);
+    }
+
+    /**
+     * arccos to 2e-8 rad (Abramowitz and Stegun 4.4.46). Java's Math.acos is no intrinsic: it calls the native
+     * StrictMath, whose call alone made it a fifth of a capture's CPU time (one eigenvalue a pixel).
+     */
+    static double acos(double x) {
+        double ax = Math.abs(x);
+        double p = -0.0012624911;
+        p = p * ax + 0.0066700901;
+        p = p * ax - 0.0170881256;
+        p = p * ax + 0.0308918810;
+        p = p * ax - 0.0501743046;
+        p = p * ax + 0.0889789874;
+        p = p * ax - 0.2145988016;
+        p = p * ax + 1.5707963050;
+        double a = Math.sqrt(1 - ax) * p;
+        return x < 0 ? Math.PI - a : a;
     }
 
     /**

@@ -176,10 +176,16 @@ final class PngDecoder {
         return raw;
     }
 
+    /**
+     * The Paeth predictor without branches: on photographs the three-way choice is a coin toss for the branch
+     * predictor, and photos saved by PIL or libpng filter nearly every row with Paeth (a capture's 24 photos, a
+     * fifth of its CPU). pa = |p - a| = |b - c| and so on; the masks are -1 where a comparison fails.
+     */
     static int paeth(int a, int b, int c) {
-        int p = a + b - c;
-        int pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
-        return pa <= pb && pa <= pc ? a : (pb <= pc ? b : c);
+        int pa = Math.abs(b - c), pb = Math.abs(a - c), pc = Math.abs(a + b - c - c);
+        int notA = ((pb - pa) | (pc - pa)) >> 31, notB = (pc - pb) >> 31;
+        int bOrC = (b & ~notB) | (c & notB);
+        return (a & ~notA) | (bOrC & notA);
     }
 
     private static RgbaImage toArgb(byte[] raw, int w, int h, int channels) {

@@ -162,6 +162,17 @@ class PngCodecTest {
         assertThat(Files.size(f)).isBetween((long) w * h / 2, (long) w * h / 2 + 40_000);
     }
 
+    /** The branch-free predictor against the PNG specification's own wording, for every byte triple. */
+    @Test void paeth_is_the_specifications_predictor_for_every_triple() {
+        for (int a = 0; a < 256; a++)
+            for (int b = 0; b < 256; b++)
+                for (int c = 0; c < 256; c++) {
+                    int p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
+                    int spec = pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+                    if (PngDecoder.paeth(a, b, c) != spec) assertThat(PngDecoder.paeth(a, b, c)).as("paeth(%d, %d, %d)", a, b, c).isEqualTo(spec);
+                }
+    }
+
     @Test void adler_of_joined_bands_is_the_adler_of_the_whole() {
         byte[] all = new byte[200_003];
         new Random(3).nextBytes(all);
