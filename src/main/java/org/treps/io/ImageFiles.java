@@ -39,6 +39,16 @@ public final class ImageFiles {
         return all == null ? null : PngDecoder.decode(all);
     }
 
+    /**
+     * An 8-bit RGB PNG (no palette, alpha or ICC profile) as its unfiltered rows: {@code rows[y * (1 + 3 width) + 1 + 3x + c]};
+     * null for any other file, which {@link #read} or {@link #readBuffered} then take.
+     */
+    public static byte[] readRgb8Png(Path file, int width, int height) {
+        byte[] all = pngBytes(file);
+        PngDecoder.RgbRows rows = all == null ? null : PngDecoder.decodeRgb8(all);
+        return rows != null && rows.width() == width && rows.height() == height ? rows.rows() : null;
+    }
+
     /** A 16-bit gray PNG's samples, decoded without ImageIO; null for any other file (or an unreadable one). */
     static DeepImage readGray16Png(Path file) {
         byte[] all = pngBytes(file);

@@ -62,6 +62,20 @@ final class PngDecoder {
     }
 
     /**
+     * An 8-bit RGB PNG's samples as unfiltered rows, each still led by its filter byte (row y's pixel x at
+     * {@code y * (1 + 3w) + 1 + 3x}); null for any other layout. The photometric fit reads its photos this way:
+     * no ARGB image to build and convert again.
+     */
+    static RgbRows decodeRgb8(byte[] data) {
+        Inflated in = inflate(data, 8, false);
+        if (in == null || in.channels != 3) return null;
+        return new RgbRows(in.w, in.h, unfilter(in.raw, in.w, in.h, 3));
+    }
+
+    /** Unfiltered 8-bit RGB rows of {@code 1 + 3 width} bytes, the first of each the (spent) filter type. */
+    record RgbRows(int width, int height, byte[] rows) {}
+
+    /**
      * The samples of a 16-bit gray PNG without alpha (0..65535, rows top to bottom, as ImageIO's raster holds
      * them), or null for any other file (ImageIO then reads it).
      */

@@ -35,8 +35,9 @@ public final class LinearPhotos implements PhotoSet {
     private final List<Path> files;
     private final int width, height;
     private final Encoding encoding;
-    private final char[][] cache;
-    private final float[] lut;
+    /** Per photo, its samples: a char[] on the 16-bit scale, or an 8-bit PNG's unfiltered rows as a byte[]. */
+    private final Object[] cache;
+    private final float[] lut, lut8;
 
     /**
      * @param cacheBytes the most the decoded set may take in memory; 0 streams every time
@@ -49,6 +50,8 @@ public final class LinearPhotos implements PhotoSet {
         this.files = List.copyOf(files);
         this.encoding = encoding;
         lut = encoding == Encoding.LINEAR ? LINEAR16 : SRGB16;
+        lut8 = new float[256];
+        for (int v = 0; v < 256; v++) lut8[v] = lut[v * 257];
         int[] first = ImageFiles.size(files.get(0));
         for (Path f : files) {
             int[] s = ImageFiles.size(f);
@@ -59,7 +62,7 @@ public final class LinearPhotos implements PhotoSet {
         width = first[0];
         height = first[1];
         long need = 6L * width * height * files.size();
-        cache = need <= cacheBytes ? new char[files.size()][] : null;
+        cache = need <= cacheBytes ? new Object[files.size()] : null;
     }
 
     /** What holding the whole set decoded costs, bytes. */
@@ -73,8 +76,17 @@ public final class LinearPhotos implements PhotoSet {
     @Override public boolean held() { return cache != null; }
 
     @Override public Photo photo(int k) {
-        char[] samples = cache != null && cache[k] != null ? cache[k] : decode(k);
-        if (cache != null) cache[k] = samples;
+        Object decoded = cache != null && cache[k] != null ? cache[k] : decode(k);
+        if (cache != null) cache[k] = decoded;
+        if (decoded instanceof byte[] rows) {
+            float[] table = lut8;
+            int stride = 1 + 3 * width;
+            return (y, rgb) -> {
+                int o = y * stride + 1;
+                for (int i = 0; i < 3 * width; i++) rgb[i] = table[rows[o + i] & 0xFF];
+            };
+        }
+        char[] samples = (char[]) decoded;
         float[] table = lut;
         return (y, rgb) -> {
             int o = 3 * y * width;
@@ -82,10 +94,17 @@ public final class LinearPhotos implements PhotoSet {
         };
     }
 
-    /** Photo k's RGB samples on a 16-bit scale, as encoded. */
-    private char[] decode(int k) {
+    /**
+     * Photo k's samples: an 8-bit RGB PNG's unfiltered rows as they come from the decoder (half the memory, and no
+     * ARGB image built and taken apart again: a tenth of a capture's CPU), anything else as RGB on a 16-bit scale.
+     */
+    private Object decode(int k) {
         Path file = files.get(k);
-        if (isEightBitPng(file)) return fromArgb(file, ImageFiles.read(file));
+        if (isEightBitPng(file)) {
+            byte[] rows = ImageFiles.readRgb8Png(file, width, height);
+            if (rows != null) return checkedRgb8(file, rows);
+            return fromArgb(file, ImageFiles.read(file));
+        }
         BufferedImage img = ImageFiles.readBuffered(file);
         if (img.getWidth() != width || img.getHeight() != height)
             throw new BadInputException(file, "decodes to " + img.getWidth() + "x" + img.getHeight() + " but its header said " + width + "x" + height);
@@ -140,14 +159,29 @@ public final class LinearPhotos implements PhotoSet {
         }
     }
 
+    /** The rows, once it is known that not every pixel is clipped. */
+    private byte[] checkedRgb8(Path file, byte[] rows) {
+        int clippedFrom = clippedFrom8();
+        int stride = 1 + 3 * width;
+        for (int y = 0; y < height; y++)
+            for (int i = y * stride + 1, end = i + 3 * width; i < end; i += 3)
+                if ((rows[i] & 0xFF) < clippedFrom && (rows[i + 1] & 0xFF) < clippedFrom && (rows[i + 2] & 0xFF) < clippedFrom) return rows;
+        throw new BadInputException(file, "is saturated everywhere (every pixel at white); shorten the exposure or dim the lamp");
+    }
+
+    /** The smallest 8-bit sample that reads as clipped once linearised. */
+    private int clippedFrom8() {
+        int clippedFrom = 255;
+        while (clippedFrom > 0 && lut[(clippedFrom - 1) * 257] >= PhotometricFit.SATURATED) clippedFrom--;
+        return clippedFrom;
+    }
+
     private char[] fromArgb(Path file, org.treps.model.RgbaImage img) {
         if (img.width() != width || img.height() != height)
             throw new BadInputException(file, "decodes to " + img.width() + "x" + img.height() + " but its header said " + width + "x" + height);
         int[] px = img.pixels();
         char[] out = new char[3 * px.length];
-        // the smallest 8-bit sample that reads as clipped once linearised
-        int clippedFrom = 255;
-        while (clippedFrom > 0 && lut[(clippedFrom - 1) * 257] >= PhotometricFit.SATURATED) clippedFrom--;
+        int clippedFrom = clippedFrom8();
         boolean allClipped = true;
         for (int i = 0; i < px.length; i++) {
             int p = px[i], r = (p >> 16) & 0xFF, g = (p >> 8) & 0xFF, b = p & 0xFF;

@@ -72,6 +72,33 @@ class LinearPhotosTest {
         assertTrue(row(p, 2)[0] < 0.02);
     }
 
+    /** 8-bit RGB PNGs are read as their unfiltered rows: every pixel of every row as ImageIO decodes it, whatever the row filters. */
+    @Test void eight_bit_png_rows_are_imageios_pixels_linearised() throws Exception {
+        int w = 37, h = 23;
+        java.util.Random rnd = new java.util.Random(22);
+        Path[] files = new Path[3];
+        for (int k = 0; k < 3; k++) {
+            BufferedImage img = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
+            // noise on a gradient, so that ImageIO's writer picks different filters row by row
+            for (int y = 0; y < h; y++) for (int x = 0; x < w; x++) img.setRGB(x, y, (x * 6 + rnd.nextInt(20)) << 16 | (y * 9 + rnd.nextInt(30)) << 8 | rnd.nextInt(256));
+            ImageIO.write(img, "png", (files[k] = dir.resolve(k + ".png")).toFile());
+        }
+        for (long cache : new long[] {0, Long.MAX_VALUE}) {
+            LinearPhotos p = new LinearPhotos(List.of(files), LinearPhotos.Encoding.SRGB, cache);
+            for (int k = 0; k < 3; k++) {
+                BufferedImage back = ImageIO.read(files[k].toFile());
+                float[] rgb = new float[3 * w];
+                for (int y = 0; y < h; y++) {
+                    p.photo(k).row(y, rgb);
+                    for (int x = 0; x < w; x++)
+                        for (int c = 0; c < 3; c++)
+                            assertEquals(LinearPhotos.srgbToLinear(((back.getRGB(x, y) >> (16 - 8 * c)) & 0xFF) / 255.0), rgb[3 * x + c], 1e-6,
+                                    "photo " + k + " pixel " + x + "," + y + " channel " + c);
+                }
+            }
+        }
+    }
+
     @Test void a_photo_of_another_size_is_refused_before_decoding() throws Exception {
         Path a = rgb8("a.png", 4, 2, 0), b = rgb8("b.png", 4, 2, 0), c = rgb8("c.png", 5, 2, 0);
         BadInputException e = assertThrows(BadInputException.class, () -> new LinearPhotos(List.of(a, b, c), LinearPhotos.Encoding.SRGB, 0));
