@@ -89,15 +89,17 @@ public final class PhotometricFit {
         java.util.concurrent.atomic.AtomicInteger bandsDone = new java.util.concurrent.atomic.AtomicInteger();
         IntStream.range(0, bands).parallel().forEach(band -> {
             RowFit fit = new RowFit(lights);
-            float[][] rows = new float[k][3 * w], lum = new float[k][w];
+            // the luminance pixel by pixel (photo j of pixel x at x k + j): each pixel's passes read one run of memory
+            float[][] rows = new float[k][3 * w];
+            float[] lum = new float[k * w];
             for (int y = band * h / bands; y < (band + 1) * h / bands; y++) {
                 if (cancelled.getAsBoolean()) return;
                 for (int j = 0; j < k; j++) {
-                    float[] row = rows[j], l = lum[j];
+                    float[] row = rows[j];
                     all[j].row(y, row);
                     for (int x = 0; x < w; x++) {
                         float r = row[3 * x], g = row[3 * x + 1], b = row[3 * x + 2];
-                        l[x] = r >= SATURATED || g >= SATURATED || b >= SATURATED ? -1 : luminance(r, g, b);
+                        lum[x * k + j] = r >= SATURATED || g >= SATURATED || b >= SATURATED ? -1 : luminance(r, g, b);
                     }
                 }
                 fit.fit(rows, lum, w, y * w, excluded, normals, albedo, confidence);

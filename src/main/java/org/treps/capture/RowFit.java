@@ -8,6 +8,8 @@ package org.treps.capture;
 final class RowFit {
     private final int k;
     private final double[] lx, ly, lz;
+    /** Each light's products l lᵀ (xx, xy, xz, yy, yz, zz), six multiplications an observation fewer. */
+    private final double[] xx, xy, xz, yy, yz, zz;
     private final double fullSpread;
     /** Σ l lᵀ over every light: the first pass's matrix wherever no observation is clipped or black. */
     private final double fa, fb, fc, fd, fe, ff;
@@ -18,7 +20,11 @@ final class RowFit {
         lx = new double[k];
         ly = new double[k];
         lz = new double[k];
-        for (int j = 0; j < k; j++) { lx[j] = lights.x(j); ly[j] = lights.y(j); lz[j] = lights.z(j); }
+        xx = new double[k]; xy = new double[k]; xz = new double[k]; yy = new double[k]; yz = new double[k]; zz = new double[k];
+        for (int j = 0; j < k; j++) {
+            lx[j] = lights.x(j); ly[j] = lights.y(j); lz[j] = lights.z(j);
+            xx[j] = lx[j] * lx[j]; xy[j] = lx[j] * ly[j]; xz[j] = lx[j] * lz[j]; yy[j] = ly[j] * ly[j]; yz[j] = ly[j] * lz[j]; zz[j] = lz[j] * lz[j];
+        }
         fullSpread = lights.spread();
         double a = 0, b = 0, c = 0, d = 0, e = 0, f = 0;
         for (int j = 0; j < k; j++) { a += lx[j] * lx[j]; b += lx[j] * ly[j]; c += lx[j] * lz[j]; d += ly[j] * ly[j]; e += ly[j] * lz[j]; f += lz[j] * lz[j]; }
@@ -29,14 +35,15 @@ final class RowFit {
      * Fits row pixels {@code 0..w-1}.
      *
      * @param rgb     per photo, the row in linear RGB
-     * @param lum     per photo, the row's luminance, negative where clipped
+     * @param lum     the row's luminance, photo j of pixel x at {@code x k + j}, negative where clipped
      * @param offset  where the row starts in the maps
      */
-    void fit(float[][] rgb, float[][] lum, int w, int offset, boolean[] excluded, float[] normals, float[] albedo, float[] confidence) {
+    void fit(float[][] rgb, float[] lum, int w, int offset, boolean[] excluded, float[] normals, float[] albedo, float[] confidence) {
         for (int x = 0; x < w; x++) {
             int p = offset + x;
             normals[3 * p] = 0; normals[3 * p + 1] = 0; normals[3 * p + 2] = 1;
             if (excluded != null && excluded[p]) continue;
+            int base = x * k;
             double gx = 0, gy = 0, gz = 0, cond = 0;
             boolean valid = false;
             for (int pass = 0; pass < PhotometricFit.PASSES - 1; pass++) {
@@ -46,19 +53,18 @@ final class RowFit {
                     // the first fit's matrix is every light's less those left out: three products an observation, not nine
                     a = fa; b = fb; c = fc; d = fd; e = fe; f = ff;
                     for (int j = 0; j < k; j++) {
-                        float L = lum[j][x];
-                        double X = lx[j], Y = ly[j], Z = lz[j];
+                        float L = lum[base + j];
                         if (L < 0 || !(L > PhotometricFit.DARK)) {
-                            a -= X * X; b -= X * Y; c -= X * Z; d -= Y * Y; e -= Y * Z; f -= Z * Z;
+                            a -= xx[j]; b -= xy[j]; c -= xz[j]; d -= yy[j]; e -= yz[j]; f -= zz[j];
                         } else {
-                            r0 += L * X; r1 += L * Y; r2 += L * Z;
+                            r0 += L * lx[j]; r1 += L * ly[j]; r2 += L * lz[j];
                         }
                     }
                 }
                 double rho = Math.sqrt(gx * gx + gy * gy + gz * gz);
                 double inv = 1 / (PhotometricFit.SCALE_REL * rho + PhotometricFit.SCALE_ABS), cut = PhotometricFit.cutoff(pass);
                 for (int j = 0; j < k && !first; j++) {
-                    float L = lum[j][x];
+                    float L = lum[base + j];
                     if (L < 0) continue;
                     double wt;
                     {
@@ -67,9 +73,9 @@ final class RowFit {
                         wt = PhotometricFit.tukey((L - pr) * inv, cut);
                         if (wt <= 0) continue;
                     }
-                    double X = lx[j], Y = ly[j], Z = lz[j], wl = wt * L;
-                    a += wt * X * X; b += wt * X * Y; c += wt * X * Z; d += wt * Y * Y; e += wt * Y * Z; f += wt * Z * Z;
-                    r0 += wl * X; r1 += wl * Y; r2 += wl * Z;
+                    double wl = wt * L;
+                    a += wt * xx[j]; b += wt * xy[j]; c += wt * xz[j]; d += wt * yy[j]; e += wt * yz[j]; f += wt * zz[j];
+                    r0 += wl * lx[j]; r1 += wl * ly[j]; r2 += wl * lz[j];
                 }
                 double trace = a + d + f;
                 valid = trace >= 3 && Sym3.solve(a, b, c, d, e, f, r0, r1, r2, 1e-9 * trace * trace * trace, solved) && solved[2] > 0;
@@ -82,7 +88,7 @@ final class RowFit {
             double inv = 1 / (PhotometricFit.SCALE_REL * rho + PhotometricFit.SCALE_ABS), cut = PhotometricFit.cutoff(PhotometricFit.PASSES - 1);
             double ss = 0, sw = 0, sll = 0, sls = 0, sr = 0, sg = 0, sb = 0;
             for (int j = 0; j < k; j++) {
-                float L = lum[j][x];
+                float L = lum[base + j];
                 if (L < 0) continue;
                 double wt, s;
                 if (fitted) {
