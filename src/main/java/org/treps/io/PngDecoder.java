@@ -181,13 +181,31 @@ final class PngDecoder {
                 }
                 case 4 -> {
                     for (int i = 0; i < bpp; i++) raw[row + i] += raw[prev + i];  // paeth(0, b, 0) = b
-                    for (int i = bpp; i < n; i++)
+                    if (bpp == 3) paethRgb(raw, row, prev, n);
+                    else for (int i = bpp; i < n; i++)
                         raw[row + i] += (byte) paeth(raw[row + i - bpp] & 0xFF, raw[prev + i] & 0xFF, raw[prev + i - bpp] & 0xFF);
                 }
                 default -> throw new IllegalArgumentException("filter type " + filter);
             }
         }
         return raw;
+    }
+
+    /**
+     * Paeth on an 8-bit RGB row with the left and upper-left pixels kept in registers: byte by byte, each sample
+     * waited on the store of the one three bytes before (a photo's rows are nearly all Paeth-filtered).
+     */
+    private static void paethRgb(byte[] raw, int row, int prev, int n) {
+        int a0 = raw[row] & 0xFF, a1 = raw[row + 1] & 0xFF, a2 = raw[row + 2] & 0xFF;
+        int c0 = raw[prev] & 0xFF, c1 = raw[prev + 1] & 0xFF, c2 = raw[prev + 2] & 0xFF;
+        for (int i = 3; i + 2 < n; i += 3) {
+            int b0 = raw[prev + i] & 0xFF, b1 = raw[prev + i + 1] & 0xFF, b2 = raw[prev + i + 2] & 0xFF;
+            a0 = (raw[row + i] + paeth(a0, b0, c0)) & 0xFF;
+            a1 = (raw[row + i + 1] + paeth(a1, b1, c1)) & 0xFF;
+            a2 = (raw[row + i + 2] + paeth(a2, b2, c2)) & 0xFF;
+            raw[row + i] = (byte) a0; raw[row + i + 1] = (byte) a1; raw[row + i + 2] = (byte) a2;
+            c0 = b0; c1 = b1; c2 = b2;
+        }
     }
 
     /**
