@@ -120,11 +120,13 @@ final class MainActions {
     void refresh() {
         PaintingTab t = tab();
         boolean open = t != null && t.painting() != null;
-        for (String id : new String[] {"saveChain", "loadChain", "kiosk", "kioskTilt", "importHeight", "importNormal",
+        for (String id : new String[] {"kiosk", "kioskTilt", "importHeight", "importNormal",
                 "viewFlat", "viewGouraud", "viewPhong", "viewBlinnPhong", "viewCookTorrance", "zoomFit", "zoomActual",
-                "presetStandard", "presetSimple", "presetFast", "presetComplex",
                 "previewColour", "previewHeight", "previewNormal", "previewLit"})
             get(id).setEnabled(open);
+        // a capture's tab has no chain: its relief is measured (the tab says so where the filters would be)
+        for (String id : new String[] {"saveChain", "loadChain", "presetStandard", "presetSimple", "presetFast", "presetComplex"})
+            get(id).setEnabled(open && !t.measured());
         boolean maps = open && t.height() != null;
         for (String id : new String[] {"exportHeight8", "exportHeight16"}) get(id).setEnabled(maps);
         get("exportMesh").setEnabled(maps && t.normal() != null);

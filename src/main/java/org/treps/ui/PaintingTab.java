@@ -135,18 +135,29 @@ final class PaintingTab extends JPanel {
         shownNormal = null;
         history.reset(TabState.of(initialChain));
         relight();
-        if (chainPanes == null) {
-            chainPanes = new ChainPanes(history, this::error);
-            filters.removeAll();
-            filters.add(chainPanes, BorderLayout.CENTER);
-            filters.revalidate();
-        }
+        if (chainPanes == null) chainPanes = new ChainPanes(history, this::error);
+        // a capture's relief is measured, not built from strokes: a chain would change nothing, so none is offered
+        filters.removeAll();
+        filters.add(p.measured() != null ? measuredNote(p) : chainPanes, BorderLayout.CENTER);
+        filters.revalidate();
+        filters.repaint();
         showMode(PreviewMode.COLOUR);
         image.zoomToFit();
         status.painting(describe(p, loadMillis));
         status.error(null);
         fireChange();
     }
+
+    private static JLabel measuredNote(Painting p) {
+        JLabel note = new JLabel("<html>Measured from " + p.measured().photos() + " photos: the relief is the capture's,"
+                + " so there is no filter chain to edit.</html>", SwingConstants.CENTER);
+        note.setName("measuredNote");
+        note.setBorder(javax.swing.BorderFactory.createEmptyBorder(8, 8, 8, 8));
+        return note;
+    }
+
+    /** Whether the tab shows a measured surface (a capture), which has no filter chain to edit. */
+    boolean measured() { return painting != null && painting.measured() != null; }
 
     static String describe(Painting p, long loadMillis) {
         String strokes = StarterChains.isStrokePainting(p) ? String.format("%,d strokes", p.strokeCount()) : "plain image";

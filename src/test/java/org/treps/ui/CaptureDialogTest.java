@@ -32,6 +32,12 @@ class CaptureDialogTest extends GuiTestBase {
         assertThat(onEdt(() -> d.status().getText())).contains("relief depth").contains("mm");
         for (String f : List.of("lights_normal_gl.png", "lights_height.png", "lights_albedo.png", "capture.json")) assertThat(out.resolve(f)).exists();
         assertThat(onEdt(() -> main.currentTab().painting().measured().depthMm())).isBetween(2.8, 3.8);
+        // the measured surface has no chain: the tab says so where the filter trees would be, and no chain action is offered
+        window.label("measuredNote").requireVisible();
+        assertThat(window.label("measuredNote").text()).contains("24 photos").contains("no filter chain");
+        assertThat(window.robot().finder().findAll(c -> c instanceof ChainPanes && c.isShowing())).as("chain trees showing").isEmpty();
+        for (String id : List.of("loadChain", "saveChain", "presetStandard"))
+            assertThat(onEdt(() -> main.actions().get(id).isEnabled())).as(id + " on a capture's tab").isFalse();
     }
 
     @Test void a_folder_with_a_sphere_finds_the_lights() throws Exception {
