@@ -158,7 +158,7 @@ public final class PhotometricFit {
     static float luminance(float r, float g, float b) { return 0.2126f * r + 0.7152f * g + 0.0722f * b; }
 
     static double tukey(double e, double c) {
-        double u = e / c;
+        double u = c == 1 ? e : e / c;
         if (u <= -1 || u >= 1) return 0;
         double t = 1 - u * u;
         return t * t;

@@ -62,7 +62,8 @@ final class RowFit {
                     }
                 }
                 double rho = Math.sqrt(gx * gx + gy * gy + gz * gz);
-                double inv = 1 / (PhotometricFit.SCALE_REL * rho + PhotometricFit.SCALE_ABS), cut = PhotometricFit.cutoff(pass);
+                // the residual in units of the cut-off: one division a pass, not one an observation
+                double inv = 1 / ((PhotometricFit.SCALE_REL * rho + PhotometricFit.SCALE_ABS) * PhotometricFit.cutoff(pass));
                 for (int j = 0; j < k && !first; j++) {
                     float L = lum[base + j];
                     if (L < 0) continue;
@@ -70,7 +71,7 @@ final class RowFit {
                     {
                         double pr = gx * lx[j] + gy * ly[j] + gz * lz[j];
                         if (!(rho > 0) || pr < PhotometricFit.MIN_COS * rho) continue;
-                        wt = PhotometricFit.tukey((L - pr) * inv, cut);
+                        wt = PhotometricFit.tukey((L - pr) * inv, 1);
                         if (wt <= 0) continue;
                     }
                     double wl = wt * L;
@@ -85,7 +86,7 @@ final class RowFit {
             // the last pass: albedo per channel and the agreement on the final normal
             double rho = Math.sqrt(gx * gx + gy * gy + gz * gz);
             boolean fitted = valid && rho > 0;
-            double inv = 1 / (PhotometricFit.SCALE_REL * rho + PhotometricFit.SCALE_ABS), cut = PhotometricFit.cutoff(PhotometricFit.PASSES - 1);
+            double inv = 1 / ((PhotometricFit.SCALE_REL * rho + PhotometricFit.SCALE_ABS) * PhotometricFit.cutoff(PhotometricFit.PASSES - 1));
             double ss = 0, sw = 0, sll = 0, sls = 0, sr = 0, sg = 0, sb = 0;
             for (int j = 0; j < k; j++) {
                 float L = lum[base + j];
@@ -94,7 +95,7 @@ final class RowFit {
                 if (fitted) {
                     double pr = gx * lx[j] + gy * ly[j] + gz * lz[j];
                     if (pr < PhotometricFit.MIN_COS * rho) continue;
-                    wt = PhotometricFit.tukey((L - pr) * inv, cut);
+                    wt = PhotometricFit.tukey((L - pr) * inv, 1);
                     if (wt <= 0) continue;
                     s = pr / rho;
                 } else {
