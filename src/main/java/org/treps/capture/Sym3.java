@@ -20,7 +20,7 @@ final class Sym3 {
 
     /**
      * arccos to 2e-8 rad (Abramowitz and Stegun 4.4.46). Java's Math.acos is no intrinsic: it calls the native
-     * StrictMath, whose call alone made it a fifth of a capture's CPU time (one eigenvalue a pixel).
+     * StrictMath, whose call alone made it a quarter of a capture's CPU time (one eigenvalue a pixel).
      */
     static double acos(double x) {
         double ax = Math.abs(x);

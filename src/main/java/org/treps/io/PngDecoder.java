@@ -210,8 +210,8 @@ final class PngDecoder {
 
     /**
      * The Paeth predictor without branches: on photographs the three-way choice is a coin toss for the branch
-     * predictor, and photos saved by PIL or libpng filter nearly every row with Paeth (a capture's 24 photos, a
-     * fifth of its CPU). pa = |p - a| = |b - c| and so on; the masks are -1 where a comparison fails.
+     * predictor, and photos saved by PIL or libpng filter nearly every row with Paeth (a capture's 24 photos: a tenth
+     * of its CPU). pa = |p - a| = |b - c| and so on; the masks are -1 where a comparison fails.
      */
     static int paeth(int a, int b, int c) {
         int pa = Math.abs(b - c), pb = Math.abs(a - c), pc = Math.abs(a + b - c - c);
