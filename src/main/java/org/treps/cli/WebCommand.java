@@ -40,8 +40,9 @@ final class WebCommand implements Callable<Integer> {
     String title;
 
     @Option(names = "--full-horizons",
-            description = "Ship the shadow and occlusion maps at full size even above 512x512 texels (a heavier page; by default "
-                    + "they are shrunk by a whole factor to at most 2^18 texels, which keeps the sample within 8 MB).")
+            description = "Ship the shadow and occlusion maps as the desktop uploads them: 8 bits and full size whatever their weight "
+                    + "(a heavier page; by default each horizon is rounded to 16 levels, which keeps the sample within 8 MB, and "
+                    + "maps above 2^20 texels are shrunk by a whole factor).")
     boolean fullHorizons;
 
     @CommandLine.Spec CommandLine.Model.CommandSpec spec;

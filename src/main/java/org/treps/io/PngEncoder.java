@@ -50,6 +50,14 @@ public final class PngEncoder {
 
     /** Writes {@code pixels} with {@code text} as tEXt entries (keyword → Latin-1 value), in order. */
     public static void write(Pixels pixels, Map<String, String> text, OutputStream out) throws IOException {
+        write(pixels, text, out, false);
+    }
+
+    /**
+     * As {@link #write(Pixels, Map, OutputStream)}; {@code smallest} trades time for bytes, for a file that travels
+     * (a web page's maps): zlib level 9 with LZ77 matching on every band.
+     */
+    public static void write(Pixels pixels, Map<String, String> text, OutputStream out, boolean smallest) throws IOException {
         out.write(new byte[] {(byte) 0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'});
         byte[] ihdr = new byte[13];
         putInt(ihdr, 0, pixels.width());
@@ -68,7 +76,7 @@ public final class PngEncoder {
         int bands = (pixels.height() + rowsPerBand - 1) / rowsPerBand;
         Band[] done = new Band[bands];
         IntStream.range(0, bands).parallel().forEach(b -> done[b] = band(pixels, b * rowsPerBand,
-                Math.min(pixels.height(), (b + 1) * rowsPerBand), b == bands - 1));
+                Math.min(pixels.height(), (b + 1) * rowsPerBand), b == bands - 1, smallest));
         out.write(chunkHeader(2, "IDAT"));
         byte[] zlibHeader = {0x78, (byte) 0x9C};
         CRC32 crc = new CRC32();
@@ -97,7 +105,7 @@ public final class PngEncoder {
     /** One band's compressed bytes (in pieces), and the Adler-32 and length of its filtered rows. */
     private record Band(List<byte[]> deflated, long adler, long length) {}
 
-    private static Band band(Pixels p, int y0, int y1, boolean last) {
+    private static Band band(Pixels p, int y0, int y1, boolean last, boolean smallest) {
         int rowBytes = p.rowBytes(), bpp = p.bytesPerPixel();
         byte[] filtered = new byte[(y1 - y0) * (1 + rowBytes)];
         byte[] s = p.samples();
@@ -111,8 +119,8 @@ public final class PngEncoder {
         }
         Adler32 adler = new Adler32();
         adler.update(filtered);
-        Deflater deflater = new Deflater(LEVEL, true);
-        if (zeros < filtered.length * LZ_ZERO_SHARE) deflater.setStrategy(Deflater.HUFFMAN_ONLY);
+        Deflater deflater = new Deflater(smallest ? Deflater.BEST_COMPRESSION : LEVEL, true);
+        if (!smallest && zeros < filtered.length * LZ_ZERO_SHARE) deflater.setStrategy(Deflater.HUFFMAN_ONLY);
         List<byte[]> out = new ArrayList<>();
         try {
             deflater.setInput(filtered);

@@ -22,10 +22,30 @@ import org.treps.render.TextureFit;
 final class WebMaps {
     /**
      * The horizon maps (8 bytes a texel that deflate hardly shrinks: 2.5 MB each for the 1024x768 sample) go at full
-     * size up to this many texels, else shrunk by a whole factor to fit it, so the sample's folder stays within 8 MB.
-     * The shaders sample them by texture coordinate, so any size serves; the shadows' edges soften by the factor.
+     * size up to this many texels, else shrunk by a whole factor to fit it. The shaders sample them by texture
+     * coordinate, so any size serves; the shadows' edges soften by the factor. Above the sample's 786,432 texels.
      */
-    static final int HORIZON_TEXELS = 1 << 18;
+    static final int HORIZON_TEXELS = 1 << 20;
+
+    /**
+     * Up to this many texels the horizon maps go as the desktop's, 8 bits (the page is light anyway); above it each
+     * horizon byte (the square root of the horizon's elevation sine) is rounded to {@link #HORIZON_LEVELS} levels.
+     */
+    static final int EXACT_HORIZON_TEXELS = 1 << 18;
+
+    /**
+     * 16 levels (0, 17, ..., 255) deflate the sample's two maps to 2.2 MB instead of 4.9 MB, and its page then differs
+     * from OSMesa by 0.38 levels on average, 1.4 % of pixels more than 8 apart, under a low light (0.44 and 1.6 % in
+     * raking mode), where halving the maps instead cost 2.09 levels and 5.3 % (docs/web.md, Limits). Rounding keeps 0
+     * (open sky) and 255 exact, so no shader changes. On the 96x72 blobs of WebPageReliefTest, two lights with a wide
+     * light came to 2.01 % at 16 levels (1.5 % at 8 bits): one reason small canvases keep their 8 bits.
+     */
+    static final int HORIZON_LEVELS = 16;
+
+    /** The levels a {@code w x h} canvas's horizon bytes are rounded to: 256 (unchanged) up to {@link #EXACT_HORIZON_TEXELS}. */
+    static int horizonLevels(int w, int h) {
+        return (long) w * h <= EXACT_HORIZON_TEXELS ? 256 : HORIZON_LEVELS;
+    }
 
     private WebMaps() {}
 
@@ -48,10 +68,11 @@ final class WebMaps {
         } else {
             maps.put("normal", png(w, h, 4, relief.normalsWithHeight(scene.normals())));
             int f = scene.fullHorizons() ? 1 : horizonFactor(w, h);
+            int levels = scene.fullHorizons() ? 256 : horizonLevels(w, h);
             RgbaImage low = TextureFit.shrink(new RgbaImage(w, h, relief.horizons().lowAzimuths()), f);
             RgbaImage high = TextureFit.shrink(new RgbaImage(w, h, relief.horizons().highAzimuths()), f);
-            maps.put("horizonLow", png(low.width(), low.height(), 4, rgba(low.pixels())));
-            maps.put("horizonHigh", png(high.width(), high.height(), 4, rgba(high.pixels())));
+            maps.put("horizonLow", png(low.width(), low.height(), 4, quantised(rgba(low.pixels()), levels)));
+            maps.put("horizonHigh", png(high.width(), high.height(), 4, quantised(rgba(high.pixels()), levels)));
         }
         return maps;
     }
@@ -80,10 +101,21 @@ final class WebMaps {
         return out;
     }
 
+    /** Each byte rounded to the nearest of {@code levels} evenly spaced values from 0 to 255 (256: unchanged). */
+    static byte[] quantised(byte[] bytes, int levels) {
+        if (levels >= 256) return bytes;
+        byte[] table = new byte[256];
+        for (int v = 0; v < 256; v++)
+            table[v] = (byte) Math.round(Math.round(v * (levels - 1) / 255.0) * 255.0 / (levels - 1));
+        byte[] out = new byte[bytes.length];
+        for (int i = 0; i < bytes.length; i++) out[i] = table[bytes[i] & 0xff];
+        return out;
+    }
+
     private static String png(int w, int h, int channels, byte[] samples) {
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         try {
-            PngEncoder.write(new PngEncoder.Pixels(w, h, channels, 1, samples), Map.of(), out);
+            PngEncoder.write(new PngEncoder.Pixels(w, h, channels, 1, samples), Map.of(), out, true);
         } catch (IOException e) {
             throw new UncheckedIOException(e);
         }

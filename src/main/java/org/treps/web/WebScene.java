@@ -22,7 +22,8 @@ import org.treps.render.Varnish;
  *
  * @param relief the baked height field, or null (the page then draws no shadows, occlusion or parallax)
  * @param reliefSettings the shadows, occlusion, light size and eye the page opens with (ignored without {@code relief})
- * @param fullHorizons whether the horizon maps go at full size whatever their weight (else {@link WebMaps#horizonFactor})
+ * @param fullHorizons whether the horizon maps go as the desktop's, 8 bits at full size whatever their weight (else rounded to
+ *     {@link WebMaps#HORIZON_LEVELS} levels and fitted by {@link WebMaps#horizonFactor})
  */
 public record WebScene(String title, RgbaImage colour, NormalMap normals, ReliefMaps relief,
                        Shading shading, Lighting lighting, Relief reliefSettings, boolean fullHorizons) {
