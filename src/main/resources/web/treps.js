@@ -126,10 +126,9 @@
     return;
   }
   var maxTexture = gl.getParameter(gl.MAX_TEXTURE_SIZE);
-  // a canvas longer than the browser's textures is shrunk by a whole factor, as the OSMesa host does
-  var shrink = Math.max(1, Math.ceil(Math.max(W, H) / maxTexture));
-  // the size of the textures drawn now: the preview's first on a large canvas, then the full maps'
-  var TW = W, TH = H;
+  // a map longer than the browser's textures is shrunk by a whole factor, as the OSMesa host does (tiles are at most
+  // 8192 a side, WebMaps; most browsers take that)
+  function shrinkFor(w, h) { return Math.max(1, Math.ceil(Math.max(w, h) / maxTexture)); }
 
   function compile(type, source, name) {
     var s = gl.createShader(type);
@@ -191,7 +190,8 @@
     gl.vertexAttribPointer(loc, 2, gl.FLOAT, false, 0, 0);
   });
 
-  var textures = {}, level = '';
+  // the parts drawn now, each a quad with its own textures: one for the whole canvas, or the tiles of a long one
+  var parts = [], level = '';
   function base64Blob(dataUrl) {
     var b64 = dataUrl.slice(dataUrl.indexOf(',') + 1), bin = atob(b64), bytes = new Uint8Array(bin.length);
     for (var i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
@@ -199,9 +199,9 @@
   }
 
   // decoded with premultiplication and colour conversion off: the heights in alpha and the normals arrive as written
-  function loadTexture(maps, name, unit, into, fit) {
-    var options = { premultiplyAlpha: 'none', colorSpaceConversion: 'none' };
-    if (fit > 1) { options.resizeWidth = Math.floor(W / fit); options.resizeHeight = Math.floor(H / fit); options.resizeQuality = 'medium'; }
+  function loadTexture(maps, name, unit, into, w, h) {
+    var options = { premultiplyAlpha: 'none', colorSpaceConversion: 'none' }, fit = shrinkFor(w, h);
+    if (fit > 1) { options.resizeWidth = Math.floor(w / fit); options.resizeHeight = Math.floor(h / fit); options.resizeQuality = 'medium'; }
     return createImageBitmap(base64Blob(maps[name]), options).then(function (bitmap) {
       var t = gl.createTexture();
       gl.activeTexture(gl.TEXTURE0 + unit);
@@ -217,15 +217,23 @@
     });
   }
 
-  // One set of maps (the preview's or the full ones), swapped in whole once every texture is on the GPU.
-  function loadLevel(maps, name, fit) {
-    var next = {}, loads = [loadTexture(maps, 'colour', 0, next, fit), loadTexture(maps, 'normal', 1, next, fit)];
-    if (RELIEF) loads.push(loadTexture(maps, 'horizonLow', 2, next, fit), loadTexture(maps, 'horizonHigh', 3, next, fit));
-    return Promise.all(loads).then(function () {
-      Object.keys(textures).forEach(function (k) { gl.deleteTexture(textures[k].texture); });
-      textures = next;
-      TW = next.colour.width;
-      TH = next.colour.height;
+  // One part's textures; x, y, width, height: its extent in canvas texels, inner: the texels it draws
+  function loadPart(maps, x, y, width, height, inner) {
+    var part = { x: x, y: y, width: width, height: height, inner: inner, textures: {} };
+    var loads = [loadTexture(maps, 'colour', 0, part.textures, width, height), loadTexture(maps, 'normal', 1, part.textures, width, height)];
+    if (RELIEF) loads.push(loadTexture(maps, 'horizonLow', 2, part.textures, width, height), loadTexture(maps, 'horizonHigh', 3, part.textures, width, height));
+    return Promise.all(loads).then(function () { return part; });
+  }
+
+  // One set of maps (the preview's, the full ones or their tiles), swapped in whole once every texture is on the GPU.
+  function loadLevel(maps, name) {
+    var loads = maps.tiles ? maps.tiles.map(function (t) { return loadPart(t.maps, t.x, t.y, t.width, t.height, t.inner); })
+                           : [loadPart(maps, 0, 0, W, H, [0, 0, W, H])];
+    return Promise.all(loads).then(function (next) {
+      parts.forEach(function (part) {
+        Object.keys(part.textures).forEach(function (k) { gl.deleteTexture(part.textures[k].texture); });
+      });
+      parts = next;
       level = name;
       canvas.dataset.level = name;
     });
@@ -249,9 +257,21 @@
     return { bw: bw, bh: bh, sx: W * fit / bw, sy: H * fit / bh, pixelsPerTexel: fit };
   }
 
-  function modelViewProjection(g) {
+  // the quad's corners (0..1) onto the part's extent in the canvas, then into the view
+  function modelViewProjection(g, part) {
     var cx = 0.5 + state.pan[0], cy = 0.5 + state.pan[1];
-    return new Float32Array([2 * g.sx, 0, 0, 0, 0, -2 * g.sy, 0, 0, 0, 0, 1, 0, -2 * g.sx * cx, 2 * g.sy * cy, 0, 1]);
+    var a = part.x / W, b = part.width / W, c = part.y / H, d = part.height / H;
+    return new Float32Array([2 * g.sx * b, 0, 0, 0, 0, -2 * g.sy * d, 0, 0, 0, 0, 1, 0, 2 * g.sx * (a - cx), 2 * g.sy * (cy - c), 0, 1]);
+  }
+
+  // The part's inner texels in drawing-buffer pixels (y up), for the scissor: neighbouring tiles round their common
+  // edge alike, so they meet with no gap and no overlap.
+  function scissorBox(g, part) {
+    var cx = 0.5 + state.pan[0], cy = 0.5 + state.pan[1];
+    function px(u) { return Math.round((g.sx * (u - cx) + 0.5) * g.bw); }
+    function py(v) { return Math.round((g.sy * (cy - v) + 0.5) * g.bh); }
+    var x0 = px(part.inner[0] / W), x1 = px(part.inner[2] / W), y0 = py(part.inner[3] / H), y1 = py(part.inner[1] / H);
+    return [x0, y0, Math.max(0, x1 - x0), Math.max(0, y1 - y0)];
   }
 
   // the canvas point (canvas units, y down) under a client position
@@ -286,24 +306,36 @@
     else if (kind === '3fv') gl.uniform3fv(loc, value);
   }
 
-  function setUniforms(u, g) {
-    gl.uniformMatrix4fv(u.trepsModelViewProjection, false, modelViewProjection(g));
+  // A tile is lit in its own space: the canvas's shading space (canvas widths, y up) moved to the tile's corner and
+  // scaled by its width, which the shaders take as the whole canvas; directions and the ratios of distances that
+  // the lighting uses are unchanged by that, so the shared shaders light a tile as the canvas.
+  function partSpace(part) {
+    var k = W / part.width, ox = part.x / W, oy = (H - part.y - part.height) / W;
+    return { scale: k, point: function (p) { return [(p[0] - ox) * k, (p[1] - oy) * k, p[2] * k]; } };
+  }
+
+  function setUniforms(u, g, part) {
+    var ps = partSpace(part), TW = part.textures.colour.width, TH = part.textures.colour.height;
+    gl.uniformMatrix4fv(u.trepsModelViewProjection, false, modelViewProjection(g, part));
     set(u, 'colourMap', '1i', 0);
     set(u, 'normalMap', '1i', 1);
     set(u, 'horizonLow', '1i', 2);
     set(u, 'horizonHigh', '1i', 3);
     set(u, 'bumpStrength', '1f', state.bump);
-    set(u, 'aspect', '1f', ASPECT);
-    var eye = RELIEF && state.eye ? space(state.eye[0], state.eye[1], state.eye[2]) : null;
+    set(u, 'aspect', '1f', part.height / part.width);
+    var eye = RELIEF && state.eye ? ps.point(space(state.eye[0], state.eye[1], state.eye[2])) : null;
+    var lights = shadedLights();
     if (RELIEF) {
-      set(u, 'depth', '1f', RELIEF.depth);
-      set(u, 'lightSize', '1f', RELIEF.lightSize);
+      set(u, 'depth', '1f', RELIEF.depth * ps.scale);
+      // a point light's penumbra is its size over its distance, both scaled; a light at infinity's is its size alone
+      // (several lights share the one size: an extra light at infinity beside a point light gets a tile's scale wrong)
+      set(u, 'lightSize', '1f', RELIEF.lightSize * (lights[0].directional ? 1 : ps.scale));
       set(u, 'texels', '2f', [TW, TH]);
       if (eye) set(u, 'eyePos', '3f', eye);
     }
-    var lights = shadedLights(), pos = [], col = [], inf = [];
+    var pos = [], col = [], inf = [];
     lights.forEach(function (l) {
-      var p = l.directional ? [l.x, l.y, l.z] : space(l.x, l.y, l.z);
+      var p = l.directional ? [l.x, l.y, l.z] : ps.point(space(l.x, l.y, l.z));
       if (l.directional) { var n = Math.hypot(p[0], p[1], p[2]); p = [p[0] / n, p[1] / n, p[2] / n]; }
       pos.push(p[0], p[1], p[2]);
       col.push(l.colour[0], l.colour[1], l.colour[2]);
@@ -314,9 +346,9 @@
     set(u, 'lightColour', '3fv', col);
     set(u, 'lightAtInfinity', '3fv', inf);
     set(u, 'ambient', '1f', SCENE.ambient);
-    set(u, 'attenuationRadius', '1f', SCENE.attenuationRadius);
+    set(u, 'attenuationRadius', '1f', SCENE.attenuationRadius * ps.scale);
     // with a parallax eye the highlights are seen from that eye too, as on the desktop
-    set(u, 'viewerPos', '3f', eye || space(SCENE.viewer[0], SCENE.viewer[1], SCENE.viewer[2]));
+    set(u, 'viewerPos', '3f', eye || ps.point(space(SCENE.viewer[0], SCENE.viewer[1], SCENE.viewer[2])));
     set(u, 'seDiffuse', '1f', state.seDiffuse);
     set(u, 'seSpecular', '1f', state.seSpecular);
     set(u, 'seExponent', '1f', state.seExponent);
@@ -345,23 +377,30 @@
   function draw() {
     resize();
     var g = layout(), p = program(state.shader, defines(state));
-    Object.keys(textures).forEach(function (name) {
-      var t = textures[name];
-      // one pixel per texel: sample the texel itself (as the OSMesa host does at the texture's size), else bilinear;
-      // the horizon maps may be smaller than the others (WebMaps), and are then always interpolated
-      var filter = Math.abs(g.pixelsPerTexel * W / t.width - 1) < 1e-9 ? gl.NEAREST : gl.LINEAR;
-      gl.activeTexture(gl.TEXTURE0 + t.unit);
-      gl.bindTexture(gl.TEXTURE_2D, t.texture);
-      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, filter);
-      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, filter);
-    });
     gl.viewport(0, 0, g.bw, g.bh);
+    gl.disable(gl.SCISSOR_TEST);
     gl.clearColor(0.086, 0.086, 0.086, 1);
     gl.clear(gl.COLOR_BUFFER_BIT);
     gl.useProgram(p.program);
-    setUniforms(p.uniforms, g);
     gl.bindVertexArray(vao);
-    gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
+    // a tile draws only its inner texels: its margins are there for the taps around its edge texels
+    if (parts.length > 1) gl.enable(gl.SCISSOR_TEST);
+    parts.forEach(function (part) {
+      Object.keys(part.textures).forEach(function (name) {
+        var t = part.textures[name];
+        // one pixel per texel: sample the texel itself (as the OSMesa host does at the texture's size), else bilinear;
+        // the horizon maps may be smaller than the others (WebMaps), and are then always interpolated
+        var filter = Math.abs(g.pixelsPerTexel * part.width / t.width - 1) < 1e-9 ? gl.NEAREST : gl.LINEAR;
+        gl.activeTexture(gl.TEXTURE0 + t.unit);
+        gl.bindTexture(gl.TEXTURE_2D, t.texture);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, filter);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, filter);
+      });
+      if (parts.length > 1) { var box = scissorBox(g, part); gl.scissor(box[0], box[1], box[2], box[3]); }
+      setUniforms(p.uniforms, g, part);
+      gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
+    });
+    gl.disable(gl.SCISSOR_TEST);
     frames++;
     // performance.now() counts from the navigation's start: the first lit frame's time, for docs/performance.md
     if (frames === 1) {
@@ -624,14 +663,14 @@
   var started = performance.now();
   applyView(location.hash);
   // a large canvas shows its preview (a mip level of at most 512 texels a side) first, then the full maps
-  var first = PREVIEW ? loadLevel(PREVIEW.maps, 'preview', 1).then(function () {
+  var first = PREVIEW ? loadLevel(PREVIEW.maps, 'preview').then(function () {
     ready = true;
     changed();
     // let that frame be drawn and shown before maps.js's parse takes the main thread
     return new Promise(function (resolve) { requestAnimationFrame(function () { setTimeout(resolve, 0); }); });
   }) : Promise.resolve();
   first.then(function () { return loadScript('maps.js'); })
-    .then(function () { return loadLevel(window.TREPS_MAPS, 'full', shrink); })
+    .then(function () { return loadLevel(window.TREPS_MAPS, 'full'); })
     .then(function () {
       ready = true;
       canvas.dataset.loadMs = String(Math.round(performance.now() - started));

@@ -65,8 +65,8 @@ final class WebCommand implements Callable<Integer> {
         WebScene scene = new WebScene(title != null ? title : maps.title(), surface.colour(), surface.normals(), reliefMaps, shading, lighting, relief.relief(at), fullHorizons);
         WebExport.Report report = WebExport.write(out, scene, surface.inputs().toArray());
         PrintWriter o = spec.commandLine().getOut();
-        if (report.shrunk() > 1)
-            spec.commandLine().getErr().println("treps: the maps were shrunk by " + report.shrunk() + " to fit WebGL's " + WebScene.MAX_SIDE + " texel textures");
+        if (report.tiles() > 1)
+            spec.commandLine().getErr().println("treps: the maps were split into " + report.tiles() + " tiles to fit WebGL's " + WebScene.MAX_SIDE + " texel textures");
         o.println(String.format(Locale.ROOT, "wrote %s (%d files, %.1f MB): open %s", report.folder(), report.files().size(),
                 report.bytes() / 1e6, report.folder().resolve("index.html")));
         o.flush();

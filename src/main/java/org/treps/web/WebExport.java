@@ -33,8 +33,8 @@ public final class WebExport {
 
     private WebExport() {}
 
-    /** What was written: the folder, its files in {@link #FILES} order, their bytes, and the factor the maps shrank by (1: none). */
-    public record Report(Path folder, List<Path> files, long bytes, int shrunk) {}
+    /** What was written: the folder, its files in {@link #FILES} order, their bytes, and how many tiles the maps were split into (1: none). */
+    public record Report(Path folder, List<Path> files, long bytes, int tiles) {}
 
     /**
      * Writes {@code scene}'s page into {@code folder}; refuses when {@code folder} is one of {@code inputs}, holds one,
@@ -42,8 +42,8 @@ public final class WebExport {
      */
     public static Report write(Path folder, WebScene whole, Path... inputs) {
         refuseStrangers(folder);
-        WebScene scene = whole.fitted();
-        Map<String, String> maps = WebMaps.of(scene);
+        WebScene scene = whole;
+        Map<String, Object> maps = WebMaps.of(scene);
         WebScene preview = scene.preview();
         String previewJs = preview == null ? "null" : Json.write(Json.object("width", preview.colour().width(), "height", preview.colour().height(),
                 "maps", WebMaps.of(preview))).trim();
@@ -73,7 +73,7 @@ public final class WebExport {
                 throw new UncheckedIOException(e);
             }
         }
-        return new Report(folder, files, bytes, whole.shrinkFactor());
+        return new Report(folder, files, bytes, WebMaps.tileCount(scene.colour().width()) * WebMaps.tileCount(scene.colour().height()));
     }
 
     private static void refuseStrangers(Path folder) {

@@ -4,8 +4,11 @@ import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.util.Base64;
+import java.util.ArrayList;
 import java.util.LinkedHashMap;
+import java.util.List;
 import java.util.Map;
+import org.treps.io.Json;
 import org.treps.io.PngEncoder;
 import org.treps.model.RgbaImage;
 import org.treps.render.NormalTexture;
@@ -56,25 +59,81 @@ final class WebMaps {
         return f;
     }
 
-    /** Name to data URL: colour, normal (with the height in alpha when there is a relief), horizonLow, horizonHigh. */
-    static Map<String, String> of(WebScene scene) {
+    /**
+     * Texels each tile's textures reach beyond the part of the canvas it draws, so that the taps around a texel
+     * (varnish blur, unsharp mask, the parallax march) read the neighbour tile's texels rather than a clamped edge.
+     */
+    static final int TILE_MARGIN = 32;
+
+    /**
+     * The maps as the page reads them: for a canvas within {@link WebScene#MAX_SIDE}, name to data URL (colour, normal
+     * with the height in alpha when there is a relief, horizonLow, horizonHigh); for a longer one, {@code tiles}: a list
+     * of tiles of at most that side, each with its extent in canvas texels ({@code x, y, width, height}, margin
+     * included), the part it draws ({@code inner}: x0, y0, x1, y1) and its own maps.
+     */
+    static Map<String, Object> of(WebScene scene) {
+        int w = scene.colour().width(), h = scene.colour().height();
+        int levels = scene.fullHorizons() ? 256 : horizonLevels(w, h), f = scene.fullHorizons() ? 1 : horizonFactor(w, h);
+        if (Math.max(w, h) <= WebScene.MAX_SIDE) return new LinkedHashMap<>(maps(scene, 0, 0, w, h, levels, f));
+        List<Object> tiles = new ArrayList<>();
+        int[] xs = cuts(w), ys = cuts(h);
+        for (int ty = 0; ty + 1 < ys.length; ty++)
+            for (int tx = 0; tx + 1 < xs.length; tx++) {
+                int x0 = Math.max(0, xs[tx] - TILE_MARGIN), x1 = Math.min(w, xs[tx + 1] + TILE_MARGIN);
+                int y0 = Math.max(0, ys[ty] - TILE_MARGIN), y1 = Math.min(h, ys[ty + 1] + TILE_MARGIN);
+                Map<String, Object> tile = Json.object("x", x0, "y", y0, "width", x1 - x0, "height", y1 - y0,
+                        "inner", List.of(xs[tx], ys[ty], xs[tx + 1], ys[ty + 1]));
+                tile.put("maps", maps(scene, x0, y0, x1, y1, levels, f));
+                tiles.add(tile);
+            }
+        return Json.object("tiles", tiles);
+    }
+
+    /** How many tiles a side of {@code n} texels splits into, so each with its margins fits {@link WebScene#MAX_SIDE}. */
+    static int tileCount(int n) {
+        return n <= WebScene.MAX_SIDE ? 1 : (n + WebScene.MAX_SIDE - 2 * TILE_MARGIN - 1) / (WebScene.MAX_SIDE - 2 * TILE_MARGIN);
+    }
+
+    /** The tiles' inner boundaries along a side of {@code n} texels: 0, ..., n, as even as whole texels allow. */
+    private static int[] cuts(int n) {
+        int k = tileCount(n);
+        int[] c = new int[k + 1];
+        for (int i = 0; i <= k; i++) c[i] = (int) Math.round((double) i * n / k);
+        return c;
+    }
+
+    /** The maps of the canvas's texels [x0, x1) x [y0, y1), as name to data URL. */
+    private static Map<String, String> maps(WebScene scene, int x0, int y0, int x1, int y1, int levels, int f) {
         Map<String, String> maps = new LinkedHashMap<>();
         RgbaImage c = scene.colour();
-        int w = c.width(), h = c.height();
-        maps.put("colour", png(w, h, 3, rgb(c)));
+        int w = c.width(), cw = x1 - x0, ch = y1 - y0;
+        maps.put("colour", png(cw, ch, 3, crop(rgb(c), w, 3, x0, y0, x1, y1)));
         ReliefMaps relief = scene.relief();
         if (relief == null) {
-            maps.put("normal", png(w, h, 3, NormalTexture.encode(scene.normals(), 1.0)));
+            maps.put("normal", png(cw, ch, 3, crop(NormalTexture.encode(scene.normals(), 1.0), w, 3, x0, y0, x1, y1)));
         } else {
-            maps.put("normal", png(w, h, 4, relief.normalsWithHeight(scene.normals())));
-            int f = scene.fullHorizons() ? 1 : horizonFactor(w, h);
-            int levels = scene.fullHorizons() ? 256 : horizonLevels(w, h);
-            RgbaImage low = TextureFit.shrink(new RgbaImage(w, h, relief.horizons().lowAzimuths()), f);
-            RgbaImage high = TextureFit.shrink(new RgbaImage(w, h, relief.horizons().highAzimuths()), f);
+            maps.put("normal", png(cw, ch, 4, crop(relief.normalsWithHeight(scene.normals()), w, 4, x0, y0, x1, y1)));
+            RgbaImage low = TextureFit.shrink(crop(relief.horizons().lowAzimuths(), w, x0, y0, x1, y1), f);
+            RgbaImage high = TextureFit.shrink(crop(relief.horizons().highAzimuths(), w, x0, y0, x1, y1), f);
             maps.put("horizonLow", png(low.width(), low.height(), 4, quantised(rgba(low.pixels()), levels)));
             maps.put("horizonHigh", png(high.width(), high.height(), 4, quantised(rgba(high.pixels()), levels)));
         }
         return maps;
+    }
+
+    private static byte[] crop(byte[] samples, int w, int channels, int x0, int y0, int x1, int y1) {
+        if (x0 == 0 && y0 == 0 && (long) x1 * y1 * channels == samples.length) return samples;
+        int rowBytes = (x1 - x0) * channels;
+        byte[] out = new byte[rowBytes * (y1 - y0)];
+        for (int y = y0; y < y1; y++) System.arraycopy(samples, (y * w + x0) * channels, out, (y - y0) * rowBytes, rowBytes);
+        return out;
+    }
+
+    private static RgbaImage crop(int[] argb, int w, int x0, int y0, int x1, int y1) {
+        int cw = x1 - x0;
+        int[] out = new int[cw * (y1 - y0)];
+        for (int y = y0; y < y1; y++) System.arraycopy(argb, y * w + x0, out, (y - y0) * cw, cw);
+        return new RgbaImage(cw, y1 - y0, out);
     }
 
     private static byte[] rgb(RgbaImage image) {

@@ -27,7 +27,7 @@ import org.treps.render.Varnish;
  */
 public record WebScene(String title, RgbaImage colour, NormalMap normals, ReliefMaps relief,
                        Shading shading, Lighting lighting, Relief reliefSettings, boolean fullHorizons) {
-    /** The longest texture side every WebGL 2 browser takes (SwiftShader's limit, the lowest met): longer canvases are shrunk. */
+    /** The longest texture side every WebGL 2 browser takes (SwiftShader's limit, the lowest met): longer canvases are tiled (WebMaps). */
     public static final int MAX_SIDE = 8192;
 
     public WebScene {
@@ -61,17 +61,6 @@ public record WebScene(String title, RgbaImage colour, NormalMap normals, Relief
     WebScene preview() {
         if (Math.max(colour.width(), colour.height()) <= PREVIEW_ABOVE) return null;
         int f = TextureFit.factor(colour.width(), colour.height(), PREVIEW_SIDE);
-        return new WebScene(title, TextureFit.shrink(colour, f), TextureFit.shrink(normals, f), relief == null ? null : relief.shrink(f),
-                shading, lighting, reliefSettings, fullHorizons);
-    }
-
-    /** The whole factor the maps shrink by at export so that no side exceeds {@link #MAX_SIDE}; 1 for most paintings. */
-    public int shrinkFactor() { return TextureFit.factor(colour.width(), colour.height(), MAX_SIDE); }
-
-    /** This scene with every map shrunk by {@link #shrinkFactor()} (box filter; the relief keeps its size in canvas widths). */
-    WebScene fitted() {
-        int f = shrinkFactor();
-        if (f == 1) return this;
         return new WebScene(title, TextureFit.shrink(colour, f), TextureFit.shrink(normals, f), relief == null ? null : relief.shrink(f),
                 shading, lighting, reliefSettings, fullHorizons);
     }
