@@ -20,10 +20,10 @@ import org.treps.web.WebScene;
  * A canvas longer than WebGL's 8192-texel textures goes as tiles at full resolution, each lit in its own space by
  * the shared shaders: zoomed to one pixel per texel over the seam, the page matches the CPU reference of the whole
  * canvas, and the seam's columns alone match it too (a seam would be too thin for the whole window's tolerance).
- * The painting is long and low (9000x100), so the test stays cheap.
+ * The painting is long and low (9000x48), so the test stays cheap.
  */
 class WebPageTilesTest {
-    static final int W = 9000, H = 100, VIEW = 1000;
+    static final int W = 9000, H = 48, VIEW = 1000;
     static final double DEPTH = 8;
 
     @TempDir static Path dir;
@@ -39,8 +39,8 @@ class WebPageTilesTest {
         heights = ReliefScenes.blobs(W, H, 7, 300);
         // a dome across the seam, so that the taps about its texels (varnish, parallax) reach into the other tile
         for (int y = 0; y < H; y++)
-            for (int x = W / 2 - 40; x < W / 2 + 40; x++) {
-                double r2 = (Math.pow(x + 0.5 - W / 2.0, 2) + Math.pow(y + 0.5 - H / 2.0, 2)) / (36.0 * 36.0);
+            for (int x = W / 2 - 24; x < W / 2 + 24; x++) {
+                double r2 = (Math.pow(x + 0.5 - W / 2.0, 2) + Math.pow(y + 0.5 - H / 2.0, 2)) / (22.0 * 22.0);
                 if (r2 < 1) heights.set(x, y, (float) Math.max(heights.get(x, y), 1 - r2));
             }
         normals = ReliefScenes.normals(heights, DEPTH);
@@ -59,11 +59,14 @@ class WebPageTilesTest {
     @Test void aCanvasLongerThanATextureIsDrawnAsFullResolutionTilesThatMeetWithoutASeam() throws Exception {
         assertThat(report.tiles()).as("9000 texels split in two").isEqualTo(2);
         assertThat(Files.readString(page.resolve("maps.js"))).contains("\"tiles\"");
-        // a light low over the seam, a little to its right: positions, distances and shadows all cross it
-        String[] views = {"light=0.52,0.5,0.02", "light=0.52,0.5,0.02&varnish=0.6&eye=0.46,0.5,0.08"};
-        Lighting[] lightings = {Lighting.defaults().withLight(Light.white(0.52, 0.5, 0.02)),
-                Lighting.defaults().withLight(Light.white(0.52, 0.5, 0.02)).withVarnish(new Varnish(0.6, Varnish.DEFAULT_ROUGHNESS, Varnish.DEFAULT_BLUR_TEXELS))};
-        Relief[] reliefs = {Relief.DEFAULT, Relief.DEFAULT.withEye(new Relief.Eye(0.46, 0.5, 0.08))};
+        // a light low over the seam, a little to its right: positions, distances and shadows all cross it; the varnish's
+        // blur, the parallax march and the unsharp mask's taps reach across it
+        String[] views = {"light=0.52,0.5,0.02", "light=0.52,0.5,0.02&varnish=0.6&eye=0.46,0.5,0.3",
+                "light=0.52,0.5,0.02&mode=unsharp&unsharp-radius=8"};
+        Lighting low = Lighting.defaults().withLight(Light.white(0.52, 0.5, 0.02));
+        Lighting[] lightings = {low, low.withVarnish(new Varnish(0.6, Varnish.DEFAULT_ROUGHNESS, Varnish.DEFAULT_BLUR_TEXELS)),
+                low.withMode(RenderMode.DEFAULT.withKind(RenderMode.Kind.UNSHARP).withUnsharp(RenderMode.DEFAULT.unsharpGain(), 8))};
+        Relief[] reliefs = {Relief.DEFAULT, Relief.DEFAULT.withEye(new Relief.Eye(0.46, 0.5, 0.3)), Relief.DEFAULT};
         List<java.util.Map<String, Object>> steps = new java.util.ArrayList<>();
         for (String v : views) {
             // zoom 9: the 1000-pixel view shows 1000 texels, one pixel each, about the canvas centre (the seam, 4500)
@@ -78,7 +81,7 @@ class WebPageTilesTest {
             RgbaImage frame = p.image(2 * i + 1);
             String name = "web-tiles-" + i;
             ReliefRenderingTest.assertClose(name, expected, frame);
-            ReliefRenderingTest.assertClose(name + "-seam", crop(expected, VIEW / 2 - 6, VIEW / 2 + 6), crop(frame, VIEW / 2 - 6, VIEW / 2 + 6));
+            ReliefRenderingTest.assertClose(name + "-seam", crop(expected, VIEW / 2 - 12, VIEW / 2 + 12), crop(frame, VIEW / 2 - 12, VIEW / 2 + 12));
         }
     }
 }
