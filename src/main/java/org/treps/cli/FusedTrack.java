@@ -34,22 +34,9 @@ final class FusedTrack {
         CameraSettings s = CameraSettingsFile.load(file);
         if (c.detector != null) s = s.withDetector(TrackCommand.parseDetector(c.detector));
         s = s.withMirror(c.mirror).withRefineEyes(c.refineEyes || s.refineEyes());
-        CameraRig rig = CameraSettingsFile.loadRig(file);
         boolean live = c.input.cameras != null;
         int n = live ? c.input.cameras.size() : c.input.replays.size();
-        if (rig.size() != n)
-            throw new BadInputException(file, "describes " + rig.size() + " camera" + (rig.size() == 1 ? "" : "s") + " (cameras.count) but "
-                    + n + (live ? " --camera" : " --replay") + " were given: one per camera, in the file's order");
-        if (live && c.input.cameras.stream().distinct().count() < n)
-            throw new BadInputException("--camera " + c.input.cameras + " names a camera twice: each camera is one pose");
-        if (live) {
-            List<RigCamera> cams = new ArrayList<>();
-            for (int i = 0; i < n; i++) {
-                RigCamera r = rig.get(i);
-                cams.add(new RigCamera(c.input.cameras.get(i), r.fovDegrees(), r.windowSize(), r.pose()));
-            }
-            rig = new CameraRig(cams);
-        }
+        CameraRig rig = rig(file, live ? c.input.cameras : null, n);
         if (c.csv != null && Files.exists(c.csv) && !Files.isRegularFile(c.csv)) throw new BadInputException(c.csv, "is not a file");
         if (c.roomLightCsv != null) throw new BadInputException("--room-light-csv reads one camera: give one --replay or --camera with it");
         WindowSize fit = c.size == null ? null : WindowSize.parse(c.size);
@@ -78,6 +65,28 @@ final class FusedTrack {
             for (FrameSource f : sources) f.close();
         }
         return Main.OK;
+    }
+
+    /**
+     * The settings file's rig for {@code n} cameras or replays given on the command line, in the file's order: with
+     * {@code cameras} (live), each pose on the device the command line names. One line naming the file when the
+     * counts differ, a camera is named twice, or the rig is bad (two cameras with one pose, one facing away).
+     */
+    static CameraRig rig(Path file, List<Integer> cameras, int n) {
+        CameraRig rig = CameraSettingsFile.loadRig(file);
+        boolean live = cameras != null;
+        if (rig.size() != n)
+            throw new BadInputException(file, "describes " + rig.size() + " camera" + (rig.size() == 1 ? "" : "s") + " (cameras.count) but "
+                    + n + (live ? " --camera" : " --replay") + " were given: one per camera, in the file's order");
+        if (!live) return rig;
+        if (cameras.stream().distinct().count() < n)
+            throw new BadInputException("--camera " + cameras + " names a camera twice: each camera is one pose");
+        List<RigCamera> cams = new ArrayList<>();
+        for (int i = 0; i < n; i++) {
+            RigCamera r = rig.get(i);
+            cams.add(new RigCamera(cameras.get(i), r.fovDegrees(), r.windowSize(), r.pose()));
+        }
+        return new CameraRig(cams);
     }
 
     private static void write(List<FrameSource> sources, CameraRig rig, CameraSettings s, WindowSize fit, double limit, Writer out) {

@@ -2,23 +2,32 @@ package org.treps.cli;
 
 import org.treps.kiosk.TrackedViewerOffset;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.function.Supplier;
 import org.treps.model.BadInputException;
+import org.treps.model.CameraRig;
 import org.treps.model.CameraSettings;
 import org.treps.render.viewer.HeadCoupling;
 import org.treps.track.CameraSettingsFile;
 import org.treps.track.FrameSources;
+import org.treps.track.FrameSource;
+import org.treps.track.FusedTracker;
 import org.treps.track.HeadTracker;
+import org.treps.track.ReplaySet;
 import picocli.CommandLine.ArgGroup;
 import picocli.CommandLine.Option;
 
 /** The head-tracking options of {@code view} and {@code kiosk}: where frames come from and how the head moves the view. */
 final class HeadTrackingOptions {
     static final class Input {
-        @Option(names = "--camera", paramLabel = "N", description = "Track the head with camera N (kiosk default: the settings file's camera, else 0).")
-        Integer camera;
+        @Option(names = "--camera", paramLabel = "N", description = "Track the head with camera N (kiosk default: the settings file's camera, else 0);"
+                + " repeat for several cameras, fused (their poses from the settings file's rig).")
+        List<Integer> cameras;
 
-        @Option(names = "--replay", paramLabel = "PATH", description = "Track the head in a recorded session (PNG frame folder or MJPEG .avi) instead of a camera.")
-        Path replay;
+        @Option(names = "--replay", paramLabel = "PATH", description = "Track the head in a recorded session (PNG frame folder or MJPEG .avi) instead of a camera;"
+                + " repeat for several cameras' replays, fused.")
+        List<Path> replays;
     }
 
     @ArgGroup(exclusive = true, multiplicity = "0..1") Input input;
@@ -46,10 +55,26 @@ final class HeadTrackingOptions {
     /** Whether the user asked for tracking (a camera or a replay). */
     boolean requested() { return input != null; }
 
-    /** Whether the head drives a true window: asked for, or by default when {@code windowByDefault} (the kiosk). */
+    /** Whether several cameras (or their replays) are fused. */
+    boolean several() { return count() > 1; }
+
+    private int count() {
+        if (input == null) return 0;
+        return input.cameras != null ? input.cameras.size() : input.replays.size();
+    }
+
+    /** The replays given (inputs no output may replace), none for cameras. */
+    Path[] replays() { return input == null || input.replays == null ? new Path[0] : input.replays.toArray(Path[]::new); }
+
+    /**
+     * Whether the head drives a true window: asked for, or by default when {@code windowByDefault} (the kiosk), and
+     * always with several cameras (their fused eye is a position in metres, not one camera's tilt).
+     */
     boolean window(boolean windowByDefault) {
         if (offAxis && tilt != null) throw new BadInputException("--tilt and --off-axis are two ways of coupling the head: choose one");
-        return offAxis || windowByDefault && tilt == null;
+        if (several() && tilt != null)
+            throw new BadInputException("--tilt follows one camera: several cameras' fused eye drives a true window (leave --tilt out)");
+        return offAxis || several() || windowByDefault && tilt == null;
     }
 
     /** The largest tilt: --tilt DEGREES, else the larger of the settings' painting rotations. */
@@ -72,7 +97,7 @@ final class HeadTrackingOptions {
      * rotation (or --tilt DEGREES, the same both ways).
      */
     TrackedViewerOffset couple(TrackedViewerOffset head, HeadCoupling how, java.awt.Component canvas) {
-        if (how.offAxis()) return head.asWindow(() -> canvas.getHeight() / (double) Math.max(1, canvas.getWidth()));
+        if (how.offAxis() || several()) return head.asWindow(() -> canvas.getHeight() / (double) Math.max(1, canvas.getWidth()));
         if (tilt != null && !tilt.isNaN()) return head;   // the plain offsets, scaled by --tilt DEGREES both ways
         return head.asTilt();
     }
@@ -84,26 +109,44 @@ final class HeadTrackingOptions {
     CameraSettings settings() {
         CameraSettings s = CameraSettingsFile.load(settingsFile != null ? settingsFile : CameraSettingsFile.defaultPath());
         if (detector != null) s = s.withDetector(TrackCommand.parseDetector(detector));
-        if (input != null && input.camera != null) s = s.withCameraIndex(input.camera);
+        if (input != null && input.cameras != null && !several()) s = s.withCameraIndex(input.cameras.get(0));
         return s;
     }
 
-    private boolean replaying() { return input != null && input.replay != null; }
+    private boolean replaying() { return input != null && input.replays != null; }
 
-    /** A tracker (not yet started) on the camera or replay asked for; a camera by default. */
+    /** A tracker (not yet started) on the camera(s) or replay(s) asked for; a camera by default; several fused. */
     TrackedViewerOffset open() {
         if (loop && !replaying()) throw new BadInputException("--loop needs --replay PATH");
         CameraSettings s = settings();
+        if (several()) return new TrackedViewerOffset(fused(s));
         HeadTracker tracker;
+        Path replay = replaying() ? input.replays.get(0) : null;
         if (!replaying()) tracker = HeadTracker.forCamera(s);
-        else if (loop) tracker = new HeadTracker(() -> FrameSources.loopedReplay(input.replay, replayFps), s);
-        else tracker = HeadTracker.forReplay(input.replay, replayFps, s);
+        else if (loop) tracker = new HeadTracker(() -> FrameSources.loopedReplay(replay, replayFps), s);
+        else tracker = HeadTracker.forReplay(replay, replayFps, s);
         return new TrackedViewerOffset(tracker);
     }
 
-    /** What {@link #open()} reads, for messages: "camera 0", "replay frames/ (looped)". */
+    /** Several cameras of the settings file's rig, or their replays (checked to be one session first), fused. */
+    private FusedTracker fused(CameraSettings s) {
+        Path file = settingsFileOrDefault();
+        CameraRig rig = FusedTrack.rig(file, replaying() ? null : input.cameras, count());
+        if (!replaying()) return FusedTracker.forCameras(rig, s);
+        // refused here with one line, before any window opens: replays of different lengths or rates
+        for (FrameSource checked : ReplaySet.open(input.replays, replayFps)) checked.close();
+        if (!loop) return FusedTracker.forReplays(input.replays, replayFps, rig, s);
+        List<Supplier<FrameSource>> sources = new ArrayList<>();
+        for (Path p : input.replays) sources.add(() -> FrameSources.loopedReplay(p, replayFps));
+        return new FusedTracker(sources, rig, s);
+    }
+
+    /** What {@link #open()} reads, for messages: "camera 0", "replay frames/ (looped)", "replays a, b fused". */
     String sourceDescription() {
-        if (replaying()) return "replay " + input.replay + (loop ? " (looped)" : "");
+        String looped = loop ? " (looped)" : "";
+        if (several() && replaying()) return "replays " + String.join(", ", input.replays.stream().map(Path::toString).toList()) + " fused" + looped;
+        if (several()) return "cameras " + String.join(", ", input.cameras.stream().map(String::valueOf).toList()) + " fused";
+        if (replaying()) return "replay " + input.replays.get(0) + looped;
         return "camera " + settings().cameraIndex();
     }
 }

@@ -108,11 +108,12 @@ final class KioskCommand implements Callable<Integer> {
         KioskLock.Chord chord = KioskLock.Chord.parse(exitChord != null ? exitChord : file.exitChord());
         if (!(statusEvery > 0)) throw new CommandLine.ParameterException(spec.commandLine(), "--status-every must be positive");
         HeadCoupling coupling = tracking.coupling(true);
+        // the tracker is made (not started) before anything slow: a bad rig or mismatched replays are refused at once
+        TrackedViewerOffset opened = tracking.open();
         PaintingSurfaces.Surface surface = maps.surface();
         Path log = logFile != null ? logFile : file.logFile(), status = statusFile != null ? statusFile : file.statusFile();
         // the log is appended to and the status rewritten: neither may be the painting, a map or a settings file
-        InputFiles inputs = surface.inputs().and(settings, tracking.settingsFileOrDefault(),
-                tracking.input != null ? tracking.input.replay : null);
+        InputFiles inputs = surface.inputs().and(settings, tracking.settingsFileOrDefault()).and(tracking.replays());
         inputs.refuse(log);
         if (status != null) inputs.refuse(status);   // no status file unless asked for
         String source = tracking.sourceDescription();
@@ -133,7 +134,7 @@ final class KioskCommand implements Callable<Integer> {
                 roomLightOn ? RoomLighting.withSlots(light.lighting(), RoomLight.MAX_LAMPS) : light.lighting(), kioskLog::info);
         shutdown.add(KioskShutdown.Stage.SCREEN, viewer);
         ScaledScreen scaled = scale == null ? null : scale.isNaN() ? ScaledScreen.auto(viewer) : ScaledScreen.fixed(viewer, scale);
-        TrackedViewerOffset head = tracking.couple(tracking.open(), coupling, scaled != null ? scaled.component() : viewer.canvas());
+        TrackedViewerOffset head = tracking.couple(opened, coupling, scaled != null ? scaled.component() : viewer.canvas());
         KioskRoomLight.attach(viewer, head.tracker(), roomLightOn, kioskLog);   // off, the L key can still turn it on
         new KioskRun(lockedMode, chord, sweepSeconds, file.retrySeconds(), Math.round(statusEvery * 1000), exitAfter)
                 .run(viewer, scaled, qualityAfter, coupling, head, source, kioskLog, new KioskStatus(status, source, lockedMode),

@@ -47,6 +47,8 @@ final class ViewCommand implements Callable<Integer> {
     @Override public Integer call() throws InterruptedException {
         requireDisplay("view");
         HeadCoupling coupling = tracking.coupling(false);
+        // made (not started) before the window: a bad rig or mismatched replays are refused at once
+        TrackedViewerOffset opened = tracking.requested() ? tracking.open() : null;
         SurfaceOptions.LiveStart start = live ? maps.live() : null;
         PaintingSurfaces.Surface surface = live
                 ? new PaintingSurfaces.Surface(start.painting().colour(), NormalMap.flat(start.painting().width(), start.painting().height()), null, null, org.treps.io.InputFiles.of(start.painting()))
@@ -60,7 +62,7 @@ final class ViewCommand implements Callable<Integer> {
                 relief.maps(surface.heights(), surface.chainDepth()), relief.relief(null), saved != null ? saved.lighting() : light.lighting(),
                 notice -> err.println("treps: " + notice));
         java.util.concurrent.CompletableFuture<Void> built = live ? LiveBuild.start(start, viewer, err) : null;
-        TrackedViewerOffset head = tracking.requested() ? tracking.couple(tracking.open(), coupling, viewer.canvas()) : null;
+        TrackedViewerOffset head = opened != null ? tracking.couple(opened, coupling, viewer.canvas()) : null;
         // the camera's frames can light the canvas too: the L key turns the room light on (docs/room-light.md)
         if (head != null) org.treps.kiosk.KioskRoomLight.attach(viewer, head.tracker(), false);
         try {
@@ -74,7 +76,7 @@ final class ViewCommand implements Callable<Integer> {
                 if (failure != null) off.accept(failure);
             }
             // F5 writes the state and a PNG beside it: never over what this viewer shows or reads
-            org.treps.io.InputFiles inputs = surface.inputs().and(tracking.settingsFileOrDefault(), tracking.input != null ? tracking.input.replay : null);
+            org.treps.io.InputFiles inputs = surface.inputs().and(tracking.settingsFileOrDefault()).and(tracking.replays());
             ViewerWindow w = ViewerWindow.open(viewer, "TRePS - " + maps.title(), (int) (surface.colour().width() * scale), (int) (surface.colour().height() * scale),
                     controls -> {
                         if (viewState != null) controls.setStateFile(viewState);

@@ -3,11 +3,11 @@ package org.treps.kiosk;
 import java.util.Locale;
 import org.treps.model.RoomLight;
 import org.treps.render.viewer.CanvasViewer;
-import org.treps.track.HeadTracker;
+import org.treps.track.EyeTracker;
 import org.treps.track.roomlight.RoomLightMeter;
 
 /**
- * The room's light into a viewer (docs/room-light.md): the head tracker's frames are measured by a
+ * The room's light into a viewer (docs/room-light.md): the head tracker's frames (its first camera's, of several) are measured by a
  * {@link RoomLightMeter} on its thread while the viewer's room light is on, and each estimate goes to the viewer.
  * Here because render and track must not know each other.
  */
@@ -15,7 +15,7 @@ public final class KioskRoomLight {
     private KioskRoomLight() {}
 
     /** Joins {@code tracker}'s frames to {@code viewer}'s room light, and turns it on when {@code on}; returns the meter. */
-    public static RoomLightMeter attach(CanvasViewer viewer, HeadTracker tracker, boolean on) {
+    public static RoomLightMeter attach(CanvasViewer viewer, EyeTracker<?> tracker, boolean on) {
         RoomLightMeter meter = new RoomLightMeter(tracker::settings, () -> viewer.roomLight().on());
         meter.addListener(viewer.roomLight()::show);
         tracker.addFrameListener(meter);
@@ -28,7 +28,7 @@ public final class KioskRoomLight {
      * As above, and the kiosk's log says what the room light found whenever the number of lamps changes (at most
      * once a minute): whoever installs the kiosk reads there whether the camera sees the lamps it should.
      */
-    public static RoomLightMeter attach(CanvasViewer viewer, HeadTracker tracker, boolean on, KioskLog log) {
+    public static RoomLightMeter attach(CanvasViewer viewer, EyeTracker<?> tracker, boolean on, KioskLog log) {
         RoomLightMeter meter = attach(viewer, tracker, on);
         int[] lamps = {-1};
         meter.addListener(e -> {   // the tracker's thread, one listener: no other reader of lamps

@@ -60,6 +60,8 @@ final class KioskSession implements SelfHealingTracker.Listener, AutoCloseable {
         this.statusEveryMillis = statusEveryMillis;
         this.healer = new SelfHealingTracker(head.tracker(), source, retrySeconds, 1.0, this);
         head.tracker().addListener(status::saw);
+        // several cameras: one that fails or comes back says so while the others go on
+        head.tracker().addStatusListener(log::warn);
     }
 
     /**

@@ -9,7 +9,7 @@ import java.util.Deque;
 import org.treps.io.AtomicFiles;
 import org.treps.io.Json;
 import org.treps.track.TrackState;
-import org.treps.track.TrackingEvent;
+import org.treps.track.HeadEvent;
 
 /**
  * What a gallery's monitoring reads ({@code --status-file F}): a small JSON object, rewritten whole (temp file,
@@ -57,7 +57,7 @@ public final class KioskStatus {
     synchronized void state(String s) { state = s; }
 
     /** Counts a visitor on the first tracked face after the view rested at the centre; called for every tracker event. */
-    synchronized void saw(TrackingEvent e) {
+    synchronized void saw(HeadEvent e) {
         if (e.detected() && !present) {
             present = true;
             visitors.addLast(System.nanoTime());

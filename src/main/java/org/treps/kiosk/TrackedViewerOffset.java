@@ -7,30 +7,34 @@ import java.util.function.DoubleSupplier;
 import java.util.function.Function;
 import org.treps.ui.TrackedView;
 import org.treps.render.viewer.ViewerOffset;
-import org.treps.track.HeadTracker;
+import org.treps.track.EyeTracker;
+import org.treps.track.HeadEvent;
 import org.treps.track.TrackingEvent;
 
 /**
- * Hands a {@link HeadTracker}'s latest event to a viewer as a {@link ViewerOffset}. It lives in cli because render
+ * Hands a tracker's latest event (one camera's or several cameras' fused) to a viewer as a {@link ViewerOffset}. It lives in cli because render
  * and track must not know each other. {@link #current()} only reads a volatile field, so the viewer's per-frame
  * poll never waits on the tracker thread; it tells the viewer of each new offset (the viewer draws on change). Closing
  * it stops the tracker.
  */
 public final class TrackedViewerOffset implements ViewerOffset.Notifying, AutoCloseable {
-    private final HeadTracker tracker;
-    private volatile TrackingEvent handedOut = TrackingEvent.idle();
-    private volatile Function<TrackingEvent, ViewerOffset> mapping = TrackedViewerOffset::offsetOf;
+    private final EyeTracker<? extends HeadEvent> tracker;
+    private volatile HeadEvent handedOut = TrackingEvent.idle();
+    private volatile Function<HeadEvent, ViewerOffset> mapping = TrackedViewerOffset::offsetOf;
     /** Tells the viewer of each new offset, so it draws on tracker events rather than free-running. */
     private final ViewerOffset.Notifying follower;
 
-    public TrackedViewerOffset(HeadTracker tracker) {
+    public TrackedViewerOffset(EyeTracker<? extends HeadEvent> tracker) {
         this.tracker = tracker;
         this.follower = TrackedView.follow(tracker, e -> mapping.apply(e));
     }
 
-    /** The viewer's y runs downwards (like image rows), the tracker's upwards; x is the same way round in both. */
-    static ViewerOffset offsetOf(TrackingEvent e) {
-        return new ViewerOffset(e.viewerX(), -e.viewerY());
+    /**
+     * The viewer's y runs downwards (like image rows), the tracker's upwards; x is the same way round in both. A fused
+     * eye has no one camera's offsets: several cameras drive a window ({@link #asWindow}), and the centre stands until then.
+     */
+    static ViewerOffset offsetOf(HeadEvent e) {
+        return e instanceof TrackingEvent t ? new ViewerOffset(t.viewerX(), -t.viewerY()) : ViewerOffset.CENTRE;
     }
 
     /**
@@ -47,12 +51,12 @@ public final class TrackedViewerOffset implements ViewerOffset.Notifying, AutoCl
      * The seed's tilt with the settings' painting rotation (under {@link TrackedView#tiltCoupling}).
      */
     public TrackedViewerOffset asTilt() {
-        mapping = e -> TrackedView.tilt(e, tracker.settings());
+        mapping = e -> e instanceof TrackingEvent t ? TrackedView.tilt(t, tracker.settings()) : ViewerOffset.CENTRE;
         return this;
     }
 
     @Override public ViewerOffset current() {
-        TrackingEvent e = tracker.latest();
+        HeadEvent e = tracker.latest();
         handedOut = e;
         return mapping.apply(e);
     }
@@ -60,9 +64,9 @@ public final class TrackedViewerOffset implements ViewerOffset.Notifying, AutoCl
     @Override public void whenChanged(Runnable changed) { follower.whenChanged(changed); }
 
     /** The event behind the offset {@link #current()} last returned (tests compare the viewer's pose with it). */
-    TrackingEvent lastHandedOut() { return handedOut; }
+    HeadEvent lastHandedOut() { return handedOut; }
 
-    public HeadTracker tracker() { return tracker; }
+    public EyeTracker<? extends HeadEvent> tracker() { return tracker; }
 
     /**
      * Starts the tracker and waits until it has delivered its first frame or failed (a missing camera fails at

@@ -24,7 +24,7 @@ import org.treps.track.WindowEye.Vec;
  */
 public record FusedEvent(int frameIndex, long timestampNanos, boolean detected, TrackState state, Vec eye, Vec rawEye,
                          List<Integer> cameras, boolean triangulated, double residualM, double faceSizeDistanceM,
-                         int visitors, int owner, double detectionMillis) {
+                         int visitors, int owner, double detectionMillis) implements HeadEvent {
     public FusedEvent {
         cameras = List.copyOf(cameras);
     }

@@ -22,7 +22,7 @@ import org.treps.model.CameraSettings;
  * is re-opened every {@value #REOPEN_SECONDS} s until {@link #stop()}. A replay that ends ends its thread; when every
  * camera's thread has ended the stop listeners hear it.
  */
-public final class FusedTracker implements AutoCloseable {
+public final class FusedTracker implements EyeTracker<FusedEvent> {
     public static final String THREAD_NAME = "treps-head-tracker-";
     static final double REOPEN_SECONDS = 2.0;
     private final List<Supplier<FrameSource>> sources;
@@ -30,15 +30,26 @@ public final class FusedTracker implements AutoCloseable {
     private final VisitorFusion fusion;
     private final List<Consumer<FusedEvent>> listeners = new CopyOnWriteArrayList<>();
     private final List<Consumer<String>> statusListeners = new CopyOnWriteArrayList<>();
-    private final List<Runnable> stopListeners = new CopyOnWriteArrayList<>();
-    private final List<Thread> threads = new ArrayList<>();
+    private final List<Consumer<String>> stopListeners = new CopyOnWriteArrayList<>();
+    private final List<Consumer<Frame>> frameListeners = new CopyOnWriteArrayList<>();
     private final Object reopen = new Object();
-    private final AtomicInteger alive = new AtomicInteger();
     private volatile CameraSettings settings;
     private volatile FusedEvent latest = FusedEvent.idle();
-    private volatile boolean running;
+    /** The run under way, or null; a thread of an older run sees it is not its own and ends. */
+    private volatile Run current;
     private volatile String status;
-    private long origin;
+    private volatile Throwable failureCause;
+    private final double[] fps;
+
+    /** One start's threads: each run counts its own, so a late thread of a stopped run cannot end the next one. */
+    private static final class Run {
+        final List<Thread> threads = new ArrayList<>();
+        final AtomicInteger alive;
+        final long origin = System.nanoTime();
+        volatile boolean on = true;
+
+        Run(int cameras) { alive = new AtomicInteger(cameras); }
+    }
 
     /** @param sources one per camera of {@code rig}, in its order; each opens its source on that camera's thread */
     public FusedTracker(List<Supplier<FrameSource>> sources, CameraRig rig, CameraSettings settings) {
@@ -48,6 +59,7 @@ public final class FusedTracker implements AutoCloseable {
         this.rig = rig;
         this.settings = settings;
         this.fusion = new VisitorFusion(settings);
+        this.fps = new double[rig.size()];
     }
 
     /** The rig's cameras, by their device indices. */
@@ -68,50 +80,73 @@ public final class FusedTracker implements AutoCloseable {
     }
 
     /** Called for every fused event, on the thread of the camera whose frame made it. */
-    public void addListener(Consumer<FusedEvent> l) { listeners.add(l); }
+    @Override public void addListener(Consumer<FusedEvent> l) { listeners.add(l); }
 
     /** Called with a one-line status when a camera fails or comes back ("camera 1: ...; the others go on"). */
-    public void addStatusListener(Consumer<String> l) { statusListeners.add(l); }
+    @Override public void addStatusListener(Consumer<String> l) { statusListeners.add(l); }
 
-    /** Called once when every camera's thread has ended (replays over, or stopped). */
-    public void addStopListener(Runnable l) { stopListeners.add(l); }
+    /**
+     * Called once when every camera's thread of a run has ended by itself (replays over, or every camera failed
+     * for good): with null, or the last status line when a camera's tracking failed; not after {@link #stop()}.
+     */
+    @Override public void addStopListener(Consumer<String> l) { stopListeners.add(l); }
 
-    public FusedEvent latest() { return latest; }
+    /** Camera 0's frames, after they are tracked: the room light reads the first camera of the rig. */
+    @Override public void addFrameListener(Consumer<Frame> l) { frameListeners.add(l); }
+
+    @Override public FusedEvent latest() { return latest; }
+
+    /** Not a source's failure (a lost camera is re-opened by the tracker itself), only the tracker's own, or null. */
+    @Override public Throwable failureCause() { return failureCause; }
+
+    /** The slowest camera's frames a second (a camera that delivers none counts as 0 once others deliver). */
+    @Override public double fps() {
+        double min = Double.POSITIVE_INFINITY;
+        synchronized (fps) {
+            for (double f : fps) min = Math.min(min, f);
+        }
+        return min;
+    }
 
     /** The last status line, or null while every camera works. */
     public String status() { return status; }
 
     public CameraRig rig() { return rig; }
 
-    public CameraSettings settings() { return settings; }
+    @Override public CameraSettings settings() { return settings; }
 
     /** New shared settings take effect from each camera's next frame. */
     public void settings(CameraSettings s) { settings = s; }
 
-    public boolean isRunning() { return alive.get() > 0; }
+    @Override public boolean isRunning() { return current != null; }
 
-    public synchronized void start() {
-        if (running) return;
-        running = true;
+    @Override public synchronized void start() {
+        if (current != null) return;
+        Run run = new Run(rig.size());
         status = null;
-        origin = System.nanoTime();
-        threads.clear();
-        alive.set(rig.size());
+        failureCause = null;
+        synchronized (fps) {
+            java.util.Arrays.fill(fps, 0);
+        }
         for (int i = 0; i < rig.size(); i++) {
             int camera = i;
-            Thread t = new Thread(() -> run(camera), THREAD_NAME + i);
+            Thread t = new Thread(() -> run(run, camera), THREAD_NAME + i);
             t.setDaemon(true);
-            threads.add(t);
+            run.threads.add(t);
         }
-        for (Thread t : threads) t.start();
+        current = run;
+        for (Thread t : run.threads) t.start();
     }
 
     /** Stops every camera's thread and waits up to two seconds for each. */
-    public void stop() {
+    @Override public void stop() {
         List<Thread> ts;
         synchronized (this) {
-            running = false;
-            ts = new ArrayList<>(threads);
+            Run run = current;
+            current = null;
+            if (run == null) return;
+            run.on = false;
+            ts = run.threads;
         }
         synchronized (reopen) {
             reopen.notifyAll();
@@ -130,14 +165,15 @@ public final class FusedTracker implements AutoCloseable {
 
     @Override public void close() { stop(); }
 
-    private void run(int camera) {
+    private void run(Run run, int camera) {
         try (CameraObserver observer = new CameraObserver(camera, rig.get(camera), settings)) {
-            while (running) {
+            long last = -1;
+            while (run.on) {
                 boolean ended = false;
                 try (FrameSource source = sources.get(camera).get()) {
-                    long offset = System.nanoTime() - origin;
+                    long offset = System.nanoTime() - run.origin;
                     if (status != null && status.startsWith("camera " + camera + ":")) say("camera " + camera + " is back");
-                    while (running) {
+                    while (run.on) {
                         if (observer.settings() != settings) observer.settings(settings);
                         CameraView view;
                         try (Frame frame = source.next()) {
@@ -147,7 +183,12 @@ public final class FusedTracker implements AutoCloseable {
                             }
                             CameraView seen = observer.observe(frame);
                             view = new CameraView(camera, seen.frameIndex(), seen.timestampNanos() + offset, seen.sightings(), seen.detectionMillis());
+                            if (camera == 0) for (Consumer<Frame> l : frameListeners) l.accept(frame);
                         }
+                        if (!run.on) break;   // stopped while this frame was read
+                        long now = System.nanoTime();
+                        if (last >= 0) rate(camera, (now - last) / 1e9);
+                        last = now;
                         FusedEvent event;
                         synchronized (fusion) {
                             event = fusion.update(view);
@@ -160,19 +201,38 @@ public final class FusedTracker implements AutoCloseable {
                     say("camera " + camera + ": " + e.getMessage() + "; the other cameras go on, and it is re-opened every "
                             + (int) REOPEN_SECONDS + " s");
                 }
-                if (ended || !running) break;
+                if (ended || !run.on) break;
+                last = -1;
                 synchronized (reopen) {
                     try {
-                        if (running) reopen.wait((long) (REOPEN_SECONDS * 1000));
+                        if (run.on) reopen.wait((long) (REOPEN_SECONDS * 1000));
                     } catch (InterruptedException e) {
                         break;
                     }
                 }
             }
         } catch (RuntimeException e) {
+            failureCause = e;
             say("camera " + camera + ": head tracking stopped: " + e);
         } finally {
-            if (alive.decrementAndGet() == 0) for (Runnable l : stopListeners) l.run();
+            if (run.alive.decrementAndGet() == 0) {
+                boolean mine;
+                synchronized (this) {
+                    mine = current == run;
+                    if (mine) current = null;
+                }
+                // a run that was stopped reports nothing: whoever stopped it knows, and a new run owns the status now
+                if (mine) for (Consumer<String> l : stopListeners) l.accept(failureCause != null ? status : null);
+            }
+        }
+    }
+
+    /** The camera's frame rate: the interval averaged with a time constant of about a second (as {@link HeadTracker}'s). */
+    private void rate(int camera, double dt) {
+        synchronized (fps) {
+            double interval = fps[camera] > 0 ? 1 / fps[camera] : dt;
+            interval += Math.min(1, dt) * (dt - interval);
+            fps[camera] = interval > 0 ? 1 / interval : 0;
         }
     }
 

@@ -16,7 +16,7 @@ import org.treps.model.RgbaImage;
  * should coalesce). The viewer polls {@link #latest()}, which never blocks. A camera that is missing or stops
  * ends the thread with a one-line {@link #failure()}; {@link #start()} again retries.
  */
-public final class HeadTracker implements AutoCloseable {
+public final class HeadTracker implements EyeTracker<TrackingEvent> {
     public static final String THREAD_NAME = "treps-head-tracker";
     private final Supplier<FrameSource> sources;
     private final List<Consumer<TrackingEvent>> listeners = new CopyOnWriteArrayList<>();
@@ -55,7 +55,7 @@ public final class HeadTracker implements AutoCloseable {
     }
 
     /** Called on the tracker thread for every frame. */
-    public void addListener(Consumer<TrackingEvent> l) { listeners.add(l); }
+    @Override public void addListener(Consumer<TrackingEvent> l) { listeners.add(l); }
 
     public void removeListener(Consumer<TrackingEvent> l) { listeners.remove(l); }
 
@@ -63,13 +63,13 @@ public final class HeadTracker implements AutoCloseable {
      * Called on the tracker thread with every frame as the source gave it (camera orientation, not mirrored), after
      * it is tracked and before it is released: a listener must neither keep nor change its Mat (the room light reads it).
      */
-    public void addFrameListener(Consumer<Frame> l) { frameListeners.add(l); }
+    @Override public void addFrameListener(Consumer<Frame> l) { frameListeners.add(l); }
 
     /** Called on the tracker thread when it ends: null after a normal end, else the one-line failure. */
-    public void addStopListener(Consumer<String> l) { stopListeners.add(l); }
+    @Override public void addStopListener(Consumer<String> l) { stopListeners.add(l); }
 
     /** The newest event, or {@link TrackingEvent#idle()} before the first; never blocks. */
-    public TrackingEvent latest() { return latest; }
+    @Override public TrackingEvent latest() { return latest; }
 
     /** Why the last run ended early (no camera, camera unplugged), or null. */
     public String failure() { return failure; }
@@ -78,14 +78,17 @@ public final class HeadTracker implements AutoCloseable {
      * What ended the last run early: a {@link BadInputException} (no camera, camera unplugged, replay files gone)
      * when the source failed, any other exception when the detector or tracker did; null after a normal end.
      */
-    public Throwable failureCause() { return failureCause; }
+    @Override public Throwable failureCause() { return failureCause; }
 
-    public boolean isRunning() { return active != null; }
+    @Override public boolean isRunning() { return active != null; }
 
     /** Frames processed per second of wall time, averaged over about the last second; 0 before two frames. */
-    public double fps() { return fps; }
+    @Override public double fps() { return fps; }
 
-    public CameraSettings settings() { return settings; }
+    @Override public CameraSettings settings() { return settings; }
+
+    /** One camera says nothing while it goes on: its failures end the run and reach the stop listeners. */
+    @Override public void addStatusListener(Consumer<String> l) {}
 
     /** New settings take effect from the next frame. */
     public void settings(CameraSettings s) { settings = s; }
@@ -100,7 +103,7 @@ public final class HeadTracker implements AutoCloseable {
     public TrackedFrame lastFrame() { return lastFrame; }
 
     /** Starts the tracker thread; does nothing when it is already running. */
-    public synchronized void start() {
+    @Override public synchronized void start() {
         if (active != null) return;
         failure = null;
         failureCause = null;
@@ -119,7 +122,7 @@ public final class HeadTracker implements AutoCloseable {
     }
 
     /** Asks the thread to stop and waits up to two seconds for it; safe to call from any thread, any number of times. */
-    public void stop() {
+    @Override public void stop() {
         Thread t;
         FrameProcessor idle;
         synchronized (this) {

@@ -6,7 +6,7 @@ import java.util.concurrent.TimeUnit;
 import org.treps.model.BadInputException;
 
 /**
- * Keeps a {@link HeadTracker} going for as long as an unattended kiosk runs. When its source goes away (camera
+ * Keeps a tracker ({@link HeadTracker}, or several cameras' {@link FusedTracker}) going for as long as an unattended kiosk runs. When its source goes away (camera
  * unplugged or reset, a replay's files gone or at their end) or stops delivering for {@code staleSeconds}, the
  * listener hears "tracking off" at once, and the tracker is started again every {@code retrySeconds} until frames
  * come back, when the listener hears "tracking on". A detector or tracker failure is reported as an error and
@@ -35,7 +35,7 @@ public final class SelfHealingTracker implements AutoCloseable {
     /** A run that has delivered nothing for this many stale periods is abandoned (a read stuck in a driver) and restarted. */
     private static final int STUCK_PERIODS = 5;
 
-    private final HeadTracker tracker;
+    private final EyeTracker<?> tracker;
     private final String source;
     private final long retryMillis;
     private final long staleNanos;
@@ -52,7 +52,7 @@ public final class SelfHealingTracker implements AutoCloseable {
      * @param retrySeconds how long to wait between attempts to re-open a lost source
      * @param staleSeconds how long without a frame counts as lost while the source still seems open
      */
-    public SelfHealingTracker(HeadTracker tracker, String source, double retrySeconds, double staleSeconds, Listener listener) {
+    public SelfHealingTracker(EyeTracker<?> tracker, String source, double retrySeconds, double staleSeconds, Listener listener) {
         if (!(retrySeconds > 0) || !(staleSeconds > 0)) throw new IllegalArgumentException("retry and stale times must be positive");
         this.tracker = tracker;
         this.source = source;
@@ -74,7 +74,7 @@ public final class SelfHealingTracker implements AutoCloseable {
         tracker.start();
     }
 
-    public HeadTracker tracker() { return tracker; }
+    public EyeTracker<?> tracker() { return tracker; }
 
     public synchronized Health health() { return health; }
 

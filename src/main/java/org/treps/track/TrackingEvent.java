@@ -23,7 +23,7 @@ package org.treps.track;
 public record TrackingEvent(int frameIndex, long timestampNanos, boolean detected, TrackState state, Box face,
                             PixelPoint rawEye, PixelPoint eye, double viewerX, double viewerY, double yawDegrees,
                             double pitchDegrees, double confidence, double detectionMillis, int frameWidth,
-                            int frameHeight, boolean mirrored, double distanceM) {
+                            int frameHeight, boolean mirrored, double distanceM) implements HeadEvent {
 
     /** The event before any frame: the viewer at the centre. */
     public static TrackingEvent idle() {

@@ -5,7 +5,8 @@ import java.util.function.Function;
 import org.treps.model.CameraSettings;
 import org.treps.render.viewer.HeadCoupling;
 import org.treps.render.viewer.ViewerOffset;
-import org.treps.track.HeadTracker;
+import org.treps.track.EyeTracker;
+import org.treps.track.HeadEvent;
 import org.treps.track.TrackingEvent;
 import org.treps.track.FusedEvent;
 import org.treps.track.WindowEye;
@@ -42,6 +43,15 @@ public final class TrackedView {
     }
 
     /**
+     * A true window from either tracker's event: one camera's through the settings' geometry, several cameras' fused
+     * eye in a window as wide as the settings' screen.
+     */
+    public static ViewerOffset window(HeadEvent e, CameraSettings s, double aspect) {
+        if (e instanceof FusedEvent f) return window(f, s.screenWidthM(), aspect);
+        return window((TrackingEvent) e, s, aspect);
+    }
+
+    /**
      * The seed's tilt with the settings' painting rotation: the canvas turns by rotation x (y) degrees at viewer
      * x (y) = ±1, under a coupling whose largest tilt is {@link #tiltCoupling}'s.
      */
@@ -60,17 +70,17 @@ public final class TrackedView {
      * tells the viewer of each event whose offset differs from the last one told, on the tracker's thread, so the
      * viewer draws each head movement as it is detected instead of free-running and polling (the kiosk's path).
      */
-    public static ViewerOffset.Notifying follow(HeadTracker tracker, Function<TrackingEvent, ViewerOffset> mapping) {
-        return new Following(tracker, mapping);
+    public static <E extends HeadEvent> ViewerOffset.Notifying follow(EyeTracker<E> tracker, Function<? super E, ViewerOffset> mapping) {
+        return new Following<>(tracker, mapping);
     }
 
-    private static final class Following implements ViewerOffset.Notifying {
-        private final HeadTracker tracker;
-        private final Function<TrackingEvent, ViewerOffset> mapping;
+    private static final class Following<E extends HeadEvent> implements ViewerOffset.Notifying {
+        private final EyeTracker<E> tracker;
+        private final Function<? super E, ViewerOffset> mapping;
         private volatile Runnable changed = () -> {};
         private ViewerOffset told;   // only the tracker thread touches it
 
-        Following(HeadTracker tracker, Function<TrackingEvent, ViewerOffset> mapping) {
+        Following(EyeTracker<E> tracker, Function<? super E, ViewerOffset> mapping) {
             this.tracker = tracker;
             this.mapping = Objects.requireNonNull(mapping);
             tracker.addListener(e -> {

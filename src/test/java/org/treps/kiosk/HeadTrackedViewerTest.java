@@ -77,12 +77,12 @@ class HeadTrackedViewerTest {
             long deadline = System.nanoTime() + 60_000_000_000L;
             while (head.tracker().isRunning() && System.nanoTime() < deadline) {
                 viewer.renderOffScreen();
-                TrackingEvent e = head.lastHandedOut();
+                TrackingEvent e = (TrackingEvent) head.lastHandedOut();
                 double[] angles = yawPitch(viewer.canvasTransform());
                 samples.add(new Sample(e, angles[0], angles[1], viewer.appliedOffset()));
                 Thread.sleep(5);
             }
-            assertThat(head.tracker().failure()).isNull();
+            assertThat(head.tracker().failureCause()).isNull();
             assertThat(late).isEmpty();
         }
         return samples;

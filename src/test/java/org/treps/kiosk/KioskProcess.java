@@ -60,15 +60,31 @@ final class KioskProcess implements AutoCloseable {
             for (Path f : files.filter(p -> p.toString().endsWith(".png") || p.getFileName().toString().equals("timestamps.csv")).toList())
                 Files.copy(f, frames.resolve(f.getFileName()));
         }
+        return launch(dir, sample, List.of("--replay", frames.toString(), "--loop", "--locked",
+                "--settings", dir.resolve("no-camera.properties").toString()), kioskOptions, jvmOptions);
+    }
+
+    /**
+     * A kiosk fusing several cameras' replays ({@code replays}, PNG or JPEG frames, read where they are) with the rig
+     * of {@code rigFile}, looped and locked, with {@code kioskOptions} after the usual ones.
+     */
+    static KioskProcess startFused(Path dir, Path rigFile, List<Path> replays, List<String> kioskOptions) throws IOException {
+        List<String> tracking = new ArrayList<>();
+        for (Path r : replays) tracking.addAll(List.of("--replay", r.toString()));
+        tracking.addAll(List.of("--loop", "--locked", "--settings", rigFile.toString()));
+        return launch(dir, SAMPLE, tracking, kioskOptions);
+    }
+
+    private static KioskProcess launch(Path dir, Path sample, List<String> tracking, List<String> kioskOptions, String... jvmOptions) throws IOException {
         Path tmp = Files.createDirectories(dir.resolve("tmp"));
         List<String> cmd = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(), "-Xmx512m"));
         cmd.add("-XX:ErrorFile=" + dir.resolve("state").resolve("hs_err_pid%p.log"));
         cmd.addAll(List.of(jvmOptions));
         cmd.addAll(List.of("-Djava.io.tmpdir=" + tmp, "-Dtreps.state.dir=" + dir.resolve("state"),
                 "-Dtreps.config.dir=" + dir.resolve("config"), "-cp", System.getProperty("java.class.path"), Main.class.getName(),
-                "kiosk", sample.toString(), "--replay", frames.toString(), "--loop", "--locked",
-                "--settings", dir.resolve("no-camera.properties").toString(), "--status-file", dir.resolve("status/kiosk.json").toString(),
+                "kiosk", sample.toString(), "--status-file", dir.resolve("status/kiosk.json").toString(),
                 "--status-every", "1"));
+        cmd.addAll(tracking);
         cmd.addAll(kioskOptions);
         ProcessBuilder pb = new ProcessBuilder(cmd).directory(dir.toFile()).redirectErrorStream(true).redirectOutput(dir.resolve("kiosk-output.txt").toFile());
         // what ./treps sets for a kiosk

@@ -47,7 +47,7 @@ class FusedTrackerTest {
         try (FusedTracker t = new FusedTracker(List.of(centre, right), rig, r.settings)) {
             t.addStatusListener(status::add);
             t.addListener(events::add);
-            t.addStopListener(done::countDown);
+            t.addStopListener(reason -> done.countDown());
             t.start();
             assertThat(done.await(120, TimeUnit.SECONDS)).as("both replays ended").isTrue();
         }

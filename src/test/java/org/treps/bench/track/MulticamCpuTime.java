@@ -107,7 +107,7 @@ public final class MulticamCpuTime {
         long start;
         try (FusedTracker t = FusedTracker.forReplays(replays, 30, rig, s)) {
             t.addListener(e -> frames.merge(Thread.currentThread().getName(), 1, Integer::sum));
-            t.addStopListener(done::countDown);
+            t.addStopListener(reason -> done.countDown());
             start = System.nanoTime();
             t.start();
             done.await(60, TimeUnit.SECONDS);
