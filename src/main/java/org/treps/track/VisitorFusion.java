@@ -53,19 +53,26 @@ public final class VisitorFusion {
     /** A face box nearer than this many of its widths to the frame's edge counts as cut by it. */
     static final double EDGE_MARGIN = 0.25;
     /** The step at a change of cameras fades out at this speed (1 cm a frame at 30 Hz). */
-    static final double BLEND_MPS = 0.3;
-    /** Seen by one camera, a known visitor's depth moves this fraction of the way to the face-size depth each frame. */
-    static final double SINGLE_DEPTH_GAIN = 0.35;
-    /** ...and its rate of change this fraction of the miss per frame time (alpha-beta, near critical damping: a^2 / (2 - a))... */
-    static final double SINGLE_RATE_GAIN = 0.075;
-    /** ...and a miss counts for at most this fraction of the range. */
-    static final double SINGLE_MISS_LIMIT = 0.08;
+    static final double BLEND_MPS = 0.5;
+    /**
+     * Seen by one camera, a known visitor's range along the ray is a constant-speed Kalman filter over the face-size
+     * ranges: a face width is measured to about this many pixels, so a 20 px face's range is good to 5 % a frame and a
+     * 46 px face's to 2 %, and the filter trusts each frame that much (a fixed gain trusted a small face's wobble as
+     * much as a large face's, and its rate term turned one noisy frame into 10 cm for a quarter of a second).
+     */
+    static final double FACE_WIDTH_NOISE_PX = 1.5;
+    /** The range's change of speed a walking visitor makes, as white-noise acceleration (m/s^2 over a second). */
+    static final double WALK_ACCELERATION = 1.0;
+    /** How well a triangulated eye's range is known when one camera carries it on (metres), and its rate (m/s). */
+    static final double TRIANGULATED_RANGE_SD_M = 0.02, CARRIED_RATE_SD_MPS = 0.1;
+    /** A face-size range further than this many standard deviations from the prediction counts only that far (a blink, a cut face). */
+    static final double SINGLE_OUTLIER_SD = 3;
     /** How fast the learnt face scale follows triangulation (time constant, s). */
     static final double SCALE_SECONDS = 0.4;
     /** A visitor has moved (is not scenery) once this far from where first seen. */
     static final double MOVED_M = 0.08;
     /** One Euro filter on the fused eye: cutoff at rest (Hz) and its rise per m/s: a still head is steady, a walk lags little. */
-    static final double MIN_CUTOFF_HZ = 1.0, BETA_PER_MPS = 8.0;
+    static final double MIN_CUTOFF_HZ = 1.0, BETA_PER_MPS = 16.0;
 
     private final CameraSettings settings;
     private final Map<Integer, CameraView> latest = new HashMap<>();
@@ -93,6 +100,8 @@ public final class VisitorFusion {
         /** Seen by one camera: the eye's range along that camera's ray and its rate; rangeCamera -1 when not. */
         int rangeCamera = -1;
         double range, rangeRate;
+        /** The range's and rate's covariance (Kalman), NaN until a first single-camera estimate. */
+        double pRR = Double.NaN, pRV, pVV;
 
         double meanScale() {
             return scales.isEmpty() ? 1 : scales.values().stream().mapToDouble(Double::doubleValue).average().orElse(1);
@@ -294,9 +303,9 @@ public final class VisitorFusion {
     /**
      * Where a measurement puts the eye: triangulated, or along its one ray. One ray fixes the direction to within a
      * pixel but its face-size depth is noisy (a pupil spacing of 10 px wobbles by a pixel) and biased (faces differ), so
-     * a known visitor's depth along the ray is carried on from where they were heading, and only pulled
-     * {@value #SINGLE_DEPTH_GAIN} of the way towards the face-size depth (times what triangulation learnt of this
-     * camera's view of this face) each frame.
+     * a known visitor's depth along the ray is carried on from where they were heading, and pulled towards the
+     * face-size depth (times what triangulation learnt of this camera's view of this face) as much as that face's size
+     * in pixels can be trusted (a Kalman filter on the range).
      */
     private static void place(Measurement m, double now) {
         dropCutFaces(m);
@@ -329,19 +338,38 @@ public final class VisitorFusion {
             return;
         }
         double dt = now - v.lastSeen;
+        double sd = faceRange * FACE_WIDTH_NOISE_PX / Math.max(1, s.face().width());
         if (v.rangeCamera != s.camera() || !(dt > 0)) {
             // carried on from where the visitor was (triangulated, or seen by another camera) and how they were moving
+            boolean triangulated = v.rangeCamera < 0 || Double.isNaN(v.pRR);
             v.range = v.predicted(now).minus(ray.origin()).dot(ray.direction());
             v.rangeRate = v.filter.velocity().dot(ray.direction());
             v.rangeCamera = s.camera();
-        } else {
-            // an alpha-beta filter on the range: follows a steady walk without lag, stills the face size's wobble
-            double predicted = v.range + v.rangeRate * dt;
-            // one frame's face size can be far off (a blink, the frame's edge): it pulls by a few per cent at most
-            double miss = Math.max(-SINGLE_MISS_LIMIT * predicted, Math.min(SINGLE_MISS_LIMIT * predicted, faceRange - predicted));
-            v.range = predicted + SINGLE_DEPTH_GAIN * miss;
-            v.rangeRate += SINGLE_RATE_GAIN * miss / dt;
+            if (triangulated) {
+                v.pRR = TRIANGULATED_RANGE_SD_M * TRIANGULATED_RANGE_SD_M;
+                v.pRV = 0;
+                v.pVV = CARRIED_RATE_SD_MPS * CARRIED_RATE_SD_MPS;
+            }   // else the other camera's uncertainty goes on: the eye is no better known for a change of camera
+            if (!(dt > 0)) {
+                m.point = ray.at(v.range);
+                return;
+            }
         }
+        // predict: constant speed, with a walker's acceleration as process noise
+        double q = WALK_ACCELERATION * WALK_ACCELERATION;
+        double predicted = v.range + v.rangeRate * dt;
+        double pRR = v.pRR + 2 * dt * v.pRV + dt * dt * v.pVV + q * dt * dt * dt / 3;
+        double pRV = v.pRV + dt * v.pVV + q * dt * dt / 2;
+        double pVV = v.pVV + q * dt;
+        // update with the face-size range, its noise from the face's width in pixels
+        double innovationVar = pRR + sd * sd, limit = SINGLE_OUTLIER_SD * Math.sqrt(innovationVar);
+        double miss = Math.max(-limit, Math.min(limit, faceRange - predicted));
+        double kR = pRR / innovationVar, kV = pRV / innovationVar;
+        v.range = predicted + kR * miss;
+        v.rangeRate += kV * miss;
+        v.pRR = (1 - kR) * pRR;
+        v.pRV = (1 - kR) * pRV;
+        v.pVV = pVV - kV * pRV;
         m.point = ray.at(v.range);
     }
 

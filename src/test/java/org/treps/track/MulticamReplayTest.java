@@ -80,12 +80,13 @@ class MulticamReplayTest {
     }
 
     // The targets are 90 % of the arc within 5 cm and every two-camera frame within 2 cm; what the fusion
-    // reaches today is asserted here (docs/head-tracking.md, "Several cameras", says why: the face-size depth of a
-    // visitor not yet triangulated is biased by about 5 %, and blending that step away costs the overlap's first frames).
+    // reaches today is asserted here (docs/head-tracking.md, "Several cameras", says why the rest is missed: the
+    // face-size depth of a visitor not yet triangulated reads about 4 % long on this replay, 5-8 cm at 1.2-2 m, and
+    // the first 65 frames are one camera's before any triangulation; a face the frame's edge cuts is left out).
     @Test void threeCamerasFollowTheWholeArc() {
         Stats s = stats(all, 0, 1, 2);
         assertThat(s.one).as("frames where a camera sees the face").isGreaterThanOrEqualTo((int) (0.9 * all.size()));
-        assertThat(s.within5).as("frames with the eye within 5 cm").isGreaterThanOrEqualTo((int) (0.55 * all.size()));
+        assertThat(s.within5).as("frames with the eye within 5 cm (issue's target: 90 %%)").isGreaterThanOrEqualTo((int) (0.70 * all.size()));
         assertThat(s.within5).as("more than the centre camera alone sees").isGreaterThan(stats(centreOnly, 0).one * 3 / 2);
     }
 
@@ -104,6 +105,9 @@ class MulticamReplayTest {
         assertThat(rawWithin2).as("triangulated eyes within 2 cm").isGreaterThanOrEqualTo(triangulated * 8 / 10);
         assertThat(all.stream().filter(x -> x.event().triangulated())).allSatisfy(x -> assertThat(x.event().rawEye().distance(x.truth().eye())).isLessThan(0.05));
         assertThat(s.distMean).as("mean distance error where two see it, %").isLessThanOrEqualTo(5).isLessThan(s.faceMean);
+        // after smoothing and blending (issue's target: every one): the misses are a first frame after one camera's
+        // estimate, and frames where one of the two faces is cut by the frame's edge
+        assertThat(s.within2).as("two-camera frames with the smoothed eye within 2 cm").isGreaterThanOrEqualTo(s.two * 3 / 4);
     }
 
     @Test void handOverDoesNotJump() {
