@@ -61,7 +61,7 @@ public final class BlazeFaceDetector implements FaceDetector {
         this.model = model;
         this.input = model.input;
         this.anchors = anchors(model);
-        net = Dnn.readNetFromTFLite(ModelFiles.extract(model.file).toString());
+        net = OpenCv.readTfLite(ModelFiles.extract(model.file).toString());
         if (net.empty()) throw new IllegalStateException("OpenCV could not load the BlazeFace model");
         net.setPreferableBackend(Dnn.DNN_BACKEND_OPENCV);
         net.setPreferableTarget(Dnn.DNN_TARGET_CPU);

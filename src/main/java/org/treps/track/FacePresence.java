@@ -24,7 +24,7 @@ final class FacePresence implements AutoCloseable {
 
     FacePresence() {
         OpenCv.load();
-        net = Dnn.readNetFromTFLite(ModelFiles.extract("facemesh/face_landmark.tflite").toString());
+        net = OpenCv.readTfLite(ModelFiles.extract("facemesh/face_landmark.tflite").toString());
         if (net.empty()) throw new IllegalStateException("OpenCV could not load the face mesh model");
         net.setPreferableBackend(Dnn.DNN_BACKEND_OPENCV);
         net.setPreferableTarget(Dnn.DNN_TARGET_CPU);

@@ -61,7 +61,7 @@ import org.treps.ui.TrackedView;
  */
 public final class EndToEndLatency {
     /** A Canvas3D that notes when each frame's rendering begins and when its swap ends. */
-    private static final class TimedCanvas extends Canvas3D {
+    static final class TimedCanvas extends Canvas3D {
         volatile long preRenderNanos, lastPreRenderNanos;
         final List<long[]> swaps = java.util.Collections.synchronizedList(new ArrayList<>());   // {preRender, postSwap}
 
@@ -202,27 +202,27 @@ public final class EndToEndLatency {
         System.out.printf(Locale.ROOT, "slowest %d captures → events: median %.1f ms, of which the detector %.1f ms%n", n, median(t), median(d));
     }
 
-    private static void row(String what, List<Double> ms) {
+    static void row(String what, List<Double> ms) {
         double[] v = ms.stream().mapToDouble(Double::doubleValue).sorted().toArray();
         if (v.length == 0) { System.out.println("| " + what + " | – | – | – |"); return; }
         System.out.printf(Locale.ROOT, "| %s | %.1f | %.1f | %.1f |%n", what, v[v.length / 2], v[(int) Math.min(v.length - 1, Math.ceil(0.95 * v.length) - 1)], v[v.length - 1]);
     }
 
-    private static double median(double[] v) {
+    static double median(double[] v) {
         if (v.length == 0) return Double.NaN;
         double[] s = v.clone();
         Arrays.sort(s);
         return s[s.length / 2];
     }
 
-    private static HeightMap ridges(int w, int h) {
+    static HeightMap ridges(int w, int h) {
         float[] z = new float[w * h];
         for (int y = 0; y < h; y++)
             for (int x = 0; x < w; x++) z[y * w + x] = (float) (0.5 + 0.25 * Math.sin(x * 0.05 + Math.sin(y * 0.013)) + 0.25 * Math.cos(y * 0.07 + x * 0.01));
         return new HeightMap(w, h, z);
     }
 
-    private static RgbaImage gradient(int w, int h) {
+    static RgbaImage gradient(int w, int h) {
         int[] px = new int[w * h];
         for (int y = 0; y < h; y++)
             for (int x = 0; x < w; x++) px[y * w + x] = 0xff000000 | (x * 255 / w) << 16 | (y * 255 / h) << 8 | 0x80;
