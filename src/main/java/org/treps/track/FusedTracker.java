@@ -198,6 +198,9 @@ public final class FusedTracker implements EyeTracker<FusedEvent> {
                         for (Consumer<FusedEvent> l : listeners) l.accept(event);
                     }
                 } catch (BadInputException e) {
+                    synchronized (fps) {
+                        fps[camera] = 0;   // a camera that delivers nothing is the slowest
+                    }
                     say("camera " + camera + ": " + e.getMessage() + "; the other cameras go on, and it is re-opened every "
                             + (int) REOPEN_SECONDS + " s");
                 }
