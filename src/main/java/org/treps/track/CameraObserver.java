@@ -2,9 +2,7 @@ package org.treps.track;
 
 import java.util.ArrayList;
 import java.util.List;
-import org.opencv.core.Core;
 import org.opencv.core.Mat;
-import org.opencv.imgproc.Imgproc;
 import org.treps.model.CameraSettings;
 import org.treps.model.RigCamera;
 
@@ -55,11 +53,7 @@ public final class CameraObserver implements AutoCloseable {
     public CameraView observe(Frame frame) {
         CameraSettings s = settings;
         long start = System.nanoTime();
-        Mat colour = new Mat();
-        if (frame.image().channels() == 1) Imgproc.cvtColor(frame.image(), colour, Imgproc.COLOR_GRAY2BGR);
-        else if (frame.image().channels() == 4) Imgproc.cvtColor(frame.image(), colour, Imgproc.COLOR_BGRA2BGR);
-        else frame.image().copyTo(colour);
-        if (s.mirror()) Core.flip(colour, colour, 1);
+        Mat colour = FrameProcessor.colourOf(frame, s.mirror());
         Mat gray = FrameProcessor.prepare(colour, s.threshold());
         int w = colour.cols(), h = colour.rows();
         if (lens == null || lens.width() != w || lens.height() != h) lens = new PinholeCamera(rigCamera.pose(), rigCamera.fovDegrees(), w, h);

@@ -64,15 +64,21 @@ public final class FrameProcessor implements AutoCloseable {
         picker.reset();
     }
 
-    /** Processes one frame. The frame is not modified and stays the caller's to close. */
-    public TrackingEvent process(Frame frame) {
-        CameraSettings s = settings;
-        long start = System.nanoTime();
+    /** A BGR copy of {@code frame} (grey and BGRA frames converted), flipped when {@code mirror}; the caller releases it. */
+    static Mat colourOf(Frame frame, boolean mirror) {
         Mat colour = new Mat();
         if (frame.image().channels() == 1) Imgproc.cvtColor(frame.image(), colour, Imgproc.COLOR_GRAY2BGR);
         else if (frame.image().channels() == 4) Imgproc.cvtColor(frame.image(), colour, Imgproc.COLOR_BGRA2BGR);
         else frame.image().copyTo(colour);
-        if (s.mirror()) Core.flip(colour, colour, 1);
+        if (mirror) Core.flip(colour, colour, 1);
+        return colour;
+    }
+
+    /** Processes one frame. The frame is not modified and stays the caller's to close. */
+    public TrackingEvent process(Frame frame) {
+        CameraSettings s = settings;
+        long start = System.nanoTime();
+        Mat colour = colourOf(frame, s.mirror());
         Mat gray = prepare(colour, s.threshold());
         List<FaceCandidate> faces = detector.detect(colour, gray);
         double seconds = frame.seconds();
