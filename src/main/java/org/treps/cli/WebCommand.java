@@ -40,8 +40,9 @@ final class WebCommand implements Callable<Integer> {
     String title;
 
     @Option(names = "--full-horizons",
-            description = "Ship the shadow and occlusion maps at full size even above 512x512 texels (a heavier page; by default "
-                    + "they are shrunk by a whole factor to at most 2^18 texels, which keeps the sample within 8 MB).")
+            description = "Ship the shadow and occlusion maps as the desktop uploads them: 8 bits and full size whatever their weight "
+                    + "(a heavier page; by default each horizon is rounded to 16 levels, which keeps the sample within 8 MB, and "
+                    + "maps above 2^20 texels are shrunk by a whole factor).")
     boolean fullHorizons;
 
     @CommandLine.Spec CommandLine.Model.CommandSpec spec;
@@ -64,8 +65,8 @@ final class WebCommand implements Callable<Integer> {
         WebScene scene = new WebScene(title != null ? title : maps.title(), surface.colour(), surface.normals(), reliefMaps, shading, lighting, relief.relief(at), fullHorizons);
         WebExport.Report report = WebExport.write(out, scene, surface.inputs().toArray());
         PrintWriter o = spec.commandLine().getOut();
-        if (report.shrunk() > 1)
-            spec.commandLine().getErr().println("treps: the maps were shrunk by " + report.shrunk() + " to fit WebGL's " + WebScene.MAX_SIDE + " texel textures");
+        if (report.tiles() > 1)
+            spec.commandLine().getErr().println("treps: the maps were split into " + report.tiles() + " tiles to fit WebGL's " + WebScene.MAX_SIDE + " texel textures");
         o.println(String.format(Locale.ROOT, "wrote %s (%d files, %.1f MB): open %s", report.folder(), report.files().size(),
                 report.bytes() / 1e6, report.folder().resolve("index.html")));
         o.flush();
