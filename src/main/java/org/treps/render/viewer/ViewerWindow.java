@@ -141,6 +141,14 @@ public final class ViewerWindow {
         frame.addWindowListener(closer());
         controls = LightControls.attach(viewer, surface(), this::close);
         setUp.accept(controls);
+        frame.addWindowListener(new WindowAdapter() {
+            // a request made before the window is mapped can be lost (a loaded X server, no window manager), and then
+            // the keys meant for the viewer went nowhere: ask again once it is open
+            @Override public void windowOpened(WindowEvent e) {
+                frame.toFront();
+                surface().requestFocus();
+            }
+        });
         frame.setVisible(true);
         surface().requestFocus();
     }
