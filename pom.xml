@@ -25,6 +25,9 @@
     <treps.jvm.opens>--add-exports java.base/java.lang=ALL-UNNAMED --add-exports java.desktop/sun.awt=ALL-UNNAMED --add-exports java.desktop/sun.java2d=ALL-UNNAMED --add-opens java.desktop/sun.awt=ALL-UNNAMED --add-opens java.desktop/sun.java2d=ALL-UNNAMED --add-opens java.desktop/java.awt=ALL-UNNAMED</treps.jvm.opens>
     <treps.test.heavy>false</treps.test.heavy>
     <treps.soak.minutes>10</treps.soak.minutes>
+    <!-- a test fork that hangs (a native lock never released) ends the run red after this long instead of holding CI
+         for its whole 90 minutes; the whole suite takes 4-9 min here. The heavy profile runs for hours and sets 0 (none). -->
+    <treps.fork.timeout>1800</treps.fork.timeout>
   </properties>
 
   <dependencyManagement>
@@ -267,6 +270,7 @@
           <argLine>-Xmx2g ${treps.jvm.opens} --add-opens java.base/java.util=ALL-UNNAMED -Djava.awt.headless=false</argLine>
           <redirectTestOutputToFile>true</redirectTestOutputToFile>
           <trimStackTrace>false</trimStackTrace>
+          <forkedProcessTimeoutInSeconds>${treps.fork.timeout}</forkedProcessTimeoutInSeconds>
           <systemPropertyVariables>
             <treps.test.heavy>${treps.test.heavy}</treps.test.heavy>
             <treps.noGui>true</treps.noGui>
@@ -448,6 +452,7 @@
       <id>heavy</id>
       <properties>
         <treps.test.heavy>true</treps.test.heavy>
+        <treps.fork.timeout>0</treps.fork.timeout>
       </properties>
     </profile>
   </profiles>

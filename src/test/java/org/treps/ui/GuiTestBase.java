@@ -38,6 +38,10 @@ abstract class GuiTestBase {
     }
 
     @AfterEach void stop() {
+        // a test that failed half-way can leave a viewer open: close it as the application does (its Java 3D universe
+        // first), since the robot's clean-up only disposes frames, and a Canvas3D disposed under a live universe once
+        // left the shared renderer thread holding the AWT lock, which hung the next GUI test's close for good
+        if (main != null) GuiActionRunner.execute(() -> { main.actions().viewers().closeAll(); return null; });
         if (window != null) window.cleanUp();
     }
 
