@@ -2,15 +2,12 @@ package org.treps.track;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.io.ByteArrayOutputStream;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.treps.cli.Main;
+import org.treps.cli.Cli;
 
 /** {@code treps track} with several replays, through the real command line: the fused CSV, and refusals. */
 class FusedTrackCommandTest {
@@ -18,15 +15,9 @@ class FusedTrackCommandTest {
     private String err = "";
 
     private int treps(String... args) {
-        PrintStream oldErr = System.err;
-        ByteArrayOutputStream buffer = new ByteArrayOutputStream();
-        System.setErr(new PrintStream(buffer, true, StandardCharsets.UTF_8));
-        try {
-            return Main.run(args);
-        } finally {
-            System.setErr(oldErr);
-            err = buffer.toString(StandardCharsets.UTF_8);
-        }
+        Cli run = Cli.run(args);
+        err = run.err();
+        return run.code();
     }
 
     @Test void twoReplaysFuseIntoEyesInMetres() throws Exception {

@@ -3,14 +3,12 @@ package org.treps.track;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.data.Offset.offset;
 
-import java.io.ByteArrayOutputStream;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.treps.cli.Cli;
 import org.treps.cli.Main;
 
 /** {@code treps track} and {@code treps record} through the real command line. */
@@ -19,15 +17,9 @@ class TrackCommandTest {
     private String err = "";
 
     private int treps(String... args) {
-        PrintStream oldErr = System.err;
-        ByteArrayOutputStream buffer = new ByteArrayOutputStream();
-        System.setErr(new PrintStream(buffer, true, StandardCharsets.UTF_8));
-        try {
-            return Main.run(args);
-        } finally {
-            System.setErr(oldErr);
-            err = buffer.toString(StandardCharsets.UTF_8);
-        }
+        Cli run = Cli.run(args);
+        err = run.err();
+        return run.code();
     }
 
     private String noSettings() { return tmp.resolve("no-settings.properties").toString(); }
