@@ -45,6 +45,17 @@ abstract class GuiTestBase {
         if (window != null) window.cleanUp();
     }
 
+    /** A small seeded stroke painting ("dabs", 96x64, 40 strokes) opened and built through the toolbar; its tab. */
+    PaintingTab builtStrokes() {
+        Path folder = TestPaintings.strokes(work.resolve("dabs"), 96, 64, 40);
+        onEdt(() -> { main.openPainting(folder); return null; });
+        waitFor("the stroke painting is open", () -> main.currentTab().painting() != null, 20);
+        PaintingTab tab = onEdt(main::currentTab);
+        press(window.button("tool.build"));
+        waitFor("the build finished", () -> !tab.building() && tab.surface() != null, 60);
+        return tab;
+    }
+
     /** A seeded test image with some structure, written as PNG. */
     Path image(String name, int w, int h) throws IOException {
         BufferedImage img = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);

@@ -12,16 +12,6 @@ import org.treps.model.YAxis;
 
 class MapFilesGuiTest extends GuiTestBase {
 
-    PaintingTab builtStrokes() {
-        Path folder = TestPaintings.strokes(work.resolve("dabs"), 96, 64, 40);
-        onEdt(() -> { main.openPainting(folder); return null; });
-        waitFor("the stroke painting is open", () -> main.currentTab().painting() != null, 20);
-        PaintingTab tab = onEdt(main::currentTab);
-        press(window.button("tool.build"));
-        waitFor("the build finished", () -> !tab.building() && tab.surface() != null, 60);
-        return tab;
-    }
-
     @Test void export_a_16_bit_height_map_and_a_normal_map_through_the_choosers() throws Exception {
         builtStrokes();
         Path height = work.resolve("out").resolve("dabs_height16.png");

@@ -12,16 +12,6 @@ import org.treps.web.WebExport;
 /** File > Export web page: the folder the CLI writes, from the tab's surface; a stranger's folder refused with a dialog. */
 class WebPageGuiTest extends GuiTestBase {
 
-    private PaintingTab builtStrokes() {
-        Path folder = TestPaintings.strokes(work.resolve("dabs"), 96, 64, 40);
-        onEdt(() -> { main.openPainting(folder); return null; });
-        waitFor("the stroke painting is open", () -> main.currentTab().painting() != null, 20);
-        PaintingTab tab = onEdt(main::currentTab);
-        press(window.button("tool.build"));
-        waitFor("the build finished", () -> !tab.building() && tab.surface() != null, 60);
-        return tab;
-    }
-
     @Test void export_a_web_page_through_the_file_menu() throws Exception {
         builtStrokes();
         Path page = work.resolve("out").resolve("dabs-web");
