@@ -9,12 +9,14 @@ import java.awt.Toolkit;
 import java.awt.image.BufferedImage;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.atomic.AtomicLong;
+import org.treps.render.Sharpen;
 import org.treps.render.Ssim;
 
 /**
  * Shows an off-screen viewer's frames in a plain AWT canvas, drawn smaller than the canvas when frames run late and
- * scaled up (bilinear) to fill it. Java 3D cannot draw an on-screen Canvas3D below its component's size and X11 has no
- * drawable scaling, so a smaller frame has to be an off-screen one. One thread, "treps-scaled-render", draws: a frame
+ * scaled up to fill it: sharpened ({@link Sharpen}) and stretched bilinearly, which keeps more of a full-size frame than
+ * the stretch alone (SSIM 0.960 against 0.951 for the kiosk's frames at 0.7). Java 3D cannot draw an on-screen
+ * Canvas3D below its component's size and X11 has no drawable scaling, so a smaller frame has to be an off-screen one. One thread, "treps-scaled-render", draws: a frame
  * whenever the viewer wants one (a light sweep or a polled source: frame after frame; a new head position, a key: one),
  * at the scale a {@link RenderScale} picks from the frame times, or at a fixed scale; a view that rests for
  * {@link #REST_NANOS} at a reduced scale gets one full-size frame, after which moving frames go on at the reduced scale. {@link #framesShown()} counts frames put on the
@@ -40,6 +42,7 @@ public final class ScaledScreen implements AutoCloseable {
     private CompletableFuture<Quality> qualityAsked;
     private volatile double scaleShown = 1;
     private volatile BufferedImage last;
+    private BufferedImage sharpened;   // a reduced frame as shown, one buffer for the size of the moment
     private int bufferW, bufferH;
     private double windowAspect = Double.NaN;
     private long lastFrameAt;
@@ -153,7 +156,7 @@ public final class ScaledScreen implements AutoCloseable {
         int w = surface.getWidth(), h = surface.getHeight();
         if (w <= 0 || h <= 0) return;   // not laid out yet: the resize asks again
         long start = System.nanoTime();
-        BufferedImage image = render(w, h, scale, true);
+        BufferedImage image = shown(render(w, h, scale, true), w, h);
         show(image, w, h);
         lastFrameAt = System.nanoTime();
         shown.incrementAndGet();
@@ -175,7 +178,20 @@ public final class ScaledScreen implements AutoCloseable {
             bufferW = bw;
             bufferH = bh;
         }
-        BufferedImage image = frameWork ? viewer.renderOffScreen() : viewer.renderAgain();
+        return frameWork ? viewer.renderOffScreen() : viewer.renderAgain();
+    }
+
+    /**
+     * The frame as it goes to the screen: a reduced one sharpened ({@link Sharpen}, before the bilinear stretch), a
+     * full-size one as drawn. The quality check scores exactly this. Remembered for repaints.
+     */
+    private BufferedImage shown(BufferedImage drawn, int w, int h) {
+        BufferedImage image = drawn;
+        if (drawn.getWidth() != w || drawn.getHeight() != h) {
+            if (sharpened == null || sharpened.getWidth() != drawn.getWidth() || sharpened.getHeight() != drawn.getHeight())
+                sharpened = new BufferedImage(drawn.getWidth(), drawn.getHeight(), BufferedImage.TYPE_INT_RGB);
+            image = Sharpen.of(drawn, sharpened);
+        }
         last = image;
         return image;
     }
@@ -203,7 +219,7 @@ public final class ScaledScreen implements AutoCloseable {
             int w = surface.getWidth(), h = surface.getHeight();
             double scale = scaleShown;
             render(w, h, scale, false);
-            BufferedImage small = copy(render(w, h, scale, false));
+            BufferedImage small = copy(shown(render(w, h, scale, false), w, h));
             render(w, h, 1, false);
             BufferedImage full = render(w, h, 1, false);
             BufferedImage up = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);

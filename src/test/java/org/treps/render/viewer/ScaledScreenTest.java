@@ -26,6 +26,11 @@ import org.treps.render.Shading;
 /** An off-screen viewer's real Java 3D frames drawn smaller and shown scaled in a window under Xvfb. */
 class ScaledScreenTest {
     private static final int W = 640, H = 360;
+    /**
+     * The frame as shown at 0.7 of the window scores at least this against a full-size one on the noise painting:
+     * measured 0.9776; the same small frame stretched without sharpening scores 0.9684, nearest-neighbour 0.8783.
+     */
+    private static final double BOUND_AT_0_7 = 0.97;
     private CanvasViewer viewer;
     private ScaledScreen screen;
     private Frame frame;
@@ -154,6 +159,50 @@ class ScaledScreenTest {
         ScaledScreen.Quality q = screen.quality().get(20, TimeUnit.SECONDS);
         assertThat(q.scale()).isEqualTo(0.4);
         assertThat(q.ssim()).isLessThan(0.999).isGreaterThan(0.3);
+    }
+
+    /** A 256x144 painting of seeded noise, bilinearly magnified on screen: detail at every scale, like brushwork. */
+    private static CanvasViewer noiseViewer() {
+        int w = 256, h = 144;
+        java.util.Random r = new java.util.Random(21);
+        int[] argb = new int[w * h];
+        for (int i = 0; i < argb.length; i++) argb[i] = 0xff000000 | r.nextInt(1 << 24);
+        return Viewers.create(Shading.PHONG, Canvases.offScreen(W, H), new RgbaImage(w, h, argb), NormalMap.flat(w, h), Lighting.defaults());
+    }
+
+    private static BufferedImage stretched(BufferedImage small, Object interpolation) {
+        BufferedImage up = new BufferedImage(W, H, BufferedImage.TYPE_INT_RGB);
+        java.awt.Graphics2D g = up.createGraphics();
+        g.setRenderingHint(java.awt.RenderingHints.KEY_INTERPOLATION, interpolation);
+        g.drawImage(small, 0, 0, W, H, null);
+        g.dispose();
+        return up;
+    }
+
+    private static BufferedImage copy(BufferedImage image) {
+        BufferedImage c = new BufferedImage(image.getWidth(), image.getHeight(), BufferedImage.TYPE_INT_RGB);
+        c.setRGB(0, 0, image.getWidth(), image.getHeight(), image.getRGB(0, 0, image.getWidth(), image.getHeight(), null, 0, image.getWidth()), 0, image.getWidth());
+        return c;
+    }
+
+    @Test void aReducedFrameAsShownKeepsMoreOfTheFullFrameThanAPlainStretch() throws Exception {
+        viewer = noiseViewer();
+        show(ScaledScreen.fixed(viewer, 0.7));
+        await(() -> screen.framesShown() >= 1, "the first reduced frame");
+        double shown = screen.quality().get(20, TimeUnit.SECONDS).ssim();
+        screen.close();
+        // the same view drawn by hand at the same two sizes, stretched the plain ways
+        Canvases.resizeOffScreen(viewer.canvas(), (int) Math.round(W * 0.7), (int) Math.round(H * 0.7));
+        BufferedImage small = copy(viewer.renderCurrentView());
+        Canvases.resizeOffScreen(viewer.canvas(), W, H);
+        BufferedImage full = copy(viewer.renderCurrentView());
+        double nearest = org.treps.render.Ssim.of(stretched(small, java.awt.RenderingHints.VALUE_INTERPOLATION_NEAREST_NEIGHBOR), full);
+        double bilinear = org.treps.render.Ssim.of(stretched(small, java.awt.RenderingHints.VALUE_INTERPOLATION_BILINEAR), full);
+        assertThat(bilinear).as("a bilinear stretch against nearest").isGreaterThan(nearest + 0.02);
+        assertThat(shown).as("the frame as shown (sharpened, stretched) against a plain bilinear stretch %.4f, nearest %.4f", bilinear, nearest)
+                .isGreaterThan(bilinear + 0.005).isGreaterThanOrEqualTo(BOUND_AT_0_7);
+        assertThat(nearest).isLessThan(BOUND_AT_0_7);
+        assertThat(bilinear).as("the bound is one a plain bilinear stretch fails").isLessThan(BOUND_AT_0_7);
     }
 
     @Test void aKioskWindowTakesTheMouseOnTheScaledSurfaceAndStopsTheDrawingBeforeTheViewerCloses() throws Exception {
