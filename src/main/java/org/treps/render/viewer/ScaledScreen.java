@@ -16,23 +16,37 @@ import org.treps.render.Ssim;
  * Shows an off-screen viewer's frames in a plain AWT canvas, drawn smaller than the canvas when frames run late and
  * scaled up to fill it: sharpened ({@link Sharpen}) and stretched bilinearly, which keeps more of a full-size frame than
  * the stretch alone (SSIM 0.960 against 0.951 for the kiosk's frames at 0.7). Java 3D cannot draw an on-screen
- * Canvas3D below its component's size and X11 has no drawable scaling, so a smaller frame has to be an off-screen one. One thread, "treps-scaled-render", draws: a frame
- * whenever the viewer wants one (a light sweep or a polled source: frame after frame; a new head position, a key: one),
- * at the scale a {@link RenderScale} picks from the frame times, or at a fixed scale; a view that rests for
- * {@link #REST_NANOS} at a reduced scale gets one full-size frame, after which moving frames go on at the reduced scale. {@link #framesShown()} counts frames put on the
- * screen, which is what {@link FrameCounter} reports for the viewer from then on.
+ * Canvas3D below its component's size and X11 has no drawable scaling, so a smaller frame has to be an off-screen one.
+ * One thread, "treps-scaled-render", draws: a frame whenever the viewer wants one (a light sweep or a polled source:
+ * frame after frame; a new head position, a key: one), at the scale a {@link RenderScale} picks from the frame times
+ * (one for frames that come one after another, for the frame rate; a tighter one for frames drawn on demand, for the
+ * latency), or at a fixed scale; a view that rests for {@link #REST_NANOS} at a reduced scale gets one full-size frame,
+ * after which moving frames go on at the reduced scale. {@link #framesShown()} counts frames put on the screen, which is
+ * what {@link FrameCounter} reports for the viewer from then on.
  * <p>
  * {@link #close()} stops the thread and waits for its frame to finish: it must come before the viewer closes, since a
  * frame drawn while Java 3D tears the context down is what crashed llvmpipe (docs/decisions/kiosk-stops-the-renderer-first.md).
  */
 public final class ScaledScreen implements AutoCloseable {
-    /** How long the view must stay unchanged before a reduced frame is drawn again at full size. */
-    static final long REST_NANOS = 300_000_000L;
-    /** The frame rate the automatic scale aims at. */
+    /**
+     * How long the view must stay unchanged before a reduced frame is drawn again at full size. A full-size frame costs
+     * two to three reduced ones and cannot be cut short, so a visitor who moves again during it waits for it: a second
+     * (a visitor standing, looking) and not the pauses of a few hundred ms within a movement (a turn, a few frames in
+     * which the tracker loses a face at the edge of the picture), which at 0.3 s each drew one (docs/performance.md).
+     */
+    static final long REST_NANOS = 1_000_000_000L;
+    /** The frame rate the automatic scale aims at while frames come one after another (a light sweep). */
     public static final double TARGET_FPS = 30;
+    /**
+     * The rate it aims at for frames drawn on demand, each for a new head position (or a key): a frame within three
+     * quarters of the camera's 30 Hz interval, 25 ms. The renderer is then idle when the next position arrives, so no
+     * position waits for an earlier frame to finish, and capture to screen is the detection plus one frame; at the
+     * 30 fps budget the renderer is busy nearly all the time and a new position waits half a frame on average.
+     */
+    static final double ON_DEMAND_FPS = 40;
 
     private final CanvasViewer viewer;
-    private final RenderScale auto;
+    private final RenderScale auto, onDemand;   // the scales of free-running frames and of frames drawn on demand
     private final double fixed;
     private final Surface surface = new Surface();
     private final Thread thread;
@@ -61,10 +75,11 @@ public final class ScaledScreen implements AutoCloseable {
     /** What a frame at a reduced scale loses: SSIM of its luminance, scaled up, against a full-size frame of the same view. */
     public record Quality(double scale, double ssim) {}
 
-    private ScaledScreen(CanvasViewer viewer, RenderScale auto, double fixed) {
+    private ScaledScreen(CanvasViewer viewer, RenderScale auto, RenderScale onDemand, double fixed) {
         if (!viewer.canvas().isOffScreen()) throw new IllegalArgumentException("a scaled screen shows an off-screen viewer (Canvases.offScreen)");
         this.viewer = viewer;
         this.auto = auto;
+        this.onDemand = onDemand;
         this.fixed = fixed;
         surface.setBackground(Color.BLACK);
         viewer.whenFrameWanted(this::want);
@@ -77,16 +92,22 @@ public final class ScaledScreen implements AutoCloseable {
         thread.start();
     }
 
-    /** Frames at the scale that holds {@link #TARGET_FPS}, full size when the view rests. */
-    public static ScaledScreen auto(CanvasViewer viewer) { return auto(viewer, new RenderScale(TARGET_FPS)); }
+    /**
+     * Frames at the scale that holds {@link #TARGET_FPS} while they come one after another, at the one that draws each
+     * within {@link #ON_DEMAND_FPS}'s budget while they come on demand (a moving visitor), full size when the view rests.
+     */
+    public static ScaledScreen auto(CanvasViewer viewer) { return auto(viewer, new RenderScale(TARGET_FPS), new RenderScale(ON_DEMAND_FPS)); }
 
-    /** Frames at the scale {@code scale} decides (tests give it a frame rate no frame can keep). */
-    static ScaledScreen auto(CanvasViewer viewer, RenderScale scale) { return new ScaledScreen(viewer, scale, 1); }
+    /** Frames at the scales {@code running} and {@code onDemand} decide (tests give them frame rates no frame can keep). */
+    static ScaledScreen auto(CanvasViewer viewer, RenderScale running, RenderScale onDemand) { return new ScaledScreen(viewer, running, onDemand, 1); }
+
+    /** Frames at the scale {@code scale} decides, however they come. */
+    static ScaledScreen auto(CanvasViewer viewer, RenderScale scale) { return auto(viewer, scale, scale); }
 
     /** Every frame at {@code scale} (0 < scale <= 1) of the screen's size. */
     public static ScaledScreen fixed(CanvasViewer viewer, double scale) {
         if (!(scale > 0 && scale <= 1)) throw new IllegalArgumentException("a render scale must be in (0, 1], was " + scale);
-        return new ScaledScreen(viewer, null, scale);
+        return new ScaledScreen(viewer, null, null, scale);
     }
 
     /** The component to put in a window: the frames fill it, and the keys and the mouse go to it. */
@@ -144,15 +165,16 @@ public final class ScaledScreen implements AutoCloseable {
                 if (q != null) { measure(q); continue; }
                 // the resting frame is drawn at full size but leaves the automatic scale where it was: when the view moves
                 // again its frames come at once at the scale that kept time, not after re-learning it from full size
-                draw(rest ? 1 : auto != null ? auto.scale() : fixed, !rest);
+                RenderScale decides = auto == null || rest ? null : viewer.freeRuns() ? auto : onDemand;
+                draw(rest ? 1 : decides != null ? decides.scale() : fixed, decides);
             }
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
         }
     }
 
-    /** One frame at {@code scale}, shown; its time goes to the automatic scale when {@code timed}. */
-    private void draw(double scale, boolean timed) {
+    /** One frame at {@code scale}, shown; its time goes to {@code decides} (or nowhere: null). */
+    private void draw(double scale, RenderScale decides) {
         int w = surface.getWidth(), h = surface.getHeight();
         if (w <= 0 || h <= 0) return;   // not laid out yet: the resize asks again
         long start = System.nanoTime();
@@ -162,7 +184,7 @@ public final class ScaledScreen implements AutoCloseable {
         shown.incrementAndGet();
         scaleShown = scale;
         frameShown.shown(start, lastFrameAt, scale);
-        if (timed && auto != null) auto.frameTook(lastFrameAt - start);
+        if (decides != null) decides.frameTook(lastFrameAt - start);
     }
 
     private BufferedImage render(int w, int h, double scale, boolean frameWork) {

@@ -119,7 +119,8 @@ public final class EndToEndLatency {
                 Lighting.defaults().withLight(Light.white(0.2, 0.3, 0.4)), n -> {});
         ScaledScreen screen = scaled ? ScaledScreen.auto(viewer) : null;
         List<long[]> frames = timed != null ? timed.swaps : java.util.Collections.synchronizedList(new ArrayList<>());   // {frame begins, on screen}
-        if (screen != null) screen.onFrameShown((begun, shown, scale) -> frames.add(new long[] {begun, shown}));
+        // {frame begins, on screen, the scale in per mille}
+        if (screen != null) screen.onFrameShown((begun, shown, scale) -> frames.add(new long[] {begun, shown, Math.round(scale * 1000)}));
         EventQueue.invokeAndWait(() -> window.set(screen == null ? ViewerWindow.open(viewer, "latency", width, height)
                 : ViewerWindow.kiosk(viewer, screen, "latency", null, c -> {})));
         java.awt.Component canvas = screen != null ? screen.component() : timed;
@@ -137,6 +138,9 @@ public final class EndToEndLatency {
         long start = System.nanoTime();
         tracker.start();
         Thread.sleep((long) (seconds * 1000));
+        // the quality of the moving view's frames, checked while the visitor still moves; later events are not timed
+        long checkedAt = System.nanoTime();
+        ScaledScreen.Quality quality = screen == null ? null : movingQuality(screen);
         tracker.stop();
         List<long[]> swaps;
         synchronized (frames) { swaps = new ArrayList<>(frames); }
@@ -148,7 +152,7 @@ public final class EndToEndLatency {
         int events = 0, superseded = 0;
         for (Map.Entry<Integer, Long> h : heard.entrySet()) {
             Long c = captured.get(h.getKey()), t = taken.get(h.getKey());
-            if (c == null) continue;
+            if (c == null || h.getValue() > checkedAt) continue;
             events++;
             toEvent.add((h.getValue() - c) / 1e6);
             detect.add(detection.getOrDefault(h.getKey(), Double.NaN));
@@ -171,6 +175,15 @@ public final class EndToEndLatency {
                 : scaled ? "event-driven frames, render scale auto (last " + lastScale + ")" : "event-driven frames");
         System.out.printf(Locale.ROOT, "tracker events %d (%.1f /s), superseded before any frame took them %d; rendered frames %d (%.1f /s), frame interval median %.1f ms%n",
                 events, events / seconds, superseded, swaps.size(), swaps.size() / run, median(frameMs));
+        if (screen != null) {
+            Map<Long, List<Double>> byScale = new java.util.TreeMap<>();
+            for (long[] f : swaps) byScale.computeIfAbsent(f[2], k -> new ArrayList<>()).add((f[1] - f[0]) / 1e6);
+            StringBuilder b = new StringBuilder("frames by scale (count, median ms from its start to the screen):");
+            byScale.forEach((k, v) -> b.append(String.format(Locale.ROOT, " %.2f: %d, %.1f ms;", k / 1000.0, v.size(),
+                    median(v.stream().mapToDouble(Double::doubleValue).toArray()))));
+            System.out.println(b);
+            System.out.printf(Locale.ROOT, "quality while the visitor moves: scale %.2f, SSIM %.4f against a full-size frame%n", quality.scale(), quality.ssim());
+        }
         System.out.println("| stage | median ms | 95th percentile ms | max ms |");
         System.out.println("|---|---|---|---|");
         row("(frame due at its timestamp → handed to the tracker: the tracker is late)", late);
@@ -183,6 +196,17 @@ public final class EndToEndLatency {
         row("capture → rendered frame", total);
         row("capture → rendered frame (upper bound: one frame later)", totalNext);
         System.exit(0);   // Java 3D's threads linger
+    }
+
+    /** The quality check of a moving frame: the check takes the scale of the frame shown last, a rest's full size at times. */
+    private static ScaledScreen.Quality movingQuality(ScaledScreen screen) throws Exception {
+        ScaledScreen.Quality q = null;
+        for (int i = 0; i < 20 && (q == null || q.scale() == 1); i++) {
+            long end = System.nanoTime() + 2_000_000_000L;
+            while (screen.scale() == 1 && System.nanoTime() < end) Thread.sleep(5);
+            q = screen.quality().get(60, java.util.concurrent.TimeUnit.SECONDS);
+        }
+        return q;
     }
 
     private static ViewerOffset taking(HeadTracker tracker, Map<Integer, Long> taken, java.util.function.Function<TrackingEvent, ViewerOffset> map) {

@@ -139,6 +139,42 @@ class ScaledScreenTest {
         assertThat(screen.scale()).isEqualTo(RenderScale.MIN);
     }
 
+    /** A head that moves a little after every frame shown, as a tracker's events come: frames on demand, one after another. */
+    private static final class MovingHead implements ViewerOffset.Notifying {
+        private volatile Runnable changed = () -> {};
+        private volatile double x;
+        volatile boolean moving = true;
+
+        @Override public ViewerOffset current() { return new ViewerOffset(x, 0.1, 1.5); }
+
+        @Override public void whenChanged(Runnable c) { changed = c; }
+
+        void frameShown() {
+            if (!moving) return;
+            x = x > 0.5 ? -0.5 : x + 0.01;
+            changed.run();
+        }
+    }
+
+    @Test void framesDrawnOnDemandFollowTheirOwnScaleAndFreeRunningOnesTheirs() throws Exception {
+        viewer = viewer();
+        viewer.setLightSweep(LightSweep.ellipse(Light.white(0.3, 0.3, 0.6), 4));
+        // neither can keep its rate: each goes to its own least scale, the sweep's 0.4, the head's 0.6
+        show(ScaledScreen.auto(viewer, new RenderScale(10_000), new RenderScale(10_000, 0.6)));
+        await(() -> screen.scale() == RenderScale.MIN, "the free-running scale's least while the light sweeps");
+        MovingHead head = new MovingHead();
+        screen.onFrameShown((begun, shown, scale) -> head.frameShown());
+        viewer.setLightSweep(null);
+        viewer.setViewerOffsetSource(head, new HeadCoupling(20, true));
+        assertThat(viewer.freeRuns()).isFalse();
+        await(() -> Math.abs(screen.scale() - 0.6) < 1e-9, "the on-demand scale's least while the head moves");
+        long moving = screen.framesShown();
+        await(() -> screen.framesShown() > moving + 2 * RenderScale.WINDOW, "more frames of the moving head");
+        assertThat(screen.scale()).isCloseTo(0.6, within(1e-9));
+        head.moving = false;
+        await(() -> screen.scale() == 1.0, "a full-size frame once the head rests");
+    }
+
     @Test void theTrueWindowsEyeUsesTheWindowsAspectWhateverTheBuffer() throws Exception {
         viewer = viewer();
         viewer.setViewerOffsetSource(() -> new ViewerOffset(0, 0.5, 1.5), new HeadCoupling(20, true));
