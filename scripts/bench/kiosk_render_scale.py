@@ -10,7 +10,11 @@ Scaled runs also log their scale and its SSIM against a full-size frame of the s
 The machine may be shared: the modes run in turn, round after round (--rounds), so that a burst of other work falls on
 all of them alike; each line of the summary is the median over the rounds, with the range.
 
-usage: scripts/bench/kiosk_render_scale.py [--rounds N] [--warmup S] [--measure S] [MODE ...]   (modes: screen auto 1.0 0.7 ...)
+With --latency N, it then runs the capture -> frame latency benchmark N times (EndToEndLatency 20 1920 1080 walk_across
+scaled: the walk-across replay at 30 fps through the default tracker into a full-screen kiosk window with the automatic
+scale) and prints its median, the scale of the moving visitor's frames and their SSIM, and the frames by scale.
+
+usage: scripts/bench/kiosk_render_scale.py [--rounds N] [--warmup S] [--measure S] [--latency N] [MODE ...]   (modes: screen auto 1.0 0.7 ...)
 Needs `mvn -o -q test-compile dependency:build-classpath -Dmdep.outputFile=target/cp.txt -Dmdep.includeScope=test` first.
 """
 import argparse
@@ -83,11 +87,36 @@ def run(mode, warmup, measure, work):
     return fps, (float(m.group(1)), float(m.group(3))) if m else None
 
 
+def latency(seconds):
+    """One EndToEndLatency run with the scaled kiosk window: (median ms, 95th ms, moving scale, its SSIM, frames line)."""
+    cp = open(os.path.join(ROOT, "target", "cp.txt")).read().strip()
+    java = os.path.join(os.environ.get("JAVA_HOME", "/usr"), "bin", "java")
+    cmd = ["xvfb-run", "-a", "-s", "-screen 0 1920x1080x24", java, "-Xmx2g", "-Djava.awt.headless=false",
+           "-cp", ":".join([os.path.join(ROOT, "target", "test-classes"), os.path.join(ROOT, "target", "classes"), cp]),
+           "org.treps.bench.track.EndToEndLatency", str(seconds), "1920", "1080", "walk_across", "scaled"]
+    env = dict(os.environ, OPENCV_LOG_LEVEL="ERROR", MALLOC_ARENA_MAX="2")
+    load0 = os.getloadavg()[0]
+    out = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=seconds + 120).stdout
+    load1 = os.getloadavg()[0]
+    total = re.search(r"\| capture → rendered frame \| ([0-9.]+) \| ([0-9.]+) \|", out)
+    q = re.search(r"quality while the visitor moves: scale ([0-9.]+), SSIM ([0-9.]+)", out)
+    frames = re.search(r"frames by scale.*", out)
+    rate = re.search(r"rendered frames \d+ \(([0-9.]+) /s\)", out)
+    if not total:
+        sys.exit("the latency benchmark printed no capture → frame line:\n" + out[-2000:])
+    print("latency %6.1f ms median, %6.1f ms 95th   frames %s/s   moving scale %s SSIM %s   load %.1f-%.1f" % (
+        float(total.group(1)), float(total.group(2)), rate.group(1) if rate else "-", q.group(1) if q else "-",
+        q.group(2) if q else "-", load0, load1), flush=True)
+    print("  " + (frames.group(0) if frames else "no frames line"), flush=True)
+    return float(total.group(1))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--warmup", type=float, default=6)
     ap.add_argument("--measure", type=float, default=10)
+    ap.add_argument("--latency", type=int, default=0, help="latency runs after the frame-rate rounds")
     ap.add_argument("modes", nargs="*", default=["screen", "auto", "1.0", "0.8", "0.7", "0.6", "0.5", "0.4"])
     a = ap.parse_args()
     print("# %s, %d cores, load %s" % (time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), os.cpu_count(),
@@ -100,6 +129,8 @@ def main():
     print("| --render-scale | frames shown / s | scale at the check | SSIM vs full size |")
     print("|---|---|---|---|")
     for mode, rs in results.items():
+        if not rs:
+            continue
         fps = sorted(r[0] for r in rs)
         q = [r[1] for r in rs if r[1]]
         scales = sorted(x[0] for x in q)
@@ -108,6 +139,10 @@ def main():
             mode, statistics.median(fps), fps[0], fps[-1],
             " ".join("%.2f" % x for x in scales) or "-",
             ("%.4f (%.4f-%.4f)" % (statistics.median(ssims), ssims[0], ssims[-1])) if ssims else "-"))
+    if a.latency:
+        ms = sorted(latency(20) for _ in range(a.latency))
+        print("# capture -> frame at 1920x1080, --render-scale auto: median of the runs' medians %.1f ms (%.1f-%.1f); load now %s" % (
+            statistics.median(ms), ms[0], ms[-1], " ".join("%.1f" % x for x in os.getloadavg())))
 
 
 if __name__ == "__main__":
