@@ -225,6 +225,7 @@ class ScaledScreenTest {
         viewer = noiseViewer();
         show(ScaledScreen.fixed(viewer, 0.7));
         await(() -> screen.framesShown() >= 1, "the first reduced frame");
+        BufferedImage onScreen = reducedFrameOnScreen();
         double shown = screen.quality().get(20, TimeUnit.SECONDS).ssim();
         screen.close();
         // the same view drawn by hand at the same two sizes, stretched the plain ways
@@ -239,6 +240,25 @@ class ScaledScreenTest {
                 .isGreaterThan(bilinear + 0.005).isGreaterThanOrEqualTo(BOUND_AT_0_7);
         assertThat(nearest).isLessThan(BOUND_AT_0_7);
         assertThat(bilinear).as("the bound is one a plain bilinear stretch fails").isLessThan(BOUND_AT_0_7);
+        // and what the check scores is what the X server shows: the sharpened frame, stretched (measured 0.9999; the plain stretch 0.978)
+        BufferedImage sharpened = org.treps.render.Sharpen.of(small, new BufferedImage(small.getWidth(), small.getHeight(), BufferedImage.TYPE_INT_RGB));
+        double likeSharpened = org.treps.render.Ssim.of(onScreen, stretched(sharpened, java.awt.RenderingHints.VALUE_INTERPOLATION_BILINEAR));
+        double likePlain = org.treps.render.Ssim.of(onScreen, stretched(small, java.awt.RenderingHints.VALUE_INTERPOLATION_BILINEAR));
+        assertThat(likeSharpened).as("the screen against the sharpened stretch (the plain one: %.4f)", likePlain).isGreaterThan(0.99).isGreaterThan(likePlain);
+    }
+
+    /** A screenshot of the window while it shows a reduced frame (before the rest's full-size one; one more is asked for if that came). */
+    private BufferedImage reducedFrameOnScreen() throws Exception {
+        for (int attempt = 0; attempt < 5; attempt++) {
+            long before = screen.framesShown();
+            if (screen.scale() < 1) {
+                BufferedImage shot = screenshot();
+                if (screen.framesShown() == before && screen.scale() < 1) return shot;
+            }
+            viewer.setLighting(viewer.userLighting());   // the same view, one more (reduced) frame of it
+            await(() -> screen.framesShown() > before, "one more frame");
+        }
+        throw new AssertionError("no screenshot of a reduced frame in five tries");
     }
 
     @Test void aKioskWindowTakesTheMouseOnTheScaledSurfaceAndStopsTheDrawingBeforeTheViewerCloses() throws Exception {
