@@ -116,11 +116,12 @@ def main():
     rng = np.random.default_rng(20100)
     wall = plain(320, 240)
 
-    # a still head: sub-pixel sway and a flickering lamp, as a real still head in front of a webcam
+    # a still head: sub-pixel sway and a flickering lamp, as a real still head in front of a webcam; it steps in over
+    # the first 0.2 s (a face that never moved is a portrait on the wall to the tracker, and owns nothing after 0.2 s)
     sway = rng.normal(0, 0.25, size=(45, 2))
     flicker = rng.normal(0, 2.0, size=45)
     sequence("still", 320, 240, 45, 30, lambda i: wall + flicker[i],
-             lambda i: (1, 160 + sway[i, 0], 105 + sway[i, 1], 0.6, 0.0))
+             lambda i: (1, 160 + 3 * max(0, 6 - i) + sway[i, 0], 105 + sway[i, 1], 0.6, 0.0))
 
     # a head moving along a Lissajous path while coming closer and moving away
     def moving(i):
@@ -138,20 +139,22 @@ def main():
     sequence("tilted", 320, 240, 30, 30, lambda i: wall,
              lambda i: (1, 160, 110, 0.6, 35 * math.sin(2 * math.pi * i / 30)))
 
-    # a still head; on frame 15 alone a much larger face appears in the background (a poster, a passer-by)
+    # a head that steps in over 0.2 s and stands still; on frame 15 alone a much larger face appears in the background
+    # (a poster, a passer-by)
     def poster(i, canvas):
         if i == 15:
             paste_face(canvas, 250, 95, 1.25, 0.0)
     sequence("false_positive", 320, 240, 30, 30, lambda i: wall,
-             lambda i: (1, 90, 120, 0.6, 0.0), poster)
+             lambda i: (1, 90 + 3 * max(0, 6 - i), 120, 0.6, 0.0), poster)
 
-    # at 10 fps: face for 1.5 s, gone for 2.5 s, then back somewhere else for 1 s
+    # at 10 fps: face for 1.5 s, gone for 2.5 s, then back somewhere else for 1 s; each time the visitor steps in
+    # over 0.3 s and then stands still
     def loss(i):
         if i < 15:
-            return 1, 110, 100, 0.6, 0.0
+            return 1, 110 + 6 * max(0, 3 - i), 100, 0.6, 0.0
         if i < 40:
             return 0, 0, 0, 0, 0
-        return 1, 210, 120, 0.6, 0.0
+        return 1, 210 - 6 * max(0, 43 - i), 120, 0.6, 0.0
     sequence("loss", 320, 240, 50, 10, lambda i: wall, loss)
 
 

@@ -125,24 +125,26 @@ def main():
         return ex, ey, 30
     run("crowd", 45, crowd, rng)
 
-    # the owner stands at 30 px; at frame 10 a second visitor steps in nearer (48 px, from the right over 0.2 s: a face
+    # the owner steps in over 0.2 s and stands at 30 px; at frame 10 a second visitor steps in nearer (48 px, from the right over 0.2 s: a face
     # that never moved is not known to be a visitor and cannot take the view) and stays: after 1 s of being clearly
     # larger they take the view (the truth switches to them at frame 40)
     def handover(i, c):
-        face(c, 90, 90, 30)
+        ax = 90 + 4 * max(0, 6 - i)
+        face(c, ax, 90, 30)
         if i >= 10:
             face(c, 225 + 4 * max(0, 16 - i), 120, 48, flip=True)
-        return (225, 120, 48) if i >= 40 else (90, 90, 30)
+        return (225, 120, 48) if i >= 40 else (ax, 90, 30)
     run("handover", 55, handover, rng)
 
-    # a far visitor for 0.7 s, gone for 0.7 s (longer than the 0.5 s an owner keeps the view), back elsewhere
+    # a far visitor for 0.7 s, gone for 0.7 s (longer than the 0.5 s an owner keeps the view), back elsewhere, stepping
+    # in over 0.2 s (a face that appears and never moves is a portrait uncovered, which owns nothing after 0.2 s)
     def leave_return(i, c):
         if i < 20:
             ex, ey, fw = 100 + i, 90, 22
         elif i < 40:
             return None
         else:
-            ex, ey, fw = 220, 110, 34
+            ex, ey, fw = 220 + 4 * max(0, 46 - i), 110, 34
         face(c, ex, ey, fw)
         return ex, ey, fw
     run("leave_return", 60, leave_return, rng)

@@ -14,14 +14,15 @@ import java.util.Map;
  * or when the owner has been gone for {@value #OWNER_GONE_SECONDS} s. A passer-by walking close to the camera, a
  * poster, or a one-frame false face cannot grab the canvas. With no owner the largest face is taken.
  * <p>
- * Portraits are scenery. Every face is followed as a track from where it was first seen; one that has not moved
- * beyond the detector's noise ({@value #STILL_WIDTHS} of its width, or {@value #STILL_SIZE_RATIO} times its size)
- * is not yet known to be a visitor, so it cannot take the view from anyone, and after {@value #SCENERY_SECONDS} s it
- * is scenery: it owns nothing, not even an empty room, and an owner that turns out to be scenery (a portrait that
- * got the view at start-up) loses it. A visitor who moved once and then stands still keeps the view. Where scenery
+ * Portraits are scenery. Every face is followed as a track, and a face is a visitor once it has been seen to move:
+ * its box drifting, in position or size, beyond the detector's noise over the last {@value BoxDrift#WINDOW_SECONDS} s
+ * ({@link BoxDrift}). A face not yet seen to move cannot take the view from anyone; it may own an empty room only in
+ * its first {@value #SCENERY_SECONDS} s (while the drift test gathers its frames, so a visitor is not held back),
+ * after which it is scenery: it owns nothing, and an owner that turns out to be scenery (a portrait that got the view
+ * at start-up) loses it, until it moves. A visitor who moved once and then stands still keeps the view. Where scenery
  * was is remembered (up to {@value #SCENERY_PLACES} places) after its track is forgotten, so a portrait that a visitor
- * hid for a while is scenery again from the frame it reappears, not after another {@value #SCENERY_SECONDS} s of
- * owning the empty room. Not thread-safe.
+ * hid for a while is scenery again from the frame it reappears, without another {@value #SCENERY_SECONDS} s of owning
+ * the empty room. Not thread-safe.
  */
 public final class FacePicker {
     /** A plausible next box of the same face lies within this many face widths of the last one... */
@@ -36,21 +37,26 @@ public final class FacePicker {
     static final double OWNER_GONE_SECONDS = 0.5;
     /** A challenger unseen for longer than this starts its second again (a detector dropout is shorter). */
     static final double CHALLENGER_GAP_SECONDS = 0.2;
-    /** A face has moved when its box centre is this many of its widths from where it was first seen... */
-    static final double STILL_WIDTHS = 0.15;
-    /** ...or its width has changed by this factor (a still portrait's box jitters by 4% of its width, 7% in size). */
-    static final double STILL_SIZE_RATIO = 1.25;
-    /** A face that has not moved for this long since first seen is scenery. */
-    static final double SCENERY_SECONDS = 3.0;
+    /**
+     * A face not seen to move for this long since first seen is scenery. At 30 fps a portrait owns an empty room for
+     * its first six frames, 0.2 s (the issue's limit for a false owner; 0.2 itself would let a seventh in, as frame
+     * times fall a little short of a 30th); the drift test has its {@value BoxDrift#MIN_SAMPLES} frames by then, and
+     * the slowest visitors of the busy-room replays (0.4 px a frame) are seen to move 6-8 frames after first found.
+     */
+    static final double SCENERY_SECONDS = 0.18;
     /** A face unseen for this long is forgotten (a portrait missed for a few frames keeps its history). */
     static final double FORGET_SECONDS = 2.0;
+    /** A new face is where scenery was when its centre is within this many widths of the place... */
+    static final double PLACE_WIDTHS = 0.15;
+    /** ...and its width within this factor (a still portrait's box jitters by 4% of its width, 7% in size). */
+    static final double PLACE_SIZE_RATIO = 1.25;
     /** How many places where scenery was seen are remembered (the oldest goes first). */
     static final int SCENERY_PLACES = 16;
 
-    /** One face followed across frames: where and when it was first seen, where last, and whether it ever moved. */
+    /** One face followed across frames: when it was first seen, where and when last, and whether it ever moved. */
     private static final class Track {
-        final Box first;
         final double firstSeen;
+        final BoxDrift drift = new BoxDrift();
         Box last;
         double lastSeen;
         boolean moved;
@@ -61,15 +67,17 @@ public final class FacePicker {
 
         /** A track whose stillness is counted from {@code stillSince} (earlier than now for a remembered portrait). */
         Track(Box first, double stillSince, double seconds) {
-            this.first = last = first;
+            last = first;
             firstSeen = stillSince;
             lastSeen = seconds;
+            drift.add(first, seconds);
         }
 
         void seen(Box b, double seconds) {
             last = b;
             lastSeen = seconds;
-            moved |= !still(first, b);
+            drift.add(b, seconds);
+            moved |= drift.drifted();
         }
 
         boolean scenery() { return !moved && lastSeen - firstSeen >= SCENERY_SECONDS - 1e-9; }
@@ -165,10 +173,10 @@ public final class FacePicker {
         sceneryPlaces.add(place);
     }
 
-    /** Whether {@code b} lies where {@code from} was, within the detector's noise. */
-    private static boolean still(Box from, Box b) {
-        double ratio = b.width() / from.width();
-        return jump(from, b) <= STILL_WIDTHS * from.width() && ratio <= STILL_SIZE_RATIO && ratio >= 1 / STILL_SIZE_RATIO;
+    /** Whether {@code b} lies where scenery was at {@code place}: within the jitter of a still box and a portrait's hanging. */
+    private static boolean still(Box place, Box b) {
+        double ratio = b.width() / place.width();
+        return jump(place, b) <= PLACE_WIDTHS * place.width() && ratio <= PLACE_SIZE_RATIO && ratio >= 1 / PLACE_SIZE_RATIO;
     }
 
     private FaceCandidate own(FaceCandidate c, double seconds) {

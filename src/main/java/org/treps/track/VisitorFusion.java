@@ -31,8 +31,9 @@ import org.treps.track.WindowEye.Vec;
  * <li>The ownership rules of {@link FacePicker} apply to the fused visitors: the owner keeps the view while any camera
  *     sees them; another takes over when clearly nearer ({@link FacePicker#CLEARLY_LARGER} times) for
  *     {@link FacePicker#TAKE_OVER_SECONDS} s after having moved, or when the owner has been gone for
- *     {@link FacePicker#OWNER_GONE_SECONDS} s; a visitor who never moved is scenery after
- *     {@link FacePicker#SCENERY_SECONDS} s.</li>
+ *     {@link FacePicker#OWNER_GONE_SECONDS} s. A visitor has moved, as in the picker, once one camera's face box of
+ *     them has drifted beyond the detector's noise ({@link BoxDrift}: the same jitter whatever the camera), and one
+ *     never seen to move is scenery after {@link FacePicker#SCENERY_SECONDS} s.</li>
  * </ol>
  */
 public final class VisitorFusion {
@@ -69,8 +70,6 @@ public final class VisitorFusion {
     static final double SINGLE_OUTLIER_SD = 3;
     /** How fast the learnt face scale follows triangulation (time constant, s). */
     static final double SCALE_SECONDS = 0.4;
-    /** A visitor has moved (is not scenery) once this far from where first seen. */
-    static final double MOVED_M = 0.08;
     /** One Euro filter on the fused eye: cutoff at rest (Hz) and its rise per m/s: a still head is steady, a walk lags little. */
     static final double MIN_CUTOFF_HZ = 1.0, BETA_PER_MPS = 16.0;
 
@@ -88,8 +87,9 @@ public final class VisitorFusion {
     /** One visitor followed in 3-D. */
     private static final class Visitor {
         final int id;
-        final Vec first;
         final double firstSeen;
+        /** Each camera's face boxes of this visitor, for the drift test (a camera's pixels carry the detector's noise). */
+        final Map<Integer, BoxDrift> drift = new HashMap<>();
         final OneEuroFilter3 filter = new OneEuroFilter3(MIN_CUTOFF_HZ, BETA_PER_MPS);
         Vec raw, blended, offset = Vec.ZERO;
         double lastSeen;
@@ -111,7 +111,7 @@ public final class VisitorFusion {
 
         Visitor(int id, Vec p, double seconds) {
             this.id = id;
-            first = raw = blended = p;
+            raw = blended = p;
             firstSeen = lastSeen = seconds;
         }
 
@@ -426,7 +426,11 @@ public final class VisitorFusion {
         else v.filter.filter(v.blended, now);
         v.cameras = cams;
         v.lastSeen = now;
-        v.moved |= m.point.distance(v.first) > MOVED_M;
+        for (Sighting s : m.sightings) {
+            BoxDrift d = v.drift.computeIfAbsent(s.camera(), c -> new BoxDrift());
+            d.add(s.face(), latest.get(s.camera()).seconds());   // at its own frame's time; a view fused again is not counted twice
+            v.moved |= d.drifted();
+        }
     }
 
     /** The owner this moment, or null while the owner is unseen (and not yet replaced) or nobody is there. */

@@ -39,9 +39,9 @@ class RoomReplayAccuracyTest {
             "BLAZEFACE_TILED, busy_walk,         0.95, 3.0, 0.2",
             "BLAZEFACE_TILED, busy_still,        0.95, 3.0, 0.2",
             "BLAZEFACE_TILED, busy_leave_return, 0.95, 3.0, 0.2",
-            // the portrait owns the empty room until it has been still for 3 s (it might be a visitor standing there
-            // when the kiosk started); RoomReplayBehaviourTest checks that it then never owns it again
-            "BLAZEFACE_TILED, busy_portrait,     0.95, 3.0, 3.2",
+            // the portrait, on the wall from the first frame, owns the empty room for at most its first 0.2 s, while the
+            // drift test cannot yet tell it from a visitor standing there when the kiosk started
+            "BLAZEFACE_TILED, busy_portrait,     0.95, 3.0, 0.2",
             "BLAZEFACE_TILED, busy_small_owner,  0.95, 3.0, 0.2",
     })
     void theDetectorFindsFarVisitors(Detector detector, String name, double minRate, double maxMean, double maxFalseSeconds) {

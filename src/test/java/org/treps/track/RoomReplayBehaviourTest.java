@@ -44,11 +44,13 @@ class RoomReplayBehaviourTest {
     @Test
     void aNearerVisitorStandingForOneSecondTakesOverNotBefore() {
         List<Replay.Step> steps = new Replay("handover").run(DEFAULTS);
-        Replay.Truth a = steps.get(0).truth(), b = steps.get(steps.size() - 1).truth();
+        // the first visitor steps in over 0.2 s and then stands where they are in frame 39 (the truth's last frame on them)
+        Replay.Truth standing = steps.get(39).truth(), b = steps.get(steps.size() - 1).truth();
         int switched = -1;
         for (Replay.Step s : steps) {
             TrackingEvent e = s.event();
             if (e.rawEye() == null) continue;
+            Replay.Truth a = s.truth().frame() < 40 ? s.truth() : standing;
             boolean onB = e.rawEye().distance(b.eye()) < 0.5 * b.faceWidth();
             if (onB && switched < 0) switched = s.truth().frame();
             if (!onB) assertThat(e.rawEye().distance(a.eye())).as("frame %d", s.truth().frame()).isLessThan(0.5 * a.faceWidth());
@@ -70,17 +72,21 @@ class RoomReplayBehaviourTest {
     }
 
     @Test
-    void aPortraitOnTheWallOwnsTheEmptyRoomOnlyUntilKnownStillAndNeverTakesTheViewFromTheVisitor() {
+    void aPortraitOnTheWallOwnsTheEmptyRoomForAtMostAFifthOfASecondAtStartUpAndNeverTakesTheViewFromTheVisitor() {
         List<Replay.Step> steps = new Replay("busy_portrait").run(DEFAULTS);
         int arrives = steps.stream().filter(s -> s.truth().present()).findFirst().orElseThrow().truth().frame();
+        int onPortrait = 0;
         for (Replay.Step s : steps) {
-            double t = s.truth().seconds();
-            // still for 3 s since first seen (it is found in the first frame or two): scenery
-            if (!s.truth().present() && t > FacePicker.SCENERY_SECONDS + 0.1)
-                assertThat(s.event().detected()).as("frame %d: the portrait owns the empty room", s.truth().frame()).isFalse();
+            // on the wall from the first frame: its box never drifts beyond the detector's noise, so after its first
+            // six frames (0.2 s) it is scenery, also at start-up
+            if (!s.truth().present() && s.event().detected()) {
+                onPortrait++;
+                assertThat(s.truth().seconds()).as("frame %d: the portrait owns the empty room", s.truth().frame()).isLessThan(0.2);
+            }
             // the portrait is 1.8 times the visitor's width, and never takes the view from them
             if (s.truth().present() && s.event().detected()) assertThat(onOwner(s)).as("frame %d: %s", s.truth().frame(), s.event().rawEye()).isTrue();
         }
+        assertThat(onPortrait).as("frames the portrait owned").isLessThanOrEqualTo(6);
         assertThat(steps.stream().filter(s -> s.truth().frame() >= arrives && onOwner(s)).count())
                 .as("frames on the visitor of " + (steps.size() - arrives)).isGreaterThanOrEqualTo(Math.round(0.95 * (steps.size() - arrives)));
     }
