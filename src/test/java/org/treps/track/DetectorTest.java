@@ -76,9 +76,10 @@ class DetectorTest {
     @Test
     void cannyPruningKeepsTheFaceAndRoughSearchStillFindsIt() {
         Mat gray = FrameProcessor.prepare(frame, 0);
+        double eyeX = new Replay("still").truth.get(0).eye().x();   // frame 0: the head stepping in, right of its place
         for (TrackingMode mode : TrackingMode.values()) {
             List<FaceCandidate> faces = new CascadeFaceDetector(Detector.HAAR, mode, 24).detect(frame, gray);
-            assertThat(faces).as(mode.name()).anyMatch(f -> Math.abs(f.box().centreX() - 160) < 10);
+            assertThat(faces).as(mode.name()).anyMatch(f -> Math.abs(f.box().centreX() - eyeX) < 10);
         }
     }
 
