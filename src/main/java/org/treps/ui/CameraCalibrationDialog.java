@@ -37,7 +37,9 @@ import org.treps.track.TrackingEvent;
  */
 final class CameraCalibrationDialog extends JDialog {
     private final Path settingsFile = UiSettings.cameraSettingsFile();
-    private final javax.swing.JLabel rigCameras = new javax.swing.JLabel();
+    private final JLabel rigCameras = new JLabel();
+    private final javax.swing.JComboBox<String> cameraChoice = new javax.swing.JComboBox<>();
+    private final RigEditing rig;
     private final FramePane frame = new FramePane();
     private final JLabel stats = new JLabel("Not started");
     private final CameraSettingsForm form;
@@ -54,14 +56,8 @@ final class CameraCalibrationDialog extends JDialog {
     CameraCalibrationDialog(Window owner) {
         super(owner, "Camera calibration", ModalityType.MODELESS);
         setName("cameraDialog");
-        CameraSettings initial;
-        try {
-            initial = CameraSettingsFile.load(settingsFile);
-        } catch (RuntimeException e) {
-            UiLog.get().log(java.util.logging.Level.WARNING, "camera settings unreadable, using defaults", e);
-            initial = CameraSettings.defaults();
-        }
-        form = new CameraSettingsForm(initial, s -> { if (tracker != null) tracker.settings(s); }, stats::setText);
+        rig = readRig(settingsFile);
+        form = new CameraSettingsForm(rig.selectedSettings(), this::edited, stats::setText);
         stats.setName("cameraStats");
         JButton camera = button("startCamera", "Start camera", "Track the camera whose index is set below");
         camera.addActionListener(e -> start(HeadTracker.forCamera(form.value())));
@@ -75,6 +71,13 @@ final class CameraCalibrationDialog extends JDialog {
         JButton calibrate = button("calibrateDistance", "Calibrate distance",
                 "A visitor stands at the distance set beside this button, facing the camera: the estimate is scaled to match it");
         calibrate.addActionListener(e -> calibrateDistance(((Number) knownDistance.getValue()).doubleValue()));
+        cameraChoice.setName("cameraChoice");
+        cameraChoice.setToolTipText("Which camera of the rig the form and Start camera are for (docs/head-tracking.md)");
+        cameraChoice.addActionListener(e -> { if (cameraChoice.getSelectedIndex() >= 0) selectCamera(cameraChoice.getSelectedIndex()); });
+        JButton addCamera = button("addCamera", "Add camera", "Another camera of the rig: set its index and measure its pose in the form");
+        addCamera.addActionListener(e -> addCamera());
+        JButton removeCamera = button("removeCamera", "Remove camera", "Remove the selected camera from the rig (not camera 0)");
+        removeCamera.addActionListener(e -> removeCamera());
         JButton close = button("closeCamera", "Close", "Stop tracking, save the settings and close");
         close.addActionListener(e -> dispose());
         JPanel top = new JPanel(new FlowLayout(FlowLayout.LEFT));
@@ -90,8 +93,14 @@ final class CameraCalibrationDialog extends JDialog {
         JPanel closing = new JPanel(new FlowLayout(FlowLayout.RIGHT));
         closing.add(close);
         rigCameras.setName("rigCameras");
-        rigCameras.setText(rigText(settingsFile));
-        bottom.add(rigCameras, BorderLayout.WEST);
+        JPanel cameras = new JPanel(new FlowLayout(FlowLayout.LEFT));
+        cameras.add(FormLabel.of("Camera", cameraChoice));
+        cameras.add(cameraChoice);
+        cameras.add(addCamera);
+        cameras.add(removeCamera);
+        cameras.add(rigCameras);
+        refreshCameraChoice();
+        bottom.add(cameras, BorderLayout.WEST);
         bottom.add(closing, BorderLayout.EAST);
         add(top, BorderLayout.NORTH);
         add(frame, BorderLayout.CENTER);
@@ -104,23 +113,76 @@ final class CameraCalibrationDialog extends JDialog {
         setLocationRelativeTo(owner);
     }
 
-    /**
-     * What the settings file says of several cameras: this dialog calibrates camera 0 (the single camera's settings);
-     * the others are listed with their poses and kept as the file has them when it saves.
-     */
-    static String rigText(Path file) {
+    /** The rig in the settings file; an unreadable file gives one camera at the defaults (and says so in the log). */
+    private static RigEditing readRig(Path file) {
         try {
-            CameraRig rig = CameraSettingsFile.loadRig(file);
-            if (rig.size() == 1) return "One camera (add more with cameras.count in " + file.getFileName() + ", docs/head-tracking.md)";
-            StringBuilder sb = new StringBuilder("Camera 0 of " + rig.size() + " is calibrated here; kept as the file has them: ");
-            for (int i = 1; i < rig.size(); i++)
-                sb.append(i == 1 ? "" : "; ").append("camera ").append(i).append(" (index ").append(rig.get(i).index()).append(") at ")
-                        .append(rig.get(i).pose());
-            return sb.toString();
+            return new RigEditing(CameraSettingsFile.load(file), CameraSettingsFile.loadRig(file));
         } catch (RuntimeException e) {
-            return "The settings file's cameras cannot be read: " + e.getMessage();
+            UiLog.get().log(java.util.logging.Level.WARNING, "camera settings unreadable, using defaults", e);
+            CameraSettings d = CameraSettings.defaults();
+            return new RigEditing(d, CameraRig.single(d));
         }
     }
+
+    /** A change in the form: the selected camera's own values or every camera's, then the running tracker. */
+    private void edited(CameraSettings s) {
+        rig.update(s);
+        if (tracker != null) tracker.settings(rig.selectedSettings());
+        rigCameras.setText(rig.describeSelected());
+    }
+
+    /** Shows and applies settings made here rather than in the form (centre, distance scale). */
+    private void apply(CameraSettings s) {
+        rig.update(s);
+        form.show(rig.selectedSettings());
+        if (tracker != null) tracker.settings(rig.selectedSettings());
+    }
+
+    void selectCamera(int i) {
+        if (i == rig.selected()) return;
+        stopTracker();
+        rig.select(i);
+        form.show(rig.selectedSettings());
+        rigCameras.setText(rig.describeSelected());
+        stats.setText("Camera " + i + " selected: start it or a replay of it");
+    }
+
+    void addCamera() {
+        try {
+            rig.add();
+        } catch (org.treps.model.BadInputException e) {
+            stats.setText(e.getMessage());
+            return;
+        }
+        stopTracker();
+        refreshCameraChoice();
+        form.show(rig.selectedSettings());
+        stats.setText("Camera " + rig.selected() + " added: set its index and measure its pose");
+    }
+
+    void removeCamera() {
+        try {
+            rig.removeSelected();
+        } catch (org.treps.model.BadInputException e) {
+            stats.setText(e.getMessage());
+            return;
+        }
+        stopTracker();
+        refreshCameraChoice();
+        form.show(rig.selectedSettings());
+    }
+
+    private void refreshCameraChoice() {
+        int keep = rig.selected();
+        javax.swing.DefaultComboBoxModel<String> m = new javax.swing.DefaultComboBoxModel<>();
+        for (int i = 0; i < rig.size(); i++) m.addElement(i + " (index " + rig.camera(i).index() + ")");
+        cameraChoice.setModel(m);
+        cameraChoice.setSelectedIndex(keep);
+        rigCameras.setText(rig.describeSelected());
+    }
+
+    /** The rig as edited so far. */
+    CameraRig rig() { return rig.rig(); }
 
     private static JButton button(String name, String text, String tip) {
         JButton b = new JButton(text);
@@ -184,9 +246,7 @@ final class CameraCalibrationDialog extends JDialog {
             stats.setText("No face in view: stand where a visitor should see the painting straight on, then try again");
             return;
         }
-        CameraSettings s = form.value().withCentre(clamp(ev.eye().x() / ev.frameWidth()), clamp(ev.eye().y() / ev.frameHeight()));
-        form.show(s);
-        tracker.settings(s);
+        apply(form.value().withCentre(clamp(ev.eye().x() / ev.frameWidth()), clamp(ev.eye().y() / ev.frameHeight())));
     }
 
     /**
@@ -202,9 +262,7 @@ final class CameraCalibrationDialog extends JDialog {
         CameraSettings now = tracker.settings();
         double scale = now.distanceScale() * metres / ev.distanceM();
         try {
-            CameraSettings s = form.value().with(CameraSettings.DISTANCE_SCALE, scale);
-            form.show(s);
-            tracker.settings(s);
+            apply(form.value().with(CameraSettings.DISTANCE_SCALE, scale));
             stats.setText(String.format(Locale.ROOT, "Distance calibrated: scale %.3f", scale));
         } catch (org.treps.model.BadInputException e) {
             stats.setText(e.getMessage());
@@ -228,7 +286,7 @@ final class CameraCalibrationDialog extends JDialog {
     @Override public void dispose() {
         stopTracker();
         try {
-            CameraSettingsFile.save(form.value(), settingsFile);
+            CameraSettingsFile.save(rig.shared(), rig.rig(), settingsFile);
         } catch (RuntimeException e) {
             ErrorDialogs.show(getOwner(), "saving the camera settings", e);
         }

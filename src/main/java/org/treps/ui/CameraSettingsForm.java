@@ -111,8 +111,9 @@ final class CameraSettingsForm extends JPanel {
     private void changed(CameraSetting<?> s, Object v) {
         if (showing) return;
         try {
-            value = value.with(s, v);
-            onChange.accept(value);
+            CameraSettings next = value.with(s, v);
+            onChange.accept(next);
+            value = next;
         } catch (BadInputException e) {
             onRefused.accept(e.getMessage());
             show(value);

@@ -6,6 +6,7 @@ import java.awt.image.BufferedImage;
 import java.nio.file.Path;
 import org.assertj.swing.fixture.DialogFixture;
 import org.junit.jupiter.api.Test;
+import org.treps.model.CameraSettings;
 import org.treps.track.CameraSettingsFile;
 
 class CameraDialogTest extends GuiTestBase {
@@ -53,12 +54,49 @@ class CameraDialogTest extends GuiTestBase {
         java.nio.file.Files.writeString(file, "cameras.count=2\ncameras.1.index=3\ncameras.1.xM=0.45\ncameras.1.yawDegrees=40\n");
         chooseMenu("menu.camera");
         DialogFixture dialog = window.dialog("cameraDialog");
-        dialog.label("rigCameras").requireText(java.util.regex.Pattern.compile("Camera 0 of 2 .*camera 1 \\(index 3\\) at \\(0\\.450, .*yaw 40\\.0.*"));
+        dialog.label("rigCameras").requireText(java.util.regex.Pattern.compile("Camera 0 of 2: index 0 at .*"));
         setSpinner(dialog.spinner("camera.threshold"), 30);
         press(dialog.button("closeCamera"));
         assertThat(CameraSettingsFile.load(file).threshold()).isEqualTo(30);
         assertThat(CameraSettingsFile.loadRig(file).size()).isEqualTo(2);
         assertThat(CameraSettingsFile.loadRig(file).get(1).index()).isEqualTo(3);
+    }
+
+    /** Every camera of the rig is edited in the same form: its own values to it, the others to all of them. */
+    @Test void each_camera_of_the_rig_is_calibrated_in_the_dialog() throws Exception {
+        java.nio.file.Path file = UiSettings.configDir().resolve("camera.properties");
+        java.nio.file.Files.createDirectories(file.getParent());
+        java.nio.file.Files.writeString(file, "cameras.count=2\ncameras.1.index=3\ncameras.1.xM=0.45\ncameras.1.yawDegrees=40\n");
+        chooseMenu("menu.camera");
+        DialogFixture dialog = window.dialog("cameraDialog");
+        CameraCalibrationDialog d = onEdt(() -> main.actions().cameraDialog());
+        dialog.comboBox("cameraChoice").requireItemCount(2);
+        select(dialog.comboBox("cameraChoice"), "1 (index 3)");
+        dialog.spinner("camera.cameraIndex").requireValue(3);
+        dialog.spinner("camera.cameraYawDegrees").requireValue(40.0);
+        setSpinner(dialog.spinner("camera.fovDegrees"), 70.0);
+        setSpinner(dialog.spinner("camera.threshold"), 25);   // shared: camera 0 gets it too
+        // camera 1 moved onto camera 0's pose is refused and keeps where it was
+        CameraSettings zero = onEdt(() -> d.rig().get(0).applyTo(d.settings()));
+        setSpinner(dialog.spinner("camera.cameraXM"), zero.cameraXM());
+        setSpinner(dialog.spinner("camera.cameraYM"), zero.cameraYM());
+        setSpinner(dialog.spinner("camera.cameraZM"), zero.cameraZM());
+        setSpinner(dialog.spinner("camera.cameraYawDegrees"), zero.cameraYawDegrees());
+        assertThat(onEdt(() -> d.rig().get(1).pose().xM())).isEqualTo(zero.cameraXM());
+        assertThat(onEdt(() -> d.rig().get(1).pose().yawDegrees())).as("the same pose as camera 0 refused").isEqualTo(40.0);
+        dialog.label("cameraStats").requireText(java.util.regex.Pattern.compile(".*same pose.*"));
+        dialog.spinner("camera.cameraYawDegrees").requireValue(40.0);
+        press(dialog.button("addCamera"));
+        dialog.comboBox("cameraChoice").requireItemCount(3);
+        assertThat(onEdt(() -> d.rig().get(2).index())).as("the next free device").isEqualTo(4);
+        press(dialog.button("removeCamera"));
+        dialog.comboBox("cameraChoice").requireItemCount(2);
+        press(dialog.button("closeCamera"));
+        var saved = CameraSettingsFile.loadRig(file);
+        assertThat(saved.size()).isEqualTo(2);
+        assertThat(saved.get(1).fovDegrees()).isEqualTo(70.0);
+        assertThat(saved.get(0).fovDegrees()).as("camera 0 keeps its own field of view").isEqualTo(60.0);
+        assertThat(CameraSettingsFile.load(file).threshold()).isEqualTo(25);
     }
 
     /** The Blender room of src/test/resources/roomlight: the estimate drawn where the lamps are, strongest first. */
