@@ -50,6 +50,22 @@ public final class TiledBlazeFaceDetector implements FaceDetector {
      */
     static final double SURE_PRESENCE = 1 / (1 + Math.exp(-10));
 
+    /**
+     * A weak scan candidate (below BlazeFace's own score) that the closer look or the face mesh turned down is not
+     * looked at again for this many frames where the scan finds the same patch again (same place and size, IoU
+     * {@value #SAME_PATCH_IOU}): a busy wall's patches come back at every scan, and their closer looks were most of an
+     * empty camera's cost (cam0 of the arc replay: 29 weak candidates a full scan, 26 of them turned down by the closer
+     * look). A real face scored as weak is looked at again once it moves off the patch, or after a second.
+     */
+    static final int REJECTED_FRAMES = 30;
+    /** How much a scan candidate must overlap a turned-down one to be the same patch. */
+    static final double SAME_PATCH_IOU = 0.5;
+    /** At most this many turned-down patches are remembered (the oldest go first). */
+    static final int MAX_REJECTED = 64;
+
+    /** A patch turned down, and the frame until which the scan passes over it. */
+    private record Rejected(Box box, int until) {}
+
     /** A face being followed: its box, the frames in a row the face mesh agreed (up to CONFIRMATIONS), frames since it last asked. */
     private record Followed(FaceCandidate face, int confirmations, int sinceCheck) {
         Box box() { return face.box(); }
@@ -61,6 +77,8 @@ public final class TiledBlazeFaceDetector implements FaceDetector {
     private Box owner;
     private int scanStep;
     private int lastWidth, lastHeight;
+    private final List<Rejected> rejected = new ArrayList<>();
+    private int frame;
 
     @Override public void owner(Box owner) { this.owner = owner; }
 
@@ -70,9 +88,12 @@ public final class TiledBlazeFaceDetector implements FaceDetector {
             lastFound = List.of();
             owner = null;
             scanStep = 0;
+            rejected.clear();
             lastWidth = w;
             lastHeight = h;
         }
+        frame++;
+        rejected.removeIf(p -> p.until() < frame);
         List<Followed> toFollow = followed(lastFound, owner);
         List<Followed> found = new ArrayList<>();
         for (Followed f : toFollow) {
@@ -93,10 +114,16 @@ public final class TiledBlazeFaceDetector implements FaceDetector {
             scanStep = (scanStep + 1) % scan.size();
             for (FaceCandidate f : net.run(colour, r[0], r[1], r[2], r[3], SCAN_SCORE)) {
                 if (seen(found, f)) continue;
+                boolean weak = f.confidence() < BlazeFaceDetector.MIN_SCORE;
+                if (weak && rejected.stream().anyMatch(p -> p.box().iou(f.box()) > SAME_PATCH_IOU)) continue;
                 FaceCandidate confirmed = closer(colour, f.box());
-                if (confirmed == null || seen(found, confirmed)) continue;
-                int agreed = agreement(colour, confirmed);
+                if (confirmed != null && seen(found, confirmed)) continue;
+                int agreed = confirmed == null ? 0 : agreement(colour, confirmed);
                 if (agreed > 0) found.add(new Followed(confirmed, Math.min(CONFIRMATIONS, agreed), 0));
+                else if (weak) {
+                    if (rejected.size() >= MAX_REJECTED) rejected.remove(0);
+                    rejected.add(new Rejected(f.box(), frame + REJECTED_FRAMES));
+                }
             }
         }
         lastFound = found;
