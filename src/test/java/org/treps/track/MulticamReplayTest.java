@@ -82,11 +82,12 @@ class MulticamReplayTest {
     // The targets are 90 % of the arc within 5 cm and every two-camera frame within 2 cm; what the fusion
     // reaches today is asserted here (docs/head-tracking.md, "Several cameras", says why the rest is missed: the
     // face-size depth of a visitor not yet triangulated reads about 4 % long on this replay, 5-8 cm at 1.2-2 m, and
-    // the first 65 frames are one camera's before any triangulation; a face the frame's edge cuts is left out).
+    // the first 65 frames are one camera's before any triangulation; a face the frame's edge cuts is left out). 75 %
+    // on 2026-12-24 (72 % before the pooled face scale and the range filter's limits).
     @Test void threeCamerasFollowTheWholeArc() {
         Stats s = stats(all, 0, 1, 2);
         assertThat(s.one).as("frames where a camera sees the face").isGreaterThanOrEqualTo((int) (0.9 * all.size()));
-        assertThat(s.within5).as("frames with the eye within 5 cm (issue's target: 90 %%)").isGreaterThanOrEqualTo((int) (0.70 * all.size()));
+        assertThat(s.within5).as("frames with the eye within 5 cm (issue's target: 90 %%)").isGreaterThanOrEqualTo((int) (0.74 * all.size()));
         assertThat(s.within5).as("more than the centre camera alone sees").isGreaterThan(stats(centreOnly, 0).one * 3 / 2);
     }
 

@@ -66,4 +66,36 @@ class SingleCameraRangeTest {
         // over the second alone the eye is much nearer the truth than the frames' face sizes put it
         assertThat(rms).as("RMS error of the carried eye, m (face size alone: %.3f m)", faceRms).isLessThan(faceRms / 2);
     }
+
+    /**
+     * Two cameras triangulate a visitor whose face size reads 7 % long in every camera (a smaller face than the
+     * population's); then a third camera, which never saw the visitor with another, carries them on alone: the scale
+     * the first two taught belongs to the face, so the third camera's range is right too, not 7 % long.
+     */
+    @Test void theFaceScaleTwoCamerasLearntCarriesToAThird() {
+        PinholeCamera c = new PinholeCamera(new CameraPose(0, 0.36, 0.02, 0, -8), 60, 320, 240);
+        VisitorFusion fusion = new VisitorFusion(CameraSettings.defaults());
+        Random random = new Random(24);
+        double error = 0, faceError = 0;
+        int frames = 0;
+        for (int i = 0; i < 60; i++) {
+            double t = i / 30.0;
+            double noise = 1.07 * (1 + 0.03 * random.nextGaussian());
+            if (i < 20) {
+                fusion.update(view(0, i, t, sighting(0, A, t, noise)));
+                FusedEvent e = fusion.update(view(1, i, t, sighting(1, B, t, 1.07 * (1 + 0.03 * random.nextGaussian()))));
+                assertThat(e.triangulated()).isTrue();
+                continue;
+            }
+            FusedEvent e = fusion.update(view(2, i, t, sighting(2, c, t, noise)));
+            if (!e.cameras().equals(List.of(2))) continue;
+            double truth = c.origin().distance(eyeAt(t));
+            error += Math.abs(e.rawEye().distance(c.origin()) - truth) / truth;
+            faceError += Math.abs(noise - 1);
+            frames++;
+        }
+        assertThat(frames).isGreaterThanOrEqualTo(35);
+        assertThat(faceError / frames).as("the face size's own mean error").isGreaterThan(0.05);
+        assertThat(error / frames).as("mean range error of the third camera, carried scale").isLessThan(0.02);
+    }
 }
