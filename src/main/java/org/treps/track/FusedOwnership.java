@@ -7,8 +7,8 @@ import java.util.List;
  * The ownership rules of {@link FacePicker} applied to fused visitors, with distance from the screen for size: the
  * owner keeps the view while any camera sees them; another takes over when clearly nearer
  * ({@link FacePicker#CLEARLY_LARGER} times) for {@link FacePicker#TAKE_OVER_SECONDS} s after having moved, or when the
- * owner has been gone for {@link FacePicker#OWNER_GONE_SECONDS} s; a visitor who never moved is scenery after
- * {@link FacePicker#SCENERY_SECONDS} s. Not thread-safe.
+ * owner has been gone for {@link FacePicker#OWNER_GONE_SECONDS} s; a visitor never seen to move
+ * ({@link FusedVisitor#sawBoxes}) is scenery after {@link FacePicker#SCENERY_SECONDS} s. Not thread-safe.
  */
 final class FusedOwnership {
     private FusedVisitor owner, challenger;

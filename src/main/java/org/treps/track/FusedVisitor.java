@@ -1,6 +1,10 @@
 package org.treps.track;
 
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
 import java.util.TreeSet;
+import java.util.function.IntToDoubleFunction;
 import org.treps.track.PinholeCamera.Ray;
 import org.treps.track.WindowEye.Vec;
 
@@ -15,16 +19,15 @@ import org.treps.track.WindowEye.Vec;
 final class FusedVisitor {
     /** The step at a change of cameras fades out at this speed (1.7 cm a frame at 30 Hz, under a hand-over's 2 cm). */
     static final double BLEND_MPS = 0.5;
-    /** A visitor has moved (is not scenery) once this far from where first seen. */
-    static final double MOVED_M = 0.08;
     /** One Euro filter on the fused eye: cutoff at rest (Hz) and its rise per m/s: a still head is steady, a walk lags little. */
     static final double MIN_CUTOFF_HZ = 1.0, BETA_PER_MPS = 16.0;
 
     final int id;
     final FaceScale scale = new FaceScale();
     final RangeFilter range = new RangeFilter();
-    private final Vec first;
     private final double firstSeen;
+    /** Each camera's face boxes of this visitor, for the drift test (a camera's pixels carry the detector's noise). */
+    private final Map<Integer, BoxDrift> drift = new HashMap<>();
     private final OneEuroFilter3 filter = new OneEuroFilter3(MIN_CUTOFF_HZ, BETA_PER_MPS);
     /** The last measured point, and the same with the hand-over's step still being faded. */
     Vec raw;
@@ -36,7 +39,7 @@ final class FusedVisitor {
     /** A new visitor where {@code m} (already placed) puts them. */
     FusedVisitor(int id, EyeMeasurement m, double now) {
         this.id = id;
-        first = raw = blended = m.point;
+        raw = blended = m.point;
         firstSeen = lastSeen = now;
         if (!m.triangulated) {
             Sighting s = m.sightings.get(0);
@@ -86,6 +89,18 @@ final class FusedVisitor {
         else filter.filter(blended, now);
         cameras = cams;
         lastSeen = now;
-        moved |= m.point.distance(first) > MOVED_M;
+    }
+
+    /**
+     * Notes each sighting's face box at its own frame's time ({@code frameSeconds} of its camera; a view fused again is
+     * not counted twice): the visitor has moved, as in the picker, once one camera's box of them has drifted beyond the
+     * detector's noise ({@link BoxDrift}: the same jitter whatever the camera).
+     */
+    void sawBoxes(List<Sighting> sightings, IntToDoubleFunction frameSeconds) {
+        for (Sighting s : sightings) {
+            BoxDrift d = drift.computeIfAbsent(s.camera(), c -> new BoxDrift());
+            d.add(s.face(), frameSeconds.applyAsDouble(s.camera()));
+            moved |= d.drifted();
+        }
     }
 }

@@ -19,7 +19,9 @@ import org.treps.track.WindowEye.Vec;
  *     new visitors seen by one camera.</li>
  * <li>{@link EyePlacement} places each eye: triangulated, or along one camera's ray at a filtered face-size range.</li>
  * <li>{@link FusedVisitor} learns the face's scale, blends a change of cameras and smooths the eye.</li>
- * <li>{@link FusedOwnership} chooses the owner; without one the eye holds, then eases to {@link #REST}.</li>
+ * <li>{@link FusedOwnership} chooses the owner (a visitor has moved, as in the picker, once one camera's face box of
+ *     them has drifted beyond the detector's noise, {@link BoxDrift}); without one the eye holds, then eases to
+ *     {@link #REST}.</li>
  * </ol>
  */
 public final class VisitorFusion {
@@ -124,6 +126,7 @@ public final class VisitorFusion {
                 visitors.add(m.visitor);
             }
             m.visitor.update(m, now);
+            m.visitor.sawBoxes(m.sightings, camera -> latest.get(camera).seconds());
             seen.add(m.visitor);
         }
         FusedVisitor chosen = ownership.pick(seen, visitors, now);
