@@ -8,7 +8,7 @@ import org.treps.track.WindowEye.Vec;
  * The point nearest to two or more rays (least squares over the squared distances to each line) and how far the
  * rays miss it. Pure math. Rays that really see the same eye meet within the detector's noise (a pixel of a camera
  * 2 m away is about 7 mm); rays of two different faces usually miss each other by far more, which is what the
- * residual check in {@link VisitorFusion} rejects.
+ * residual check in {@link SightingAssociation} rejects.
  */
 public final class Triangulation {
     private Triangulation() {}
