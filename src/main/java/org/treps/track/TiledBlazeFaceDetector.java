@@ -79,6 +79,8 @@ public final class TiledBlazeFaceDetector implements FaceDetector {
     private int lastWidth, lastHeight;
     private final List<Rejected> rejected = new ArrayList<>();
     private int frame;
+    /** How many closer looks this detector has made (for the tests: what the memory of turned-down patches saves). */
+    private long closerLooks;
 
     @Override public void owner(Box owner) { this.owner = owner; }
 
@@ -149,11 +151,14 @@ public final class TiledBlazeFaceDetector implements FaceDetector {
 
     /** The face near {@code b} in a look at {@value #FOLLOW_WIDTHS} of its widths, scored as usual; null when none. */
     private FaceCandidate closer(Mat colour, Box b) {
+        closerLooks++;
         double side = Math.max(MIN_LOOK, b.width() * FOLLOW_WIDTHS);
         int n = (int) Math.round(side);
         List<FaceCandidate> near = net.run(colour, (int) Math.round(b.centreX() - side / 2), (int) Math.round(b.centreY() - side / 2), n, n);
         return near.stream().filter(f -> FacePicker.plausible(b, f.box())).max(Comparator.comparingDouble(FaceCandidate::confidence)).orElse(null);
     }
+
+    long closerLooks() { return closerLooks; }
 
     /** The scan's regions {x, y, w, h}: the whole frame first, then the tiles row by row. */
     static List<int[]> scan(int w, int h) {
