@@ -46,4 +46,40 @@ final class Dct {
         for (int i = 0; i < (n + 1) / 2; i++) x[2 * i] = re[i];
         for (int i = 0; i < n / 2; i++) x[2 * i + 1] = re[n - 1 - i];
     }
+
+    /**
+     * {@code x} and {@code y} (length n each) are replaced by their DCT-IIs through one complex FFT: a real sequence's
+     * transform is Hermitian, so x as the real part and y as the imaginary part come apart again from Z[k] and Z[n-k].
+     * Half the work of two {@link #forward} calls, and the same result to rounding.
+     */
+    void forward(double[] x, double[] y) {
+        for (int i = 0; i < (n + 1) / 2; i++) { re[i] = x[2 * i]; im[i] = y[2 * i]; }
+        for (int i = 0; i < n / 2; i++) { re[n - 1 - i] = x[2 * i + 1]; im[n - 1 - i] = y[2 * i + 1]; }
+        fft.transform(re, im, false);
+        for (int k = 0; k < n; k++) {
+            int m = k == 0 ? 0 : n - k;
+            double zr = re[k], zi = im[k], mr = re[m], mi = im[m];
+            double ar = 0.5 * (zr + mr), ai = 0.5 * (zi - mi);   // x's transform at k
+            double br = 0.5 * (zi + mi), bi = 0.5 * (mr - zr);   // y's
+            x[k] = ar * twRe[k] - ai * twIm[k];
+            y[k] = br * twRe[k] - bi * twIm[k];
+        }
+    }
+
+    /** {@code x} and {@code y}, DCT-IIs, are replaced by the samples they came from, through one complex inverse FFT. */
+    void inverse(double[] x, double[] y) {
+        for (int k = 0; k < n; k++) {
+            double cr = twRe[k], ci = -twIm[k];
+            double a = x[k], b = k == 0 ? 0 : -x[n - k];
+            double c = y[k], d = k == 0 ? 0 : -y[n - k];
+            // V_x + i V_y, each V = e^{i pi k / 2N} (X[k] - i X[N-k])
+            double vxr = a * cr - b * ci, vxi = a * ci + b * cr;
+            double vyr = c * cr - d * ci, vyi = c * ci + d * cr;
+            re[k] = vxr - vyi;
+            im[k] = vxi + vyr;
+        }
+        fft.transform(re, im, true);
+        for (int i = 0; i < (n + 1) / 2; i++) { x[2 * i] = re[i]; y[2 * i] = im[i]; }
+        for (int i = 0; i < n / 2; i++) { x[2 * i + 1] = re[n - 1 - i]; y[2 * i + 1] = im[n - 1 - i]; }
+    }
 }

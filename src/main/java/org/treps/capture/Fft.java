@@ -13,6 +13,7 @@ final class Fft {
     private final int odd;             // n = odd * 2^p with a small odd factor: odd FFTs of 2^p and one combining pass
     private final Radix2 part;
     private final double[] twCos, twSin, partRe, partIm, subRe, subIm;
+    private final int[] twIndex;
     private final double[] chirpRe, chirpIm, kernelRe, kernelIm, workRe, workIm;
 
     Fft(int n) {
@@ -30,6 +31,7 @@ final class Fft {
             partIm = new double[n];
             subRe = new double[n / o];
             subIm = new double[n / o];
+            twIndex = new int[o];
             radix2 = conv = null;
             chirpRe = chirpIm = kernelRe = kernelIm = workRe = workIm = null;
             return;
@@ -37,6 +39,7 @@ final class Fft {
         odd = 1;
         part = null;
         twCos = twSin = partRe = partIm = subRe = subIm = null;
+        twIndex = null;
         if (Integer.bitCount(n) == 1) {
             radix2 = new Radix2(n);
             conv = null;
@@ -129,17 +132,22 @@ final class Fft {
             System.arraycopy(r, 0, partRe, j * m, m);
             System.arraycopy(i, 0, partIm, j * m, m);
         }
-        for (int k = 0; k < n; k++) {
-            int km = k % m;
-            double sr = 0, si = 0;
-            for (int j = 0; j < odd; j++) {
-                int tw = (int) ((long) j * k % n);
+        // X[k] = Y_0[k mod m] + sum over j >= 1 of W^(j k) Y_j[k mod m]; j k mod n kept per j by adding j each step
+        int[] twiddle = twIndex;
+        java.util.Arrays.fill(twiddle, 0);
+        for (int k = 0, km = 0; k < n; k++) {
+            double sr = partRe[km], si = partIm[km];
+            for (int j = 1; j < odd; j++) {
+                int tw = twiddle[j];
                 double yr = partRe[j * m + km], yi = partIm[j * m + km], c = twCos[tw], s = twSin[tw];
                 sr += yr * c - yi * s;
                 si += yr * s + yi * c;
+                tw += j;
+                twiddle[j] = tw >= n ? tw - n : tw;
             }
             re[k] = sr;
             im[k] = si;
+            if (++km == m) km = 0;
         }
     }
 

@@ -25,31 +25,45 @@ public enum Flatten {
      */
     public void apply(double[] z, int w, int h, float[] weight) {
         if (terms == 0) return;
+        // the normal equations summed in bands of rows on every core, then the bands in order: the same sums every run
+        int bands = Math.max(1, Math.min(h, 64));
+        double[][] partial = new double[bands][];
+        java.util.stream.IntStream.range(0, bands).parallel().forEach(band -> {
+            double[] sums = new double[terms * terms + terms];
+            double[] f = new double[terms];
+            for (int y = band * h / bands; y < (band + 1) * h / bands; y++) {
+                for (int x = 0; x < w; x++) {
+                    int i = y * w + x;
+                    double wt = weight == null ? 1 : weight[i];
+                    if (!(wt > 0)) continue;
+                    basis(x, y, w, h, f);
+                    for (int r = 0; r < terms; r++) {
+                        sums[terms * terms + r] += wt * f[r] * z[i];
+                        for (int c = 0; c < terms; c++) sums[r * terms + c] += wt * f[r] * f[c];
+                    }
+                }
+            }
+            partial[band] = sums;
+        });
         double[][] a = new double[terms][terms];
         double[] b = new double[terms];
-        double[] f = new double[terms];
-        for (int y = 0; y < h; y++) {
-            for (int x = 0; x < w; x++) {
-                int i = y * w + x;
-                double wt = weight == null ? 1 : weight[i];
-                if (!(wt > 0)) continue;
-                basis(x, y, w, h, f);
-                for (int r = 0; r < terms; r++) {
-                    b[r] += wt * f[r] * z[i];
-                    for (int c = 0; c < terms; c++) a[r][c] += wt * f[r] * f[c];
-                }
+        for (double[] sums : partial) {
+            for (int r = 0; r < terms; r++) {
+                b[r] += sums[terms * terms + r];
+                for (int c = 0; c < terms; c++) a[r][c] += sums[r * terms + c];
             }
         }
         double[] coef = solve(a, b);
         if (coef == null) return;   // too few weighted pixels to fit: leave the field as it is
-        for (int y = 0; y < h; y++) {
+        java.util.stream.IntStream.range(0, h).parallel().forEach(y -> {
+            double[] f = new double[terms];
             for (int x = 0; x < w; x++) {
                 basis(x, y, w, h, f);
                 double v = 0;
                 for (int r = 0; r < terms; r++) v += coef[r] * f[r];
                 z[y * w + x] -= v;
             }
-        }
+        });
     }
 
     /** 1, u, v (, u², uv, v²) in coordinates scaled to -1..1, so the normal equations stay well conditioned. */

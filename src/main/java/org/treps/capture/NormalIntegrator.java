@@ -77,15 +77,28 @@ public final class NormalIntegrator {
         return Math.max(-MAX_SLOPE, Math.min(MAX_SLOPE, s));
     }
 
-    /** A separable 2-D DCT-II (or its inverse) in place: rows, then columns, each thread with its own tables. */
+    /**
+     * A separable 2-D DCT-II (or its inverse) in place: rows, then columns, two at a time through one complex FFT
+     * ({@link Dct#forward(double[], double[])}), each thread with its own tables.
+     */
     static void dct2(double[] a, int w, int h, boolean inverse) {
         int threads = Math.max(1, Math.min(Runtime.getRuntime().availableProcessors(), 16));
+        int pairs = (h + 1) / 2;
         IntStream.range(0, threads).parallel().forEach(t -> {
             Dct d = new Dct(w);
-            double[] row = new double[w];
-            for (int y = t; y < h; y += threads) {
+            double[] row = new double[w], other = new double[w];
+            for (int p = t; p < pairs; p += threads) {
+                int y = 2 * p;
                 System.arraycopy(a, y * w, row, 0, w);
-                if (inverse) d.inverse(row); else d.forward(row);
+                if (y + 1 < h) {
+                    System.arraycopy(a, (y + 1) * w, other, 0, w);
+                    if (inverse) d.inverse(row, other); else d.forward(row, other);
+                    System.arraycopy(other, 0, a, (y + 1) * w, w);
+                } else if (inverse) {
+                    d.inverse(row);
+                } else {
+                    d.forward(row);
+                }
                 System.arraycopy(row, 0, a, y * w, w);
             }
         });
@@ -94,20 +107,28 @@ public final class NormalIntegrator {
         IntStream.range(0, threads).parallel().forEach(t -> {
             Dct d = new Dct(h);
             double[][] cols = new double[STRIP][h];
-            for (int s = t; s < strips; s += threads) {
-                int x0 = s * STRIP, n = Math.min(STRIP, w - x0);
-                for (int y = 0; y < h; y++) {
-                    int o = y * w + x0;
-                    for (int j = 0; j < n; j++) cols[j][y] = a[o + j];
-                }
-                for (int j = 0; j < n; j++) {
-                    if (inverse) d.inverse(cols[j]); else d.forward(cols[j]);
-                }
-                for (int y = 0; y < h; y++) {
-                    int o = y * w + x0;
-                    for (int j = 0; j < n; j++) a[o + j] = cols[j][y];
-                }
-            }
+            for (int s = t; s < strips; s += threads) columns(a, w, h, s * STRIP, Math.min(STRIP, w - s * STRIP), cols, d, inverse);
         });
+    }
+
+    /** The columns x0 .. x0 + n - 1 of {@code a} through {@code d}, by way of {@code cols}. */
+    private static void columns(double[] a, int w, int h, int x0, int n, double[][] cols, Dct d, boolean inverse) {
+        for (int y = 0; y < h; y++) {
+            int o = y * w + x0;
+            for (int j = 0; j < n; j++) cols[j][y] = a[o + j];
+        }
+        for (int j = 0; j < n; j += 2) {
+            if (j + 1 < n) {
+                if (inverse) d.inverse(cols[j], cols[j + 1]); else d.forward(cols[j], cols[j + 1]);
+            } else if (inverse) {
+                d.inverse(cols[j]);
+            } else {
+                d.forward(cols[j]);
+            }
+        }
+        for (int y = 0; y < h; y++) {
+            int o = y * w + x0;
+            for (int j = 0; j < n; j++) a[o + j] = cols[j][y];
+        }
     }
 }

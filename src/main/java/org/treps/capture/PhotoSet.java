@@ -26,5 +26,12 @@ public interface PhotoSet {
          * a sample at or above {@link PhotometricFit#SATURATED} is taken as clipped.
          */
         void row(int y, float[] rgb);
+
+        /** Row {@code y} as {@link #row} gives it, each channel in its own array (at least width long). */
+        default void row(int y, float[] red, float[] green, float[] blue) {
+            float[] rgb = new float[3 * red.length];
+            row(y, rgb);
+            for (int x = 0; x < red.length; x++) { red[x] = rgb[3 * x]; green[x] = rgb[3 * x + 1]; blue[x] = rgb[3 * x + 2]; }
+        }
     }
 }

@@ -69,8 +69,8 @@ public final class PhotometricFit {
     }
 
     /**
-     * Every photo is in memory: each row is fitted through all its passes at once, its accumulators small enough to
-     * stay in the CPU's cache. The arithmetic is the streamed fit's, pixel for pixel, in the same order.
+     * Every photo is in memory: each row is fitted through all its passes at once, 256 pixels at a time as the lanes of
+     * {@link LaneFit}, its accumulators small enough to stay in the CPU's cache. The steps are the streamed fit's.
      */
     private static CaptureMaps fitHeld(PhotoSet photos, LightSet lights, boolean[] excluded, Progress progress, BooleanSupplier cancelled) {
         int k = photos.count(), w = photos.width(), h = photos.height(), n = w * h;
@@ -88,21 +88,12 @@ public final class PhotometricFit {
         int bands = Math.max(1, Math.min(h, 64));
         java.util.concurrent.atomic.AtomicInteger bandsDone = new java.util.concurrent.atomic.AtomicInteger();
         IntStream.range(0, bands).parallel().forEach(band -> {
-            RowFit fit = new RowFit(lights);
-            // the luminance pixel by pixel (photo j of pixel x at x k + j): each pixel's passes read one run of memory
-            float[][] rows = new float[k][3 * w];
-            float[] lum = new float[k * w];
+            LaneFit fit = new LaneFit(lights, w);
+            LaneFit.Row row = new LaneFit.Row(k, w);
             for (int y = band * h / bands; y < (band + 1) * h / bands; y++) {
                 if (cancelled.getAsBoolean()) return;
-                for (int j = 0; j < k; j++) {
-                    float[] row = rows[j];
-                    all[j].row(y, row);
-                    for (int x = 0; x < w; x++) {
-                        float r = row[3 * x], g = row[3 * x + 1], b = row[3 * x + 2];
-                        lum[x * k + j] = r >= SATURATED || g >= SATURATED || b >= SATURATED ? -1 : luminance(r, g, b);
-                    }
-                }
-                fit.fit(rows, lum, w, y * w, excluded, normals, albedo, confidence);
+                for (int j = 0; j < k; j++) row.set(j, all[j], y);
+                fit.fit(row, y * w, excluded, normals, albedo, confidence);
             }
             int d = bandsDone.incrementAndGet();
             progress.update(k + (long) d * k / bands, 2L * k);

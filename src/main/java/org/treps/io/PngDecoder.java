@@ -160,35 +160,80 @@ final class PngDecoder {
 
     /** Undoes the per-row filters in place, {@code bpp} bytes a pixel; returns the buffer (each row still led by its filter byte). */
     private static byte[] unfilter(byte[] raw, int w, int h, int bpp) {
-        int stride = 1 + w * bpp, n = w * bpp;
+        int stride = 1 + w * bpp;
+        // a row a call: the JIT compiles the row's loops once, where a loop over all rows had it compile them again on stack
+        int n = w * bpp;
         for (int y = 0; y < h; y++) {
-            int row = y * stride + 1, prev = row - stride;
-            int filter = raw[row - 1];
-            // the first row has a zero row above it: Up is None, Average and Paeth lean on the left alone
-            if (y == 0 && filter == 2) filter = 0;
-            if (y == 0 && filter == 4) filter = 1;
-            switch (filter) {
-                case 0 -> { }
-                case 1 -> { for (int i = bpp; i < n; i++) raw[row + i] += raw[row + i - bpp]; }
-                case 2 -> { for (int i = 0; i < n; i++) raw[row + i] += raw[prev + i]; }
-                case 3 -> {
-                    if (y == 0) {
-                        for (int i = bpp; i < n; i++) raw[row + i] += (byte) ((raw[row + i - bpp] & 0xFF) >>> 1);
-                    } else {
-                        for (int i = 0; i < bpp; i++) raw[row + i] += (byte) ((raw[prev + i] & 0xFF) >>> 1);
-                        for (int i = bpp; i < n; i++) raw[row + i] += (byte) (((raw[row + i - bpp] & 0xFF) + (raw[prev + i] & 0xFF)) >>> 1);
-                    }
-                }
-                case 4 -> {
-                    for (int i = 0; i < bpp; i++) raw[row + i] += raw[prev + i];  // paeth(0, b, 0) = b
-                    if (bpp == 3) paethRgb(raw, row, prev, n);
-                    else for (int i = bpp; i < n; i++)
-                        raw[row + i] += (byte) paeth(raw[row + i - bpp] & 0xFF, raw[prev + i] & 0xFF, raw[prev + i - bpp] & 0xFF);
-                }
-                default -> throw new IllegalArgumentException("filter type " + filter);
+            int row = y * stride + 1;
+            if (bpp == 3 && y > 0 && y + 1 < h && raw[row - 1] == 4 && raw[row + stride - 1] == 4 && w > 1) {
+                paethRgbPair(raw, row, stride, n);
+                y++;
+            } else {
+                unfilterRow(raw, row, y == 0, n, bpp);
             }
         }
         return raw;
+    }
+
+    /**
+     * Two Paeth rows of 8-bit RGB at once, the lower one pixel behind the upper: each pixel waits on its left neighbour
+     * (a chain of about ten operations a pixel), so one row alone leaves the CPU's other units idle; the lower row's
+     * pixel needs only the upper row's pixels above and above-left, which are done by then. Same bytes as
+     * {@link #paethRgb} row after row.
+     */
+    private static void paethRgbPair(byte[] raw, int row, int stride, int n) {
+        int prev = row - stride, next = row + stride;
+        // upper row: its first pixel is paeth(0, b, 0) = b
+        int a0 = (raw[row] + raw[prev]) & 0xFF, a1 = (raw[row + 1] + raw[prev + 1]) & 0xFF, a2 = (raw[row + 2] + raw[prev + 2]) & 0xFF;
+        raw[row] = (byte) a0; raw[row + 1] = (byte) a1; raw[row + 2] = (byte) a2;
+        int c0 = raw[prev] & 0xFF, c1 = raw[prev + 1] & 0xFF, c2 = raw[prev + 2] & 0xFF;
+        // lower row's first pixel: above it is the upper row's, just done
+        int d0 = (raw[next] + a0) & 0xFF, d1 = (raw[next + 1] + a1) & 0xFF, d2 = (raw[next + 2] + a2) & 0xFF;
+        raw[next] = (byte) d0; raw[next + 1] = (byte) d1; raw[next + 2] = (byte) d2;
+        int e0 = a0, e1 = a1, e2 = a2;   // the upper row's pixel above-left of the lower row's next
+        for (int i = 3; i + 2 < n; i += 3) {
+            int b0 = raw[prev + i] & 0xFF, b1 = raw[prev + i + 1] & 0xFF, b2 = raw[prev + i + 2] & 0xFF;
+            a0 = (raw[row + i] + paeth(a0, b0, c0)) & 0xFF;
+            a1 = (raw[row + i + 1] + paeth(a1, b1, c1)) & 0xFF;
+            a2 = (raw[row + i + 2] + paeth(a2, b2, c2)) & 0xFF;
+            raw[row + i] = (byte) a0; raw[row + i + 1] = (byte) a1; raw[row + i + 2] = (byte) a2;
+            c0 = b0; c1 = b1; c2 = b2;
+            // the lower row's pixel i: above it a (just done), above-left e
+            d0 = (raw[next + i] + paeth(d0, a0, e0)) & 0xFF;
+            d1 = (raw[next + i + 1] + paeth(d1, a1, e1)) & 0xFF;
+            d2 = (raw[next + i + 2] + paeth(d2, a2, e2)) & 0xFF;
+            raw[next + i] = (byte) d0; raw[next + i + 1] = (byte) d1; raw[next + i + 2] = (byte) d2;
+            e0 = a0; e1 = a1; e2 = a2;
+        }
+    }
+
+    /** Undoes the filter of the row at {@code row} ({@code n} bytes, its filter byte just before it, the row above at {@code row - n - 1}). */
+    private static void unfilterRow(byte[] raw, int row, boolean top, int n, int bpp) {
+        int prev = row - n - 1;
+        int filter = raw[row - 1];
+        // the first row has a zero row above it: Up is None, Average and Paeth lean on the left alone
+        if (top && filter == 2) filter = 0;
+        if (top && filter == 4) filter = 1;
+        switch (filter) {
+            case 0 -> { }
+            case 1 -> { for (int i = bpp; i < n; i++) raw[row + i] += raw[row + i - bpp]; }
+            case 2 -> { for (int i = 0; i < n; i++) raw[row + i] += raw[prev + i]; }
+            case 3 -> {
+                if (top) {
+                    for (int i = bpp; i < n; i++) raw[row + i] += (byte) ((raw[row + i - bpp] & 0xFF) >>> 1);
+                } else {
+                    for (int i = 0; i < bpp; i++) raw[row + i] += (byte) ((raw[prev + i] & 0xFF) >>> 1);
+                    for (int i = bpp; i < n; i++) raw[row + i] += (byte) (((raw[row + i - bpp] & 0xFF) + (raw[prev + i] & 0xFF)) >>> 1);
+                }
+            }
+            case 4 -> {
+                for (int i = 0; i < bpp; i++) raw[row + i] += raw[prev + i];  // paeth(0, b, 0) = b
+                if (bpp == 3) paethRgb(raw, row, prev, n);
+                else for (int i = bpp; i < n; i++)
+                    raw[row + i] += (byte) paeth(raw[row + i - bpp] & 0xFF, raw[prev + i] & 0xFF, raw[prev + i - bpp] & 0xFF);
+            }
+            default -> throw new IllegalArgumentException("filter type " + filter);
+        }
     }
 
     /**

@@ -49,4 +49,26 @@ class FftTest {
         d.inverse(t);
         for (int i = 0; i < n; i++) assertEquals(x[i], t[i], 1e-10 * n);
     }
+
+    @ParameterizedTest
+    @ValueSource(ints = {1, 2, 5, 8, 15, 16, 48, 34, 1536})
+    void two_dcts_through_one_fft_equal_two_single_ones_and_invert(int n) {
+        Random rnd = new Random(11 * n);
+        double[] x = new double[n], y = new double[n];
+        for (int i = 0; i < n; i++) { x[i] = rnd.nextGaussian(); y[i] = rnd.nextGaussian(); }
+        Dct d = new Dct(n);
+        double[] sx = x.clone(), sy = y.clone(), px = x.clone(), py = y.clone();
+        d.forward(sx);
+        d.forward(sy);
+        d.forward(px, py);
+        for (int k = 0; k < n; k++) {
+            assertEquals(sx[k], px[k], 1e-10 * n, "x coefficient " + k);
+            assertEquals(sy[k], py[k], 1e-10 * n, "y coefficient " + k);
+        }
+        d.inverse(px, py);
+        for (int i = 0; i < n; i++) {
+            assertEquals(x[i], px[i], 1e-10 * n, "x sample " + i);
+            assertEquals(y[i], py[i], 1e-10 * n, "y sample " + i);
+        }
+    }
 }

@@ -162,6 +162,27 @@ class PngCodecTest {
         assertThat(Files.size(f)).isBetween((long) w * h / 2, (long) w * h / 2 + 40_000);
     }
 
+    /**
+     * Runs of Paeth rows (what PIL and libpng write for photos) are unfiltered two rows at once: odd and even runs,
+     * starting on the first row and after it, at widths of 1 and 2 pixels too, give ImageIO's pixels.
+     */
+    @Test void runs_of_paeth_rows_decode_as_imageio_decodes_them() throws Exception {
+        Random r = new Random(17);
+        int[] pattern = {4, 4, 4, 0, 4, 4, 1, 4, 2, 4, 4, 4, 4, 3, 4};
+        for (int w : new int[] {1, 2, 5, 64}) {
+            int h = 23;
+            byte[] samples = new byte[w * h * 3];
+            r.nextBytes(samples);
+            Path f = dir.resolve("paeth" + w + ".png");
+            Files.write(f, pngWithFilters(w, h, 2, 3, 8, samples, y -> pattern[y % pattern.length]));
+            assertThat(viaDecoder(f).pixels()).as("width %d", w).isEqualTo(viaImageIo(f).pixels());
+            byte[] rows = PngDecoder.decodeRgb8(Files.readAllBytes(f)).rows();
+            for (int y = 0; y < h; y++)
+                for (int i = 0; i < 3 * w; i++)
+                    if (rows[y * (1 + 3 * w) + 1 + i] != samples[y * 3 * w + i]) assertThat(rows[y * (1 + 3 * w) + 1 + i]).as("width %d row %d byte %d", w, y, i).isEqualTo(samples[y * 3 * w + i]);
+        }
+    }
+
     /** The branch-free predictor against the PNG specification's own wording, for every byte triple. */
     @Test void paeth_is_the_specifications_predictor_for_every_triple() {
         for (int a = 0; a < 256; a++)
@@ -187,10 +208,15 @@ class PngCodecTest {
 
     /** A PNG whose row y uses filter y mod 5, written by hand (no encoder here picks its own filters); {@code bpp} bytes a pixel. */
     private static byte[] pngWithEveryFilter(int w, int h, int colourType, int bpp, int depth, byte[] s) throws IOException {
+        return pngWithFilters(w, h, colourType, bpp, depth, s, y -> y % 5);
+    }
+
+    /** The same with row y filtered by {@code filterOf(y)}. */
+    private static byte[] pngWithFilters(int w, int h, int colourType, int bpp, int depth, byte[] s, java.util.function.IntUnaryOperator filterOf) throws IOException {
         ByteArrayOutputStream raw = new ByteArrayOutputStream();
         int stride = w * bpp;
         for (int y = 0; y < h; y++) {
-            int f = y % 5;
+            int f = filterOf.applyAsInt(y);
             raw.write(f);
             for (int i = 0; i < stride; i++) {
                 int x = s[y * stride + i] & 0xFF;

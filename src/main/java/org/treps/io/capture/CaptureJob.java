@@ -185,11 +185,18 @@ public final class CaptureJob {
         for (int i = 0; i < weight.length; i++) weight[i] = maps.confidence()[i] > 0 ? 1 : 0;
         double[] z = NormalIntegrator.integrate(maps.normals(), weight);
         s.flatten().apply(z, w, h, weight);
-        double lo = Double.POSITIVE_INFINITY, hi = Double.NEGATIVE_INFINITY;
-        for (int i = 0; i < z.length; i++) if (weight[i] > 0) { lo = Math.min(lo, z[i]); hi = Math.max(hi, z[i]); }
+        double[] range = java.util.stream.IntStream.range(0, h).parallel().mapToObj(y -> {
+            double l = Double.POSITIVE_INFINITY, u = Double.NEGATIVE_INFINITY;
+            for (int i = y * w; i < (y + 1) * w; i++) if (weight[i] > 0) { l = Math.min(l, z[i]); u = Math.max(u, z[i]); }
+            return new double[] {l, u};
+        }).reduce((p, q) -> new double[] {Math.min(p[0], q[0]), Math.max(p[1], q[1])}).orElseThrow();
+        double lo = range[0], hi = range[1];
         if (!(hi > lo)) { lo = 0; hi = 1; }
         float[] h01 = new float[w * h];
-        for (int i = 0; i < z.length; i++) h01[i] = (float) Math.max(0, Math.min(1, (z[i] - lo) / (hi - lo)));
+        double low = lo, span = hi - lo;
+        java.util.stream.IntStream.range(0, h).parallel().forEach(y -> {
+            for (int i = y * w; i < (y + 1) * w; i++) h01[i] = (float) Math.max(0, Math.min(1, (z[i] - low) / span));
+        });
         HeightMap height = new HeightMap(w, h, h01);
         double depthPixels = hi - lo;
         Double depthMm = s.pixelMm() == null ? null : depthPixels * s.pixelMm();
@@ -242,15 +249,15 @@ public final class CaptureJob {
         int n = maps.width() * maps.height(), bytes = bits / 8;
         byte[] samples = new byte[3 * n * bytes];
         float[] a = maps.albedo();
-        java.util.stream.IntStream.range(0, n).parallel().forEach(i -> {
-            for (int c = 0; c < 3; c++) {
-                double v = LinearPhotos.linearToSrgb(a[3 * i + c]);
+        SrgbQuantizer quantizer = new SrgbQuantizer(bits);
+        java.util.stream.IntStream.range(0, maps.height()).parallel().forEach(y -> {
+            for (int i = 3 * y * maps.width(), end = i + 3 * maps.width(); i < end; i++) {
+                int q = quantizer.code(a[i]);
                 if (bytes == 1) {
-                    samples[3 * i + c] = (byte) Math.round(v * 255);
+                    samples[i] = (byte) q;
                 } else {
-                    int q = (int) Math.round(v * 65535);
-                    samples[2 * (3 * i + c)] = (byte) (q >> 8);
-                    samples[2 * (3 * i + c) + 1] = (byte) q;
+                    samples[2 * i] = (byte) (q >> 8);
+                    samples[2 * i + 1] = (byte) q;
                 }
             }
         });

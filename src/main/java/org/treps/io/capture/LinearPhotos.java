@@ -80,17 +80,34 @@ public final class LinearPhotos implements PhotoSet {
         if (cache != null) cache[k] = decoded;
         if (decoded instanceof byte[] rows) {
             float[] table = lut8;
-            int stride = 1 + 3 * width;
-            return (y, rgb) -> {
-                int o = y * stride + 1;
-                for (int i = 0; i < 3 * width; i++) rgb[i] = table[rows[o + i] & 0xFF];
+            int stride = 1 + 3 * width, w = width;
+            return new Photo() {
+                @Override public void row(int y, float[] rgb) {
+                    int o = y * stride + 1;
+                    for (int i = 0; i < 3 * w; i++) rgb[i] = table[rows[o + i] & 0xFF];
+                }
+
+                @Override public void row(int y, float[] red, float[] green, float[] blue) {
+                    for (int x = 0, o = y * stride + 1; x < w; x++, o += 3) {
+                        red[x] = table[rows[o] & 0xFF]; green[x] = table[rows[o + 1] & 0xFF]; blue[x] = table[rows[o + 2] & 0xFF];
+                    }
+                }
             };
         }
         char[] samples = (char[]) decoded;
         float[] table = lut;
-        return (y, rgb) -> {
-            int o = 3 * y * width;
-            for (int i = 0; i < 3 * width; i++) rgb[i] = table[samples[o + i]];
+        int w = width;
+        return new Photo() {
+            @Override public void row(int y, float[] rgb) {
+                int o = 3 * y * w;
+                for (int i = 0; i < 3 * w; i++) rgb[i] = table[samples[o + i]];
+            }
+
+            @Override public void row(int y, float[] red, float[] green, float[] blue) {
+                for (int x = 0, o = 3 * y * w; x < w; x++, o += 3) {
+                    red[x] = table[samples[o]]; green[x] = table[samples[o + 1]]; blue[x] = table[samples[o + 2]];
+                }
+            }
         };
     }
 
