@@ -42,9 +42,18 @@ public final class SphereLights {
         return new double[] {2 * nz * nx, 2 * nz * ny, 2 * nz * nz - 1};
     }
 
+    /** Half the side of the window round the brightest pixel that the highlight is measured in, pixels. */
+    static final int WINDOW = 5;
+
     /**
-     * The light of one photo: the intensity-weighted centre of the brightest blob inside the sphere, or null when
-     * the sphere shows no highlight clearly brighter than itself.
+     * The light of one photo, or null when the sphere shows no highlight clearly brighter than itself. Round the
+     * brightest pixel, each pixel of an 11x11 window brighter than the window's surround (the median of a 2-pixel ring
+     * round it: the sphere's own reflection of the room) votes for its own mirror direction with its excess
+     * brightness, and the light is the normalised sum. Not the centroid of the pixels above half the peak: in an
+     * 8-bit photo the highlight's core is a clipped plateau of 2-5 pixels whose centroid is only good to a third
+     * of a pixel (1.9° worst on the Cycles sphere, 38 pixels across); the unclipped halo round it carries where
+     * the plateau's centre is (1.3°). Voting in light space rather than averaging positions keeps the
+     * foreshortening of a highlight away from the sphere's centre out of the estimate.
      */
     public static double[] direction(PhotoSet.Photo photo, int w, int h, Circle s) {
         double r = s.radius() * INNER;
@@ -55,6 +64,7 @@ public final class SphereLights {
         float[] lum = new float[bw * (y1 - y0 + 1)];
         float[] rgb = new float[3 * w];
         float max = 0;
+        int peak = -1;
         double sum = 0;
         int count = 0;
         for (int y = y0; y <= y1; y++) {
@@ -64,7 +74,7 @@ public final class SphereLights {
                 float v = -1;
                 if (dx * dx + dy * dy <= r * r) {
                     v = PhotometricFit.luminance(rgb[3 * x], rgb[3 * x + 1], rgb[3 * x + 2]);
-                    max = Math.max(max, v);
+                    if (v > max) { max = v; peak = (y - y0) * bw + x - x0; }
                     sum += v;
                     count++;
                 }
@@ -72,18 +82,33 @@ public final class SphereLights {
             }
         }
         if (count == 0 || max < 4 * (sum / count) + 0.02) return null;
-        float cut = 0.5f * max;
-        double sw = 0, sx = 0, sy = 0;
-        for (int y = y0; y <= y1; y++)
-            for (int x = x0; x <= x1; x++) {
-                float v = lum[(y - y0) * bw + x - x0];
-                if (v < cut) continue;
-                double wt = v - cut;
-                sw += wt;
-                sx += wt * (x + 0.5);
-                sy += wt * (y + 0.5);
+        int px = x0 + peak % bw, py = y0 + peak / bw;
+        // the surround: the ring of pixels 1-2 outside the window, inside the sphere
+        java.util.List<Float> ring = new java.util.ArrayList<>();
+        for (int y = py - WINDOW - 2; y <= py + WINDOW + 2; y++)
+            for (int x = px - WINDOW - 2; x <= px + WINDOW + 2; x++) {
+                if (Math.abs(x - px) <= WINDOW && Math.abs(y - py) <= WINDOW) continue;
+                float v = at(lum, bw, x0, y0, x1, y1, x, y);
+                if (v >= 0) ring.add(v);
             }
-        return sw > 0 ? fromHighlight(sx / sw, sy / sw, s) : null;
+        java.util.Collections.sort(ring);
+        double cut = ring.isEmpty() ? 0 : ring.get(ring.size() / 2);
+        double lx = 0, ly = 0, lz = 0;
+        for (int y = py - WINDOW; y <= py + WINDOW; y++)
+            for (int x = px - WINDOW; x <= px + WINDOW; x++) {
+                float v = at(lum, bw, x0, y0, x1, y1, x, y);
+                if (!(v > cut)) continue;
+                double[] l = fromHighlight(x + 0.5, y + 0.5, s);
+                double wt = v - cut;
+                lx += wt * l[0]; ly += wt * l[1]; lz += wt * l[2];
+            }
+        double len = Math.sqrt(lx * lx + ly * ly + lz * lz);
+        return len > 0 ? new double[] {lx / len, ly / len, lz / len} : null;
+    }
+
+    /** The window's luminance at image pixel (x, y), negative outside the sphere or the window. */
+    private static float at(float[] lum, int bw, int x0, int y0, int x1, int y1, int x, int y) {
+        return x < x0 || x > x1 || y < y0 || y > y1 ? -1 : lum[(y - y0) * bw + x - x0];
     }
 
     /**
@@ -179,12 +204,44 @@ public final class SphereLights {
             n++;
         }
         if (n < rays / 4) return null;
-        // Kasa: x² + y² + D x + E y + F = 0 by least squares
+        // a robust circle: Kasa's fit, then again without the rays whose edge lies more than 3 robust deviations off it
+        // (a highlight or a bright object at the rim, clutter beside the sphere in a real photo), twice
+        boolean[] keep = new boolean[n];
+        java.util.Arrays.fill(keep, true);
+        Circle fit = kasa(px, py, keep, n);
+        for (int round = 0; round < 2 && fit != null; round++) {
+            double[] dev = new double[n];
+            for (int i = 0; i < n; i++) dev[i] = Math.abs(Math.hypot(px[i] - fit.cx(), py[i] - fit.cy()) - fit.radius());
+            double[] sorted = dev.clone();
+            java.util.Arrays.sort(sorted);
+            double limit = Math.max(0.05, 3 * 1.4826 * sorted[n / 2]);
+            int kept = 0;
+            for (int i = 0; i < n; i++) { keep[i] = dev[i] <= limit; if (keep[i]) kept++; }
+            if (kept < rays / 4) break;
+            Circle again = kasa(px, py, keep, n);
+            if (again == null) break;
+            fit = again;
+        }
+        if (fit == null) return null;
+        return Math.hypot(fit.cx() - c.cx(), fit.cy() - c.cy()) < 0.2 * c.radius() && Math.abs(fit.radius() - c.radius()) < 0.2 * c.radius() ? fit : null;
+    }
+
+    /** Kasa's circle through the kept points: x² + y² + D x + E y + F = 0 by least squares; null when degenerate. */
+    private static Circle kasa(double[] px, double[] py, boolean[] keep, int n) {
         double[][] a = new double[3][3];
         double[] b = new double[3];
+        // about the points' mean, so the sums stay well conditioned for a small sphere far from the corner
+        double mx = 0, my = 0;
+        int m = 0;
+        for (int i = 0; i < n; i++) if (keep[i]) { mx += px[i]; my += py[i]; m++; }
+        if (m < 3) return null;
+        mx /= m;
+        my /= m;
         for (int i = 0; i < n; i++) {
-            double[] f = {px[i], py[i], 1};
-            double r = -(px[i] * px[i] + py[i] * py[i]);
+            if (!keep[i]) continue;
+            double x = px[i] - mx, y = py[i] - my;
+            double[] f = {x, y, 1};
+            double r = -(x * x + y * y);
             for (int u = 0; u < 3; u++) {
                 b[u] += f[u] * r;
                 for (int v = 0; v < 3; v++) a[u][v] += f[u] * f[v];
@@ -193,9 +250,7 @@ public final class SphereLights {
         double[] s = Flatten.solve(a, b);
         if (s == null) return null;
         double cx = -s[0] / 2, cy = -s[1] / 2, r2 = cx * cx + cy * cy - s[2];
-        if (!(r2 > 0)) return null;
-        Circle fine = new Circle(cx, cy, Math.sqrt(r2));
-        return Math.hypot(cx - c.cx(), cy - c.cy()) < 0.2 * c.radius() && Math.abs(fine.radius() - c.radius()) < 0.2 * c.radius() ? fine : null;
+        return r2 > 0 ? new Circle(cx + mx, cy + my, Math.sqrt(r2)) : null;
     }
 
     /** Bilinear, with pixel centres at +0.5; NaN outside the image. */
