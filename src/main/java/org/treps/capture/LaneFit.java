@@ -3,7 +3,7 @@ package org.treps.capture;
 /**
  * The fit of {@link PhotometricFit} on a run of a row's pixels at once, each pixel a lane: for each photo the inner
  * loop walks the pixels, so the weights and the normal equations of 16 pixels are one set of vector instructions
- * (the JIT vectorises these loops; the same arithmetic pixel by pixel, observation by observation, cost three times
+ * (the JIT vectorises these loops; the same arithmetic pixel by pixel, observation by observation, cost twice
  * the CPU). The decisions of the streamed passes are arithmetic here: a clipped sample or one left out of the first
  * fit is a 0/1 factor, Tukey's biweight is {@code max(0, 1 - u²)²}, a light under the pixel's 3° horizon drives
  * {@code 1 - u²} below 0, and a pixel whose last fit failed blends in the first fit's weights. The same steps,

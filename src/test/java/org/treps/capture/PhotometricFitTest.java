@@ -180,6 +180,53 @@ class PhotometricFitTest {
         assertEquals(1, b.normals().z(5, 0), 0, "excluded");
     }
 
+    /**
+     * The lane fit across more than one run of lanes (a row of 301 pixels is 256 + 45), with pixels whose fit fails
+     * (only two lit observations: the first fit's weights blended in, then left flat with no confidence), clipped glints,
+     * black samples and excluded pixels, against the streamed fit.
+     */
+    @Test
+    void the_lane_fit_agrees_with_the_streamed_one_across_runs_of_lanes_and_failed_pixels() {
+        LightSet lights = LightSet.of(ring(15, 25, 35, 45, 55, 65));
+        int w = 301, h = 3, n = w * h;
+        Random rnd = new Random(12);
+        float[] normal = new float[3 * n], albedo = new float[3 * n];
+        for (int i = 0; i < n; i++) {
+            double nx = rnd.nextGaussian() * 0.4, ny = rnd.nextGaussian() * 0.4, len = Math.sqrt(nx * nx + ny * ny + 1);
+            normal[3 * i] = (float) (nx / len); normal[3 * i + 1] = (float) (ny / len); normal[3 * i + 2] = (float) (1 / len);
+            for (int c = 0; c < 3; c++) albedo[3 * i + c] = 0.1f + 0.8f * rnd.nextFloat();
+        }
+        int[] glint = new int[n];
+        for (int i = 0; i < n; i++) glint[i] = rnd.nextInt(24);
+        Synthetic streamed = new Synthetic(w, h, normal, albedo, lights,
+                (k, i, v) -> i % 37 == 3 ? (k < 2 ? v : 0) : k == glint[i] ? v + 0.6f : (k + i) % 7 == 0 ? 0 : v);
+        PhotoSet held = new PhotoSet() {
+            @Override public int count() { return streamed.count(); }
+            @Override public int width() { return w; }
+            @Override public int height() { return h; }
+            @Override public boolean held() { return true; }
+            @Override public Photo photo(int k) { return streamed.photo(k); }
+        };
+        boolean[] ex = new boolean[n];
+        ex[255] = ex[256] = ex[600] = true;
+        CaptureMaps a = PhotometricFit.fit(streamed, lights, ex, Progress.NONE, () -> false);
+        CaptureMaps b = PhotometricFit.fit(held, lights, ex, Progress.NONE, () -> false);
+        int off = 0, failed = 0;
+        for (int i = 0; i < n; i++) {
+            double worst = Math.abs(a.confidence()[i] - b.confidence()[i]);
+            for (int c = 0; c < 3; c++) {
+                worst = Math.max(worst, Math.abs(a.normals().data()[3 * i + c] - b.normals().data()[3 * i + c]));
+                worst = Math.max(worst, Math.abs(a.albedo()[3 * i + c] - b.albedo()[3 * i + c]));
+            }
+            if (worst > 1e-4) off++;
+            if (i % 37 == 3 && b.confidence()[i] == 0 && b.normals().z(i % w, i / w) == 1) failed++;
+        }
+        assertEquals(0, off, "pixels where the two fits differ by more than 1e-4");
+        assertEquals((n + 33) / 37, failed, "pixels with two lit photos: flat, no confidence");
+        assertEquals(1, b.normals().z(255, 0), 0, "excluded");
+        assertEquals(0, b.albedo()[3 * 256], 0, "excluded");
+    }
+
     @Test
     void a_pixel_with_fewer_than_three_usable_observations_gets_no_confidence() {
         LightSet lights = LightSet.of(ring(20, 45, 60));
