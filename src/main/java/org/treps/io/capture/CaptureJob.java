@@ -227,16 +227,22 @@ public final class CaptureJob {
         int bits = s.bits();
         List<Path> written = new ArrayList<>();
         HeightMap confidence = new HeightMap(maps.width(), maps.height(), maps.confidence().clone());
-        if (o.normal() != null) { NormalMapFiles.write(maps.normals(), o.normal(), YAxis.UP, bits, in); written.add(o.normal()); }
-        if (o.height() != null) { HeightMapFiles.write(height, o.height(), bits, in); written.add(o.height()); }
-        if (o.albedo() != null) { writeAlbedo(maps, o.albedo(), bits, in); written.add(o.albedo()); }
-        if (o.confidence() != null) { HeightMapFiles.write(confidence, o.confidence(), bits, in); written.add(o.confidence()); }
-        if (o.outDir() != null) {
-            CaptureFolder.Names n = CaptureFolder.Names.of(o.outDir(), plan.name());
-            NormalMapFiles.write(maps.normals(), n.normal(), YAxis.UP, bits, in);
-            HeightMapFiles.write(height, n.height(), bits, in);
-            writeAlbedo(maps, n.albedo(), bits, in);
-            HeightMapFiles.write(confidence, n.confidence(), bits, in);
+        // the maps are written side by side: each file's pixels are converted on one thread before its bands deflate
+        // in parallel, so one file at a time left a core idle for a third of the writing
+        List<Runnable> writes = new ArrayList<>();
+        if (o.normal() != null) { writes.add(() -> NormalMapFiles.write(maps.normals(), o.normal(), YAxis.UP, bits, in)); written.add(o.normal()); }
+        if (o.height() != null) { writes.add(() -> HeightMapFiles.write(height, o.height(), bits, in)); written.add(o.height()); }
+        if (o.albedo() != null) { writes.add(() -> writeAlbedo(maps, o.albedo(), bits, in)); written.add(o.albedo()); }
+        if (o.confidence() != null) { writes.add(() -> HeightMapFiles.write(confidence, o.confidence(), bits, in)); written.add(o.confidence()); }
+        CaptureFolder.Names n = o.outDir() == null ? null : CaptureFolder.Names.of(o.outDir(), plan.name());
+        if (n != null) {
+            writes.add(() -> NormalMapFiles.write(maps.normals(), n.normal(), YAxis.UP, bits, in));
+            writes.add(() -> HeightMapFiles.write(height, n.height(), bits, in));
+            writes.add(() -> writeAlbedo(maps, n.albedo(), bits, in));
+            writes.add(() -> HeightMapFiles.write(confidence, n.confidence(), bits, in));
+        }
+        writes.parallelStream().forEach(Runnable::run);
+        if (n != null) {
             LpFile.write(n.lights(), used, in);
             CaptureFolder.writeManifest(n, plan.name(), maps.width(), maps.height(), used.size(), depthPixels, s.pixelMm(), in);
             written.addAll(n.all());
