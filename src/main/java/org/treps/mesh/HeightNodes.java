@@ -37,32 +37,4 @@ final class HeightNodes {
 
     /** The map's heights, row-major from the top row; not to be modified. */
     float[] heights() { return heights; }
-
-    /** The first column whose x is at least {@code x} (columns() when none). */
-    int firstColumnAtOrAfter(double x) { return firstAtOrAfter(x, w); }
-
-    /** The last column whose x is at most {@code x} (-1 when none). */
-    int lastColumnAtOrBefore(double x) { return lastAtOrBefore(x, w); }
-
-    int firstRowAtOrAfter(double y) { return firstAtOrAfter(y, h); }
-
-    int lastRowAtOrBefore(double y) { return lastAtOrBefore(y, h); }
-
-    // v + 0.5 is positive in both: a cast truncates it to its floor exactly, and spares the C1 compiler (which runs
-    // `treps mesh`) a call of StrictMath.ceil/floor per row, which it does not inline (an eighth of the sample's run)
-    private static int firstAtOrAfter(double v, int n) {
-        if (v <= 0) return 0;
-        if (v > n) return n + 2;
-        if (v > n - 0.5) return n + 1;
-        double t = v + 0.5;
-        int f = (int) t;
-        return Math.max(1, f < t ? f + 1 : f);
-    }
-
-    private static int lastAtOrBefore(double v, int n) {
-        if (v >= n) return n + 1;
-        if (v < 0) return -1;
-        if (v < 0.5) return 0;
-        return Math.min(n, (int) (v + 0.5));
-    }
 }

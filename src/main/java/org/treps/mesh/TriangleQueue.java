@@ -7,6 +7,10 @@ import java.util.Arrays;
  * moved or removed. Equal errors pop in ascending id, so the order is a total one and the greedy run does not
  * depend on how the heap happens to be laid out (which triangles it holds, in which order they came). The
  * keys sit beside the ids in heap order, so sifting reads one array region instead of chasing ids.
+ *
+ * <p>Four children a node, not two: half the levels to sift through (the popped slot is re-keyed from the root
+ * on every step), and a node's children share a cache line. The pop order is the total order alone, so the
+ * arity changes no mesh (TriangleQueueTest checks it against sorting).
  */
 final class TriangleQueue {
     private int[] heap = new int[64];
@@ -74,20 +78,17 @@ final class TriangleQueue {
         Arrays.fill(position, old, n, -1);
     }
 
-    /** Whether (key k, id t) pops before (key l, id u). */
-    private static boolean before(double k, int t, double l, int u) {
-        return k > l || (k == l && t < u);
-    }
-
     private void up(int i) {
         int t = heap[i];
         double k = heapKey[i];
         while (i > 0) {
-            int parent = (i - 1) >>> 1;
-            if (!before(k, t, heapKey[parent], heap[parent])) break;
-            heap[i] = heap[parent];
-            heapKey[i] = heapKey[parent];
-            position[heap[i]] = i;
+            int parent = (i - 1) >>> 2;
+            double pk = heapKey[parent];
+            int pt = heap[parent];
+            if (!(k > pk || (k == pk && t < pt))) break;
+            heap[i] = pt;
+            heapKey[i] = pk;
+            position[pt] = i;
             i = parent;
         }
         heap[i] = t;
@@ -98,14 +99,26 @@ final class TriangleQueue {
     private void down(int i) {
         int t = heap[i];
         double k = heapKey[i];
+        int n = size;
         while (true) {
-            int child = 2 * i + 1;
-            if (child >= size) break;
-            if (child + 1 < size && before(heapKey[child + 1], heap[child + 1], heapKey[child], heap[child])) child++;
-            if (!before(heapKey[child], heap[child], k, t)) break;
-            heap[i] = heap[child];
-            heapKey[i] = heapKey[child];
-            position[heap[i]] = i;
+            int first = 4 * i + 1;
+            if (first >= n) break;
+            // the child that pops first: the comparison written out, as C1 (which runs `treps mesh`) keeps calls in loops
+            int child = first, ct = heap[first];
+            double ck = heapKey[first];
+            for (int c = first + 1, end = first + 4 < n ? first + 4 : n; c < end; c++) {
+                double ok = heapKey[c];
+                int ot = heap[c];
+                if (ok > ck || (ok == ck && ot < ct)) {
+                    child = c;
+                    ck = ok;
+                    ct = ot;
+                }
+            }
+            if (!(ck > k || (ck == k && ct < t))) break;
+            heap[i] = ct;
+            heapKey[i] = ck;
+            position[ct] = i;
             i = child;
         }
         heap[i] = t;
