@@ -82,23 +82,24 @@ public final class CanvasMesh {
      */
     private static int[] rim(TopSurface s) {
         int[] t = s.triangles();
+        double w = s.width(), h = s.height();
+        double[] x = s.x(), y = s.y();
+        // the canvas sides each vertex lies on, one bit a side: an edge lies on a side when both its ends share that bit
+        byte[] sides = new byte[x.length];
+        for (int v = 0; v < sides.length; v++)
+            sides[v] = (byte) ((x[v] == 0 ? 1 : 0) | (x[v] == w ? 2 : 0) | (y[v] == 0 ? 4 : 0) | (y[v] == h ? 8 : 0));
         int[] out = new int[64];
         int k = 0;
-        for (int e = 0; e < t.length; e++) {
-            int a = t[e], b = t[e - e % 3 + (e + 1) % 3];
-            if (sameSide(s, a, b)) {
-                if (k + 2 > out.length) out = Arrays.copyOf(out, out.length * 2);
-                out[k++] = a;
-                out[k++] = b;
-            }
+        for (int e = 0; e < t.length; e += 3) {
+            int a = t[e], b = t[e + 1], c = t[e + 2];
+            int sa = sides[a], sb = sides[b], sc = sides[c];
+            if ((sa | sb | sc) == 0) continue;
+            if (k + 6 > out.length) out = Arrays.copyOf(out, out.length * 2);
+            if ((sa & sb) != 0) { out[k++] = a; out[k++] = b; }
+            if ((sb & sc) != 0) { out[k++] = b; out[k++] = c; }
+            if ((sc & sa) != 0) { out[k++] = c; out[k++] = a; }
         }
         return Arrays.copyOf(out, k);
-    }
-
-    private static boolean sameSide(TopSurface s, int a, int b) {
-        double w = s.width(), h = s.height();
-        double ax = s.x()[a], ay = s.y()[a], bx = s.x()[b], by = s.y()[b];
-        return (ax == 0 && bx == 0) || (ax == w && bx == w) || (ay == 0 && by == 0) || (ay == h && by == h);
     }
 
     /** A quad under every rim edge a to b, down to z = 0: (a0, b0, b) and (a0, b, a) face outward. */

@@ -31,7 +31,7 @@ public final class GreedyTriangulator {
     private final HeightNodes nodes;
     /** Triangles at or below this error are never queued: the run stops before it would pop one of them. */
     private final double threshold;
-    private final PlaneScan scan;
+    private PlaneScan scan;
     private double[] vx = new double[256], vy = new double[256];
     private float[] vz = new float[256];
     private int vertices;
@@ -48,19 +48,32 @@ public final class GreedyTriangulator {
     /** A twin argument of {@link #addTriangle} that a later call of the same step links; -1 means a hull edge. */
     private static final int LINKED_LATER = -2;
 
-    /** The whole canvas, every node measured: the global greedy run. */
-    private GreedyTriangulator(HeightNodes nodes, double threshold) {
-        this(nodes, threshold, 0, 0, nodes.columns() - 1, nodes.rows() - 1, null);
+    /** One not yet started: {@link #cell} runs it on one cell after another, its arrays kept from each to the next. */
+    GreedyTriangulator(HeightNodes nodes, double threshold) {
+        this.nodes = nodes;
+        this.threshold = threshold;
     }
 
     /**
-     * The node rectangle (i0, j0)..(i1, j1). With {@code sides} (the seam vertices strictly between the
+     * Triangulates cell (i0, j0)..(i1, j1) with its {@code sides} ({@link #start}), reusing this instance's
+     * arrays (a cell allocates only its result: the sample's 192 cells had allocated some 190 MB of arrays, which
+     * the JVM must zero and the kernel map; docs/performance.md, "Meshes against a native peer").
+     */
+    TopSurface cell(int i0, int j0, int i1, int j1, int[][] sides) {
+        vertices = 0;
+        edges = 0;
+        pendingCount = 0;
+        queue.clear();
+        start(i0, j0, i1, j1, sides);
+        return run(Integer.MAX_VALUE).result();
+    }
+
+    /**
+     * Starts on the node rectangle (i0, j0)..(i1, j1). With {@code sides} (the seam vertices strictly between the
      * corners, counter-clockwise: bottom by rising i, right by rising j, top by falling i, left by falling j)
      * those go in first, and only the nodes strictly inside are measured; without, every node is.
      */
-    GreedyTriangulator(HeightNodes nodes, double threshold, int i0, int j0, int i1, int j1, int[][] sides) {
-        this.nodes = nodes;
-        this.threshold = threshold;
+    private void start(int i0, int j0, int i1, int j1, int[][] sides) {
         this.scan = sides == null ? new PlaneScan(nodes, 0, 0, nodes.columns() - 1, nodes.rows() - 1)
                 : new PlaneScan(nodes, i0 + 1, j0 + 1, i1 - 1, j1 - 1);
         int a = addVertex(i0, j0), b = addVertex(i1, j0), c = addVertex(i1, j1), d = addVertex(i0, j1);
@@ -117,7 +130,10 @@ public final class GreedyTriangulator {
     public static TopSurface triangulateInOneRun(HeightMap map, double maxError, int maxTriangles) {
         if (!(maxError >= 0)) throw new IllegalArgumentException("maxError must be 0 or more, was " + maxError);
         if (maxTriangles < 2) throw new IllegalArgumentException("maxTriangles must be at least 2, was " + maxTriangles);
-        return new GreedyTriangulator(new HeightNodes(map), maxError).run(maxTriangles).result();
+        HeightNodes nodes = new HeightNodes(map);
+        GreedyTriangulator whole = new GreedyTriangulator(nodes, maxError);
+        whole.start(0, 0, nodes.columns() - 1, nodes.rows() - 1, null);
+        return whole.run(maxTriangles).result();
     }
 
     TopSurface result() {

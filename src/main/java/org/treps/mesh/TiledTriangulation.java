@@ -2,7 +2,9 @@ package org.treps.mesh;
 
 import java.util.Arrays;
 import java.util.List;
+import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicLong;
+import java.util.stream.IntStream;
 import org.treps.model.HeightMap;
 import org.treps.model.Progress;
 
@@ -97,10 +99,17 @@ final class TiledTriangulation {
         for (int c = 0; c < n; c++) order[c] = c;
         Arrays.sort(order, (a, b) -> Long.compare(t.area(b), t.area(a)));
         AtomicLong done = new AtomicLong();
+        AtomicInteger next = new AtomicInteger();
         TopSurface[] parts = new TopSurface[n];
-        Arrays.stream(order).parallel().forEach(c -> {
-            parts[c] = t.cell(c);
-            progress.update(done.incrementAndGet(), n);
+        // one triangulator a worker, taking the next cell as it finishes one, so its arrays serve every cell it runs
+        int workers = Math.min(n, Runtime.getRuntime().availableProcessors());
+        IntStream.range(0, workers).parallel().forEach(k -> {
+            GreedyTriangulator worker = new GreedyTriangulator(t.nodes, t.maxError);
+            for (int m; (m = next.getAndIncrement()) < n; ) {
+                int c = order[m];
+                parts[c] = t.cell(worker, c);
+                progress.update(done.incrementAndGet(), n);
+            }
         });
         return t.join(parts);
     }
@@ -119,10 +128,9 @@ final class TiledTriangulation {
         return (long) (xs[cell.k1()] - xs[cell.k0()]) * (ys[cell.l1()] - ys[cell.l0()]);
     }
 
-    private TopSurface cell(int c) {
+    private TopSurface cell(GreedyTriangulator worker, int c) {
         CellLayout.Cell cell = cells.get(c);
-        return new GreedyTriangulator(nodes, maxError, xs[cell.k0()], ys[cell.l0()], xs[cell.k1()], ys[cell.l1()], sides[c])
-                .run(Integer.MAX_VALUE).result();
+        return worker.cell(xs[cell.k0()], ys[cell.l0()], xs[cell.k1()], ys[cell.l1()], sides[c]);
     }
 
     /** One surface from the tiles' in tile order; a seam vertex (on a tile boundary) becomes one vertex shared by its tiles. */

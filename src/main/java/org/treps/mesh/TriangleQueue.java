@@ -24,6 +24,12 @@ final class TriangleQueue {
 
     int size() { return size; }
 
+    /** Empties the queue, keeping its arrays. */
+    void clear() {
+        for (int i = 0; i < size; i++) position[heap[i]] = -1;
+        size = 0;
+    }
+
     boolean contains(int t) { return t < position.length && position[t] >= 0; }
 
     int top() { return heap[0]; }

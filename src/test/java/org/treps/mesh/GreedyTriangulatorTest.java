@@ -73,6 +73,24 @@ class GreedyTriangulatorTest {
         check(map, s);
     }
 
+    /** A worker's arrays carry nothing from one cell to the next: each cell comes out as from a fresh triangulator. */
+    @Test void a_reused_triangulator_gives_each_cell_what_a_fresh_one_gives() {
+        HeightNodes nodes = new HeightNodes(noise(90, 70, 11));
+        int[][] none = {{}, {}, {}, {}};
+        int[][] cells = {{0, 0, 91, 71}, {10, 20, 30, 35}, {40, 5, 91, 60}, {0, 0, 91, 71}};
+        GreedyTriangulator worker = new GreedyTriangulator(nodes, 0.02);
+        for (int[] c : cells) {
+            TopSurface reused = worker.cell(c[0], c[1], c[2], c[3], none);
+            TopSurface fresh = new GreedyTriangulator(nodes, 0.02).cell(c[0], c[1], c[2], c[3], none);
+            assertThat(reused.triangles()).isEqualTo(fresh.triangles());
+            assertThat(reused.x()).isEqualTo(fresh.x());
+            assertThat(reused.y()).isEqualTo(fresh.y());
+            assertThat(reused.z()).isEqualTo(fresh.z());
+            assertThat(reused.maxError()).isEqualTo(fresh.maxError());
+            assertThat(reused.triangleCount()).isGreaterThan(100);
+        }
+    }
+
     @Test void one_pixel_and_one_row_maps_work() {
         HeightMap one = new HeightMap(1, 1, new float[] {0.7f});
         assertThat(check(one, GreedyTriangulator.triangulate(one, 0, 100))).isLessThan(1e-6);

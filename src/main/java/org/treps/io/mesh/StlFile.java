@@ -23,24 +23,27 @@ final class StlFile {
             System.arraycopy(text, 0, header, 0, Math.min(text.length, 80));
             putInt(header, 80, mesh.triangleCount());
             out.write(header);
+            // two blocks filled at a time, on both cores, into the same two buffers throughout: a 4096² mesh of millions of
+            // triangles never sits whole in memory twice, and the sample's 44 MB are not 44 fresh megabytes to zero and map
+            int most = 0;
+            for (CanvasMesh.Part part : mesh.parts()) most = Math.max(most, part.triangleCount());
+            int size = 50 * Math.min(BLOCK, most);
+            byte[][] blocks = {new byte[size], new byte[size]};
             for (CanvasMesh.Part part : mesh.parts()) {
-                int n = part.triangleCount(), blocks = (n + BLOCK - 1) / BLOCK;
-                // two blocks at a time in flight: a 4096² mesh of millions of triangles never sits whole in memory twice
-                for (int b0 = 0; b0 < blocks; b0 += 2) {
-                    int first = b0, last = Math.min(blocks, b0 + 2);
-                    byte[][] filled = IntStream.range(first, last).parallel()
-                            .mapToObj(b -> records(part, b * BLOCK, Math.min(n, (b + 1) * BLOCK))).toArray(byte[][]::new);
-                    for (byte[] block : filled) out.write(block);
+                int n = part.triangleCount(), count = (n + BLOCK - 1) / BLOCK;
+                for (int b0 = 0; b0 < count; b0 += 2) {
+                    int first = b0, last = Math.min(count, b0 + 2);
+                    IntStream.range(first, last).parallel().forEach(b -> records(part, b * BLOCK, Math.min(n, (b + 1) * BLOCK), blocks[b - first]));
+                    for (int b = first; b < last; b++) out.write(blocks[b - first], 0, 50 * (Math.min(n, (b + 1) * BLOCK) - b * BLOCK));
                 }
             }
         }
     }
 
-    /** The 50-byte records of triangles {@code from} to {@code to} of {@code part}, little-endian, written byte by byte (no ByteBuffer: C1, which runs mesh, does not inline its calls). */
-    private static byte[] records(CanvasMesh.Part part, int from, int to) {
+    /** Lays the 50-byte records of triangles {@code from} to {@code to} of {@code part} from the start of {@code out}, little-endian, written byte by byte (no ByteBuffer: C1, which runs mesh, does not inline its calls). */
+    private static void records(CanvasMesh.Part part, int from, int to, byte[] out) {
         float[] p = part.positions();
         int[] t = part.triangles();
-        byte[] out = new byte[50 * (to - from)];
         int o = 0;
         for (int k = from; k < to; k++, o += 50) {
             int a = 3 * t[3 * k], c1 = 3 * t[3 * k + 1], c2 = 3 * t[3 * k + 2];
@@ -59,9 +62,9 @@ final class StlFile {
             putCorner(out, o + 12, p, a);
             putCorner(out, o + 24, p, c1);
             putCorner(out, o + 36, p, c2);
-            // the attribute word stays 0
+            out[o + 48] = 0;
+            out[o + 49] = 0;
         }
-        return out;
     }
 
     private static void putCorner(byte[] out, int o, float[] p, int v) {
