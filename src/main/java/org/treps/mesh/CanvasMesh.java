@@ -39,12 +39,16 @@ public final class CanvasMesh {
         double s = size.widthMm() / w;
         int n = surface.vertexCount();
         float[] pos = new float[3 * n], uv = new float[2 * n], nrm = new float[3 * n];
+        // the accessors read once, not per vertex: this loop runs once a command, mostly in the interpreter, where each call costs
+        double[] x = surface.x(), y = surface.y();
+        float[] z = surface.z();
+        double base = size.baseMm(), depth = size.depthMm();
         for (int i = 0; i < n; i++) {
-            pos[3 * i] = (float) (surface.x()[i] * s);
-            pos[3 * i + 1] = (float) (surface.y()[i] * s);
-            pos[3 * i + 2] = (float) (size.baseMm() + surface.z()[i] * size.depthMm());
-            uv[2 * i] = (float) (surface.x()[i] / w);
-            uv[2 * i + 1] = (float) (surface.y()[i] / h);
+            pos[3 * i] = (float) (x[i] * s);
+            pos[3 * i + 1] = (float) (y[i] * s);
+            pos[3 * i + 2] = (float) (base + z[i] * depth);
+            uv[2 * i] = (float) (x[i] / w);
+            uv[2 * i + 1] = (float) (y[i] / h);
             // the canvas's own normal: the normal map carries the relief's shading, as TRePS's renderers light it
             nrm[3 * i + 2] = 1;
         }

@@ -74,19 +74,25 @@ final class Seams {
      * error: Douglas-Peucker, splitting at the farthest node (the first on a tie) until none is farther.
      */
     private int[] simplify(boolean vertical, int fixed, int from, int to) {
-        boolean[] keep = new boolean[to - from + 1];
-        int[] stack = new int[2 * keep.length];
+        int n = to - from + 1;
+        // the line's coordinates and heights read once: the splits below visit each node about once a level
+        double[] t = new double[n], z = new double[n];
+        for (int p = from; p <= to; p++) {
+            t[p - from] = coordinate(vertical, p);
+            z[p - from] = height(vertical, fixed, p);
+        }
+        boolean[] keep = new boolean[n];
+        int[] stack = new int[2 * n];
         int top = 0;
-        stack[top++] = from;
-        stack[top++] = to;
+        stack[top++] = 0;
+        stack[top++] = n - 1;
         while (top > 0) {
             int b = stack[--top], a = stack[--top];
-            double ta = coordinate(vertical, a), tb = coordinate(vertical, b);
-            double za = height(vertical, fixed, a), zb = height(vertical, fixed, b);
+            double ta = t[a], tb = t[b], za = z[a], zb = z[b];
             double best = -1;
             int found = -1;
             for (int p = a + 1; p < b; p++) {
-                double e = Math.abs(height(vertical, fixed, p) - (za + (zb - za) * (coordinate(vertical, p) - ta) / (tb - ta)));
+                double e = Math.abs(z[p] - (za + (zb - za) * (t[p] - ta) / (tb - ta)));
                 if (e > best) {
                     best = e;
                     found = p;
@@ -97,14 +103,14 @@ final class Seams {
                 worst = Math.max(worst, best);
                 continue;
             }
-            keep[found - from] = true;
+            keep[found] = true;
             stack[top++] = a;
             stack[top++] = found;
             stack[top++] = found;
             stack[top++] = b;
         }
         IntList out = new IntList();
-        for (int p = from + 1; p < to; p++) if (keep[p - from]) out.add(p);
+        for (int p = 1; p < n - 1; p++) if (keep[p]) out.add(from + p);
         return out.toArray();
     }
 

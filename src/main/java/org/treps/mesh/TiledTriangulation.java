@@ -152,8 +152,10 @@ final class TiledTriangulation {
         int n = 0, m = 0;
         for (TopSurface p : parts) {
             int[] local = new int[p.vertexCount()];
+            double[] px = p.x(), py = p.y();
+            float[] pz = p.z();
             for (int v = 0; v < local.length; v++) {
-                int i = column(p.x()[v]), j = row(p.y()[v]);
+                int i = column(px[v]), j = row(py[v]);
                 int slot = lineOfColumn[i] >= 0 ? lineOfColumn[i] * rows + j : lineOfRow[j] >= 0 ? lineOfRow[j] * cols + i : -1;
                 int[] seen = lineOfColumn[i] >= 0 ? onColumn : onRow;
                 if (slot >= 0 && seen[slot] > 0) {
@@ -162,9 +164,9 @@ final class TiledTriangulation {
                 }
                 if (slot >= 0) seen[slot] = n + 1;
                 local[v] = n;
-                x[n] = p.x()[v];
-                y[n] = p.y()[v];
-                z[n] = p.z()[v];
+                x[n] = px[v];
+                y[n] = py[v];
+                z[n] = pz[v];
                 n++;
             }
             for (int c : p.triangles()) tri[m++] = local[c];

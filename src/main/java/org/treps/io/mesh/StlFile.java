@@ -44,8 +44,10 @@ final class StlFile {
     private static void records(CanvasMesh.Part part, int from, int to, byte[] out) {
         float[] p = part.positions();
         int[] t = part.triangles();
+        // a record's twelve floats as bits, then laid out in one loop: no calls per float (C1 inlines none of the helpers it would need)
+        int[] bits = new int[12];
         int o = 0;
-        for (int k = from; k < to; k++, o += 50) {
+        for (int k = from; k < to; k++) {
             int a = 3 * t[3 * k], c1 = 3 * t[3 * k + 1], c2 = 3 * t[3 * k + 2];
             double ux = p[c1] - p[a], uy = p[c1 + 1] - p[a + 1], uz = p[c1 + 2] - p[a + 2];
             double vx = p[c2] - p[a], vy = p[c2 + 1] - p[a + 1], vz = p[c2 + 2] - p[a + 2];
@@ -56,25 +58,28 @@ final class StlFile {
                 ny /= len;
                 nz /= len;
             }
-            putFloat(out, o, (float) nx);
-            putFloat(out, o + 4, (float) ny);
-            putFloat(out, o + 8, (float) nz);
-            putCorner(out, o + 12, p, a);
-            putCorner(out, o + 24, p, c1);
-            putCorner(out, o + 36, p, c2);
-            out[o + 48] = 0;
-            out[o + 49] = 0;
+            bits[0] = Float.floatToRawIntBits((float) nx);
+            bits[1] = Float.floatToRawIntBits((float) ny);
+            bits[2] = Float.floatToRawIntBits((float) nz);
+            bits[3] = Float.floatToRawIntBits(p[a]);
+            bits[4] = Float.floatToRawIntBits(p[a + 1]);
+            bits[5] = Float.floatToRawIntBits(p[a + 2]);
+            bits[6] = Float.floatToRawIntBits(p[c1]);
+            bits[7] = Float.floatToRawIntBits(p[c1 + 1]);
+            bits[8] = Float.floatToRawIntBits(p[c1 + 2]);
+            bits[9] = Float.floatToRawIntBits(p[c2]);
+            bits[10] = Float.floatToRawIntBits(p[c2 + 1]);
+            bits[11] = Float.floatToRawIntBits(p[c2 + 2]);
+            for (int q = 0; q < 12; q++, o += 4) {
+                int v = bits[q];
+                out[o] = (byte) v;
+                out[o + 1] = (byte) (v >>> 8);
+                out[o + 2] = (byte) (v >>> 16);
+                out[o + 3] = (byte) (v >>> 24);
+            }
+            out[o++] = 0;   // the attribute word
+            out[o++] = 0;
         }
-    }
-
-    private static void putCorner(byte[] out, int o, float[] p, int v) {
-        putFloat(out, o, p[v]);
-        putFloat(out, o + 4, p[v + 1]);
-        putFloat(out, o + 8, p[v + 2]);
-    }
-
-    private static void putFloat(byte[] out, int o, float f) {
-        putInt(out, o, Float.floatToRawIntBits(f));
     }
 
     private static void putInt(byte[] out, int o, int v) {
