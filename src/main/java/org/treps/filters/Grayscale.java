@@ -44,8 +44,12 @@ public record Grayscale(Mode mode) implements StrokeFilter, TextureFilter {
             int alphaBand = gray ? 1 : 3;
             double scale = 1.0 / 65535;
             if (gray && !alpha) {
-                // a 16-bit height map, the common case: the same expression as below without its per-pixel branches
-                for (int i = 0; i < n; i++) out[i] = (float) Math.min(1, image.sample(i, 0) * scale);
+                // a 16-bit height map, the common case: the same expression as below without its per-pixel branches, and with a
+                // comparison for Math.min (a sample is 0..65535, never NaN or -0): C1, which runs `treps mesh`, calls that
+                for (int i = 0; i < n; i++) {
+                    double v = image.sample(i, 0) * scale;
+                    out[i] = (float) (v < 1 ? v : 1);
+                }
                 return out;
             }
             for (int i = 0; i < n; i++) {

@@ -16,6 +16,16 @@ class GrayscaleTest extends FilterContract {
         return StrokeField.of(new RgbaImage(1, 1, new int[] {argb}), new StrokeInfo(0, 0, 1));
     }
 
+    /** The 16-bit gray fast path gives, for every one of the 65536 samples, what the clamped expression of the general path gives. */
+    @Test
+    void every_16_bit_gray_sample_becomes_its_fraction_of_65535() {
+        char[] samples = new char[65536];
+        for (int i = 0; i < samples.length; i++) samples[i] = (char) i;
+        float[] gray = Grayscale.Mode.AVERAGE.gray(new org.treps.model.DeepImage(256, 256, 1, samples));
+        for (int i = 0; i < samples.length; i++) assertThat(gray[i]).as("sample %d", i).isEqualTo((float) Math.min(1, i * (1.0 / 65535)));
+        assertThat(gray[65535]).isEqualTo(1f);
+    }
+
     @Test
     void average_is_the_mean_of_the_channels_times_alpha() {
         assertThat(new Grayscale().apply(pixel(0xFF1E3C5A)).value()[0]).isCloseTo(60 / 255f, within(1e-6f));
