@@ -6,9 +6,10 @@ package org.treps.mesh;
  *
  * <p>Why it is shaped like this: each row's span comes from the edges' slopes (no division per row), which on
  * the half-pixel grid is exact without testing its ends ({@link #EXACT_SPANS_UP_TO}), so the walk along a row
- * tests nothing but the error. One branchy walk beat a vectorised row maximum followed by a second walk
- * (measured: the best changes rarely, so its branch is cheap, while a running maximum's dependency chain stalls
- * on every node). A corner is always an end of its row's span (a vertex of a convex shape is an end of every
+ * tests nothing but the error. One walk beat a vectorised row maximum followed by a second walk; its running
+ * maximum is taken without a branch, on the errors' bits, since on a finished mesh's small triangles the best
+ * changes about every other node (measured on C1: the scans of the sample's mesh 0.205 s branchy, 0.18 s
+ * branch-free). A corner is always an end of its row's span (a vertex of a convex shape is an end of every
  * chord through it), so corners are cut off the span's ends instead of being tested at every node, and the
  * row of a corner that is alone on it (the lowest or highest, where no edge is level) is not visited at all.
  *
@@ -31,6 +32,8 @@ final class PlaneScan {
      * inside. Larger maps test each span's ends exactly.
      */
     static final int EXACT_SPANS_UP_TO = 1 << 20;
+    /** The bits of the smallest NaN of positive sign; an absolute error's bits reach it only when it is NaN. */
+    private static final long NAN_BITS = 0x7FF0000000000001L;
     /** The node found by {@link #measure}, -1 when the triangle holds none but its corners. */
     int node;
     /** Its distance from the plane (0 when there is none). */
@@ -79,7 +82,8 @@ final class PlaneScan {
         double highSlope = y2 > y1 ? (x2 - x1) / (y2 - y1) : 0;
         int w = this.w, h = this.h, cols = w + 2;
         float[] heights = this.heights;
-        double best = -1;
+        // the largest error so far as its bits, -1 for none yet: errors are never negative, so their bits order as they do
+        long bestBits = -1;
         int found = -1;
         // rows: the first node row at or above y0 to the last at or below y2 (y0, y2 are node rows themselves)
         int j = y0 == 0 ? 0 : y0 == h ? h + 1 : (int) (y0 + 0.5);
@@ -139,30 +143,32 @@ final class PlaneScan {
             int rowNode = j * cols;
             if (i0 == 0) {
                 double e = Math.abs(heights[rowBase + 1] - p);
-                if (e > best) {
-                    best = e;
+                if (e == e && Double.doubleToRawLongBits(e) > bestBits) {
+                    bestBits = Double.doubleToRawLongBits(e);
                     found = rowNode;
                 }
                 i0 = 1;
             }
             int last = i1 <= w ? i1 : w;
             double x = i0 - 0.5;
+            // the running maximum without a branch: a mask from the bits' difference takes the node or keeps the old one (a
+            // mesh's small triangles change their best about every other node, each change a mispredicted branch); NaN, whose
+            // bits lie above infinity's, is never taken, as no comparison takes it
             for (int i = i0; i <= last; i++, x++) {
-                double e = Math.abs(heights[rowBase + i] - (p + gx * x));
-                if (e > best) {
-                    best = e;
-                    found = rowNode + i;
-                }
+                long eBits = Double.doubleToRawLongBits(Math.abs(heights[rowBase + i] - (p + gx * x)));
+                long take = ((bestBits - eBits) & (eBits - NAN_BITS)) >> 63;
+                bestBits ^= (bestBits ^ eBits) & take;
+                found ^= (found ^ (rowNode + i)) & (int) take;
             }
             if (i1 == w + 1) {
                 double e = Math.abs(heights[rowBase + w] - (p + gx * w));
-                if (e > best) {
-                    best = e;
+                if (e == e && Double.doubleToRawLongBits(e) > bestBits) {
+                    bestBits = Double.doubleToRawLongBits(e);
                     found = rowNode + w + 1;
                 }
             }
         }
         node = found;
-        error = found < 0 ? 0 : best;
+        error = found < 0 ? 0 : Double.longBitsToDouble(bestBits);
     }
 }

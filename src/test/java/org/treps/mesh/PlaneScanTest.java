@@ -79,10 +79,19 @@ class PlaneScanTest {
      * canvas-edge nodes half a pixel from the next), measured inside a cell's rectangle as the tiled run does.
      */
     @Test void small_triangles_in_a_cell_rectangle_find_the_same_node_as_visiting_every_node() {
+        smallTriangles(false);
+    }
+
+    /** A NaN height is never the farthest node, as no comparison takes it (the scan's branch-free maximum compares bits). */
+    @Test void nan_heights_are_passed_over_as_comparisons_pass_them() {
+        smallTriangles(true);
+    }
+
+    private static void smallTriangles(boolean someNaN) {
         Random rnd = new Random(23);
         int w = 20, h = 15;
         HeightMap map = new HeightMap(w, h);
-        for (int i = 0; i < w * h; i++) map.data()[i] = rnd.nextFloat();
+        for (int i = 0; i < w * h; i++) map.data()[i] = someNaN && rnd.nextInt(8) == 0 ? Float.NaN : rnd.nextFloat();
         HeightNodes n = new HeightNodes(map);
         int checked = 0, found = 0;
         while (checked < 20000) {
