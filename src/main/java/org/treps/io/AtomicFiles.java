@@ -8,7 +8,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
-import java.security.SecureRandom;
+import java.util.concurrent.ThreadLocalRandom;
 import org.treps.model.BadInputException;
 
 /**
@@ -23,8 +23,6 @@ public final class AtomicFiles {
     public interface Writer {
         void writeTo(Path temp) throws IOException;
     }
-
-    private static final SecureRandom RANDOM = new SecureRandom();
 
     private AtomicFiles() {}
 
@@ -103,7 +101,9 @@ public final class AtomicFiles {
      */
     public static Path newTempFile(Path dir, String name) throws IOException {
         for (int attempt = 0; ; attempt++) {
-            Path candidate = dir.resolve("." + name + "." + Long.toHexString(RANDOM.nextLong() & Long.MAX_VALUE) + ".part");
+            // a plain random number: the name need only be new, which createFile checks (it refuses an existing name, a link
+            // included); a SecureRandom's providers cost a short command 10-20 ms of CPU to start (docs/performance.md, "Meshes against a native peer")
+            Path candidate = dir.resolve("." + name + "." + Long.toHexString(ThreadLocalRandom.current().nextLong() & Long.MAX_VALUE) + ".part");
             try {
                 return Files.createFile(candidate);
             } catch (FileAlreadyExistsException e) {
