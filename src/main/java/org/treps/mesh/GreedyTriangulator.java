@@ -22,8 +22,8 @@ import org.treps.model.Progress;
  * <p>Triangles are stored counter-clockwise seen from +z, as half-edges: edge e of triangle e / 3 runs from vertex {@code tri[e]} to the next, and
  * {@code twin[e]} is the same edge in the neighbouring triangle (-1 on the canvas edge).
  *
- * <p>Without a cap the canvas is cut into tiles, merged into cells where smooth, run side by side ({@link TiledTriangulation}); one instance then
- * triangulates one cell, a node rectangle whose sides already carry their seam vertices and whose scan leaves
+ * <p>Without a cap the canvas is cut into tiles, merged into cells where smooth, run side by side ({@link TiledTriangulation}); one instance a
+ * worker then triangulates one cell after another ({@link #cell}), each a node rectangle whose sides already carry their seam vertices and whose scan leaves
  * the sides' nodes to the seams' own bound. With a cap the whole canvas is one run, as the cap needs the
  * global greedy order.
  */

@@ -9,8 +9,9 @@ import java.util.Arrays;
  * keys sit beside the ids in heap order, so sifting reads one array region instead of chasing ids.
  *
  * <p>Four children a node, not two: half the levels to sift through (the popped slot is re-keyed from the root
- * on every step), and a node's children share a cache line. The pop order is the total order alone, so the
- * arity changes no mesh (TriangleQueueTest checks it against sorting).
+ * on every step); on the sample's mesh that measured within the noise of the binary heap (docs/performance.md,
+ * "The CPU round"). The pop order is the total order alone, so the arity changes no mesh (TriangleQueueTest
+ * checks it against sorting).
  */
 final class TriangleQueue {
     private int[] heap = new int[64];
