@@ -100,7 +100,7 @@ public final class GreedyTriangulator {
 
     /** Runs until every measured node is within the threshold, or before the count would pass {@code maxTriangles}. */
     GreedyTriangulator run(int maxTriangles) {
-        while (queue.size() > 0 && edges / 3 + 2 <= maxTriangles) step();
+        while (queue.size() > 0 && triangleOf(edges) + 2 <= maxTriangles) step();
         return this;
     }
 
@@ -168,7 +168,7 @@ public final class GreedyTriangulator {
 
     /** Inserts vertex {@code pn}, which lies on edge {@code a}, splitting the triangle on each side of it. */
     private void splitEdge(int pn, int a) {
-        int a0 = a - a % 3, al = a0 + (a + 1) % 3, ar = a0 + (a + 2) % 3;
+        int a0 = first(a), al = a0 + NEXT[a - a0], ar = a0 + PREV[a - a0];
         int p0 = tri[ar], pr = tri[a], pl = tri[al];
         int hal = twin[al], har = twin[ar];
         int b = twin[a];
@@ -179,7 +179,7 @@ public final class GreedyTriangulator {
             legalize(t1 + 2);
             return;
         }
-        int b0 = b - b % 3, bl = b0 + (b + 2) % 3, br = b0 + (b + 1) % 3;
+        int b0 = first(b), bl = b0 + PREV[b - b0], br = b0 + NEXT[b - b0];
         int p1 = tri[bl];
         int hbl = twin[bl], hbr = twin[br];
         int t0 = addTriangle(p0, pr, pn, har, LINKED_LATER, LINKED_LATER, a0);
@@ -196,8 +196,8 @@ public final class GreedyTriangulator {
     private void legalize(int a) {
         int b = twin[a];
         if (b < 0) return;
-        int a0 = a - a % 3, b0 = b - b % 3;
-        int al = a0 + (a + 1) % 3, ar = a0 + (a + 2) % 3, bl = b0 + (b + 2) % 3, br = b0 + (b + 1) % 3;
+        int a0 = first(a), b0 = first(b);
+        int al = a0 + NEXT[a - a0], ar = a0 + PREV[a - a0], bl = b0 + PREV[b - b0], br = b0 + NEXT[b - b0];
         int p0 = tri[ar], pr = tri[a], pl = tri[al], p1 = tri[bl];
         if (!inCircle(p0, pr, pl, p1)) return;
         // a flip must leave both triangles counter-clockwise; rounding in inCircle must not fold the mesh
@@ -207,6 +207,22 @@ public final class GreedyTriangulator {
         int t1 = addTriangle(p1, p0, pr, t0, har, hbr, b0);
         legalize(t0 + 1);
         legalize(t1 + 2);
+    }
+
+    /** Within a triangle, the next and the previous half-edge's place, by the place of one (0, 1, 2). */
+    private static final int[] NEXT = {1, 2, 0}, PREV = {2, 0, 1};
+
+    /**
+     * The triangle of half-edge e, e / 3, the division done by a multiplication (exact for every int e of 0 or more):
+     * C1, which runs `treps mesh`, divides by a constant with a division instruction, five of them in each legalize.
+     */
+    static int triangleOf(int e) {
+        return (int) ((e * 0xAAAAAAABL) >>> 33);
+    }
+
+    /** The first half-edge of edge e's triangle. */
+    private static int first(int e) {
+        return 3 * triangleOf(e);
     }
 
     private double orient(int a, int b, double px, double py) {
@@ -246,7 +262,7 @@ public final class GreedyTriangulator {
                 tri = Arrays.copyOf(tri, tri.length * 2);
                 twin = Arrays.copyOf(twin, twin.length * 2);
             }
-            int t = e / 3;
+            int t = triangleOf(e);
             if (t >= candidate.length) {
                 candidate = Arrays.copyOf(candidate, candidate.length * 2);
                 error = Arrays.copyOf(error, error.length * 2);
@@ -265,7 +281,7 @@ public final class GreedyTriangulator {
         else if (bc == -1) hullFrom[b] = e + 1;
         if (ca >= 0) twin[ca] = e + 2;
         else if (ca == -1) hullFrom[c] = e + 2;
-        int t = e / 3;
+        int t = triangleOf(e);
         if (!isPending[t]) {
             isPending[t] = true;
             if (pendingCount == pending.length) pending = Arrays.copyOf(pending, pendingCount * 2);

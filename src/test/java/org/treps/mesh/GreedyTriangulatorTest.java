@@ -91,6 +91,17 @@ class GreedyTriangulatorTest {
         }
     }
 
+    /** The multiplication that stands in for e / 3 in the half-edge arithmetic, over the whole int range it meets. */
+    @Test void a_half_edges_triangle_is_its_index_over_three() {
+        for (int e = 0; e < 3_000_000; e++) assertThat(GreedyTriangulator.triangleOf(e)).isEqualTo(e / 3);
+        for (int e = Integer.MAX_VALUE; e > Integer.MAX_VALUE - 3_000_000; e--) assertThat(GreedyTriangulator.triangleOf(e)).isEqualTo(e / 3);
+        java.util.Random rnd = new java.util.Random(41);
+        for (int k = 0; k < 1_000_000; k++) {
+            int e = rnd.nextInt(Integer.MAX_VALUE);
+            assertThat(GreedyTriangulator.triangleOf(e)).isEqualTo(e / 3);
+        }
+    }
+
     @Test void one_pixel_and_one_row_maps_work() {
         HeightMap one = new HeightMap(1, 1, new float[] {0.7f});
         assertThat(check(one, GreedyTriangulator.triangulate(one, 0, 100))).isLessThan(1e-6);
