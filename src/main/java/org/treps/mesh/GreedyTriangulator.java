@@ -148,7 +148,7 @@ public final class GreedyTriangulator {
         int e0 = 3 * t, e1 = e0 + 1, e2 = e0 + 2;
         int p0 = tri[e0], p1 = tri[e1], p2 = tri[e2];
         int node = candidate[t];
-        int ci = node % nodes.columns(), cj = node / nodes.columns();
+        int cols = nodes.columns(), cj = node / cols, ci = node - cj * cols;
         int pn = addVertex(ci, cj);
         double px = vx[pn], py = vy[pn];
         if (orient(p0, p1, px, py) == 0) splitEdge(pn, e0);
