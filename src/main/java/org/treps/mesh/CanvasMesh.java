@@ -39,12 +39,16 @@ public final class CanvasMesh {
         double s = size.widthMm() / w;
         int n = surface.vertexCount();
         float[] pos = new float[3 * n], uv = new float[2 * n], nrm = new float[3 * n];
+        // the accessors read once, not per vertex: this loop runs once a command, mostly in the interpreter, where each call costs
+        double[] x = surface.x(), y = surface.y();
+        float[] z = surface.z();
+        double base = size.baseMm(), depth = size.depthMm();
         for (int i = 0; i < n; i++) {
-            pos[3 * i] = (float) (surface.x()[i] * s);
-            pos[3 * i + 1] = (float) (surface.y()[i] * s);
-            pos[3 * i + 2] = (float) (size.baseMm() + surface.z()[i] * size.depthMm());
-            uv[2 * i] = (float) (surface.x()[i] / w);
-            uv[2 * i + 1] = (float) (surface.y()[i] / h);
+            pos[3 * i] = (float) (x[i] * s);
+            pos[3 * i + 1] = (float) (y[i] * s);
+            pos[3 * i + 2] = (float) (base + z[i] * depth);
+            uv[2 * i] = (float) (x[i] / w);
+            uv[2 * i + 1] = (float) (y[i] / h);
             // the canvas's own normal: the normal map carries the relief's shading, as TRePS's renderers light it
             nrm[3 * i + 2] = 1;
         }
@@ -82,23 +86,24 @@ public final class CanvasMesh {
      */
     private static int[] rim(TopSurface s) {
         int[] t = s.triangles();
+        double w = s.width(), h = s.height();
+        double[] x = s.x(), y = s.y();
+        // the canvas sides each vertex lies on, one bit a side: an edge lies on a side when both its ends share that bit
+        byte[] sides = new byte[x.length];
+        for (int v = 0; v < sides.length; v++)
+            sides[v] = (byte) ((x[v] == 0 ? 1 : 0) | (x[v] == w ? 2 : 0) | (y[v] == 0 ? 4 : 0) | (y[v] == h ? 8 : 0));
         int[] out = new int[64];
         int k = 0;
-        for (int e = 0; e < t.length; e++) {
-            int a = t[e], b = t[e - e % 3 + (e + 1) % 3];
-            if (sameSide(s, a, b)) {
-                if (k + 2 > out.length) out = Arrays.copyOf(out, out.length * 2);
-                out[k++] = a;
-                out[k++] = b;
-            }
+        for (int e = 0; e < t.length; e += 3) {
+            int a = t[e], b = t[e + 1], c = t[e + 2];
+            int sa = sides[a], sb = sides[b], sc = sides[c];
+            if ((sa | sb | sc) == 0) continue;
+            if (k + 6 > out.length) out = Arrays.copyOf(out, out.length * 2);
+            if ((sa & sb) != 0) { out[k++] = a; out[k++] = b; }
+            if ((sb & sc) != 0) { out[k++] = b; out[k++] = c; }
+            if ((sc & sa) != 0) { out[k++] = c; out[k++] = a; }
         }
         return Arrays.copyOf(out, k);
-    }
-
-    private static boolean sameSide(TopSurface s, int a, int b) {
-        double w = s.width(), h = s.height();
-        double ax = s.x()[a], ay = s.y()[a], bx = s.x()[b], by = s.y()[b];
-        return (ax == 0 && bx == 0) || (ax == w && bx == w) || (ay == 0 && by == 0) || (ay == h && by == h);
     }
 
     /** A quad under every rim edge a to b, down to z = 0: (a0, b0, b) and (a0, b, a) face outward. */

@@ -22,8 +22,8 @@ import org.treps.model.Progress;
  * <p>Triangles are stored counter-clockwise seen from +z, as half-edges: edge e of triangle e / 3 runs from vertex {@code tri[e]} to the next, and
  * {@code twin[e]} is the same edge in the neighbouring triangle (-1 on the canvas edge).
  *
- * <p>Without a cap the canvas is cut into tiles, merged into cells where smooth, run side by side ({@link TiledTriangulation}); one instance then
- * triangulates one cell, a node rectangle whose sides already carry their seam vertices and whose scan leaves
+ * <p>Without a cap the canvas is cut into tiles, merged into cells where smooth, run side by side ({@link TiledTriangulation}); one instance a
+ * worker then triangulates one cell after another ({@link #cell}), each a node rectangle whose sides already carry their seam vertices and whose scan leaves
  * the sides' nodes to the seams' own bound. With a cap the whole canvas is one run, as the cap needs the
  * global greedy order.
  */
@@ -31,7 +31,7 @@ public final class GreedyTriangulator {
     private final HeightNodes nodes;
     /** Triangles at or below this error are never queued: the run stops before it would pop one of them. */
     private final double threshold;
-    private final PlaneScan scan;
+    private PlaneScan scan;
     private double[] vx = new double[256], vy = new double[256];
     private float[] vz = new float[256];
     private int vertices;
@@ -48,19 +48,32 @@ public final class GreedyTriangulator {
     /** A twin argument of {@link #addTriangle} that a later call of the same step links; -1 means a hull edge. */
     private static final int LINKED_LATER = -2;
 
-    /** The whole canvas, every node measured: the global greedy run. */
-    private GreedyTriangulator(HeightNodes nodes, double threshold) {
-        this(nodes, threshold, 0, 0, nodes.columns() - 1, nodes.rows() - 1, null);
+    /** One not yet started: {@link #cell} runs it on one cell after another, its arrays kept from each to the next. */
+    GreedyTriangulator(HeightNodes nodes, double threshold) {
+        this.nodes = nodes;
+        this.threshold = threshold;
     }
 
     /**
-     * The node rectangle (i0, j0)..(i1, j1). With {@code sides} (the seam vertices strictly between the
+     * Triangulates cell (i0, j0)..(i1, j1) with its {@code sides} ({@link #start}), reusing this instance's
+     * arrays (a cell allocates only its result: the sample's 192 cells had allocated some 190 MB of arrays, which
+     * the JVM must zero and the kernel map; docs/performance.md, "Meshes against a native peer").
+     */
+    TopSurface cell(int i0, int j0, int i1, int j1, int[][] sides) {
+        vertices = 0;
+        edges = 0;
+        pendingCount = 0;
+        queue.clear();
+        start(i0, j0, i1, j1, sides);
+        return run(Integer.MAX_VALUE).result();
+    }
+
+    /**
+     * Starts on the node rectangle (i0, j0)..(i1, j1). With {@code sides} (the seam vertices strictly between the
      * corners, counter-clockwise: bottom by rising i, right by rising j, top by falling i, left by falling j)
      * those go in first, and only the nodes strictly inside are measured; without, every node is.
      */
-    GreedyTriangulator(HeightNodes nodes, double threshold, int i0, int j0, int i1, int j1, int[][] sides) {
-        this.nodes = nodes;
-        this.threshold = threshold;
+    private void start(int i0, int j0, int i1, int j1, int[][] sides) {
         this.scan = sides == null ? new PlaneScan(nodes, 0, 0, nodes.columns() - 1, nodes.rows() - 1)
                 : new PlaneScan(nodes, i0 + 1, j0 + 1, i1 - 1, j1 - 1);
         int a = addVertex(i0, j0), b = addVertex(i1, j0), c = addVertex(i1, j1), d = addVertex(i0, j1);
@@ -87,7 +100,7 @@ public final class GreedyTriangulator {
 
     /** Runs until every measured node is within the threshold, or before the count would pass {@code maxTriangles}. */
     GreedyTriangulator run(int maxTriangles) {
-        while (queue.size() > 0 && edges / 3 + 2 <= maxTriangles) step();
+        while (queue.size() > 0 && triangleOf(edges) + 2 <= maxTriangles) step();
         return this;
     }
 
@@ -117,7 +130,10 @@ public final class GreedyTriangulator {
     public static TopSurface triangulateInOneRun(HeightMap map, double maxError, int maxTriangles) {
         if (!(maxError >= 0)) throw new IllegalArgumentException("maxError must be 0 or more, was " + maxError);
         if (maxTriangles < 2) throw new IllegalArgumentException("maxTriangles must be at least 2, was " + maxTriangles);
-        return new GreedyTriangulator(new HeightNodes(map), maxError).run(maxTriangles).result();
+        HeightNodes nodes = new HeightNodes(map);
+        GreedyTriangulator whole = new GreedyTriangulator(nodes, maxError);
+        whole.start(0, 0, nodes.columns() - 1, nodes.rows() - 1, null);
+        return whole.run(maxTriangles).result();
     }
 
     TopSurface result() {
@@ -132,7 +148,7 @@ public final class GreedyTriangulator {
         int e0 = 3 * t, e1 = e0 + 1, e2 = e0 + 2;
         int p0 = tri[e0], p1 = tri[e1], p2 = tri[e2];
         int node = candidate[t];
-        int ci = node % nodes.columns(), cj = node / nodes.columns();
+        int cols = nodes.columns(), cj = node / cols, ci = node - cj * cols;
         int pn = addVertex(ci, cj);
         double px = vx[pn], py = vy[pn];
         if (orient(p0, p1, px, py) == 0) splitEdge(pn, e0);
@@ -152,7 +168,7 @@ public final class GreedyTriangulator {
 
     /** Inserts vertex {@code pn}, which lies on edge {@code a}, splitting the triangle on each side of it. */
     private void splitEdge(int pn, int a) {
-        int a0 = a - a % 3, al = a0 + (a + 1) % 3, ar = a0 + (a + 2) % 3;
+        int a0 = first(a), al = a0 + NEXT[a - a0], ar = a0 + PREV[a - a0];
         int p0 = tri[ar], pr = tri[a], pl = tri[al];
         int hal = twin[al], har = twin[ar];
         int b = twin[a];
@@ -163,7 +179,7 @@ public final class GreedyTriangulator {
             legalize(t1 + 2);
             return;
         }
-        int b0 = b - b % 3, bl = b0 + (b + 2) % 3, br = b0 + (b + 1) % 3;
+        int b0 = first(b), bl = b0 + PREV[b - b0], br = b0 + NEXT[b - b0];
         int p1 = tri[bl];
         int hbl = twin[bl], hbr = twin[br];
         int t0 = addTriangle(p0, pr, pn, har, LINKED_LATER, LINKED_LATER, a0);
@@ -180,8 +196,8 @@ public final class GreedyTriangulator {
     private void legalize(int a) {
         int b = twin[a];
         if (b < 0) return;
-        int a0 = a - a % 3, b0 = b - b % 3;
-        int al = a0 + (a + 1) % 3, ar = a0 + (a + 2) % 3, bl = b0 + (b + 2) % 3, br = b0 + (b + 1) % 3;
+        int a0 = first(a), b0 = first(b);
+        int al = a0 + NEXT[a - a0], ar = a0 + PREV[a - a0], bl = b0 + PREV[b - b0], br = b0 + NEXT[b - b0];
         int p0 = tri[ar], pr = tri[a], pl = tri[al], p1 = tri[bl];
         if (!inCircle(p0, pr, pl, p1)) return;
         // a flip must leave both triangles counter-clockwise; rounding in inCircle must not fold the mesh
@@ -191,6 +207,22 @@ public final class GreedyTriangulator {
         int t1 = addTriangle(p1, p0, pr, t0, har, hbr, b0);
         legalize(t0 + 1);
         legalize(t1 + 2);
+    }
+
+    /** Within a triangle, the next and the previous half-edge's place, by the place of one (0, 1, 2). */
+    private static final int[] NEXT = {1, 2, 0}, PREV = {2, 0, 1};
+
+    /**
+     * The triangle of half-edge e, e / 3, the division done by a multiplication (exact for every int e of 0 or more):
+     * C1, which runs `treps mesh`, divides by a constant with a division instruction, five of them in each legalize.
+     */
+    static int triangleOf(int e) {
+        return (int) ((e * 0xAAAAAAABL) >>> 33);
+    }
+
+    /** The first half-edge of edge e's triangle. */
+    private static int first(int e) {
+        return 3 * triangleOf(e);
     }
 
     private double orient(int a, int b, double px, double py) {
@@ -230,7 +262,7 @@ public final class GreedyTriangulator {
                 tri = Arrays.copyOf(tri, tri.length * 2);
                 twin = Arrays.copyOf(twin, twin.length * 2);
             }
-            int t = e / 3;
+            int t = triangleOf(e);
             if (t >= candidate.length) {
                 candidate = Arrays.copyOf(candidate, candidate.length * 2);
                 error = Arrays.copyOf(error, error.length * 2);
@@ -249,7 +281,7 @@ public final class GreedyTriangulator {
         else if (bc == -1) hullFrom[b] = e + 1;
         if (ca >= 0) twin[ca] = e + 2;
         else if (ca == -1) hullFrom[c] = e + 2;
-        int t = e / 3;
+        int t = triangleOf(e);
         if (!isPending[t]) {
             isPending[t] = true;
             if (pendingCount == pending.length) pending = Arrays.copyOf(pending, pendingCount * 2);

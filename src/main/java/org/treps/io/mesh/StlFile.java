@@ -23,26 +23,31 @@ final class StlFile {
             System.arraycopy(text, 0, header, 0, Math.min(text.length, 80));
             putInt(header, 80, mesh.triangleCount());
             out.write(header);
+            // two blocks filled at a time, on both cores, into the same two buffers throughout: a 4096² mesh of millions of
+            // triangles never sits whole in memory twice, and the sample's 44 MB are not 44 fresh megabytes to zero and map
+            int most = 0;
+            for (CanvasMesh.Part part : mesh.parts()) most = Math.max(most, part.triangleCount());
+            int size = 50 * Math.min(BLOCK, most);
+            byte[][] blocks = {new byte[size], new byte[size]};
             for (CanvasMesh.Part part : mesh.parts()) {
-                int n = part.triangleCount(), blocks = (n + BLOCK - 1) / BLOCK;
-                // two blocks at a time in flight: a 4096² mesh of millions of triangles never sits whole in memory twice
-                for (int b0 = 0; b0 < blocks; b0 += 2) {
-                    int first = b0, last = Math.min(blocks, b0 + 2);
-                    byte[][] filled = IntStream.range(first, last).parallel()
-                            .mapToObj(b -> records(part, b * BLOCK, Math.min(n, (b + 1) * BLOCK))).toArray(byte[][]::new);
-                    for (byte[] block : filled) out.write(block);
+                int n = part.triangleCount(), count = (n + BLOCK - 1) / BLOCK;
+                for (int b0 = 0; b0 < count; b0 += 2) {
+                    int first = b0, last = Math.min(count, b0 + 2);
+                    IntStream.range(first, last).parallel().forEach(b -> records(part, b * BLOCK, Math.min(n, (b + 1) * BLOCK), blocks[b - first]));
+                    for (int b = first; b < last; b++) out.write(blocks[b - first], 0, 50 * (Math.min(n, (b + 1) * BLOCK) - b * BLOCK));
                 }
             }
         }
     }
 
-    /** The 50-byte records of triangles {@code from} to {@code to} of {@code part}, little-endian, written byte by byte (no ByteBuffer: C1, which runs mesh, does not inline its calls). */
-    private static byte[] records(CanvasMesh.Part part, int from, int to) {
+    /** Lays the 50-byte records of triangles {@code from} to {@code to} of {@code part} from the start of {@code out}, little-endian, written byte by byte (no ByteBuffer: C1, which runs mesh, does not inline its calls). */
+    private static void records(CanvasMesh.Part part, int from, int to, byte[] out) {
         float[] p = part.positions();
         int[] t = part.triangles();
-        byte[] out = new byte[50 * (to - from)];
+        // a record's twelve floats as bits, then laid out in one loop: no calls per float (C1 inlines none of the helpers it would need)
+        int[] bits = new int[12];
         int o = 0;
-        for (int k = from; k < to; k++, o += 50) {
+        for (int k = from; k < to; k++) {
             int a = 3 * t[3 * k], c1 = 3 * t[3 * k + 1], c2 = 3 * t[3 * k + 2];
             double ux = p[c1] - p[a], uy = p[c1 + 1] - p[a + 1], uz = p[c1 + 2] - p[a + 2];
             double vx = p[c2] - p[a], vy = p[c2 + 1] - p[a + 1], vz = p[c2 + 2] - p[a + 2];
@@ -53,25 +58,28 @@ final class StlFile {
                 ny /= len;
                 nz /= len;
             }
-            putFloat(out, o, (float) nx);
-            putFloat(out, o + 4, (float) ny);
-            putFloat(out, o + 8, (float) nz);
-            putCorner(out, o + 12, p, a);
-            putCorner(out, o + 24, p, c1);
-            putCorner(out, o + 36, p, c2);
-            // the attribute word stays 0
+            bits[0] = Float.floatToRawIntBits((float) nx);
+            bits[1] = Float.floatToRawIntBits((float) ny);
+            bits[2] = Float.floatToRawIntBits((float) nz);
+            bits[3] = Float.floatToRawIntBits(p[a]);
+            bits[4] = Float.floatToRawIntBits(p[a + 1]);
+            bits[5] = Float.floatToRawIntBits(p[a + 2]);
+            bits[6] = Float.floatToRawIntBits(p[c1]);
+            bits[7] = Float.floatToRawIntBits(p[c1 + 1]);
+            bits[8] = Float.floatToRawIntBits(p[c1 + 2]);
+            bits[9] = Float.floatToRawIntBits(p[c2]);
+            bits[10] = Float.floatToRawIntBits(p[c2 + 1]);
+            bits[11] = Float.floatToRawIntBits(p[c2 + 2]);
+            for (int q = 0; q < 12; q++, o += 4) {
+                int v = bits[q];
+                out[o] = (byte) v;
+                out[o + 1] = (byte) (v >>> 8);
+                out[o + 2] = (byte) (v >>> 16);
+                out[o + 3] = (byte) (v >>> 24);
+            }
+            out[o++] = 0;   // the attribute word
+            out[o++] = 0;
         }
-        return out;
-    }
-
-    private static void putCorner(byte[] out, int o, float[] p, int v) {
-        putFloat(out, o, p[v]);
-        putFloat(out, o + 4, p[v + 1]);
-        putFloat(out, o + 8, p[v + 2]);
-    }
-
-    private static void putFloat(byte[] out, int o, float f) {
-        putInt(out, o, Float.floatToRawIntBits(f));
     }
 
     private static void putInt(byte[] out, int o, int v) {
