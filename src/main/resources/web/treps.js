@@ -225,18 +225,134 @@
     return Promise.all(loads).then(function () { return part; });
   }
 
-  // One set of maps (the preview's, the full ones or their tiles), swapped in whole once every texture is on the GPU.
+  // One set of maps (the overview, or a small canvas's whole maps), swapped in once every texture is on the GPU.
   function loadLevel(maps, name) {
-    var loads = maps.tiles ? maps.tiles.map(function (t) { return loadPart(t.maps, t.x, t.y, t.width, t.height, t.inner); })
-                           : [loadPart(maps, 0, 0, W, H, [0, 0, W, H])];
-    return Promise.all(loads).then(function (next) {
-      parts.forEach(function (part) {
-        Object.keys(part.textures).forEach(function (k) { gl.deleteTexture(part.textures[k].texture); });
-      });
-      parts = next;
+    return loadPart(maps, 0, 0, W, H, [0, 0, W, H]).then(function (part) {
+      parts.forEach(freePart);
+      parts = [part];
+      if (name === 'preview') overview = part;
       level = name;
       canvas.dataset.level = name;
     });
+  }
+
+  function freePart(part) {
+    Object.keys(part.textures).forEach(function (k) { gl.deleteTexture(part.textures[k].texture); });
+  }
+
+  // ---- a large canvas: the overview, then the tiles of the level of detail the view needs (maps.js lists them; WebPyramid) ----
+  // Each tile's maps are a script of their own, added by a <script> element when the view first needs them (a page
+  // from file:// may run a script, not fetch one); at most RESIDENT_TILES tiles keep their textures, the least
+  // recently drawn going first, so a 16k painting needs a few tiles' textures (some 32 MB each), not its 4 GB.
+  var RESIDENT_TILES = 16, LOADING_AT_ONCE = 2;
+  var overview = null, levels = null, tileById = {}, arrivals = {}, wanted = [], loading = 0, useClock = 0, tileScripts = 0;
+  var tileLog = [];   // the tile scripts loaded, in order (window.treps.tiles())
+
+  function indexLevels(index) {
+    levels = index.levels.map(function (l) {
+      var kx = W / l.width, ky = H / l.height;   // level texels to canvas texels (the last level texel may hold a part block)
+      var level = { factor: l.factor, width: l.width, height: l.height, tiles: [] };
+      l.tiles.forEach(function (t) {
+        var tile = { id: t.id, src: t.src, level: level, part: null, loading: false, used: 0,
+                     x: t.x * kx, y: t.y * ky, width: t.width * kx, height: t.height * ky,
+                     inner: [t.inner[0] * kx, t.inner[1] * ky, t.inner[2] * kx, t.inner[3] * ky] };
+        level.tiles.push(tile);
+        tileById[t.id] = tile;
+      });
+      return level;
+    });
+  }
+
+  // tile scripts call this with their maps
+  window.trepsTile = function (id, maps) { arrivals[id] = maps; };
+
+  // the coarsest level whose texels are no larger than the pixels they land on; null where the overview's are not
+  function neededLevel(g) {
+    if (g.pixelsPerTexel * W / overview.textures.colour.width <= 1 + 1e-9) return null;
+    var best = levels[0];
+    levels.forEach(function (l) { if (g.pixelsPerTexel * W / l.width <= 1 + 1e-9 && l.width < best.width) best = l; });
+    return best;
+  }
+
+  // the canvas texels in view: [x0, y0, x1, y1]
+  function viewTexels(g) {
+    var cx = 0.5 + state.pan[0], cy = 0.5 + state.pan[1];
+    return [(cx - 0.5 / g.sx) * W, (cy - 0.5 / g.sy) * H, (cx + 0.5 / g.sx) * W, (cy + 0.5 / g.sy) * H];
+  }
+
+  function inView(tile, v) {
+    return tile.inner[0] < v[2] && tile.inner[2] > v[0] && tile.inner[1] < v[3] && tile.inner[3] > v[1];
+  }
+
+  // What a frame of a large canvas draws: the needed level's tiles in view once all are there; until then the
+  // overview under whatever tiles in view are already there, coarse to fine. Asks for the missing ones, nearest first.
+  function tiledParts(g) {
+    var need = neededLevel(g);
+    if (!need) { wanted = []; return { parts: [overview], complete: true }; }
+    var v = viewTexels(g), visible = need.tiles.filter(function (t) { return inView(t, v); });
+    var clock = ++useClock;
+    visible.forEach(function (t) { t.used = clock; });
+    var missing = visible.filter(function (t) { return !t.part; });
+    var mx = (v[0] + v[2]) / 2, my = (v[1] + v[3]) / 2;
+    function dist(t) { return Math.hypot((t.inner[0] + t.inner[2]) / 2 - mx, (t.inner[1] + t.inner[3]) / 2 - my); }
+    wanted = missing.filter(function (t) { return !t.loading; }).sort(function (a, b) { return dist(a) - dist(b); });
+    pump();
+    if (!missing.length) return { parts: visible.map(function (t) { return t.part; }), complete: true };
+    var drawn = [overview];
+    levels.slice().reverse().forEach(function (l) {
+      if (l.width > need.width) return;
+      l.tiles.forEach(function (t) { if (t.part && inView(t, v)) { t.used = clock; drawn.push(t.part); } });
+    });
+    return { parts: drawn, complete: false };
+  }
+
+  function pump() {
+    while (loading < LOADING_AT_ONCE && wanted.length) {
+      var t = wanted.shift();
+      if (t.part || t.loading) continue;
+      loadTile(t);
+    }
+  }
+
+  function loadTile(tile) {
+    tile.loading = true;
+    loading++;
+    var s = document.createElement('script');
+    s.src = tile.src;
+    s.onload = function () {
+      var maps = arrivals[tile.id];
+      delete arrivals[tile.id];
+      s.remove();
+      tileScripts++;
+      tileLog.push(tile.id);
+      canvas.dataset.tileScripts = String(tileScripts);
+      if (!maps) { loading--; fail(tile.src + ' did not hold tile ' + tile.id); return; }
+      loadPart(maps, tile.x, tile.y, tile.width, tile.height, tile.inner).then(function (part) {
+        tile.part = part;
+        tile.loading = false;
+        loading--;
+        evict();
+        changed();
+        pump();
+      }).catch(function (e) { loading--; fail('cannot load ' + tile.src + ': ' + e.message); });
+    };
+    s.onerror = function () { loading--; s.remove(); fail(tile.src + ' is missing or broken'); };
+    document.body.appendChild(s);
+  }
+
+  // past the budget, the tiles drawn longest ago give their textures back (never those of the frame just drawn)
+  function evict() {
+    var resident = Object.keys(tileById).map(function (id) { return tileById[id]; }).filter(function (t) { return t.part; });
+    if (resident.length <= RESIDENT_TILES) return;
+    resident.sort(function (a, b) { return a.used - b.used; });
+    for (var i = 0; i < resident.length - RESIDENT_TILES && resident[i].used < useClock; i++) {
+      freePart(resident[i].part);
+      resident[i].part = null;
+    }
+  }
+
+  function residentTiles() {
+    return Object.keys(tileById).filter(function (id) { return tileById[id].part; });
   }
 
   // maps.js is loaded after the first frame is up, by a script element: a page from file:// may run a script, not fetch one
@@ -383,9 +499,17 @@
     gl.clear(gl.COLOR_BUFFER_BIT);
     gl.useProgram(p.program);
     gl.bindVertexArray(vao);
+    var drawn = parts;
+    if (levels) {
+      var plan = tiledParts(g);
+      drawn = plan.parts;
+      level = plan.complete ? 'full' : 'preview';
+      canvas.dataset.level = level;
+      canvas.dataset.resident = String(residentTiles().length);
+    }
     // a tile draws only its inner texels: its margins are there for the taps around its edge texels
-    if (parts.length > 1) gl.enable(gl.SCISSOR_TEST);
-    parts.forEach(function (part) {
+    if (drawn.length > 1) gl.enable(gl.SCISSOR_TEST);
+    drawn.forEach(function (part) {
       Object.keys(part.textures).forEach(function (name) {
         var t = part.textures[name];
         // one pixel per texel: sample the texel itself (as the OSMesa host does at the texture's size), else bilinear;
@@ -396,7 +520,7 @@
         gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, filter);
         gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, filter);
       });
-      if (parts.length > 1) { var box = scissorBox(g, part); gl.scissor(box[0], box[1], box[2], box[3]); }
+      if (drawn.length > 1) { var box = scissorBox(g, part); gl.scissor(box[0], box[1], box[2], box[3]); }
       setUniforms(p.uniforms, g, part);
       gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
     });
@@ -406,6 +530,7 @@
     if (frames === 1) {
       canvas.dataset.firstFrameMs = String(Math.round(performance.now()));
       canvas.dataset.firstLevel = level;
+      canvas.dataset.firstFrameTileScripts = String(tileScripts);
     }
     if (level === 'full' && !canvas.dataset.fullFrameMs) canvas.dataset.fullFrameMs = String(Math.round(performance.now()));
     canvas.dataset.frames = String(frames);
@@ -633,6 +758,11 @@
     camera: function () {
       return { running: camera.running, frames: camera.frames, faces: camera.faces, face: camera.face, eyePixel: camera.eyePixel, eye: camera.eye };
     },
+    /** A large canvas's tiles: the scripts loaded so far in order, those with textures now, the level the view needs (its factor; 0: the overview, or no tiles). */
+    tiles: function () {
+      var need = levels && overview ? neededLevel(layout()) : null;
+      return { loaded: tileLog.slice(), resident: residentTiles(), need: need ? need.factor : 0, budget: RESIDENT_TILES };
+    },
     /** Draws now and returns the frame, RGBA rows top first, as base64. */
     pixels: function () {
       draw();
@@ -662,7 +792,7 @@
   canvas.dataset.scriptMs = String(Math.round(performance.now()));
   var started = performance.now();
   applyView(location.hash);
-  // a large canvas shows its preview (a mip level of at most 512 texels a side) first, then the full maps
+  // a large canvas shows its overview (at most 512 texels a side) first, then the tiles its view needs; a small one its maps
   var first = PREVIEW ? loadLevel(PREVIEW.maps, 'preview').then(function () {
     ready = true;
     changed();
@@ -670,7 +800,10 @@
     return new Promise(function (resolve) { requestAnimationFrame(function () { setTimeout(resolve, 0); }); });
   }) : Promise.resolve();
   first.then(function () { return loadScript('maps.js'); })
-    .then(function () { return loadLevel(window.TREPS_MAPS, 'full'); })
+    .then(function () {
+      if (window.TREPS_MAPS.levels) { indexLevels(window.TREPS_MAPS); return null; }
+      return loadLevel(window.TREPS_MAPS, 'full');
+    })
     .then(function () {
       ready = true;
       canvas.dataset.loadMs = String(Math.round(performance.now() - started));

@@ -19,17 +19,19 @@ const FLAGS = ['--no-sandbox', '--disable-gpu', '--no-first-run', '--disable-bac
     page.on('response', r => { if (r.status() >= 400) out.pageErrors.push('HTTP ' + r.status() + ' ' + r.url()); });
     page.on('requestfailed', r => out.pageErrors.push('request failed: ' + r.url()));
     const frames = () => page.$eval('#treps', c => Number(c.dataset.frames));
+    // a frame after the n-th, with every map the view needs (a large canvas's tiles come some frames after a zoom)
     const waitFrames = async (after) => {
-      await page.waitForFunction(n => Number(document.getElementById('treps').dataset.frames) > n, after, { timeout: plan.timeoutMs || 60000, polling: 'raf' });
+      await page.waitForFunction(n => { const c = document.getElementById('treps'); return Number(c.dataset.frames) > n && c.dataset.level === 'full'; },
+        after, { timeout: plan.timeoutMs || 60000, polling: 'raf' });
     };
     const t0 = Date.now();
     await page.goto(plan.url);
+    // a large canvas draws its overview first: the steps run on the maps its view needs
     await waitFrames(0);
-    // a large canvas draws its preview first: the steps run on the full maps
-    await page.waitForFunction(() => document.getElementById('treps').dataset.level === 'full', null, { timeout: plan.timeoutMs || 60000, polling: 'raf' });
     out.firstFrameMs = Date.now() - t0;
     out.timings = await page.$eval('#treps', c => ({ script: Number(c.dataset.scriptMs), maps: Number(c.dataset.loadMs),
-      firstFrame: Number(c.dataset.firstFrameMs), firstLevel: c.dataset.firstLevel || '', fullFrame: Number(c.dataset.fullFrameMs) }));
+      firstFrame: Number(c.dataset.firstFrameMs), firstLevel: c.dataset.firstLevel || '', fullFrame: Number(c.dataset.fullFrameMs),
+      firstFrameTileScripts: Number(c.dataset.firstFrameTileScripts || 0) }));
     out.navigationToFrameMs = out.timings.firstFrame;
     for (const step of plan.steps || []) {
       const r = { step: step.do };

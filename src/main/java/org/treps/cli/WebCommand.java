@@ -66,7 +66,8 @@ final class WebCommand implements Callable<Integer> {
         WebExport.Report report = WebExport.write(out, scene, surface.inputs().toArray());
         PrintWriter o = spec.commandLine().getOut();
         if (report.tiles() > 1)
-            spec.commandLine().getErr().println("treps: the maps were split into " + report.tiles() + " tiles to fit WebGL's " + WebScene.MAX_SIDE + " texel textures");
+            spec.commandLine().getErr().println("treps: the maps were cut into " + report.tiles()
+                    + " full-resolution tiles and coarser levels, which the page loads as its view needs them (docs/web.md)");
         o.println(String.format(Locale.ROOT, "wrote %s (%d files, %.1f MB): open %s", report.folder(), report.files().size(),
                 report.bytes() / 1e6, report.folder().resolve("index.html")));
         o.flush();

@@ -58,6 +58,15 @@ public final class PngEncoder {
      * (a web page's maps): zlib level 9 with LZ77 matching on every band.
      */
     public static void write(Pixels pixels, Map<String, String> text, OutputStream out, boolean smallest) throws IOException {
+        write(pixels, text, out, smallest ? Deflater.BEST_COMPRESSION : 0);
+    }
+
+    /**
+     * For a file that travels, at zlib level {@code travelLevel} with LZ77 matching on every band (1 to 9; 0: this
+     * class's own level and strategy, as {@link #write(Pixels, Map, OutputStream)}). Level 6 made a 4096x4096 web
+     * page's tiles in 14 s and 15.7 MB, level 9 in 127 s and 13.2 MB (web.WebExport, docs/performance.md).
+     */
+    public static void write(Pixels pixels, Map<String, String> text, OutputStream out, int travelLevel) throws IOException {
         out.write(new byte[] {(byte) 0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'});
         byte[] ihdr = new byte[13];
         putInt(ihdr, 0, pixels.width());
@@ -76,7 +85,7 @@ public final class PngEncoder {
         int bands = (pixels.height() + rowsPerBand - 1) / rowsPerBand;
         Band[] done = new Band[bands];
         IntStream.range(0, bands).parallel().forEach(b -> done[b] = band(pixels, b * rowsPerBand,
-                Math.min(pixels.height(), (b + 1) * rowsPerBand), b == bands - 1, smallest));
+                Math.min(pixels.height(), (b + 1) * rowsPerBand), b == bands - 1, travelLevel));
         out.write(chunkHeader(2, "IDAT"));
         byte[] zlibHeader = {0x78, (byte) 0x9C};
         CRC32 crc = new CRC32();
@@ -105,7 +114,7 @@ public final class PngEncoder {
     /** One band's compressed bytes (in pieces), and the Adler-32 and length of its filtered rows. */
     private record Band(List<byte[]> deflated, long adler, long length) {}
 
-    private static Band band(Pixels p, int y0, int y1, boolean last, boolean smallest) {
+    private static Band band(Pixels p, int y0, int y1, boolean last, int travelLevel) {
         int rowBytes = p.rowBytes(), bpp = p.bytesPerPixel();
         byte[] filtered = new byte[(y1 - y0) * (1 + rowBytes)];
         byte[] s = p.samples();
@@ -119,8 +128,8 @@ public final class PngEncoder {
         }
         Adler32 adler = new Adler32();
         adler.update(filtered);
-        Deflater deflater = new Deflater(smallest ? Deflater.BEST_COMPRESSION : LEVEL, true);
-        if (!smallest && zeros < filtered.length * LZ_ZERO_SHARE) deflater.setStrategy(Deflater.HUFFMAN_ONLY);
+        Deflater deflater = new Deflater(travelLevel > 0 ? travelLevel : LEVEL, true);
+        if (travelLevel == 0 && zeros < filtered.length * LZ_ZERO_SHARE) deflater.setStrategy(Deflater.HUFFMAN_ONLY);
         List<byte[]> out = new ArrayList<>();
         try {
             deflater.setInput(filtered);

@@ -9,8 +9,6 @@ import java.nio.file.LinkOption;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Map;
-import java.util.Set;
 import java.util.stream.Stream;
 import org.treps.io.AtomicFolders;
 import org.treps.io.Json;
@@ -29,24 +27,27 @@ public final class WebExport {
     /** The files of an export, the marker included; the page's script ships in the jar under /web. */
     public static final List<String> FILES = List.of("index.html", "treps.js", "camera.js", "cascade.js", "shaders.js", "scene.js", "preview.js", "maps.js", MARKER);
 
-    static final AtomicFolders.Kind KIND = new AtomicFolders.Kind("web page", Set.copyOf(FILES)::contains);
+    static final AtomicFolders.Kind KIND = new AtomicFolders.Kind("web page", name -> FILES.contains(name) || WebExport.TILES.equals(name));
 
     private WebExport() {}
 
-    /** What was written: the folder, its files in {@link #FILES} order, their bytes, and how many tiles the maps were split into (1: none). */
+    /**
+     * What was written: the folder, its files ({@link #FILES} order, then the tile scripts), their bytes, and how many
+     * tiles the full-resolution level was cut into (1: none, the maps in maps.js).
+     */
     public record Report(Path folder, List<Path> files, long bytes, int tiles) {}
+
+    /** The folder of the tile scripts of a large canvas (WebPyramid), which the page loads as its view needs them. */
+    public static final String TILES = "tiles";
 
     /**
      * Writes {@code scene}'s page into {@code folder}; refuses when {@code folder} is one of {@code inputs}, holds one,
      * or exists holding anything without the marker.
      */
-    public static Report write(Path folder, WebScene whole, Path... inputs) {
+    public static Report write(Path folder, WebScene scene, Path... inputs) {
         refuseStrangers(folder);
-        WebScene scene = whole;
-        Map<String, Object> maps = WebMaps.of(scene);
-        WebScene preview = scene.preview();
-        String previewJs = preview == null ? "null" : Json.write(Json.object("width", preview.colour().width(), "height", preview.colour().height(),
-                "maps", WebMaps.of(preview))).trim();
+        int w = scene.colour().width(), h = scene.colour().height();
+        boolean pyramid = WebPyramid.applies(w, h);
         AtomicFolders.write(folder, KIND, dir -> {
             write(dir, "index.html", indexHtml(scene.title()));
             write(dir, "treps.js", resource("treps.js"));
@@ -56,24 +57,65 @@ public final class WebExport {
             write(dir, "shaders.js", "// made by treps web from shaders/ (WebShaders); regenerate, do not edit\nwindow.TREPS_SHADERS = "
                     + Json.write(WebShaders.all()).trim() + ";\n");
             write(dir, "scene.js", "// the view the page opens with (treps web's options)\nwindow.TREPS_SCENE = " + Json.write(scene.json()).trim() + ";\n");
-            write(dir, "preview.js", "// a small mip level of the maps, drawn while maps.js loads (null: the canvas is small enough without)\n"
-                    + "window.TREPS_PREVIEW = " + previewJs + ";\n");
-            write(dir, "maps.js", "// the textures as PNG data URLs (a page from file:// may run a script, but not fetch a file)\nwindow.TREPS_MAPS = "
+            Object maps, overview = null;
+            if (pyramid) {
+                Files.createDirectory(dir.resolve(TILES));
+                WebScene last = writeTiles(dir, scene);
+                WebScene o = last.shrunk(WebPyramid.overviewFactor(w, h) / WebPyramid.levels(w, h).get(WebPyramid.levels(w, h).size() - 1).factor());
+                overview = Json.object("width", o.colour().width(), "height", o.colour().height(), "maps", WebMaps.of(o));
+                maps = Json.object("levels", levelsJson(w, h));
+            } else {
+                maps = WebMaps.of(scene);
+            }
+            write(dir, "preview.js", "// the overview of a large canvas, drawn while the tiles its view needs load (null: the canvas is small enough without)\n"
+                    + "window.TREPS_PREVIEW = " + (overview == null ? "null" : Json.write(overview).trim()) + ";\n");
+            write(dir, "maps.js", "// " + (pyramid ? "the levels of detail and their tiles, each tile's maps in a script of its own under tiles/"
+                    : "the textures as PNG data URLs") + " (a page from file:// may run a script, but not fetch a file)\nwindow.TREPS_MAPS = "
                     + Json.write(maps).trim() + ";\n");
             write(dir, MARKER, Json.write(Json.object("format", "treps-web", "version", 1)));
         }, inputs);
         List<Path> files = new ArrayList<>();
+        for (String f : FILES) files.add(folder.resolve(f));
+        if (pyramid)
+            for (WebPyramid.Level l : WebPyramid.levels(w, h))
+                for (WebPyramid.Tile t : l.tiles()) files.add(folder.resolve(t.script()));
         long bytes = 0;
-        for (String f : FILES) {
-            Path p = folder.resolve(f);
-            files.add(p);
+        for (Path p : files) {
             try {
                 bytes += Files.size(p);
             } catch (IOException e) {
                 throw new UncheckedIOException(e);
             }
         }
-        return new Report(folder, files, bytes, WebMaps.tileCount(scene.colour().width()) * WebMaps.tileCount(scene.colour().height()));
+        return new Report(folder, files, bytes, pyramid ? WebPyramid.levels(w, h).get(0).tiles().size() : 1);
+    }
+
+    /**
+     * Writes every level's tile scripts, finest first, each level shrunk from the one before (the samples of one
+     * level at a time in memory); returns the coarsest level.
+     */
+    private static WebScene writeTiles(Path dir, WebScene scene) throws IOException {
+        WebScene level = scene;
+        int at = 1;
+        for (WebPyramid.Level l : WebPyramid.levels(scene.colour().width(), scene.colour().height())) {
+            if (l.factor() > at) level = level.shrunk(l.factor() / at);
+            at = l.factor();
+            WebMaps.Level samples = WebMaps.Level.of(level, false);
+            for (WebPyramid.Tile t : l.tiles())
+                write(dir, t.script(), "// one tile of the painting's level of detail " + l.factor() + " (maps.js lists them)\ntrepsTile("
+                        + Json.writeCompact(t.id()).trim() + ", " + Json.writeCompact(samples.maps(t.x0(), t.y0(), t.x1(), t.y1())).trim() + ");\n");
+        }
+        return level;
+    }
+
+    private static List<Object> levelsJson(int w, int h) {
+        List<Object> levels = new ArrayList<>();
+        for (WebPyramid.Level l : WebPyramid.levels(w, h)) {
+            List<Object> tiles = new ArrayList<>();
+            for (WebPyramid.Tile t : l.tiles()) tiles.add(t.json());
+            levels.add(Json.object("factor", l.factor(), "width", l.width(), "height", l.height(), "tiles", tiles));
+        }
+        return levels;
     }
 
     private static void refuseStrangers(Path folder) {

@@ -4,11 +4,8 @@ import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.util.Base64;
-import java.util.ArrayList;
 import java.util.LinkedHashMap;
-import java.util.List;
 import java.util.Map;
-import org.treps.io.Json;
 import org.treps.io.PngEncoder;
 import org.treps.model.RgbaImage;
 import org.treps.render.NormalTexture;
@@ -52,6 +49,13 @@ final class WebMaps {
 
     private WebMaps() {}
 
+    /**
+     * The zlib level of a large canvas's tiles (the small canvas's maps and the overview take 9, the smallest): on a
+     * 4096x4096 page 6 took 14 s for 15.7 MB of tiles where 9 took 127 s for 13.2 MB, which for a 16k painting is
+     * minutes against half an hour (docs/performance.md, Web page).
+     */
+    static final int TILE_ZLIB_LEVEL = 6;
+
     /** The factor the horizon maps of a {@code w x h} canvas shrink by: 1 up to {@link #HORIZON_TEXELS} texels. */
     static int horizonFactor(int w, int h) {
         int f = 1;
@@ -59,66 +63,46 @@ final class WebMaps {
         return f;
     }
 
-    /**
-     * Texels each tile's textures reach beyond the part of the canvas it draws, so that the taps around a texel
-     * (varnish blur, unsharp mask, the parallax march) read the neighbour tile's texels rather than a clamped edge.
-     */
-    static final int TILE_MARGIN = 32;
-
-    /**
-     * The maps as the page reads them: for a canvas within {@link WebScene#MAX_SIDE}, name to data URL (colour, normal
-     * with the height in alpha when there is a relief, horizonLow, horizonHigh); for a longer one, {@code tiles}: a list
-     * of tiles of at most that side, each with its extent in canvas texels ({@code x, y, width, height}, margin
-     * included), the part it draws ({@code inner}: x0, y0, x1, y1) and its own maps.
-     */
+    /** The maps of a canvas within {@link WebScene#PREVIEW_ABOVE} (or of an overview), as name to data URL: colour, normal with the height in alpha when there is a relief, horizonLow, horizonHigh. */
     static Map<String, Object> of(WebScene scene) {
         int w = scene.colour().width(), h = scene.colour().height();
-        int levels = scene.fullHorizons() ? 256 : horizonLevels(w, h), f = scene.fullHorizons() ? 1 : horizonFactor(w, h);
-        if (Math.max(w, h) <= WebScene.MAX_SIDE) return new LinkedHashMap<>(maps(scene, 0, 0, w, h, levels, f));
-        List<Object> tiles = new ArrayList<>();
-        int[] xs = cuts(w), ys = cuts(h);
-        for (int ty = 0; ty + 1 < ys.length; ty++)
-            for (int tx = 0; tx + 1 < xs.length; tx++) {
-                int x0 = Math.max(0, xs[tx] - TILE_MARGIN), x1 = Math.min(w, xs[tx + 1] + TILE_MARGIN);
-                int y0 = Math.max(0, ys[ty] - TILE_MARGIN), y1 = Math.min(h, ys[ty + 1] + TILE_MARGIN);
-                Map<String, Object> tile = Json.object("x", x0, "y", y0, "width", x1 - x0, "height", y1 - y0,
-                        "inner", List.of(xs[tx], ys[ty], xs[tx + 1], ys[ty + 1]));
-                tile.put("maps", maps(scene, x0, y0, x1, y1, levels, f));
-                tiles.add(tile);
-            }
-        return Json.object("tiles", tiles);
+        return new LinkedHashMap<>(Level.of(scene).maps(0, 0, w, h));
     }
 
-    /** How many tiles a side of {@code n} texels splits into, so each with its margins fits {@link WebScene#MAX_SIDE}. */
-    static int tileCount(int n) {
-        return n <= WebScene.MAX_SIDE ? 1 : (n + WebScene.MAX_SIDE - 2 * TILE_MARGIN - 1) / (WebScene.MAX_SIDE - 2 * TILE_MARGIN);
-    }
+    /**
+     * One level of detail's samples, as the desktop hosts upload them, made once so that each tile is a crop of them
+     * (a 16k x 16k level's normals are a gigabyte: making them per tile would cost the tiles' count over again).
+     */
+    record Level(int width, int height, byte[] colour, byte[] normal, int normalChannels, int[] low, int[] high, int horizonLevels, int horizonFactor,
+                 boolean smallest) {
+        static Level of(WebScene scene) { return of(scene, true); }
 
-    /** The tiles' inner boundaries along a side of {@code n} texels: 0, ..., n, as even as whole texels allow. */
-    private static int[] cuts(int n) {
-        int k = tileCount(n);
-        int[] c = new int[k + 1];
-        for (int i = 0; i <= k; i++) c[i] = (int) Math.round((double) i * n / k);
-        return c;
-    }
+        /** With {@code smallest} false the PNGs take {@link #TILE_ZLIB_LEVEL} (tiles). */
 
-    /** The maps of the canvas's texels [x0, x1) x [y0, y1), as name to data URL. */
-    private static Map<String, String> maps(WebScene scene, int x0, int y0, int x1, int y1, int levels, int f) {
-        Map<String, String> maps = new LinkedHashMap<>();
-        RgbaImage c = scene.colour();
-        int w = c.width(), cw = x1 - x0, ch = y1 - y0;
-        maps.put("colour", png(cw, ch, 3, crop(rgb(c), w, 3, x0, y0, x1, y1)));
-        ReliefMaps relief = scene.relief();
-        if (relief == null) {
-            maps.put("normal", png(cw, ch, 3, crop(NormalTexture.encode(scene.normals(), 1.0), w, 3, x0, y0, x1, y1)));
-        } else {
-            maps.put("normal", png(cw, ch, 4, crop(relief.normalsWithHeight(scene.normals()), w, 4, x0, y0, x1, y1)));
-            RgbaImage low = TextureFit.shrink(crop(relief.horizons().lowAzimuths(), w, x0, y0, x1, y1), f);
-            RgbaImage high = TextureFit.shrink(crop(relief.horizons().highAzimuths(), w, x0, y0, x1, y1), f);
-            maps.put("horizonLow", png(low.width(), low.height(), 4, quantised(rgba(low.pixels()), levels)));
-            maps.put("horizonHigh", png(high.width(), high.height(), 4, quantised(rgba(high.pixels()), levels)));
+        static Level of(WebScene scene, boolean smallest) {
+            RgbaImage c = scene.colour();
+            int w = c.width(), h = c.height();
+            ReliefMaps relief = scene.relief();
+            int levels = scene.fullHorizons() ? 256 : WebMaps.horizonLevels(w, h), f = scene.fullHorizons() ? 1 : WebMaps.horizonFactor(w, h);
+            if (relief == null) return new Level(w, h, rgb(c), NormalTexture.encode(scene.normals(), 1.0), 3, null, null, levels, f, smallest);
+            return new Level(w, h, rgb(c), relief.normalsWithHeight(scene.normals()), 4, relief.horizons().lowAzimuths(),
+                    relief.horizons().highAzimuths(), levels, f, smallest);
         }
-        return maps;
+
+        /** The maps of the level's texels [x0, x1) x [y0, y1), as name to data URL. */
+        Map<String, String> maps(int x0, int y0, int x1, int y1) {
+            Map<String, String> maps = new LinkedHashMap<>();
+            int cw = x1 - x0, ch = y1 - y0;
+            maps.put("colour", png(cw, ch, 3, crop(colour, width, 3, x0, y0, x1, y1), smallest));
+            maps.put("normal", png(cw, ch, normalChannels, crop(normal, width, normalChannels, x0, y0, x1, y1), smallest));
+            if (low != null) {
+                RgbaImage l = TextureFit.shrink(crop(low, width, x0, y0, x1, y1), horizonFactor);
+                RgbaImage hi = TextureFit.shrink(crop(high, width, x0, y0, x1, y1), horizonFactor);
+                maps.put("horizonLow", png(l.width(), l.height(), 4, quantised(rgba(l.pixels()), horizonLevels), smallest));
+                maps.put("horizonHigh", png(hi.width(), hi.height(), 4, quantised(rgba(hi.pixels()), horizonLevels), smallest));
+            }
+            return maps;
+        }
     }
 
     private static byte[] crop(byte[] samples, int w, int channels, int x0, int y0, int x1, int y1) {
@@ -171,10 +155,10 @@ final class WebMaps {
         return out;
     }
 
-    private static String png(int w, int h, int channels, byte[] samples) {
+    private static String png(int w, int h, int channels, byte[] samples, boolean smallest) {
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         try {
-            PngEncoder.write(new PngEncoder.Pixels(w, h, channels, 1, samples), Map.of(), out, true);
+            PngEncoder.write(new PngEncoder.Pixels(w, h, channels, 1, samples), Map.of(), out, smallest ? 9 : TILE_ZLIB_LEVEL);
         } catch (IOException e) {
             throw new UncheckedIOException(e);
         }

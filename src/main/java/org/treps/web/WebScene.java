@@ -46,21 +46,17 @@ public record WebScene(String title, RgbaImage colour, NormalMap normals, Relief
         this(title, colour, normals, relief, shading, lighting, reliefSettings, false);
     }
 
-    /** The longest side of the preview a large canvas shows first, while its full maps load. */
+    /** The longest side of the overview a large canvas shows first, while the tiles its view needs load (WebPyramid). */
     public static final int PREVIEW_SIDE = 512;
     /**
-     * Canvases longer than this get a preview. Below it the full maps come up about as soon (the sample's, 1024x768:
-     * 0.6-0.8 s), and a preview would add weight: the sample's, at 512x384, 2.9 MB to a 6.1 MB page.
+     * Canvases longer than this go as an overview and tiles (WebPyramid). Below it the full maps come up about as
+     * soon (the sample's, 1024x768: 0.6-0.8 s), and an overview would add weight: the sample's, at 512x384, 2.9 MB to
+     * a 6.1 MB page.
      */
     public static final int PREVIEW_ABOVE = 2048;
 
-    /**
-     * The preview: every map shrunk by the whole factor that brings the longest side within {@link #PREVIEW_SIDE}
-     * (the relief keeping its size in canvas widths); null when the canvas is no longer than {@link #PREVIEW_ABOVE}.
-     */
-    WebScene preview() {
-        if (Math.max(colour.width(), colour.height()) <= PREVIEW_ABOVE) return null;
-        int f = TextureFit.factor(colour.width(), colour.height(), PREVIEW_SIDE);
+    /** Every map shrunk by {@code f} (box filter, render.TextureFit), the relief keeping its size in canvas widths. */
+    WebScene shrunk(int f) {
         return new WebScene(title, TextureFit.shrink(colour, f), TextureFit.shrink(normals, f), relief == null ? null : relief.shrink(f),
                 shading, lighting, reliefSettings, fullHorizons);
     }
