@@ -674,13 +674,43 @@
   // the desktop tracker does without eyes; the eye then drives the parallax and the highlights, the canvas plane fixed
   // in the frame. Frames never leave the browser.
   var CAM = SCENE.camera, cameraButton = document.getElementById('camera');
-  var camera = { running: false, frames: 0, faces: 0, face: null, eyePixel: null, eye: null, stream: null, video: null };
+  var camera = { running: false, frames: 0, faces: 0, face: null, eyePixel: null, smoothedPixel: null, eye: null, stream: null, video: null, tracking: false, lostSince: -1 };
 
-  function eyeInWindow(face, fw, fh) {
-    var f = fw / 2 / Math.tan(CAM.fovDegrees * Math.PI / 360);
+  // The eye's frame pixel through the desktop's One Euro filter (track.OneEuroFilter, Casiez et al. 2012), with the
+  // kiosk's default parameters (CameraSettings: cutoff at rest, its rise per px/s of speed; the speed's own 1 Hz
+  // cutoff): a still head gives a still eye, a moving one little lag. Both axes share the cutoff, as on the desktop.
+  function oneEuro(minCutoffHz, beta, derivativeCutoffHz) {
+    var x, y, dx = 0, dy = 0, last = 0, primed = false;
+    function alpha(cutoff, dt) { return 1 / (1 + 1 / (2 * Math.PI * cutoff) / dt); }
+    return {
+      reset: function (p, t) { x = p[0]; y = p[1]; dx = dy = 0; last = t; primed = true; return [x, y]; },
+      filter: function (p, t) {
+        if (!primed) return this.reset(p, t);
+        var dt = t - last;
+        if (!(dt > 0)) return [x, y];
+        last = t;
+        var aD = alpha(derivativeCutoffHz, dt);
+        dx += aD * ((p[0] - x) / dt - dx);
+        dy += aD * ((p[1] - y) / dt - dy);
+        var a = alpha(minCutoffHz + beta * Math.hypot(dx, dy), dt);
+        x += a * (p[0] - x);
+        y += a * (p[1] - y);
+        return [x, y];
+      }
+    };
+  }
+  var eyeFilter = oneEuro(CAM.minCutoffHz, CAM.beta, CAM.derivativeCutoffHz);
+
+  // the eye in the face box, frame pixels (the kiosk's eye point without eye keypoints)
+  function eyePixelOf(face) {
     var box = { x: face.x + face.w / 2 - face.w * CAM.scaleFactor / 2, y: face.y + face.h / 2 - face.h * CAM.scaleFactor / 2,
                 w: face.w * CAM.scaleFactor, h: face.h * CAM.scaleFactor };
-    var ex = box.x + CAM.eyeX * box.w, ey = box.y + CAM.eyeY * box.h;
+    return [box.x + CAM.eyeX * box.w, box.y + CAM.eyeY * box.h];
+  }
+
+  // the eye at frame pixel (ex, ey), its distance from the face's width, before the window in canvas units
+  function eyeInWindow(ex, ey, face, fw, fh) {
+    var f = fw / 2 / Math.tan(CAM.fovDegrees * Math.PI / 360);
     var depth = f * CAM.faceBoxM / Math.max(1e-6, face.w) * CAM.distanceScale;
     // a camera's own (unmirrored) frame: its right is the visitor's left
     var pe = [CAM.cameraXM - (ex - fw / 2) * depth / f, CAM.cameraYM - (ey - fh / 2) * depth / f, CAM.cameraZM + depth];
@@ -690,7 +720,7 @@
     // window widths from the viewport's top-left to canvas units of the painting as drawn
     var g = layout(), pw = g.sx * r.width, ph = g.sy * r.height;
     var left = r.width / 2 - pw * (0.5 + state.pan[0]), top = r.height / 2 - ph * (0.5 + state.pan[1]);
-    return { pixel: [ex, ey], eye: [(win[0] * r.width - left) / pw, (win[1] * r.width - top) / ph * ASPECT, win[2] * r.width / pw] };
+    return { eye: [(win[0] * r.width - left) / pw, (win[1] * r.width - top) / ph * ASPECT, win[2] * r.width / pw] };
   }
 
   var grabber = document.createElement('canvas'), grab = grabber.getContext('2d', { willReadFrequently: true });
@@ -703,13 +733,21 @@
       grab.drawImage(v, 0, 0, fw, fh);
       var px = grab.getImageData(0, 0, fw, fh).data, gray = new Float32Array(fw * fh);
       for (var i = 0; i < gray.length; i++) gray[i] = 0.299 * px[4 * i] + 0.587 * px[4 * i + 1] + 0.114 * px[4 * i + 2];
-      var faces = window.TrepsFaces.detect(gray, fw, fh, fw / 8);
+      var faces = window.TrepsFaces.detect(gray, fw, fh, fw / 8), now = performance.now() / 1000;
       camera.frames++;
+      if (!faces.length && camera.tracking && camera.lostSince < 0) camera.lostSince = now;
       if (faces.length) {
-        var at = eyeInWindow(faces[0], fw, fh);
+        var raw = eyePixelOf(faces[0]);
+        // a face found again after a gap longer than a dropout starts the filter afresh, as the desktop's smoother does
+        var fresh = !camera.tracking || (camera.lostSince >= 0 && now - camera.lostSince > CAM.dropoutSeconds);
+        var smooth = fresh ? eyeFilter.reset(raw, now) : eyeFilter.filter(raw, now);
+        camera.tracking = true;
+        camera.lostSince = -1;
+        var at = eyeInWindow(smooth[0], smooth[1], faces[0], fw, fh);
         camera.faces++;
         camera.face = [faces[0].x, faces[0].y, faces[0].w, faces[0].h];
-        camera.eyePixel = at.pixel;
+        camera.eyePixel = raw;
+        camera.smoothedPixel = smooth;
         camera.eye = at.eye;
         state.eye = at.eye.map(function (c) { return +c.toFixed(4); });
         changed();
@@ -739,6 +777,7 @@
       v.srcObject = stream;
       camera.stream = stream;
       camera.running = true;
+      camera.tracking = false;
       cameraButton.textContent = 'Stop camera';
       say('camera on: the painting is a window for your eyes (frames stay in this browser)');
       return v.play().then(track);
@@ -754,9 +793,10 @@
   window.treps = {
     /** The view as the fragment writes it. */
     view: function () { return viewText(); },
-    /** The head tracking: whether it runs, frames seen, frames with a face, the last face box and eye (frame pixels, canvas units). */
+    /** The head tracking: whether it runs, frames seen, frames with a face, the last face box, its eye as found and smoothed (frame pixels) and the eye drawn (canvas units). */
     camera: function () {
-      return { running: camera.running, frames: camera.frames, faces: camera.faces, face: camera.face, eyePixel: camera.eyePixel, eye: camera.eye };
+      return { running: camera.running, frames: camera.frames, faces: camera.faces, face: camera.face, eyePixel: camera.eyePixel,
+               smoothedPixel: camera.smoothedPixel, eye: camera.eye };
     },
     /** A large canvas's tiles: the scripts loaded so far in order, those with textures now, the level the view needs (its factor; 0: the overview, or no tiles). */
     tiles: function () {

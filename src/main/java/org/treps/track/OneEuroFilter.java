@@ -8,7 +8,7 @@ package org.treps.track;
  */
 public final class OneEuroFilter {
     /** Cutoff of the speed estimate itself; the paper's recommended 1 Hz. */
-    private static final double DERIVATIVE_CUTOFF_HZ = 1.0;
+    static final double DERIVATIVE_CUTOFF_HZ = 1.0;
     private final double minCutoffHz, beta;
     private double x, y, dx, dy;
     private double lastSeconds;

@@ -62,7 +62,7 @@ public final class WebExport {
                 Files.createDirectory(dir.resolve(TILES));
                 WebScene last = writeTiles(dir, scene);
                 WebScene o = last.shrunk(WebPyramid.overviewFactor(w, h) / WebPyramid.levels(w, h).get(WebPyramid.levels(w, h).size() - 1).factor());
-                overview = Json.object("width", o.colour().width(), "height", o.colour().height(), "maps", WebMaps.of(o));
+                overview = Json.object("width", o.colour().width(), "height", o.colour().height(), "maps", WebMaps.overview(o));
                 maps = Json.object("levels", levelsJson(w, h));
             } else {
                 maps = WebMaps.of(scene);

@@ -70,6 +70,18 @@ final class WebMaps {
     }
 
     /**
+     * A large canvas's overview: as {@link #of}, its horizons always rounded to {@link #HORIZON_LEVELS} (unless the
+     * scene asks for full horizons): it is drawn only until the tiles come, and at 512 x 512 its exact horizons
+     * would double the first script's weight (a 4096 x 4096 page's: 2.4 MB).
+     */
+    static Map<String, Object> overview(WebScene scene) {
+        int w = scene.colour().width(), h = scene.colour().height();
+        Level l = Level.of(scene);
+        if (!scene.fullHorizons()) l = new Level(l.width, l.height, l.colour, l.normal, l.normalChannels, l.low, l.high, HORIZON_LEVELS, l.horizonFactor, true);
+        return new LinkedHashMap<>(l.maps(0, 0, w, h));
+    }
+
+    /**
      * One level of detail's samples, as the desktop hosts upload them, made once so that each tile is a crop of them
      * (a 16k x 16k level's normals are a gigabyte: making them per tile would cost the tiles' count over again).
      */

@@ -67,12 +67,18 @@ public record WebScene(String title, RgbaImage colour, NormalMap normals, Relief
      */
     public static final double FACE_BOX_M = 0.15;
 
-    /** The head-coupled window's numbers, the kiosk's defaults (model.CameraSettings): camera, eye in the face box, screen. */
+    /** The One Euro filter's cutoff of its speed estimate, Hz (track.OneEuroFilter's, the paper's 1 Hz). */
+    public static final double DERIVATIVE_CUTOFF_HZ = 1.0;
+    /** A gap without a face shorter than this is a detector dropout and the filter carries on (track.PoseSmoother's). */
+    public static final double DROPOUT_SECONDS = 0.2;
+
+    /** The head-coupled window's numbers, the kiosk's defaults (model.CameraSettings): camera, eye in the face box, screen, smoothing. */
     private static Map<String, Object> camera() {
         CameraSettings c = CameraSettings.defaults();
         return Json.object("fovDegrees", c.fovDegrees(), "eyeX", c.eyeX(), "eyeY", c.eyeY(), "scaleFactor", c.scaleFactor(),
                 "distanceScale", c.distanceScale(), "cameraXM", c.cameraXM(), "cameraYM", c.cameraYM(), "cameraZM", c.cameraZM(),
-                "screenWidthM", c.screenWidthM(), "faceBoxM", FACE_BOX_M);
+                "screenWidthM", c.screenWidthM(), "faceBoxM", FACE_BOX_M,
+                "minCutoffHz", c.minCutoffHz(), "beta", c.beta(), "derivativeCutoffHz", DERIVATIVE_CUTOFF_HZ, "dropoutSeconds", DROPOUT_SECONDS);
     }
 
     /** The scene as the page's script reads it (scene.js): everything but the maps. */

@@ -102,14 +102,28 @@ class WebPageCameraTest {
         assertThat(p.errors()).isEmpty();
         double[] mean = new double[3];
         for (double[] t : truth("still")) for (int k = 0; k < 3; k++) mean[k] += t[k] / truth("still").size();
+        double[] raw = new double[4], smoothed = new double[4];
         for (int i = 1; i <= 4; i++) {
             Map<String, Object> c = camera(p, i);
-            double[] eye = numbers(c.get("eyePixel")), face = numbers(c.get("face"));
+            double[] eye = numbers(c.get("eyePixel")), face = numbers(c.get("face")), smooth = numbers(c.get("smoothedPixel"));
             // the kiosk's eye in the face box (CameraSettings eye x 0.5, y 0.3) against the true midpoint of the pupils
             assertThat(eye[0]).as("eye x, frame px").isCloseTo(mean[0], offset(4.0));
             assertThat(eye[1]).as("eye y, frame px").isCloseTo(mean[1], offset(8.0));
+            assertThat(smooth[0]).as("smoothed eye x, frame px").isCloseTo(mean[0], offset(4.0));
+            assertThat(smooth[1]).as("smoothed eye y, frame px").isCloseTo(mean[1], offset(8.0));
             assertThat(face[2]).as("face width, frame px").isCloseTo(mean[2], offset(0.15 * mean[2]));
+            raw[i - 1] = eye[0];
+            smoothed[i - 1] = smooth[0];
         }
+        System.out.println("web camera still: eye x as found " + java.util.Arrays.toString(raw) + ", smoothed " + java.util.Arrays.toString(smoothed));
+        // the One Euro filter steadies a still head: its eye wanders no more than the detector's (give or take half a
+        // pixel: the filter has also seen the frames between these readings)
+        assertThat(spread(smoothed)).as("smoothed eye x range %s against the detector's %s", java.util.Arrays.toString(smoothed), java.util.Arrays.toString(raw))
+                .isLessThanOrEqualTo(spread(raw) + 0.5);
+    }
+
+    private static double spread(double[] a) {
+        return java.util.Arrays.stream(a).max().orElseThrow() - java.util.Arrays.stream(a).min().orElseThrow();
     }
 
     @Test void theEyeFollowsAMovingVisitorAndTheCanvasIsAWindow() throws Exception {

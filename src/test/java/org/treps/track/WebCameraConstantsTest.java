@@ -5,9 +5,14 @@ import static org.assertj.core.api.Assertions.assertThat;
 import org.junit.jupiter.api.Test;
 import org.treps.web.WebScene;
 
-/** The web page measures a face's distance as the desktop tracker does: one face-box width for both. */
+/** The web page measures a face's distance and smooths the eye as the desktop tracker does: the same constants. */
 class WebCameraConstantsTest {
     @Test void thePageTakesTheTrackersFaceBoxWidth() {
         assertThat(WebScene.FACE_BOX_M).isEqualTo(DistanceEstimator.FACE_BOX_M);
+    }
+
+    @Test void thePagesOneEuroFilterTakesTheDesktopsSpeedCutoffAndDropout() {
+        assertThat(WebScene.DERIVATIVE_CUTOFF_HZ).isEqualTo(OneEuroFilter.DERIVATIVE_CUTOFF_HZ);
+        assertThat(WebScene.DROPOUT_SECONDS).isEqualTo(PoseSmoother.DROPOUT_SECONDS);
     }
 }
