@@ -126,8 +126,8 @@
     return;
   }
   var maxTexture = gl.getParameter(gl.MAX_TEXTURE_SIZE);
-  // a map longer than the browser's textures is shrunk by a whole factor, as the OSMesa host does (tiles are at most
-  // 8192 a side, WebMaps; most browsers take that)
+  // a map longer than the browser's textures is shrunk by a whole factor, as the OSMesa host does (a small canvas's
+  // maps, the overview and the tiles are at most 2048 a side, WebPyramid: every WebGL 2 browser takes that)
   function shrinkFor(w, h) { return Math.max(1, Math.ceil(Math.max(w, h) / maxTexture)); }
 
   function compile(type, source, name) {

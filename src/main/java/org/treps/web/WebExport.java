@@ -15,8 +15,9 @@ import org.treps.io.Json;
 import org.treps.model.BadInputException;
 
 /**
- * Writes a web page that shows a {@link WebScene} lit in any browser with WebGL 2: a flat, self-contained folder
- * (index.html, its scripts, the shaders made from shaders/ by {@link WebShaders}, the maps) that opens from
+ * Writes a web page that shows a {@link WebScene} lit in any browser with WebGL 2: a self-contained folder
+ * (index.html, its scripts, the shaders made from shaders/ by {@link WebShaders}, the maps, and for a large canvas
+ * its tiles under tiles/, WebPyramid) that opens from
  * {@code file://} and from any static server, with nothing fetched at run time. The folder is swapped in whole
  * ({@link AtomicFolders}); one that exists and is not an earlier export (no {@link #MARKER}) is refused, so no page
  * is mixed into a stranger's files.

@@ -27,9 +27,6 @@ import org.treps.render.Varnish;
  */
 public record WebScene(String title, RgbaImage colour, NormalMap normals, ReliefMaps relief,
                        Shading shading, Lighting lighting, Relief reliefSettings, boolean fullHorizons) {
-    /** The longest texture side every WebGL 2 browser takes (SwiftShader's limit, the lowest met): longer canvases are tiled (WebMaps). */
-    public static final int MAX_SIDE = 8192;
-
     public WebScene {
         if (!WebShaders.MODELS.contains(shading))
             throw new IllegalArgumentException("the web page draws phong, blinn-phong or cook-torrance, not " + shading.cliName());
