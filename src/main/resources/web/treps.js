@@ -125,10 +125,6 @@
     fail('this browser gives no WebGL 2, which the lit relief needs');
     return;
   }
-  var maxTexture = gl.getParameter(gl.MAX_TEXTURE_SIZE);
-  // a map longer than the browser's textures is shrunk by a whole factor, as the OSMesa host does (a small canvas's
-  // maps, the overview and the tiles are at most 2048 a side, WebPyramid: every WebGL 2 browser takes that)
-  function shrinkFor(w, h) { return Math.max(1, Math.ceil(Math.max(w, h) / maxTexture)); }
 
   function compile(type, source, name) {
     var s = gl.createShader(type);
@@ -198,11 +194,10 @@
     return new Blob([bytes], { type: 'image/png' });
   }
 
-  // decoded with premultiplication and colour conversion off: the heights in alpha and the normals arrive as written
-  function loadTexture(maps, name, unit, into, w, h) {
-    var options = { premultiplyAlpha: 'none', colorSpaceConversion: 'none' }, fit = shrinkFor(w, h);
-    if (fit > 1) { options.resizeWidth = Math.floor(w / fit); options.resizeHeight = Math.floor(h / fit); options.resizeQuality = 'medium'; }
-    return createImageBitmap(base64Blob(maps[name]), options).then(function (bitmap) {
+  // Decoded with premultiplication and colour conversion off: the heights in alpha and the normals arrive as written.
+  // Every map is at most 2048 a side (a small canvas's, the overview's, a tile's: WebPyramid), which WebGL 2 promises.
+  function loadTexture(maps, name, unit, into) {
+    return createImageBitmap(base64Blob(maps[name]), { premultiplyAlpha: 'none', colorSpaceConversion: 'none' }).then(function (bitmap) {
       var t = gl.createTexture();
       gl.activeTexture(gl.TEXTURE0 + unit);
       gl.bindTexture(gl.TEXTURE_2D, t);
@@ -220,8 +215,8 @@
   // One part's textures; x, y, width, height: its extent in canvas texels, inner: the texels it draws
   function loadPart(maps, x, y, width, height, inner) {
     var part = { x: x, y: y, width: width, height: height, inner: inner, textures: {} };
-    var loads = [loadTexture(maps, 'colour', 0, part.textures, width, height), loadTexture(maps, 'normal', 1, part.textures, width, height)];
-    if (RELIEF) loads.push(loadTexture(maps, 'horizonLow', 2, part.textures, width, height), loadTexture(maps, 'horizonHigh', 3, part.textures, width, height));
+    var loads = [loadTexture(maps, 'colour', 0, part.textures), loadTexture(maps, 'normal', 1, part.textures)];
+    if (RELIEF) loads.push(loadTexture(maps, 'horizonLow', 2, part.textures), loadTexture(maps, 'horizonHigh', 3, part.textures));
     return Promise.all(loads).then(function () { return part; });
   }
 

@@ -20,10 +20,11 @@ import org.treps.web.WebScene;
  * A large canvas goes as an overview and levels of detail cut into tiles (web.WebPyramid), each lit in its own space
  * by the shared shaders: zoomed to one pixel per texel over a seam, the page fetches the two full-resolution tiles in
  * view and no other, and matches the CPU reference of the whole canvas, the seam's columns alone too (a seam would be
- * too thin for the whole window's tolerance). The painting is long and low (7900x48), so the test stays cheap.
+ * too thin for the whole window's tolerance). The painting is long and low (10000x48), so the test stays cheap, and
+ * longer than 8192 texels, which once made the page upscale its overview to WebGL's limit.
  */
 class WebPageTilesTest {
-    static final int W = 7900, H = 48, VIEW = 1000;
+    static final int W = 10000, H = 48, VIEW = 1000;
     static final double DEPTH = 8;
 
     @TempDir static Path dir;
@@ -57,8 +58,8 @@ class WebPageTilesTest {
     }
 
     @Test void aCanvasLongerThanATextureIsDrawnAsFullResolutionTilesThatMeetWithoutASeam() throws Exception {
-        assertThat(report.tiles()).as("7900 texels cut in four, the seams at 1975, 3950 and 5925").isEqualTo(4);
-        assertThat(Files.readString(page.resolve("maps.js"))).contains("\"levels\"", "tiles/f1-0-3.js");
+        assertThat(report.tiles()).as("10000 texels cut in six, the middle seam at 5000").isEqualTo(6);
+        assertThat(Files.readString(page.resolve("maps.js"))).contains("\"levels\"", "tiles/f1-0-5.js");
         // a light low over the seam, a little to its right: positions, distances and shadows all cross it; the varnish's
         // blur, the parallax march and the unsharp mask's taps reach across it
         String[] views = {"light=0.52,0.5,0.02", "light=0.52,0.5,0.02&varnish=0.6&eye=0.46,0.5,0.3",
@@ -69,17 +70,17 @@ class WebPageTilesTest {
         Relief[] reliefs = {Relief.DEFAULT, Relief.DEFAULT.withEye(new Relief.Eye(0.46, 0.5, 0.3)), Relief.DEFAULT};
         List<java.util.Map<String, Object>> steps = new java.util.ArrayList<>();
         for (String v : views) {
-            // zoom 7.9: the 1000-pixel view shows 1000 texels, one pixel each, about the canvas centre (the seam, 3950)
-            steps.add(Chromium.step("hash", "hash", v + "&zoom=7.9"));
+            // zoom 10: the 1000-pixel view shows 1000 texels, one pixel each, about the canvas centre (the seam, 5000)
+            steps.add(Chromium.step("hash", "hash", v + "&zoom=10"));
             steps.add(Chromium.step("pixels"));
         }
         steps.add(Chromium.step("evaluate", "expression", "window.treps.tiles()"));
         Chromium.Page p = Chromium.open(page.resolve("index.html").toUri().toString(), VIEW, H, steps, List.of(), dir);
         assertThat(p.errors()).isEmpty();
-        // the whole canvas in 1000 pixels wants the level at factor 4 (1975 texels, one tile); one pixel a texel, the
-        // full level's two tiles either side of the seam, and neither of the others
+        // the whole canvas in 1000 pixels wants the level at factor 8 (1250 texels, one tile; the 313-texel overview is
+        // too coarse); one pixel a texel, the full level's two tiles either side of the seam, and none of the others
         @SuppressWarnings("unchecked") java.util.Map<String, Object> tiles = (java.util.Map<String, Object>) p.result(2 * views.length).get("value");
-        assertThat((List<Object>) tiles.get("loaded")).as("the tile scripts loaded, in order").containsExactly("f4-0-0", "f1-0-1", "f1-0-2");
+        assertThat((List<Object>) tiles.get("loaded")).as("the tile scripts loaded, in order").containsExactly("f8-0-0", "f1-0-2", "f1-0-3");
         for (int i = 0; i < views.length; i++) {
             RgbaImage expected = crop(ReferenceRenderer.render(colour, normals, heights, DEPTH, reliefs[i], Shading.PHONG, lightings[i]),
                     W / 2 - VIEW / 2, W / 2 + VIEW / 2);
