@@ -3,7 +3,7 @@
 # exports them with treps web (timed), weighs the folder, and measures it in headless Chromium (scripts/web-large.cjs:
 # first frame from the overview, the tiles a view fetches, the texture budget). Software WebGL (SwiftShader) here.
 # Usage: scripts/web-large.sh [SIDE [--reuse]]   (default 16384; --reuse measures the page exported last time again;
-# a 16k export wants some 12 GB of heap: TREPS_HEAP=12g)
+# a 16k export wants a 12-14 GB heap: TREPS_HEAP, 14g by default here)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 side="${1:-16384}"
@@ -16,7 +16,7 @@ if [ ! -f "$out/in/side" ] || [ "$(cat "$out/in/side")" != "$side" ]; then
 fi
 if [ "${2:-}" != "--reuse" ] || [ ! -f "$out/page/.treps-web" ]; then
   rm -rf "$out/page"
-  /usr/bin/time -f "treps web: %e s, %M KB peak" ./treps web --colour "$out/in/colour.png" --normal "$out/in/normal.png" \
+  TREPS_HEAP="${TREPS_HEAP:-14g}" /usr/bin/time -f "treps web: %e s, %M KB peak" ./treps web --colour "$out/in/colour.png" --normal "$out/in/normal.png" \
     --height "$out/in/height.png" --shader blinn-phong --out "$out/page"
 fi
 echo "folder: $(du -sb "$out/page" | cut -f1) bytes in $(find "$out/page" -type f | wc -l) files;" \
