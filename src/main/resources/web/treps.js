@@ -239,7 +239,10 @@
   // Each tile's maps are a script of their own, added by a <script> element when the view first needs them (a page
   // from file:// may run a script, not fetch one); at most RESIDENT_TILES tiles keep their textures, the least
   // recently drawn going first, so a 16k painting needs a few tiles' textures (some 32 MB each), not its 4 GB.
+  // ?tiles=N (1 to 64) sets the budget, for a host page that knows its devices: fewer on phones, more on big GPUs
   var RESIDENT_TILES = 16, LOADING_AT_ONCE = 2;
+  var budgetQuery = /(^|[?&])tiles=(\d+)(&|$)/.exec(location.search.slice(1));
+  if (budgetQuery) RESIDENT_TILES = Math.max(1, Math.min(64, Number(budgetQuery[2])));
   var overview = null, levels = null, tileById = {}, arrivals = {}, wanted = [], loading = 0, useClock = 0, tileScripts = 0;
   var tileLog = [];   // the tile scripts loaded, in order (window.treps.tiles())
 
@@ -292,7 +295,10 @@
     function dist(t) { return Math.hypot((t.inner[0] + t.inner[2]) / 2 - mx, (t.inner[1] + t.inner[3]) / 2 - my); }
     wanted = missing.filter(function (t) { return !t.loading; }).sort(function (a, b) { return dist(a) - dist(b); });
     pump();
-    if (!missing.length) return { parts: visible.map(function (t) { return t.part; }), complete: true };
+    if (!missing.length) {
+      evict();   // the coarser tiles drawn while these loaded may go now
+      return { parts: visible.map(function (t) { return t.part; }), complete: true };
+    }
     var drawn = [overview];
     levels.slice().reverse().forEach(function (l) {
       if (l.width > need.width) return;

@@ -21,7 +21,8 @@ import org.treps.web.WebScene;
  * WebPageTilesTest's) opens progressively: the first frame draws from
  * the 512 overview before any tile script arrives; the whole canvas in a 512-pixel view needs no tile at all; a
  * closer zoom fetches the one tile of the level at factor 2; one pixel a texel across a corner of four tiles
- * fetches those four of the full level's nine and no other, and matches the CPU reference of the whole canvas. The
+ * fetches those four of the full level's nine and no other, and matches the CPU reference of the whole canvas; with
+ * a budget of four tiles the level-2 tile is then given back. The
  * true 16k x 16k case was run by hand (docs/performance.md, Web page): the same code, more tiles.
  */
 class WebPageLargeTest {
@@ -73,7 +74,8 @@ class WebPageLargeTest {
         // corner of four tiles; pan is the view centre's offset from the canvas centre in canvas units
         double corner = 2731.0 / S - 0.5;
         String light = "light=0.7,0.6,0.3";
-        Chromium.Page p = Chromium.open(page.resolve("index.html").toUri().toString(), VIEW, VIEW, List.of(
+        // a budget of four tiles (?tiles=4): the corner's four push out the level-2 tile drawn before them
+        Chromium.Page p = Chromium.open(page.resolve("index.html").toUri() + "?tiles=4", VIEW, VIEW, List.of(
                 Chromium.step("evaluate", "expression", "({first: document.getElementById('treps').dataset.firstLevel,"
                         + " scripts: document.getElementById('treps').dataset.firstFrameTileScripts})"),
                 Chromium.step("evaluate", "expression", "window.treps.tiles()"),
@@ -88,6 +90,8 @@ class WebPageLargeTest {
         assertThat(loaded(p, 3)).as("zoom 2.5: the level at factor 2, one tile").containsExactly("f2-0-0");
         assertThat(loaded(p, 6).subList(1, loaded(p, 6).size())).as("one pixel a texel at the corner: four of the nine full tiles")
                 .containsExactlyInAnyOrder("f1-1-1", "f1-1-2", "f1-2-1", "f1-2-2");
+        @SuppressWarnings("unchecked") List<Object> resident = (List<Object>) ((Map<String, Object>) p.result(6).get("value")).get("resident");
+        assertThat(resident).as("the tiles with textures, within the budget of 4").containsExactlyInAnyOrder("f1-1-1", "f1-1-2", "f1-2-1", "f1-2-2");
         RgbaImage whole = ReferenceRenderer.render(colour, normals, Shading.BLINN_PHONG,
                 Lighting.defaults().withLight(Light.white(0.7, 0.6, 0.3)));
         int x0 = 2731 - VIEW / 2, y0 = 2731 - VIEW / 2;
