@@ -80,7 +80,10 @@ class WebPageTilesTest {
         // the whole canvas in 1000 pixels wants the level at factor 8 (1250 texels, one tile; the 313-texel overview is
         // too coarse); one pixel a texel, the full level's two tiles either side of the seam, and none of the others
         @SuppressWarnings("unchecked") java.util.Map<String, Object> tiles = (java.util.Map<String, Object>) p.result(2 * views.length).get("value");
-        assertThat((List<Object>) tiles.get("loaded")).as("the tile scripts loaded, in order").containsExactly("f8-0-0", "f1-0-2", "f1-0-3");
+        List<Object> loaded = (List<Object>) tiles.get("loaded");
+        assertThat(loaded).as("the tile scripts loaded").hasSize(3).first().isEqualTo("f8-0-0");
+        // the two load at once, so either may arrive first
+        assertThat(loaded.subList(1, 3)).as("the tile scripts the zoom loaded").containsExactlyInAnyOrder("f1-0-2", "f1-0-3");
         for (int i = 0; i < views.length; i++) {
             RgbaImage expected = crop(ReferenceRenderer.render(colour, normals, heights, DEPTH, reliefs[i], Shading.PHONG, lightings[i]),
                     W / 2 - VIEW / 2, W / 2 + VIEW / 2);
