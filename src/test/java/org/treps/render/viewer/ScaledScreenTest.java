@@ -26,6 +26,11 @@ import org.treps.render.Shading;
 /** An off-screen viewer's real Java 3D frames drawn smaller and shown scaled in a window under Xvfb. */
 class ScaledScreenTest {
     private static final int W = 640, H = 360;
+    /**
+     * The frame as shown at 0.7 of the window scores at least this against a full-size one on the noise painting:
+     * measured 0.9776; the same small frame stretched without sharpening scores 0.9684, nearest-neighbour 0.8783.
+     */
+    private static final double BOUND_AT_0_7 = 0.97;
     private CanvasViewer viewer;
     private ScaledScreen screen;
     private Frame frame;
@@ -134,6 +139,42 @@ class ScaledScreenTest {
         assertThat(screen.scale()).isEqualTo(RenderScale.MIN);
     }
 
+    /** A head that moves a little after every frame shown, as a tracker's events come: frames on demand, one after another. */
+    private static final class MovingHead implements ViewerOffset.Notifying {
+        private volatile Runnable changed = () -> {};
+        private volatile double x;
+        volatile boolean moving = true;
+
+        @Override public ViewerOffset current() { return new ViewerOffset(x, 0.1, 1.5); }
+
+        @Override public void whenChanged(Runnable c) { changed = c; }
+
+        void frameShown() {
+            if (!moving) return;
+            x = x > 0.5 ? -0.5 : x + 0.01;
+            changed.run();
+        }
+    }
+
+    @Test void framesDrawnOnDemandFollowTheirOwnScaleAndFreeRunningOnesTheirs() throws Exception {
+        viewer = viewer();
+        viewer.setLightSweep(LightSweep.ellipse(Light.white(0.3, 0.3, 0.6), 4));
+        // neither can keep its rate: each goes to its own least scale, the sweep's 0.4, the head's 0.6
+        show(ScaledScreen.auto(viewer, new RenderScale(10_000), new RenderScale(10_000, 0.6)));
+        await(() -> screen.scale() == RenderScale.MIN, "the free-running scale's least while the light sweeps");
+        MovingHead head = new MovingHead();
+        screen.onFrameShown((begun, shown, scale) -> head.frameShown());
+        viewer.setLightSweep(null);
+        viewer.setViewerOffsetSource(head, new HeadCoupling(20, true));
+        assertThat(viewer.freeRuns()).isFalse();
+        await(() -> Math.abs(screen.scale() - 0.6) < 1e-9, "the on-demand scale's least while the head moves");
+        long moving = screen.framesShown();
+        await(() -> screen.framesShown() > moving + 2 * RenderScale.WINDOW, "more frames of the moving head");
+        assertThat(screen.scale()).isCloseTo(0.6, within(1e-9));
+        head.moving = false;
+        await(() -> screen.scale() == 1.0, "a full-size frame once the head rests");
+    }
+
     @Test void theTrueWindowsEyeUsesTheWindowsAspectWhateverTheBuffer() throws Exception {
         viewer = viewer();
         viewer.setViewerOffsetSource(() -> new ViewerOffset(0, 0.5, 1.5), new HeadCoupling(20, true));
@@ -154,6 +195,70 @@ class ScaledScreenTest {
         ScaledScreen.Quality q = screen.quality().get(20, TimeUnit.SECONDS);
         assertThat(q.scale()).isEqualTo(0.4);
         assertThat(q.ssim()).isLessThan(0.999).isGreaterThan(0.3);
+    }
+
+    /** A 256x144 painting of seeded noise, bilinearly magnified on screen: detail at every scale, like brushwork. */
+    private static CanvasViewer noiseViewer() {
+        int w = 256, h = 144;
+        java.util.Random r = new java.util.Random(21);
+        int[] argb = new int[w * h];
+        for (int i = 0; i < argb.length; i++) argb[i] = 0xff000000 | r.nextInt(1 << 24);
+        return Viewers.create(Shading.PHONG, Canvases.offScreen(W, H), new RgbaImage(w, h, argb), NormalMap.flat(w, h), Lighting.defaults());
+    }
+
+    private static BufferedImage stretched(BufferedImage small, Object interpolation) {
+        BufferedImage up = new BufferedImage(W, H, BufferedImage.TYPE_INT_RGB);
+        java.awt.Graphics2D g = up.createGraphics();
+        g.setRenderingHint(java.awt.RenderingHints.KEY_INTERPOLATION, interpolation);
+        g.drawImage(small, 0, 0, W, H, null);
+        g.dispose();
+        return up;
+    }
+
+    private static BufferedImage copy(BufferedImage image) {
+        BufferedImage c = new BufferedImage(image.getWidth(), image.getHeight(), BufferedImage.TYPE_INT_RGB);
+        c.setRGB(0, 0, image.getWidth(), image.getHeight(), image.getRGB(0, 0, image.getWidth(), image.getHeight(), null, 0, image.getWidth()), 0, image.getWidth());
+        return c;
+    }
+
+    @Test void aReducedFrameAsShownKeepsMoreOfTheFullFrameThanAPlainStretch() throws Exception {
+        viewer = noiseViewer();
+        show(ScaledScreen.fixed(viewer, 0.7));
+        await(() -> screen.framesShown() >= 1, "the first reduced frame");
+        BufferedImage onScreen = reducedFrameOnScreen();
+        double shown = screen.quality().get(20, TimeUnit.SECONDS).ssim();
+        screen.close();
+        // the same view drawn by hand at the same two sizes, stretched the plain ways
+        Canvases.resizeOffScreen(viewer.canvas(), (int) Math.round(W * 0.7), (int) Math.round(H * 0.7));
+        BufferedImage small = copy(viewer.renderCurrentView());
+        Canvases.resizeOffScreen(viewer.canvas(), W, H);
+        BufferedImage full = copy(viewer.renderCurrentView());
+        double nearest = org.treps.render.Ssim.of(stretched(small, java.awt.RenderingHints.VALUE_INTERPOLATION_NEAREST_NEIGHBOR), full);
+        double bilinear = org.treps.render.Ssim.of(stretched(small, java.awt.RenderingHints.VALUE_INTERPOLATION_BILINEAR), full);
+        assertThat(bilinear).as("a bilinear stretch against nearest").isGreaterThan(nearest + 0.02);
+        assertThat(shown).as("the frame as shown (sharpened, stretched) against a plain bilinear stretch %.4f, nearest %.4f", bilinear, nearest)
+                .isGreaterThan(bilinear + 0.005).isGreaterThanOrEqualTo(BOUND_AT_0_7);
+        assertThat(nearest).isLessThan(BOUND_AT_0_7);
+        assertThat(bilinear).as("the bound is one a plain bilinear stretch fails").isLessThan(BOUND_AT_0_7);
+        // and what the check scores is what the X server shows: the sharpened frame, stretched (measured 0.9999; the plain stretch 0.978)
+        BufferedImage sharpened = org.treps.render.Sharpen.of(small, new BufferedImage(small.getWidth(), small.getHeight(), BufferedImage.TYPE_INT_RGB));
+        double likeSharpened = org.treps.render.Ssim.of(onScreen, stretched(sharpened, java.awt.RenderingHints.VALUE_INTERPOLATION_BILINEAR));
+        double likePlain = org.treps.render.Ssim.of(onScreen, stretched(small, java.awt.RenderingHints.VALUE_INTERPOLATION_BILINEAR));
+        assertThat(likeSharpened).as("the screen against the sharpened stretch (the plain one: %.4f)", likePlain).isGreaterThan(0.99).isGreaterThan(likePlain);
+    }
+
+    /** A screenshot of the window while it shows a reduced frame (before the rest's full-size one; one more is asked for if that came). */
+    private BufferedImage reducedFrameOnScreen() throws Exception {
+        for (int attempt = 0; attempt < 5; attempt++) {
+            long before = screen.framesShown();
+            if (screen.scale() < 1) {
+                BufferedImage shot = screenshot();
+                if (screen.framesShown() == before && screen.scale() < 1) return shot;
+            }
+            viewer.setLighting(viewer.userLighting());   // the same view, one more (reduced) frame of it
+            await(() -> screen.framesShown() > before, "one more frame");
+        }
+        throw new AssertionError("no screenshot of a reduced frame in five tries");
     }
 
     @Test void aKioskWindowTakesTheMouseOnTheScaledSurfaceAndStopsTheDrawingBeforeTheViewerCloses() throws Exception {
