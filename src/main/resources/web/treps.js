@@ -125,10 +125,6 @@
     fail('this browser gives no WebGL 2, which the lit relief needs');
     return;
   }
-  var maxTexture = gl.getParameter(gl.MAX_TEXTURE_SIZE);
-  // a map longer than the browser's textures is shrunk by a whole factor, as the OSMesa host does (tiles are at most
-  // 8192 a side, WebMaps; most browsers take that)
-  function shrinkFor(w, h) { return Math.max(1, Math.ceil(Math.max(w, h) / maxTexture)); }
 
   function compile(type, source, name) {
     var s = gl.createShader(type);
@@ -198,11 +194,10 @@
     return new Blob([bytes], { type: 'image/png' });
   }
 
-  // decoded with premultiplication and colour conversion off: the heights in alpha and the normals arrive as written
-  function loadTexture(maps, name, unit, into, w, h) {
-    var options = { premultiplyAlpha: 'none', colorSpaceConversion: 'none' }, fit = shrinkFor(w, h);
-    if (fit > 1) { options.resizeWidth = Math.floor(w / fit); options.resizeHeight = Math.floor(h / fit); options.resizeQuality = 'medium'; }
-    return createImageBitmap(base64Blob(maps[name]), options).then(function (bitmap) {
+  // Decoded with premultiplication and colour conversion off: the heights in alpha and the normals arrive as written.
+  // Every map is at most 2048 a side (a small canvas's, the overview's, a tile's: WebPyramid), which WebGL 2 promises.
+  function loadTexture(maps, name, unit, into) {
+    return createImageBitmap(base64Blob(maps[name]), { premultiplyAlpha: 'none', colorSpaceConversion: 'none' }).then(function (bitmap) {
       var t = gl.createTexture();
       gl.activeTexture(gl.TEXTURE0 + unit);
       gl.bindTexture(gl.TEXTURE_2D, t);
@@ -220,23 +215,145 @@
   // One part's textures; x, y, width, height: its extent in canvas texels, inner: the texels it draws
   function loadPart(maps, x, y, width, height, inner) {
     var part = { x: x, y: y, width: width, height: height, inner: inner, textures: {} };
-    var loads = [loadTexture(maps, 'colour', 0, part.textures, width, height), loadTexture(maps, 'normal', 1, part.textures, width, height)];
-    if (RELIEF) loads.push(loadTexture(maps, 'horizonLow', 2, part.textures, width, height), loadTexture(maps, 'horizonHigh', 3, part.textures, width, height));
+    var loads = [loadTexture(maps, 'colour', 0, part.textures), loadTexture(maps, 'normal', 1, part.textures)];
+    if (RELIEF) loads.push(loadTexture(maps, 'horizonLow', 2, part.textures), loadTexture(maps, 'horizonHigh', 3, part.textures));
     return Promise.all(loads).then(function () { return part; });
   }
 
-  // One set of maps (the preview's, the full ones or their tiles), swapped in whole once every texture is on the GPU.
+  // One set of maps (the overview, or a small canvas's whole maps), swapped in once every texture is on the GPU.
   function loadLevel(maps, name) {
-    var loads = maps.tiles ? maps.tiles.map(function (t) { return loadPart(t.maps, t.x, t.y, t.width, t.height, t.inner); })
-                           : [loadPart(maps, 0, 0, W, H, [0, 0, W, H])];
-    return Promise.all(loads).then(function (next) {
-      parts.forEach(function (part) {
-        Object.keys(part.textures).forEach(function (k) { gl.deleteTexture(part.textures[k].texture); });
-      });
-      parts = next;
+    return loadPart(maps, 0, 0, W, H, [0, 0, W, H]).then(function (part) {
+      parts.forEach(freePart);
+      parts = [part];
+      if (name === 'preview') overview = part;
       level = name;
       canvas.dataset.level = name;
     });
+  }
+
+  function freePart(part) {
+    Object.keys(part.textures).forEach(function (k) { gl.deleteTexture(part.textures[k].texture); });
+  }
+
+  // ---- a large canvas: the overview, then the tiles of the level of detail the view needs (maps.js lists them; WebPyramid) ----
+  // Each tile's maps are a script of their own, added by a <script> element when the view first needs them (a page
+  // from file:// may run a script, not fetch one); at most RESIDENT_TILES tiles keep their textures, the least
+  // recently drawn going first, so a 16k painting needs a few tiles' textures (some 32 MB each), not its 4 GB.
+  // ?tiles=N (1 to 64) sets the budget, for a host page that knows its devices: fewer on phones, more on big GPUs
+  var RESIDENT_TILES = 16, LOADING_AT_ONCE = 2;
+  var budgetQuery = /(^|[?&])tiles=(\d+)(&|$)/.exec(location.search.slice(1));
+  if (budgetQuery) RESIDENT_TILES = Math.max(1, Math.min(64, Number(budgetQuery[2])));
+  var overview = null, levels = null, tileById = {}, arrivals = {}, wanted = [], loading = 0, useClock = 0, tileScripts = 0;
+  var tileLog = [];   // the tile scripts loaded, in order (window.treps.tiles())
+
+  function indexLevels(index) {
+    levels = index.levels.map(function (l) {
+      var kx = W / l.width, ky = H / l.height;   // level texels to canvas texels (the last level texel may hold a part block)
+      var level = { factor: l.factor, width: l.width, height: l.height, tiles: [] };
+      l.tiles.forEach(function (t) {
+        var tile = { id: t.id, src: t.src, level: level, part: null, loading: false, used: 0,
+                     x: t.x * kx, y: t.y * ky, width: t.width * kx, height: t.height * ky,
+                     inner: [t.inner[0] * kx, t.inner[1] * ky, t.inner[2] * kx, t.inner[3] * ky] };
+        level.tiles.push(tile);
+        tileById[t.id] = tile;
+      });
+      return level;
+    });
+  }
+
+  // tile scripts call this with their maps
+  window.trepsTile = function (id, maps) { arrivals[id] = maps; };
+
+  // the coarsest level whose texels are no larger than the pixels they land on; null where the overview's are not
+  function neededLevel(g) {
+    if (g.pixelsPerTexel * W / overview.textures.colour.width <= 1 + 1e-9) return null;
+    var best = levels[0];
+    levels.forEach(function (l) { if (g.pixelsPerTexel * W / l.width <= 1 + 1e-9 && l.width < best.width) best = l; });
+    return best;
+  }
+
+  // the canvas texels in view: [x0, y0, x1, y1]
+  function viewTexels(g) {
+    var cx = 0.5 + state.pan[0], cy = 0.5 + state.pan[1];
+    return [(cx - 0.5 / g.sx) * W, (cy - 0.5 / g.sy) * H, (cx + 0.5 / g.sx) * W, (cy + 0.5 / g.sy) * H];
+  }
+
+  function inView(tile, v) {
+    return tile.inner[0] < v[2] && tile.inner[2] > v[0] && tile.inner[1] < v[3] && tile.inner[3] > v[1];
+  }
+
+  // What a frame of a large canvas draws: the needed level's tiles in view once all are there; until then the
+  // overview under whatever tiles in view are already there, coarse to fine. Asks for the missing ones, nearest first.
+  function tiledParts(g) {
+    var need = neededLevel(g);
+    if (!need) { wanted = []; return { parts: [overview], complete: true }; }
+    var v = viewTexels(g), visible = need.tiles.filter(function (t) { return inView(t, v); });
+    var clock = ++useClock;
+    visible.forEach(function (t) { t.used = clock; });
+    var missing = visible.filter(function (t) { return !t.part; });
+    var mx = (v[0] + v[2]) / 2, my = (v[1] + v[3]) / 2;
+    function dist(t) { return Math.hypot((t.inner[0] + t.inner[2]) / 2 - mx, (t.inner[1] + t.inner[3]) / 2 - my); }
+    wanted = missing.filter(function (t) { return !t.loading; }).sort(function (a, b) { return dist(a) - dist(b); });
+    pump();
+    if (!missing.length) {
+      evict();   // the coarser tiles drawn while these loaded may go now
+      return { parts: visible.map(function (t) { return t.part; }), complete: true };
+    }
+    var drawn = [overview];
+    levels.slice().reverse().forEach(function (l) {
+      if (l.width > need.width) return;
+      l.tiles.forEach(function (t) { if (t.part && inView(t, v)) { t.used = clock; drawn.push(t.part); } });
+    });
+    return { parts: drawn, complete: false };
+  }
+
+  function pump() {
+    while (loading < LOADING_AT_ONCE && wanted.length) {
+      var t = wanted.shift();
+      if (t.part || t.loading) continue;
+      loadTile(t);
+    }
+  }
+
+  function loadTile(tile) {
+    tile.loading = true;
+    loading++;
+    var s = document.createElement('script');
+    s.src = tile.src;
+    s.onload = function () {
+      var maps = arrivals[tile.id];
+      delete arrivals[tile.id];
+      s.remove();
+      tileScripts++;
+      tileLog.push(tile.id);
+      canvas.dataset.tileScripts = String(tileScripts);
+      if (!maps) { loading--; fail(tile.src + ' did not hold tile ' + tile.id); return; }
+      loadPart(maps, tile.x, tile.y, tile.width, tile.height, tile.inner).then(function (part) {
+        tile.part = part;
+        tile.loading = false;
+        loading--;
+        evict();
+        changed();
+        pump();
+      }).catch(function (e) { loading--; fail('cannot load ' + tile.src + ': ' + e.message); });
+    };
+    s.onerror = function () { loading--; s.remove(); fail(tile.src + ' is missing or broken'); };
+    document.body.appendChild(s);
+  }
+
+  // past the budget, the tiles drawn longest ago give their textures back (never those of the frame just drawn)
+  function evict() {
+    var resident = Object.keys(tileById).map(function (id) { return tileById[id]; }).filter(function (t) { return t.part; });
+    if (resident.length <= RESIDENT_TILES) return;
+    resident.sort(function (a, b) { return a.used - b.used; });
+    for (var i = 0; i < resident.length - RESIDENT_TILES && resident[i].used < useClock; i++) {
+      freePart(resident[i].part);
+      resident[i].part = null;
+    }
+  }
+
+  function residentTiles() {
+    return Object.keys(tileById).filter(function (id) { return tileById[id].part; });
   }
 
   // maps.js is loaded after the first frame is up, by a script element: a page from file:// may run a script, not fetch one
@@ -383,9 +500,17 @@
     gl.clear(gl.COLOR_BUFFER_BIT);
     gl.useProgram(p.program);
     gl.bindVertexArray(vao);
+    var drawn = parts;
+    if (levels) {
+      var plan = tiledParts(g);
+      drawn = plan.parts;
+      level = plan.complete ? 'full' : 'preview';
+      canvas.dataset.level = level;
+      canvas.dataset.resident = String(residentTiles().length);
+    }
     // a tile draws only its inner texels: its margins are there for the taps around its edge texels
-    if (parts.length > 1) gl.enable(gl.SCISSOR_TEST);
-    parts.forEach(function (part) {
+    if (drawn.length > 1) gl.enable(gl.SCISSOR_TEST);
+    drawn.forEach(function (part) {
       Object.keys(part.textures).forEach(function (name) {
         var t = part.textures[name];
         // one pixel per texel: sample the texel itself (as the OSMesa host does at the texture's size), else bilinear;
@@ -396,7 +521,7 @@
         gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, filter);
         gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, filter);
       });
-      if (parts.length > 1) { var box = scissorBox(g, part); gl.scissor(box[0], box[1], box[2], box[3]); }
+      if (drawn.length > 1) { var box = scissorBox(g, part); gl.scissor(box[0], box[1], box[2], box[3]); }
       setUniforms(p.uniforms, g, part);
       gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
     });
@@ -406,6 +531,7 @@
     if (frames === 1) {
       canvas.dataset.firstFrameMs = String(Math.round(performance.now()));
       canvas.dataset.firstLevel = level;
+      canvas.dataset.firstFrameTileScripts = String(tileScripts);
     }
     if (level === 'full' && !canvas.dataset.fullFrameMs) canvas.dataset.fullFrameMs = String(Math.round(performance.now()));
     canvas.dataset.frames = String(frames);
@@ -549,13 +675,43 @@
   // the desktop tracker does without eyes; the eye then drives the parallax and the highlights, the canvas plane fixed
   // in the frame. Frames never leave the browser.
   var CAM = SCENE.camera, cameraButton = document.getElementById('camera');
-  var camera = { running: false, frames: 0, faces: 0, face: null, eyePixel: null, eye: null, stream: null, video: null };
+  var camera = { running: false, frames: 0, faces: 0, face: null, eyePixel: null, smoothedPixel: null, eye: null, stream: null, video: null, tracking: false, lostSince: -1 };
 
-  function eyeInWindow(face, fw, fh) {
-    var f = fw / 2 / Math.tan(CAM.fovDegrees * Math.PI / 360);
+  // The eye's frame pixel through the desktop's One Euro filter (track.OneEuroFilter, Casiez et al. 2012), with the
+  // kiosk's default parameters (CameraSettings: cutoff at rest, its rise per px/s of speed; the speed's own 1 Hz
+  // cutoff): a still head gives a still eye, a moving one little lag. Both axes share the cutoff, as on the desktop.
+  function oneEuro(minCutoffHz, beta, derivativeCutoffHz) {
+    var x, y, dx = 0, dy = 0, last = 0, primed = false;
+    function alpha(cutoff, dt) { return 1 / (1 + 1 / (2 * Math.PI * cutoff) / dt); }
+    return {
+      reset: function (p, t) { x = p[0]; y = p[1]; dx = dy = 0; last = t; primed = true; return [x, y]; },
+      filter: function (p, t) {
+        if (!primed) return this.reset(p, t);
+        var dt = t - last;
+        if (!(dt > 0)) return [x, y];
+        last = t;
+        var aD = alpha(derivativeCutoffHz, dt);
+        dx += aD * ((p[0] - x) / dt - dx);
+        dy += aD * ((p[1] - y) / dt - dy);
+        var a = alpha(minCutoffHz + beta * Math.hypot(dx, dy), dt);
+        x += a * (p[0] - x);
+        y += a * (p[1] - y);
+        return [x, y];
+      }
+    };
+  }
+  var eyeFilter = oneEuro(CAM.minCutoffHz, CAM.beta, CAM.derivativeCutoffHz);
+
+  // the eye in the face box, frame pixels (the kiosk's eye point without eye keypoints)
+  function eyePixelOf(face) {
     var box = { x: face.x + face.w / 2 - face.w * CAM.scaleFactor / 2, y: face.y + face.h / 2 - face.h * CAM.scaleFactor / 2,
                 w: face.w * CAM.scaleFactor, h: face.h * CAM.scaleFactor };
-    var ex = box.x + CAM.eyeX * box.w, ey = box.y + CAM.eyeY * box.h;
+    return [box.x + CAM.eyeX * box.w, box.y + CAM.eyeY * box.h];
+  }
+
+  // the eye at frame pixel (ex, ey), its distance from the face's width, before the window in canvas units
+  function eyeInWindow(ex, ey, face, fw, fh) {
+    var f = fw / 2 / Math.tan(CAM.fovDegrees * Math.PI / 360);
     var depth = f * CAM.faceBoxM / Math.max(1e-6, face.w) * CAM.distanceScale;
     // a camera's own (unmirrored) frame: its right is the visitor's left
     var pe = [CAM.cameraXM - (ex - fw / 2) * depth / f, CAM.cameraYM - (ey - fh / 2) * depth / f, CAM.cameraZM + depth];
@@ -565,7 +721,7 @@
     // window widths from the viewport's top-left to canvas units of the painting as drawn
     var g = layout(), pw = g.sx * r.width, ph = g.sy * r.height;
     var left = r.width / 2 - pw * (0.5 + state.pan[0]), top = r.height / 2 - ph * (0.5 + state.pan[1]);
-    return { pixel: [ex, ey], eye: [(win[0] * r.width - left) / pw, (win[1] * r.width - top) / ph * ASPECT, win[2] * r.width / pw] };
+    return { eye: [(win[0] * r.width - left) / pw, (win[1] * r.width - top) / ph * ASPECT, win[2] * r.width / pw] };
   }
 
   var grabber = document.createElement('canvas'), grab = grabber.getContext('2d', { willReadFrequently: true });
@@ -578,13 +734,21 @@
       grab.drawImage(v, 0, 0, fw, fh);
       var px = grab.getImageData(0, 0, fw, fh).data, gray = new Float32Array(fw * fh);
       for (var i = 0; i < gray.length; i++) gray[i] = 0.299 * px[4 * i] + 0.587 * px[4 * i + 1] + 0.114 * px[4 * i + 2];
-      var faces = window.TrepsFaces.detect(gray, fw, fh, fw / 8);
+      var faces = window.TrepsFaces.detect(gray, fw, fh, fw / 8), now = performance.now() / 1000;
       camera.frames++;
+      if (!faces.length && camera.tracking && camera.lostSince < 0) camera.lostSince = now;
       if (faces.length) {
-        var at = eyeInWindow(faces[0], fw, fh);
+        var raw = eyePixelOf(faces[0]);
+        // a face found again after a gap longer than a dropout starts the filter afresh, as the desktop's smoother does
+        var fresh = !camera.tracking || (camera.lostSince >= 0 && now - camera.lostSince > CAM.dropoutSeconds);
+        var smooth = fresh ? eyeFilter.reset(raw, now) : eyeFilter.filter(raw, now);
+        camera.tracking = true;
+        camera.lostSince = -1;
+        var at = eyeInWindow(smooth[0], smooth[1], faces[0], fw, fh);
         camera.faces++;
         camera.face = [faces[0].x, faces[0].y, faces[0].w, faces[0].h];
-        camera.eyePixel = at.pixel;
+        camera.eyePixel = raw;
+        camera.smoothedPixel = smooth;
         camera.eye = at.eye;
         state.eye = at.eye.map(function (c) { return +c.toFixed(4); });
         changed();
@@ -614,6 +778,7 @@
       v.srcObject = stream;
       camera.stream = stream;
       camera.running = true;
+      camera.tracking = false;
       cameraButton.textContent = 'Stop camera';
       say('camera on: the painting is a window for your eyes (frames stay in this browser)');
       return v.play().then(track);
@@ -629,9 +794,15 @@
   window.treps = {
     /** The view as the fragment writes it. */
     view: function () { return viewText(); },
-    /** The head tracking: whether it runs, frames seen, frames with a face, the last face box and eye (frame pixels, canvas units). */
+    /** The head tracking: whether it runs, frames seen, frames with a face, the last face box, its eye as found and smoothed (frame pixels) and the eye drawn (canvas units). */
     camera: function () {
-      return { running: camera.running, frames: camera.frames, faces: camera.faces, face: camera.face, eyePixel: camera.eyePixel, eye: camera.eye };
+      return { running: camera.running, frames: camera.frames, faces: camera.faces, face: camera.face, eyePixel: camera.eyePixel,
+               smoothedPixel: camera.smoothedPixel, eye: camera.eye };
+    },
+    /** A large canvas's tiles: the scripts loaded so far in order, those with textures now, the level the view needs (its factor; 0: the overview, or no tiles). */
+    tiles: function () {
+      var need = levels && overview ? neededLevel(layout()) : null;
+      return { loaded: tileLog.slice(), resident: residentTiles(), need: need ? need.factor : 0, budget: RESIDENT_TILES };
     },
     /** Draws now and returns the frame, RGBA rows top first, as base64. */
     pixels: function () {
@@ -662,7 +833,7 @@
   canvas.dataset.scriptMs = String(Math.round(performance.now()));
   var started = performance.now();
   applyView(location.hash);
-  // a large canvas shows its preview (a mip level of at most 512 texels a side) first, then the full maps
+  // a large canvas shows its overview (at most 512 texels a side) first, then the tiles its view needs; a small one its maps
   var first = PREVIEW ? loadLevel(PREVIEW.maps, 'preview').then(function () {
     ready = true;
     changed();
@@ -670,7 +841,10 @@
     return new Promise(function (resolve) { requestAnimationFrame(function () { setTimeout(resolve, 0); }); });
   }) : Promise.resolve();
   first.then(function () { return loadScript('maps.js'); })
-    .then(function () { return loadLevel(window.TREPS_MAPS, 'full'); })
+    .then(function () {
+      if (window.TREPS_MAPS.levels) { indexLevels(window.TREPS_MAPS); return null; }
+      return loadLevel(window.TREPS_MAPS, 'full');
+    })
     .then(function () {
       ready = true;
       canvas.dataset.loadMs = String(Math.round(performance.now() - started));

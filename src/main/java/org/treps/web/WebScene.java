@@ -27,9 +27,6 @@ import org.treps.render.Varnish;
  */
 public record WebScene(String title, RgbaImage colour, NormalMap normals, ReliefMaps relief,
                        Shading shading, Lighting lighting, Relief reliefSettings, boolean fullHorizons) {
-    /** The longest texture side every WebGL 2 browser takes (SwiftShader's limit, the lowest met): longer canvases are tiled (WebMaps). */
-    public static final int MAX_SIDE = 8192;
-
     public WebScene {
         if (!WebShaders.MODELS.contains(shading))
             throw new IllegalArgumentException("the web page draws phong, blinn-phong or cook-torrance, not " + shading.cliName());
@@ -46,21 +43,17 @@ public record WebScene(String title, RgbaImage colour, NormalMap normals, Relief
         this(title, colour, normals, relief, shading, lighting, reliefSettings, false);
     }
 
-    /** The longest side of the preview a large canvas shows first, while its full maps load. */
+    /** The longest side of the overview a large canvas shows first, while the tiles its view needs load (WebPyramid). */
     public static final int PREVIEW_SIDE = 512;
     /**
-     * Canvases longer than this get a preview. Below it the full maps come up about as soon (the sample's, 1024x768:
-     * 0.6-0.8 s), and a preview would add weight: the sample's, at 512x384, 2.9 MB to a 6.1 MB page.
+     * Canvases longer than this go as an overview and tiles (WebPyramid). Below it the full maps come up about as
+     * soon (the sample's, 1024x768: 0.6-0.8 s), and an overview would add weight: the sample's, at 512x384, 2.9 MB to
+     * a 6.1 MB page.
      */
     public static final int PREVIEW_ABOVE = 2048;
 
-    /**
-     * The preview: every map shrunk by the whole factor that brings the longest side within {@link #PREVIEW_SIDE}
-     * (the relief keeping its size in canvas widths); null when the canvas is no longer than {@link #PREVIEW_ABOVE}.
-     */
-    WebScene preview() {
-        if (Math.max(colour.width(), colour.height()) <= PREVIEW_ABOVE) return null;
-        int f = TextureFit.factor(colour.width(), colour.height(), PREVIEW_SIDE);
+    /** Every map shrunk by {@code f} (box filter, render.TextureFit), the relief keeping its size in canvas widths. */
+    WebScene shrunk(int f) {
         return new WebScene(title, TextureFit.shrink(colour, f), TextureFit.shrink(normals, f), relief == null ? null : relief.shrink(f),
                 shading, lighting, reliefSettings, fullHorizons);
     }
@@ -71,12 +64,18 @@ public record WebScene(String title, RgbaImage colour, NormalMap normals, Relief
      */
     public static final double FACE_BOX_M = 0.15;
 
-    /** The head-coupled window's numbers, the kiosk's defaults (model.CameraSettings): camera, eye in the face box, screen. */
+    /** The One Euro filter's cutoff of its speed estimate, Hz (track.OneEuroFilter's, the paper's 1 Hz). */
+    public static final double DERIVATIVE_CUTOFF_HZ = 1.0;
+    /** A gap without a face shorter than this is a detector dropout and the filter carries on (track.PoseSmoother's). */
+    public static final double DROPOUT_SECONDS = 0.2;
+
+    /** The head-coupled window's numbers, the kiosk's defaults (model.CameraSettings): camera, eye in the face box, screen, smoothing. */
     private static Map<String, Object> camera() {
         CameraSettings c = CameraSettings.defaults();
         return Json.object("fovDegrees", c.fovDegrees(), "eyeX", c.eyeX(), "eyeY", c.eyeY(), "scaleFactor", c.scaleFactor(),
                 "distanceScale", c.distanceScale(), "cameraXM", c.cameraXM(), "cameraYM", c.cameraYM(), "cameraZM", c.cameraZM(),
-                "screenWidthM", c.screenWidthM(), "faceBoxM", FACE_BOX_M);
+                "screenWidthM", c.screenWidthM(), "faceBoxM", FACE_BOX_M,
+                "minCutoffHz", c.minCutoffHz(), "beta", c.beta(), "derivativeCutoffHz", DERIVATIVE_CUTOFF_HZ, "dropoutSeconds", DROPOUT_SECONDS);
     }
 
     /** The scene as the page's script reads it (scene.js): everything but the maps. */

@@ -17,13 +17,14 @@ import org.treps.web.WebExport;
 import org.treps.web.WebScene;
 
 /**
- * A canvas longer than WebGL's 8192-texel textures goes as tiles at full resolution, each lit in its own space by
- * the shared shaders: zoomed to one pixel per texel over the seam, the page matches the CPU reference of the whole
- * canvas, and the seam's columns alone match it too (a seam would be too thin for the whole window's tolerance).
- * The painting is long and low (9000x48), so the test stays cheap.
+ * A large canvas goes as an overview and levels of detail cut into tiles (web.WebPyramid), each lit in its own space
+ * by the shared shaders: zoomed to one pixel per texel over a seam, the page fetches the two full-resolution tiles in
+ * view and no other, and matches the CPU reference of the whole canvas, the seam's columns alone too (a seam would be
+ * too thin for the whole window's tolerance). The painting is long and low (10000x48), so the test stays cheap, and
+ * longer than 8192 texels, which once made the page upscale its overview to WebGL's limit.
  */
 class WebPageTilesTest {
-    static final int W = 9000, H = 48, VIEW = 1000;
+    static final int W = 10000, H = 48, VIEW = 1000;
     static final double DEPTH = 8;
 
     @TempDir static Path dir;
@@ -57,8 +58,8 @@ class WebPageTilesTest {
     }
 
     @Test void aCanvasLongerThanATextureIsDrawnAsFullResolutionTilesThatMeetWithoutASeam() throws Exception {
-        assertThat(report.tiles()).as("9000 texels split in two").isEqualTo(2);
-        assertThat(Files.readString(page.resolve("maps.js"))).contains("\"tiles\"");
+        assertThat(report.tiles()).as("10000 texels cut in six, the middle seam at 5000").isEqualTo(6);
+        assertThat(Files.readString(page.resolve("maps.js"))).contains("\"levels\"", "tiles/f1-0-5.js");
         // a light low over the seam, a little to its right: positions, distances and shadows all cross it; the varnish's
         // blur, the parallax march and the unsharp mask's taps reach across it
         String[] views = {"light=0.52,0.5,0.02", "light=0.52,0.5,0.02&varnish=0.6&eye=0.46,0.5,0.3",
@@ -69,12 +70,20 @@ class WebPageTilesTest {
         Relief[] reliefs = {Relief.DEFAULT, Relief.DEFAULT.withEye(new Relief.Eye(0.46, 0.5, 0.3)), Relief.DEFAULT};
         List<java.util.Map<String, Object>> steps = new java.util.ArrayList<>();
         for (String v : views) {
-            // zoom 9: the 1000-pixel view shows 1000 texels, one pixel each, about the canvas centre (the seam, 4500)
-            steps.add(Chromium.step("hash", "hash", v + "&zoom=9"));
+            // zoom 10: the 1000-pixel view shows 1000 texels, one pixel each, about the canvas centre (the seam, 5000)
+            steps.add(Chromium.step("hash", "hash", v + "&zoom=10"));
             steps.add(Chromium.step("pixels"));
         }
+        steps.add(Chromium.step("evaluate", "expression", "window.treps.tiles()"));
         Chromium.Page p = Chromium.open(page.resolve("index.html").toUri().toString(), VIEW, H, steps, List.of(), dir);
         assertThat(p.errors()).isEmpty();
+        // the whole canvas in 1000 pixels wants the level at factor 8 (1250 texels, one tile; the 313-texel overview is
+        // too coarse); one pixel a texel, the full level's two tiles either side of the seam, and none of the others
+        @SuppressWarnings("unchecked") java.util.Map<String, Object> tiles = (java.util.Map<String, Object>) p.result(2 * views.length).get("value");
+        List<Object> loaded = (List<Object>) tiles.get("loaded");
+        assertThat(loaded).as("the tile scripts loaded").hasSize(3).first().isEqualTo("f8-0-0");
+        // the two load at once, so either may arrive first
+        assertThat(loaded.subList(1, 3)).as("the tile scripts the zoom loaded").containsExactlyInAnyOrder("f1-0-2", "f1-0-3");
         for (int i = 0; i < views.length; i++) {
             RgbaImage expected = crop(ReferenceRenderer.render(colour, normals, heights, DEPTH, reliefs[i], Shading.PHONG, lightings[i]),
                     W / 2 - VIEW / 2, W / 2 + VIEW / 2);
