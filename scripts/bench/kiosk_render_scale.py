@@ -108,6 +108,8 @@ def latency(seconds):
         float(total.group(1)), float(total.group(2)), rate.group(1) if rate else "-", q.group(1) if q else "-",
         q.group(2) if q else "-", load0, load1), flush=True)
     print("  " + (frames.group(0) if frames else "no frames line"), flush=True)
+    drawn = re.search(r"events taken by a frame's work.*", out)
+    print("  " + (drawn.group(0) if drawn else "no line on which frame drew each event"), flush=True)
     return float(total.group(1))
 
 

@@ -418,6 +418,16 @@ public abstract class CanvasViewer implements AutoCloseable {
     /** What the last frame of an off-screen canvas was drawn with (read back from GL); null before the first or on screen. */
     public DrawnFrame lastDrawnFrame() { return Canvases.lastDrawn(canvas); }
 
+    /**
+     * For an off-screen canvas: whether its last frame was drawn with every uniform this viewer sets now (the offset's
+     * eye, the lights: read back from GL), so a latency bench can tell the frame that showed a change from one that
+     * drew the state before it. False on screen or before the first frame.
+     */
+    public synchronized boolean lastFrameShowsCurrentState() {
+        DrawnFrame drawn = lastDrawnFrame();
+        return drawn != null && drawn.mismatch(uniformsNow()) == null;
+    }
+
     /** The uniforms this viewer sets for its current state, which a frame showing it was drawn with; none without a program. */
     protected List<org.treps.render.Uniforms.Value> uniformsNow() { return List.of(); }
 

@@ -57,7 +57,9 @@ import org.treps.ui.TrackedView;
  * <pre>xvfb-run -a -s "-screen 0 1920x1080x24" java -cp target/test-classes:target/classes:$(cat cp.txt) \
  *     org.treps.bench.track.EndToEndLatency [seconds [width height [replay [free-run|scaled]]]]</pre>
  * {@code scaled} shows an off-screen viewer's frames through the kiosk's {@link ScaledScreen} (--render-scale auto) in a
- * full-screen kiosk window (the size given is then the screen's); "rendered" is then when the frame was on screen.
+ * full-screen kiosk window (the size given is then the screen's); "rendered" is then when the frame was on screen: the
+ * frame whose own frame work took the event (it takes the latest one after it begins), when the uniforms GL drew it
+ * with (read back) are the ones that work set, else the first later frame drawn with them (both counted).
  */
 public final class EndToEndLatency {
     /** A Canvas3D that notes when each frame's rendering begins and when its swap ends. */
@@ -120,7 +122,10 @@ public final class EndToEndLatency {
         ScaledScreen screen = scaled ? ScaledScreen.auto(viewer) : null;
         List<long[]> frames = timed != null ? timed.swaps : java.util.Collections.synchronizedList(new ArrayList<>());   // {frame begins, on screen}
         // {frame begins, on screen, the scale in per mille}
-        if (screen != null) screen.onFrameShown((begun, shown, scale) -> frames.add(new long[] {begun, shown, Math.round(scale * 1000)}));
+        // ... and whether it was drawn with the state its own frame work set (GL's uniforms read back), so the frame that
+        // took an event is known to show it or to have drawn the state before
+        if (screen != null) screen.onFrameShown((begun, shown, scale) -> frames.add(new long[] {begun, shown, Math.round(scale * 1000),
+                viewer.lastFrameShowsCurrentState() ? 1 : 0}));
         EventQueue.invokeAndWait(() -> window.set(screen == null ? ViewerWindow.open(viewer, "latency", width, height)
                 : ViewerWindow.kiosk(viewer, screen, "latency", null, c -> {})));
         java.awt.Component canvas = screen != null ? screen.component() : timed;
@@ -149,7 +154,7 @@ public final class EndToEndLatency {
 
         List<Double> detect = new ArrayList<>(), late = new ArrayList<>(), toTaken = new ArrayList<>(), toSwap = new ArrayList<>();
         List<Double> toEvent = new ArrayList<>(), toRender = new ArrayList<>(), total = new ArrayList<>(), totalNext = new ArrayList<>();
-        int events = 0, superseded = 0;
+        int events = 0, superseded = 0, shownByItsFrame = 0, shownLater = 0, notInAFrame = 0;
         for (Map.Entry<Integer, Long> h : heard.entrySet()) {
             Long c = captured.get(h.getKey()), t = taken.get(h.getKey());
             if (c == null || h.getValue() > checkedAt) continue;
@@ -159,7 +164,21 @@ public final class EndToEndLatency {
             late.add((c - due.get(h.getKey())) / 1e6);
             if (t == null) { superseded++; continue; }
             int i = 0;
-            while (i < swaps.size() && swaps.get(i)[0] <= t) i++;
+            if (screen != null) {
+                // a scaled frame takes the latest event inside its own frame work (after it began): the frame that took
+                // it shows it when GL drew what that work set; otherwise the first later frame that drew the state
+                while (i < swaps.size() && swaps.get(i)[1] < t) i++;
+                if (i < swaps.size() && swaps.get(i)[0] <= t) {
+                    if (swaps.get(i)[3] == 1) shownByItsFrame++;
+                    else {
+                        shownLater++;
+                        i++;
+                        while (i < swaps.size() && swaps.get(i)[3] == 0) i++;
+                    }
+                } else notInAFrame++;
+            } else {
+                while (i < swaps.size() && swaps.get(i)[0] <= t) i++;
+            }
             if (i + 1 >= swaps.size()) continue;   // taken after the last frame we saw
             toTaken.add((t - h.getValue()) / 1e6);
             toSwap.add((swaps.get(i)[1] - t) / 1e6);
@@ -183,6 +202,8 @@ public final class EndToEndLatency {
                     median(v.stream().mapToDouble(Double::doubleValue).toArray()))));
             System.out.println(b);
             System.out.printf(Locale.ROOT, "quality while the visitor moves: scale %.2f, SSIM %.4f against a full-size frame%n", quality.scale(), quality.ssim());
+            System.out.printf(Locale.ROOT, "events taken by a frame's work: %d drawn by that frame (GL's uniforms read back), %d only by a later one; %d taken outside a frame%n",
+                    shownByItsFrame, shownLater, notInAFrame);
         }
         System.out.println("| stage | median ms | 95th percentile ms | max ms |");
         System.out.println("|---|---|---|---|");
