@@ -148,28 +148,25 @@ final class CameraCalibrationDialog extends JDialog {
     }
 
     void addCamera() {
-        try {
-            rig.add();
-        } catch (org.treps.model.BadInputException e) {
-            stats.setText(e.getMessage());
-            return;
-        }
-        stopTracker();
-        refreshCameraChoice();
-        form.show(rig.selectedSettings());
-        stats.setText("Camera " + rig.selected() + " added: set its index and measure its pose");
+        if (changeRig(rig::add)) stats.setText("Camera " + rig.selected() + " added: set its index and measure its pose");
     }
 
     void removeCamera() {
+        if (changeRig(rig::removeSelected)) stats.setText("Camera " + rig.selected() + " selected");
+    }
+
+    /** Adds or removes a camera: the tracker of the old selection stops; a refusal is shown and changes nothing. */
+    private boolean changeRig(Runnable change) {
         try {
-            rig.removeSelected();
+            change.run();
         } catch (org.treps.model.BadInputException e) {
             stats.setText(e.getMessage());
-            return;
+            return false;
         }
         stopTracker();
         refreshCameraChoice();
         form.show(rig.selectedSettings());
+        return true;
     }
 
     private void refreshCameraChoice() {
