@@ -8,6 +8,8 @@
 //   OCCLUSION  horizon-based ambient occlusion on the ambient term
 //   PARALLAX   parallax occlusion mapping for the eye at eyePos (the canvas plane stays put in the frame)
 // With any of them the normal texture carries the height (0..1) in alpha and the surface point is raised by it.
+// LINEAR_LIGHT shades in linear light (a capture's albedo, docs/rendering.md "Linear light"): the colour texel is
+// decoded from sRGB, lit, and the sum encoded back to sRGB; without it the stored colour is lit as it is.
 // VARNISH compiles the clear coat in, and modes.glsl lists the inspection modes' switches. Every switch is a define,
 // never a uniform flag: llvmpipe runs both sides of a branch, so a feature switched off by uniform still costs its
 // full price on every fragment. A host compiles one program per combination it meets (render.ShaderVariant).
@@ -139,6 +141,17 @@ float varnishLobe(vec3 n, vec3 l, vec3 v) {
 }
 #endif
 
+#ifdef LINEAR_LIGHT
+// the sRGB transfer curve (IEC 61966-2-1) both ways, per channel; render.reference.PixelShader has the same
+vec3 srgbToLinear(vec3 c) {
+    return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+}
+
+vec3 linearToSrgb(vec3 c) {
+    return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+#endif
+
 // the seed's bounding-sphere falloff: full strength at the light, nothing beyond the radius
 float attenuation(float d) {
     return attenuationRadius > 0.0 ? clamp(1.0 - d / attenuationRadius, 0.0, 1.0) : 1.0;
@@ -155,7 +168,11 @@ void main() {
 #ifdef MODE_NORMALS
     gl_FragColor = vec4((n + 1.0) * 0.5, 1.0);   // the normal map as colour, (n+1)/2, green up
 #else
-    vec3 base = modeAlbedo(texture2D(colourMap, uv).rgb);
+    vec3 texel = texture2D(colourMap, uv).rgb;
+#ifdef LINEAR_LIGHT
+    texel = srgbToLinear(texel);
+#endif
+    vec3 base = modeAlbedo(texel);
     vec3 p = vec3(uv.s, (1.0 - uv.t) * aspect, 0.0);
 #ifdef HEIGHT
     p.z = normalTexel.a * depth;
@@ -197,6 +214,10 @@ void main() {
 #endif
         sum += lit * lightColour[i] * light;
     }
+#ifdef LINEAR_LIGHT
+    gl_FragColor = vec4(linearToSrgb(clamp(sum, 0.0, 1.0)), 1.0);
+#else
     gl_FragColor = vec4(clamp(sum, 0.0, 1.0), 1.0);
+#endif
 #endif
 }

@@ -30,7 +30,8 @@ public final class PaintingSurfaces {
             org.treps.compose.Surface built = SurfaceBuilder.build(p, chain, BuildOptions.defaults().withProgress(progress).withColour(colour));
             // a capture's relief stands its measured depth, not the chain's NormalMap strength
             Double depth = p.measured() != null ? p.measured().depthPixels() : ReliefDepth.of(chain);
-            return new Surface(colour != null ? built.colour() : p.colour(), built.normalMap(), built.heightMap(), depth, InputFiles.of(p));
+            return new Surface(colour != null ? built.colour() : p.colour(), built.normalMap(), built.heightMap(), depth, InputFiles.of(p),
+                    p.measured() != null);
         }
     }
 
@@ -45,8 +46,13 @@ public final class PaintingSurfaces {
      * What the renderers light. {@code heights} may be null (maps read without --height); {@code chainDepth} is the
      * chain's NormalMap strength, null when the maps were read from files.
      * @param inputs the files it was read from, which no output may replace
+     * @param capture whether the colour is a capture's albedo (photos of it are sRGB of albedo times shading)
      */
-    record Surface(RgbaImage colour, NormalMap normals, HeightMap heights, Double chainDepth, InputFiles inputs) {
-        Surface and(InputFiles more) { return new Surface(colour, normals, heights, chainDepth, inputs.and(more)); }
+    record Surface(RgbaImage colour, NormalMap normals, HeightMap heights, Double chainDepth, InputFiles inputs, boolean capture) {
+        Surface(RgbaImage colour, NormalMap normals, HeightMap heights, Double chainDepth, InputFiles inputs) {
+            this(colour, normals, heights, chainDepth, inputs, false);
+        }
+
+        Surface and(InputFiles more) { return new Surface(colour, normals, heights, chainDepth, inputs.and(more), capture); }
     }
 }

@@ -18,10 +18,14 @@ import java.util.List;
  * @param bumpStrength    scales the normals' x,y before renormalising: 0 flattens, 1 keeps, >1 exaggerates
  * @param mode            the inspection mode ({@link RenderMode}; default shading unless set)
  * @param varnish         the clear coat ({@link Varnish#NONE} unless set)
+ * @param linearLight     shade in linear light: the colour texel is decoded from sRGB, lit, and the sum encoded back
+ *                        (a capture's albedo, whose photos are sRGB of albedo times shading); off for painted colour,
+ *                        whose look every golden image was made with
  */
 public record Lighting(List<Light> lights, double ambient, double diffuse, double specular, double shininess,
                        double attenuationRadius, double viewerX, double viewerY, double viewerZ,
-                       double roughness, double f0, double bumpStrength, RenderMode mode, Varnish varnish) {
+                       double roughness, double f0, double bumpStrength, RenderMode mode, Varnish varnish,
+                       boolean linearLight) {
     /** The shaders hold uniform arrays of this length. */
     public static final int MAX_LIGHTS = 4;
 
@@ -41,6 +45,17 @@ public record Lighting(List<Light> lights, double ambient, double diffuse, doubl
         if (varnish == null) varnish = Varnish.NONE;
     }
 
+    /** Shading on the colour as stored (no linear light). */
+    public Lighting(List<Light> lights, double ambient, double diffuse, double specular, double shininess,
+                    double attenuationRadius, double viewerX, double viewerY, double viewerZ,
+                    double roughness, double f0, double bumpStrength, RenderMode mode, Varnish varnish) {
+        this(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, mode, varnish, false);
+    }
+
+    public Lighting withLinearLight(boolean on) {
+        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, mode, varnish, on);
+    }
+
     /** No varnish. */
     public Lighting(List<Light> lights, double ambient, double diffuse, double specular, double shininess,
                     double attenuationRadius, double viewerX, double viewerY, double viewerZ,
@@ -49,7 +64,7 @@ public record Lighting(List<Light> lights, double ambient, double diffuse, doubl
     }
 
     public Lighting withVarnish(Varnish v) {
-        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, mode, v);
+        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, mode, v, linearLight);
     }
 
     /** Default shading (no inspection mode). */
@@ -60,7 +75,7 @@ public record Lighting(List<Light> lights, double ambient, double diffuse, doubl
     }
 
     public Lighting withMode(RenderMode m) {
-        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, m, varnish);
+        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, m, varnish, linearLight);
     }
 
     /** The lights the equations use, after the mode's preset (raking) if any. */
@@ -75,7 +90,7 @@ public record Lighting(List<Light> lights, double ambient, double diffuse, doubl
     public Light light() { return lights.get(0); }
 
     public Lighting withLights(List<Light> l) {
-        return new Lighting(l, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, mode, varnish);
+        return new Lighting(l, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, mode, varnish, linearLight);
     }
 
     public Lighting withLight(Light l) { return withLights(List.of(l)); }
@@ -88,7 +103,7 @@ public record Lighting(List<Light> lights, double ambient, double diffuse, doubl
     }
 
     public Lighting withMaterial(double ka, double kd, double ks, double q) {
-        return new Lighting(lights, ka, kd, ks, q, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, mode, varnish);
+        return new Lighting(lights, ka, kd, ks, q, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, mode, varnish, linearLight);
     }
 
     public Lighting withSpecular(double ks) { return withMaterial(ambient, diffuse, ks, shininess); }
@@ -96,18 +111,18 @@ public record Lighting(List<Light> lights, double ambient, double diffuse, doubl
     public Lighting withShininess(double q) { return withMaterial(ambient, diffuse, specular, q); }
 
     public Lighting withAttenuationRadius(double r) {
-        return new Lighting(lights, ambient, diffuse, specular, shininess, r, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, mode, varnish);
+        return new Lighting(lights, ambient, diffuse, specular, shininess, r, viewerX, viewerY, viewerZ, roughness, f0, bumpStrength, mode, varnish, linearLight);
     }
 
     public Lighting withViewer(double x, double y, double z) {
-        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, x, y, z, roughness, f0, bumpStrength, mode, varnish);
+        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, x, y, z, roughness, f0, bumpStrength, mode, varnish, linearLight);
     }
 
     public Lighting withMicrofacets(double m, double fresnel0) {
-        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, m, fresnel0, bumpStrength, mode, varnish);
+        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, m, fresnel0, bumpStrength, mode, varnish, linearLight);
     }
 
     public Lighting withBumpStrength(double s) {
-        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, s, mode, varnish);
+        return new Lighting(lights, ambient, diffuse, specular, shininess, attenuationRadius, viewerX, viewerY, viewerZ, roughness, f0, s, mode, varnish, linearLight);
     }
 }

@@ -17,23 +17,29 @@ import java.util.List;
  * @param occlusion   ambient occlusion (OCCLUSION)
  * @param parallax    parallax occlusion mapping (PARALLAX)
  * @param varnish     the clear coat (VARNISH)
+ * @param linearLight the colour decoded from sRGB before shading and the sum encoded after (LINEAR_LIGHT)
  */
 public record ShaderVariant(Shading shading, int lightSlots, RenderMode.Kind mode,
-                            boolean shadows, boolean occlusion, boolean parallax, boolean varnish) {
+                            boolean shadows, boolean occlusion, boolean parallax, boolean varnish, boolean linearLight) {
     public ShaderVariant {
         if (!shading.usesShader()) throw new IllegalArgumentException(shading + " has no shader; it runs on texture combiners");
         if (mode == RenderMode.Kind.RAKING) mode = RenderMode.Kind.DEFAULT;   // the same equations under a preset light
         if (shading == Shading.FLAT) {
             lightSlots = 0;
             mode = RenderMode.Kind.DEFAULT;
-            shadows = occlusion = parallax = varnish = false;
+            shadows = occlusion = parallax = varnish = linearLight = false;   // decoding and encoding unlit colour is the identity
         } else if (lightSlots < 1 || lightSlots > Lighting.MAX_LIGHTS) {
             throw new IllegalArgumentException("light slots must lie in 1.." + Lighting.MAX_LIGHTS + ", was " + lightSlots);
         }
         // the normals mode shows the (parallax-shifted) normal alone: no light, so no shadow, occlusion or coat
-        if (mode == RenderMode.Kind.NORMALS) shadows = occlusion = varnish = false;
+        if (mode == RenderMode.Kind.NORMALS) shadows = occlusion = varnish = linearLight = false;
         // the inspection modes show the paint without its coat
         if (mode != RenderMode.Kind.DEFAULT) varnish = false;
+    }
+
+    /** Shading on the colour as stored. */
+    public ShaderVariant(Shading shading, int lightSlots, RenderMode.Kind mode, boolean shadows, boolean occlusion, boolean parallax, boolean varnish) {
+        this(shading, lightSlots, mode, shadows, occlusion, parallax, varnish, false);
     }
 
     /**
@@ -42,7 +48,7 @@ public record ShaderVariant(Shading shading, int lightSlots, RenderMode.Kind mod
      */
     public static ShaderVariant of(Shading shading, Lighting lighting, Relief relief) {
         return new ShaderVariant(shading, lighting.lights().size(), lighting.mode().kind(),
-                relief.shadows(), relief.occlusion(), relief.eye() != null, lighting.varnish().gloss() > 0);
+                relief.shadows(), relief.occlusion(), relief.eye() != null, lighting.varnish().gloss() > 0, lighting.linearLight());
     }
 
     /** Whether the program samples the height field (the normal texture's alpha): any relief switch. */
@@ -59,6 +65,7 @@ public record ShaderVariant(Shading shading, int lightSlots, RenderMode.Kind mod
         if (occlusion) d.add("OCCLUSION");
         if (parallax) d.add("PARALLAX");
         if (varnish) d.add("VARNISH");
+        if (linearLight) d.add("LINEAR_LIGHT");
         return d;
     }
 

@@ -23,7 +23,8 @@ public final class Srgb {
         return c <= 0.04045 ? c / 12.92 : Math.pow((c + 0.055) / 1.055, 2.4);
     }
 
-    static double encode(double v) {
+    /** The sRGB value 0..1 of linear light {@code v} in 0..1, unrounded. */
+    public static double encode(double v) {
         return v <= 0.0031308 ? 12.92 * v : 1.055 * Math.pow(v, 1 / 2.4) - 0.055;
     }
 }

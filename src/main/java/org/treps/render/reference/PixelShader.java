@@ -1,5 +1,6 @@
 package org.treps.render.reference;
 
+import org.treps.compose.colour.Srgb;
 import org.treps.render.CanvasSpace;
 import org.treps.render.Light;
 import org.treps.render.Lighting;
@@ -19,6 +20,7 @@ final class PixelShader {
     private final double[][] lightPositions;
     private final double[] viewer;
     private final RenderMode mode;
+    private final boolean linearLight;
 
     PixelShader(Shading shading, Lighting lighting, CanvasSpace space) {
         this.shading = shading;
@@ -28,6 +30,8 @@ final class PixelShader {
         this.lightPositions = lights.stream().map(space::light).toArray(double[][]::new);
         this.mode = lighting.mode();
         this.viewer = space.viewer(lighting);
+        // as render.ShaderVariant: flat colour and the normals mode are unlit, so they stay as stored
+        this.linearLight = lighting.linearLight() && shading != Shading.FLAT && mode.kind() != RenderMode.Kind.NORMALS;
     }
 
     /** @param u,v the texel centre, 0..1 from the top-left */
@@ -47,6 +51,7 @@ final class PixelShader {
         double[] e = Modes.encodedNormal(mode, normals, at, space.width(), space.height());
         double[] n = normalize((e[0] * 2 - 1) * lighting.bumpStrength(), (e[1] * 2 - 1) * lighting.bumpStrength(), e[2] * 2 - 1);
         if (mode.kind() == RenderMode.Kind.NORMALS) return ReferenceRenderer.pack((n[0] + 1) * 0.5, (n[1] + 1) * 0.5, (n[2] + 1) * 0.5);
+        if (linearLight) { br = Srgb.linear(argb >> 16 & 0xff); bg = Srgb.linear(argb >> 8 & 0xff); bb = Srgb.linear(argb & 0xff); }
         if (mode.kind() == RenderMode.Kind.SPECULAR_ENHANCEMENT) { br = RenderMode.SE_GREY; bg = RenderMode.SE_GREY; bb = RenderMode.SE_GREY; }
         double[] view = normalize(viewer[0] - p[0], viewer[1] - p[1], viewer[2] - p[2]);
         double ka = lighting.ambient() * open;
@@ -100,8 +105,11 @@ final class PixelShader {
             g += att * light.green() * (kd * bg + ks);
             b += att * light.blue() * (kd * bb + ks);
         }
+        if (linearLight) return ReferenceRenderer.pack(encode(r), encode(g), encode(b));
         return ReferenceRenderer.pack(r, g, b);
     }
+
+    private static double encode(double linear) { return Srgb.encode(Math.max(0, Math.min(1, linear))); }
 
     private double specular(double[] n, double[] l, double[] v, double nl) {
         switch (shading) {

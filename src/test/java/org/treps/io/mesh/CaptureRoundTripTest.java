@@ -51,12 +51,19 @@ class CaptureRoundTripTest {
     @Test void render_at_a_capture_light_resembles_its_photo() throws Exception {
         List<String> lp = Files.readAllLines(SET.resolve("lights.lp"));
         String[] f = lp.get(13).trim().split("\\s+");   // 12.png, 45 degrees up
-        Path out = dir.resolve("lit.png");
-        Cli r = Cli.run("render", capture.toString(), "--out", out.toString(), "--light-dir", f[1] + "," + f[2] + "," + f[3],
-                "--ambient", "0", "--diffuse", "1", "--specular", "0");
+        // a capture folder renders in linear light unless told otherwise: the photo is sRGB of albedo times n.l
+        assertThat(renderPsnr(f, "auto")).as("PSNR of render against photo, dB (docs/capture.md: 53.6)").isGreaterThan(45);
+        assertThat(renderPsnr(f, "off")).as("lit as stored, the sRGB colour times n.l (docs/capture.md: 20.0)").isLessThan(25);
+    }
+
+    private static double renderPsnr(String[] lpLine, String linearLight) throws Exception {
+        Path out = dir.resolve("lit-" + linearLight + ".png");
+        List<String> args = new java.util.ArrayList<>(List.of("render", capture.toString(), "--out", out.toString(),
+                "--light-dir", lpLine[1] + "," + lpLine[2] + "," + lpLine[3], "--ambient", "0", "--diffuse", "1", "--specular", "0"));
+        if (!linearLight.equals("auto")) args.addAll(List.of("--linear-light", linearLight));
+        Cli r = Cli.run(args.toArray(String[]::new));
         assertThat(r.code()).as(r.toString()).isZero();
-        double psnr = psnr(out, SET.resolve(f[0]));
-        assertThat(psnr).as("PSNR of render against photo, dB").isGreaterThan(18);
+        return psnr(out, SET.resolve(lpLine[0]));
     }
 
     /** PSNR (8-bit RGB) over the pixels off the sphere. */
