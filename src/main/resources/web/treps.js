@@ -149,6 +149,7 @@
     if (occlusion) d.push('OCCLUSION');
     if (parallax) d.push('PARALLAX');
     if (varnish) d.push('VARNISH');
+    if (SCENE.linearLight && mode !== 'normals') d.push('LINEAR_LIGHT');   // a capture's albedo (docs/rendering.md)
     return d;
   }
 

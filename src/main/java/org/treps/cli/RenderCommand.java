@@ -35,10 +35,7 @@ final class RenderCommand implements Callable<Integer> {
                     + "z its distance in canvas widths. Default: head-on.")
     String eye;
 
-    @Option(names = "--linear-light", paramLabel = "on|off",
-            description = "Shade in linear light: decode the colour from sRGB, light it, encode the result (docs/rendering.md). "
-                    + "Default: on for a capture folder, whose colour is a measured albedo; off otherwise.")
-    String linearLight;
+    @Mixin LinearLightOption linearLight;
 
     @CommandLine.Spec CommandLine.Model.CommandSpec spec;
 
@@ -47,7 +44,7 @@ final class RenderCommand implements Callable<Integer> {
         surface.inputs().refuse(out);   // before the render, not after
         int[] wh = size == null ? new int[] {surface.colour().width(), surface.colour().height()} : LightOptions.size(size);
         var shading = light.shading();
-        var lighting = light.lighting().withLinearLight(linearLight(surface.capture()));
+        var lighting = light.lighting().withLinearLight(linearLight.on(surface.capture()));
         Relief.Eye at = null;
         if (eye != null) {
             double[] e = LightOptions.point("--eye", eye, "0.2,0.5,1.5");
@@ -69,14 +66,5 @@ final class RenderCommand implements Callable<Integer> {
         }
         ImageFiles.writePng(image, out, surface.inputs().toArray());
         return Main.OK;
-    }
-
-    private boolean linearLight(boolean capture) {
-        if (linearLight == null) return capture;
-        return switch (linearLight) {
-            case "on" -> true;
-            case "off" -> false;
-            default -> throw new BadInputException("--linear-light '" + linearLight + "': must be on or off");
-        };
     }
 }

@@ -32,6 +32,8 @@ final class WebCommand implements Callable<Integer> {
 
     @Mixin ReliefOptions relief;
 
+    @Mixin LinearLightOption linearLight;
+
     @Option(names = "--eye", paramLabel = "X,Y,Z",
             description = "Open the page seen from an eye at X,Y,Z through the frame as a window (parallax), as render --eye. Default: head-on.")
     String eye;
@@ -53,7 +55,7 @@ final class WebCommand implements Callable<Integer> {
             throw new CommandLine.ParameterException(spec.commandLine(), "--shader " + light.shader + ": the web page draws phong, blinn-phong or cook-torrance");
         PaintingSurfaces.Surface surface = maps.surface();
         surface.inputs().refuse(out);
-        Lighting lighting = light.lighting();
+        Lighting lighting = light.lighting().withLinearLight(linearLight.on(surface.capture()));
         Relief.Eye at = null;
         if (eye != null) {
             double[] e = LightOptions.point("--eye", eye, "0.2,0.5,1.5");

@@ -101,6 +101,7 @@ public record WebScene(String title, RgbaImage colour, NormalMap normals, Relief
                         "seExponent", m.seExponent(), "gain", m.gain(), "rakingElevation", m.rakingElevation(),
                         "rakingAzimuth", m.rakingAzimuth(), "unsharpGain", m.unsharpGain(), "unsharpRadius", m.unsharpRadius()),
                 "varnish", Json.object("gloss", v.gloss(), "roughness", v.roughness(), "blurTexels", v.blurTexels()),
+                "linearLight", l.linearLight(),
                 "camera", camera(),
                 "relief", relief == null ? null : Json.object("depth", relief.depthInCanvasWidths(), "shadows", r.shadows(),
                         "occlusion", r.occlusion(), "lightSize", r.lightSize(), "eye", eye));
