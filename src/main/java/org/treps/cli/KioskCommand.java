@@ -80,6 +80,8 @@ final class KioskCommand implements Callable<Integer> {
 
     @Mixin LightingMixin light;
 
+    @Mixin LinearLightOption linearLight;
+
     @Mixin ReliefOptions relief;
 
     @Mixin HeadTrackingOptions tracking;
@@ -127,11 +129,12 @@ final class KioskCommand implements Callable<Integer> {
                 + chord.text() + " or SIGTERM)" : "") + ", pid " + ProcessHandle.current().pid());
         KioskCrashLog.report(kioskLog);
         Double scale = parseRenderScale();
+        org.treps.render.Lighting lighting = light.lighting().withLinearLight(linearLight.on(surface.capture()));
         java.awt.Rectangle screen = java.awt.GraphicsEnvironment.getLocalGraphicsEnvironment().getDefaultScreenDevice().getDefaultConfiguration().getBounds();
         CanvasViewer viewer = Viewers.create(light.shading(), scale == null ? Canvases.onScreen() : Canvases.offScreen(screen.width, screen.height),
                 surface.colour(), surface.normals(), relief.maps(surface.heights(), surface.chainDepth()), relief.relief(null),
                 // the room may have up to four lamps, and a viewer's light count is fixed when it is built
-                roomLightOn ? RoomLighting.withSlots(light.lighting(), RoomLight.MAX_LAMPS) : light.lighting(), kioskLog::info);
+                roomLightOn ? RoomLighting.withSlots(lighting, RoomLight.MAX_LAMPS) : lighting, kioskLog::info);
         shutdown.add(KioskShutdown.Stage.SCREEN, viewer);
         ScaledScreen scaled = scale == null ? null : scale.isNaN() ? ScaledScreen.auto(viewer) : ScaledScreen.fixed(viewer, scale);
         TrackedViewerOffset head = tracking.couple(opened, coupling, scaled != null ? scaled.component() : viewer.canvas());

@@ -40,6 +40,8 @@ final class ViewCommand implements Callable<Integer> {
 
     @Mixin ReliefOptions relief;
 
+    @Mixin LinearLightOption linearLight;
+
     @Mixin HeadTrackingOptions tracking;
 
     @CommandLine.Spec CommandLine.Model.CommandSpec spec;
@@ -59,7 +61,7 @@ final class ViewCommand implements Callable<Integer> {
         org.treps.render.viewer.ViewState saved = viewState != null && java.nio.file.Files.exists(viewState)
                 ? org.treps.render.viewer.ViewState.read(viewState) : null;
         CanvasViewer viewer = Viewers.create(saved != null ? saved.shading() : light.shading(), Canvases.onScreen(), surface.colour(), surface.normals(),
-                relief.maps(surface.heights(), surface.chainDepth()), relief.relief(null), saved != null ? saved.lighting() : light.lighting(),
+                relief.maps(surface.heights(), surface.chainDepth()), relief.relief(null), (saved != null ? saved.lighting() : light.lighting()).withLinearLight(linearLight.on(surface.capture())),
                 notice -> err.println("treps: " + notice));
         java.util.concurrent.CompletableFuture<Void> built = live ? LiveBuild.start(start, viewer, err) : null;
         TrackedViewerOffset head = opened != null ? tracking.couple(opened, coupling, viewer.canvas()) : null;
