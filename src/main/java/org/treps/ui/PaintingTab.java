@@ -179,8 +179,8 @@ final class PaintingTab extends JPanel {
     /** The lit preview's (and the viewers') controls: mode, varnish, colour choice. */
     LitControls litControls() { return lit; }
 
-    /** The lighting of the Lit preview and of the viewers opened from this tab. */
-    Lighting litLighting() { return lit.lighting(); }
+    /** The lighting of the Lit preview and of the viewers opened from this tab: a capture's albedo is lit in linear light. */
+    Lighting litLighting() { return lit.lighting().withLinearLight(measured()); }
 
     /** After a mode, varnish, shadows or colour change: the Lit preview is made again when it is looked at. */
     private void relight() { litPreview.invalidate(); }

@@ -38,6 +38,7 @@ class CaptureDialogTest extends GuiTestBase {
         assertThat(window.robot().finder().findAll(c -> c instanceof ChainPanes && c.isShowing())).as("chain trees showing").isEmpty();
         for (String id : List.of("loadChain", "saveChain", "presetStandard"))
             assertThat(onEdt(() -> main.actions().get(id).isEnabled())).as(id + " on a capture's tab").isFalse();
+        assertThat(onEdt(() -> main.currentTab().litLighting().linearLight())).as("a capture's albedo is lit in linear light").isTrue();
     }
 
     @Test void a_folder_with_a_sphere_finds_the_lights() throws Exception {
