@@ -35,6 +35,8 @@ final class RenderCommand implements Callable<Integer> {
                     + "z its distance in canvas widths. Default: head-on.")
     String eye;
 
+    @Mixin LinearLightOption linearLight;
+
     @CommandLine.Spec CommandLine.Model.CommandSpec spec;
 
     @Override public Integer call() {
@@ -42,7 +44,7 @@ final class RenderCommand implements Callable<Integer> {
         surface.inputs().refuse(out);   // before the render, not after
         int[] wh = size == null ? new int[] {surface.colour().width(), surface.colour().height()} : LightOptions.size(size);
         var shading = light.shading();
-        var lighting = light.lighting();
+        var lighting = light.lighting().withLinearLight(linearLight.on(surface.capture()));
         Relief.Eye at = null;
         if (eye != null) {
             double[] e = LightOptions.point("--eye", eye, "0.2,0.5,1.5");
