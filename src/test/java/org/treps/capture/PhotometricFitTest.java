@@ -146,36 +146,16 @@ class PhotometricFitTest {
         LightSet lights = LightSet.of(ring(15, 25, 35, 45, 55, 65));
         int w = 37, h = 23, n = w * h;
         Random rnd = new Random(11);
-        float[] normal = new float[3 * n], albedo = new float[3 * n];
-        for (int i = 0; i < n; i++) {
-            double nx = rnd.nextGaussian() * 0.4, ny = rnd.nextGaussian() * 0.4, len = Math.sqrt(nx * nx + ny * ny + 1);
-            normal[3 * i] = (float) (nx / len); normal[3 * i + 1] = (float) (ny / len); normal[3 * i + 2] = (float) (1 / len);
-            for (int c = 0; c < 3; c++) albedo[3 * i + c] = 0.1f + 0.8f * rnd.nextFloat();
-        }
-        int[] glint = new int[n];
-        for (int i = 0; i < n; i++) glint[i] = rnd.nextInt(24);
-        Synthetic streamed = new Synthetic(w, h, normal, albedo, lights, (k, i, v) -> k == glint[i] ? v + 0.4f : (k + i) % 7 == 0 ? 0 : v);
-        PhotoSet held = new PhotoSet() {
-            @Override public int count() { return streamed.count(); }
-            @Override public int width() { return w; }
-            @Override public int height() { return h; }
-            @Override public boolean held() { return true; }
-            @Override public Photo photo(int k) { return streamed.photo(k); }
-        };
+        float[][] surface = randomSurface(n, rnd);
+        int[] glint = glints(n, rnd);
+        Synthetic streamed = new Synthetic(w, h, surface[0], surface[1], lights, (k, i, v) -> k == glint[i] ? v + 0.4f : (k + i) % 7 == 0 ? 0 : v);
         boolean[] ex = new boolean[n];
         ex[5] = ex[400] = true;
         CaptureMaps a = PhotometricFit.fit(streamed, lights, ex, Progress.NONE, () -> false);
-        CaptureMaps b = PhotometricFit.fit(held, lights, ex, Progress.NONE, () -> false);
+        CaptureMaps b = PhotometricFit.fit(held(streamed), lights, ex, Progress.NONE, () -> false);
         // the streamed sums are floats a pixel, the held ones doubles: equal to float rounding
         int off = 0;
-        for (int i = 0; i < n; i++) {
-            double worst = Math.abs(a.confidence()[i] - b.confidence()[i]);
-            for (int c = 0; c < 3; c++) {
-                worst = Math.max(worst, Math.abs(a.normals().data()[3 * i + c] - b.normals().data()[3 * i + c]));
-                worst = Math.max(worst, Math.abs(a.albedo()[3 * i + c] - b.albedo()[3 * i + c]));
-            }
-            if (worst > 1e-4) off++;
-        }
+        for (int i = 0; i < n; i++) if (worstDifference(a, b, i) > 1e-4) off++;
         assertEquals(0, off, "pixels where the two fits differ by more than 1e-4");
         assertEquals(1, b.normals().z(5, 0), 0, "excluded");
     }
@@ -190,41 +170,62 @@ class PhotometricFitTest {
         LightSet lights = LightSet.of(ring(15, 25, 35, 45, 55, 65));
         int w = 301, h = 3, n = w * h;
         Random rnd = new Random(12);
-        float[] normal = new float[3 * n], albedo = new float[3 * n];
-        for (int i = 0; i < n; i++) {
-            double nx = rnd.nextGaussian() * 0.4, ny = rnd.nextGaussian() * 0.4, len = Math.sqrt(nx * nx + ny * ny + 1);
-            normal[3 * i] = (float) (nx / len); normal[3 * i + 1] = (float) (ny / len); normal[3 * i + 2] = (float) (1 / len);
-            for (int c = 0; c < 3; c++) albedo[3 * i + c] = 0.1f + 0.8f * rnd.nextFloat();
-        }
-        int[] glint = new int[n];
-        for (int i = 0; i < n; i++) glint[i] = rnd.nextInt(24);
-        Synthetic streamed = new Synthetic(w, h, normal, albedo, lights,
+        float[][] surface = randomSurface(n, rnd);
+        int[] glint = glints(n, rnd);
+        Synthetic streamed = new Synthetic(w, h, surface[0], surface[1], lights,
                 (k, i, v) -> i % 37 == 3 ? (k < 2 ? v : 0) : k == glint[i] ? v + 0.6f : (k + i) % 7 == 0 ? 0 : v);
-        PhotoSet held = new PhotoSet() {
-            @Override public int count() { return streamed.count(); }
-            @Override public int width() { return w; }
-            @Override public int height() { return h; }
-            @Override public boolean held() { return true; }
-            @Override public Photo photo(int k) { return streamed.photo(k); }
-        };
         boolean[] ex = new boolean[n];
         ex[255] = ex[256] = ex[600] = true;
         CaptureMaps a = PhotometricFit.fit(streamed, lights, ex, Progress.NONE, () -> false);
-        CaptureMaps b = PhotometricFit.fit(held, lights, ex, Progress.NONE, () -> false);
+        CaptureMaps b = PhotometricFit.fit(held(streamed), lights, ex, Progress.NONE, () -> false);
         int off = 0, failed = 0;
         for (int i = 0; i < n; i++) {
-            double worst = Math.abs(a.confidence()[i] - b.confidence()[i]);
-            for (int c = 0; c < 3; c++) {
-                worst = Math.max(worst, Math.abs(a.normals().data()[3 * i + c] - b.normals().data()[3 * i + c]));
-                worst = Math.max(worst, Math.abs(a.albedo()[3 * i + c] - b.albedo()[3 * i + c]));
-            }
-            if (worst > 1e-4) off++;
+            if (worstDifference(a, b, i) > 1e-4) off++;
             if (i % 37 == 3 && b.confidence()[i] == 0 && b.normals().z(i % w, i / w) == 1) failed++;
         }
         assertEquals(0, off, "pixels where the two fits differ by more than 1e-4");
         assertEquals((n + 33) / 37, failed, "pixels with two lit photos: flat, no confidence");
         assertEquals(1, b.normals().z(255, 0), 0, "excluded");
         assertEquals(0, b.albedo()[3 * 256], 0, "excluded");
+    }
+
+    /** Normals tilted by a seeded Gaussian (σ 0.4 in slope) and albedo in 0.1..0.9, per pixel: {normals, albedo}. */
+    private static float[][] randomSurface(int n, Random rnd) {
+        float[] normal = new float[3 * n], albedo = new float[3 * n];
+        for (int i = 0; i < n; i++) {
+            double nx = rnd.nextGaussian() * 0.4, ny = rnd.nextGaussian() * 0.4, len = Math.sqrt(nx * nx + ny * ny + 1);
+            normal[3 * i] = (float) (nx / len); normal[3 * i + 1] = (float) (ny / len); normal[3 * i + 2] = (float) (1 / len);
+            for (int c = 0; c < 3; c++) albedo[3 * i + c] = 0.1f + 0.8f * rnd.nextFloat();
+        }
+        return new float[][] {normal, albedo};
+    }
+
+    /** For each pixel, the one photo of 24 in which it glints. */
+    private static int[] glints(int n, Random rnd) {
+        int[] glint = new int[n];
+        for (int i = 0; i < n; i++) glint[i] = rnd.nextInt(24);
+        return glint;
+    }
+
+    /** The same photos, offered as held in memory, so the fit takes its pixel-by-pixel path. */
+    private static PhotoSet held(PhotoSet streamed) {
+        return new PhotoSet() {
+            @Override public int count() { return streamed.count(); }
+            @Override public int width() { return streamed.width(); }
+            @Override public int height() { return streamed.height(); }
+            @Override public boolean held() { return true; }
+            @Override public Photo photo(int k) { return streamed.photo(k); }
+        };
+    }
+
+    /** The largest difference at pixel {@code i} between two fits' confidence, normal and albedo. */
+    private static double worstDifference(CaptureMaps a, CaptureMaps b, int i) {
+        double worst = Math.abs(a.confidence()[i] - b.confidence()[i]);
+        for (int c = 0; c < 3; c++) {
+            worst = Math.max(worst, Math.abs(a.normals().data()[3 * i + c] - b.normals().data()[3 * i + c]));
+            worst = Math.max(worst, Math.abs(a.albedo()[3 * i + c] - b.albedo()[3 * i + c]));
+        }
+        return worst;
     }
 
     @Test
