@@ -99,28 +99,25 @@ class CaptureCommandTest {
         assertThat(out).doesNotExist();
     }
 
-    @Test void a_count_that_disagrees_with_the_lines() throws Exception {
+    /** The truth's LP file with line {@code index} edited is refused with {@code expected}. */
+    private void refusedWithLine(int index, java.util.function.UnaryOperator<String> edit, String expected) throws Exception {
         Path lp = copyOfTruth();
         List<String> l = lpLines(lp);
-        l.set(0, "25");
+        l.set(index, edit.apply(l.get(index)));
         Files.write(lp, l);
-        refused(lp, "lights.lp:1: says 25 photos but 24 lines follow");
+        refused(lp, expected);
+    }
+
+    @Test void a_count_that_disagrees_with_the_lines() throws Exception {
+        refusedWithLine(0, line -> "25", "lights.lp:1: says 25 photos but 24 lines follow");
     }
 
     @Test void a_missing_photo() throws Exception {
-        Path lp = copyOfTruth();
-        List<String> l = lpLines(lp);
-        l.set(3, l.get(3).replace("02.png", "gone.png"));
-        Files.write(lp, l);
-        refused(lp, "lights.lp:4: photo gone.png not found");
+        refusedWithLine(3, line -> line.replace("02.png", "gone.png"), "lights.lp:4: photo gone.png not found");
     }
 
     @Test void a_light_of_zero_length() throws Exception {
-        Path lp = copyOfTruth();
-        List<String> l = lpLines(lp);
-        l.set(5, "04.png 0 0 0");
-        Files.write(lp, l);
-        refused(lp, "lights.lp:6: the light direction 0 0 0 has no length");
+        refusedWithLine(5, line -> "04.png 0 0 0", "lights.lp:6: the light direction 0 0 0 has no length");
     }
 
     @Test void photos_of_different_sizes() throws Exception {
