@@ -1,7 +1,6 @@
 package org.treps.render.viewer;
 
 import java.awt.image.BufferedImage;
-import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
 import java.util.function.Supplier;
@@ -10,9 +9,6 @@ import org.jogamp.java3d.Appearance;
 import org.jogamp.java3d.BoundingSphere;
 import org.jogamp.java3d.BranchGroup;
 import org.jogamp.java3d.Canvas3D;
-import org.jogamp.java3d.GeometryArray;
-import org.jogamp.java3d.QuadArray;
-import org.jogamp.java3d.Shape3D;
 import org.jogamp.java3d.Texture2D;
 import org.jogamp.java3d.TextureAttributes;
 import org.jogamp.java3d.TextureUnitState;
@@ -33,17 +29,15 @@ import org.treps.render.ReliefMaps;
 
 /**
  * The seed's abstract viewer: it owns the scene graph (universe, locale, a content branch holding the canvas
- * quad under a tilt TransformGroup, and the view branch with an OrbitBehavior and a home transform), the quad
- * geometry and the colour and normal data. A shading model supplies only the {@link Appearance} and how a new
+ * quad under a tilt TransformGroup, and the view branch with an OrbitBehavior and a home transform) and the quad
+ * with the maps it shows ({@link CanvasQuad}). A shading model supplies only the {@link Appearance} and how a new
  * {@link Lighting} reaches it. Build one with {@link Viewers#create}; {@link #close()} releases the universe.
  */
 public abstract class CanvasViewer implements AutoCloseable {
     /** The quad spans x -1..1 and y -aspect..aspect at z = 0, so the nominal view shows its full width. */
     static final double HALF_WIDTH = 1.0;
 
-    /** The maps shown; replaced by {@link #setMaps} (the texture suppliers read them when they run). */
-    protected volatile RgbaImage colour;
-    protected volatile NormalMap normals;
+    private final CanvasQuad quad;
     protected final CanvasSpace space;
     /** The height field and its horizons, or null: then the viewer lights the flat normal-mapped quad. */
     protected final ReliefMaps reliefMaps;
@@ -62,14 +56,9 @@ public abstract class CanvasViewer implements AutoCloseable {
     private final HeadDrive drive = new HeadDrive(this::repace);
     private ViewerOffset appliedOffset = ViewerOffset.CENTRE;
     private Lighting userLighting;
-    private final TextureUnits units = new TextureUnits();
-    /** The step the normal textures were last refilled at: 1 is full resolution ({@link #showGrowing}). */
-    private int normalsStep = 1;
 
     /** A growing surface's normals are shown at most this many texels along the longer side ({@link #showGrowing}). */
     public static final int GROWING_SIDE = 512;
-    private Appearance appearance;
-    private Shape3D shape;
     private volatile FrameTick tick;
     /** The room's light, when on, replaces the user's lights in what is shown (userLighting stays the user's). */
     private final RoomLightSwitch roomLight = new RoomLightSwitch(this::relight);
@@ -90,12 +79,8 @@ public abstract class CanvasViewer implements AutoCloseable {
                     + reliefMaps.heights().width() + "x" + reliefMaps.heights().height());
         this.reliefMaps = reliefMaps;
         this.relief = Objects.requireNonNull(relief);
-        if (!normals.sameSize(colour.width(), colour.height()))
-            throw new IllegalArgumentException("colour is " + colour.width() + "x" + colour.height() + " but normals are "
-                    + normals.width() + "x" + normals.height());
+        this.quad = new CanvasQuad(colour, normals);
         this.canvas = Objects.requireNonNull(canvas);
-        this.colour = colour;
-        this.normals = normals;
         this.space = CanvasSpace.of(colour.width(), colour.height());
         this.lighting = lighting;
         this.userLighting = lighting;
@@ -127,11 +112,7 @@ public abstract class CanvasViewer implements AutoCloseable {
         tilt = new TransformGroup();
         tilt.setCapability(TransformGroup.ALLOW_TRANSFORM_WRITE);
         tilt.setCapability(TransformGroup.ALLOW_TRANSFORM_READ);
-        appearance = createAppearance(lighting);
-        allowUnitSwaps(appearance);
-        shape = new Shape3D(quad(), appearance);
-        shape.setCapability(Shape3D.ALLOW_APPEARANCE_WRITE);
-        tilt.addChild(shape);
+        tilt.addChild(quad.shape(space.aspect(), createAppearance(lighting)));
         content.addChild(tilt);
         tick = new FrameTick(this::frame, this::freeRuns);
         tick.setSchedulingBounds(everywhere);
@@ -140,16 +121,13 @@ public abstract class CanvasViewer implements AutoCloseable {
         universe.addBranchGraph(content);
     }
 
-    /** Four corners with texture coordinates (0,0) at the painting's top-left, one set shared by every unit. */
-    private QuadArray quad() {
-        double a = space.aspect() * HALF_WIDTH;
-        QuadArray q = new QuadArray(4, GeometryArray.COORDINATES | GeometryArray.TEXTURE_COORDINATE_2, 1, new int[] {0, 0, 0, 0});
-        q.setCoordinates(0, new double[] {-HALF_WIDTH, a, 0, -HALF_WIDTH, -a, 0, HALF_WIDTH, -a, 0, HALF_WIDTH, a, 0});
-        q.setTextureCoordinates(0, 0, new float[] {0, 0, 0, 1, 1, 1, 1, 0});
-        return q;
-    }
-
     public Canvas3D canvas() { return canvas; }
+
+    /** The colour image shown now ({@link #setMaps} replaces it); a texture supplier reads it when it runs. */
+    protected final RgbaImage colour() { return quad.colour(); }
+
+    /** The normals shown now ({@link #setMaps} replaces them); a texture supplier reads them when it runs. */
+    protected final NormalMap normals() { return quad.normals(); }
 
     /** Whether this viewer was given a height field (without one, {@link #setRelief} changes nothing). */
     public boolean hasRelief() { return reliefMaps != null; }
@@ -340,26 +318,12 @@ public abstract class CanvasViewer implements AutoCloseable {
      * {@link #setMaps}, which shows them exactly as a viewer opened on them would. Any thread.
      */
     public synchronized void showGrowing(RgbaImage newColour, NormalMap newNormals) {
-        setMaps(newColour, newNormals, Math.max(1, (Math.max(colour.width(), colour.height()) + GROWING_SIDE - 1) / GROWING_SIDE));
+        setMaps(newColour, newNormals, Math.max(1, (Math.max(space.width(), space.height()) + GROWING_SIDE - 1) / GROWING_SIDE));
     }
 
     private void setMaps(RgbaImage newColour, NormalMap newNormals, int step) {
-        if (newColour.width() != colour.width() || newColour.height() != colour.height() || !newNormals.sameSize(colour.width(), colour.height()))
-            throw new IllegalArgumentException("the viewer shows " + colour.width() + "x" + colour.height() + "; got a colour image "
-                    + newColour.width() + "x" + newColour.height() + " and normals " + newNormals.width() + "x" + newNormals.height());
-        boolean colourChanged = newColour.pixels() != colour.pixels() && !Arrays.equals(newColour.pixels(), colour.pixels());
-        boolean normalsChanged = newNormals != normals || step != normalsStep;
-        normalsStep = step;
-        colour = newColour;
-        normals = newNormals;
-        units.mapsChanged(appearance, colourChanged, normalsChanged, step);
+        quad.setMaps(newColour, newNormals, step);
         frameWanted.run();
-    }
-
-    private static void allowUnitSwaps(Appearance a) {
-        if (a.isLive() || a.isCompiled()) return;   // an appearance shown before has them already
-        a.setCapability(Appearance.ALLOW_TEXTURE_UNIT_STATE_READ);
-        a.setCapability(Appearance.ALLOW_TEXTURE_UNIT_STATE_WRITE);
     }
 
     /**
@@ -367,16 +331,10 @@ public abstract class CanvasViewer implements AutoCloseable {
      * subclass builds {@code next} without textures). One scene-graph change, so no frame mixes the two: a shader
      * viewer swaps programs this way when the user switches a compiled-in feature (ShaderVariant).
      */
-    protected final synchronized void replaceAppearance(Appearance next) {
-        if (next == appearance) return;
-        allowUnitSwaps(next);
-        next.setTextureUnitState(appearance.getTextureUnitState());
-        shape.setAppearance(next);
-        appearance = next;
-    }
+    protected final synchronized void replaceAppearance(Appearance next) { quad.replaceAppearance(next); }
 
     /** The texture unit now in {@code slot} of the canvas's appearance (renewing replaces units). */
-    protected final TextureUnitState unitAt(int slot) { return appearance.getTextureUnitState(slot); }
+    protected final TextureUnitState unitAt(int slot) { return quad.unitAt(slot); }
 
     /**
      * A texture unit whose texture {@code make} builds from {@code reads}, so that {@link #setMaps} can remake it from
@@ -384,12 +342,12 @@ public abstract class CanvasViewer implements AutoCloseable {
      */
     protected final TextureUnitState textureUnit(Supplier<Texture2D> make, TextureAttributes attributes, TextureUnits.Reads reads,
             TextureUnits.Refill refill) {
-        return units.add(make, attributes, reads, refill);
+        return quad.textureUnit(make, attributes, reads, refill);
     }
 
     /** Swaps {@code unit} (from {@link #textureUnit}) for one with a freshly made texture; returns the new unit. */
     protected final synchronized TextureUnitState renewTexture(TextureUnitState unit) {
-        return units.renew(unit, appearance);
+        return quad.renewTexture(unit);
     }
 
     /**

@@ -38,9 +38,9 @@ final class GouraudViewer extends CanvasViewer {
 
         Appearance appearance = new Appearance();
         appearance.setTextureUnitState(new TextureUnitState[] {
-                textureUnit(() -> CanvasTextures3D.normals(normals, bump), lightMap, TextureUnits.Reads.NORMALS, (t, step) -> CanvasTextures3D.refillNormals(t, normals, bump, step)),
-                textureUnit(() -> CanvasTextures3D.colour(colour), modulate, TextureUnits.Reads.COLOUR, null),
-                textureUnit(() -> CanvasTextures3D.colour(colour), lightColour, TextureUnits.Reads.FIXED, null),   // any texture enables the unit; only its constant is read
+                textureUnit(() -> CanvasTextures3D.normals(normals(), bump), lightMap, TextureUnits.Reads.NORMALS, (t, step) -> CanvasTextures3D.refillNormals(t, normals(), bump, step)),
+                textureUnit(() -> CanvasTextures3D.colour(colour()), modulate, TextureUnits.Reads.COLOUR, null),
+                textureUnit(() -> CanvasTextures3D.colour(colour()), lightColour, TextureUnits.Reads.FIXED, null),   // any texture enables the unit; only its constant is read
         });
         PolygonAttributes twoSided = new PolygonAttributes();
         twoSided.setCullFace(PolygonAttributes.CULL_NONE);

@@ -56,17 +56,17 @@ final class ShaderViewer extends CanvasViewer {
         lightSlots = initial.lights().size();
         shown = variant(initial);
         Program first = program(shown, initial);
-        TextureUnitState colourUnit = textureUnit(() -> CanvasTextures3D.colour(colour), null, TextureUnits.Reads.COLOUR, null);
+        TextureUnitState colourUnit = textureUnit(() -> CanvasTextures3D.colour(colour()), null, TextureUnits.Reads.COLOUR, null);
         if (shading == Shading.FLAT) {
             first.appearance().setTextureUnitState(new TextureUnitState[] {colourUnit});
         } else if (!relieved()) {
-            first.appearance().setTextureUnitState(new TextureUnitState[] {colourUnit, textureUnit(() -> CanvasTextures3D.normals(normals, 1.0), null,
-                    TextureUnits.Reads.NORMALS, (t, step) -> CanvasTextures3D.refillNormals(t, normals, 1.0, step))});
+            first.appearance().setTextureUnitState(new TextureUnitState[] {colourUnit, textureUnit(() -> CanvasTextures3D.normals(normals(), 1.0), null,
+                    TextureUnits.Reads.NORMALS, (t, step) -> CanvasTextures3D.refillNormals(t, normals(), 1.0, step))});
         } else {
             // the relief's units stay bound whatever the variant: a texture no program samples costs nothing
-            int w = colour.width(), h = colour.height();
+            int w = colour().width(), h = colour().height();
             first.appearance().setTextureUnitState(new TextureUnitState[] {colourUnit,
-                    textureUnit(() -> CanvasTextures3D.normalsWithHeight(reliefMaps, normals), null, TextureUnits.Reads.NORMALS, null),
+                    textureUnit(() -> CanvasTextures3D.normalsWithHeight(reliefMaps, normals()), null, TextureUnits.Reads.NORMALS, null),
                     textureUnit(() -> CanvasTextures3D.colour(new RgbaImage(w, h, reliefMaps.horizons().lowAzimuths())), null, TextureUnits.Reads.FIXED, null),
                     textureUnit(() -> CanvasTextures3D.colour(new RgbaImage(w, h, reliefMaps.horizons().highAzimuths())), null, TextureUnits.Reads.FIXED, null)});
         }
