@@ -90,7 +90,7 @@ final class BuildWorker extends SwingWorker<Surface, BuildWorker.Tick> {
                 })
                 .withLiveView((partial, done, total) -> {
                     publish(new Tick(done, total, partial));
-                    if (tab.showsLit() || tab.hasLiveViewers()) lit.update(partial, done, total);
+                    if (tab.showsLit() || tab.liveViewers().any()) lit.update(partial, done, total);
                 }, liveEvery(painting.strokeCount()));
         return SurfaceBuilder.build(painting, chain, options);
     }
@@ -103,7 +103,7 @@ final class BuildWorker extends SwingWorker<Surface, BuildWorker.Tick> {
     private void lightFrame(LiveNormals.Frame f) {
         if (cancel.get()) return;
         // the viewers opened from this tab grow too (they light the frame themselves, on the GPU)
-        tab.showInViewers(colour, f.normals(), true);
+        tab.liveViewers().show(colour, f.normals(), true);
         if (!tab.showsLit()) return;
         if (preview == null) preview = new LivePreview(colour, LIVE_LIT_SIDE);
         RgbaImage lit = preview.light(f.normals());

@@ -5,13 +5,9 @@ import java.awt.image.BufferedImage;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import javax.swing.ButtonGroup;
-import javax.swing.JButton;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
 import javax.swing.JSplitPane;
-import javax.swing.JToggleButton;
-import javax.swing.JToolBar;
 import javax.swing.SwingConstants;
 import java.util.function.Consumer;
 import org.treps.compose.BuildOptions;
@@ -37,8 +33,8 @@ final class PaintingTab extends JPanel {
     private final JPanel filters = new JPanel(new BorderLayout());
     private final List<Runnable> changeListeners = new ArrayList<>();
     private final ValueHistory<TabState> history = new ValueHistory<>(TabState.of(ChainDraft.EMPTY));
-    private final ButtonGroup modeGroup = new ButtonGroup();
-    private final List<JToggleButton> modeButtons = new ArrayList<>();
+    private final PreviewBar previewBar = new PreviewBar(image, this::showMode, this::relight);
+    private final LiveViewers liveViewers = new LiveViewers();
     private Painting painting;
     private final List<Path> importedMaps = new ArrayList<>();
     private Path chainFile;
@@ -54,7 +50,6 @@ final class PaintingTab extends JPanel {
     private HeightMap shownHeight;
     private RgbaImage shownColour;
     private NormalMap shownNormal;
-    private final JToggleButton shadows = new JToggleButton("Shadows", true);
     private final LitPreview litPreview = new LitPreview(this);
     private final LitControls lit = new LitControls(this::relight, this::colourChoiceChanged, this::error);
     private final CompositeColour composite = new CompositeColour(this);
@@ -66,7 +61,7 @@ final class PaintingTab extends JPanel {
         filters.add(new JLabel("No painting open", SwingConstants.CENTER));
         JPanel right = new JPanel(new BorderLayout());
         JPanel bars = new JPanel(new java.awt.GridLayout(2, 1));
-        bars.add(previewBar());
+        bars.add(previewBar.bar());
         bars.add(lit.bar());
         right.add(bars, BorderLayout.NORTH);
         right.add(image, BorderLayout.CENTER);
@@ -81,38 +76,6 @@ final class PaintingTab extends JPanel {
             refreshMaps();
             fireChange();
         });
-    }
-
-    private JToolBar previewBar() {
-        JToolBar bar = new JToolBar();
-        bar.setFloatable(false);
-        bar.setName("previewBar");
-        for (PreviewMode m : PreviewMode.values()) {
-            JToggleButton b = new JToggleButton(m.label, m == PreviewMode.COLOUR);
-            b.setName("preview" + m.label);
-            b.setToolTipText(m.tooltip);
-            b.addActionListener(e -> showMode(m));
-            modeGroup.add(b);
-            modeButtons.add(b);
-            bar.add(b);
-        }
-        shadows.setName("previewShadows");
-        shadows.setToolTipText("Cast shadows and ambient occlusion from the height map in the lit preview");
-        shadows.addActionListener(e -> relight());
-        bar.add(shadows);
-        bar.addSeparator();
-        JButton fit = new JButton("Fit");
-        fit.setName("zoomFit");
-        fit.setToolTipText("Zoom so the whole picture fits (Ctrl+0)");
-        fit.addActionListener(e -> image.zoomToFit());
-        JButton one = new JButton("1:1");
-        one.setName("zoomActual");
-        one.getAccessibleContext().setAccessibleName("Actual size");
-        one.setToolTipText("One picture pixel per screen pixel (Ctrl+Shift+0); drag to pan, wheel to zoom");
-        one.addActionListener(e -> image.actualSize());
-        bar.add(fit);
-        bar.add(one);
-        return bar;
     }
 
     /** Puts {@code p} into this tab, replacing the previous painting and starting a new history. */
@@ -167,7 +130,7 @@ final class PaintingTab extends JPanel {
     void showMode(PreviewMode m) {
         image.setMode(m);
         showingLit = m == PreviewMode.LIT;
-        modeButtons.get(m.ordinal()).setSelected(true);
+        previewBar.select(m);
         if (m == PreviewMode.LIT) litPreview.ensure();
     }
 
@@ -186,7 +149,7 @@ final class PaintingTab extends JPanel {
     private void relight() { litPreview.invalidate(); }
 
     /** Whether the Lit preview casts the relief's shadows (the Shadows button). */
-    boolean previewShadows() { return shadows.isSelected(); }
+    boolean previewShadows() { return previewBar.shadows(); }
 
     /** The lit preview's renders (tests). */
     LitPreview litPreview() { return litPreview; }
@@ -272,37 +235,8 @@ final class PaintingTab extends JPanel {
     /** How many new pictures the Lit preview has shown: live frames that differ from the one before, and its renders (tests). */
     int litPicturesShown() { return litPicturesShown; }
 
-    /** The Java 3D viewers opened from this tab and still open: a build shows its canvas growing in them. */
-    private final List<org.treps.render.viewer.CanvasViewer> liveViewers = new java.util.concurrent.CopyOnWriteArrayList<>();
-    private final java.util.concurrent.atomic.AtomicInteger viewerFrames = new java.util.concurrent.atomic.AtomicInteger();
-
-    /** A viewer opened on this tab's maps; {@code closed} is called when it goes. */
-    void addLiveViewer(org.treps.render.viewer.CanvasViewer v) { liveViewers.add(v); }
-
-    void removeLiveViewer(org.treps.render.viewer.CanvasViewer v) { liveViewers.remove(v); }
-
-    /** Whether a viewer opened from this tab is open; read by the build's threads. */
-    boolean hasLiveViewers() { return !liveViewers.isEmpty(); }
-
-    /**
-     * Hands {@code normals} (with {@code colour}) to every viewer of this tab that shows a canvas of that size; any
-     * thread. {@code growing}: a live frame of a build under way, shown at the viewers' reduced live resolution.
-     */
-    void showInViewers(RgbaImage colour, NormalMap normals, boolean growing) {
-        for (org.treps.render.viewer.CanvasViewer v : liveViewers) {
-            try {
-                if (growing) v.showGrowing(colour, normals);
-                else v.setMaps(colour, normals);
-                viewerFrames.incrementAndGet();
-            } catch (RuntimeException e) {
-                // a viewer of maps of another size, or one closing just now, keeps what it shows
-                UiLog.get().fine("live viewer skipped a frame: " + e.getMessage());
-            }
-        }
-    }
-
-    /** How many maps the builds of this tab have handed to its viewers (tests). */
-    int viewerFrames() { return viewerFrames.get(); }
+    /** The Java 3D viewers opened from this tab and still open. */
+    LiveViewers liveViewers() { return liveViewers; }
 
     /** Whether the Lit preview is showing; read by the build's threads. */
     boolean showsLit() { return showingLit; }
@@ -372,7 +306,7 @@ final class PaintingTab extends JPanel {
             surface = done;
             if (done.colour() != null) composite.built(choice, done.colour());
             builtMaps(done.heightMap(), done.normalMap());
-            showInViewers(colour(), done.normalMap(), false);
+            liveViewers.show(colour(), done.normalMap(), false);
             status.timings(timingText(done));
             status.timingsTooltip("<html><pre>" + done.timings().format() + "</pre></html>");
             then.accept(done);

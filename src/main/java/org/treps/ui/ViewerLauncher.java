@@ -78,9 +78,9 @@ final class ViewerLauncher {
             }
             open.add(w);
             // a later build of the tab grows in this window too, until it closes
-            tab.addLiveViewer(viewer);
+            tab.liveViewers().add(viewer);
             w.frame().addWindowListener(new java.awt.event.WindowAdapter() {
-                @Override public void windowClosed(java.awt.event.WindowEvent e) { tab.removeLiveViewer(viewer); }
+                @Override public void windowClosed(java.awt.event.WindowEvent e) { tab.liveViewers().remove(viewer); }
             });
         } catch (RuntimeException | LinkageError e) {
             tab.error(ErrorDialogs.show(parent, "opening the 3D viewer", e));

@@ -54,19 +54,19 @@ class ViewerGuiTest extends GuiTestBase {
         press(window.button("tool.buildView"));
         waitFor("a viewer window is showing", () -> main.actions().viewers().openWindows().stream().anyMatch(w -> w.frame().isShowing()), 120);
         waitFor("the first build finished", () -> !tab.building() && tab.surface() != null, 120);
-        assertThat(onEdt(tab::hasLiveViewers)).isTrue();
+        assertThat(onEdt(() -> tab.liveViewers().any())).isTrue();
         assertThat(onEdt(tab::showsLit)).as("the Lit preview is not showing: the frames are the viewer's").isFalse();
         var first = onEdt(tab::surface);
-        int before = onEdt(tab::viewerFrames);
+        int before = onEdt(() -> tab.liveViewers().handed());
         press(window.button("tool.build"));
         waitFor("the second build finished", () -> !tab.building() && tab.surface() != first, 120);
         // two live frames (LiveNormals always lights the first canvas and the first at half the strokes, and is joined
         // before the build hands back its maps) and then the finished maps, on any machine (see LiveLitPreviewTest);
         // further frames on top are a speed figure (LiveViewerPairs, docs/performance.md)
-        assertThat(onEdt(tab::viewerFrames) - before).as("maps handed to the open viewer during one build").isGreaterThanOrEqualTo(3);
+        assertThat(onEdt(() -> tab.liveViewers().handed()) - before).as("maps handed to the open viewer during one build").isGreaterThanOrEqualTo(3);
         ViewerWindow viewer = onEdt(() -> main.actions().viewers().openWindows().get(0));
         onEdt(() -> { viewer.close(); return null; });
-        waitFor("the closed viewer is forgotten", () -> !tab.hasLiveViewers(), 10);
+        waitFor("the closed viewer is forgotten", () -> !tab.liveViewers().any(), 10);
     }
 
     /** Issue 26: the viewer's F5 from the designer, with the snapshot named like the tab's image: a dialog, and the image unchanged. */
