@@ -676,7 +676,10 @@
   // the desktop tracker does without eyes; the eye then drives the parallax and the highlights, the canvas plane fixed
   // in the frame. Frames never leave the browser.
   var CAM = SCENE.camera, cameraButton = document.getElementById('camera');
-  var camera = { running: false, frames: 0, faces: 0, face: null, eyePixel: null, smoothedPixel: null, eye: null, stream: null, video: null, tracking: false, lostSince: -1 };
+  var camera = { running: false, frames: 0, faces: 0, face: null, eyePixel: null, smoothedPixel: null, viewPixel: null, eye: null,
+                 stream: null, video: null, smoother: null, frameSize: null, trace: [] };
+  // the last frames' (time, eye as found or null, eye drawn, state), for tests to compare with the desktop's smoother
+  var TRACE_FRAMES = 1000;
 
   // The eye's frame pixel through the desktop's One Euro filter (track.OneEuroFilter, Casiez et al. 2012), with the
   // kiosk's default parameters (CameraSettings: cutoff at rest, its rise per px/s of speed; the speed's own 1 Hz
@@ -701,7 +704,55 @@
       }
     };
   }
-  var eyeFilter = oneEuro(CAM.minCutoffHz, CAM.beta, CAM.derivativeCutoffHz);
+
+  // The desktop's track.PoseSmoother, line for line in behaviour: One Euro while the face is seen; lost, the last
+  // point held for the hold time, then eased to the rest point (the calibrated centre) with a smoothstep; a gap under
+  // a dropout is bridged; a face found after longer (or the very first) restarts the filter there and the output
+  // glides from where it is to it, so the window never jumps. States are the desktop's TrackState, lower case.
+  function smoothstep(t) { return t <= 0 ? 0 : t >= 1 ? 1 : t * t * (3 - 2 * t); }
+  function towards(a, b, t) { return [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t]; }
+  function poseSmoother(centre) {
+    var filter = oneEuro(CAM.minCutoffHz, CAM.beta, CAM.derivativeCutoffHz);
+    var me = { state: 'centred', output: centre, filtered: null }, lostSince = 0, held = null, glideFrom = null, glideStart = 0;
+    function startGlide(p, t) {
+      filter.reset(p, t);
+      glideFrom = me.output;
+      glideStart = t;
+      me.state = 'recovering';
+    }
+    function found(p, t) {
+      if (me.state === 'tracking') return (me.filtered = filter.filter(p, t));
+      if (me.state === 'holding' && t - lostSince <= CAM.dropoutSeconds) {
+        me.state = 'tracking';
+        return (me.filtered = filter.filter(p, t));
+      }
+      if (me.state !== 'recovering') startGlide(p, t);
+      me.filtered = filter.filter(p, t);
+      var s = smoothstep((t - glideStart) / CAM.recoverSeconds);
+      if (s >= 1) me.state = 'tracking';
+      return towards(glideFrom, me.filtered, s);
+    }
+    function lost(t) {
+      if (me.state === 'tracking' || me.state === 'recovering') {
+        me.state = 'holding';
+        lostSince = t;
+        held = me.output;
+      }
+      if (me.state === 'centred') return centre;
+      var gone = t - lostSince;
+      if (gone < CAM.holdSeconds) return held;
+      var s = CAM.easeSeconds > 0 ? smoothstep((gone - CAM.holdSeconds) / CAM.easeSeconds) : 1;
+      if (s >= 1) {
+        me.state = 'centred';
+        return centre;
+      }
+      me.state = 'easing';
+      return towards(held, centre, s);
+    }
+    /** The eye pixel for the frame at t seconds; p is null when no face was found in it. */
+    me.update = function (p, t) { return (me.output = p ? found(p, t) : lost(t)); };
+    return me;
+  }
 
   // the eye in the face box, frame pixels (the kiosk's eye point without eye keypoints)
   function eyePixelOf(face) {
@@ -737,23 +788,32 @@
       for (var i = 0; i < gray.length; i++) gray[i] = 0.299 * px[4 * i] + 0.587 * px[4 * i + 1] + 0.114 * px[4 * i + 2];
       var faces = window.TrepsFaces.detect(gray, fw, fh, fw / 8), now = performance.now() / 1000;
       camera.frames++;
-      if (!faces.length && camera.tracking && camera.lostSince < 0) camera.lostSince = now;
+      // a new frame size is a new camera: a fresh smoother at its rest point (FrameProcessor does the same)
+      if (!camera.smoother || camera.frameSize[0] !== fw || camera.frameSize[1] !== fh) {
+        camera.smoother = poseSmoother([CAM.centreX * fw, CAM.centreY * fh]);
+        camera.frameSize = [fw, fh];
+      }
+      var raw = faces.length ? eyePixelOf(faces[0]) : null, out = camera.smoother.update(raw, now);
       if (faces.length) {
-        var raw = eyePixelOf(faces[0]);
-        // a face found again after a gap longer than a dropout starts the filter afresh, as the desktop's smoother does
-        var fresh = !camera.tracking || (camera.lostSince >= 0 && now - camera.lostSince > CAM.dropoutSeconds);
-        var smooth = fresh ? eyeFilter.reset(raw, now) : eyeFilter.filter(raw, now);
-        camera.tracking = true;
-        camera.lostSince = -1;
-        var at = eyeInWindow(smooth[0], smooth[1], faces[0], fw, fh);
         camera.faces++;
         camera.face = [faces[0].x, faces[0].y, faces[0].w, faces[0].h];
         camera.eyePixel = raw;
-        camera.smoothedPixel = smooth;
-        camera.eye = at.eye;
-        state.eye = at.eye.map(function (c) { return +c.toFixed(4); });
-        changed();
+        camera.smoothedPixel = camera.smoother.filtered;
       }
+      camera.viewPixel = out;
+      // with no face the eye keeps the last face's distance, as the desktop's DistanceEstimator holds it; before the
+      // first face there is no distance, and the view keeps the eye it opened with
+      if (camera.face) {
+        var at = eyeInWindow(out[0], out[1], { w: camera.face[2] }, fw, fh);
+        camera.eye = at.eye;
+        var shown = at.eye.map(function (c) { return +c.toFixed(4); });
+        if (!state.eye || shown.some(function (c, k) { return c !== state.eye[k]; })) {
+          state.eye = shown;
+          changed();
+        }
+      }
+      camera.trace.push({ t: now, raw: raw, out: out, state: camera.smoother.state, eye: camera.eye });
+      if (camera.trace.length > TRACE_FRAMES) camera.trace.shift();
     }
     if (v.requestVideoFrameCallback) v.requestVideoFrameCallback(track); else requestAnimationFrame(track);
   }
@@ -779,7 +839,7 @@
       v.srcObject = stream;
       camera.stream = stream;
       camera.running = true;
-      camera.tracking = false;
+      camera.smoother = null;
       cameraButton.textContent = 'Stop camera';
       say('camera on: the painting is a window for your eyes (frames stay in this browser)');
       return v.play().then(track);
@@ -795,11 +855,18 @@
   window.treps = {
     /** The view as the fragment writes it. */
     view: function () { return viewText(); },
-    /** The head tracking: whether it runs, frames seen, frames with a face, the last face box, its eye as found and smoothed (frame pixels) and the eye drawn (canvas units). */
+    /**
+     * The head tracking: whether it runs, frames seen, frames with a face, the last face box, its eye as found and as
+     * One-Euro-smoothed (frame pixels), the smoother's state (tracking, recovering, holding, easing, centred) and the
+     * eye pixel it gives (held, eased or glided), and the eye drawn (canvas units).
+     */
     camera: function () {
       return { running: camera.running, frames: camera.frames, faces: camera.faces, face: camera.face, eyePixel: camera.eyePixel,
-               smoothedPixel: camera.smoothedPixel, eye: camera.eye };
+               smoothedPixel: camera.smoothedPixel, state: camera.smoother ? camera.smoother.state : 'centred', viewPixel: camera.viewPixel,
+               rest: camera.frameSize ? [CAM.centreX * camera.frameSize[0], CAM.centreY * camera.frameSize[1]] : null, eye: camera.eye };
     },
+    /** The last frames the smoother saw, oldest first: time (s), eye as found (null: no face), eye pixel given, state, eye drawn. */
+    cameraTrace: function () { return camera.trace.slice(); },
     /** A large canvas's tiles: the scripts loaded so far in order, those with textures now, the level the view needs (its factor; 0: the overview, or no tiles). */
     tiles: function () {
       var need = levels && overview ? neededLevel(layout()) : null;

@@ -69,13 +69,21 @@ public record WebScene(String title, RgbaImage colour, NormalMap normals, Relief
     /** A gap without a face shorter than this is a detector dropout and the filter carries on (track.PoseSmoother's). */
     public static final double DROPOUT_SECONDS = 0.2;
 
-    /** The head-coupled window's numbers, the kiosk's defaults (model.CameraSettings): camera, eye in the face box, screen, smoothing. */
-    private static Map<String, Object> camera() {
+    /** How long the glide back to a face found again takes, seconds (track.PoseSmoother's). */
+    public static final double RECOVER_SECONDS = 0.5;
+
+    /**
+     * The head-coupled window's numbers as scene.js carries them, the kiosk's defaults (model.CameraSettings): camera,
+     * eye in the face box, screen, smoothing, and what to do when the face is lost (hold, ease to the rest point).
+     */
+    public static Map<String, Object> camera() {
         CameraSettings c = CameraSettings.defaults();
         return Json.object("fovDegrees", c.fovDegrees(), "eyeX", c.eyeX(), "eyeY", c.eyeY(), "scaleFactor", c.scaleFactor(),
                 "distanceScale", c.distanceScale(), "cameraXM", c.cameraXM(), "cameraYM", c.cameraYM(), "cameraZM", c.cameraZM(),
                 "screenWidthM", c.screenWidthM(), "faceBoxM", FACE_BOX_M,
-                "minCutoffHz", c.minCutoffHz(), "beta", c.beta(), "derivativeCutoffHz", DERIVATIVE_CUTOFF_HZ, "dropoutSeconds", DROPOUT_SECONDS);
+                "minCutoffHz", c.minCutoffHz(), "beta", c.beta(), "derivativeCutoffHz", DERIVATIVE_CUTOFF_HZ, "dropoutSeconds", DROPOUT_SECONDS,
+                "holdSeconds", c.holdSeconds(), "easeSeconds", c.easeSeconds(), "recoverSeconds", RECOVER_SECONDS,
+                "centreX", c.centreX(), "centreY", c.centreY());
     }
 
     /** The scene as the page's script reads it (scene.js): everything but the maps. */

@@ -32,7 +32,10 @@ class WebPageCameraTest {
     static final double DEPTH = 16;
     @TempDir Path dir;
 
-    private Path page() {
+    private Path page() { return page(dir); }
+
+    /** The plateau page, exported into {@code dir}. */
+    static Path page(Path dir) {
         Path page = dir.resolve("plateau");
         HeightMap plateau = ReliefScenes.plateau(W, H, SIDE);
         Lighting above = Lighting.defaults().withLight(Light.white(0.5, 0.5, 3)).withMaterial(0.4, 0.6, 0, 32);
@@ -45,7 +48,10 @@ class WebPageCameraTest {
     private Path y4m(String replay) throws IOException { return y4m(replay, 0); }
 
     /** As {@link #y4m(String)}, from frame {@code from} on. */
-    private Path y4m(String replay, int from) throws IOException {
+    private Path y4m(String replay, int from) throws IOException { return y4m(dir, replay, from, 30); }
+
+    /** The replay's frames from {@code from} on as a y4m file in {@code dir}, played at {@code fps} frames a second. */
+    static Path y4m(Path dir, String replay, int from, int fps) throws IOException {
         Path folder = Path.of("src/test/resources/track", replay);
         List<Path> frames;
         try (var files = Files.list(folder)) { frames = files.filter(p -> p.toString().endsWith(".png")).sorted().skip(from).toList(); }
@@ -53,7 +59,7 @@ class WebPageCameraTest {
         int w = first.getWidth(), h = first.getHeight();
         Path out = dir.resolve(replay + ".y4m");
         try (OutputStream o = Files.newOutputStream(out)) {
-            o.write(("YUV4MPEG2 W" + w + " H" + h + " F30:1 Ip A1:1 C420jpeg\n").getBytes(StandardCharsets.US_ASCII));
+            o.write(("YUV4MPEG2 W" + w + " H" + h + " F" + fps + ":1 Ip A1:1 C420jpeg\n").getBytes(StandardCharsets.US_ASCII));
             byte[] chroma = new byte[2 * (w / 2) * (h / 2)];
             java.util.Arrays.fill(chroma, (byte) 128);
             for (Path f : frames) {
@@ -79,7 +85,7 @@ class WebPageCameraTest {
         return rows;
     }
 
-    private static List<String> fakeCamera(Path y4m) {
+    static List<String> fakeCamera(Path y4m) {
         return List.of("--use-fake-device-for-media-stream", "--use-file-for-fake-video-capture=" + y4m, "--use-fake-ui-for-media-stream");
     }
 

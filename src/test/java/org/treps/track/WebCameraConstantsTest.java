@@ -2,7 +2,9 @@ package org.treps.track;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import java.util.Map;
 import org.junit.jupiter.api.Test;
+import org.treps.model.CameraSettings;
 import org.treps.web.WebScene;
 
 /** The web page measures a face's distance and smooths the eye as the desktop tracker does: the same constants. */
@@ -14,5 +16,15 @@ class WebCameraConstantsTest {
     @Test void thePagesOneEuroFilterTakesTheDesktopsSpeedCutoffAndDropout() {
         assertThat(WebScene.DERIVATIVE_CUTOFF_HZ).isEqualTo(OneEuroFilter.DERIVATIVE_CUTOFF_HZ);
         assertThat(WebScene.DROPOUT_SECONDS).isEqualTo(PoseSmoother.DROPOUT_SECONDS);
+    }
+
+    @Test void thePageHoldsEasesAndGlidesBackAsTheDesktopsSmootherDoes() {
+        assertThat(WebScene.RECOVER_SECONDS).isEqualTo(PoseSmoother.RECOVER_SECONDS);
+        CameraSettings d = CameraSettings.defaults();
+        Map<String, Object> page = WebScene.camera();
+        assertThat(page).containsEntry("holdSeconds", d.holdSeconds()).containsEntry("easeSeconds", d.easeSeconds())
+                .containsEntry("centreX", d.centreX()).containsEntry("centreY", d.centreY())
+                .containsEntry("dropoutSeconds", PoseSmoother.DROPOUT_SECONDS).containsEntry("recoverSeconds", PoseSmoother.RECOVER_SECONDS)
+                .containsEntry("minCutoffHz", d.minCutoffHz()).containsEntry("beta", d.beta());
     }
 }
