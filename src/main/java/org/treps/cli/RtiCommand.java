@@ -36,6 +36,8 @@ final class RtiCommand implements Callable<Integer> {
                     + "15 degrees elevation (default: ${DEFAULT-VALUE}).")
     int lights;
 
+    @Mixin LinearLightOption linearLight;
+
     @CommandLine.Spec CommandLine.Model.CommandSpec spec;
 
     @Override public Integer call() {
@@ -46,9 +48,10 @@ final class RtiCommand implements Callable<Integer> {
         if (f == RtiExport.Format.PTM && basis != RtiBasis.PTM)
             throw new CommandLine.ParameterException(spec.commandLine(), "a .ptm file holds --type ptm only; use --format relight for hsh");
         PaintingSurfaces.Surface surface = maps.surface();
+        boolean linear = linearLight.on(surface.capture());   // render's rule: a capture's albedo is lit in linear light
         RtiExport.Report report;
         try (ConsoleProgress progress = new ConsoleProgress("rti fit " + name() + " (rows)")) {
-            report = RtiExport.run(surface.colour(), surface.normals(), f, basis, lights, out, name(), progress, surface.inputs().toArray());
+            report = RtiExport.run(surface.colour(), surface.normals(), linear, f, basis, lights, out, name(), progress, surface.inputs().toArray());
         }
         PrintWriter o = spec.commandLine().getOut();
         for (Path p : report.files()) o.println("wrote " + p);

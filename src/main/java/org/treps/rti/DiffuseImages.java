@@ -1,6 +1,7 @@
 package org.treps.rti;
 
 import java.util.stream.IntStream;
+import org.treps.compose.colour.Srgb;
 import org.treps.model.NormalMap;
 import org.treps.model.RgbaImage;
 import org.treps.render.Light;
@@ -12,6 +13,8 @@ import org.treps.render.NormalTexture;
  * 8-bit texture and normalised once instead of once per light, and every step is the reference's own
  * double arithmetic in the same order, so the images are bit for bit the reference's (DiffuseImagesTest)
  * at a fraction of the cost: 48 lights on 1024x768 would take the general shader several seconds.
+ * In linear light (render.Lighting#linearLight, a capture's albedo) the colour is decoded from sRGB first and the
+ * product encoded back, {@code srgb(clamp(max(n·l, 0) · lin(c)))}, through the same {@link Srgb} as the reference.
  */
 public final class DiffuseImages {
     /** channel byte / 255.0, the reference's own division, looked up */
@@ -21,12 +24,31 @@ public final class DiffuseImages {
         for (int i = 0; i < 256; i++) UNIT[i] = i / 255.0;
     }
 
+    /** channel byte to linear light, the reference's Srgb.linear, looked up the same way */
+    private static final double[] LINEAR = new double[256];
+
+    static {
+        for (int i = 0; i < 256; i++) LINEAR[i] = Srgb.linear(i);
+    }
+
     private final int width, height;
     private final int[] colour;
     private final double[] normals;
+    private final boolean linearLight;
+    private final double[] decode;
 
-    /** @param colour,normals not modified; same size */
+    /** The colour lit as stored (linear light off); @param colour,normals not modified; same size */
     public DiffuseImages(RgbaImage colour, NormalMap normals) {
+        this(colour, normals, false);
+    }
+
+    /**
+     * @param colour,normals not modified; same size
+     * @param linearLight    shade in linear light, as {@link RtiExport#diffuseOnly(Light, boolean)}
+     */
+    public DiffuseImages(RgbaImage colour, NormalMap normals, boolean linearLight) {
+        this.linearLight = linearLight;
+        this.decode = linearLight ? LINEAR : UNIT;
         width = colour.width();
         height = colour.height();
         if (!normals.sameSize(width, height))
@@ -58,7 +80,7 @@ public final class DiffuseImages {
             double nl = normals[n] * lx + normals[n + 1] * ly + normals[n + 2] * lz;
             if (nl <= 0) { out[x] = 0xff000000; continue; }
             int c = colour[i];
-            out[x] = 0xff000000 | toByte(nl * UNIT[c >> 16 & 0xff]) << 16 | toByte(nl * UNIT[c >> 8 & 0xff]) << 8 | toByte(nl * UNIT[c & 0xff]);
+            out[x] = 0xff000000 | toByte(nl * decode[c >> 16 & 0xff]) << 16 | toByte(nl * decode[c >> 8 & 0xff]) << 8 | toByte(nl * decode[c & 0xff]);
         }
     }
 
@@ -73,6 +95,9 @@ public final class DiffuseImages {
         return new RgbaImage(width, height, out);
     }
 
-    /** The reference's rounding; c is never negative here (n·l > 0) */
-    private static int toByte(double c) { return (int) Math.round(Math.min(1, c) * 255); }
+    /**
+     * The reference's rounding; c is never negative here (n·l > 0). In linear light Srgb.level is the reference's
+     * encode-after-clamp and the same rounding in one call.
+     */
+    private int toByte(double c) { return linearLight ? Srgb.level(c) : (int) Math.round(Math.min(1, c) * 255); }
 }

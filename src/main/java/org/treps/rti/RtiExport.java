@@ -17,7 +17,7 @@ import org.treps.render.reference.ReferenceRenderer;
  * {@code treps rti}: lights a surface from a dome of directions, diffuse only, fits an RTI basis per pixel and
  * writes it for RTIViewer (PTM) or OpenLIME (Relight folder). The images are the CPU reference renderer's,
  * which is exactly what {@code treps render --shader phong --specular 0 --ambient 0 --diffuse 1 --shadows off --occlusion off --light-dir}
- * gives (docs/rti.md).
+ * gives (docs/rti.md), in linear light when render would use it (a capture's albedo).
  */
 public final class RtiExport {
     /** The directions the PSNR report checks, none of them a fitted one. */
@@ -47,9 +47,14 @@ public final class RtiExport {
 
     private RtiExport() {}
 
-    /** The lighting of RTI's images: one white directional light, diffuse 1, no ambient, no highlight. */
+    /** The lighting of RTI's images: one white directional light, diffuse 1, no ambient, no highlight, the colour lit as stored. */
     public static Lighting diffuseOnly(Light direction) {
-        return Lighting.defaults().withLight(direction).withMaterial(0, 1, 0, Lighting.defaults().shininess());
+        return diffuseOnly(direction, false);
+    }
+
+    /** As {@link #diffuseOnly(Light)}, in linear light or not (Lighting#linearLight: on for a capture's albedo, as render). */
+    public static Lighting diffuseOnly(Light direction, boolean linearLight) {
+        return Lighting.defaults().withLight(direction).withMaterial(0, 1, 0, Lighting.defaults().shininess()).withLinearLight(linearLight);
     }
 
     /**
@@ -57,20 +62,28 @@ public final class RtiExport {
      * ({@link DiffuseImages} computes the same pixels faster).
      */
     public static RgbaImage exact(RgbaImage colour, NormalMap normals, Light direction) {
-        return ReferenceRenderer.render(colour, normals, Shading.PHONG, diffuseOnly(direction));
+        return exact(colour, normals, direction, false);
+    }
+
+    /** As {@link #exact(RgbaImage, NormalMap, Light)}, in linear light or not. */
+    public static RgbaImage exact(RgbaImage colour, NormalMap normals, Light direction, boolean linearLight) {
+        return ReferenceRenderer.render(colour, normals, Shading.PHONG, diffuseOnly(direction, linearLight));
     }
 
     /**
-     * Renders, fits and writes; {@code name} names the .ptm file (ignored for a Relight folder).
+     * Renders (the colour lit as stored), fits and writes; {@code name} names the .ptm file (ignored for a Relight folder).
      * @param inputs files the outputs must never replace
      */
     public static Report run(RgbaImage colour, NormalMap normals, Format format, RtiBasis basis, int lightCount,
                              Path dir, String name, Path... inputs) {
-        return run(colour, normals, format, basis, lightCount, dir, name, Progress.NONE, inputs);
+        return run(colour, normals, false, format, basis, lightCount, dir, name, Progress.NONE, inputs);
     }
 
-    /** As {@link #run(RgbaImage, NormalMap, Format, RtiBasis, int, Path, String, Path...)}; {@code fitProgress} hears the fit's rows. */
-    public static Report run(RgbaImage colour, NormalMap normals, Format format, RtiBasis basis, int lightCount,
+    /**
+     * As {@link #run(RgbaImage, NormalMap, Format, RtiBasis, int, Path, String, Path...)}; the images are lit in linear
+     * light when {@code linearLight} ({@link #diffuseOnly(Light, boolean)}), and {@code fitProgress} hears the fit's rows.
+     */
+    public static Report run(RgbaImage colour, NormalMap normals, boolean linearLight, Format format, RtiBasis basis, int lightCount,
                              Path dir, String name, Progress fitProgress, Path... inputs) {
         if (lightCount < LightDome.MIN_LIGHTS)
             throw new BadInputException("--lights " + lightCount + ": need at least " + LightDome.MIN_LIGHTS);
@@ -79,7 +92,7 @@ public final class RtiExport {
         if (Files.exists(dir) && !Files.isDirectory(dir)) throw new BadInputException(dir, "--out must be a folder, this is a file");
         List<Light> lights = LightDome.lights(lightCount);
         RtiFit.Colour colourModel = basis == RtiBasis.PTM ? RtiFit.Colour.LRGB : RtiFit.Colour.RGB;
-        DiffuseImages images = new DiffuseImages(colour, normals);
+        DiffuseImages images = new DiffuseImages(colour, normals, linearLight);
         RtiFit.Result fit = RtiFit.fit(basis, colourModel, lights, new RtiFit.Rows() {
             @Override public int width() { return images.width(); }
             @Override public int height() { return images.height(); }

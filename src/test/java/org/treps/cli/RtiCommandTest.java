@@ -28,20 +28,26 @@ class RtiCommandTest {
         for (int j = 0; j < 9; j++) assertThat(dir.resolve("plane_" + j + ".jpg")).isRegularFile();
     }
 
-    /** treps rti's images are exactly what `treps render --shader phong --specular 0 --ambient 0 --diffuse 1 --shadows off --occlusion off --light-dir` draws on the GPU. */
+    /**
+     * treps rti's images are exactly what `treps render --shader phong --specular 0 --ambient 0 --diffuse 1 --shadows off --occlusion off --light-dir`
+     * draws on the GPU, in linear light too (`--linear-light on`, render's and rti's default for a capture).
+     */
     @Test void rtiImagesAreWhatRenderDrawsWithALightDirection() {
         org.treps.model.RgbaImage colour = org.treps.io.ImageFiles.read(Path.of(SAMPLE, "painting.png"));
         var painting = org.treps.io.PaintingFiles.open(Path.of(SAMPLE));
         var normals = org.treps.compose.SurfaceBuilder.build(painting, org.treps.io.chain.ChainPresets.load("standard"),
                 org.treps.compose.BuildOptions.defaults()).normalMap();
         org.treps.rti.DiffuseImages exact = new org.treps.rti.DiffuseImages(painting.colour(), normals);
-        for (String dir : new String[] {"0,0,1", "-0.6,0.5,0.4", "0.3,-0.8,0.5"}) {
-            Path out = this.dir.resolve("lit-" + dir.replace(',', '_') + ".png");
+        org.treps.rti.DiffuseImages linear = new org.treps.rti.DiffuseImages(painting.colour(), normals, true);
+        for (String dir : new String[] {"0,0,1", "-0.6,0.5,0.4", "0.3,-0.8,0.5", "linear 0.3,-0.8,0.5"}) {
+            boolean on = dir.startsWith("linear ");
+            String d = dir.substring(on ? "linear ".length() : 0);
+            Path out = this.dir.resolve("lit-" + dir.replace(',', '_').replace(' ', '_') + ".png");
             Cli r = Cli.run("render", SAMPLE, "--shader", "phong", "--specular", "0", "--ambient", "0", "--diffuse", "1",
-                    "--shadows", "off", "--occlusion", "off", "--light-dir", dir, "--out", out.toString());
+                    "--shadows", "off", "--occlusion", "off", "--light-dir", d, "--linear-light", on ? "on" : "off", "--out", out.toString());
             assertThat(r.code()).as(r.toString()).isEqualTo(Main.OK);
-            String[] p = dir.split(",");
-            var expected = exact.image(org.treps.render.Light.towards(Double.parseDouble(p[0]), Double.parseDouble(p[1]), Double.parseDouble(p[2])));
+            String[] p = d.split(",");
+            var expected = (on ? linear : exact).image(org.treps.render.Light.towards(Double.parseDouble(p[0]), Double.parseDouble(p[1]), Double.parseDouble(p[2])));
             var actual = org.treps.io.ImageFiles.read(out);
             int worst = 0;
             for (int i = 0; i < expected.pixels().length; i++)
@@ -69,5 +75,9 @@ class RtiCommandTest {
         assertThat(notAFolder.code()).isEqualTo(Main.BAD_INPUT);
         assertThat(notAFolder.errLines()).hasSize(1);
         assertThat(Files.readString(file)).isEqualTo("keep");
+        Cli linear = Cli.run("rti", SAMPLE, "--out", dir.resolve("linear").toString(), "--linear-light", "yes");
+        assertThat(linear.code()).isEqualTo(Main.BAD_INPUT);
+        assertThat(linear.errLines()).containsExactly("treps: --linear-light 'yes': must be on or off");
+        assertThat(dir.resolve("linear")).doesNotExist();
     }
 }
