@@ -2,6 +2,7 @@ package org.treps.rti;
 
 import java.util.stream.IntStream;
 import org.treps.compose.colour.Srgb;
+import org.treps.compose.colour.SrgbLevelTable;
 import org.treps.model.NormalMap;
 import org.treps.model.RgbaImage;
 import org.treps.render.Light;
@@ -97,7 +98,7 @@ public final class DiffuseImages {
 
     /**
      * The reference's rounding; c is never negative here (n·l > 0). In linear light Srgb.level is the reference's
-     * encode-after-clamp and the same rounding in one call.
+     * encode-after-clamp and the same rounding in one call, here by its table.
      */
-    private int toByte(double c) { return linearLight ? Srgb.level(c) : (int) Math.round(Math.min(1, c) * 255); }
+    private int toByte(double c) { return linearLight ? SrgbLevelTable.level(c) : (int) Math.round(Math.min(1, c) * 255); }
 }
