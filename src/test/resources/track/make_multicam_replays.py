@@ -19,13 +19,19 @@ tracker's DistanceEstimator assumes); an oblique camera would in truth see the f
 this replay does not model. Photographs as in make_busy_replays.py (README.md has their licences).
 
 `pip install scikit-image matplotlib`, then from this folder:  python3 make_multicam_replays.py   (seeded)
+Options render the same walk other ways, into another folder (scripts/multicam-variants.sh):
+--area-averaged (each pixel the average over its area, as a camera's sensor), --whole-head (a cut-out that keeps all
+her hair), --seed N (other noise and bob), --out DIR.
 """
+import argparse
 import csv
 import math
 import os
 import shutil
 
 import numpy as np
+from PIL import Image, ImageFilter
+import skimage.data
 
 import make_busy_replays as busy
 import make_room_replays as room
@@ -69,6 +75,48 @@ def inside(p):
     return fw >= MIN_FACE_PX and 0.6 * fw < u < W - 0.6 * fw and 0.6 * fw < v < H - 0.9 * fw
 
 
+def area_averaged_face(canvas, u, v, fw):
+    """Pastes the visitor as a camera images them: each pixel the average of the light over its area (the portrait is
+    area-averaged down to the face's scale, its cut-out with it, then placed to a sub-pixel). Sampling the 512 px
+    portrait at single points, as the single-camera replays do, aliases a face of 20-46 px: it adds a wobble of its own
+    to the detector's eye keypoints (3.1 % a look area-averaged, 6.1 % point-sampled: KeypointScaleDump). Not the
+    committed replay's way (docs/head-tracking.md, "The same walk rendered other ways")."""
+    src, alpha = room.base.ASTRONAUT, room.base.ALPHA
+    scale = room.scale_for(fw)
+    h, w = src.shape
+    nw, nh = max(2, round(w * scale)), max(2, round(h * scale))
+
+    def shrink(a):
+        return np.asarray(Image.fromarray(a.astype(np.float32), mode="F").resize((nw, nh), Image.BOX), dtype=np.float32)
+    lit, cover = shrink(src * alpha), shrink(alpha)
+    yy, xx = np.mgrid[0:H, 0:W].astype(np.float32)
+    mx, my = room.base.EYE_MID
+    # output pixel centre -> source position -> shrunk pixel index (pixel centres at +0.5)
+    sx = (mx + (xx - u) / scale + 0.5) * (nw / w) - 0.5
+    sy = (my + (yy - v) / scale + 0.5) * (nh / h) - 0.5
+    a = room.base.sample(cover, sx, sy)
+    canvas[:] = canvas * (1 - a) + room.base.sample(lit, sx, sy)
+
+
+def whole_head_matte():
+    """The astronaut's whole head, hair and turtleneck, without her studio backdrop: the backdrop is bright and grey,
+    her hair and skin have colour, her clothes are dark. The busy replays' cut-out (the committed replay's) drops every
+    bright pixel outside her face, and with them the light strands of her hair."""
+    rgb = skimage.data.astronaut().astype(np.float32)
+    chroma = rgb.max(2) - rgb.min(2)
+    a = room.base.ASTRONAUT
+    yy, xx = np.mgrid[0:a.shape[0], 0:a.shape[1]].astype(np.float32)
+    def oval(cx, cy, ax, ay, edge):
+        return np.clip((1 - np.sqrt(((xx - cx) / ax) ** 2 + ((yy - cy) / ay) ** 2)) / edge, 0, 1)
+    blur = np.asarray(Image.fromarray(np.clip(chroma, 0, 255).astype(np.uint8)).filter(ImageFilter.GaussianBlur(2)), dtype=np.float32)
+    m = np.clip((blur - 24) / 12, 0, 1)
+    m = np.maximum(m, np.clip((110 - a) / 30, 0, 1))
+    m = np.maximum(m, oval(226, 112, 50, 68, 0.2))
+    img = Image.fromarray((m * 255).astype(np.uint8))
+    img = img.filter(ImageFilter.MaxFilter(5)).filter(ImageFilter.MinFilter(5)).filter(ImageFilter.GaussianBlur(1))
+    return oval(228, 122, 82, 112, 0.08) * np.asarray(img, dtype=np.float32) / 255
+
+
 def walker(i, rng_bob):
     """The first visitor: along the arc from 75 degrees left to 75 degrees right of the screen's normal, nearer
     (1.2 m) at the ends and in the middle, farther (2.0 m) where the cameras' fields overlap, with a step's bob."""
@@ -87,12 +135,19 @@ def bystander(i):
 
 
 def main():
-    rng = np.random.default_rng(20124)
-    room.base.ALPHA = busy.head_cutout()
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--area-averaged", action="store_true")
+    ap.add_argument("--whole-head", action="store_true")
+    ap.add_argument("--seed", type=int, default=20124)
+    ap.add_argument("--out", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "multicam_arc"))
+    args = ap.parse_args()
+    rng = np.random.default_rng(args.seed)
+    room.base.ALPHA = whole_head_matte() if args.whole_head else busy.head_cutout()
+    paste = area_averaged_face if args.area_averaged else room.face
     backgrounds = [busy.photo_wall(), busy.launch_site(), room.room()]
     lamps = [busy.lamp(250, 20, 160, 0.5), busy.lamp(60, 40, 140, 0.45), busy.lamp(160, 30, 170, 0.55)]
     bob = rng.normal(0, 0.002, size=N)
-    folder = os.path.join(os.path.dirname(os.path.abspath(__file__)), "multicam_arc")
+    folder = args.out
     shutil.rmtree(folder, ignore_errors=True)
     for cam in CAMERAS:
         os.makedirs(os.path.join(folder, cam[0]))
@@ -108,7 +163,7 @@ def main():
             # the farther visitor is pasted first, so the nearer one hides them
             people = sorted([x for x in (p, q) if inside(x)], key=lambda x: -x[3])
             for u, v, fw, _ in people:
-                room.face(canvas, u, v, fw)
+                paste(canvas, u, v, fw)
             if inside(q):
                 other_seen.append(str(k))
             jpeg = busy.camera(canvas, lamps[k], rng)

@@ -52,7 +52,10 @@ final class MulticamReplay {
     private static double d(String s) { return Double.parseDouble(s); }
 
     /** The cameras {@code which} of the rig (e.g. 0 alone, or 0 and 2), tracked in step. */
-    List<Step> run(int... which) {
+    List<Step> run(int... which) { return run(settings, which); }
+
+    /** The same with other shared settings (a calibrated distance scale). */
+    List<Step> run(CameraSettings settings, int... which) {
         List<RigCamera> cams = new ArrayList<>();
         List<FrameSource> sources = new ArrayList<>();
         for (int k : which) {

@@ -9,6 +9,7 @@ import java.util.List;
 import java.util.Locale;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
+import org.treps.model.CameraSettings;
 
 /**
  * The fused tracker on the three-camera arc (make_multicam_replays.py) with the rig's settings and otherwise default
@@ -17,21 +18,36 @@ import org.junit.jupiter.api.Test;
  */
 class MulticamReplayTest {
     static MulticamReplay replay;
-    static List<MulticamReplay.Step> all, centreOnly, centreRight;
+    static List<MulticamReplay.Step> all, centreOnly, centreRight, calibrated;
+    /** The distance scale the calibration dialog would set from this visitor's first half second. */
+    static double scale;
 
     @BeforeAll static void run() throws IOException {
         replay = new MulticamReplay();
         all = replay.run(0, 1, 2);
         centreOnly = replay.run(0);
         centreRight = replay.run(0, 2);
+        scale = calibratedScale(all, 15);
+        calibrated = replay.run(replay.settings.with(CameraSettings.DISTANCE_SCALE, scale), 0, 1, 2);
         StringBuilder sb = new StringBuilder("| cameras | frames seen by one | eye within 5 cm | frames seen by two | eye within 2 cm | "
                 + "distance error, two (mean / max) | face-size distance error, same frames (mean / max) | largest jump at a hand-over |\n"
                 + "|---|---|---|---|---|---|---|---|\n");
         row(sb, "0 (centre alone)", centreOnly, 0);
         row(sb, "0 and 2", centreRight, 0, 2);
         row(sb, "0, 1 and 2", all, 0, 1, 2);
+        row(sb, String.format(Locale.ROOT, "0, 1 and 2, distance calibrated on this visitor (scale %.3f)", scale), calibrated, 0, 1, 2);
         Files.createDirectories(Path.of("target"));
         Files.writeString(Path.of("target/multicam-accuracy.md"), sb.toString());
+    }
+
+    /**
+     * What the calibration dialog's "Calibrate distance" sets (CameraCalibrationDialog.calibrateDistance: known distance
+     * over the estimate) with this visitor at the distance the truth gives, averaged over the first {@code frames}
+     * frames in which one camera saw them. It is this face's scale, not a figure for every visitor.
+     */
+    static double calibratedScale(List<MulticamReplay.Step> steps, int frames) {
+        return steps.stream().filter(s -> s.event().detected() && !Double.isNaN(s.event().faceSizeDistanceM())).limit(frames)
+                .mapToDouble(s -> s.truth().eye().length() / s.event().faceSizeDistanceM()).average().orElseThrow();
     }
 
     private static void row(StringBuilder sb, String name, List<MulticamReplay.Step> steps, int... which) {
@@ -89,6 +105,15 @@ class MulticamReplayTest {
         assertThat(s.one).as("frames where a camera sees the face").isGreaterThanOrEqualTo((int) (0.9 * all.size()));
         assertThat(s.within5).as("frames with the eye within 5 cm (issue's target: 90 %%)").isGreaterThanOrEqualTo((int) (0.74 * all.size()));
         assertThat(s.within5).as("more than the centre camera alone sees").isGreaterThan(stats(centreOnly, 0).one * 3 / 2);
+    }
+
+    // The gap to the targets is the face's own scale: with the distance calibrated on this visitor, as a gallery cannot
+    // do for each visitor, the same fusion meets them or nearly (docs/head-tracking.md, "Why a face's size cannot do it").
+    @Test void aCalibratedFaceScaleClosesMostOfTheGap() {
+        Stats plain = stats(all, 0, 1, 2), cal = stats(calibrated, 0, 1, 2);
+        assertThat(scale).as("this face reads long, as KeypointScaleDump measured it").isBetween(0.90, 0.98);
+        assertThat(cal.within5).isGreaterThanOrEqualTo((int) (0.85 * calibrated.size())).isGreaterThan(plain.within5);
+        assertThat(cal.jump).isLessThanOrEqualTo(0.02);
     }
 
     @Test void oneCameraSeesAtMostFortyPercent() {
