@@ -677,8 +677,8 @@
   // in the frame. Frames never leave the browser.
   var CAM = SCENE.camera, cameraButton = document.getElementById('camera');
   var camera = { running: false, frames: 0, faces: 0, face: null, eyePixel: null, smoothedPixel: null, viewPixel: null, eye: null,
-                 stream: null, video: null, smoother: null, frameSize: null, trace: [] };
-  // the last frames' (time, eye as found or null, eye drawn, state), for tests to compare with the desktop's smoother
+                 distance: null, rawDistance: null, stream: null, video: null, smoother: null, distances: null, frameSize: null, trace: [] };
+  // the last frames' (time, eye as found or null, eye drawn, state, distances), for tests to compare with the desktop's
   var TRACE_FRAMES = 1000;
 
   // The eye's frame pixel through the desktop's One Euro filter (track.OneEuroFilter, Casiez et al. 2012), with the
@@ -754,6 +754,25 @@
     return me;
   }
 
+  // The desktop's track.DistanceEstimator.update: the face's distance low-passed with a time constant, so that a
+  // one-pixel wobble of the face box does not shake the window's depth; held while the face is missing, started
+  // afresh by a face seen again after the face-gone time (or a clock gone backwards). null until a first face.
+  function distanceEstimator() {
+    var smoothed = null, last = 0;
+    return function (measured, t) {
+      if (measured === null) return smoothed;
+      var dt = t - last;
+      if (smoothed === null || dt >= CAM.faceGoneSeconds || dt < 0) smoothed = measured;
+      else smoothed += (measured - smoothed) * (1 - Math.exp(-dt / CAM.distanceSmoothingSeconds));
+      last = t;
+      return smoothed;
+    };
+  }
+
+  // the depth of a face box w pixels wide in a frame fw wide, metres, calibrated (track.DistanceEstimator.measure)
+  function focalPixels(fw) { return fw / 2 / Math.tan(CAM.fovDegrees * Math.PI / 360); }
+  function measuredDistance(w, fw) { return focalPixels(fw) * CAM.faceBoxM / Math.max(1e-6, w) * CAM.distanceScale; }
+
   // the eye in the face box, frame pixels (the kiosk's eye point without eye keypoints)
   function eyePixelOf(face) {
     var box = { x: face.x + face.w / 2 - face.w * CAM.scaleFactor / 2, y: face.y + face.h / 2 - face.h * CAM.scaleFactor / 2,
@@ -761,10 +780,9 @@
     return [box.x + CAM.eyeX * box.w, box.y + CAM.eyeY * box.h];
   }
 
-  // the eye at frame pixel (ex, ey), its distance from the face's width, before the window in canvas units
-  function eyeInWindow(ex, ey, face, fw, fh) {
-    var f = fw / 2 / Math.tan(CAM.fovDegrees * Math.PI / 360);
-    var depth = f * CAM.faceBoxM / Math.max(1e-6, face.w) * CAM.distanceScale;
+  // the eye at frame pixel (ex, ey), depth metres from the camera, before the window in canvas units
+  function eyeInWindow(ex, ey, depth, fw, fh) {
+    var f = focalPixels(fw);
     // a camera's own (unmirrored) frame: its right is the visitor's left
     var pe = [CAM.cameraXM - (ex - fw / 2) * depth / f, CAM.cameraYM - (ey - fh / 2) * depth / f, CAM.cameraZM + depth];
     // the page stands for the screen: a window of the settings' screen width, centred, the viewport's aspect
@@ -794,17 +812,19 @@
         camera.frameSize = [fw, fh];
       }
       var raw = faces.length ? eyePixelOf(faces[0]) : null, out = camera.smoother.update(raw, now);
+      var rawDistance = faces.length ? measuredDistance(faces[0].w, fw) : null, distance = camera.distances(rawDistance, now);
       if (faces.length) {
         camera.faces++;
         camera.face = [faces[0].x, faces[0].y, faces[0].w, faces[0].h];
         camera.eyePixel = raw;
         camera.smoothedPixel = camera.smoother.filtered;
+        camera.rawDistance = rawDistance;
       }
       camera.viewPixel = out;
-      // with no face the eye keeps the last face's distance, as the desktop's DistanceEstimator holds it; before the
-      // first face there is no distance, and the view keeps the eye it opened with
-      if (camera.face) {
-        var at = eyeInWindow(out[0], out[1], { w: camera.face[2] }, fw, fh);
+      camera.distance = distance;
+      // before the first face there is no distance, and the view keeps the eye it opened with
+      if (distance !== null) {
+        var at = eyeInWindow(out[0], out[1], distance, fw, fh);
         camera.eye = at.eye;
         var shown = at.eye.map(function (c) { return +c.toFixed(4); });
         if (!state.eye || shown.some(function (c, k) { return c !== state.eye[k]; })) {
@@ -812,7 +832,8 @@
           changed();
         }
       }
-      camera.trace.push({ t: now, raw: raw, out: out, state: camera.smoother.state, eye: camera.eye });
+      camera.trace.push({ t: now, raw: raw, out: out, state: camera.smoother.state, eye: camera.eye,
+                          face: faces.length ? camera.face : null, rawDistance: rawDistance, distance: distance });
       if (camera.trace.length > TRACE_FRAMES) camera.trace.shift();
     }
     if (v.requestVideoFrameCallback) v.requestVideoFrameCallback(track); else requestAnimationFrame(track);
@@ -840,6 +861,8 @@
       camera.stream = stream;
       camera.running = true;
       camera.smoother = null;
+      // a new stream is a new source: its distance starts afresh at its first face
+      camera.distances = distanceEstimator();
       cameraButton.textContent = 'Stop camera';
       say('camera on: the painting is a window for your eyes (frames stay in this browser)');
       return v.play().then(track);
@@ -858,15 +881,28 @@
     /**
      * The head tracking: whether it runs, frames seen, frames with a face, the last face box, its eye as found and as
      * One-Euro-smoothed (frame pixels), the smoother's state (tracking, recovering, holding, easing, centred) and the
-     * eye pixel it gives (held, eased or glided), and the eye drawn (canvas units).
+     * eye pixel it gives (held, eased or glided), the last face's distance as measured and as smoothed (metres, null
+     * before a first face), and the eye drawn (canvas units).
      */
     camera: function () {
       return { running: camera.running, frames: camera.frames, faces: camera.faces, face: camera.face, eyePixel: camera.eyePixel,
                smoothedPixel: camera.smoothedPixel, state: camera.smoother ? camera.smoother.state : 'centred', viewPixel: camera.viewPixel,
-               rest: camera.frameSize ? [CAM.centreX * camera.frameSize[0], CAM.centreY * camera.frameSize[1]] : null, eye: camera.eye };
+               rest: camera.frameSize ? [CAM.centreX * camera.frameSize[0], CAM.centreY * camera.frameSize[1]] : null, eye: camera.eye,
+               rawDistance: camera.rawDistance, distance: camera.distance };
     },
-    /** The last frames the smoother saw, oldest first: time (s), eye as found (null: no face), eye pixel given, state, eye drawn. */
+    /**
+     * The last frames the smoother saw, oldest first: time (s), eye as found (null: no face), eye pixel given, state,
+     * eye drawn, face box (null: none), the face's distance as measured (null: no face) and as smoothed (metres).
+     */
     cameraTrace: function () { return camera.trace.slice(); },
+    /**
+     * The page's distances smoothed afresh from measured ones [[metres or null, seconds], ...], as the camera's own
+     * estimator does: for tests to try gaps a replay cannot give (a face back after 0.5-2.5 s, a clock gone back).
+     */
+    smoothDistances: function (measured) {
+      var d = distanceEstimator();
+      return measured.map(function (m) { return d(m[0], m[1]); });
+    },
     /** A large canvas's tiles: the scripts loaded so far in order, those with textures now, the level the view needs (its factor; 0: the overview, or no tiles). */
     tiles: function () {
       var need = levels && overview ? neededLevel(layout()) : null;

@@ -72,9 +72,15 @@ public record WebScene(String title, RgbaImage colour, NormalMap normals, Relief
     /** How long the glide back to a face found again takes, seconds (track.PoseSmoother's). */
     public static final double RECOVER_SECONDS = 0.5;
 
+    /** The time constant of the distance's low-pass, seconds (track.DistanceEstimator.SMOOTHING_SECONDS). */
+    public static final double DISTANCE_SMOOTHING_SECONDS = 0.12;
+    /** A face seen again after this long without one starts the distance afresh (track.FacePicker.OWNER_GONE_SECONDS). */
+    public static final double FACE_GONE_SECONDS = 0.5;
+
     /**
      * The head-coupled window's numbers as scene.js carries them, the kiosk's defaults (model.CameraSettings): camera,
-     * eye in the face box, screen, smoothing, and what to do when the face is lost (hold, ease to the rest point).
+     * eye in the face box, screen, smoothing of the eye and of its distance, and what to do when the face is lost (hold,
+     * ease to the rest point).
      */
     public static Map<String, Object> camera() {
         CameraSettings c = CameraSettings.defaults();
@@ -82,6 +88,7 @@ public record WebScene(String title, RgbaImage colour, NormalMap normals, Relief
                 "distanceScale", c.distanceScale(), "cameraXM", c.cameraXM(), "cameraYM", c.cameraYM(), "cameraZM", c.cameraZM(),
                 "screenWidthM", c.screenWidthM(), "faceBoxM", FACE_BOX_M,
                 "minCutoffHz", c.minCutoffHz(), "beta", c.beta(), "derivativeCutoffHz", DERIVATIVE_CUTOFF_HZ, "dropoutSeconds", DROPOUT_SECONDS,
+                "distanceSmoothingSeconds", DISTANCE_SMOOTHING_SECONDS, "faceGoneSeconds", FACE_GONE_SECONDS,
                 "holdSeconds", c.holdSeconds(), "easeSeconds", c.easeSeconds(), "recoverSeconds", RECOVER_SECONDS,
                 "centreX", c.centreX(), "centreY", c.centreY());
     }

@@ -15,6 +15,7 @@ import java.util.Map;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.treps.model.CameraSettings;
 import org.treps.model.HeightMap;
 import org.treps.model.RgbaImage;
 import org.treps.web.Chromium;
@@ -30,6 +31,8 @@ import org.treps.web.WebScene;
 class WebPageCameraTest {
     static final int W = 128, H = 128, SIDE = 48;
     static final double DEPTH = 16;
+    /** Frames with a face the still test reads the distance over. */
+    static final int STILL_FACES = 20;
     @TempDir Path dir;
 
     private Path page() { return page(dir); }
@@ -113,7 +116,13 @@ class WebPageCameraTest {
         int from = settled(all);
         assertThat(from).as("the frame the visitor stands from").isLessThan(all.size() / 2);
         List<double[]> standing = all.subList(from, all.size());
-        Chromium.Page p = Chromium.open(page().resolve("index.html").toUri().toString(), W, H, steps(4), fakeCamera(y4m("still", from)), dir);
+        List<Map<String, Object>> steps = new ArrayList<>(steps(4));
+        steps.add(Chromium.step("evaluate", "expression", "new Promise((resolve, reject) => { const t0 = performance.now();"
+                + " (function poll() { const trace = window.treps.cameraTrace();"
+                + "   if (trace.filter(f => f.face).length >= " + STILL_FACES + ") resolve(trace);"
+                + "   else if (performance.now() - t0 > 30000) reject(new Error('not " + STILL_FACES + " faces in 30 s'));"
+                + "   else setTimeout(poll, 20); })(); })"));
+        Chromium.Page p = Chromium.open(page().resolve("index.html").toUri().toString(), W, H, steps, fakeCamera(y4m("still", from)), dir);
         assertThat(p.errors()).isEmpty();
         double[] mean = new double[3];
         for (double[] t : standing) for (int k = 0; k < 3; k++) mean[k] += t[k] / standing.size();
@@ -137,6 +146,14 @@ class WebPageCameraTest {
         // pixel: the filter has also seen the frames between these readings)
         assertThat(spread(smoothed)).as("smoothed eye x range %s against the detector's %s", java.util.Arrays.toString(smoothed), java.util.Arrays.toString(raw))
                 .isLessThanOrEqualTo(spread(raw) + 0.5);
+
+        // the distance: as the desktop's estimator on the page's own measurements and clock, and steadier than measured
+        List<WebPageDistances.Frame> distances = WebPageDistances.of(p.result(5).get("value"));
+        WebPageDistances.assertAsTheDesktops(distances, (int) Math.round(numbers(camera(p, 4).get("rest"))[0] / CameraSettings.defaults().centreX()));
+        double rawTravel = WebPageDistances.travel(distances, false), smoothTravel = WebPageDistances.travel(distances, true);
+        System.out.printf("web camera still: distance over %d frames moved %.4f m in all as measured, %.4f m smoothed%n",
+                distances.size(), rawTravel, smoothTravel);
+        assertThat(smoothTravel).as("the smoothed distance's frame-to-frame travel against the measured one's").isLessThan(0.8 * rawTravel);
     }
 
     /** The first row from which every eye lies within 1 px of the last row's (the replay's every row has a face). */

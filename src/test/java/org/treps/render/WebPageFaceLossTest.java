@@ -11,6 +11,7 @@ import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.treps.model.CameraSettings;
+import org.treps.track.DistanceEstimator;
 import org.treps.track.PixelPoint;
 import org.treps.track.PoseSmoother;
 import org.treps.track.TrackState;
@@ -20,7 +21,8 @@ import org.treps.web.WebScene;
 /**
  * "Use camera" when the face leaves and comes back, in Chromium with its fake camera playing the {@code loss} replay:
  * the page holds the last eye, eases to the rest point, and glides back to the face found again, frame for frame as
- * the desktop's {@code PoseSmoother} does on the same detections.
+ * the desktop's {@code PoseSmoother} does on the same detections; the face's distance is smoothed, held and started
+ * afresh as the desktop's {@code DistanceEstimator} does.
  */
 class WebPageFaceLossTest {
     /**
@@ -29,6 +31,12 @@ class WebPageFaceLossTest {
      * 10 frames a second they last exactly 2.5 s and the eye would never get there.
      */
     static final int FPS = 6;
+    /**
+     * Measured distances (m, null: no face) and times (s): steady frames, a dropout of 0.3 s, a face back after 0.5 s
+     * (afresh) and after 0.45 s (carried on), a clock gone back (afresh), a face back after 1 s (afresh).
+     */
+    static final String GAPS = "[[0.6, 10], [0.62, 10.033], [0.59, 10.067], [null, 10.2], [0.7, 10.367], [0.71, 10.4], [null, 10.6],"
+            + " [0.5, 10.9], [0.52, 10.933], [0.8, 11.383], [0.4, 11.2], [0.42, 11.233], [null, 11.8], [0.9, 12.233]]";
     @TempDir Path dir;
 
     /** One frame the page's smoother saw. */
@@ -48,7 +56,8 @@ class WebPageFaceLossTest {
                 + "   else setTimeout(poll, 20); })(); })";
         Chromium.Page p = Chromium.open(WebPageCameraTest.page(dir).resolve("index.html").toUri().toString(), WebPageCameraTest.W,
                 WebPageCameraTest.H, List.of(Chromium.step("evaluate", "expression", "document.getElementById('camera').click()"),
-                        Chromium.step("evaluate", "expression", lossAndReturn)), WebPageCameraTest.fakeCamera(y4m), dir);
+                        Chromium.step("evaluate", "expression", lossAndReturn),
+                        Chromium.step("evaluate", "expression", "window.treps.smoothDistances(" + GAPS + ")")), WebPageCameraTest.fakeCamera(y4m), dir);
         assertThat(p.errors()).isEmpty();
         @SuppressWarnings("unchecked") Map<String, Object> result = (Map<String, Object>) p.result(1).get("value");
         @SuppressWarnings("unchecked") Map<String, Object> camera = (Map<String, Object>) result.get("camera");
@@ -65,6 +74,23 @@ class WebPageFaceLossTest {
             assertThat(s.state()).as("frame %d at %.3f s: state", i, s.t()).isEqualTo(desktop.state());
             assertThat(s.out().distance(expected)).as("frame %d at %.3f s: page's eye %s, desktop's %s", i, s.t(), s.out(), expected)
                     .isLessThan(1e-9);
+        }
+
+        // the distance: as the desktop's estimator on the page's own measurements and clock, held while the face is away
+        // and started afresh at the face found again 4 s later
+        List<WebPageDistances.Frame> distances = WebPageDistances.of(result.get("trace"));
+        WebPageDistances.assertAsTheDesktops(distances, (int) Math.round(rest.x() / d.centreX()));
+
+        // gaps the replay cannot give (its 4.2 s one leaves nothing of the old distance either way): the same as the desktop
+        List<?> smoothed = (List<?>) p.result(2).get("value");
+        DistanceEstimator estimator = new DistanceEstimator();
+        List<?> gaps = (List<?>) org.treps.io.Json.read(GAPS);
+        for (int i = 0; i < gaps.size(); i++) {
+            List<?> g = (List<?>) gaps.get(i);
+            double m = g.get(0) == null ? Double.NaN : ((Number) g.get(0)).doubleValue(), t = ((Number) g.get(1)).doubleValue();
+            double expected = estimator.update(m, t), page = ((Number) smoothed.get(i)).doubleValue();
+            assertThat(Math.abs(page - expected)).as("measured %s m at %s s: page's %s m, desktop's %s m", g.get(0), t, page, expected)
+                    .isLessThanOrEqualTo(1e-9 * expected);
         }
 
         // the loss: the run of holding frames that the first easing one follows (a detector dropout earlier holds too)
@@ -96,6 +122,10 @@ class WebPageFaceLossTest {
         // the return: the first frame with the face again shows the rest point still, then the eye glides to the face
         int back = centred;
         while (trace.get(back).raw() == null) back++;
+        for (WebPageDistances.Frame f : distances.subList(holding, back))
+            assertThat(f.smoothed()).as("the distance while the face is away at %.3f s", f.t()).isEqualTo(distances.get(holding - 1).smoothed());
+        assertThat(distances.get(back).smoothed()).as("the face back after %.1f s: its distance afresh", trace.get(back).t() - lostAt.t())
+                .isEqualTo(distances.get(back).raw()).isNotEqualTo(distances.get(holding - 1).smoothed());
         assertThat(trace.get(back).state()).isEqualTo(TrackState.RECOVERING);
         assertThat(trace.get(back).out()).as("the first frame with the face back: no jump at all").isEqualTo(rest);
         int tracking = first(trace, back, TrackState.TRACKING);
