@@ -34,6 +34,7 @@ final class PaintingTab extends JPanel {
     private final List<Runnable> changeListeners = new ArrayList<>();
     private final ValueHistory<TabState> history = new ValueHistory<>(TabState.of(ChainDraft.EMPTY));
     private final PreviewBar previewBar = new PreviewBar(image, this::showMode, this::relight);
+    private final MapPreviews previews = new MapPreviews(image, this::relight);
     private final LiveViewers liveViewers = new LiveViewers();
     private Painting painting;
     private final List<Path> importedMaps = new ArrayList<>();
@@ -44,12 +45,8 @@ final class PaintingTab extends JPanel {
     private ChainPanes chainPanes;
     private BuildWorker build;
     private Surface surface;
-    private int liveUpdates;
     private int liveLitUpdates, litPicturesShown;
     private volatile boolean showingLit;
-    private HeightMap shownHeight;
-    private RgbaImage shownColour;
-    private NormalMap shownNormal;
     private final LitPreview litPreview = new LitPreview(this);
     private final LitControls lit = new LitControls(this::relight, this::colourChoiceChanged, this::error);
     private final CompositeColour composite = new CompositeColour(this);
@@ -73,7 +70,7 @@ final class PaintingTab extends JPanel {
         add(status, BorderLayout.SOUTH);
         status.cancelButton().addActionListener(e -> cancelWork());
         history.onChange(v -> {
-            refreshMaps();
+            previews.show(height(), normal());
             fireChange();
         });
     }
@@ -90,12 +87,7 @@ final class PaintingTab extends JPanel {
         this.surface = null;
         status.timings(" ");
         composite.reset();
-        shownColour = p.colour();
-        image.setImage(PreviewMode.COLOUR, PreviewImages.colour(shownColour));
-        image.setImage(PreviewMode.HEIGHT, null);
-        image.setImage(PreviewMode.NORMAL, null);
-        shownHeight = null;
-        shownNormal = null;
+        previews.open(p.colour());
         history.reset(TabState.of(initialChain));
         relight();
         if (chainPanes == null) chainPanes = new ChainPanes(history, this::error);
@@ -214,12 +206,12 @@ final class PaintingTab extends JPanel {
     void builtMaps(HeightMap h, NormalMap n) {
         this.builtHeight = h;
         this.builtNormal = n;
-        refreshMaps();
+        previews.show(height(), normal());
         fireChange();
     }
 
     /** Shows the lit partial surface while a build runs (the lit live view); on the event thread. {@code changed}: it differs from the frame before. */
-    void liveLit(java.awt.image.BufferedImage lit, boolean changed) {
+    void liveLit(BufferedImage lit, boolean changed) {
         if (build == null) return;   // a frame that arrives after the build ended must not replace the final preview
         if (changed) {
             liveLitUpdates++;
@@ -245,25 +237,7 @@ final class PaintingTab extends JPanel {
     int liveLitUpdates() { return liveLitUpdates; }
 
     /** Shows a partial height map while a build runs (the live view). */
-    void liveHeight(HeightMap partial) {
-        liveUpdates++;
-        image.setImage(PreviewMode.HEIGHT, PreviewImages.height(partial));
-        shownHeight = partial;
-    }
-
-    /** Imported maps override what a build produced, until the import is undone. */
-    private void refreshMaps() {
-        // chain edits change the history too; only redraw the previews when a map really changed
-        HeightMap h = height();
-        NormalMap n = normal();
-        if (h != shownHeight) image.setImage(PreviewMode.HEIGHT, h == null ? null : PreviewImages.height(h));
-        if (n != shownNormal) {
-            image.setImage(PreviewMode.NORMAL, n == null ? null : PreviewImages.normal(n));
-            relight();
-        }
-        shownHeight = h;
-        shownNormal = n;
-    }
+    void liveHeight(HeightMap partial) { previews.liveHeight(partial); }
 
     void error(String message) { status.error(message); }
 
@@ -275,7 +249,7 @@ final class PaintingTab extends JPanel {
     boolean building() { return build != null; }
 
     /** How many live height previews the builds of this tab have shown. */
-    int liveUpdates() { return liveUpdates; }
+    int liveUpdates() { return previews.liveUpdates(); }
 
     /** The last finished build, or null. */
     Surface surface() { return surface; }
@@ -347,25 +321,13 @@ final class PaintingTab extends JPanel {
     void colourReady() {
         if (painting == null) return;
         RgbaImage c = colour();
-        if (c != shownColour) {
-            shownColour = c;
-            image.setImage(PreviewMode.COLOUR, PreviewImages.colour(c));
-        }
+        previews.colour(c);
         if (c != litPreview.colourAsked()) relight();
         fireChange();
     }
 
     /** After a cancelled or failed build: the previews go back to the maps in effect. */
-    void restorePreviews() {
-        shownHeight = null;
-        shownNormal = null;
-        HeightMap h = height();
-        NormalMap n = normal();
-        image.setImage(PreviewMode.HEIGHT, h == null ? null : PreviewImages.height(h));
-        image.setImage(PreviewMode.NORMAL, n == null ? null : PreviewImages.normal(n));
-        shownHeight = h;
-        shownNormal = n;
-    }
+    void restorePreviews() { previews.redraw(height(), normal()); }
 
     static String timingText(Surface s) {
         StringBuilder b = new StringBuilder(String.format(java.util.Locale.ROOT, "Built in %.0f ms", s.timings().totalMillis()));
