@@ -6,6 +6,7 @@ import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.Consumer;
+import java.util.function.ObjIntConsumer;
 import java.util.function.Supplier;
 import org.treps.model.BadInputException;
 import org.treps.model.CameraRig;
@@ -32,6 +33,7 @@ public final class FusedTracker implements EyeTracker<FusedEvent> {
     private final List<Consumer<String>> statusListeners = new CopyOnWriteArrayList<>();
     private final List<Consumer<String>> stopListeners = new CopyOnWriteArrayList<>();
     private final List<Consumer<Frame>> frameListeners = new CopyOnWriteArrayList<>();
+    private final List<ObjIntConsumer<Frame>> cameraFrameListeners = new CopyOnWriteArrayList<>();
     private final Object reopen = new Object();
     private volatile CameraSettings settings;
     private volatile FusedEvent latest = FusedEvent.idle();
@@ -91,8 +93,14 @@ public final class FusedTracker implements EyeTracker<FusedEvent> {
      */
     @Override public void addStopListener(Consumer<String> l) { stopListeners.add(l); }
 
-    /** Camera 0's frames, after they are tracked: the room light reads the first camera of the rig. */
+    /** Camera 0's frames, after they are tracked (the rig's room light reads every camera's: {@link #addCameraFrameListener}). */
     @Override public void addFrameListener(Consumer<Frame> l) { frameListeners.add(l); }
+
+    /**
+     * Every camera's frames, after they are tracked, with the camera's place in the rig: on that camera's thread, so
+     * several at once (the rig's room light reads them all); a listener must neither keep nor change the Mat.
+     */
+    public void addCameraFrameListener(ObjIntConsumer<Frame> l) { cameraFrameListeners.add(l); }
 
     @Override public FusedEvent latest() { return latest; }
 
@@ -184,6 +192,7 @@ public final class FusedTracker implements EyeTracker<FusedEvent> {
                             CameraView seen = observer.observe(frame);
                             view = new CameraView(camera, seen.frameIndex(), seen.timestampNanos() + offset, seen.sightings(), seen.detectionMillis());
                             if (camera == 0) for (Consumer<Frame> l : frameListeners) l.accept(frame);
+                            for (ObjIntConsumer<Frame> l : cameraFrameListeners) l.accept(frame, camera);
                         }
                         if (!run.on) break;   // stopped while this frame was read
                         long now = System.nanoTime();

@@ -6,6 +6,7 @@ import java.util.List;
 import org.opencv.core.CvType;
 import org.opencv.core.Mat;
 import org.opencv.imgproc.Imgproc;
+import org.treps.model.CameraPose;
 import org.treps.model.CameraSettings;
 import org.treps.model.RoomLight;
 import org.treps.track.OpenCv;
@@ -55,6 +56,17 @@ public final class RoomLightEstimator {
      * by the camera {@code settings} describe (its horizontal field of view and its position in the screen frame).
      */
     public static RoomLight measure(Mat image, CameraSettings settings) {
+        // one camera looks straight out (its yaw and pitch are a rig's, docs/head-tracking.md): as before rigs
+        return measure(image, settings.fovDegrees(), CameraPose.at(settings.cameraXM(), settings.cameraYM(), settings.cameraZM()));
+    }
+
+    /**
+     * Measures {@code image} as seen by a camera of the horizontal field of view {@code fovDegrees} at {@code pose}
+     * (one camera of a rig): each lamp's ray is turned into the screen frame by the pose's yaw and pitch, as
+     * {@code org.treps.track.PinholeCamera} turns a pixel into a ray. A pose looking straight out is the camera of
+     * {@link #measure(Mat, CameraSettings)}, to the bit.
+     */
+    public static RoomLight measure(Mat image, double fovDegrees, CameraPose pose) {
         OpenCv.load();
         int w = image.cols(), h = image.rows(), ch = image.channels();
         if (image.depth() != CvType.CV_8U || !(ch == 1 || ch == 3 || ch == 4))
@@ -73,10 +85,10 @@ public final class RoomLightEstimator {
         }
         Regions regions = Regions.of(mask, open, w, h);
         double scale = w / 320.0;
-        return measure(p, regions, HALO_PX * scale, BACKGROUND_PX * scale, settings);
+        return measure(p, regions, HALO_PX * scale, BACKGROUND_PX * scale, fovDegrees, pose);
     }
 
-    private static RoomLight measure(Pixels p, Regions r, double halo, double background, CameraSettings s) {
+    private static RoomLight measure(Pixels p, Regions r, double halo, double background, double fovDegrees, CameraPose s) {
         int n = r.count;
         // the ring beyond each halo is its background: the wall the lamp hangs on, lit and tinted by the room
         float[][] bg = new float[n][];
@@ -88,7 +100,7 @@ public final class RoomLightEstimator {
                 samples.get(k).add(new float[] {p.r[i], p.g[i], p.b[i], p.y[i]});
         }
         for (int k = 1; k < n; k++) bg[k] = median(samples.get(k));
-        double f = (p.w / 2.0) / Math.tan(Math.toRadians(s.fovDegrees()) / 2);
+        double f = (p.w / 2.0) / Math.tan(Math.toRadians(fovDegrees) / 2);
         double[] sumY = new double[n], sumU = new double[n], sumV = new double[n], strength = new double[n];
         double[][] colour = new double[n][3];
         double ar = 0, ag = 0, ab = 0;
@@ -130,9 +142,9 @@ public final class RoomLightEstimator {
             if (r.area[k] < MIN_AREA || !(sumY[k] > 0) || !(strength[k] > 0)) continue;
             double du = sumU[k] / sumY[k], dv = sumV[k] / sumY[k];
             // the camera looks into the room (+z) with its up along +y, so the image's right is the screen's -x
-            double[] ray = unit(-du / f, -dv / f, 1);
-            double[] dir = unit(s.cameraXM() + LAMP_DISTANCE_M * ray[0], s.cameraYM() + LAMP_DISTANCE_M * ray[1],
-                    s.cameraZM() + LAMP_DISTANCE_M * ray[2]);
+            double[] ray = turned(unit(-du / f, -dv / f, 1), s);
+            double[] dir = unit(s.xM() + LAMP_DISTANCE_M * ray[0], s.yM() + LAMP_DISTANCE_M * ray[1],
+                    s.zM() + LAMP_DISTANCE_M * ray[2]);
             double[] c = colour[k];
             double max = Math.max(c[0], Math.max(c[1], c[2]));
             lamps.add(max > 0 ? new RoomLight.Lamp(dir[0], dir[1], dir[2], c[0] / max, c[1] / max, c[2] / max, strength[k])
@@ -158,6 +170,22 @@ public final class RoomLightEstimator {
         if (!(rz > 1e-9)) return null;
         double f = (width / 2.0) / Math.tan(Math.toRadians(s.fovDegrees()) / 2);
         return new double[] {width / 2.0 - f * rx / rz, height / 2.0 - f * ry / rz};
+    }
+
+    /**
+     * A ray in the camera's frame (x its image's left, y its up, z its axis) in the screen frame: yaw turns the axis
+     * about the vertical towards +x, pitch tips it up, the image's horizontal stays level (PinholeCamera's axes:
+     * its right is -x here, its down -y). Straight out it is the ray itself, untouched.
+     */
+    private static double[] turned(double[] c, CameraPose pose) {
+        if (pose.yawDegrees() == 0 && pose.pitchDegrees() == 0) return c;
+        double yaw = Math.toRadians(pose.yawDegrees()), pitch = Math.toRadians(pose.pitchDegrees());
+        double sy = Math.sin(yaw), cy = Math.cos(yaw), sp = Math.sin(pitch), cp = Math.cos(pitch);
+        // the camera's left (-right), up (-down) and forward axes in the screen frame
+        double[] left = {cy, 0, -sy}, up = {-sp * sy, cp, -sp * cy}, forward = {sy * cp, sp, cy * cp};
+        double[] w = new double[3];
+        for (int i = 0; i < 3; i++) w[i] = c[0] * left[i] + c[1] * up[i] + c[2] * forward[i];
+        return w;
     }
 
     private static double[] unit(double x, double y, double z) {
