@@ -22,8 +22,8 @@ import org.treps.track.WindowEye.Vec;
  * darkened to a dim room, with each lamp a sphere seen through {@link PinholeCamera} (the pose convention the
  * estimator must share) whose core clips and whose halo keeps its colour; sRGB, 8 bits, seeded sensor noise.
  */
-final class RigRoomScene {
-    static final Path RIG = Path.of("src/test/resources/track/multicam_arc/rig.properties");
+public final class RigRoomScene {
+    public static final Path RIG = Path.of("src/test/resources/track/multicam_arc/rig.properties");
     static final int WIDTH = 320, HEIGHT = 240;
     /** The photographs' share of the light: a dim gallery (its brightest pixel well under the estimator's threshold). */
     static final double BACKGROUND = 0.3;
@@ -58,7 +58,7 @@ final class RigRoomScene {
     static final Lamp FAINT = new Lamp("faint", 2.0, 0.5, 3.0, 0.05, 1, 1, 1);             // cam2 only, the smallest
     static final List<Lamp> LAMPS = List.of(LEFT, SHARED, CENTRE, RIGHT, FAINT);
 
-    static CameraRig rig() { return CameraSettingsFile.loadRig(RIG); }
+    public static CameraRig rig() { return CameraSettingsFile.loadRig(RIG); }
 
     static PinholeCamera pinhole(RigCamera c) { return new PinholeCamera(c.pose(), c.fovDegrees(), WIDTH, HEIGHT); }
 
@@ -72,7 +72,7 @@ final class RigRoomScene {
     }
 
     /** Camera {@code i}'s frame: 8-bit BGR (the caller releases it). */
-    static Mat frame(CameraRig rig, int i, long seed) {
+    public static Mat frame(CameraRig rig, int i, long seed) {
         OpenCv.load();
         Path photo = RIG.resolveSibling("cam" + i).resolve("0000.jpg");
         Mat bg = Imgcodecs.imread(photo.toString(), Imgcodecs.IMREAD_COLOR);
