@@ -123,7 +123,11 @@ class RigRoomLightTest {
         List<Mat> frames = new ArrayList<>();
         for (int i = 0; i < rig.size(); i++) frames.add(RigRoomScene.frame(rig, i, 17 + i));
         List<RoomLight> heard = new ArrayList<>();
-        meter.addListener(heard::add);
+        List<Double> heardAt = new ArrayList<>();
+        meter.addListener(e -> {
+            heard.add(e);
+            heardAt.add(clock[0] / 1e9);
+        });
         try {
             // ten frames a second per camera, the cameras 30 ms apart; camera 1 (the left lamp's) stops after 1 s
             for (int n = 0; n < 35; n++)
@@ -148,6 +152,12 @@ class RigRoomLightTest {
             frames.forEach(Mat::release);
         }
         // camera 1's last frame at 0.93 s: stale 0.5 s later, then held and faded as any lamp not seen
+        double gone = Double.NaN;
+        for (int k = heard.size() - 1; k >= 0 && nearestAngle(heard.get(k), RigRoomScene.LEFT) > 20; k--) gone = heardAt.get(k);
+        double lastFrame = 9 * 0.1 + 0.03;
+        rows.add(String.format(Locale.ROOT, "| left lamp gone after its camera's last frame | %.2f s | |", gone - lastFrame));
+        assertThat(gone - lastFrame).as("gone after the camera stopped, s").isBetween(RigRoomLightMeter.STALE_SECONDS,
+                RigRoomLightMeter.STALE_SECONDS + RoomLightSmoother.GONE_WITHIN + 0.1);
         RoomLight end = meter.latest();
         assertThat(nearestAngle(end, RigRoomScene.LEFT)).as("the left lamp, seen by the stopped camera only, is gone").isGreaterThan(20);
         assertThat(nearestAngle(end, RigRoomScene.SHARED)).as("the shared lamp stays: camera 0 sees it").isLessThan(DEGREES);
