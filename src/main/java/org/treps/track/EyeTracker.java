@@ -6,7 +6,8 @@ import org.treps.model.CameraSettings;
 /**
  * What a kiosk or a viewer needs of a head tracker, one camera's ({@link HeadTracker}) or several cameras' fused
  * ({@link FusedTracker}): start and stop it, read its newest event without blocking, hear each event, hear when it
- * ends and why, hear status lines while it goes on, and see one camera's frames (the room light reads them).
+ * ends and why, hear status lines while it goes on, and see one camera's frames (one camera's room light reads them;
+ * a rig's reads every camera's, {@link FusedTracker#addCameraFrameListener}).
  *
  * @param <E> the tracker's event
  */
