@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The three-camera arc walk rendered several ways (make_multicam_replays.py's options) and the fused tracker's accuracy
-# on each, as a table (docs/head-tracking.md, "The same walk rendered other ways"). Needs python3 with scikit-image
+# The arc walk rendered several ways and seen by three or five cameras (make_multicam_replays.py's options), and the
+# fused tracker's accuracy on each, as a table (docs/head-tracking.md, "The same walk rendered other ways"). Needs python3 with scikit-image
 # and matplotlib, and target/treps.jar (`mvn -DskipTests package`). Writes target/multicam-variants/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,8 +12,9 @@ echo "|---|---|---|---|---|---|---|"
 while read -r name opts; do
     dir="$out/$name"
     python3 "$gen" $opts --out "$dir"
-    ./treps track --replay "$dir/cam0" --replay "$dir/cam1" --replay "$dir/cam2" --settings "$dir/rig.properties" \
-        --csv "$dir/fused.csv" >/dev/null
+    replays=()
+    for cam in "$dir"/cam*; do replays+=(--replay "$cam"); done
+    ./treps track "${replays[@]}" --settings "$dir/rig.properties" --csv "$dir/fused.csv" >/dev/null
     python3 scripts/multicam_score.py "$dir/fused.csv" "$dir/truth.csv" "$name"
 done <<'LIST'
 committed
@@ -22,4 +23,8 @@ whole-head --whole-head
 area-averaged,whole-head --area-averaged --whole-head
 seed-777 --seed 777
 area-averaged,whole-head,seed-777 --area-averaged --whole-head --seed 777
+five-cameras --five-cameras
+five-cameras,area-averaged,whole-head --five-cameras --area-averaged --whole-head
+five-cameras,seed-777 --five-cameras --seed 777
+five-cameras,area-averaged,whole-head,seed-777 --five-cameras --area-averaged --whole-head --seed 777
 LIST

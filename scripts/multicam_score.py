@@ -12,6 +12,7 @@ def main(fused, truth, name):
     t = list(csv.DictReader(open(truth)))
     f = list(csv.DictReader(open(fused)))
     within5 = two = within2 = before = before_ok = 0
+    cameras = sum(1 for k in t[0] if k.startswith("seen_"))
     triangulated = False
     errors = []
     for a, b in zip(t, f):
@@ -24,7 +25,7 @@ def main(fused, truth, name):
         if not triangulated:
             before += 1
             before_ok += err <= 0.05
-        if sum(int(a["seen_%d" % k]) for k in range(3)) >= 2:
+        if sum(int(a["seen_%d" % k]) for k in range(cameras)) >= 2:
             two += 1
             within2 += err <= 0.02
     errors.sort()

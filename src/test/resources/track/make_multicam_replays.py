@@ -21,7 +21,8 @@ this replay does not model. Photographs as in make_busy_replays.py (README.md ha
 `pip install scikit-image matplotlib`, then from this folder:  python3 make_multicam_replays.py   (seeded)
 Options render the same walk other ways, into another folder (scripts/multicam-variants.sh):
 --area-averaged (each pixel the average over its area, as a camera's sensor), --whole-head (a cut-out that keeps all
-her hair), --seed N (other noise and bob), --out DIR.
+her hair), --five-cameras (a camera at each side of the screen besides, turned 55 degrees out), --seed N (other noise
+and bob), --out DIR.
 """
 import argparse
 import csv
@@ -42,6 +43,9 @@ IPD_M = 0.063
 CAMERAS = [("cam0", (0.0, 0.36, 0.02), 0.0, -8.0, 60.0),
            ("cam1", (-0.45, 0.36, 0.02), -40.0, -8.0, 70.0),
            ("cam2", (0.45, 0.36, 0.02), 40.0, -8.0, 70.0)]
+# --five-cameras adds one camera at each side of the screen, turned further out, so that the arc's ends are seen twice
+SIDE_CAMERAS = [("cam3", (-0.62, 0.0, 0.02), -55.0, 0.0, 70.0),
+                ("cam4", (0.62, 0.0, 0.02), 55.0, 0.0, 70.0)]
 MIN_FACE_PX = 18
 
 
@@ -138,14 +142,20 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--area-averaged", action="store_true")
     ap.add_argument("--whole-head", action="store_true")
+    ap.add_argument("--five-cameras", action="store_true")
     ap.add_argument("--seed", type=int, default=20124)
     ap.add_argument("--out", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "multicam_arc"))
     args = ap.parse_args()
     rng = np.random.default_rng(args.seed)
     room.base.ALPHA = whole_head_matte() if args.whole_head else busy.head_cutout()
     paste = area_averaged_face if args.area_averaged else room.face
+    global CAMERAS
     backgrounds = [busy.photo_wall(), busy.launch_site(), room.room()]
     lamps = [busy.lamp(250, 20, 160, 0.5), busy.lamp(60, 40, 140, 0.45), busy.lamp(160, 30, 170, 0.55)]
+    if args.five_cameras:
+        CAMERAS = CAMERAS + SIDE_CAMERAS
+        backgrounds += [busy.photo_wall()[:, ::-1].copy(), busy.launch_site()[:, ::-1].copy()]
+        lamps += [busy.lamp(80, 25, 150, 0.5), busy.lamp(240, 35, 160, 0.5)]
     bob = rng.normal(0, 0.002, size=N)
     folder = args.out
     shutil.rmtree(folder, ignore_errors=True)
