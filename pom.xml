@@ -434,13 +434,17 @@
     <!-- the kiosk soak test alone (docs/performance.md): mvn -Psoak test; an hour with -Psoak,heavy -->
     <profile>
       <id>soak</id>
+      <properties>
+        <!-- the rig with room light instead: -Dtreps.soak.test=RigKioskSoakTest, as scripts/soak-kiosk.sh rig does -->
+        <treps.soak.test>KioskSoakTest</treps.soak.test>
+      </properties>
       <build>
         <plugins>
           <plugin>
             <artifactId>maven-surefire-plugin</artifactId>
             <configuration>
               <!-- naming the test overrides the excludes above -->
-              <test>KioskSoakTest</test>
+              <test>${treps.soak.test}</test>
               <failIfNoSpecifiedTests>false</failIfNoSpecifiedTests>
             </configuration>
           </plugin>

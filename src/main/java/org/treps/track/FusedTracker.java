@@ -180,7 +180,9 @@ public final class FusedTracker implements EyeTracker<FusedEvent> {
                 boolean ended = false;
                 try (FrameSource source = sources.get(camera).get()) {
                     long offset = System.nanoTime() - run.origin;
-                    if (status != null && status.startsWith("camera " + camera + ":")) say("camera " + camera + " is back");
+                    // back only with a frame: a replay's or camera's source may open lazily and fail on its first read,
+                    // and a "back" line before every failed re-open told whoever read the log the camera was fine
+                    boolean announced = false;
                     while (run.on) {
                         if (observer.settings() != settings) observer.settings(settings);
                         CameraView view;
@@ -188,6 +190,10 @@ public final class FusedTracker implements EyeTracker<FusedEvent> {
                             if (frame == null) {
                                 ended = true;
                                 break;
+                            }
+                            if (!announced) {
+                                announced = true;
+                                if (status != null && status.startsWith("camera " + camera + ":")) say("camera " + camera + " is back");
                             }
                             CameraView seen = observer.observe(frame);
                             view = new CameraView(camera, seen.frameIndex(), seen.timestampNanos() + offset, seen.sightings(), seen.detectionMillis());

@@ -11,7 +11,7 @@ import java.util.function.Supplier;
 import org.junit.jupiter.api.Test;
 import org.treps.model.CameraRig;
 
-/** A thread per camera: one camera failing mid-run does not stop the other, and is re-opened. */
+/** A thread per camera: one camera failing mid-run does not stop the other, and is re-opened until a frame comes. */
 class FusedTrackerTest {
     /** A real replay that fails like an unplugged camera after {@code failAfter} frames (never when negative). */
     private static final class Unplugged implements FrameSource {
@@ -39,8 +39,11 @@ class FusedTrackerTest {
         CameraRig rig = new CameraRig(List.of(r.rig.get(0), r.rig.get(2)));
         AtomicInteger opens = new AtomicInteger();
         Supplier<FrameSource> centre = () -> new ImageSequenceSource(r.folder.resolve("cam0"), 30, false);
-        Supplier<FrameSource> right = () -> new Unplugged(new ImageSequenceSource(r.folder.resolve("cam2"), 30, false),
-                opens.incrementAndGet() == 1 ? 5 : -1);
+        // the first re-open fails on its first frame, as a looped replay whose folder is still away does
+        Supplier<FrameSource> right = () -> {
+            int n = opens.incrementAndGet();
+            return new Unplugged(new ImageSequenceSource(r.folder.resolve("cam2"), 30, false), n == 1 ? 5 : n == 2 ? 0 : -1);
+        };
         List<String> status = new CopyOnWriteArrayList<>();
         List<FusedEvent> events = new CopyOnWriteArrayList<>();
         CountDownLatch done = new CountDownLatch(1);
@@ -51,9 +54,11 @@ class FusedTrackerTest {
             t.start();
             assertThat(done.await(120, TimeUnit.SECONDS)).as("both replays ended").isTrue();
         }
-        assertThat(opens.get()).isEqualTo(2);
+        assertThat(opens.get()).isEqualTo(3);
         assertThat(status.get(0)).contains("camera 1: Camera 1 stopped delivering frames").contains("the other cameras go on").doesNotContain("\n");
-        assertThat(status).anyMatch(s -> s.equals("camera 1 is back"));
+        // back once, when a frame came, not when the re-open that failed began
+        assertThat(status).hasSize(3).endsWith("camera 1 is back");
+        assertThat(status.get(1)).startsWith("camera 1: Camera 1 stopped delivering frames");
         // every frame of the centre camera and of the right one's two runs made an event
         assertThat(events).hasSize(210 + 5 + 210);
     }
