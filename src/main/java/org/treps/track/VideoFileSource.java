@@ -36,6 +36,9 @@ public final class VideoFileSource implements FrameSource, FrameRate {
         OpenCv.load();
         this.file = file;
         String name = file.getFileName().toString().toLowerCase(Locale.ROOT);
+        // FrameSources sends every path that is not a folder here: a frame folder taken away (a looped replay's camera
+        // unplugged) lands here too, and a kiosk's log must not call it a video
+        if (!Files.exists(file)) throw new BadInputException(file, "no such video file or frame folder");
         if (!Files.isRegularFile(file)) throw new BadInputException(file, "no such video file");
         if (!name.endsWith(".avi"))
             throw new BadInputException(file, "only MJPEG .avi videos and PNG frame folders can be replayed"

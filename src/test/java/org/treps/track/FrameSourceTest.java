@@ -178,7 +178,7 @@ class FrameSourceTest {
 
     @Test
     void badReplayPathsNameTheProblem() throws Exception {
-        assertThatThrownBy(() -> FrameSources.replay(tmp.resolve("nowhere.avi"), 30, false)).hasMessageContaining("no such video file");
+        assertThatThrownBy(() -> FrameSources.replay(tmp.resolve("nowhere.avi"), 30, false)).hasMessageContaining("no such video file or frame folder");
         Path empty = Files.createDirectory(tmp.resolve("empty"));
         assertThatThrownBy(() -> FrameSources.replay(empty, 30, false)).hasMessageContaining("holds no .png frames");
         Path junk = Files.writeString(tmp.resolve("junk.avi"), "junk");
