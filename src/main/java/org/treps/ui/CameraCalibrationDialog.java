@@ -204,7 +204,8 @@ final class CameraCalibrationDialog extends JDialog {
         stopTracker();
         tracker = t;
         tracker.keepFrames(true);
-        roomLight = new RoomLightMeter(t::settings);
+        // at the selected camera's pose, as its rings are drawn: a rig's turned camera sees its lamps where they are
+        roomLight = RoomLightMeter.atPose(t::settings);
         tracker.addFrameListener(roomLight);
         tracker.addStopListener(reason -> javax.swing.SwingUtilities.invokeLater(() -> {
             if (reason != null) stats.setText(reason);
@@ -271,6 +272,9 @@ final class CameraCalibrationDialog extends JDialog {
     CameraSettings settings() { return form.value(); }
 
     HeadTracker tracker() { return tracker; }
+
+    /** The room light estimate the rings show, or null before one. */
+    RoomLight roomLight() { return roomLight == null ? null : roomLight.latest(); }
 
     FramePane framePane() { return frame; }
 

@@ -5,7 +5,9 @@ import java.awt.Color;
 import java.awt.Graphics2D;
 import java.util.ArrayList;
 import java.util.List;
+import org.treps.model.CameraPose;
 import org.treps.model.CameraSettings;
+import org.treps.model.RigCamera;
 import org.treps.model.RoomLight;
 import org.treps.track.roomlight.RoomLightEstimator;
 
@@ -20,12 +22,18 @@ final class RoomLightMarks {
 
     private RoomLightMarks() {}
 
+    /**
+     * The rings of {@code light} on a {@code width} x {@code height} frame of the camera {@code s} describes, at its
+     * whole pose (one camera of a rig: yaw and pitch included, as the dialog measures it); none for a lamp that camera
+     * cannot see.
+     */
     static List<Mark> of(RoomLight light, CameraSettings s, int width, int height, boolean mirrored) {
         List<Mark> out = new ArrayList<>();
         double strongest = light.lamps().isEmpty() ? 0 : light.lamps().get(0).strength();
+        CameraPose pose = RigCamera.of(s).pose();
         for (int i = 0; i < light.lamps().size(); i++) {
             RoomLight.Lamp l = light.lamps().get(i);
-            double[] p = RoomLightEstimator.pixelOf(l, s, width, height);
+            double[] p = RoomLightEstimator.pixelOf(l, s.fovDegrees(), pose, width, height);
             if (p == null) continue;
             double share = strongest > 0 ? l.strength() / strongest : 0;
             double r = (6 + 10 * Math.sqrt(share)) * width / 320.0;

@@ -7,7 +7,10 @@ import java.nio.file.Path;
 import org.assertj.swing.fixture.DialogFixture;
 import org.junit.jupiter.api.Test;
 import org.treps.model.CameraSettings;
+import org.treps.model.RoomLight;
 import org.treps.track.CameraSettingsFile;
+import org.treps.track.PixelPoint;
+import org.treps.track.roomlight.RigRoomScene;
 
 class CameraDialogTest extends GuiTestBase {
 
@@ -124,6 +127,48 @@ class CameraDialogTest extends GuiTestBase {
             boolean ring = false;
             for (int dx = -1; dx <= 1; dx++) ring |= (shown.getRGB(ringX + dx, ringY) & 0xffffff) == warm.rgb();
             assertThat(ring).as("the ring drawn in the lamp's colour").isTrue();
+        } finally {
+            press(window.dialog("cameraDialog").button("closeCamera"));
+            try (var files = java.nio.file.Files.list(room)) { for (Path p : files.toList()) java.nio.file.Files.delete(p); }
+            java.nio.file.Files.delete(room);
+        }
+    }
+
+    /**
+     * A rig's camera turned 40 degrees left (RigRoomScene: the arc rig's camera 1) selected: the estimate is the room's
+     * as that camera's pose puts it, and its ring lands on the lamp in that camera's own frame.
+     */
+    @Test void a_turned_rig_cameras_ring_lands_on_its_lamp() throws Exception {
+        Path file = UiSettings.configDir().resolve("camera.properties");
+        java.nio.file.Files.createDirectories(file.getParent());
+        java.nio.file.Files.copy(RigRoomScene.RIG, file, java.nio.file.StandardCopyOption.REPLACE_EXISTING);
+        var rig = RigRoomScene.rig();
+        Path room = java.nio.file.Files.createTempDirectory("treps-rig-room");
+        try {
+            org.opencv.core.Mat frame = RigRoomScene.frame(rig, 1, 18);
+            for (int i = 0; i < 6; i++) org.opencv.imgcodecs.Imgcodecs.imwrite(room.resolve("000" + i + ".png").toString(), frame);
+            frame.release();
+            chooseMenu("menu.camera");
+            DialogFixture dialog = window.dialog("cameraDialog");
+            CameraCalibrationDialog d = onEdt(() -> main.actions().cameraDialog());
+            String second = java.util.Arrays.stream(dialog.comboBox("cameraChoice").contents()).filter(c -> c.startsWith("1 ")).findFirst().orElseThrow();
+            select(dialog.comboBox("cameraChoice"), second);
+            dialog.spinner("camera.cameraYawDegrees").requireValue(-40.0);
+            onEdt(() -> { d.startReplay(room); return null; });
+            RigRoomScene.Lamp left = RigRoomScene.LEFT;
+            waitFor("the left lamp in its direction", () -> d.roomLight() != null
+                    && d.roomLight().lamps().stream().anyMatch(l -> left.degreesTo(l) < 5), 60);
+            RoomLight light = d.roomLight();
+            int k = light.lamps().indexOf(light.lamps().stream().min(java.util.Comparator.comparingDouble(left::degreesTo)).orElseThrow());
+            waitFor("its ring drawn", () -> d.framePane().lamps().stream().anyMatch(m -> m.rank() == k + 1), 30);
+            var ring = d.framePane().lamps().stream().filter(m -> m.rank() == k + 1).findFirst().orElseThrow();
+            PixelPoint truth = RigRoomScene.pixel(rig.get(1), left);   // the rig file's frames are not mirrored
+            assertThat(onEdt(() -> d.framePane().current().event().mirrored())).isFalse();
+            double off = Math.hypot(ring.x() - truth.x(), ring.y() - truth.y());
+            java.nio.file.Files.writeString(Path.of("target/room-light-rig-dialog.txt"), String.format(java.util.Locale.ROOT,
+                    "camera 1 (yaw -40): the left lamp %.2f degrees off its direction, its ring %.2f px off its pixel%n",
+                    left.degreesTo(light.lamps().get(k)), off));   // the figures docs/room-light.md quotes
+            assertThat(off).as("the ring on the lamp, px").isLessThan(3);
         } finally {
             press(window.dialog("cameraDialog").button("closeCamera"));
             try (var files = java.nio.file.Files.list(room)) { for (Path p : files.toList()) java.nio.file.Files.delete(p); }

@@ -140,11 +140,7 @@ public final class RoomLightEstimator {
         List<RoomLight.Lamp> lamps = new ArrayList<>();
         for (int k = 1; k < n; k++) {
             if (r.area[k] < MIN_AREA || !(sumY[k] > 0) || !(strength[k] > 0)) continue;
-            double du = sumU[k] / sumY[k], dv = sumV[k] / sumY[k];
-            // the camera looks into the room (+z) with its up along +y, so the image's right is the screen's -x
-            double[] ray = turned(unit(-du / f, -dv / f, 1), s);
-            double[] dir = unit(s.xM() + LAMP_DISTANCE_M * ray[0], s.yM() + LAMP_DISTANCE_M * ray[1],
-                    s.zM() + LAMP_DISTANCE_M * ray[2]);
+            double[] dir = direction(sumU[k] / sumY[k], sumV[k] / sumY[k], f, s);
             double[] c = colour[k];
             double max = Math.max(c[0], Math.max(c[1], c[2]));
             lamps.add(max > 0 ? new RoomLight.Lamp(dir[0], dir[1], dir[2], c[0] / max, c[1] / max, c[2] / max, strength[k])
@@ -157,19 +153,42 @@ public final class RoomLightEstimator {
     }
 
     /**
-     * Where the camera sees {@code lamp}: the inverse of {@link #measure}'s direction (the lamp {@link #LAMP_DISTANCE_M}
-     * from the camera), as x, y in pixels of a {@code width}-wide frame in camera orientation (not mirrored); null for a
-     * lamp behind the camera. For drawing the estimate on the frame.
+     * The direction from the canvas centre (screen frame, unit) of a lamp seen {@code du}, {@code dv} pixels right of
+     * and below the image's centre by a camera of focal length {@code f} pixels at {@code pose}: the lamp is taken
+     * {@link #LAMP_DISTANCE_M} from the camera along the pixel's ray. {@link #pixelOf} is its inverse.
+     */
+    static double[] direction(double du, double dv, double f, CameraPose pose) {
+        // the camera looks into the room (+z) with its up along +y, so the image's right is the screen's -x
+        double[] ray = turned(unit(-du / f, -dv / f, 1), pose);
+        return unit(pose.xM() + LAMP_DISTANCE_M * ray[0], pose.yM() + LAMP_DISTANCE_M * ray[1],
+                pose.zM() + LAMP_DISTANCE_M * ray[2]);
+    }
+
+    /**
+     * Where the camera {@code s} describes sees {@code lamp}, looking straight out as {@link #measure(Mat, CameraSettings)}
+     * takes it: {@link #pixelOf(RoomLight.Lamp, double, CameraPose, int, int)} at that pose.
      */
     public static double[] pixelOf(RoomLight.Lamp lamp, CameraSettings s, int width, int height) {
-        double cx = s.cameraXM(), cy = s.cameraYM(), cz = s.cameraZM();
+        return pixelOf(lamp, s.fovDegrees(), CameraPose.at(s.cameraXM(), s.cameraYM(), s.cameraZM()), width, height);
+    }
+
+    /**
+     * Where a camera of the horizontal field of view {@code fovDegrees} at {@code pose} sees {@code lamp}: the exact
+     * inverse of {@link #measure(Mat, double, CameraPose)}'s direction (the lamp {@link #LAMP_DISTANCE_M} from the
+     * camera, the pose's yaw and pitch undone), as x, y in pixels of a {@code width} x {@code height} frame in camera
+     * orientation (not mirrored); null where that camera cannot see it: behind it or outside its frame. For drawing
+     * the estimate on the frame.
+     */
+    public static double[] pixelOf(RoomLight.Lamp lamp, double fovDegrees, CameraPose pose, int width, int height) {
+        double cx = pose.xM(), cy = pose.yM(), cz = pose.zM();
         // the point along the lamp's direction from the canvas centre that lies LAMP_DISTANCE_M from the camera
         double dc = lamp.x() * cx + lamp.y() * cy + lamp.z() * cz, c2 = cx * cx + cy * cy + cz * cz;
         double t = dc + Math.sqrt(Math.max(0, dc * dc - c2 + LAMP_DISTANCE_M * LAMP_DISTANCE_M));
-        double rx = t * lamp.x() - cx, ry = t * lamp.y() - cy, rz = t * lamp.z() - cz;
-        if (!(rz > 1e-9)) return null;
-        double f = (width / 2.0) / Math.tan(Math.toRadians(s.fovDegrees()) / 2);
-        return new double[] {width / 2.0 - f * rx / rz, height / 2.0 - f * ry / rz};
+        double[] ray = unturned(new double[] {t * lamp.x() - cx, t * lamp.y() - cy, t * lamp.z() - cz}, pose);
+        if (!(ray[2] > 1e-9)) return null;
+        double f = (width / 2.0) / Math.tan(Math.toRadians(fovDegrees) / 2);
+        double x = width / 2.0 - f * ray[0] / ray[2], y = height / 2.0 - f * ray[1] / ray[2];
+        return x >= 0 && x <= width && y >= 0 && y <= height ? new double[] {x, y} : null;
     }
 
     /**
@@ -179,13 +198,26 @@ public final class RoomLightEstimator {
      */
     private static double[] turned(double[] c, CameraPose pose) {
         if (pose.yawDegrees() == 0 && pose.pitchDegrees() == 0) return c;
+        double[][] axes = axes(pose);
+        double[] w = new double[3];
+        for (int i = 0; i < 3; i++) w[i] = c[0] * axes[0][i] + c[1] * axes[1][i] + c[2] * axes[2][i];
+        return w;
+    }
+
+    /** {@link #turned}'s inverse: a screen-frame ray in the camera's frame (the axes are orthonormal: the transpose). */
+    private static double[] unturned(double[] w, CameraPose pose) {
+        if (pose.yawDegrees() == 0 && pose.pitchDegrees() == 0) return w;
+        double[][] axes = axes(pose);
+        double[] c = new double[3];
+        for (int k = 0; k < 3; k++) c[k] = w[0] * axes[k][0] + w[1] * axes[k][1] + w[2] * axes[k][2];
+        return c;
+    }
+
+    /** The camera's left (-right), up (-down) and forward axes in the screen frame. */
+    private static double[][] axes(CameraPose pose) {
         double yaw = Math.toRadians(pose.yawDegrees()), pitch = Math.toRadians(pose.pitchDegrees());
         double sy = Math.sin(yaw), cy = Math.cos(yaw), sp = Math.sin(pitch), cp = Math.cos(pitch);
-        // the camera's left (-right), up (-down) and forward axes in the screen frame
-        double[] left = {cy, 0, -sy}, up = {-sp * sy, cp, -sp * cy}, forward = {sy * cp, sp, cy * cp};
-        double[] w = new double[3];
-        for (int i = 0; i < 3; i++) w[i] = c[0] * left[i] + c[1] * up[i] + c[2] * forward[i];
-        return w;
+        return new double[][] {{cy, 0, -sy}, {-sp * sy, cp, -sp * cy}, {sy * cp, sp, cy * cp}};
     }
 
     private static double[] unit(double x, double y, double z) {

@@ -6,6 +6,7 @@ import java.util.function.BooleanSupplier;
 import java.util.function.Consumer;
 import java.util.function.Supplier;
 import org.treps.model.CameraSettings;
+import org.treps.model.RigCamera;
 import org.treps.model.RoomLight;
 import org.treps.track.Frame;
 
@@ -26,6 +27,8 @@ public final class RoomLightMeter implements Consumer<Frame> {
     static final double GAP_SECONDS = 1.0;
     private final Supplier<CameraSettings> settings;
     private final BooleanSupplier wanted;
+    /** Whether the settings' yaw and pitch turn the lamps' rays (one camera of a rig) or it looks straight out. */
+    private final boolean posed;
     private final List<Consumer<RoomLight>> listeners = new CopyOnWriteArrayList<>();
     private RoomLightSmoother smoother = new RoomLightSmoother();
     private double last = Double.NaN, lastMeasured = Double.NaN;
@@ -39,9 +42,22 @@ public final class RoomLightMeter implements Consumer<Frame> {
      * @param wanted   frames are measured only while this says so (a kiosk whose room light is off spends nothing on it)
      */
     public RoomLightMeter(Supplier<CameraSettings> settings, BooleanSupplier wanted) {
+        this(settings, wanted, false);
+    }
+
+    private RoomLightMeter(Supplier<CameraSettings> settings, BooleanSupplier wanted, boolean posed) {
         this.settings = settings;
         this.wanted = wanted;
+        this.posed = posed;
     }
+
+    /**
+     * Measures every frame as seen by the camera the settings describe at its whole pose, yaw and pitch included
+     * ({@link RoomLightEstimator#measure(org.opencv.core.Mat, double, org.treps.model.CameraPose)}): one camera of a
+     * rig, as the calibration dialog shows it. Looking straight out it is {@link #RoomLightMeter(Supplier)}'s
+     * estimate to the bit.
+     */
+    public static RoomLightMeter atPose(Supplier<CameraSettings> settings) { return new RoomLightMeter(settings, () -> true, true); }
 
     /** Measures {@code frame} (not kept, not modified; at most ten frames a second) and publishes the smoothed estimate. */
     @Override public void accept(Frame frame) {
@@ -55,7 +71,10 @@ public final class RoomLightMeter implements Consumer<Frame> {
         last = t;
         if (t - lastMeasured < MIN_INTERVAL_SECONDS && latest != null) return;
         lastMeasured = t;
-        RoomLight now = smoother.update(RoomLightEstimator.measure(frame.image(), settings.get()), t);
+        CameraSettings s = settings.get();
+        RoomLight measured = posed ? RoomLightEstimator.measure(frame.image(), s.fovDegrees(), RigCamera.of(s).pose())
+                : RoomLightEstimator.measure(frame.image(), s);
+        RoomLight now = smoother.update(measured, t);
         latest = now;
         for (Consumer<RoomLight> l : listeners) l.accept(now);
     }

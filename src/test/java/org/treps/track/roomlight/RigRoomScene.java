@@ -31,14 +31,14 @@ public final class RigRoomScene {
     static final double HALO = 0.55, HALO_DEGREES = 0.5;
 
     /** A lamp: its centre in the screen frame (m), radius (m) and linear Rec. 709 colour. */
-    record Lamp(String name, double x, double y, double z, double radius, double r, double g, double b) {
+    public record Lamp(String name, double x, double y, double z, double radius, double r, double g, double b) {
         /** Towards it from the canvas centre: the direction the estimate should give. */
-        double[] direction() {
+        public double[] direction() {
             double len = Math.sqrt(x * x + y * y + z * z);
             return new double[] {x / len, y / len, z / len};
         }
 
-        double degreesTo(RoomLight.Lamp l) {
+        public double degreesTo(RoomLight.Lamp l) {
             double[] d = direction();
             return Math.toDegrees(Math.acos(Math.min(1, d[0] * l.x() + d[1] * l.y() + d[2] * l.z())));
         }
@@ -51,7 +51,7 @@ public final class RigRoomScene {
         Vec centre() { return new Vec(x, y, z); }
     }
 
-    static final Lamp LEFT = new Lamp("left", -2.8, 0.9, 1.8, 0.12, 1, 0.62, 0.32);        // cam1 only
+    public static final Lamp LEFT = new Lamp("left", -2.8, 0.9, 1.8, 0.12, 1, 0.62, 0.32);        // cam1 only
     static final Lamp SHARED = new Lamp("shared", -1.6, 1.2, 4.8, 0.14, 0.7, 0.85, 1);     // cam0 and cam1
     static final Lamp CENTRE = new Lamp("centre", 0.2, 0.7, 3.0, 0.08, 0.75, 1, 0.55);     // cam0 only
     static final Lamp RIGHT = new Lamp("right", 2.8, 0.9, 1.8, 0.12, 1, 0.8, 0.6);         // cam2 only
@@ -63,7 +63,7 @@ public final class RigRoomScene {
     static PinholeCamera pinhole(RigCamera c) { return new PinholeCamera(c.pose(), c.fovDegrees(), WIDTH, HEIGHT); }
 
     /** Where camera {@code c} sees {@code lamp}'s centre, or null when behind it. */
-    static PixelPoint pixel(RigCamera c, Lamp lamp) { return pinhole(c).project(lamp.centre()); }
+    public static PixelPoint pixel(RigCamera c, Lamp lamp) { return pinhole(c).project(lamp.centre()); }
 
     /** Whether {@code c} sees the whole lamp and its halo ({@code margin} px inside the frame). */
     static boolean sees(RigCamera c, Lamp lamp, double margin) {
