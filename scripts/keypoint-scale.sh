@@ -25,5 +25,5 @@ grep -v '^#' src/test/resources/track/keypoint-faces.csv | while IFS=, read -r s
     echo "$file,$lx,$ly,$rx,$ry" >>"$list"
 done
 xvfb-run -a -s "-screen 0 1280x720x24" mvn -o -q -B test -Dtest=KeypointScaleDump -Dsurefire.failIfNoSpecifiedTests=false \
-    -Dtreps.dump=true -Dtreps.faces="$PWD/$list"
+    -Dtreps.dump=true -Dtreps.faces="$PWD/$list" ${POINT_SAMPLED:+-Dtreps.pointSampled=true}
 cat target/keypoint-scale.md

@@ -82,9 +82,9 @@ def inside(p):
 def area_averaged_face(canvas, u, v, fw):
     """Pastes the visitor as a camera images them: each pixel the average of the light over its area (the portrait is
     area-averaged down to the face's scale, its cut-out with it, then placed to a sub-pixel). Sampling the 512 px
-    portrait at single points, as the single-camera replays do, aliases a face of 20-46 px: it adds a wobble of its own
-    to the detector's eye keypoints (3.1 % a look area-averaged, 6.1 % point-sampled: KeypointScaleDump). Not the
-    committed replay's way (docs/head-tracking.md, "The same walk rendered other ways")."""
+    portrait at single points, as the single-camera replays do, aliases a face of 20-46 px (KeypointScaleDump: the
+    detector's eye spacing wobbles as much or more from look to look). Not the committed replay's way
+    (docs/head-tracking.md, "The same walk rendered other ways")."""
     src, alpha = room.base.ASTRONAUT, room.base.ALPHA
     scale = room.scale_for(fw)
     h, w = src.shape

@@ -55,6 +55,7 @@ class KeypointScaleDump {
         int follow = java.util.Arrays.binarySearch(LOOKS, TiledBlazeFaceDetector.FOLLOW_WIDTHS);
         Random rng = new Random(11);
         try (BlazeFaceDetector net = new BlazeFaceDetector()) {
+            Core.setRNGSeed(11);  // the sensor noise comes from OpenCV's own generator (loaded with the network)
             for (Portrait p : portraits) {
                 Mat grey = Imgcodecs.imread(p.path(), Imgcodecs.IMREAD_GRAYSCALE);
                 if (grey.empty()) throw new IOException("cannot read " + p.path());
