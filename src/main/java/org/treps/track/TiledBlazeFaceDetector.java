@@ -152,7 +152,12 @@ public final class TiledBlazeFaceDetector implements FaceDetector {
     /** The face near {@code b} in a look at {@value #FOLLOW_WIDTHS} of its widths, scored as usual; null when none. */
     private FaceCandidate closer(Mat colour, Box b) {
         closerLooks++;
-        double side = Math.max(MIN_LOOK, b.width() * FOLLOW_WIDTHS);
+        return look(net, colour, b, FOLLOW_WIDTHS);
+    }
+
+    /** The face near {@code b} in a square of {@code widths} of its widths (KeypointScaleDump measures other widths). */
+    static FaceCandidate look(BlazeFaceDetector net, Mat colour, Box b, double widths) {
+        double side = Math.max(MIN_LOOK, b.width() * widths);
         int n = (int) Math.round(side);
         List<FaceCandidate> near = net.run(colour, (int) Math.round(b.centreX() - side / 2), (int) Math.round(b.centreY() - side / 2), n, n);
         return near.stream().filter(f -> FacePicker.plausible(b, f.box())).max(Comparator.comparingDouble(FaceCandidate::confidence)).orElse(null);

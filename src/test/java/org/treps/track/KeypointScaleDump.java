@@ -4,7 +4,6 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.Comparator;
 import java.util.List;
 import java.util.Locale;
 import java.util.Random;
@@ -108,15 +107,8 @@ class KeypointScaleDump {
     /** Two closer looks as the tracker follows a face: the first around a guess, the second around what it found. */
     private static FaceCandidate follow(BlazeFaceDetector net, Mat colour, double u, double v, double faceW, double widths) {
         Box guess = new Box(u - faceW / 2, v - faceW / 2, faceW, faceW);
-        FaceCandidate f = look(net, colour, guess, widths);
-        return f == null ? null : look(net, colour, f.box(), widths);
-    }
-
-    private static FaceCandidate look(BlazeFaceDetector net, Mat colour, Box b, double widths) {
-        double side = Math.max(TiledBlazeFaceDetector.MIN_LOOK, b.width() * widths);
-        int n = (int) Math.round(side);
-        return net.run(colour, (int) Math.round(b.centreX() - side / 2), (int) Math.round(b.centreY() - side / 2), n, n).stream()
-                .filter(g -> FacePicker.plausible(b, g.box())).max(Comparator.comparingDouble(FaceCandidate::confidence)).orElse(null);
+        FaceCandidate f = TiledBlazeFaceDetector.look(net, colour, guess, widths);
+        return f == null ? null : TiledBlazeFaceDetector.look(net, colour, f.box(), widths);
     }
 
     /** The portrait scaled so its pupils are {@code spacing} px apart with their midpoint at (u, v), noised and JPEG'd. */
