@@ -54,6 +54,9 @@ class FilterTreeTest extends GuiTestBase {
 
         tree.drag(row(tree.target(), 3, -1));
         tree.drop(row(tree.target(), 0, -1));
+        // the drop goes through the X server's drag and drop, which may hand it to the tree after the robot is idle
+        waitFor("the dragged filter is first", () -> chain(tab).strokes().size() == 4
+                && chain(tab).strokes().get(0).filter().equals(edited), 10);
         assertThat(chain(tab).strokes()).extracting(e -> e.filter().name())
                 .containsExactly("EdgeDetector", "Grayscale", "EdgeDetector", "PaintBuildup");
         assertThat(chain(tab).strokes().get(0).filter()).isEqualTo(edited);
