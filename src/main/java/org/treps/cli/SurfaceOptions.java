@@ -91,6 +91,15 @@ final class SurfaceOptions {
 
     record LiveStart(Painting painting, FilterChain chain, BuildOptions.Colour colour) {}
 
+    /**
+     * The files of ready maps (--colour, --normal, --height or null) when that is all these options give, no PAINTING
+     * to build: a command may then read them its own way (treps web, band by band); null otherwise, and {@link #surface()} says why.
+     */
+    Path[] mapFiles() {
+        if (painting != null || colour == null || normal == null || chain != null || colourMix != null || ground != null) return null;
+        return new Path[] {colour, normal, height};
+    }
+
     /** A short name for a window title. */
     String title() { return (painting != null ? painting : colour != null ? colour : Path.of("canvas")).getFileName().toString(); }
 }

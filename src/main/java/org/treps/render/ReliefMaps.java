@@ -38,9 +38,14 @@ public record ReliefMaps(HeightMap heights, HorizonMap horizons) {
             rgba[4 * i] = rgb[3 * i];
             rgba[4 * i + 1] = rgb[3 * i + 1];
             rgba[4 * i + 2] = rgb[3 * i + 2];
-            rgba[4 * i + 3] = (byte) Math.round(Math.max(0, Math.min(1, h[i])) * 255);
+            rgba[4 * i + 3] = heightByte(h[i]);
         }
         return rgba;
+    }
+
+    /** A height as the normal texture's alpha carries it ({@link #normalsWithHeight}): 0..1 to 0..255. */
+    public static byte heightByte(float h) {
+        return (byte) Math.round(Math.max(0, Math.min(1, h)) * 255);
     }
 
     /**

@@ -9,6 +9,8 @@ import java.nio.file.LinkOption;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Map;
+import java.util.function.Supplier;
 import java.util.stream.Stream;
 import org.treps.io.AtomicFolders;
 import org.treps.io.Json;
@@ -46,27 +48,53 @@ public final class WebExport {
      * or exists holding anything without the marker.
      */
     public static Report write(Path folder, WebScene scene, Path... inputs) {
-        refuseStrangers(folder);
         int w = scene.colour().width(), h = scene.colour().height();
+        return write(folder, scene.title(), w, h, scene.json(), () -> WebMaps.of(scene),
+                dir -> WebTiles.write(dir, WebTiles.rows(scene), scene.fullHorizons(), scene.relief() == null ? 0 : scene.relief().depth(), scene::with), inputs);
+    }
+
+    /** As {@link #write(Path, WebScene, Path...)}, for a canvas longer than {@link WebScene#PREVIEW_ABOVE} whose maps stay in their files' samples. */
+    public static Report write(Path folder, WebFileScene scene, Path... inputs) {
+        WebMapFiles m = scene.maps();
+        return write(folder, scene.title(), m.width(), m.height(), scene.json(), () -> {
+            throw new IllegalStateException("a canvas that needs no tiles goes as a WebScene");
+        }, dir -> WebTiles.write(dir, m.rows(), scene.fullHorizons(), m.depthPx(),
+                (c, n, r) -> new WebScene(scene.title(), c, n, r, scene.shading(), scene.lighting(), scene.reliefSettings(), scene.fullHorizons())), inputs);
+    }
+
+    /** Writes the tile scripts into a folder; returns the coarsest level of detail, of which the overview is made. */
+    private interface TileWriter {
+        WebScene write(Path dir) throws IOException;
+    }
+
+    /** Whether a {@code width x height} canvas goes as an overview and tiles (what {@link WebFileScene} is for). */
+    public static boolean tiled(int width, int height) {
+        return WebPyramid.applies(width, height);
+    }
+
+    private static Report write(Path folder, String title, int w, int h, Map<String, Object> sceneJson, Supplier<Map<String, Object>> small,
+                                TileWriter tiles, Path... inputs) {
+        refuseStrangers(folder);
         boolean pyramid = WebPyramid.applies(w, h);
         AtomicFolders.write(folder, KIND, dir -> {
-            write(dir, "index.html", indexHtml(scene.title()));
+            write(dir, "index.html", indexHtml(title));
             write(dir, "treps.js", resource("treps.js"));
             write(dir, "camera.js", resource("camera.js"));
             write(dir, "cascade.js", "/* The face cascade of the desktop tracker (cascades/" + WebCascade.FILE + ") as data, under its licence:\n\n"
                     + WebCascade.licence().replace("*/", "* /") + "\n*/\nwindow.TREPS_CASCADE = " + Json.writeCompact(WebCascade.json()) + ";\n");
             write(dir, "shaders.js", "// made by treps web from shaders/ (WebShaders); regenerate, do not edit\nwindow.TREPS_SHADERS = "
                     + Json.write(WebShaders.all()).trim() + ";\n");
-            write(dir, "scene.js", "// the view the page opens with (treps web's options)\nwindow.TREPS_SCENE = " + Json.write(scene.json()).trim() + ";\n");
+            write(dir, "scene.js", "// the view the page opens with (treps web's options)\nwindow.TREPS_SCENE = " + Json.write(sceneJson).trim() + ";\n");
             Object maps, overview = null;
             if (pyramid) {
                 Files.createDirectory(dir.resolve(TILES));
-                WebScene last = writeTiles(dir, scene);
-                WebScene o = last.shrunk(WebPyramid.overviewFactor(w, h) / WebPyramid.levels(w, h).get(WebPyramid.levels(w, h).size() - 1).factor());
+                List<WebPyramid.Level> levels = WebPyramid.levels(w, h);
+                WebScene last = tiles.write(dir);
+                WebScene o = last.shrunk(WebPyramid.overviewFactor(w, h) / levels.get(levels.size() - 1).factor());
                 overview = Json.object("width", o.colour().width(), "height", o.colour().height(), "maps", WebMaps.overview(o));
                 maps = Json.object("levels", levelsJson(w, h));
             } else {
-                maps = WebMaps.of(scene);
+                maps = small.get();
             }
             write(dir, "preview.js", "// the overview of a large canvas, drawn while the tiles its view needs load (null: the canvas is small enough without)\n"
                     + "window.TREPS_PREVIEW = " + (overview == null ? "null" : Json.write(overview).trim()) + ";\n");
@@ -89,24 +117,6 @@ public final class WebExport {
             }
         }
         return new Report(folder, files, bytes, pyramid ? WebPyramid.levels(w, h).get(0).tiles().size() : 1);
-    }
-
-    /**
-     * Writes every level's tile scripts, finest first, each level shrunk from the one before (the samples of one
-     * level at a time in memory); returns the coarsest level.
-     */
-    private static WebScene writeTiles(Path dir, WebScene scene) throws IOException {
-        WebScene level = scene;
-        int at = 1;
-        for (WebPyramid.Level l : WebPyramid.levels(scene.colour().width(), scene.colour().height())) {
-            if (l.factor() > at) level = level.shrunk(l.factor() / at);
-            at = l.factor();
-            WebMaps.Level samples = WebMaps.Level.of(level, false);
-            for (WebPyramid.Tile t : l.tiles())
-                write(dir, t.script(), "// one tile of the painting's level of detail " + l.factor() + " (maps.js lists them)\ntrepsTile("
-                        + Json.writeCompact(t.id()).trim() + ", " + Json.writeCompact(samples.maps(t.x0(), t.y0(), t.x1(), t.y1())).trim() + ");\n");
-        }
-        return level;
     }
 
     private static List<Object> levelsJson(int w, int h) {

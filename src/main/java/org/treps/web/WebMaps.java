@@ -132,7 +132,7 @@ final class WebMaps {
         return new RgbaImage(cw, y1 - y0, out);
     }
 
-    private static byte[] rgb(RgbaImage image) {
+    static byte[] rgb(RgbaImage image) {
         int[] px = image.pixels();
         byte[] out = new byte[px.length * 3];
         for (int i = 0; i < px.length; i++) {

@@ -52,6 +52,11 @@ public record WebScene(String title, RgbaImage colour, NormalMap normals, Relief
      */
     public static final int PREVIEW_ABOVE = 2048;
 
+    /** The same view of other maps (a level of detail's). */
+    WebScene with(RgbaImage colour, NormalMap normals, ReliefMaps relief) {
+        return new WebScene(title, colour, normals, relief, shading, lighting, reliefSettings, fullHorizons);
+    }
+
     /** Every map shrunk by {@code f} (box filter, render.TextureFit), the relief keeping its size in canvas widths. */
     WebScene shrunk(int f) {
         return new WebScene(title, TextureFit.shrink(colour, f), TextureFit.shrink(normals, f), relief == null ? null : relief.shrink(f),
@@ -95,18 +100,21 @@ public record WebScene(String title, RgbaImage colour, NormalMap normals, Relief
 
     /** The scene as the page's script reads it (scene.js): everything but the maps. */
     Map<String, Object> json() {
-        Lighting l = lighting;
+        return json(title, colour.width(), colour.height(), shading, lighting, reliefSettings, relief == null ? null : relief.depthInCanvasWidths());
+    }
+
+    /** scene.js for a {@code width x height} canvas whose relief stands {@code depth} canvas widths (null: no relief). */
+    static Map<String, Object> json(String title, int width, int height, Shading shading, Lighting l, Relief r, Double depth) {
         List<Object> lights = new ArrayList<>();
         for (Light light : l.lights())
             lights.add(Json.object("x", light.x(), "y", light.y(), "z", light.z(), "colour", List.of(light.red(), light.green(), light.blue()),
                     "directional", light.directional()));
         RenderMode m = l.mode();
         Varnish v = l.varnish();
-        Relief r = reliefSettings;
         Object eye = r.eye() == null ? null : List.of(r.eye().x(), r.eye().y(), r.eye().z());
         return Json.object(
                 "title", title,
-                "width", colour.width(), "height", colour.height(),
+                "width", width, "height", height,
                 "shader", shading.cliName(),
                 "lights", lights,
                 "ambient", l.ambient(), "diffuse", l.diffuse(), "specular", l.specular(), "shininess", l.shininess(),
@@ -118,7 +126,7 @@ public record WebScene(String title, RgbaImage colour, NormalMap normals, Relief
                 "varnish", Json.object("gloss", v.gloss(), "roughness", v.roughness(), "blurTexels", v.blurTexels()),
                 "linearLight", l.linearLight(),
                 "camera", camera(),
-                "relief", relief == null ? null : Json.object("depth", relief.depthInCanvasWidths(), "shadows", r.shadows(),
+                "relief", depth == null ? null : Json.object("depth", depth, "shadows", r.shadows(),
                         "occlusion", r.occlusion(), "lightSize", r.lightSize(), "eye", eye));
     }
 }

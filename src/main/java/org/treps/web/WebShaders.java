@@ -1,5 +1,6 @@
 package org.treps.web;
 
+import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
@@ -20,11 +21,20 @@ public final class WebShaders {
     /** The lit models the page offers (flat and Gouraud show no relief and no light to move). */
     public static final List<Shading> MODELS = List.of(Shading.PHONG, Shading.BLINN_PHONG, Shading.COOK_TORRANCE);
 
-    /** The built-ins of the desktop's {@code #version 120} vertex shader, and what the page declares for each. */
-    static final Map<String, String> VERTEX_BUILT_INS = Map.of(
+    /**
+     * The built-ins of the desktop's {@code #version 120} vertex shader, and what the page declares for each, in this
+     * order: Map.of's order changes from run to run, and with it the bytes of shaders.js (two exports of one painting differed).
+     */
+    static final Map<String, String> VERTEX_BUILT_INS = inOrder(
             "gl_Vertex", "in vec4 trepsVertex;",
             "gl_MultiTexCoord0", "in vec4 trepsTexCoord0;",
             "gl_ModelViewProjectionMatrix", "uniform mat4 trepsModelViewProjection;");
+
+    private static Map<String, String> inOrder(String... keysAndValues) {
+        Map<String, String> m = new LinkedHashMap<>();
+        for (int i = 0; i < keysAndValues.length; i += 2) m.put(keysAndValues[i], keysAndValues[i + 1]);
+        return Collections.unmodifiableMap(m);
+    }
 
     /** Built-ins that GLSL ES 3.00 has with the same meaning. */
     private static final List<String> ES_BUILT_INS = List.of("gl_Position", "gl_FragCoord", "gl_FrontFacing", "gl_PointCoord");

@@ -47,33 +47,11 @@ public final class HorizonBaker {
 
     /** One azimuth's horizons as encoded bytes, row-major. Heights are measured in steps along the line. */
     private static byte[] azimuth(float[] d, int w, int h, double depthPx, int k) {
-        int dx = HorizonMap.STEPS[k][0], dy = HorizonMap.STEPS[k][1];
-        double scale = depthPx / Math.hypot(dx, dy);
         byte[] out = new byte[w * h];
-        if (dy == 0) {
-            Hull hull = new Hull();
-            for (int y = 0; y < h; y++) {
-                hull.clear();
-                // walk the row against its direction, from the end the horizon looks towards
-                for (int s = 0; s < w; s++) {
-                    int x = dx > 0 ? w - 1 - s : s, i = y * w + x;
-                    out[i] = hull.add(-s, d[i] * scale);
-                }
-            }
-            return out;
-        }
-        // lines that cross rows: one hull per line, all advancing a row at a time from the far end
-        int lines = w + h;
-        Hull[] hulls = new Hull[lines];
+        HorizonSweep sweep = new HorizonSweep(w, h, depthPx, k);
         for (int r = 0; r < h; r++) {
-            int y = dy > 0 ? h - 1 - r : r;   // t = -r: the position along every line, decreasing away from the far end
-            for (int x = 0; x < w; x++) {
-                int line = dx == 0 ? x : dx == dy ? x - y + h - 1 : x + y;
-                Hull hull = hulls[line];
-                if (hull == null) hulls[line] = hull = new Hull();
-                int i = y * w + x;
-                out[i] = hull.add(-r, d[i] * scale);
-            }
+            int y = sweep.row();
+            sweep.next(d, y * w, out, y * w);
         }
         return out;
     }

@@ -78,28 +78,59 @@ public final class HeightMapFiles {
      * colour one (the average of R, G, B). Refuses a map of another size before decoding its pixels.
      */
     public static HeightMap read(Path file, int width, int height) {
+        Rows rows = open(file, width, height);
+        float[] out = new float[width * height];
+        rows.decode(0, height, out);
+        return new HeightMap(width, height, out);
+    }
+
+    /**
+     * The height map {@link #read} would give, held as its file's samples (a 16-bit gray image: 2 bytes a pixel,
+     * against a float's 4) and decoded a band of rows at a time, for a canvas too large to hold as floats beside its
+     * other maps (the web page of a 16k painting: docs/performance.md). A colour image is averaged at once, as read does.
+     */
+    public static Rows open(Path file, int width, int height) {
         int[] size = ImageFiles.size(file);
         if (size[0] != width || size[1] != height)
             throw new BadInputException(file, "height map is " + size[0] + "x" + size[1] + " but the painting is " + width + "x" + height);
         BufferedImage img = ImageFiles.readBuffered(file);
         Raster r = img.getRaster();
+        boolean gray = r.getNumBands() <= 2 && img.getColorModel().getColorSpace().getType() == java.awt.color.ColorSpace.TYPE_GRAY;
+        if (gray) return new Rows(width, r, (1 << img.getColorModel().getComponentSize(0)) - 1, null);
+        int[] argb = ImageFiles.toRgba(img).pixels();
         float[] out = new float[width * height];
-        int bands = r.getNumBands();
-        boolean gray = bands <= 2 && img.getColorModel().getColorSpace().getType() == java.awt.color.ColorSpace.TYPE_GRAY;
-        if (gray) {
-            double max = (1 << img.getColorModel().getComponentSize(0)) - 1;
-            int[] row = new int[width];
-            for (int y = 0; y < height; y++) {
-                r.getSamples(0, y, width, 1, 0, row);
-                for (int x = 0; x < width; x++) out[y * width + x] = (float) (row[x] / max);
+        for (int i = 0; i < argb.length; i++) {
+            int p = argb[i];
+            out[i] = (((p >> 16) & 0xFF) + ((p >> 8) & 0xFF) + (p & 0xFF)) / (3f * 255f);
+        }
+        return new Rows(width, null, 0, out);
+    }
+
+    /** A height map's samples, decoded to heights a band of rows at a time (see {@link #open}). */
+    public static final class Rows {
+        private final int width;
+        private final Raster gray;
+        private final double max;
+        private final float[] heights;
+
+        private Rows(int width, Raster gray, double max, float[] heights) {
+            this.width = width;
+            this.gray = gray;
+            this.max = max;
+            this.heights = heights;
+        }
+
+        /** The heights of rows [y0, y1) into {@code out} from its start. */
+        public void decode(int y0, int y1, float[] out) {
+            if (heights != null) {
+                System.arraycopy(heights, y0 * width, out, 0, (y1 - y0) * width);
+                return;
             }
-        } else {
-            int[] argb = ImageFiles.toRgba(img).pixels();
-            for (int i = 0; i < argb.length; i++) {
-                int p = argb[i];
-                out[i] = (((p >> 16) & 0xFF) + ((p >> 8) & 0xFF) + (p & 0xFF)) / (3f * 255f);
+            int[] row = new int[width];
+            for (int y = y0; y < y1; y++) {
+                gray.getSamples(0, y, width, 1, 0, row);
+                for (int x = 0, o = (y - y0) * width; x < width; x++) out[o + x] = (float) (row[x] / max);
             }
         }
-        return new HeightMap(width, height, out);
     }
 }

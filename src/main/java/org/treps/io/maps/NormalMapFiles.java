@@ -25,6 +25,7 @@ import org.treps.io.ImageFiles;
 import org.treps.io.PngEncoder;
 import org.treps.model.BadInputException;
 import org.treps.model.NormalMap;
+import org.treps.model.Sizes;
 import org.w3c.dom.Node;
 
 /**
@@ -272,41 +273,82 @@ public final class NormalMapFiles {
      * the canvas (z < 0). The message says which check failed.
      */
     public static NormalMap read(Path file, int width, int height, YAxis assumed) {
+        Rows rows = open(file, width, height, assumed);
+        float[] xyz = new float[3 * Sizes.pixelCount(width, height)];
+        rows.decode(0, height, xyz);
+        return new NormalMap(width, height, xyz);
+    }
+
+    /**
+     * The normal map {@link #read} would give, checked as it checks it, but held as its file's samples (3 bytes a
+     * pixel at 8 bits, against 12 for the unit vectors) and decoded a band of rows at a time, for a canvas too large to
+     * hold as vectors (the web page of a 16k painting: docs/performance.md).
+     */
+    public static Rows open(Path file, int width, int height, YAxis assumed) {
         int[] size = ImageFiles.size(file);
         if (size[0] != width || size[1] != height)
             throw new BadInputException(file, "normal map is " + size[0] + "x" + size[1] + " but the painting is " + width + "x" + height);
         YAxis recorded = recordedConvention(file);
-        YAxis y = recorded != null ? recorded : assumed;
-        Channels rgb = Channels.of(ImageFiles.readBuffered(file));
-        int count = width * height;
-        float[] xyz = new float[3 * count];
-        float sy = y == YAxis.UP ? 1f : -1f;
-        long farOff = 0, inward = 0;
-        int[] c = new int[3];
-        for (int i = 0; i < count; i++) {
-            rgb.get(i % width, i / width, c);
-            float nx = decode(c[0], rgb.max), ny = decode(c[1], rgb.max), nz = decode(c[2], rgb.max);
-            double len = Math.sqrt(nx * nx + ny * ny + nz * nz);
-            if (Math.abs(len - 1) > LENGTH_TOLERANCE) farOff++;
-            if (nz < 0) inward++;
-            if (len < 1e-6) {
-                nx = 0;
-                ny = 0;
-                nz = 1;
-                len = 1;
-            }
-            xyz[3 * i] = (float) (nx / len);
-            xyz[3 * i + 1] = (float) (sy * ny / len);
-            xyz[3 * i + 2] = (float) (nz / len);
+        Rows rows = new Rows(Channels.of(ImageFiles.readBuffered(file)), width, height, recorded != null ? recorded : assumed);
+        rows.check(file);
+        return rows;
+    }
+
+    /** A normal map's samples, decoded to unit vectors a band of rows at a time (see {@link #open}). */
+    public static final class Rows {
+        private final Channels rgb;
+        private final int width, height;
+        private final float sy;
+
+        private Rows(Channels rgb, int width, int height, YAxis y) {
+            this.rgb = rgb;
+            this.width = width;
+            this.height = height;
+            this.sy = y == YAxis.UP ? 1f : -1f;
         }
-        double n = count;
-        if (farOff > MAX_BAD_SHARE * n)
-            throw new BadInputException(file, String.format(Locale.ROOT,
-                    "not a normal map: %.0f%% of the pixels decode to vectors whose length is far from 1 (unit-length check failed)", 100 * farOff / n));
-        if (inward > MAX_BAD_SHARE * n)
-            throw new BadInputException(file, String.format(Locale.ROOT,
-                    "not a normal map: %.0f%% of the pixels point into the canvas, blue below 128 (direction check failed)", 100 * inward / n));
-        return new NormalMap(width, height, xyz);
+
+        public int width() { return width; }
+        public int height() { return height; }
+
+        /** The unit vectors of rows [y0, y1), x, y, z a pixel, into {@code xyz} from its start. */
+        public void decode(int y0, int y1, float[] xyz) {
+            int[] c = new int[3];
+            for (int i = y0 * width, end = y1 * width, o = 0; i < end; i++, o += 3) {
+                rgb.get(i % width, i / width, c);
+                float nx = NormalMapFiles.decode(c[0], rgb.max), ny = NormalMapFiles.decode(c[1], rgb.max), nz = NormalMapFiles.decode(c[2], rgb.max);
+                double len = Math.sqrt(nx * nx + ny * ny + nz * nz);
+                if (len < 1e-6) {
+                    nx = 0;
+                    ny = 0;
+                    nz = 1;
+                    len = 1;
+                }
+                xyz[o] = (float) (nx / len);
+                xyz[o + 1] = (float) (sy * ny / len);
+                xyz[o + 2] = (float) (nz / len);
+            }
+        }
+
+        /** Refuses an image that is not a normal map (see {@link #read}). */
+        private void check(Path file) {
+            long farOff = 0, inward = 0;
+            int[] c = new int[3];
+            int count = width * height;
+            for (int i = 0; i < count; i++) {
+                rgb.get(i % width, i / width, c);
+                float nx = NormalMapFiles.decode(c[0], rgb.max), ny = NormalMapFiles.decode(c[1], rgb.max), nz = NormalMapFiles.decode(c[2], rgb.max);
+                double len = Math.sqrt(nx * nx + ny * ny + nz * nz);
+                if (Math.abs(len - 1) > LENGTH_TOLERANCE) farOff++;
+                if (nz < 0) inward++;
+            }
+            double n = count;
+            if (farOff > MAX_BAD_SHARE * n)
+                throw new BadInputException(file, String.format(Locale.ROOT,
+                        "not a normal map: %.0f%% of the pixels decode to vectors whose length is far from 1 (unit-length check failed)", 100 * farOff / n));
+            if (inward > MAX_BAD_SHARE * n)
+                throw new BadInputException(file, String.format(Locale.ROOT,
+                        "not a normal map: %.0f%% of the pixels point into the canvas, blue below 128 (direction check failed)", 100 * inward / n));
+        }
     }
 
     static float decode(int c) {
@@ -325,14 +367,27 @@ public final class NormalMapFiles {
     private static final class Channels {
         final int max;
         private final java.awt.image.Raster raster;
-        private final org.treps.model.RgbaImage argb;
+        /** 8-bit red, green, blue a pixel (ARGB's alpha is never read: a quarter less to hold than the ARGB image). */
+        private final byte[] rgb;
+        private final int width;
         private final int[] pixel;
 
         private Channels(int max, java.awt.image.Raster raster, org.treps.model.RgbaImage argb) {
             this.max = max;
             this.raster = raster;
-            this.argb = argb;
+            this.width = argb == null ? 0 : argb.width();
+            this.rgb = argb == null ? null : packed(argb.pixels());
             this.pixel = raster == null ? null : new int[raster.getNumBands()];
+        }
+
+        private static byte[] packed(int[] argb) {
+            byte[] out = new byte[3 * argb.length];
+            for (int i = 0, o = 0; i < argb.length; i++, o += 3) {
+                out[o] = (byte) (argb[i] >> 16);
+                out[o + 1] = (byte) (argb[i] >> 8);
+                out[o + 2] = (byte) argb[i];
+            }
+            return out;
         }
 
         static Channels of(BufferedImage image) {
@@ -345,10 +400,10 @@ public final class NormalMapFiles {
 
         void get(int x, int y, int[] rgb) {
             if (raster == null) {
-                int p = argb.argb(x, y);
-                rgb[0] = (p >> 16) & 0xFF;
-                rgb[1] = (p >> 8) & 0xFF;
-                rgb[2] = p & 0xFF;
+                int i = 3 * (y * width + x);
+                rgb[0] = this.rgb[i] & 0xFF;
+                rgb[1] = this.rgb[i + 1] & 0xFF;
+                rgb[2] = this.rgb[i + 2] & 0xFF;
                 return;
             }
             raster.getPixel(x, y, pixel);
