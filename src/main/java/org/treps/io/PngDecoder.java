@@ -208,7 +208,7 @@ final class PngDecoder {
     }
 
     /** Undoes the filter of the row at {@code row} ({@code n} bytes, its filter byte just before it, the row above at {@code row - n - 1}). */
-    private static void unfilterRow(byte[] raw, int row, boolean top, int n, int bpp) {
+    static void unfilterRow(byte[] raw, int row, boolean top, int n, int bpp) {
         int prev = row - n - 1;
         int filter = raw[row - 1];
         // the first row has a zero row above it: Up is None, Average and Paeth lean on the left alone

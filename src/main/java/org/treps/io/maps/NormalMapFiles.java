@@ -23,6 +23,7 @@ import org.treps.io.AtomicFiles;
 import org.treps.io.InputFiles;
 import org.treps.io.ImageFiles;
 import org.treps.io.PngEncoder;
+import org.treps.io.PngRgbRows;
 import org.treps.model.BadInputException;
 import org.treps.model.NormalMap;
 import org.treps.model.Sizes;
@@ -285,26 +286,82 @@ public final class NormalMapFiles {
      * hold as vectors (the web page of a 16k painting: docs/performance.md).
      */
     public static Rows open(Path file, int width, int height, YAxis assumed) {
+        YAxis y = convention(file, width, height, assumed);
+        // an 8-bit RGB PNG's own rows, 3 bytes a pixel, are the samples ImageIO gives, without its image and an ARGB copy beside them
+        byte[] rgb8 = ImageFiles.readRgb8Png(file, width, height);
+        Channels channels = rgb8 != null ? new Channels(rgb8, 1 + 3 * width, 1) : Channels.of(ImageFiles.readBuffered(file));
+        Samples samples = (row, rgb) -> {
+            int[] c = new int[3];
+            for (int x = 0; x < width; x++) {
+                channels.get(x, row, c);
+                rgb[3 * x] = c[0];
+                rgb[3 * x + 1] = c[1];
+                rgb[3 * x + 2] = c[2];
+            }
+        };
+        Rows rows = new Rows(samples, channels.max, width, height, y);
+        rows.check(file, samples);
+        return rows;
+    }
+
+    /**
+     * As {@link #open}, but an 8-bit RGB PNG is not held at all: it is read from its file twice, row by row, once to
+     * check it and once, top to bottom, as {@link Rows#decode} asks (io.PngRgbRows); any other file is held as open holds it.
+     */
+    public static Rows stream(Path file, int width, int height, YAxis assumed) {
+        YAxis y = convention(file, width, height, assumed);
+        PngRgbRows check = PngRgbRows.open(file);
+        if (check == null || check.width() != width || check.height() != height) {
+            if (check != null) check.close();
+            return open(file, width, height, assumed);
+        }
+        try (check) {
+            Samples rows = sequential(check);
+            new Rows(rows, 255, width, height, y).check(file, rows);
+        }
+        PngRgbRows again = PngRgbRows.open(file);
+        if (again == null) throw new BadInputException(file, "could not be read a second time");
+        return new Rows(sequential(again), 255, width, height, y);
+    }
+
+    private static Samples sequential(PngRgbRows png) {
+        byte[] row = new byte[3 * png.width()];
+        int[] next = {0};
+        return (y, rgb) -> {
+            if (y != next[0]) throw new IllegalStateException("rows of a streamed normal map go top to bottom: asked for " + y + " after " + (next[0] - 1));
+            png.next(row, 0);
+            for (int i = 0; i < row.length; i++) rgb[i] = row[i] & 0xFF;
+            next[0]++;
+        };
+    }
+
+    private static YAxis convention(Path file, int width, int height, YAxis assumed) {
         int[] size = ImageFiles.size(file);
         if (size[0] != width || size[1] != height)
             throw new BadInputException(file, "normal map is " + size[0] + "x" + size[1] + " but the painting is " + width + "x" + height);
         YAxis recorded = recordedConvention(file);
-        Rows rows = new Rows(Channels.of(ImageFiles.readBuffered(file)), width, height, recorded != null ? recorded : assumed);
-        rows.check(file);
-        return rows;
+        return recorded != null ? recorded : assumed;
     }
 
-    /** A normal map's samples, decoded to unit vectors a band of rows at a time (see {@link #open}). */
-    public static final class Rows {
-        private final Channels rgb;
-        private final int width, height;
-        private final float sy;
+    /** A row's red, green and blue samples, 3 ints a pixel. */
+    private interface Samples {
+        void row(int y, int[] rgb);
+    }
 
-        private Rows(Channels rgb, int width, int height, YAxis y) {
-            this.rgb = rgb;
+    /** A normal map's samples, decoded to unit vectors a band of rows at a time (see {@link #open}, {@link #stream}). */
+    public static final class Rows {
+        private final Samples samples;
+        private final int max, width, height;
+        private final float sy;
+        private final int[] row;
+
+        private Rows(Samples samples, int max, int width, int height, YAxis y) {
+            this.samples = samples;
+            this.max = max;
             this.width = width;
             this.height = height;
             this.sy = y == YAxis.UP ? 1f : -1f;
+            this.row = new int[3 * width];
         }
 
         public int width() { return width; }
@@ -312,36 +369,38 @@ public final class NormalMapFiles {
 
         /** The unit vectors of rows [y0, y1), x, y, z a pixel, into {@code xyz} from its start. */
         public void decode(int y0, int y1, float[] xyz) {
-            int[] c = new int[3];
-            for (int i = y0 * width, end = y1 * width, o = 0; i < end; i++, o += 3) {
-                rgb.get(i % width, i / width, c);
-                float nx = NormalMapFiles.decode(c[0], rgb.max), ny = NormalMapFiles.decode(c[1], rgb.max), nz = NormalMapFiles.decode(c[2], rgb.max);
-                double len = Math.sqrt(nx * nx + ny * ny + nz * nz);
-                if (len < 1e-6) {
-                    nx = 0;
-                    ny = 0;
-                    nz = 1;
-                    len = 1;
+            for (int y = y0, o = 0; y < y1; y++) {
+                samples.row(y, row);
+                for (int x = 0; x < width; x++, o += 3) {
+                    float nx = NormalMapFiles.decode(row[3 * x], max), ny = NormalMapFiles.decode(row[3 * x + 1], max), nz = NormalMapFiles.decode(row[3 * x + 2], max);
+                    double len = Math.sqrt(nx * nx + ny * ny + nz * nz);
+                    if (len < 1e-6) {
+                        nx = 0;
+                        ny = 0;
+                        nz = 1;
+                        len = 1;
+                    }
+                    xyz[o] = (float) (nx / len);
+                    xyz[o + 1] = (float) (sy * ny / len);
+                    xyz[o + 2] = (float) (nz / len);
                 }
-                xyz[o] = (float) (nx / len);
-                xyz[o + 1] = (float) (sy * ny / len);
-                xyz[o + 2] = (float) (nz / len);
             }
         }
 
-        /** Refuses an image that is not a normal map (see {@link #read}). */
-        private void check(Path file) {
+        /** Refuses an image that is not a normal map (see {@link #read}), reading every row of {@code rows}. */
+        private void check(Path file, Samples rows) {
             long farOff = 0, inward = 0;
-            int[] c = new int[3];
-            int count = width * height;
-            for (int i = 0; i < count; i++) {
-                rgb.get(i % width, i / width, c);
-                float nx = NormalMapFiles.decode(c[0], rgb.max), ny = NormalMapFiles.decode(c[1], rgb.max), nz = NormalMapFiles.decode(c[2], rgb.max);
-                double len = Math.sqrt(nx * nx + ny * ny + nz * nz);
-                if (Math.abs(len - 1) > LENGTH_TOLERANCE) farOff++;
-                if (nz < 0) inward++;
+            int[] rgb = new int[3 * width];
+            for (int y = 0; y < height; y++) {
+                rows.row(y, rgb);
+                for (int x = 0; x < width; x++) {
+                    float nx = NormalMapFiles.decode(rgb[3 * x], max), ny = NormalMapFiles.decode(rgb[3 * x + 1], max), nz = NormalMapFiles.decode(rgb[3 * x + 2], max);
+                    double len = Math.sqrt(nx * nx + ny * ny + nz * nz);
+                    if (Math.abs(len - 1) > LENGTH_TOLERANCE) farOff++;
+                    if (nz < 0) inward++;
+                }
             }
-            double n = count;
+            double n = (double) width * height;
             if (farOff > MAX_BAD_SHARE * n)
                 throw new BadInputException(file, String.format(Locale.ROOT,
                         "not a normal map: %.0f%% of the pixels decode to vectors whose length is far from 1 (unit-length check failed)", 100 * farOff / n));
@@ -367,17 +426,28 @@ public final class NormalMapFiles {
     private static final class Channels {
         final int max;
         private final java.awt.image.Raster raster;
-        /** 8-bit red, green, blue a pixel (ARGB's alpha is never read: a quarter less to hold than the ARGB image). */
+        /** 8-bit red, green, blue a pixel, rows {@link #stride} bytes apart from {@link #offset} (a quarter less to hold than ARGB). */
         private final byte[] rgb;
-        private final int width;
+        private final int stride, offset;
         private final int[] pixel;
 
         private Channels(int max, java.awt.image.Raster raster, org.treps.model.RgbaImage argb) {
             this.max = max;
             this.raster = raster;
-            this.width = argb == null ? 0 : argb.width();
+            this.stride = argb == null ? 0 : 3 * argb.width();
+            this.offset = 0;
             this.rgb = argb == null ? null : packed(argb.pixels());
             this.pixel = raster == null ? null : new int[raster.getNumBands()];
+        }
+
+        /** 8-bit samples as rows of {@code stride} bytes, the first pixel's red at {@code offset}. */
+        private Channels(byte[] rgb, int stride, int offset) {
+            this.max = 255;
+            this.raster = null;
+            this.rgb = rgb;
+            this.stride = stride;
+            this.offset = offset;
+            this.pixel = null;
         }
 
         private static byte[] packed(int[] argb) {
@@ -400,7 +470,7 @@ public final class NormalMapFiles {
 
         void get(int x, int y, int[] rgb) {
             if (raster == null) {
-                int i = 3 * (y * width + x);
+                int i = y * stride + offset + 3 * x;
                 rgb[0] = this.rgb[i] & 0xFF;
                 rgb[1] = this.rgb[i + 1] & 0xFF;
                 rgb[2] = this.rgb[i + 2] & 0xFF;
