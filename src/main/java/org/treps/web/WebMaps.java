@@ -103,15 +103,20 @@ final class WebMaps {
 
         /** The maps of the level's texels [x0, x1) x [y0, y1), as name to data URL. */
         Map<String, String> maps(int x0, int y0, int x1, int y1) {
+            if (low == null) return maps(x0, y0, x1, y1, null, null);
+            return maps(x0, y0, x1, y1, TextureFit.shrink(crop(low, width, x0, y0, x1, y1), horizonFactor),
+                    TextureFit.shrink(crop(high, width, x0, y0, x1, y1), horizonFactor));
+        }
+
+        /** As {@link #maps(int, int, int, int)} with the horizons of those texels already shrunk by {@link #horizonFactor} (null: no relief). */
+        Map<String, String> maps(int x0, int y0, int x1, int y1, RgbaImage shrunkLow, RgbaImage shrunkHigh) {
             Map<String, String> maps = new LinkedHashMap<>();
             int cw = x1 - x0, ch = y1 - y0;
             maps.put("colour", png(cw, ch, 3, crop(colour, width, 3, x0, y0, x1, y1), smallest));
             maps.put("normal", png(cw, ch, normalChannels, crop(normal, width, normalChannels, x0, y0, x1, y1), smallest));
-            if (low != null) {
-                RgbaImage l = TextureFit.shrink(crop(low, width, x0, y0, x1, y1), horizonFactor);
-                RgbaImage hi = TextureFit.shrink(crop(high, width, x0, y0, x1, y1), horizonFactor);
-                maps.put("horizonLow", png(l.width(), l.height(), 4, quantised(rgba(l.pixels()), horizonLevels), smallest));
-                maps.put("horizonHigh", png(hi.width(), hi.height(), 4, quantised(rgba(hi.pixels()), horizonLevels), smallest));
+            if (shrunkLow != null) {
+                maps.put("horizonLow", png(shrunkLow.width(), shrunkLow.height(), 4, quantised(rgba(shrunkLow.pixels()), horizonLevels), smallest));
+                maps.put("horizonHigh", png(shrunkHigh.width(), shrunkHigh.height(), 4, quantised(rgba(shrunkHigh.pixels()), horizonLevels), smallest));
             }
             return maps;
         }

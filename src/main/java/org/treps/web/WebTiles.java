@@ -162,17 +162,21 @@ final class WebTiles {
         return scenes.of(new RgbaImage(w, h, whole.colour), new NormalMap(w, h, whole.normals), relief);
     }
 
-    /** One level of detail: its tile row's rows as PNG bytes, the rows waiting to be shrunk into the next level. */
+    /**
+     * One level of detail: its tile row's rows as the colour and normal PNGs take them, each tile's horizons as they are
+     * shrunk (a word a block, not a texel), the rows waiting to be shrunk into the next level.
+     */
     private static final class Level {
         final Path dir;
         final WebPyramid.Level layout;
         final List<List<WebPyramid.Tile>> tileRows = new ArrayList<>();
         final int width, normalChannels, horizonLevels, horizonFactor;
         final boolean relief;
-        /** Level rows [start, end) as the tiles' PNGs take them: RGB, normal (RGBA with the height), horizon words. */
+        /** Level rows [start, end) as the tiles' PNGs take them: RGB, and the normal (RGBA with the height). */
         final byte[] rgb, normal;
-        final int[] low, high;
         int start, end, tileRow;
+        /** The horizons of the tiles of the tile rows being filled (the current one and, where they overlap, the next), by tile row. */
+        final Horizons[][] horizons;
         Level next;
         /** Rows not yet shrunk into {@link #next} (at most one left over between bands). */
         final Band pending;
@@ -195,11 +199,10 @@ final class WebTiles {
                 tileRows.get(tileRows.size() - 1).add(t);
                 span = Math.max(span, t.y1() - t.y0());
             }
+            horizons = new Horizons[tileRows.size()][];
             int capacity = (span + BAND + 1) * w;
             rgb = new byte[3 * capacity];
             normal = new byte[normalChannels * capacity];
-            low = relief ? new int[capacity] : null;
-            high = relief ? new int[capacity] : null;
             pending = coarsest ? null : Band.empty(w, BAND + 1, relief);
             whole = coarsest ? Band.empty(w, h, relief) : null;
         }
@@ -215,12 +218,20 @@ final class WebTiles {
                 normal[q] = (byte) (p >> 16);
                 normal[q + 1] = (byte) (p >> 8);
                 normal[q + 2] = (byte) p;
-                if (relief) {
-                    normal[q + 3] = ReliefMaps.heightByte(in.heights[i]);
-                    low[o] = in.low[i];
-                    high[o] = in.high[i];
-                }
+                if (relief) normal[q + 3] = ReliefMaps.heightByte(in.heights[i]);
             }
+            if (relief)
+                for (int r = 0; r < in.rows; r++) {
+                    int y = end + r;
+                    for (int tr = tileRow; tr < tileRows.size() && tileRows.get(tr).get(0).y0() <= y; tr++) {
+                        if (y >= tileRows.get(tr).get(0).y1()) continue;
+                        if (horizons[tr] == null) {
+                            horizons[tr] = new Horizons[tileRows.get(tr).size()];
+                            for (int k = 0; k < horizons[tr].length; k++) horizons[tr][k] = new Horizons(tileRows.get(tr).get(k), horizonFactor);
+                        }
+                        for (Horizons hz : horizons[tr]) hz.add(y, in.low, in.high, r * width);
+                    }
+                }
             end += in.rows;
             writeTileRows();
             if (whole != null) whole.append(in);
@@ -237,11 +248,16 @@ final class WebTiles {
 
         private void writeTileRows() throws IOException {
             while (tileRow < tileRows.size() && tileRows.get(tileRow).get(0).y1() <= end) {
-                WebMaps.Level samples = new WebMaps.Level(width, end - start, rgb, normal, normalChannels, low, high, horizonLevels, horizonFactor, false);
-                for (WebPyramid.Tile t : tileRows.get(tileRow))
+                WebMaps.Level samples = new WebMaps.Level(width, end - start, rgb, normal, normalChannels, null, null, horizonLevels, horizonFactor, false);
+                List<WebPyramid.Tile> row = tileRows.get(tileRow);
+                for (int k = 0; k < row.size(); k++) {
+                    WebPyramid.Tile t = row.get(k);
+                    Horizons hz = relief ? horizons[tileRow][k] : null;
                     Files.writeString(dir.resolve(t.script()), "// one tile of the painting's level of detail " + layout.factor() + " (maps.js lists them)\ntrepsTile("
-                            + Json.writeCompact(t.id()).trim() + ", " + Json.writeCompact(samples.maps(t.x0(), t.y0() - start, t.x1(), t.y1() - start)).trim()
-                            + ");\n", StandardCharsets.UTF_8);
+                            + Json.writeCompact(t.id()).trim() + ", " + Json.writeCompact(samples.maps(t.x0(), t.y0() - start, t.x1(), t.y1() - start,
+                            hz == null ? null : hz.low(), hz == null ? null : hz.high())).trim() + ");\n", StandardCharsets.UTF_8);
+                }
+                horizons[tileRow] = null;
                 tileRow++;
                 if (tileRow < tileRows.size()) drop(tileRows.get(tileRow).get(0).y0());
             }
@@ -252,11 +268,67 @@ final class WebTiles {
             int from = (row - start) * width, keep = (end - row) * width;
             System.arraycopy(rgb, 3 * from, rgb, 0, 3 * keep);
             System.arraycopy(normal, normalChannels * from, normal, 0, normalChannels * keep);
-            if (relief) {
-                System.arraycopy(low, from, low, 0, keep);
-                System.arraycopy(high, from, high, 0, keep);
-            }
             start = row;
+        }
+    }
+
+    /**
+     * One tile's two horizon maps shrunk by a factor as its rows arrive: what TextureFit.shrink makes of the tile's crop
+     * (each channel of each block summed, then rounded to the nearest over its texel count), without the crop.
+     */
+    static final class Horizons {
+        private final WebPyramid.Tile tile;
+        private final int f, outWidth;
+        private final int[] low, high;
+        /** Per block of the block row being summed: 4 channel sums of the low word, then 4 of the high. */
+        private final long[] sums;
+        private int rowsInBlock, blockRow;
+
+        Horizons(WebPyramid.Tile tile, int f) {
+            this.tile = tile;
+            this.f = f;
+            int cw = tile.x1() - tile.x0(), ch = tile.y1() - tile.y0();
+            outWidth = (cw + f - 1) / f;
+            int outHeight = (ch + f - 1) / f;
+            low = new int[outWidth * outHeight];
+            high = new int[outWidth * outHeight];
+            sums = new long[8 * outWidth];
+        }
+
+        /** Adds the level's row {@code y}, its words at {@code lowWords[from ..]}, {@code highWords[from ..]} from the level's left edge. */
+        void add(int y, int[] lowWords, int[] highWords, int from) {
+            for (int x = tile.x0(); x < tile.x1(); x++) {
+                int s = 8 * ((x - tile.x0()) / f), p = lowWords[from + x], q = highWords[from + x];
+                sums[s] += p >>> 24; sums[s + 1] += p >> 16 & 0xff; sums[s + 2] += p >> 8 & 0xff; sums[s + 3] += p & 0xff;
+                sums[s + 4] += q >>> 24; sums[s + 5] += q >> 16 & 0xff; sums[s + 6] += q >> 8 & 0xff; sums[s + 7] += q & 0xff;
+            }
+            rowsInBlock++;
+            if (rowsInBlock == f || y == tile.y1() - 1) {
+                int cw = tile.x1() - tile.x0();
+                for (int bx = 0; bx < outWidth; bx++) {
+                    long n = (long) Math.min(f, cw - bx * f) * rowsInBlock;
+                    int s = 8 * bx, o = blockRow * outWidth + bx;
+                    low[o] = word(sums, s, n);
+                    high[o] = word(sums, s + 4, n);
+                }
+                Arrays.fill(sums, 0);
+                rowsInBlock = 0;
+                blockRow++;
+            }
+        }
+
+        /** As TextureFit.shrink rounds a block: alpha, red, green, blue sums over {@code n} texels. */
+        private static int word(long[] sums, int s, long n) {
+            return (int) ((sums[s] + n / 2) / n) << 24 | (int) ((sums[s + 1] + n / 2) / n) << 16 | (int) ((sums[s + 2] + n / 2) / n) << 8
+                    | (int) ((sums[s + 3] + n / 2) / n);
+        }
+
+        RgbaImage low() { return shrunk(low); }
+        RgbaImage high() { return shrunk(high); }
+
+        private RgbaImage shrunk(int[] words) {
+            if (blockRow != words.length / outWidth) throw new IllegalStateException("tile " + tile.id() + " has " + blockRow + " of its block rows");
+            return new RgbaImage(outWidth, words.length / outWidth, words);
         }
     }
 }
