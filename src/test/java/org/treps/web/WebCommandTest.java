@@ -9,6 +9,16 @@ import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.treps.cli.Cli;
+import org.treps.compose.relief.ReliefDepth;
+import org.treps.io.ImageFiles;
+import org.treps.io.PngEncoder;
+import org.treps.io.maps.HeightMapFiles;
+import org.treps.io.maps.NormalMapFiles;
+import org.treps.model.YAxis;
+import org.treps.render.Lighting;
+import org.treps.render.Relief;
+import org.treps.render.ReliefMaps;
+import org.treps.render.Shading;
 
 /** {@code treps web}: the folder it writes, and the folders it refuses. */
 class WebCommandTest {
@@ -64,6 +74,34 @@ class WebCommandTest {
         assertThat(r.code()).as(r.toString()).isEqualTo(3);
         assertThat(r.errLines()).hasSize(1);
         try (Stream<Path> files = Files.list(painting)) { assertThat(files.map(Path::toString).sorted().toList()).isEqualTo(before); }
+    }
+
+    @Test void aLargeCanvasFromMapFilesIsThePageOfTheMapsReadWhole() throws Exception {
+        int w = 2100, h = 40;
+        Path colour = dir.resolve("c.png"), normal = dir.resolve("n.png"), height = dir.resolve("h.png"), out = dir.resolve("page");
+        WebTilesTest.writeMaps(w, h, colour, normal, height, true);
+        Cli r = Cli.run("web", "--colour", colour.toString(), "--normal", normal.toString(), "--height", height.toString(), "--out", out.toString());
+        assertThat(r.code()).as(r.toString()).isZero();
+        assertThat(r.err()).contains("cut into 2 full-resolution tiles");
+        Path whole = dir.resolve("whole");
+        WebExport.write(whole, new WebScene("c.png", ImageFiles.read(colour), NormalMapFiles.read(normal, w, h, YAxis.UP),
+                ReliefMaps.bake(HeightMapFiles.read(height, w, h), ReliefDepth.DEFAULT_PX), Shading.PHONG, Lighting.defaults(), Relief.DEFAULT));
+        for (String f : List.of("maps.js", "preview.js")) assertThat(Files.readString(out.resolve(f))).as(f).isEqualTo(Files.readString(whole.resolve(f)));
+        WebTilesTest.assertSameFolders(whole.resolve(WebExport.TILES), out.resolve(WebExport.TILES));
+    }
+
+    @Test void aLargeCanvasWithANoiseNormalMapIsRefusedInOneLine() throws Exception {
+        int w = 2100, h = 8;
+        Path colour = dir.resolve("c.png"), normal = dir.resolve("noise.png"), out = dir.resolve("page");
+        WebTilesTest.writeMaps(w, h, colour, normal, null, false);
+        byte[] rgb = new byte[3 * w * h];
+        new java.util.Random(4).nextBytes(rgb);
+        ImageFiles.writePng(new PngEncoder.Pixels(w, h, 3, 1, rgb), java.util.Map.of(), normal);
+        Cli r = Cli.run("web", "--colour", colour.toString(), "--normal", normal.toString(), "--out", out.toString());
+        assertThat(r.code()).as(r.toString()).isEqualTo(3);
+        assertThat(r.errLines()).hasSize(1);
+        assertThat(r.err()).contains(normal.toString()).contains("not a normal map");
+        assertThat(out).doesNotExist();
     }
 
     @Test void refusesAModelThePageDoesNotDraw() {
