@@ -3,7 +3,8 @@
 # exports them with treps web (timed), weighs the folder, and measures it in headless Chromium (scripts/web-large.cjs:
 # first frame from the overview, the tiles a view fetches, the texture budget). Software WebGL (SwiftShader) here.
 # Usage: scripts/web-large.sh [SIDE [--reuse]]   (default 16384; --reuse measures the page exported last time again;
-# a 16k export wants a 12-14 GB heap: TREPS_HEAP, 14g by default here)
+# a 16k export from map files needs some 2.5 GB of heap since the tiles go a band of rows at a time: TREPS_HEAP, 3g by
+# default here; scripts/web-heap.sh finds the least heap at a size)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 side="${1:-16384}"
@@ -16,7 +17,7 @@ if [ ! -f "$out/in/side" ] || [ "$(cat "$out/in/side")" != "$side" ]; then
 fi
 if [ "${2:-}" != "--reuse" ] || [ ! -f "$out/page/.treps-web" ]; then
   rm -rf "$out/page"
-  TREPS_HEAP="${TREPS_HEAP:-14g}" /usr/bin/time -f "treps web: %e s, %M KB peak" ./treps web --colour "$out/in/colour.png" --normal "$out/in/normal.png" \
+  TREPS_HEAP="${TREPS_HEAP:-3g}" /usr/bin/time -f "treps web: %e s, %M KB peak" ./treps web --colour "$out/in/colour.png" --normal "$out/in/normal.png" \
     --height "$out/in/height.png" --shader blinn-phong --out "$out/page"
 fi
 echo "folder: $(du -sb "$out/page" | cut -f1) bytes in $(find "$out/page" -type f | wc -l) files;" \

@@ -46,6 +46,8 @@ public final class HorizonBands {
                 for (int y = y1 - 1; y >= y0; y--) sweeps[k].next(rows, (y - y0) * width, kept[k], y * width);
             });
         }
+        // their hulls, a stack a line, are spent
+        for (int k = 0; k < HorizonMap.DIRECTIONS; k++) if (kept[k] != null) sweeps[k] = null;
     }
 
     public int width() { return width; }
