@@ -29,7 +29,7 @@
     var l = SCENE.lights[0], m = SCENE.mode;
     return {
       light: [l.x, l.y, l.z], colour: l.colour.slice(), shader: SCENE.shader, mode: m.kind, zoom: 1, pan: [0, 0],
-      shadows: !!(RELIEF && RELIEF.shadows), occlusion: !!(RELIEF && RELIEF.occlusion),
+      shadows: !!(RELIEF && RELIEF.shadows), occlusion: !!(RELIEF && RELIEF.occlusion), linear: !!SCENE.linearLight,
       eye: RELIEF && RELIEF.eye ? RELIEF.eye.slice() : null,
       specular: SCENE.specular, shininess: SCENE.shininess, bump: SCENE.bump,
       varnish: SCENE.varnish.gloss, varnishRoughness: SCENE.varnish.roughness,
@@ -47,7 +47,8 @@
   // The view as text, the URL fragment's and data-view's: the light, model, mode and zoom always, the rest where
   // they differ from the exported view.
   var OPTIONAL = [
-    ['pan', 'pan', 'list'], ['shadows', 'shadows', 'onoff'], ['occlusion', 'occlusion', 'onoff'], ['eye', 'eye', 'list'],
+    ['pan', 'pan', 'list'], ['shadows', 'shadows', 'onoff'], ['occlusion', 'occlusion', 'onoff'], ['linear', 'linear', 'onoff'],
+    ['eye', 'eye', 'list'],
     ['colour', 'colour', 'list'], ['specular', 'specular', 'num'], ['shininess', 'shininess', 'num'], ['bump', 'bump', 'num'],
     ['varnish', 'varnish', 'num'], ['varnish-roughness', 'varnishRoughness', 'num'], ['se-diffuse', 'seDiffuse', 'num'],
     ['se-specular', 'seSpecular', 'num'], ['se-exponent', 'seExponent', 'num'], ['gain', 'gain', 'num'],
@@ -149,7 +150,7 @@
     if (occlusion) d.push('OCCLUSION');
     if (parallax) d.push('PARALLAX');
     if (varnish) d.push('VARNISH');
-    if (SCENE.linearLight && mode !== 'normals') d.push('LINEAR_LIGHT');   // a capture's albedo (docs/rendering.md)
+    if (s.linear && mode !== 'normals') d.push('LINEAR_LIGHT');   // a capture's albedo (docs/rendering.md)
     return d;
   }
 
@@ -544,6 +545,10 @@
     if (location.hash.replace(/^#/, '') !== text) {
       try { history.replaceState(null, '', '#' + text); } catch (e) { /* a sandboxed frame may refuse; data-view still holds it */ }
     }
+    if (linearButton) {
+      linearButton.textContent = 'Linear light: ' + (state.linear ? 'on' : 'off');
+      linearButton.setAttribute('aria-pressed', String(state.linear));
+    }
     if (linkNotice) { say(linkNotice); linkNotice = ''; return; }
     if (camera.running) { say('camera on: the painting is a window for your eyes (frames stay in this browser) · eye ' + (state.eye ? list(state.eye) : 'not found yet')); return; }
     say(state.shader + ' · ' + state.mode + ' · light ' + list(state.light) + (RELIEF ? ' · shadows ' + (state.shadows ? 'on' : 'off') : '')
@@ -637,6 +642,7 @@
       case 'd': case 'D': state.bump = Math.max(0, state.bump - 0.25); break;
       case 'h': case 'H': state.shadows = !state.shadows; break;
       case 'o': case 'O': state.occlusion = !state.occlusion; break;
+      case 'l': case 'L': state.linear = !state.linear; break;
       case 'v': case 'V': state.varnish = Math.min(1, state.varnish + 0.1); break;
       case 'b': case 'B': state.varnish = Math.max(0, state.varnish - 0.1); break;
       case 'y': case 'Y': state.varnishRoughness = Math.max(0.01, state.varnishRoughness / 1.25); break;
@@ -656,6 +662,14 @@
     }
     e.preventDefault();
     changed();
+  });
+
+  // linear light as a button too (the L key's switch), for a visitor without a keyboard: it says which way it shades
+  var linearButton = document.getElementById('linear');
+  if (linearButton) linearButton.addEventListener('click', function () {
+    state.linear = !state.linear;
+    changed();
+    canvas.focus();   // the keys go on working after a click
   });
 
   window.addEventListener('resize', changed);
@@ -918,13 +932,13 @@
       for (var i = 0; i < out.length; i += 0x8000) s += String.fromCharCode.apply(null, out.subarray(i, i + 0x8000));
       return { width: w, height: h, rgba: btoa(s) };
     },
-    /** Compiles every model in every mode with every relief switch; returns the failures (none: an empty list). */
+    /** Compiles every model in every mode with every relief and linear-light switch; returns the failures (none: an empty list). */
     compileAll: function () {
       var failures = [], saved = state;
       MODELS.forEach(function (model) {
         MODES.forEach(function (mode) {
-          [[false, false, null, 0], [true, true, [0.3, 0.4, 1.5], 0.5], [true, false, null, 0.5], [false, true, [0.5, 0.5, 2], 0]].forEach(function (r) {
-            state = Object.assign(initialState(), { shader: model, mode: mode, shadows: r[0], occlusion: r[1], eye: r[2], varnish: r[3] });
+          [[false, false, null, 0, false], [true, true, [0.3, 0.4, 1.5], 0.5, true], [true, false, null, 0.5, false], [false, true, [0.5, 0.5, 2], 0, true]].forEach(function (r) {
+            state = Object.assign(initialState(), { shader: model, mode: mode, shadows: r[0], occlusion: r[1], eye: r[2], varnish: r[3], linear: r[4] });
             try { program(model, defines(state)); } catch (e) { failures.push(e.message); }
           });
         });

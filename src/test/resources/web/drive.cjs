@@ -79,6 +79,11 @@ const FLAGS = ['--no-sandbox', '--disable-gpu', '--no-first-run', '--disable-bac
         await page.focus('#treps');
         await page.keyboard.press(step.key);
         await waitFrames(n);
+      } else if (step.do === 'click') {
+        // a real click on a control of the page's bar, as a visitor's mouse gives it
+        const n = await frames();
+        await page.click(step.selector);
+        await waitFrames(n);
       } else if (step.do === 'evaluate') {
         r.value = await page.evaluate(step.expression);
       } else if (step.do === 'compileAll') {
