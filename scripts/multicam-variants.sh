@@ -7,8 +7,8 @@ cd "$(dirname "$0")/.."
 out=target/multicam-variants
 mkdir -p "$out"
 gen=src/test/resources/track/make_multicam_replays.py
-echo "| rendering | eye within 5 cm | before the first triangulation | after it | two-camera frames within 2 cm | median error | 90th percentile |"
-echo "|---|---|---|---|---|---|---|"
+echo "| rendering | eye within 5 cm | before the first triangulation | after it | two-camera frames within 2 cm | median error | 90th percentile | the arc alone (within 5 cm; two-camera frames within 2 cm) |"
+echo "|---|---|---|---|---|---|---|---|"
 while read -r name opts; do
     dir="$out/$name"
     python3 "$gen" $opts --out "$dir"
@@ -27,4 +27,9 @@ five-cameras --five-cameras
 five-cameras,area-averaged,whole-head --five-cameras --area-averaged --whole-head
 five-cameras,seed-777 --five-cameras --seed 777
 five-cameras,area-averaged,whole-head,seed-777 --five-cameras --area-averaged --whole-head --seed 777
+640x360 --size 640x360
+walk-up --walk-up
+walk-up,640x360 --walk-up --size 640x360
+walk-up,640x360,seed-777 --walk-up --size 640x360 --seed 777
+walk-up,640x360,area-averaged,whole-head --walk-up --size 640x360 --area-averaged --whole-head
 LIST

@@ -21,8 +21,10 @@ this replay does not model. Photographs as in make_busy_replays.py (README.md ha
 `pip install scikit-image matplotlib`, then from this folder:  python3 make_multicam_replays.py   (seeded)
 Options render the same walk other ways, into another folder (scripts/multicam-variants.sh):
 --area-averaged (each pixel the average over its area, as a camera's sensor), --whole-head (a cut-out that keeps all
-her hair), --five-cameras (a camera at each side of the screen besides, turned 55 degrees out), --seed N (other noise
-and bob), --out DIR.
+her hair), --five-cameras (a camera at each side of the screen besides, turned 55 degrees out), --walk-up (the visitor
+first looks at the painting from 2 m in the room, where two cameras see them, for a second, then steps over to the
+arc's start: 90 frames before the arc), --size WxH (another frame size, e.g. 640x360, the latency target's; the
+backgrounds are fitted to it, the fields of view are horizontal), --seed N (other noise and bob), --out DIR.
 """
 import argparse
 import csv
@@ -131,6 +133,26 @@ def walker(i, rng_bob):
     return np.array([r * math.sin(th), y, r * math.cos(th)])
 
 
+# --walk-up: before the arc the visitor looks at the painting from the room, where two cameras see them, for a second,
+# then steps over to the arc's start at the wall
+APPROACH_STAND, APPROACH_WALK = 30, 60
+APPROACH_FRAMES = APPROACH_STAND + APPROACH_WALK
+APPROACH_FROM = np.array([-0.85, 0.08, 2.0])
+
+
+def approacher(i, rng_bob):
+    """The walk-up: stands at APPROACH_FROM, swaying a little, then walks to the arc's first point (easing in and out),
+    then the arc."""
+    if i >= APPROACH_FRAMES:
+        return walker(i - APPROACH_FRAMES, rng_bob)
+    s = 0.5 - 0.5 * math.cos(math.pi * max(0, i - APPROACH_STAND) / APPROACH_WALK)
+    p = APPROACH_FROM + np.array([0.02 * math.sin(i / 6.0), 0, 0.01 * math.cos(i / 8.0)])
+    p = p + s * (walker(0, rng_bob) - p)
+    bob = 0.015 * math.sin(2 * math.pi * i / 16) if i >= APPROACH_STAND else 0
+    p[1] = 0.08 + bob + rng_bob[N + i]
+    return p
+
+
 def bystander(i):
     """The second visitor: stands to the right from frame 20 to 100, swaying; only the right camera sees them."""
     if not 20 <= i < 100:
@@ -143,27 +165,38 @@ def main():
     ap.add_argument("--area-averaged", action="store_true")
     ap.add_argument("--whole-head", action="store_true")
     ap.add_argument("--five-cameras", action="store_true")
+    ap.add_argument("--walk-up", action="store_true")
+    ap.add_argument("--size", default="320x240", help="the cameras' frame size, WxH (the backgrounds are fitted to it)")
     ap.add_argument("--seed", type=int, default=20124)
     ap.add_argument("--out", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "multicam_arc"))
     args = ap.parse_args()
     rng = np.random.default_rng(args.seed)
+    global W, H
+    W, H = (int(x) for x in args.size.split("x"))
+    room.W, room.H, busy.W, busy.H = W, H, W, H
+    sx, sy = W / 320, H / 240
     room.base.ALPHA = whole_head_matte() if args.whole_head else busy.head_cutout()
     paste = area_averaged_face if args.area_averaged else room.face
     global CAMERAS
     backgrounds = [busy.photo_wall(), busy.launch_site(), room.room()]
-    lamps = [busy.lamp(250, 20, 160, 0.5), busy.lamp(60, 40, 140, 0.45), busy.lamp(160, 30, 170, 0.55)]
+    lamps = [busy.lamp(250 * sx, 20 * sy, 160 * sx, 0.5), busy.lamp(60 * sx, 40 * sy, 140 * sx, 0.45),
+             busy.lamp(160 * sx, 30 * sy, 170 * sx, 0.55)]
     if args.five_cameras:
         CAMERAS = CAMERAS + SIDE_CAMERAS
         backgrounds += [busy.photo_wall()[:, ::-1].copy(), busy.launch_site()[:, ::-1].copy()]
-        lamps += [busy.lamp(80, 25, 150, 0.5), busy.lamp(240, 35, 160, 0.5)]
+        lamps += [busy.lamp(80 * sx, 25 * sy, 150 * sx, 0.5), busy.lamp(240 * sx, 35 * sy, 160 * sx, 0.5)]
     bob = rng.normal(0, 0.002, size=N)
+    if args.walk_up:
+        bob = np.concatenate([bob, rng.normal(0, 0.002, size=APPROACH_FRAMES)])
+    lead = APPROACH_FRAMES if args.walk_up else 0
     folder = args.out
     shutil.rmtree(folder, ignore_errors=True)
     for cam in CAMERAS:
         os.makedirs(os.path.join(folder, cam[0]))
     rows = []
-    for i in range(N):
-        eye, other = walker(i, bob), bystander(i)
+    for i in range(N + lead):
+        eye = approacher(i, bob) if args.walk_up else walker(i, bob)
+        other = bystander(i - lead)
         row = [i, "%.4f" % (i / FPS), "%.4f" % eye[0], "%.4f" % eye[1], "%.4f" % eye[2]]
         other_seen = []
         for k, cam in enumerate(CAMERAS):
@@ -184,13 +217,16 @@ def main():
             row += [0, "", "", "", ""]
         else:
             row += [1, "%.4f" % other[0], "%.4f" % other[1], "%.4f" % other[2], " ".join(other_seen)]
+        if lead:
+            row.append(int(i >= lead))
         rows.append(row)
     with open(os.path.join(folder, "truth.csv"), "w", newline="") as out:
         wr = csv.writer(out)
         head = ["frame", "time_s", "eye_x_m", "eye_y_m", "eye_z_m"]
         for k in range(len(CAMERAS)):
             head += ["seen_%d" % k, "u_%d" % k, "v_%d" % k, "fw_%d" % k]
-        wr.writerow(head + ["second_present", "second_x_m", "second_y_m", "second_z_m", "second_seen"])
+        head += ["second_present", "second_x_m", "second_y_m", "second_z_m", "second_seen"]
+        wr.writerow(head + (["on_arc"] if lead else []))
         wr.writerows(rows)
     with open(os.path.join(folder, "rig.properties"), "w") as out:
         out.write("# the cameras of make_multicam_replays.py, in the settings file's format (docs/head-tracking.md)\n")

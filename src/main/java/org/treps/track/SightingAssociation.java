@@ -9,14 +9,23 @@ import org.treps.track.WindowEye.Vec;
 
 /**
  * Which sightings of one moment are one eye. Each sighting goes to the visitor whose predicted eye its ray passes
- * nearest (within {@value #GATE_M} m, and at a face-size depth within {@value #DEPTH_RATIO} times the prediction's), at
- * most one per camera and visitor. Sightings left over are paired across cameras when their rays meet (the residual
- * check: within {@value #RESIDUAL_M} m plus {@value #RESIDUAL_PER_M} of the distance) at a point both face sizes agree
- * with, so that two visitors seen by two cameras are not merged; what is still left is a new visitor seen by one camera.
+ * nearest (within {@value #GATE_M} m, more for a visitor unseen for a while, and at a face-size depth within
+ * {@value #DEPTH_RATIO} times the prediction's), at most one per camera and visitor. Sightings left over are paired
+ * across cameras when their rays meet (the residual check: within {@value #RESIDUAL_M} m plus {@value #RESIDUAL_PER_M}
+ * of the distance) at a point both face sizes agree with, so that two visitors seen by two cameras are not merged; what
+ * is still left is a new visitor seen by one camera.
  */
 final class SightingAssociation {
     /** A sighting belongs to a visitor whose predicted eye lies within this of its ray... */
     static final double GATE_M = 0.25;
+    /**
+     * ...widened, for a visitor no camera has seen for a while, by how far a walker can leave the straight line the
+     * prediction extrapolates: half this (m/s^2, a walker stopping or turning) times the time unseen squared, 12 cm
+     * after 0.4 s (a head turned away). Without it a visitor who stopped while unseen came back as a new one, without
+     * the face scale triangulation had taught (VisitorFusionGapTest; the walk-up replay at 640x360: 71 % of the walk
+     * within 5 cm against 91 %).
+     */
+    static final double WALKER_TURN_MPS2 = 1.5;
     /** ...at a face-size depth within this factor of the prediction's depth (face sizes vary, but not threefold). */
     static final double DEPTH_RATIO = 1.6;
     /** Rays of one eye meet within the detector's noise: this much... */
@@ -35,9 +44,11 @@ final class SightingAssociation {
         List<Link> links = new ArrayList<>();
         for (Sighting s : sightings)
             for (FusedVisitor v : visitors) {
-                Vec p = v.predicted(now - age.get(s));
+                double at = now - age.get(s), unseen = Math.max(0, at - v.lastSeen);
+                Vec p = v.predicted(at);
                 double miss = s.ray().distance(p);
-                if (miss <= GATE_M && depthAgrees(s, s.lens().depth(p), v.scale.value())) links.add(new Link(s, v, miss));
+                double gate = GATE_M + 0.5 * WALKER_TURN_MPS2 * unseen * unseen;
+                if (miss <= gate && depthAgrees(s, s.lens().depth(p), v.scale.value())) links.add(new Link(s, v, miss));
             }
         links.sort(Comparator.comparingDouble(Link::miss));
         Map<FusedVisitor, EyeMeasurement> byVisitor = new HashMap<>();
