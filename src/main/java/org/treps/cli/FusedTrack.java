@@ -9,6 +9,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.function.Consumer;
 import org.treps.io.AtomicFiles;
 import org.treps.io.InputFiles;
 import org.treps.model.BadInputException;
@@ -22,6 +23,8 @@ import org.treps.track.FrameSources;
 import org.treps.track.FusedCsv;
 import org.treps.track.MultiTrackingRun;
 import org.treps.track.ReplaySet;
+import org.treps.track.roomlight.RigRoomLightMeter;
+import org.treps.track.roomlight.RoomLightCsv;
 
 /** {@code treps track} with several --replay or --camera: the cameras of the settings file's rig, fused (docs/head-tracking.md). */
 final class FusedTrack {
@@ -37,8 +40,10 @@ final class FusedTrack {
         boolean live = c.input.cameras != null;
         int n = live ? c.input.cameras.size() : c.input.replays.size();
         CameraRig rig = rig(file, live ? c.input.cameras : null, n);
-        if (c.csv != null && Files.exists(c.csv) && !Files.isRegularFile(c.csv)) throw new BadInputException(c.csv, "is not a file");
-        if (c.roomLightCsv != null) throw new BadInputException("--room-light-csv reads one camera: give one --replay or --camera with it");
+        for (Path out : new Path[] {c.csv, c.roomLightCsv})
+            if (out != null && Files.exists(out) && !Files.isRegularFile(out)) throw new BadInputException(out, "is not a file");
+        if (c.csv != null && c.roomLightCsv != null && InputFiles.same(c.csv, c.roomLightCsv))
+            throw new BadInputException(c.roomLightCsv, "is also the --csv file: give the two outputs different names");
         WindowSize fit = c.size == null ? null : WindowSize.parse(c.size);
         double limit = c.seconds != null ? c.seconds : live ? 10 : Double.POSITIVE_INFINITY;
         InputFiles in = InputFiles.of(file);
@@ -50,17 +55,15 @@ final class FusedTrack {
             else sources.addAll(ReplaySet.open(c.input.replays, c.fps));
             CameraRig cameras = rig;
             CameraSettings settings = s;
-            if (c.csv == null) {
-                PrintWriter out = new PrintWriter(System.out, false, StandardCharsets.UTF_8);
-                write(sources, cameras, settings, fit, limit, out);
-                out.flush();
-            } else {
-                AtomicFiles.write(c.csv, temp -> {
-                    try (Writer out = Files.newBufferedWriter(temp, StandardCharsets.UTF_8)) {
-                        write(sources, cameras, settings, fit, limit, out);
-                    }
-                }, inputs);
-            }
+            // a replay's room light is smoothed on its frames' clock, as one camera's is; live cameras on the JVM's
+            long[] clock = {0};
+            RigRoomLightMeter meter = c.roomLightCsv == null ? null
+                    : live ? new RigRoomLightMeter(rig, () -> true) : new RigRoomLightMeter(rig, () -> true, () -> clock[0]);
+            withOutput(c.csv, inputs, rows -> withOutput(c.roomLightCsv, inputs, light -> {
+                PrintWriter stdout = rows == null ? new PrintWriter(System.out, false, StandardCharsets.UTF_8) : null;
+                write(sources, cameras, settings, fit, limit, rows != null ? rows : stdout, light, meter, clock);
+                if (stdout != null) stdout.flush();
+            }));
         } finally {
             for (FrameSource f : sources) f.close();
         }
@@ -89,18 +92,39 @@ final class FusedTrack {
         return new CameraRig(cams);
     }
 
-    private static void write(List<FrameSource> sources, CameraRig rig, CameraSettings s, WindowSize fit, double limit, Writer out) {
+    /** Runs {@code body} with a writer onto {@code target} written atomically, or with null when there is no target. */
+    private static void withOutput(Path target, Path[] inputs, Consumer<Writer> body) {
+        if (target == null) {
+            body.accept(null);
+            return;
+        }
+        AtomicFiles.write(target, temp -> {
+            try (Writer out = Files.newBufferedWriter(temp, StandardCharsets.UTF_8)) {
+                body.accept(out);
+            }
+        }, inputs);
+    }
+
+    /** The fused rows onto {@code out} and, when {@code light} is not null, the rig's room light, one row per fused moment. */
+    private static void write(List<FrameSource> sources, CameraRig rig, CameraSettings s, WindowSize fit, double limit, Writer out,
+                              Writer light, RigRoomLightMeter meter, long[] clock) {
+        line(out, FusedCsv.HEADER);
+        if (light != null) line(light, RoomLightCsv.RIG_HEADER);
+        MultiTrackingRun.track(sources, rig, s, fit, limit, e -> {
+            line(out, FusedCsv.row(e));
+            if (light != null) line(light, RoomLightCsv.rigRow(e.frameIndex(), meter.latest(), meter.latestMeasured()));
+        }, (frame, camera) -> {
+            if (meter == null) return;
+            clock[0] = frame.timestampNanos();
+            meter.accept(frame, camera);
+        });
+    }
+
+    private static void line(Writer out, String row) {
         try {
-            out.write(FusedCsv.HEADER + "\n");
-            MultiTrackingRun.track(sources, rig, s, fit, limit, e -> {
-                try {
-                    out.write(FusedCsv.row(e) + "\n");
-                } catch (IOException x) {
-                    throw new UncheckedIOException(x);
-                }
-            });
-        } catch (IOException e) {
-            throw new UncheckedIOException(e);
+            out.write(row + "\n");
+        } catch (IOException x) {
+            throw new UncheckedIOException(x);
         }
     }
 

@@ -49,7 +49,7 @@ final class TrackCommand implements Callable<Integer> {
     @Option(names = "--csv", paramLabel = "OUT.csv", description = "write the rows here (default: standard output)") Path csv;
 
     @Option(names = "--room-light-csv", paramLabel = "FILE", description = "also write the room's light estimated from the frames,"
-            + " one row per frame (docs/room-light.md)") Path roomLightCsv;
+            + " one row per frame; with several cameras their lamps merged, one row per fused moment (docs/room-light.md)") Path roomLightCsv;
 
     @Option(names = "--size", paramLabel = "WxH", description = "camera window 640x480, 320x240 or 160x120; larger replay frames are scaled down to it")
     String size;

@@ -3,6 +3,7 @@ package org.treps.track;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Consumer;
+import java.util.function.ObjIntConsumer;
 import org.treps.model.BadInputException;
 import org.treps.model.CameraRig;
 import org.treps.model.CameraSettings;
@@ -26,6 +27,15 @@ public final class MultiTrackingRun {
      */
     public static int track(List<FrameSource> sources, CameraRig rig, CameraSettings settings, WindowSize fit, double maxSeconds,
                             Consumer<FusedEvent> out) {
+        return track(sources, rig, settings, fit, maxSeconds, out, (frame, camera) -> {});
+    }
+
+    /**
+     * As above; {@code frames} also sees every camera's frame (after fitting, in camera orientation) with the camera's
+     * index once it is observed, before the moment it belongs to is fused and handed to {@code out}.
+     */
+    public static int track(List<FrameSource> sources, CameraRig rig, CameraSettings settings, WindowSize fit, double maxSeconds,
+                            Consumer<FusedEvent> out, ObjIntConsumer<Frame> frames) {
         if (sources.size() != rig.size())
             throw new BadInputException(sources.size() + " sources for " + rig.size() + " cameras: give one --replay or --camera per camera in the settings");
         List<CameraObserver> observers = new ArrayList<>();
@@ -50,6 +60,7 @@ public final class MultiTrackingRun {
                         else {
                             observers.get(i).follow(fusion.ownerBox(i));
                             views.add(observers.get(i).observe(frame));
+                            frames.accept(frame, i);
                         }
                     } finally {
                         raw.close();

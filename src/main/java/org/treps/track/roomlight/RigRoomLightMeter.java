@@ -14,8 +14,8 @@ import org.treps.track.Frame;
 
 /**
  * The room's light from every camera of a rig ({@link RoomLightMeter}'s several-camera twin): each camera's frames are
- * measured at its own pose, at most ten a second per camera; the cameras' newest estimates are merged
- * ({@link RoomLightMerge}) and smoothed ({@link RoomLightSmoother}) into one. Fed on every camera's thread at once
+ * measured at its own pose, at most ten a second per camera; the cameras' newest estimates are merged, a lamp
+ * two cameras see triangulated ({@link RoomLightMerge#mergeAtPoses}), and smoothed ({@link RoomLightSmoother}) into one. Fed on every camera's thread at once
  * ({@code FusedTracker.addCameraFrameListener}); each camera's frames are on the clock of its own source (a re-opened
  * camera starts again at 0), so the merge runs on one clock of its own, the JVM's. {@link #latest()} is a volatile
  * read for any thread; listeners hear each estimate on the thread of the camera whose frame made it, one at a time.
@@ -38,6 +38,7 @@ public final class RigRoomLightMeter implements ObjIntConsumer<Frame> {
     /** Since a start, until every camera has been measured once (or {@link #STALE_SECONDS}): nothing is published. */
     private boolean waiting = true;
     private volatile RoomLight latest;
+    private volatile RoomLightMerge.Merged measured;
 
     /** Measures while {@code wanted} says so, on the JVM's clock. */
     public RigRoomLightMeter(CameraRig rig, BooleanSupplier wanted) { this(rig, wanted, System::nanoTime); }
@@ -75,13 +76,16 @@ public final class RigRoomLightMeter implements ObjIntConsumer<Frame> {
             last = t;
             seen[camera] = own;
             seenAt[camera] = t;
-            List<RoomLight> fresh = new ArrayList<>();
-            for (int i = 0; i < seen.length; i++) if (seen[i] != null && t - seenAt[i] <= STALE_SECONDS) fresh.add(seen[i]);
+            List<RoomLightMerge.View> fresh = new ArrayList<>();
+            for (int i = 0; i < seen.length; i++)
+                if (seen[i] != null && t - seenAt[i] <= STALE_SECONDS) fresh.add(new RoomLightMerge.View(i, rig.get(i).pose(), seen[i]));
             // the first estimate is the room as every camera sees it (a camera that is late does not hold it up for
             // long): from the first camera's lamps alone, the others' would fade in as if just switched on
             if (waiting && fresh.size() < seen.length && t - started < STALE_SECONDS) return;
             waiting = false;
-            RoomLight now = smoother.update(RoomLightMerge.merge(fresh), t);
+            RoomLightMerge.Merged merged = RoomLightMerge.mergeAtPoses(fresh);
+            RoomLight now = smoother.update(merged.light(), t);
+            measured = merged;
             latest = now;
             for (Consumer<RoomLight> l : listeners) l.accept(now);
         }
@@ -89,6 +93,13 @@ public final class RigRoomLightMeter implements ObjIntConsumer<Frame> {
 
     /** The newest estimate, or null before the first frame. */
     public RoomLight latest() { return latest; }
+
+    /**
+     * The cameras' newest estimates merged, unsmoothed, with the cameras that saw each lamp and whether it was
+     * triangulated: what {@link #latest()} was smoothed from (written just before it; another thread may read the
+     * next one's beside it). Null before the first estimate.
+     */
+    public RoomLightMerge.Merged latestMeasured() { return measured; }
 
     public void addListener(Consumer<RoomLight> l) { listeners.add(l); }
 

@@ -180,15 +180,24 @@ public final class RoomLightEstimator {
      * the estimate on the frame.
      */
     public static double[] pixelOf(RoomLight.Lamp lamp, double fovDegrees, CameraPose pose, int width, int height) {
-        double cx = pose.xM(), cy = pose.yM(), cz = pose.zM();
-        // the point along the lamp's direction from the canvas centre that lies LAMP_DISTANCE_M from the camera
-        double dc = lamp.x() * cx + lamp.y() * cy + lamp.z() * cz, c2 = cx * cx + cy * cy + cz * cz;
-        double t = dc + Math.sqrt(Math.max(0, dc * dc - c2 + LAMP_DISTANCE_M * LAMP_DISTANCE_M));
-        double[] ray = unturned(new double[] {t * lamp.x() - cx, t * lamp.y() - cy, t * lamp.z() - cz}, pose);
+        double[] ray = unturned(fromCamera(lamp, pose), pose);
         if (!(ray[2] > 1e-9)) return null;
         double f = (width / 2.0) / Math.tan(Math.toRadians(fovDegrees) / 2);
         double x = width / 2.0 - f * ray[0] / ray[2], y = height / 2.0 - f * ray[1] / ray[2];
         return x >= 0 && x <= width && y >= 0 && y <= height ? new double[] {x, y} : null;
+    }
+
+    /**
+     * The ray from the camera at {@code pose} on which {@link #measure(Mat, double, CameraPose)} saw {@code lamp}, in
+     * the screen frame, {@link #LAMP_DISTANCE_M} long: from the camera's position to the point along the lamp's
+     * direction from the canvas centre that lies that far from the camera (the measurement's depth guess, undone).
+     * What two cameras' views of one lamp are triangulated from ({@link RoomLightMerge}).
+     */
+    static double[] fromCamera(RoomLight.Lamp lamp, CameraPose pose) {
+        double cx = pose.xM(), cy = pose.yM(), cz = pose.zM();
+        double dc = lamp.x() * cx + lamp.y() * cy + lamp.z() * cz, c2 = cx * cx + cy * cy + cz * cz;
+        double t = dc + Math.sqrt(Math.max(0, dc * dc - c2 + LAMP_DISTANCE_M * LAMP_DISTANCE_M));
+        return new double[] {t * lamp.x() - cx, t * lamp.y() - cy, t * lamp.z() - cz};
     }
 
     /**

@@ -16,6 +16,8 @@ import org.treps.model.RoomLight;
 
 /** {@code treps track --room-light-csv} through the real command line on the Blender room. */
 class RoomLightCsvTest {
+    /** This test's replay through {@code track --room-light-csv} as the release before several cameras' CSV wrote it. */
+    static final Path BEFORE_RIGS = RoomScene.DIR.resolve("track_room_light.csv");
     @TempDir Path tmp;
     private String err = "";
 
@@ -64,6 +66,8 @@ class RoomLightCsvTest {
             assertThat(f[22]).as("three lamps: the fourth slot is empty").isEmpty();
         }
         assertThat(Files.list(out.getParent())).containsExactlyInAnyOrder(out, rows);   // no temporary left behind
+        // one camera writes what it wrote before rigs had a room-light CSV of their own (the file: that release's output)
+        assertThat(Files.readAllBytes(out)).as("the same bytes as " + BEFORE_RIGS).isEqualTo(Files.readAllBytes(BEFORE_RIGS));
     }
 
     @Test void neverWritesOntoAnInput() throws Exception {
