@@ -88,6 +88,34 @@ class RigRoomLightTest {
         assertThat(shared.chromaticityErrorOf(found)).isLessThan(XY);
     }
 
+    @Test void aLampTwoCamerasSeeIsTriangulatedNearerTheTruthThanTheirDirectionsMean() {
+        List<RoomLightMerge.View> views = new ArrayList<>();
+        for (int i = 0; i < rig.size(); i++) views.add(new RoomLightMerge.View(i, rig.get(i).pose(), own.get(i)));
+        RoomLightMerge.Merged posed = RoomLightMerge.mergeAtPoses(views);
+        RigRoomScene.Lamp shared = RigRoomScene.SHARED;
+        RoomLightMerge.MergedLamp found = posed.lamps().stream().min(Comparator.comparingDouble(m -> shared.degreesTo(m.lamp()))).orElseThrow();
+        assertThat(found.cameras()).containsExactly(0, 1);
+        assertThat(found.triangulated()).isTrue();
+        double truth = Math.sqrt(shared.x() * shared.x() + shared.y() * shared.y() + shared.z() * shared.z());
+        double tri = shared.degreesTo(found.lamp()), mean = shared.degreesTo(nearest(merged, shared));
+        rows.add(row("shared, triangulated", shared, found.lamp()));
+        rows.add(String.format(Locale.ROOT, "| shared, triangulated distance: %.3f m (truth %.3f m) | | |", found.distanceM(), truth));
+        assertThat(found.distanceM() / truth).as("distance over the truth").isBetween(0.95, 1.05);
+        assertThat(tri).as("triangulated, degrees off").isLessThan(1);
+        assertThat(tri).as("better than the direction-only merge's %.2f degrees", mean).isLessThan(mean / 3);
+        // the rest are one camera's each: the same as by direction, colour and strength too
+        assertThat(posed.light().lamps()).hasSameSizeAs(merged.lamps());
+        for (int k = 0; k < posed.lamps().size(); k++) {
+            RoomLightMerge.MergedLamp m = posed.lamps().get(k);
+            assertThat(m.lamp().strength()).isEqualTo(merged.lamps().get(k).strength());
+            if (m != found) {
+                assertThat(m.cameras()).hasSize(1);
+                assertThat(m.lamp().degreesTo(merged.lamps().get(k))).isLessThan(1e-6);
+            }
+        }
+        assertThat(posed.light().ambientGreen()).isEqualTo(merged.ambientGreen());
+    }
+
     @Test void theStrongestFourOfAllCamerasAreKept() {
         assertThat(nearestAngle(own.get(2), RigRoomScene.FAINT)).as("camera 2 sees the faint lamp").isLessThan(DEGREES);
         assertThat(merged.lamps()).as("four of five lamps").hasSize(RoomLight.MAX_LAMPS);
