@@ -14,11 +14,12 @@ import org.treps.track.Frame;
 
 /**
  * The room's light from every camera of a rig ({@link RoomLightMeter}'s several-camera twin): each camera's frames are
- * measured at its own pose, at most ten a second per camera; the cameras' newest estimates are merged, a lamp
- * two cameras see triangulated ({@link RoomLightMerge#mergeAtPoses}), and smoothed ({@link RoomLightSmoother}) into one. Fed on every camera's thread at once
- * ({@code FusedTracker.addCameraFrameListener}); each camera's frames are on the clock of its own source (a re-opened
- * camera starts again at 0), so the merge runs on one clock of its own, the JVM's. {@link #latest()} is a volatile
- * read for any thread; listeners hear each estimate on the thread of the camera whose frame made it, one at a time.
+ * measured at its own pose, at most ten a second per camera; the cameras' newest estimates are merged, a lamp two
+ * cameras see triangulated ({@link RoomLightMerge#mergeAtPoses}), and smoothed ({@link RoomLightSmoother}) into one.
+ * Fed on every camera's thread at once ({@code FusedTracker.addCameraFrameListener}); each camera's frames are on the
+ * clock of its own source (a re-opened camera starts again at 0), so the merge runs on one clock of its own, the
+ * JVM's (a replay's, in step, on its frames': {@code treps track}). {@link #latest()} is a volatile read for any
+ * thread; listeners hear each estimate on the thread of the camera whose frame made it, one at a time.
  */
 public final class RigRoomLightMeter implements ObjIntConsumer<Frame> {
     /**

@@ -30,9 +30,9 @@ public final class RoomLightMerge {
 
     /**
      * Two views' rays closer than this (degrees) are taken as parallel: the lamp is too far for the rig's baseline to
-     * place it (0.45 m apart, about 100 m), and its depth is noise. The estimator places a lamp's pixel to under 0.1°:
-     * from 0.25° of parallax the distance is known to under half (at worst: noise along the baseline), and the
-     * direction's error from that under a tenth of the depth guess's.
+     * place it (for cameras 0.45 m apart, beyond about 100 m) and its depth is mostly noise. 2.5 times the estimator's
+     * pixel accuracy (0.1°); above it even a depth off by half moves the direction from the canvas centre far less
+     * than the 3 m guess does.
      */
     static final double MIN_PARALLAX_DEGREES = 0.25;
     /** Cameras closer than this (metres) have no baseline to triangulate from. */
@@ -44,7 +44,10 @@ public final class RoomLightMerge {
      */
     static final double MAX_MISS_DEGREES = 1.0;
 
-    /** One camera's estimate: its index in the rig (what the CSV names), its pose, and its lamps in the screen frame. */
+    /**
+     * One camera's estimate: its index in the rig (what the CSV names), its pose (null where unknown: never
+     * triangulated), and its lamps in the screen frame.
+     */
     public record View(int camera, CameraPose pose, RoomLight light) {}
 
     /**

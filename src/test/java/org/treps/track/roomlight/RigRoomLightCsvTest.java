@@ -92,16 +92,20 @@ class RigRoomLightCsvTest {
                 assertThat(k).as("row %d: %s found", i, truth.name()).isPositive();
                 slot.put(truth.name(), k);
                 double off = truth.degreesTo(lamp(f, k));
-                assertThat(off).as("row %d: %s, degrees off", i, truth.name()).isLessThan(truth == RigRoomScene.SHARED ? TRIANGULATED_DEGREES : DEGREES);
+                assertThat(off).as("row %d: %s, degrees off", i, truth.name())
+                        .isLessThan(truth == RigRoomScene.SHARED ? TRIANGULATED_DEGREES : DEGREES);
             }
-            assertThat(slot.values()).as("row %d: four lamps in four slots, the faint fifth left out", i).doesNotHaveDuplicates().hasSize(4);
+            assertThat(slot.values()).as("row %d: four lamps in four slots, the faint fifth left out", i)
+                    .doesNotHaveDuplicates().hasSize(4);
             int shared = slot.get("shared");
             for (int k = 1; k <= RoomLight.MAX_LAMPS; k++)
                 if (k != shared)
-                    assertThat(RigRoomScene.SHARED.degreesTo(lamp(f, k))).as("row %d: the shared lamp counted once", i).isGreaterThan(2 * RoomLightMerge.SAME_LAMP_DEGREES);
+                    assertThat(RigRoomScene.SHARED.degreesTo(lamp(f, k))).as("row %d: the shared lamp counted once", i)
+                            .isGreaterThan(2 * RoomLightMerge.SAME_LAMP_DEGREES);
             assertThat(cell(f, header, "light" + shared + "_cameras")).as("row %d: who saw the shared lamp", i).isEqualTo("0 1");
             double distance = Double.parseDouble(cell(f, header, "light" + shared + "_distance_m"));
-            double truthDistance = Math.sqrt(Math.pow(RigRoomScene.SHARED.x(), 2) + Math.pow(RigRoomScene.SHARED.y(), 2) + Math.pow(RigRoomScene.SHARED.z(), 2));
+            RigRoomScene.Lamp s = RigRoomScene.SHARED;
+            double truthDistance = Math.sqrt(s.x() * s.x() + s.y() * s.y() + s.z() * s.z());
             assertThat(distance / truthDistance).as("row %d: the shared lamp's distance over the truth", i).isBetween(0.95, 1.05);
             for (String[] own : new String[][] {{"left", "1"}, {"centre", "0"}, {"right", "2"}}) {
                 assertThat(cell(f, header, "light" + slot.get(own[0]) + "_cameras")).as("row %d: who saw the %s lamp", i, own[0]).isEqualTo(own[1]);
@@ -121,7 +125,8 @@ class RigRoomLightCsvTest {
         assertThat(err.strip()).contains("0003.png").contains("refusing to overwrite an input").doesNotContain("\n");
         assertThat(Files.readAllBytes(frame)).isEqualTo(before);
         Path same = tmp.resolve("same.csv");
-        args = new ArrayList<>(List.of("track", "--settings", RigRoomScene.RIG.toString(), "--csv", same.toString(), "--room-light-csv", same.toString()));
+        args = new ArrayList<>(List.of("track", "--settings", RigRoomScene.RIG.toString(), "--csv", same.toString(),
+                "--room-light-csv", same.toString()));
         args.addAll(replays);
         assertThat(treps(args.toArray(String[]::new))).isEqualTo(3);
         assertThat(err.strip()).contains("is also the --csv file").doesNotContain("\n");
