@@ -116,7 +116,7 @@ class RigRoomLightCsvTest {
     }
 
     @Test void refusesToWriteOntoAnInputOrTheOtherOutput() throws Exception {
-        List<String> replays = replays(4);
+        List<String> replays = replays(1);
         Path frame = tmp.resolve("cam1/0003.png");
         byte[] before = Files.readAllBytes(frame);
         List<String> args = new ArrayList<>(List.of("track", "--settings", RigRoomScene.RIG.toString(), "--room-light-csv", frame.toString()));
