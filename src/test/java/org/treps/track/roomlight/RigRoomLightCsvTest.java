@@ -117,12 +117,12 @@ class RigRoomLightCsvTest {
 
     @Test void refusesToWriteOntoAnInputOrTheOtherOutput() throws Exception {
         List<String> replays = replays(1);
-        Path frame = tmp.resolve("cam1/0003.png");
+        Path frame = tmp.resolve("cam1/0000.png");
         byte[] before = Files.readAllBytes(frame);
         List<String> args = new ArrayList<>(List.of("track", "--settings", RigRoomScene.RIG.toString(), "--room-light-csv", frame.toString()));
         args.addAll(replays);
         assertThat(treps(args.toArray(String[]::new))).isEqualTo(3);
-        assertThat(err.strip()).contains("0003.png").contains("refusing to overwrite an input").doesNotContain("\n");
+        assertThat(err.strip()).contains("0000.png").contains("refusing to overwrite an input").doesNotContain("\n");
         assertThat(Files.readAllBytes(frame)).isEqualTo(before);
         Path same = tmp.resolve("same.csv");
         args = new ArrayList<>(List.of("track", "--settings", RigRoomScene.RIG.toString(), "--csv", same.toString(),
