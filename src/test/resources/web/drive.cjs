@@ -84,6 +84,9 @@ const FLAGS = ['--no-sandbox', '--disable-gpu', '--no-first-run', '--disable-bac
         const n = await frames();
         await page.click(step.selector);
         await waitFrames(n);
+      } else if (step.do === 'screenshot') {
+        // the whole page as a visitor sees it, bar and all (docs' figures: scripts/web-screenshot.sh)
+        await page.screenshot({ path: step.path });
       } else if (step.do === 'evaluate') {
         r.value = await page.evaluate(step.expression);
       } else if (step.do === 'compileAll') {
