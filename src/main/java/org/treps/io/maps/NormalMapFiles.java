@@ -274,9 +274,12 @@ public final class NormalMapFiles {
      * the canvas (z < 0). The message says which check failed.
      */
     public static NormalMap read(Path file, int width, int height, YAxis assumed) {
-        Rows rows = open(file, width, height, assumed);
+        Rows rows = held(file, width, height, assumed);
         float[] xyz = new float[3 * Sizes.pixelCount(width, height)];
-        rows.decode(0, height, xyz);
+        // one pass: the vectors and the checks' counts together
+        long[] counts = new long[2];
+        rows.decode(0, height, xyz, counts);
+        rows.refuse(file, counts);
         return new NormalMap(width, height, xyz);
     }
 
@@ -286,6 +289,13 @@ public final class NormalMapFiles {
      * hold as vectors (the web page of a 16k painting: docs/performance.md).
      */
     public static Rows open(Path file, int width, int height, YAxis assumed) {
+        Rows rows = held(file, width, height, assumed);
+        rows.check(file, rows.samples);
+        return rows;
+    }
+
+    /** The samples of {@link #open}, not yet checked. */
+    private static Rows held(Path file, int width, int height, YAxis assumed) {
         YAxis y = convention(file, width, height, assumed);
         // an 8-bit RGB PNG's own rows, 3 bytes a pixel, are the samples ImageIO gives, without its image and an ARGB copy beside them
         byte[] rgb8 = ImageFiles.readRgb8Png(file, width, height);
@@ -299,9 +309,7 @@ public final class NormalMapFiles {
                 rgb[3 * x + 2] = c[2];
             }
         };
-        Rows rows = new Rows(samples, channels.max, width, height, y);
-        rows.check(file, samples);
-        return rows;
+        return new Rows(samples, channels.max, width, height, y);
     }
 
     /**
@@ -369,37 +377,52 @@ public final class NormalMapFiles {
 
         /** The unit vectors of rows [y0, y1), x, y, z a pixel, into {@code xyz} from its start. */
         public void decode(int y0, int y1, float[] xyz) {
-            for (int y = y0, o = 0; y < y1; y++) {
+            decode(y0, y1, xyz, null);
+        }
+
+        /** As {@link #decode(int, int, float[])}, adding the pixels far from unit length and those pointing inward to {@code counts} (null: not counted). */
+        private void decode(int y0, int y1, float[] xyz, long[] counts) {
+            for (int y = y0, o = 0; y < y1; y++, o += 3 * width) {
                 samples.row(y, row);
-                for (int x = 0; x < width; x++, o += 3) {
-                    float nx = NormalMapFiles.decode(row[3 * x], max), ny = NormalMapFiles.decode(row[3 * x + 1], max), nz = NormalMapFiles.decode(row[3 * x + 2], max);
-                    double len = Math.sqrt(nx * nx + ny * ny + nz * nz);
-                    if (len < 1e-6) {
-                        nx = 0;
-                        ny = 0;
-                        nz = 1;
-                        len = 1;
-                    }
-                    xyz[o] = (float) (nx / len);
-                    xyz[o + 1] = (float) (sy * ny / len);
-                    xyz[o + 2] = (float) (nz / len);
+                vectors(row, xyz, o, counts);
+            }
+        }
+
+        /** One row's samples to unit vectors at {@code xyz[o ..]}, counting as {@link #decode(int, int, float[], long[])} does. */
+        private void vectors(int[] rgb, float[] xyz, int o, long[] counts) {
+            for (int x = 0; x < width; x++, o += 3) {
+                float nx = NormalMapFiles.decode(rgb[3 * x], max), ny = NormalMapFiles.decode(rgb[3 * x + 1], max), nz = NormalMapFiles.decode(rgb[3 * x + 2], max);
+                double len = Math.sqrt(nx * nx + ny * ny + nz * nz);
+                if (counts != null) {
+                    if (Math.abs(len - 1) > LENGTH_TOLERANCE) counts[0]++;
+                    if (nz < 0) counts[1]++;
                 }
+                if (len < 1e-6) {
+                    nx = 0;
+                    ny = 0;
+                    nz = 1;
+                    len = 1;
+                }
+                xyz[o] = (float) (nx / len);
+                xyz[o + 1] = (float) (sy * ny / len);
+                xyz[o + 2] = (float) (nz / len);
             }
         }
 
         /** Refuses an image that is not a normal map (see {@link #read}), reading every row of {@code rows}. */
         private void check(Path file, Samples rows) {
-            long farOff = 0, inward = 0;
+            long[] counts = new long[2];
             int[] rgb = new int[3 * width];
+            float[] scratch = new float[3 * width];
             for (int y = 0; y < height; y++) {
                 rows.row(y, rgb);
-                for (int x = 0; x < width; x++) {
-                    float nx = NormalMapFiles.decode(rgb[3 * x], max), ny = NormalMapFiles.decode(rgb[3 * x + 1], max), nz = NormalMapFiles.decode(rgb[3 * x + 2], max);
-                    double len = Math.sqrt(nx * nx + ny * ny + nz * nz);
-                    if (Math.abs(len - 1) > LENGTH_TOLERANCE) farOff++;
-                    if (nz < 0) inward++;
-                }
+                vectors(rgb, scratch, 0, counts);
             }
+            refuse(file, counts);
+        }
+
+        private void refuse(Path file, long[] counts) {
+            long farOff = counts[0], inward = counts[1];
             double n = (double) width * height;
             if (farOff > MAX_BAD_SHARE * n)
                 throw new BadInputException(file, String.format(Locale.ROOT,
