@@ -24,11 +24,11 @@ try() {
   echo "-Xmx${1}m: rc $rc, $(python3 -c "print(round($t1-$t0,1))") s, peak RSS $(( $(tail -1 "$out/time") / 1024 )) MB, largest heap after a GC ${live} MB"
   return $rc
 }
-best=""
+best="" failed="none tried"
 if try "$hi"; then best="$hi"; else echo "fails even at ${hi} MB"; exit 1; fi
 while [ $((hi - lo)) -gt "$step" ]; do
   mid=$(( (lo + hi) / 2 ))
-  if try "$mid"; then hi=$mid; best=$mid; else lo=$mid; fi
+  if try "$mid"; then hi=$mid; best=$mid; else lo=$mid; failed="${mid} MB"; fi
 done
-echo "least heap that passed: ${best} MB (one that failed: ${lo} MB)"
+echo "least heap that passed: ${best} MB (the most that failed: ${failed})"
 uptime
