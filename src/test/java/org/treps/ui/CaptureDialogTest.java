@@ -50,6 +50,10 @@ class CaptureDialogTest extends GuiTestBase {
         waitFor("the lights found on the sphere", () -> !d.busy() && d.plot().lights() != null, 60);
         assertThat(onEdt(() -> d.plot().lights().count())).isEqualTo(24);
         assertThat(Files.readAllLines(out.resolve("diffuse.lp"))).hasSize(25);
+        // the capture then opens as a tab, loaded by a worker that at the end saves the recent files into the settings
+        // folder: a test that stopped here once had that save land while JUnit was deleting the folder
+        waitFor("the capture opened as a tab", () -> main.currentTab() != null && main.currentTab().painting() != null
+                && main.currentTab().painting().measured() != null, 60);
     }
 
     @Test void a_bad_lp_file_is_a_dialog_and_nothing_is_written() throws Exception {
