@@ -18,12 +18,5 @@ public interface FaceDetector extends AutoCloseable {
      */
     default void owner(Box owner) {}
 
-    /**
-     * Told before a frame where another camera's geometry puts a face nobody here follows yet (its predicted box; null:
-     * nowhere), so a detector that confirms new faces over several frames may look there at once and count a face it
-     * finds at that place and size sooner. The default ignores it.
-     */
-    default void expect(Box predicted) {}
-
     @Override default void close() {}
 }

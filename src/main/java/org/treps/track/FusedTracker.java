@@ -208,7 +208,6 @@ public final class FusedTracker implements EyeTracker<FusedEvent> {
                         synchronized (fusion) {
                             event = fusion.update(view);
                             observer.follow(fusion.ownerBox(camera));
-                            observer.expect(fusion.expected(camera));
                             latest = event;
                         }
                         for (Consumer<FusedEvent> l : listeners) l.accept(event);

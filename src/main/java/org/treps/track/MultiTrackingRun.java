@@ -59,7 +59,6 @@ public final class MultiTrackingRun {
                         if (frame.seconds() - start > maxSeconds) ended = true;
                         else {
                             observers.get(i).follow(fusion.ownerBox(i));
-                            observers.get(i).expect(fusion.expected(i));
                             views.add(observers.get(i).observe(frame));
                             frames.accept(frame, i);
                         }

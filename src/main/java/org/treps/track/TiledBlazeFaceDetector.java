@@ -74,7 +74,7 @@ public final class TiledBlazeFaceDetector implements FaceDetector {
     private final BlazeFaceDetector net = new BlazeFaceDetector(BlazeFaceDetector.Model.SHORT_RANGE);
     private final FacePresence presence = new FacePresence();
     private List<Followed> lastFound = List.of();
-    private Box owner, expected;
+    private Box owner;
     private int scanStep;
     private int lastWidth, lastHeight;
     private final List<Rejected> rejected = new ArrayList<>();
@@ -83,8 +83,6 @@ public final class TiledBlazeFaceDetector implements FaceDetector {
     private long closerLooks;
 
     @Override public void owner(Box owner) { this.owner = owner; }
-
-    @Override public void expect(Box predicted) { this.expected = predicted; }
 
     @Override public List<FaceCandidate> detect(Mat colour, Mat prepared) {
         int w = colour.cols(), h = colour.rows();
@@ -130,26 +128,8 @@ public final class TiledBlazeFaceDetector implements FaceDetector {
                 }
             }
         }
-        if (expected != null) expectedFace(colour, found);
         lastFound = found;
         return found.stream().filter(f -> f.confirmations() >= CONFIRMATIONS).map(Followed::face).toList();
-    }
-
-    /**
-     * Another camera's geometry puts a face at {@link #expected}: a new face found there at that size, or looked for
-     * there now, counts at once on one face-mesh agreement (its close look scored it as usual; the fusion's residual and
-     * face-size checks judge its ray against the other cameras').
-     */
-    private void expectedFace(Mat colour, List<Followed> found) {
-        for (int i = 0; i < found.size(); i++) {
-            Followed f = found.get(i);
-            if (!FacePicker.plausible(expected, f.box())) continue;
-            // agreed this frame (it was just asked) but not yet in a row: counts now
-            if (f.confirmations() < CONFIRMATIONS && f.sinceCheck() == 0) found.set(i, new Followed(f.face(), CONFIRMATIONS, 0));
-            return;
-        }
-        FaceCandidate c = closer(colour, expected);
-        if (c != null && !seen(found, c) && presence.of(colour, c) >= MIN_PRESENCE) found.add(new Followed(c, CONFIRMATIONS, 0));
     }
 
     /** The owner's face first (whatever its size), then the largest others, at most MAX_FOLLOWED. */

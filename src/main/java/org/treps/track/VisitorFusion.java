@@ -39,7 +39,7 @@ public final class VisitorFusion {
     private final FusedOwnership ownership = new FusedOwnership();
     private int nextId;
     private Vec lastEye = REST, heldEye = REST;
-    private double lostAt = Double.NaN, lastFused = Double.NaN;
+    private double lostAt = Double.NaN;
 
     /** @param settings the hold and ease times after the owner is lost */
     public VisitorFusion(CameraSettings settings) {
@@ -79,7 +79,7 @@ public final class VisitorFusion {
         visitors.clear();
         ownership.reset();
         lastEye = heldEye = REST;
-        lostAt = lastFused = Double.NaN;
+        lostAt = Double.NaN;
     }
 
     /** The box the owner was seen in by {@code camera} at the last fusion, or null (for the tiled detector to follow). */
@@ -100,23 +100,8 @@ public final class VisitorFusion {
         return best;
     }
 
-    /**
-     * Where the owner's eye is expected at {@code camera}'s next frame, for a camera that does not see them (null when it
-     * does, or when nobody owns the view): the camera looks there at once, and a face it finds there at the expected size
-     * counts without the new-face confirmation ({@link CameraObserver#expect}).
-     */
-    public Expected expected(int camera) {
-        FusedVisitor owner = ownership.owner();
-        if (owner == null || owner.eye() == null || ownerBox(camera) != null || Double.isNaN(lastFused)) return null;
-        return new Expected(owner.predicted(lastFused + periods.getOrDefault(camera, DEFAULT_PERIOD_SECONDS)), owner.scale.value());
-    }
-
-    /** The owner's predicted eye in the screen frame, and what triangulation taught of their face's scale. */
-    public record Expected(Vec eye, double faceScale) {}
-
     private FusedEvent fuse(long nowNanos, int frameIndex) {
         double now = nowNanos / 1e9;
-        lastFused = now;
         visitors.removeIf(v -> now - v.lastSeen > FacePicker.FORGET_SECONDS);
         double millis = 0;
         List<Sighting> sightings = new ArrayList<>();

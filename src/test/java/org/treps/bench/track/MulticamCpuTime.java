@@ -73,7 +73,6 @@ public final class MulticamCpuTime {
                     for (int i = 0; i < which.length; i++) {
                         long t0 = mx.getCurrentThreadCpuTime();
                         obs.get(i).follow(fusion.ownerBox(i));
-                        obs.get(i).expect(fusion.expected(i));
                         views.add(obs.get(i).observe(new Frame(frames.get(i).get(j), j, Math.round(j * 1e9 / 30))));
                         if (r > 0) cpu[i] += (mx.getCurrentThreadCpuTime() - t0) / 1e6;
                     }
