@@ -20,11 +20,6 @@ final class EyeMeasurement {
     boolean triangulated;
     /** For a new visitor placed by one face's size: how well that size gives the range (m); NaN otherwise. */
     double rangeSd = Double.NaN;
-    /**
-     * For a triangulated eye of a visitor one camera saw alone until now: where that camera alone puts them at this
-     * moment (its ray and the range it carried on); null otherwise. A hand-over blends from here.
-     */
-    Vec alone;
 
     void add(Sighting s, Ray shifted) {
         sightings.add(s);

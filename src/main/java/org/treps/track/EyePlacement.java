@@ -2,7 +2,6 @@ package org.treps.track;
 
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Set;
 import org.treps.track.PinholeCamera.Ray;
 import org.treps.track.WindowEye.Vec;
 
@@ -48,10 +47,7 @@ final class EyePlacement {
                 m.point = r.point();
                 m.residual = r.residual();
                 m.triangulated = true;
-                if (v != null) {
-                    m.alone = alone(m, v, now);
-                    v.range.stop();
-                }
+                if (v != null) v.range.stop();
                 return;
             }
             // mismatched faces: keep the sighting nearest to where the visitor was expected (or the first camera's)
@@ -82,36 +78,11 @@ final class EyePlacement {
             if (v.range.camera() < 0) v.range.start(s.camera(), from, rate, TRIANGULATED_RANGE_SD_M, CARRIED_RATE_SD_MPS);
             else v.range.switchTo(s.camera(), from, rate);
         }
-        m.point = carriedOn(v, s, ray, faceRange, sd, dt);
-    }
-
-    /** The point on {@code ray} at the range {@code v}'s filter carries on to this moment, pulled towards the face size's. */
-    private static Vec carriedOn(FusedVisitor v, Sighting s, Ray ray, double faceRange, double sd, double dt) {
         if (dt > 0) {
             if (cut(s)) v.range.predict(dt);
             else v.range.update(dt, faceRange, sd);
         }
-        return ray.at(v.range.range());
-    }
-
-    /**
-     * Where the one camera that saw {@code v} alone until now puts them at this moment, or null when that is not the
-     * case (the visitor was triangulated, or that camera is not in {@code m}). The step a hand-over carries over is then
-     * the two estimates' difference at one moment; extrapolating the last one-camera point by the visitor's velocity
-     * instead added the velocity's lag to it (the walk-up at 640x360, frame 157: a 3.8 cm step where the one-camera and
-     * triangulated points were 1.5 and 1.1 cm off the truth).
-     */
-    private static Vec alone(EyeMeasurement m, FusedVisitor v, double now) {
-        double dt = now - v.lastSeen;
-        if (v.range.camera() < 0 || dt > FacePicker.OWNER_GONE_SECONDS || !v.cameras().equals(Set.of(v.range.camera()))) return null;
-        for (int i = 0; i < m.sightings.size(); i++) {
-            Sighting s = m.sightings.get(i);
-            if (s.camera() != v.range.camera()) continue;
-            Ray ray = m.rays.get(i);
-            double faceRange = s.faceDepthM() * v.scale.value() / ray.direction().dot(s.lens().forward());
-            return carriedOn(v, s, ray, faceRange, faceRange * FACE_WIDTH_NOISE_PX / Math.max(1, s.face().width()), dt);
-        }
-        return null;
+        m.point = ray.at(v.range.range());
     }
 
     /**

@@ -76,7 +76,7 @@ final class FusedVisitor {
         boolean fresh = filter.value() == null;
         if (!fresh && !cams.equals(cameras) && now - lastSeen <= FacePicker.CHALLENGER_GAP_SECONDS) {
             // walking from one camera's field into another's: carry the step over and let it fade
-            Vec expected = m.alone != null ? m.alone.plus(offset) : blended.plus(filter.velocity().times(now - lastSeen));
+            Vec expected = blended.plus(filter.velocity().times(now - lastSeen));
             offset = expected.minus(m.point);
         } else if (offset.length() > 0) {
             // the carried step fades at a walking pace: never a jump, and gone within a few frames
