@@ -9,8 +9,6 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.function.Consumer;
-import org.treps.io.AtomicFiles;
 import org.treps.io.InputFiles;
 import org.treps.model.BadInputException;
 import org.treps.model.CameraRig;
@@ -59,7 +57,7 @@ final class FusedTrack {
             long[] clock = {0};
             RigRoomLightMeter meter = c.roomLightCsv == null ? null
                     : live ? new RigRoomLightMeter(rig, () -> true) : new RigRoomLightMeter(rig, () -> true, () -> clock[0]);
-            withOutput(c.csv, inputs, rows -> withOutput(c.roomLightCsv, inputs, light -> {
+            TrackCommand.withOutput(c.csv, inputs, rows -> TrackCommand.withOutput(c.roomLightCsv, inputs, light -> {
                 PrintWriter stdout = rows == null ? new PrintWriter(System.out, false, StandardCharsets.UTF_8) : null;
                 write(sources, cameras, settings, fit, limit, rows != null ? rows : stdout, light, meter, clock);
                 if (stdout != null) stdout.flush();
@@ -90,19 +88,6 @@ final class FusedTrack {
             cams.add(new RigCamera(cameras.get(i), r.fovDegrees(), r.windowSize(), r.pose()));
         }
         return new CameraRig(cams);
-    }
-
-    /** Runs {@code body} with a writer onto {@code target} written atomically, or with null when there is no target. */
-    private static void withOutput(Path target, Path[] inputs, Consumer<Writer> body) {
-        if (target == null) {
-            body.accept(null);
-            return;
-        }
-        AtomicFiles.write(target, temp -> {
-            try (Writer out = Files.newBufferedWriter(temp, StandardCharsets.UTF_8)) {
-                body.accept(out);
-            }
-        }, inputs);
     }
 
     /** The fused rows onto {@code out} and, when {@code light} is not null, the rig's room light, one row per fused moment. */

@@ -109,8 +109,8 @@ final class TrackCommand implements Callable<Integer> {
         return in.toArray();
     }
 
-    /** Runs {@code body} with a writer onto {@code target} written atomically, onto standard output when null, or nothing. */
-    private static void withOutput(Path target, Path[] inputs, java.util.function.Consumer<Writer> body) {
+    /** Runs {@code body} with a writer onto {@code target} written atomically, or with null when there is no target. */
+    static void withOutput(Path target, Path[] inputs, java.util.function.Consumer<Writer> body) {
         if (target == null) {
             body.accept(null);
             return;

@@ -2,9 +2,6 @@ package org.treps.track.roomlight;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.io.ByteArrayOutputStream;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -17,7 +14,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.opencv.core.Mat;
 import org.opencv.imgcodecs.Imgcodecs;
-import org.treps.cli.Main;
+import org.treps.cli.Cli;
 import org.treps.model.CameraRig;
 import org.treps.model.RoomLight;
 
@@ -35,17 +32,9 @@ class RigRoomLightCsvTest {
     private String err = "";
 
     private int treps(String... args) {
-        PrintStream oldErr = System.err, oldOut = System.out;
-        ByteArrayOutputStream buffer = new ByteArrayOutputStream();
-        System.setErr(new PrintStream(buffer, true, StandardCharsets.UTF_8));
-        System.setOut(new PrintStream(new ByteArrayOutputStream(), true, StandardCharsets.UTF_8));
-        try {
-            return Main.run(args);
-        } finally {
-            System.setErr(oldErr);
-            System.setOut(oldOut);
-            err = buffer.toString(StandardCharsets.UTF_8);
-        }
+        Cli run = Cli.run(args);
+        err = run.err();
+        return run.code();
     }
 
     private List<String> replays(int frames) {

@@ -2,16 +2,13 @@ package org.treps.track.roomlight;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.io.ByteArrayOutputStream;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.treps.cli.Main;
+import org.treps.cli.Cli;
 import org.treps.model.RoomLight;
 
 /** {@code treps track --room-light-csv} through the real command line on the Blender room. */
@@ -22,17 +19,9 @@ class RoomLightCsvTest {
     private String err = "";
 
     private int treps(String... args) {
-        PrintStream oldErr = System.err, oldOut = System.out;
-        ByteArrayOutputStream buffer = new ByteArrayOutputStream();
-        System.setErr(new PrintStream(buffer, true, StandardCharsets.UTF_8));
-        System.setOut(new PrintStream(new ByteArrayOutputStream(), true, StandardCharsets.UTF_8));
-        try {
-            return Main.run(args);
-        } finally {
-            System.setErr(oldErr);
-            System.setOut(oldOut);
-            err = buffer.toString(StandardCharsets.UTF_8);
-        }
+        Cli run = Cli.run(args);
+        err = run.err();
+        return run.code();
     }
 
     /** Six frames with all lamps on, then six with the warm one off; the camera of the renders in a settings file. */
