@@ -19,6 +19,7 @@ import org.treps.io.InputFiles;
 import org.treps.io.chain.ChainPresets;
 import org.treps.io.maps.HeightMapFiles;
 import org.treps.io.maps.NormalMapFiles;
+import org.treps.io.maps.PendingNormalMap;
 import org.treps.io.maps.SurfaceFiles;
 import org.treps.model.Painting;
 import picocli.CommandLine;
@@ -152,7 +153,7 @@ public final class BuildCommand implements Callable<Integer> {
             normal = written.get(1);
         } else {
             // as SurfaceFiles.write: the normal map encoded beside the height map, written after it
-            NormalMapFiles.Pending normalMap = normal == null ? null : NormalMapFiles.encodeAhead(surface.normalMap(), normal, convention, bits, inputs);
+            PendingNormalMap normalMap = normal == null ? null : NormalMapFiles.encodeAhead(surface.normalMap(), normal, convention, bits, inputs);
             try {
                 if (height != null) HeightMapFiles.write(surface.heightMap(), height, bits, inputs);
             } catch (RuntimeException | Error e) {

@@ -6,6 +6,7 @@ import org.treps.io.ImageFiles;
 import org.treps.io.PngRgbRows;
 import org.treps.io.maps.HeightMapFiles;
 import org.treps.io.maps.NormalMapFiles;
+import org.treps.io.maps.NormalMapRows;
 import org.treps.model.BadInputException;
 import org.treps.model.RgbaImage;
 import org.treps.model.YAxis;
@@ -23,11 +24,11 @@ public final class WebMapFiles {
     private final PngRgbRows colourRows;
     private final byte[] rgb;
     private final int stride, offset;
-    private final NormalMapFiles.Rows normals;
+    private final NormalMapRows normals;
     private final HeightMapFiles.Rows heights;
     private final double depthPx;
 
-    private WebMapFiles(int width, int height, PngRgbRows colourRows, byte[] rgb, int stride, int offset, NormalMapFiles.Rows normals,
+    private WebMapFiles(int width, int height, PngRgbRows colourRows, byte[] rgb, int stride, int offset, NormalMapRows normals,
                         HeightMapFiles.Rows heights, double depthPx) {
         this.width = width;
         this.height = height;
@@ -68,7 +69,7 @@ public final class WebMapFiles {
             if (size[0] != w || size[1] != h)
                 throw new BadInputException(normal, "normal map is " + size[0] + "x" + size[1] + " but the colour image "
                         + colour.getFileName() + " is " + w + "x" + h);
-            NormalMapFiles.Rows n = NormalMapFiles.stream(normal, w, h, YAxis.UP);
+            NormalMapRows n = NormalMapFiles.stream(normal, w, h, YAxis.UP);
             HeightMapFiles.Rows hm = height == null ? null : HeightMapFiles.open(height, w, h);
             return new WebMapFiles(w, h, stream, rgb, stride, offset, n, hm, depthPx);
         } catch (RuntimeException e) {

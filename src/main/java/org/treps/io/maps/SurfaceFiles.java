@@ -22,7 +22,7 @@ public final class SurfaceFiles {
         Path normal = NormalMapFiles.suggestName(folder.resolve(name), convention);
         // the normal map's PNG is encoded beside the height map's write and put in place after it: the same
         // files and the same first error as one after the other, with both encoders' serial parts overlapped
-        NormalMapFiles.Pending normalMap = NormalMapFiles.encodeAhead(surface.normalMap(), normal, convention, bits, inputs);
+        PendingNormalMap normalMap = NormalMapFiles.encodeAhead(surface.normalMap(), normal, convention, bits, inputs);
         try {
             HeightMapFiles.write(surface.heightMap(), height, bits, inputs);
         } catch (RuntimeException | Error e) {

@@ -103,7 +103,7 @@ class FilterGalleryTest {
     }
 
     private static RgbaImage normals(NormalMap n) {
-        return ImageFiles.toRgba(NormalMapFiles.toImage(n, YAxis.UP));
+        return ImageFiles.toRgba(NormalMapFiles.toImage(n, YAxis.UP, 8));
     }
 
     /** The stroke over a mid-gray canvas, so its transparency shows. */

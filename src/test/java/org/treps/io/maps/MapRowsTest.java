@@ -40,7 +40,7 @@ class MapRowsTest {
         ImageFiles.writePng(ImageFiles.read(png), rgba);   // the same samples as RGBA: no row reader, held
         for (Path f : new Path[] {png, down, rgba}) {
             float[] whole = NormalMapFiles.read(f, w, h, YAxis.UP).data();
-            for (NormalMapFiles.Rows rows : new NormalMapFiles.Rows[] {NormalMapFiles.stream(f, w, h, YAxis.UP), NormalMapFiles.open(f, w, h, YAxis.UP)}) {
+            for (NormalMapRows rows : new NormalMapRows[] {NormalMapFiles.stream(f, w, h, YAxis.UP), NormalMapFiles.open(f, w, h, YAxis.UP)}) {
                 float[] band = new float[3 * w * 5];
                 for (int y = 0; y < h; y += 5) {
                     int y1 = Math.min(h, y + 5);
